@@ -1,0 +1,127 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(wallfollow_rl)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp
+  std_msgs
+  sensor_msgs
+  geometry_msgs
+  nav_msgs
+  std_srvs
+  tf2_ros
+  visualization_msgs
+  pluginlib
+  rosbag
+  message_generation
+)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED ode)
+find_package(yaml-cpp REQUIRED)
+
+add_message_files(FILES
+  Collision.msg
+  EpisodeStats.msg
+  Transition.msg
+)
+add_service_files(FILES
+  Reset.srv
+)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES wallfollow_rl_core
+  CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs nav_msgs std_srvs tf2_ros
+                 visualization_msgs pluginlib rosbag message_runtime
+  DEPENDS ODE
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${ODE_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIR})
+
+# =====================================================================================
+# Core sources: the ROS-free library (no ros/ header may be included from these files).
+# =====================================================================================
+
+# ---- simulator core (world, ray casting, robot, LDS-01 model) ----
+set(SIM_CORE_SOURCES
+)
+
+# ---- end simulator core ----
+
+
+
+# ---- learner core (discretiser, reward, exploration, Q-table, episodes) ----
+set(LEARN_CORE_SOURCES
+)
+
+# ---- end learner core ----
+
+
+
+add_library(wallfollow_rl_core ${SIM_CORE_SOURCES} ${LEARN_CORE_SOURCES})
+target_link_libraries(wallfollow_rl_core ${ODE_LIBRARIES} ${YAML_CPP_LIBRARIES})
+
+
+
+# =====================================================================================
+# Simulator: ROS adapter and node
+# =====================================================================================
+
+# ---- end simulator targets ----
+
+
+
+# =====================================================================================
+# Learner: update-strategy plugins, ROS adapter and node
+# =====================================================================================
+
+# ---- end learner targets ----
+
+
+
+# =====================================================================================
+# Evaluation, baselines and tools
+# =====================================================================================
+
+# ---- end evaluation targets ----
+
+
+
+# =====================================================================================
+# Install
+# =====================================================================================
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch worlds config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES strategies_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+
+
+# =====================================================================================
+# Tests
+# =====================================================================================
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+
+  # ---- simulator tests ----
+
+  # ---- end simulator tests ----
+
+
+
+  # ---- learner tests ----
+
+  # ---- end learner tests ----
+
+
+
+  # ---- evaluation tests ----
+
+  # ---- end evaluation tests ----
+endif()

@@ -1,0 +1,43 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>wallfollow_rl</name>
+  <version>0.1.0</version>
+  <description>
+    A TurtleBot3 Waffle Pi learns right-hand wall following by tabular reinforcement learning
+    (Q-learning, SARSA, SARSA(lambda), Expected SARSA, Double Q-learning) in a fast, deterministic
+    ODE-based simulator that speaks the same ROS topics as the real robot.
+  </description>
+  <maintainer email="maintainers@wallfollow-rl.dev">wallfollow_rl maintainers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+
+  <build_depend>message_generation</build_depend>
+  <build_export_depend>message_runtime</build_export_depend>
+  <exec_depend>message_runtime</exec_depend>
+
+  <depend>roscpp</depend>
+  <depend>std_msgs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>tf2_ros</depend>
+  <depend>visualization_msgs</depend>
+  <depend>pluginlib</depend>
+  <depend>rosbag</depend>
+  <depend>libode-dev</depend>
+  <depend>yaml-cpp</depend>
+
+  <exec_depend>rospy</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+
+  <test_depend>rostest</test_depend>
+  <test_depend>gtest</test_depend>
+
+  <export>
+    <wallfollow_rl plugin="${prefix}/strategies_plugins.xml"/>
+  </export>
+</package>
