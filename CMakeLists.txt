@@ -59,6 +59,7 @@ set(SIM_CORE_SOURCES
 
 # ---- learner core (discretiser, reward, exploration, Q-table, episodes) ----
 set(LEARN_CORE_SOURCES
+  src/core/scan_sectors.cpp
 )
 
 # ---- end learner core ----
@@ -116,6 +117,8 @@ if(CATKIN_ENABLE_TESTING)
 
 
   # ---- learner tests ----
+  catkin_add_gtest(test_scan_sectors test/test_scan_sectors.cpp)
+  target_link_libraries(test_scan_sectors wallfollow_rl_core gtest_main)
 
   # ---- end learner tests ----
 

@@ -1,0 +1,44 @@
+// Minimum range over an angular sector of a laser scan, chosen by angle from the scan's own
+// metadata so that any beam count and any angle_min work (SPEC §3.2).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace wallfollow_rl
+{
+
+// A ROS-free view of a sensor_msgs/LaserScan: angles in rad, ranges in m.
+struct ScanView
+{
+  double angle_min = 0.0;
+  double angle_increment = 0.0;
+  double range_min = 0.0;
+  double range_max = 0.0;
+  const float* ranges = nullptr;
+  std::size_t size = 0;
+};
+
+// A sector [from_deg, to_deg] in degrees, counter-clockwise from straight ahead. Bounds may be
+// negative or above 360 (e.g. [-30, 30]); the sector always runs CCW from `from_deg` to `to_deg`.
+struct Sector
+{
+  double from_deg = 0.0;
+  double to_deg = 0.0;
+};
+
+// True when the reading is a real return: finite, above range_min (strictly, since the LDS-01
+// driver reports "no return" as 0.0) and not above range_max.
+bool isReturn(float range, double range_min, double range_max);
+
+// Minimum over the beams of `scan` whose angle lies in `sector`. "No return" readings (0, NaN,
+// +inf, below range_min) count as range_max, i.e. free space. A sector without any beam, or an
+// empty scan, gives range_max. Throws std::invalid_argument for a scan with a non-positive
+// increment or range_max.
+double sectorMin(const ScanView& scan, const Sector& sector);
+
+// Indices of the beams of `scan` that fall inside `sector` (useful to precompute once per scan
+// layout).
+std::vector<std::size_t> sectorBeams(const ScanView& scan, const Sector& sector);
+
+}  // namespace wallfollow_rl

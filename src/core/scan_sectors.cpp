@@ -1,0 +1,84 @@
+#include "wallfollow_rl/scan_sectors.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace wallfollow_rl
+{
+namespace
+{
+// Half a micro-degree: beam angles computed as angle_min + i * increment carry rounding error, and
+// a beam sitting exactly on a sector bound (e.g. 335°) must be counted inside.
+constexpr double kAngleToleranceDeg = 5e-7;
+
+double wrap360(double deg)
+{
+  double w = std::fmod(deg, 360.0);
+  return w < 0.0 ? w + 360.0 : w;
+}
+
+bool insideSector(double beam_deg, const Sector& sector)
+{
+  const double width = sector.to_deg - sector.from_deg;
+  if (width >= 360.0 - kAngleToleranceDeg)
+  {
+    return true;
+  }
+  // Offset of the beam CCW from the sector start, in [0, 360).
+  const double offset = wrap360(beam_deg - sector.from_deg + kAngleToleranceDeg) - kAngleToleranceDeg;
+  return offset <= wrap360(width) + kAngleToleranceDeg;
+}
+
+void checkScan(const ScanView& scan)
+{
+  if (!(scan.angle_increment > 0.0) || !std::isfinite(scan.angle_increment))
+  {
+    throw std::invalid_argument("scan angle_increment must be positive and finite");
+  }
+  if (!(scan.range_max > 0.0) || !std::isfinite(scan.range_max))
+  {
+    throw std::invalid_argument("scan range_max must be positive and finite");
+  }
+  if (scan.size > 0 && scan.ranges == nullptr)
+  {
+    throw std::invalid_argument("scan has beams but no range data");
+  }
+}
+}  // namespace
+
+bool isReturn(float range, double range_min, double range_max)
+{
+  return std::isfinite(range) && range > 0.0F && range >= range_min && range <= range_max;
+}
+
+std::vector<std::size_t> sectorBeams(const ScanView& scan, const Sector& sector)
+{
+  checkScan(scan);
+  std::vector<std::size_t> beams;
+  constexpr double kRadToDeg = 180.0 / M_PI;
+  for (std::size_t i = 0; i < scan.size; ++i)
+  {
+    const double beam_deg = (scan.angle_min + static_cast<double>(i) * scan.angle_increment) * kRadToDeg;
+    if (insideSector(beam_deg, sector))
+    {
+      beams.push_back(i);
+    }
+  }
+  return beams;
+}
+
+double sectorMin(const ScanView& scan, const Sector& sector)
+{
+  double best = scan.range_max;
+  for (std::size_t i : sectorBeams(scan, sector))
+  {
+    const float r = scan.ranges[i];
+    if (isReturn(r, scan.range_min, scan.range_max) && r < best)
+    {
+      best = r;
+    }
+  }
+  return best;
+}
+
+}  // namespace wallfollow_rl
