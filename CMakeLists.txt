@@ -51,6 +51,10 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${ODE_INCLUDE_DIRS} ${YAML_CP
 
 # ---- simulator core (world, ray casting, robot, LDS-01 model) ----
 set(SIM_CORE_SOURCES
+  src/core/world.cpp
+  src/core/ray_caster.cpp
+  src/core/lds_model.cpp
+  src/core/sim_world.cpp
 )
 
 # ---- end simulator core ----
@@ -74,6 +78,13 @@ target_link_libraries(wallfollow_rl_core ${ODE_LIBRARIES} ${YAML_CPP_LIBRARIES})
 # =====================================================================================
 # Simulator: ROS adapter and node
 # =====================================================================================
+# ---- simulator targets ----
+add_library(wallfollow_rl_simulator_ros src/simulator_ros.cpp src/simulator_publish.cpp)
+add_dependencies(wallfollow_rl_simulator_ros ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(wallfollow_rl_simulator_ros wallfollow_rl_core ${catkin_LIBRARIES})
+
+add_executable(simulator src/nodes/simulator_node.cpp)
+target_link_libraries(simulator wallfollow_rl_simulator_ros)
 
 # ---- end simulator targets ----
 

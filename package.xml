@@ -22,6 +22,7 @@
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>std_srvs</depend>
+  <depend>rosgraph_msgs</depend>
   <depend>tf2_ros</depend>
   <depend>visualization_msgs</depend>
   <depend>pluginlib</depend>

@@ -1,0 +1,127 @@
+// The simulated world: the TurtleBot3 Waffle Pi as an ODE rigid body driven by a differential-drive
+// command, walls as static ODE boxes, contacts from ODE's collision detection, and the LDS-01 scan.
+// ROS-free and clock-free: time only moves through step() and advanceTime(). Same inputs give
+// bit-identical outputs.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "wallfollow_rl/gaussian.hpp"
+#include "wallfollow_rl/lds_model.hpp"
+#include "wallfollow_rl/pose2d.hpp"
+#include "wallfollow_rl/ray_caster.hpp"
+#include "wallfollow_rl/world.hpp"
+
+namespace wallfollow_rl
+{
+
+struct RobotConfig
+{
+  // Navigation footprint relative to base_footprint (m).
+  double footprint_x_min = -0.205;
+  double footprint_x_max = 0.077;
+  double footprint_half_width = 0.155;
+  double height = 0.141;  // m
+  double mass = 1.8;      // kg
+  double wheel_separation = 0.287;  // m
+  double wheel_radius = 0.033;      // m
+  double max_linear = 0.26;   // m/s
+  double max_angular = 1.82;  // rad/s
+  Pose2D scan_mount{-0.064, 0.0, 0.0};  // base_scan in base_footprint (its z, 0.132 m, is the adapter's)
+};
+
+struct SimConfig
+{
+  RobotConfig robot;
+  LdsConfig lds;
+  BeamLayout beams;
+  double max_substep = 0.01;  // s: step() is split into substeps no longer than this
+  double cmd_timeout = 0.5;   // s: an older command stops the robot; <= 0 disables
+  double odom_noise_linear = 0.0;   // relative std. dev. of each odometry translation increment
+  double odom_noise_angular = 0.0;  // relative std. dev. of each odometry rotation increment
+  std::uint64_t seed = 1;           // random starts and odometry noise (the scan has lds.seed)
+};
+
+struct Velocity2D
+{
+  double linear = 0.0;   // m/s along the robot's heading
+  double angular = 0.0;  // rad/s, positive = left
+};
+
+struct CollisionEvent
+{
+  double time = 0.0;  // s of simulated time when the contact began
+  Pose2D pose;        // base_footprint in the world frame
+  Vec2 contact;       // a contact point in the world frame
+  std::string wall;
+};
+
+class SimWorld
+{
+public:
+  SimWorld(const World& world, SimConfig config);
+  ~SimWorld();
+  SimWorld(const SimWorld&) = delete;
+  SimWorld& operator=(const SimWorld&) = delete;
+
+  // Places the robot at rest, drops the command, zeroes odometry there and forgets contacts.
+  void reset(const Pose2D& pose);
+  // One of the world's starts, drawn with the seeded generator.
+  const Start& randomStart();
+  // Clamped to the robot's limits. `stamp` (s, simulated) starts the command timeout. Returns false,
+  // changing nothing, when v or w is NaN or infinite.
+  bool setCommand(double linear, double angular, double stamp);
+  void step(double dt);
+  // Moves the clock without physics (used by a reset in lockstep).
+  void advanceTime(double dt);
+
+  double time() const { return static_cast<double>(time_ns_) * 1e-9; }
+  std::int64_t timeNs() const { return time_ns_; }
+  Pose2D pose() const;
+  Velocity2D velocity() const;
+  Pose2D odomPose() const { return odom_pose_; }
+  Velocity2D odomVelocity() const { return odom_velocity_; }
+  Velocity2D command() const { return command_; }
+  bool inContact() const { return !touching_.empty(); }
+  // Pose of base_scan in the world frame.
+  Pose2D scanPose() const;
+  // Exact distances along every beam (m, +inf for no hit), and the LDS-01 readings of them.
+  void exactRanges(std::vector<double>& distances) const;
+  void scan(std::vector<float>& readings);
+  // Collision events since the last call, in time order.
+  std::vector<CollisionEvent> takeCollisions();
+  // True when the footprint at `pose` would overlap no wall.
+  bool poseIsFree(const Pose2D& pose) const;
+
+  const World& world() const { return world_; }
+  const SimConfig& config() const { return config_; }
+
+private:
+  struct Ode;
+
+  void substep(double dt, std::int64_t end_ns);
+  void detectContacts(std::int64_t now_ns);
+  void keepPlanar();
+  void integrateOdometry(const Pose2D& before, const Pose2D& after, double dt);
+
+  World world_;
+  SimConfig config_;
+  RayCaster caster_;
+  LdsModel lds_;
+  Gaussian rng_;
+  std::unique_ptr<Ode> ode_;
+  std::int64_t time_ns_ = 0;
+  Velocity2D command_;
+  bool command_active_ = false;
+  double command_stamp_ = 0.0;
+  Pose2D odom_pose_;
+  Velocity2D odom_velocity_;
+  std::vector<int> touching_;  // wall indices in contact after the last substep
+  std::vector<CollisionEvent> collisions_;
+  std::vector<double> distances_;
+};
+
+}  // namespace wallfollow_rl

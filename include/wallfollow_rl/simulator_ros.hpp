@@ -1,0 +1,127 @@
+// ROS adapter of SimWorld: reads the node's parameters once, owns /clock, publishes scan, odom,
+// ground_truth, tf, collision and markers, serves reset/pause/resume, and runs either in real time
+// (any real-time factor) or in lockstep with the controller (protocol in notes: scan, then wait
+// for the next cmd_vel, then advance one period).
+#pragma once
+
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+#include <std_srvs/Empty.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <deque>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <geometry_msgs/Point.h>
+#include <geometry_msgs/Twist.h>
+
+#include "wallfollow_rl/Reset.h"
+#include "wallfollow_rl/sim_world.hpp"
+
+namespace wallfollow_rl
+{
+
+struct SimulatorParams
+{
+  std::string world = "paper";  // a bare name in worlds_dir, or a path
+  std::string worlds_dir;       // where bare names are looked up (the launch file sets it)
+  std::string launch_dir;       // relative world paths are taken from here (the user's cwd)
+  std::string start;            // initial start; "" = the world's first
+  bool lockstep = false;
+  double scan_rate = 10.0;        // Hz: one scan and one control period per 1/scan_rate s
+  double real_time_factor = 1.0;  // real-time mode only; 0 = as fast as possible
+  int physics_substeps = 10;      // ODE steps per control period
+  bool noise = true;
+  int seed = 1;                   // random starts, odometry noise; the scan noise uses seed + 1
+  std::string no_return = "zero";  // "zero" (the real driver) | "inf" (REP-117)
+  double cmd_timeout = 0.5;         // s of simulated time
+  double lockstep_warn_after = 5.0;  // s of wall time without cmd_vel before a warning
+  double odom_noise_linear = 0.0;
+  double odom_noise_angular = 0.0;
+  bool publish_tf = true;
+  bool publish_map_tf = true;  // map -> odom, so RViz can show the walls with the robot
+  std::string frame_prefix;    // prepended to every frame id (several robots on one master)
+  int trail_length = 2000;     // points
+  double marker_rate = 10.0;   // Hz of wall time, for robot and trail markers
+};
+
+// Limits a message to once per period of wall time (roscpp's throttle reads sim time, which a
+// waiting lockstep simulator does not advance).
+class WallThrottle
+{
+public:
+  explicit WallThrottle(double period) : period_(period) {}
+  bool ready();
+
+private:
+  double period_;
+  ros::WallTime last_;
+};
+
+class SimulatorRos
+{
+public:
+  SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+  // Reads and checks the parameters and loads the world; false (after one ROS_FATAL) on error.
+  bool init();
+  // Runs until shutdown.
+  void run();
+
+private:
+  bool readParams();
+  void runLockstep();
+  void runRealTime();
+  void advancePeriod();
+
+  void onCmdVel(const geometry_msgs::Twist::ConstPtr& msg);
+  bool onReset(Reset::Request& req, Reset::Response& res);
+  bool onPause(std_srvs::Empty::Request& req, std_srvs::Empty::Response& res);
+  bool onResume(std_srvs::Empty::Request& req, std_srvs::Empty::Response& res);
+
+  // In simulator_publish.cpp.
+  void advertise();
+  void publishClock();
+  void publishCollisions();
+  void publishState();  // odom, ground truth, tf, then the scan
+  void publishWorldMarkers();
+  void publishRobotMarkers(bool force);
+  std::string frame(const std::string& name) const { return params_.frame_prefix + name; }
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle pnh_;
+  ros::CallbackQueue queue_;
+  SimulatorParams params_;
+  std::string world_path_;
+  std::unique_ptr<SimWorld> sim_;
+  double period_ = 0.1;
+
+  ros::Publisher clock_pub_;
+  ros::Publisher scan_pub_;
+  ros::Publisher odom_pub_;
+  ros::Publisher truth_pub_;
+  ros::Publisher collision_pub_;
+  ros::Publisher world_markers_pub_;
+  ros::Publisher robot_markers_pub_;
+  ros::Subscriber cmd_sub_;
+  ros::ServiceServer reset_srv_;
+  ros::ServiceServer pause_srv_;
+  ros::ServiceServer resume_srv_;
+  std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
+  std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_tf_;
+
+  bool paused_ = false;
+  bool cmd_pending_ = false;  // lockstep: a cmd_vel arrived since the last scan
+  geometry_msgs::Twist pending_cmd_;
+  int substep_count_ = 0;     // real time: substeps since the last scan
+  ros::WallTime last_scan_wall_;
+  std::vector<float> readings_;
+  std::deque<geometry_msgs::Point> trail_;
+  WallThrottle nan_throttle_{2.0};
+  WallThrottle wait_throttle_{5.0};
+  WallThrottle marker_throttle_{0.1};
+};
+
+}  // namespace wallfollow_rl

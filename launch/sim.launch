@@ -1,0 +1,32 @@
+<!-- The ODE simulator alone (SPEC §2, §7). Relative names only: include it inside a <group ns>
+     with <remap from="/clock" to="clock"/> to run several simulators on one master.
+     roslaunch wallfollow_rl sim.launch world:=paper lockstep:=true rviz:=true -->
+<launch>
+  <arg name="world" default="paper" doc="a world name in worlds/ (paper, straight, u_turn, ...) or a path to a world file"/>
+  <arg name="seed" default="1" doc="seed of the scan noise, odometry noise and random starts"/>
+  <arg name="lockstep" default="false" doc="true: wait for cmd_vel after every scan, then advance one period as fast as possible"/>
+  <arg name="rviz" default="false"/>
+  <arg name="noise" default="true" doc="LDS-01 range noise"/>
+  <arg name="scan_rate" default="10.0" doc="Hz; one control period per scan (the real LDS-01 spins at 5 Hz)"/>
+  <arg name="real_time_factor" default="1.0" doc="real-time mode only; 0 = as fast as possible"/>
+  <arg name="start" default="" doc="initial start pose name; empty = the world's first"/>
+  <arg name="no_return" default="zero" doc="zero (the real driver) or inf (REP-117)"/>
+  <arg name="use_sim_time" default="true" doc="sets /use_sim_time for every node on this master"/>
+
+  <param name="/use_sim_time" value="$(arg use_sim_time)"/>
+
+  <node pkg="wallfollow_rl" type="simulator" name="simulator" output="screen" required="true">
+    <param name="world" value="$(arg world)"/>
+    <param name="worlds_dir" value="$(find wallfollow_rl)/worlds"/>
+    <param name="launch_dir" value="$(optenv PWD)"/>
+    <param name="start" value="$(arg start)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="noise" value="$(arg noise)"/>
+    <param name="scan_rate" value="$(arg scan_rate)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="no_return" value="$(arg no_return)"/>
+  </node>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find wallfollow_rl)/config/wallfollow.rviz"/>
+</launch>

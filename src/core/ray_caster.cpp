@@ -1,0 +1,117 @@
+#include "wallfollow_rl/ray_caster.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace wallfollow_rl
+{
+namespace
+{
+constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+// Beams within this angle (rad) of an edge's end still count as hitting it, so that a beam through
+// a shared corner is never lost to rounding between its two edges.
+constexpr double kAngleSlack = 1e-9;
+// An origin closer than this (m) to an edge's line is treated as on it: grazing, no hit.
+constexpr double kMinLineDistance = 1e-12;
+
+double wrapTwoPi(double a)
+{
+  a = std::fmod(a, kTwoPi);
+  return a < 0.0 ? a + kTwoPi : a;
+}
+}  // namespace
+
+RayCaster::RayCaster(const World& world, BeamLayout layout) : layout_(layout), walls_(world.walls)
+{
+  if (layout_.count == 0 || !(layout_.angle_increment > 0.0) ||
+      layout_.angle_increment * static_cast<double>(layout_.count - 1) >= kTwoPi)
+  {
+    throw std::invalid_argument("beam layout needs count > 0 and 0 < (count - 1) * increment < 2 pi");
+  }
+  for (const Wall& w : walls_)
+  {
+    const auto c = w.corners();
+    for (std::size_t i = 0; i < 4; ++i)
+    {
+      const Vec2 a = c[i];
+      const Vec2 b = c[(i + 1) % 4];
+      const double len = std::hypot(b.x - a.x, b.y - a.y);
+      // Corners run CCW, so the outward normal is the edge direction turned clockwise.
+      edges_.push_back({a, b, {(b.y - a.y) / len, -(b.x - a.x) / len}});
+    }
+  }
+  for (std::size_t i = 0; i < layout_.count; ++i)
+  {
+    const double a = layout_.angle_min + static_cast<double>(i) * layout_.angle_increment;
+    cos_.push_back(std::cos(a));
+    sin_.push_back(std::sin(a));
+  }
+}
+
+void RayCaster::cast(const Pose2D& origin, double max_range, std::vector<double>& ranges) const
+{
+  ranges.assign(layout_.count, std::numeric_limits<double>::infinity());
+  for (const Wall& w : walls_)
+  {
+    if (w.contains(origin.x, origin.y))
+    {
+      std::fill(ranges.begin(), ranges.end(), 0.0);
+      return;
+    }
+  }
+  for (const Edge& e : edges_)
+  {
+    sweepEdge(e, origin.x, origin.y, origin.yaw, max_range, ranges);
+  }
+}
+
+void RayCaster::sweepEdge(const Edge& e, double ox, double oy, double heading, double max_range,
+                          std::vector<double>& ranges) const
+{
+  // Distance from the origin to the edge's line, positive when the origin is outside. A ray from
+  // outside a convex rectangle meets a facing edge first, so edges seen from behind are skipped.
+  const double dist = e.normal.x * (e.a.x - ox) + e.normal.y * (e.a.y - oy);
+  if (dist > -kMinLineDistance || -dist > max_range)
+  {
+    return;
+  }
+  // Seen from the origin, a facing edge runs CCW from b to a (outside on its right).
+  const double from = std::atan2(e.b.y - oy, e.b.x - ox) - heading - layout_.angle_min;
+  const double span = wrapTwoPi(std::atan2(e.a.y - oy, e.a.x - ox) - std::atan2(e.b.y - oy, e.b.x - ox));
+  const double start = wrapTwoPi(from);
+  // The window may wrap past 2 pi: its beams are found both at [start, start+span] and one turn lower.
+  // Edge normal expressed in the sensor frame, reversed: the hit distance is dist / cos(beam, -normal).
+  const double ch = std::cos(heading);
+  const double sh = std::sin(heading);
+  const Vec2 facing_dir{-(ch * e.normal.x + sh * e.normal.y), -(-sh * e.normal.x + ch * e.normal.y)};
+  sweepWindow(start, start + span, facing_dir, -dist, ranges);
+  sweepWindow(start - kTwoPi, start + span - kTwoPi, facing_dir, -dist, ranges);
+}
+
+void RayCaster::sweepWindow(double from, double to, const Vec2& facing_dir, double dist,
+                            std::vector<double>& ranges) const
+{
+  const double inc = layout_.angle_increment;
+  const double lo = std::max(0.0, std::ceil(from / inc - kAngleSlack));
+  const double hi = std::min(static_cast<double>(layout_.count - 1), std::floor(to / inc + kAngleSlack));
+  if (hi < lo)
+  {
+    return;
+  }
+  for (std::size_t i = static_cast<std::size_t>(lo), end = static_cast<std::size_t>(hi); i <= end; ++i)
+  {
+    const double facing = cos_[i] * facing_dir.x + sin_[i] * facing_dir.y;
+    if (facing > 0.0)
+    {
+      const double t = dist / facing;
+      if (t < ranges[i])
+      {
+        ranges[i] = t;
+      }
+    }
+  }
+}
+
+}  // namespace wallfollow_rl

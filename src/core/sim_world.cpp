@@ -1,0 +1,338 @@
+#include "wallfollow_rl/sim_world.hpp"
+
+#include <ode/ode.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <mutex>
+#include <stdexcept>
+
+namespace wallfollow_rl
+{
+namespace
+{
+constexpr int kMaxContactsPerPair = 4;
+constexpr double kWallHeight = 0.5;  // m: taller than the robot, so every overlap in plan is a contact
+constexpr double kContactErp = 0.2;  // share of a penetration ODE removes per substep
+
+void initOdeOnce()
+{
+  static std::once_flag flag;
+  std::call_once(flag, [] { dInitODE2(0); });
+}
+
+double clampAbs(double v, double limit)
+{
+  return std::max(-limit, std::min(limit, v));
+}
+
+Pose2D compose(const Pose2D& a, const Pose2D& b)
+{
+  const double c = std::cos(a.yaw);
+  const double s = std::sin(a.yaw);
+  return {a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y, normalizeAngle(a.yaw + b.yaw)};
+}
+
+void setPlanarPose(dGeomID geom, const Pose2D& p, double z)
+{
+  dMatrix3 r;
+  dRFromAxisAndAngle(r, 0, 0, 1, p.yaw);
+  dGeomSetPosition(geom, p.x, p.y, z);
+  dGeomSetRotation(geom, r);
+}
+}  // namespace
+
+struct SimWorld::Ode
+{
+  struct Hit
+  {
+    int wall;
+    dContactGeom geom;
+  };
+
+  dWorldID world = nullptr;
+  dSpaceID walls = nullptr;
+  dJointGroupID contact_group = nullptr;
+  dBodyID body = nullptr;
+  dGeomID robot = nullptr;
+  dGeomID probe = nullptr;  // a copy of the robot box without a body, for poseIsFree()
+  double z = 0.0;           // height of the body origin
+  std::vector<Hit> hits;
+  dGeomID querying = nullptr;
+
+  static void nearCallback(void* data, dGeomID a, dGeomID b)
+  {
+    auto* self = static_cast<Ode*>(data);
+    dContactGeom contacts[kMaxContactsPerPair];
+    const int n = dCollide(a, b, kMaxContactsPerPair, contacts, sizeof(dContactGeom));
+    const dGeomID wall = a == self->querying ? b : a;
+    for (int i = 0; i < n; ++i)
+    {
+      self->hits.push_back({static_cast<int>(reinterpret_cast<std::intptr_t>(dGeomGetData(wall))), contacts[i]});
+    }
+  }
+
+  void collide(dGeomID geom)
+  {
+    hits.clear();
+    querying = geom;
+    dSpaceCollide2(geom, reinterpret_cast<dGeomID>(walls), this, &Ode::nearCallback);
+  }
+
+  ~Ode()
+  {
+    if (probe) dGeomDestroy(probe);
+    if (robot) dGeomDestroy(robot);
+    if (contact_group) dJointGroupDestroy(contact_group);
+    if (walls) dSpaceDestroy(walls);  // also destroys the wall geoms it holds
+    if (world) dWorldDestroy(world);
+  }
+};
+
+SimWorld::SimWorld(const World& world, SimConfig config)
+  : world_(world), config_(config), caster_(world, config.beams), lds_(config.lds), rng_(config.seed),
+    ode_(std::make_unique<Ode>())
+{
+  const RobotConfig& r = config_.robot;
+  if (!(config_.max_substep > 0.0) || !(r.mass > 0.0) || !(r.max_linear >= 0.0) || !(r.max_angular >= 0.0) ||
+      !(r.footprint_x_max > r.footprint_x_min) || !(r.footprint_half_width > 0.0) || !(r.height > 0.0))
+  {
+    throw std::invalid_argument("SimConfig: substep, mass, footprint and height must be > 0, limits >= 0");
+  }
+  initOdeOnce();
+  Ode& o = *ode_;
+  o.world = dWorldCreate();
+  dWorldSetGravity(o.world, 0, 0, 0);
+  dWorldSetERP(o.world, kContactErp);
+  dWorldSetAutoDisableFlag(o.world, 0);
+  o.walls = dSimpleSpaceCreate(nullptr);
+  o.contact_group = dJointGroupCreate(0);
+  for (std::size_t i = 0; i < world_.walls.size(); ++i)
+  {
+    const Wall& w = world_.walls[i];
+    const dGeomID g = dCreateBox(o.walls, w.size.x, w.size.y, kWallHeight);
+    setPlanarPose(g, {w.center.x, w.center.y, w.yaw}, 0.5 * kWallHeight);
+    dGeomSetData(g, reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
+  }
+  const double length = r.footprint_x_max - r.footprint_x_min;
+  const double width = 2.0 * r.footprint_half_width;
+  const double centre_x = 0.5 * (r.footprint_x_max + r.footprint_x_min);
+  o.z = 0.5 * r.height;
+  o.body = dBodyCreate(o.world);
+  dMass mass;
+  dMassSetBoxTotal(&mass, r.mass, length, width, r.height);
+  dBodySetMass(o.body, &mass);
+  o.robot = dCreateBox(nullptr, length, width, r.height);
+  dGeomSetBody(o.robot, o.body);
+  dGeomSetOffsetPosition(o.robot, centre_x, 0, 0);
+  o.probe = dCreateBox(nullptr, length, width, r.height);
+  reset(world_.starts.front().pose);
+}
+
+SimWorld::~SimWorld() = default;
+
+void SimWorld::reset(const Pose2D& pose)
+{
+  Ode& o = *ode_;
+  dMatrix3 rot;
+  dRFromAxisAndAngle(rot, 0, 0, 1, pose.yaw);
+  dBodySetPosition(o.body, pose.x, pose.y, o.z);
+  dBodySetRotation(o.body, rot);
+  dBodySetLinearVel(o.body, 0, 0, 0);
+  dBodySetAngularVel(o.body, 0, 0, 0);
+  command_ = {};
+  command_active_ = false;
+  odom_pose_ = {};
+  odom_velocity_ = {};
+  touching_.clear();
+  collisions_.clear();
+  detectContacts(time_ns_);
+}
+
+const Start& SimWorld::randomStart()
+{
+  const auto n = static_cast<std::uint64_t>(world_.starts.size());
+  return world_.starts[static_cast<std::size_t>(rng_.bits() % n)];
+}
+
+bool SimWorld::setCommand(double linear, double angular, double stamp)
+{
+  if (!std::isfinite(linear) || !std::isfinite(angular) || !std::isfinite(stamp))
+  {
+    return false;
+  }
+  command_ = {clampAbs(linear, config_.robot.max_linear), clampAbs(angular, config_.robot.max_angular)};
+  command_active_ = true;
+  command_stamp_ = stamp;
+  return true;
+}
+
+void SimWorld::step(double dt)
+{
+  if (!(dt > 0.0) || !std::isfinite(dt))
+  {
+    return;
+  }
+  const auto n = static_cast<std::int64_t>(std::max(1.0, std::ceil(dt / config_.max_substep - 1e-9)));
+  const auto total_ns = static_cast<std::int64_t>(std::llround(dt * 1e9));
+  const std::int64_t start_ns = time_ns_;
+  for (std::int64_t k = 0; k < n; ++k)
+  {
+    const std::int64_t end_ns = start_ns + total_ns * (k + 1) / n;
+    substep(static_cast<double>(end_ns - time_ns_) * 1e-9, end_ns);
+  }
+}
+
+void SimWorld::advanceTime(double dt)
+{
+  if (dt > 0.0 && std::isfinite(dt))
+  {
+    time_ns_ += static_cast<std::int64_t>(std::llround(dt * 1e9));
+  }
+}
+
+void SimWorld::substep(double dt, std::int64_t end_ns)
+{
+  Ode& o = *ode_;
+  const bool timed_out = config_.cmd_timeout > 0.0 && time() - command_stamp_ > config_.cmd_timeout;
+  const Velocity2D v = command_active_ && !timed_out ? command_ : Velocity2D{};
+  const Pose2D before = pose();
+  // The wheels set the body's velocity; ODE's contact joints then keep it out of the walls.
+  dBodySetLinearVel(o.body, v.linear * std::cos(before.yaw), v.linear * std::sin(before.yaw), 0);
+  dBodySetAngularVel(o.body, 0, 0, v.angular);
+  for (const Ode::Hit& h : o.hits)
+  {
+    dContact c{};
+    c.surface.mode = 0;
+    c.surface.mu = 0.0;
+    c.geom = h.geom;
+    const dJointID j = dJointCreateContact(o.world, o.contact_group, &c);
+    dJointAttach(j, o.body, nullptr);
+  }
+  // dWorldStep, not dWorldQuickStep: quickstep shuffles constraints with ODE's global random state.
+  dWorldStep(o.world, dt);
+  dJointGroupEmpty(o.contact_group);
+  keepPlanar();
+  time_ns_ = end_ns;
+  integrateOdometry(before, pose(), dt);
+  detectContacts(time_ns_);
+}
+
+void SimWorld::keepPlanar()
+{
+  Ode& o = *ode_;
+  const dReal* p = dBodyGetPosition(o.body);
+  const dReal* w = dBodyGetAngularVel(o.body);
+  const dReal* v = dBodyGetLinearVel(o.body);
+  const Pose2D now = pose();
+  dMatrix3 rot;
+  dRFromAxisAndAngle(rot, 0, 0, 1, now.yaw);
+  dBodySetPosition(o.body, p[0], p[1], o.z);
+  dBodySetRotation(o.body, rot);
+  dBodySetAngularVel(o.body, 0, 0, w[2]);
+  dBodySetLinearVel(o.body, v[0], v[1], 0);
+}
+
+void SimWorld::detectContacts(std::int64_t now_ns)
+{
+  Ode& o = *ode_;
+  o.collide(o.robot);
+  std::vector<int> touching;
+  bool began = false;
+  for (const Ode::Hit& h : o.hits)
+  {
+    if (std::find(touching.begin(), touching.end(), h.wall) != touching.end())
+    {
+      continue;
+    }
+    touching.push_back(h.wall);
+    if (std::find(touching_.begin(), touching_.end(), h.wall) == touching_.end())
+    {
+      began = true;
+      collisions_.push_back({static_cast<double>(now_ns) * 1e-9, pose(), {h.geom.pos[0], h.geom.pos[1]},
+                             world_.walls[static_cast<std::size_t>(h.wall)].name});
+    }
+  }
+  if (began)
+  {
+    // A new contact stops the robot; it moves again on the next command.
+    command_active_ = false;
+    command_ = {};
+    dBodySetLinearVel(o.body, 0, 0, 0);
+    dBodySetAngularVel(o.body, 0, 0, 0);
+  }
+  touching_ = std::move(touching);
+}
+
+void SimWorld::integrateOdometry(const Pose2D& before, const Pose2D& after, double dt)
+{
+  const double c = std::cos(before.yaw);
+  const double s = std::sin(before.yaw);
+  Pose2D delta{c * (after.x - before.x) + s * (after.y - before.y), -s * (after.x - before.x) + c * (after.y - before.y),
+               normalizeAngle(after.yaw - before.yaw)};
+  if (config_.odom_noise_linear > 0.0)
+  {
+    const double k = 1.0 + config_.odom_noise_linear * rng_.normal();
+    delta.x *= k;
+    delta.y *= k;
+  }
+  if (config_.odom_noise_angular > 0.0)
+  {
+    delta.yaw *= 1.0 + config_.odom_noise_angular * rng_.normal();
+  }
+  odom_pose_ = compose(odom_pose_, delta);
+  odom_velocity_ = {std::hypot(delta.x, delta.y) * (delta.x < 0.0 ? -1.0 : 1.0) / dt, delta.yaw / dt};
+}
+
+Pose2D SimWorld::pose() const
+{
+  const dReal* p = dBodyGetPosition(ode_->body);
+  const dReal* r = dBodyGetRotation(ode_->body);
+  return {p[0], p[1], std::atan2(r[4], r[0])};
+}
+
+Velocity2D SimWorld::velocity() const
+{
+  const dReal* v = dBodyGetLinearVel(ode_->body);
+  const dReal* w = dBodyGetAngularVel(ode_->body);
+  const double yaw = pose().yaw;
+  return {v[0] * std::cos(yaw) + v[1] * std::sin(yaw), w[2]};
+}
+
+Pose2D SimWorld::scanPose() const
+{
+  return compose(pose(), config_.robot.scan_mount);
+}
+
+void SimWorld::exactRanges(std::vector<double>& distances) const
+{
+  caster_.cast(scanPose(), config_.lds.range_max * 2.0, distances);
+}
+
+void SimWorld::scan(std::vector<float>& readings)
+{
+  exactRanges(distances_);
+  lds_.measure(distances_, readings);
+}
+
+std::vector<CollisionEvent> SimWorld::takeCollisions()
+{
+  std::vector<CollisionEvent> out;
+  out.swap(collisions_);
+  return out;
+}
+
+bool SimWorld::poseIsFree(const Pose2D& pose) const
+{
+  Ode& o = *ode_;
+  const RobotConfig& r = config_.robot;
+  setPlanarPose(o.probe, compose(pose, {0.5 * (r.footprint_x_max + r.footprint_x_min), 0.0, 0.0}), o.z);
+  const std::vector<Ode::Hit> saved = o.hits;
+  o.collide(o.probe);
+  const bool free = o.hits.empty();
+  o.hits = saved;
+  return free;
+}
+
+}  // namespace wallfollow_rl

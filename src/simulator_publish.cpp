@@ -1,0 +1,247 @@
+// Message building and publishing of SimulatorRos: clock, scan, odometry, tf, collisions, markers.
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/LaserScan.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
+
+#include "wallfollow_rl/Collision.h"
+#include "wallfollow_rl/simulator_ros.hpp"
+
+namespace wallfollow_rl
+{
+namespace
+{
+constexpr double kScanHeight = 0.132;  // m: base_scan above base_footprint
+constexpr double kTrailSpacing = 0.01;  // m between trail points
+constexpr double kWallMarkerHeight = 0.3;  // m
+
+geometry_msgs::Quaternion yawToQuaternion(double yaw)
+{
+  geometry_msgs::Quaternion q;
+  q.z = std::sin(0.5 * yaw);
+  q.w = std::cos(0.5 * yaw);
+  return q;
+}
+
+ros::Time stampOf(std::int64_t ns)
+{
+  ros::Time t;
+  t.fromNSec(static_cast<std::uint64_t>(ns));
+  return t;
+}
+
+geometry_msgs::TransformStamped transformOf(const ros::Time& stamp, const std::string& parent, const std::string& child,
+                                            const Pose2D& p)
+{
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = stamp;
+  t.header.frame_id = parent;
+  t.child_frame_id = child;
+  t.transform.translation.x = p.x;
+  t.transform.translation.y = p.y;
+  t.transform.rotation = yawToQuaternion(p.yaw);
+  return t;
+}
+
+nav_msgs::Odometry odometryOf(const ros::Time& stamp, const std::string& parent, const std::string& child,
+                              const Pose2D& p, const Velocity2D& v)
+{
+  nav_msgs::Odometry o;
+  o.header.stamp = stamp;
+  o.header.frame_id = parent;
+  o.child_frame_id = child;
+  o.pose.pose.position.x = p.x;
+  o.pose.pose.position.y = p.y;
+  o.pose.pose.orientation = yawToQuaternion(p.yaw);
+  o.twist.twist.linear.x = v.linear;
+  o.twist.twist.angular.z = v.angular;
+  return o;
+}
+
+Pose2D inverse(const Pose2D& p)
+{
+  const double c = std::cos(p.yaw);
+  const double s = std::sin(p.yaw);
+  return {-(c * p.x + s * p.y), s * p.x - c * p.y, -p.yaw};
+}
+
+Pose2D compose(const Pose2D& a, const Pose2D& b)
+{
+  const double c = std::cos(a.yaw);
+  const double s = std::sin(a.yaw);
+  return {a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y, normalizeAngle(a.yaw + b.yaw)};
+}
+}  // namespace
+
+void SimulatorRos::advertise()
+{
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 10);
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 10);
+  truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth", 10);
+  collision_pub_ = nh_.advertise<wallfollow_rl::Collision>("collision", 10);
+  world_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("world_markers", 1, true);
+  robot_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("robot_markers", 1, true);
+  if (params_.publish_tf)
+  {
+    tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
+    static_tf_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
+    const Pose2D& m = sim_->config().robot.scan_mount;
+    geometry_msgs::TransformStamped t = transformOf(ros::Time(0), frame("base_footprint"), frame("base_scan"), m);
+    t.transform.translation.z = kScanHeight;
+    static_tf_->sendTransform(t);
+  }
+}
+
+void SimulatorRos::publishClock()
+{
+  rosgraph_msgs::Clock c;
+  c.clock = stampOf(sim_->timeNs());
+  clock_pub_.publish(c);
+}
+
+void SimulatorRos::publishCollisions()
+{
+  for (const CollisionEvent& e : sim_->takeCollisions())
+  {
+    wallfollow_rl::Collision msg;
+    msg.header.stamp = ros::Time(e.time);
+    msg.header.frame_id = frame("map");
+    msg.pose.x = e.pose.x;
+    msg.pose.y = e.pose.y;
+    msg.pose.theta = e.pose.yaw;
+    msg.contact.x = e.contact.x;
+    msg.contact.y = e.contact.y;
+    msg.wall = e.wall;
+    collision_pub_.publish(msg);
+    ROS_DEBUG_STREAM_NAMED("simulator", "collision with wall '" << e.wall << "' at t=" << e.time);
+  }
+}
+
+void SimulatorRos::publishState()
+{
+  const ros::Time stamp = stampOf(sim_->timeNs());
+  const Pose2D truth = sim_->pose();
+  const Pose2D odom = sim_->odomPose();
+  odom_pub_.publish(odometryOf(stamp, frame("odom"), frame("base_footprint"), odom, sim_->odomVelocity()));
+  truth_pub_.publish(odometryOf(stamp, frame("map"), frame("base_footprint"), truth, sim_->velocity()));
+  if (tf_)
+  {
+    std::vector<geometry_msgs::TransformStamped> ts;
+    ts.push_back(transformOf(stamp, frame("odom"), frame("base_footprint"), odom));
+    if (params_.publish_map_tf)
+    {
+      ts.push_back(transformOf(stamp, frame("map"), frame("odom"), compose(truth, inverse(odom))));
+    }
+    tf_->sendTransform(ts);
+  }
+
+  sim_->scan(readings_);
+  sensor_msgs::LaserScan scan;
+  const BeamLayout& beams = sim_->config().beams;
+  const LdsConfig& lds = sim_->config().lds;
+  scan.header.stamp = stamp;
+  scan.header.frame_id = frame("base_scan");
+  scan.angle_min = static_cast<float>(beams.angle_min);
+  scan.angle_increment = static_cast<float>(beams.angle_increment);
+  scan.angle_max = static_cast<float>(beams.angle_min + beams.angle_increment * static_cast<double>(beams.count - 1));
+  scan.scan_time = static_cast<float>(period_);
+  scan.time_increment = static_cast<float>(period_ / static_cast<double>(beams.count));
+  scan.range_min = static_cast<float>(lds.range_min);
+  scan.range_max = static_cast<float>(lds.range_max);
+  scan.ranges = readings_;
+  scan_pub_.publish(scan);
+  last_scan_wall_ = ros::WallTime::now();
+
+  if (params_.trail_length > 0)
+  {
+    if (trail_.empty() || std::hypot(trail_.back().x - truth.x, trail_.back().y - truth.y) >= kTrailSpacing)
+    {
+      geometry_msgs::Point pt;
+      pt.x = truth.x;
+      pt.y = truth.y;
+      trail_.push_back(pt);
+      while (trail_.size() > static_cast<std::size_t>(params_.trail_length)) trail_.pop_front();
+    }
+  }
+  publishRobotMarkers(false);
+}
+
+void SimulatorRos::publishWorldMarkers()
+{
+  visualization_msgs::MarkerArray array;
+  int id = 0;
+  for (const Wall& w : sim_->world().walls)
+  {
+    visualization_msgs::Marker m;
+    m.header.frame_id = frame("map");
+    m.ns = "walls";
+    m.id = id++;
+    m.type = visualization_msgs::Marker::CUBE;
+    m.pose.position.x = w.center.x;
+    m.pose.position.y = w.center.y;
+    m.pose.position.z = 0.5 * kWallMarkerHeight;
+    m.pose.orientation = yawToQuaternion(w.yaw);
+    m.scale.x = w.size.x;
+    m.scale.y = w.size.y;
+    m.scale.z = kWallMarkerHeight;
+    m.color.r = 0.55F;
+    m.color.g = 0.55F;
+    m.color.b = 0.6F;
+    m.color.a = 1.0F;
+    array.markers.push_back(m);
+  }
+  world_markers_pub_.publish(array);
+}
+
+void SimulatorRos::publishRobotMarkers(bool force)
+{
+  if (robot_markers_pub_.getNumSubscribers() == 0 || (!force && !marker_throttle_.ready()))
+  {
+    return;
+  }
+  const Pose2D p = sim_->pose();
+  const RobotConfig& r = sim_->config().robot;
+  visualization_msgs::MarkerArray array;
+  visualization_msgs::Marker body;
+  body.header.frame_id = frame("map");
+  body.header.stamp = stampOf(sim_->timeNs());
+  body.ns = "footprint";
+  body.type = visualization_msgs::Marker::LINE_STRIP;
+  body.pose.orientation.w = 1.0;
+  body.scale.x = 0.01;
+  body.color.g = 0.8F;
+  body.color.b = 0.2F;
+  body.color.a = 1.0F;
+  const double xs[5] = {r.footprint_x_min, r.footprint_x_min, r.footprint_x_max, r.footprint_x_max, r.footprint_x_min};
+  const double ys[5] = {-r.footprint_half_width, r.footprint_half_width, r.footprint_half_width, -r.footprint_half_width,
+                        -r.footprint_half_width};
+  for (int i = 0; i < 5; ++i)
+  {
+    const Pose2D c = compose(p, {xs[i], ys[i], 0.0});
+    geometry_msgs::Point pt;
+    pt.x = c.x;
+    pt.y = c.y;
+    body.points.push_back(pt);
+  }
+  array.markers.push_back(body);
+
+  visualization_msgs::Marker trail = body;
+  trail.ns = "trail";
+  trail.scale.x = 0.02;
+  trail.color.r = 0.9F;
+  trail.color.g = 0.4F;
+  trail.color.b = 0.1F;
+  trail.points.assign(trail_.begin(), trail_.end());
+  if (trail.points.size() < 2)
+  {
+    trail.action = visualization_msgs::Marker::DELETE;
+  }
+  array.markers.push_back(trail);
+  robot_markers_pub_.publish(array);
+}
+
+}  // namespace wallfollow_rl

@@ -1,0 +1,310 @@
+#include "wallfollow_rl/simulator_ros.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace wallfollow_rl
+{
+namespace
+{
+constexpr const char* kLog = "simulator";
+// Longest a lockstep or real-time loop blocks in the callback queue before it looks again.
+const ros::WallDuration kQueueWait(0.001);
+}  // namespace
+
+bool WallThrottle::ready()
+{
+  const ros::WallTime now = ros::WallTime::now();
+  if (last_.isZero() || (now - last_).toSec() >= period_)
+  {
+    last_ = now;
+    return true;
+  }
+  return false;
+}
+
+SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh)
+{
+  nh_.setCallbackQueue(&queue_);
+}
+
+bool SimulatorRos::readParams()
+{
+  SimulatorParams& p = params_;
+  pnh_.param("world", p.world, p.world);
+  pnh_.param("worlds_dir", p.worlds_dir, p.worlds_dir);
+  pnh_.param("launch_dir", p.launch_dir, p.launch_dir);
+  pnh_.param("start", p.start, p.start);
+  pnh_.param("lockstep", p.lockstep, p.lockstep);
+  pnh_.param("scan_rate", p.scan_rate, p.scan_rate);
+  pnh_.param("real_time_factor", p.real_time_factor, p.real_time_factor);
+  pnh_.param("physics_substeps", p.physics_substeps, p.physics_substeps);
+  pnh_.param("noise", p.noise, p.noise);
+  pnh_.param("seed", p.seed, p.seed);
+  pnh_.param("no_return", p.no_return, p.no_return);
+  pnh_.param("cmd_timeout", p.cmd_timeout, p.cmd_timeout);
+  pnh_.param("lockstep_warn_after", p.lockstep_warn_after, p.lockstep_warn_after);
+  pnh_.param("odom_noise_linear", p.odom_noise_linear, p.odom_noise_linear);
+  pnh_.param("odom_noise_angular", p.odom_noise_angular, p.odom_noise_angular);
+  pnh_.param("publish_tf", p.publish_tf, p.publish_tf);
+  pnh_.param("publish_map_tf", p.publish_map_tf, p.publish_map_tf);
+  pnh_.param("frame_prefix", p.frame_prefix, p.frame_prefix);
+  pnh_.param("trail_length", p.trail_length, p.trail_length);
+  pnh_.param("marker_rate", p.marker_rate, p.marker_rate);
+
+  const auto bad = [this](const std::string& name, const std::string& why) {
+    ROS_FATAL_STREAM_NAMED(kLog, "parameter " << pnh_.resolveName(name) << ": " << why);
+    return false;
+  };
+  if (!(p.scan_rate > 0.0 && p.scan_rate <= 1000.0)) return bad("scan_rate", "must be in (0, 1000] Hz");
+  if (!(p.real_time_factor >= 0.0) || !std::isfinite(p.real_time_factor))
+    return bad("real_time_factor", "must be >= 0 (0 = as fast as possible)");
+  if (p.physics_substeps < 1 || p.physics_substeps > 1000) return bad("physics_substeps", "must be in [1, 1000]");
+  if (p.no_return != "zero" && p.no_return != "inf") return bad("no_return", "must be \"zero\" or \"inf\"");
+  if (!std::isfinite(p.cmd_timeout)) return bad("cmd_timeout", "must be finite (<= 0 disables it)");
+  if (!(p.lockstep_warn_after > 0.0)) return bad("lockstep_warn_after", "must be > 0 s");
+  if (!(p.odom_noise_linear >= 0.0) || !(p.odom_noise_angular >= 0.0))
+    return bad("odom_noise_linear/odom_noise_angular", "must be >= 0");
+  if (p.trail_length < 0) return bad("trail_length", "must be >= 0");
+  if (!(p.marker_rate > 0.0)) return bad("marker_rate", "must be > 0 Hz");
+  if (p.world.empty()) return bad("world", "must name a world (e.g. paper) or a world file");
+  return true;
+}
+
+bool SimulatorRos::init()
+{
+  if (!readParams())
+  {
+    return false;
+  }
+  const SimulatorParams& p = params_;
+  world_path_ = resolveWorldPath(p.world, p.worlds_dir, p.launch_dir);
+  World world;
+  try
+  {
+    world = loadWorld(world_path_);
+  }
+  catch (const WorldError& e)
+  {
+    ROS_FATAL_STREAM_NAMED(kLog, "bad world file: " << e.what());
+    return false;
+  }
+  period_ = 1.0 / p.scan_rate;
+  SimConfig config;
+  config.max_substep = period_ / p.physics_substeps;
+  config.cmd_timeout = p.cmd_timeout;
+  config.odom_noise_linear = p.odom_noise_linear;
+  config.odom_noise_angular = p.odom_noise_angular;
+  config.seed = static_cast<std::uint64_t>(p.seed);
+  config.lds.noise = p.noise;
+  config.lds.seed = static_cast<std::uint64_t>(p.seed) + 1U;
+  config.lds.no_return = p.no_return == "inf" ? NoReturn::kInfinity : NoReturn::kZero;
+  sim_ = std::make_unique<SimWorld>(world, config);
+  if (!p.start.empty())
+  {
+    const Start* s = world.findStart(p.start);
+    if (!s)
+    {
+      ROS_FATAL_STREAM_NAMED(kLog, "parameter " << pnh_.resolveName("start") << ": world " << world_path_
+                                                << " has no start named '" << p.start << "'");
+      return false;
+    }
+    sim_->reset(s->pose);
+  }
+  wait_throttle_ = WallThrottle(p.lockstep_warn_after);
+  marker_throttle_ = WallThrottle(1.0 / p.marker_rate);
+  advertise();
+  cmd_sub_ = nh_.subscribe("cmd_vel", 10, &SimulatorRos::onCmdVel, this, ros::TransportHints().tcpNoDelay());
+  reset_srv_ = nh_.advertiseService("reset", &SimulatorRos::onReset, this);
+  pause_srv_ = nh_.advertiseService("pause", &SimulatorRos::onPause, this);
+  resume_srv_ = nh_.advertiseService("resume", &SimulatorRos::onResume, this);
+
+  ROS_INFO_STREAM_NAMED(kLog, "world " << world_path_ << " ('" << world.name << "', " << world.walls.size()
+                                       << " walls, " << world.starts.size() << " starts); "
+                                       << (p.lockstep ? "lockstep" : "real time") << ", scan_rate " << p.scan_rate
+                                       << " Hz, real_time_factor " << p.real_time_factor << ", physics_substeps "
+                                       << p.physics_substeps << ", seed " << p.seed << ", scan noise "
+                                       << (p.noise ? "on" : "off") << " (seed " << config.lds.seed << "), no_return "
+                                       << p.no_return << ", cmd_timeout " << p.cmd_timeout << " s, odom noise "
+                                       << p.odom_noise_linear << "/" << p.odom_noise_angular << ", publish_tf "
+                                       << p.publish_tf << ", trail_length " << p.trail_length);
+  return true;
+}
+
+void SimulatorRos::run()
+{
+  publishWorldMarkers();
+  publishClock();
+  publishState();
+  if (params_.lockstep)
+  {
+    runLockstep();
+  }
+  else
+  {
+    runRealTime();
+  }
+}
+
+void SimulatorRos::runLockstep()
+{
+  while (nh_.ok())
+  {
+    queue_.callAvailable(kQueueWait);
+    if (paused_)
+    {
+      continue;
+    }
+    if (cmd_pending_)
+    {
+      cmd_pending_ = false;
+      sim_->setCommand(pending_cmd_.linear.x, pending_cmd_.angular.z, sim_->time());
+      advancePeriod();
+    }
+    else if ((ros::WallTime::now() - last_scan_wall_).toSec() >= params_.lockstep_warn_after && wait_throttle_.ready())
+    {
+      ROS_WARN_STREAM_NAMED(kLog, "lockstep: no cmd_vel for " << std::lround((ros::WallTime::now() - last_scan_wall_).toSec())
+                                                              << " s since the scan at t=" << sim_->time()
+                                                              << " s; is a controller running on "
+                                                              << nh_.resolveName("cmd_vel") << "?");
+    }
+  }
+}
+
+void SimulatorRos::advancePeriod()
+{
+  sim_->step(period_);
+  publishClock();
+  publishCollisions();
+  publishState();
+}
+
+void SimulatorRos::runRealTime()
+{
+  const double tick = period_ / params_.physics_substeps;
+  ros::WallTime next = ros::WallTime::now();
+  while (nh_.ok())
+  {
+    if (params_.real_time_factor > 0.0)
+    {
+      next += ros::WallDuration(tick / params_.real_time_factor);
+      ros::WallTime now = ros::WallTime::now();
+      while (now < next && nh_.ok())
+      {
+        queue_.callAvailable(std::min(kQueueWait, next - now));
+        now = ros::WallTime::now();
+      }
+      if ((now - next).toSec() > 1.0)
+      {
+        next = now;  // fell behind (CPU busy): do not try to catch up in a burst
+      }
+    }
+    else
+    {
+      queue_.callAvailable(ros::WallDuration(0));
+    }
+    if (paused_)
+    {
+      next = ros::WallTime::now();
+      continue;
+    }
+    sim_->step(tick);
+    publishClock();
+    publishCollisions();
+    if (++substep_count_ >= params_.physics_substeps)
+    {
+      substep_count_ = 0;
+      publishState();
+    }
+  }
+}
+
+void SimulatorRos::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg)
+{
+  if (!std::isfinite(msg->linear.x) || !std::isfinite(msg->angular.z))
+  {
+    if (nan_throttle_.ready())
+    {
+      ROS_WARN_STREAM_NAMED(kLog, "ignoring cmd_vel with a non-finite value (linear.x " << msg->linear.x
+                                                                                       << ", angular.z " << msg->angular.z << ")");
+    }
+    return;
+  }
+  if (params_.lockstep)
+  {
+    pending_cmd_ = *msg;
+    cmd_pending_ = true;
+  }
+  else
+  {
+    sim_->setCommand(msg->linear.x, msg->angular.z, sim_->time());
+  }
+}
+
+bool SimulatorRos::onReset(Reset::Request& req, Reset::Response& res)
+{
+  const World& world = sim_->world();
+  Pose2D pose;
+  if (!req.start.empty())
+  {
+    const Start* s = world.findStart(req.start);
+    if (!s)
+    {
+      std::ostringstream known;
+      for (const Start& k : world.starts) known << (known.tellp() > 0 ? ", " : "") << k.name;
+      res.success = false;
+      res.message = "no start named '" + req.start + "' (known: " + known.str() + ")";
+      return true;
+    }
+    pose = s->pose;
+    res.start = s->name;
+  }
+  else if (req.random)
+  {
+    const Start& s = sim_->randomStart();
+    pose = s.pose;
+    res.start = s.name;
+  }
+  else
+  {
+    pose = {req.x, req.y, req.yaw};
+    if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.yaw) || !sim_->poseIsFree(pose))
+    {
+      res.success = false;
+      res.message = "pose is not finite or the robot would overlap a wall there";
+      return true;
+    }
+  }
+  sim_->reset(pose);
+  sim_->advanceTime(period_);
+  trail_.clear();
+  cmd_pending_ = false;
+  substep_count_ = 0;
+  publishClock();
+  publishState();
+  publishRobotMarkers(true);
+  res.success = true;
+  res.message = res.start.empty() ? "explicit pose" : "start " + res.start;
+  res.pose.x = pose.x;
+  res.pose.y = pose.y;
+  res.pose.theta = pose.yaw;
+  res.stamp.fromNSec(static_cast<std::uint64_t>(sim_->timeNs()));
+  ROS_DEBUG_STREAM_NAMED(kLog, "reset to " << res.message << " at t=" << sim_->time());
+  return true;
+}
+
+bool SimulatorRos::onPause(std_srvs::Empty::Request&, std_srvs::Empty::Response&)
+{
+  paused_ = true;
+  ROS_INFO_STREAM_NAMED(kLog, "paused at t=" << sim_->time());
+  return true;
+}
+
+bool SimulatorRos::onResume(std_srvs::Empty::Request&, std_srvs::Empty::Response&)
+{
+  paused_ = false;
+  ROS_INFO_STREAM_NAMED(kLog, "resumed at t=" << sim_->time());
+  return true;
+}
+
+}  // namespace wallfollow_rl
