@@ -60,6 +60,17 @@ set(SIM_CORE_SOURCES
 # ---- learner core (discretiser, reward, exploration, Q-table, episodes) ----
 set(LEARN_CORE_SOURCES
   src/core/scan_sectors.cpp
+  src/core/actions.cpp
+  src/core/state_space.cpp
+  src/core/reward.cpp
+  src/core/exploration.cpp
+  src/core/q_table_io.cpp
+  src/core/update_strategy.cpp
+  src/core/episode_tracker.cpp
+  src/core/watched_states.cpp
+  src/core/agent.cpp
+  src/core/agent_config.cpp
+  src/core/hand_table.cpp
 )
 
 # ---- end learner core ----
@@ -82,6 +93,21 @@ target_link_libraries(wallfollow_rl_core ${ODE_LIBRARIES} ${YAML_CPP_LIBRARIES})
 # =====================================================================================
 # Learner: update-strategy plugins, ROS adapter and node
 # =====================================================================================
+# ---- learner targets ----
+# The plugin library's name is fixed by strategies_plugins.xml.
+add_library(wallfollow_rl_strategies
+  src/plugins/q_learning.cpp
+  src/plugins/sarsa.cpp
+  src/plugins/sarsa_lambda.cpp
+  src/plugins/expected_sarsa.cpp
+  src/plugins/double_q.cpp
+  src/plugins/builtin_strategies.cpp
+)
+target_link_libraries(wallfollow_rl_strategies wallfollow_rl_core ${catkin_LIBRARIES})
+
+add_executable(make_hand_table src/tools/make_hand_table.cpp)
+target_link_libraries(make_hand_table wallfollow_rl_core)
+
 
 # ---- end learner targets ----
 

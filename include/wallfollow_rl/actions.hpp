@@ -1,0 +1,43 @@
+// The five actions of the paper (§II.B), defined by their names: the paper writes "left" as a
+// negative angular speed, REP-103 turns left for positive angular.z, and the names are what the
+// paper means (SPEC §3.3).
+#pragma once
+
+#include <array>
+#include <string>
+
+namespace wallfollow_rl
+{
+
+constexpr int kNumActions = 5;
+
+enum Action : int
+{
+  kHardLeft = 0,
+  kSlightLeft = 1,
+  kStraight = 2,
+  kSlightRight = 3,
+  kHardRight = 4,
+};
+
+struct ActionConfig
+{
+  double linear_speed = 0.2;  // m/s, the same for every action (paper eq. 10)
+};
+
+// Name of action `a` (e.g. "hard_left"); throws std::out_of_range for an invalid index.
+const std::string& actionName(int a);
+
+// All names in index order.
+const std::array<std::string, kNumActions>& actionNames();
+
+// Index of the action called `name`, or -1 when there is none.
+int actionFromName(const std::string& name);
+
+// Angular speed of action `a` in rad/s, REP-103 (positive = left).
+double actionAngular(int a);
+
+// True for the two actions at the robot's turning limit, which the intrinsic reward penalises.
+bool isHardTurn(int a);
+
+}  // namespace wallfollow_rl

@@ -1,0 +1,36 @@
+// Reads an AgentConfig from YAML: the presets in config/ and the learner's private parameters (the
+// node turns its parameter tree into YAML), so both paths share one parser with one set of names.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <map>
+#include <set>
+#include <string>
+
+#include "wallfollow_rl/agent.hpp"
+
+namespace wallfollow_rl
+{
+
+// Top level: decision, alpha, gamma, linear_speed, seed, and the maps state, reward,
+// exploration, episode (see config/default.yaml). Missing keys keep the struct defaults. Any other
+// top-level key must be in `also_allowed` or hold a map (a strategy's parameter section). Throws
+// std::runtime_error naming `source` and the field.
+AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& source,
+                                const std::set<std::string>& also_allowed = {});
+
+// The extra parameters of strategy `algorithm`: the map at root[algorithm] (numbers; booleans
+// become 1 and 0). Empty when there is no such section.
+std::map<std::string, double> strategyExtraFromYaml(const YAML::Node& root, const std::string& algorithm,
+                                                    const std::string& source);
+
+// Parses a YAML file; throws std::runtime_error naming it.
+YAML::Node loadYamlFile(const std::string& path);
+
+// Every setting, flattened ("reward.collision_reward" -> "-100"), for the Q-table metadata.
+std::map<std::string, std::string> describeAgentConfig(const AgentConfig& config);
+
+const char* decisionModeName(DecisionMode mode);
+
+}  // namespace wallfollow_rl

@@ -1,0 +1,101 @@
+// The 60 x 5 table of action values and its YAML file (SPEC §3.9).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+#include "wallfollow_rl/exploration.hpp"
+#include "wallfollow_rl/state_space.hpp"
+
+namespace wallfollow_rl
+{
+
+class QTable
+{
+public:
+  QTable()
+  {
+    fill(0.0);
+  }
+
+  // Unchecked access: indices come from StateSpace and the action enum.
+  double& at(int s, int a)
+  {
+    return rows_[static_cast<std::size_t>(s)][static_cast<std::size_t>(a)];
+  }
+  double at(int s, int a) const
+  {
+    return rows_[static_cast<std::size_t>(s)][static_cast<std::size_t>(a)];
+  }
+  const ActionValues& row(int s) const
+  {
+    return rows_[static_cast<std::size_t>(s)];
+  }
+  ActionValues& row(int s)
+  {
+    return rows_[static_cast<std::size_t>(s)];
+  }
+  void fill(double v)
+  {
+    for (ActionValues& r : rows_)
+    {
+      r.fill(v);
+    }
+  }
+  bool allFinite() const;
+  bool operator==(const QTable& other) const
+  {
+    return rows_ == other.rows_;
+  }
+
+private:
+  std::array<ActionValues, kNumStates> rows_;
+};
+
+struct QTableMetadata
+{
+  std::string algorithm;  // plugin name, or "hand_written"
+  std::string package_version;
+  std::string world;
+  int episodes_done = 0;   // finished episodes (a resume continues at episodes_done + 1)
+  int episodes_total = 0;  // length of the epsilon schedule
+  std::uint64_t seed = 0;      // learner seed
+  std::uint64_t sim_seed = 0;  // simulator seed of the run
+  // Every hyperparameter of the run, flattened ("reward.collision_reward": "-100").
+  std::map<std::string, std::string> hyperparameters;
+};
+
+struct QTableFile
+{
+  QTable table;  // the values the policy acts on
+  QTableMetadata metadata;
+  // Further tables a strategy needs to resume (Double Q-learning: "q_a", "q_b").
+  std::map<std::string, QTable> extra_tables;
+};
+
+// A Q-table file that cannot be read or written; the message names the file and what is wrong.
+class QTableError : public std::runtime_error
+{
+public:
+  using std::runtime_error::runtime_error;
+};
+
+// Serialisation to and from text; `source` names the file in error messages.
+std::string qTableToYaml(const QTableFile& file);
+QTableFile qTableFromYaml(const std::string& text, const std::string& source);
+
+// Atomic: a temporary file in the same directory, fsync, rename, fsync of the directory, so a
+// crash or Ctrl-C leaves either the old or the new file, never half of one.
+void saveQTable(const std::string& path, const QTableFile& file);
+QTableFile loadQTable(const std::string& path);
+
+// Shortest decimal text that reads back to exactly `v` (tables round-trip bit for bit).
+std::string formatDouble(double v);
+
+// Atomic write of any text file (used for the Q-table; exposed for tests and tools).
+void writeFileAtomically(const std::string& path, const std::string& contents);
+
+}  // namespace wallfollow_rl

@@ -1,0 +1,45 @@
+// The paper's reward (§III.F, SPEC §3.4): r = r_ext(s') + r_int(a), every constant a parameter.
+#pragma once
+
+namespace wallfollow_rl
+{
+
+struct RewardConfig
+{
+  double desired_distance = 0.5;  // d_w (m), paper eq. 2
+  double band = 0.1;              // |d - d_w| < band earns in_band_reward (m)
+  double in_band_reward = 5.0;
+  // Outside the band: -sine_amplitude * sin(pi * (d - sine_offset) / sine_divisor)
+  //                   + front_weight * d_front   (paper eq. 16, x = d_right)
+  double sine_amplitude = 5.0;
+  double sine_offset = 0.5;  // m
+  double sine_divisor = 6.0;
+  double front_weight = 1.0;  // per m of d_front
+  // r_int = -hard_turn_weight * |omega| for the hard turns (|omega| = pi/2), paper eq. 17.
+  double hard_turn_weight = 0.5;
+  // Added on the step that ends in a collision. The paper is silent; -5 mirrors the size of its
+  // other rewards and is what SPEC §4 calls the paper's setting (the default preset uses -100).
+  double collision_reward = -5.0;
+};
+
+class Reward
+{
+public:
+  // Throws std::invalid_argument for a non-finite constant or a non-positive band or divisor.
+  explicit Reward(const RewardConfig& config = RewardConfig());
+
+  const RewardConfig& config() const
+  {
+    return config_;
+  }
+
+  double extrinsic(double d_right, double d_front) const;
+  double intrinsic(int action) const;
+  // Reward for taking `action` and arriving where the right/front minima are d_right/d_front.
+  double operator()(int action, double d_right, double d_front, bool collision) const;
+
+private:
+  RewardConfig config_;
+};
+
+}  // namespace wallfollow_rl

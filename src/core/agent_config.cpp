@@ -1,0 +1,314 @@
+#include "wallfollow_rl/agent_config.hpp"
+
+#include <stdexcept>
+
+namespace wallfollow_rl
+{
+namespace
+{
+[[noreturn]] void fail(const std::string& source, const std::string& what)
+{
+  throw std::runtime_error("learner configuration '" + source + "': " + what);
+}
+
+double number(const YAML::Node& n, const std::string& field, const std::string& source)
+{
+  if (!n.IsScalar())
+  {
+    fail(source, "'" + field + "' must be a number");
+  }
+  try
+  {
+    return n.as<double>();
+  }
+  catch (const YAML::Exception&)
+  {
+    bool b = false;
+    if (YAML::convert<bool>::decode(n, b))
+    {
+      return b ? 1.0 : 0.0;
+    }
+    fail(source, "'" + field + "' must be a number, got '" + n.Scalar() + "'");
+  }
+}
+
+bool boolean(const YAML::Node& n, const std::string& field, const std::string& source)
+{
+  bool b = false;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b))
+  {
+    fail(source, "'" + field + "' must be true or false");
+  }
+  return b;
+}
+
+// Reads the keys of one section map into doubles, rejecting unknown keys.
+class Section
+{
+public:
+  Section(const YAML::Node& root, const std::string& name, const std::string& source)
+    : node_(root[name]), name_(name), source_(source)
+  {
+    if (node_ && !node_.IsMap())
+    {
+      fail(source_, "'" + name_ + "' must be a map");
+    }
+  }
+  void read(const std::string& key, double& value)
+  {
+    known_.insert(key);
+    if (node_ && node_[key])
+    {
+      value = number(node_[key], name_ + "." + key, source_);
+    }
+  }
+  void readBool(const std::string& key, bool& value)
+  {
+    known_.insert(key);
+    if (node_ && node_[key])
+    {
+      value = boolean(node_[key], name_ + "." + key, source_);
+    }
+  }
+  template <std::size_t N>
+  void readList(const std::string& key, std::array<double, N>& values)
+  {
+    known_.insert(key);
+    if (!node_ || !node_[key])
+    {
+      return;
+    }
+    const YAML::Node list = node_[key];
+    const std::string field = name_ + "." + key;
+    if (!list.IsSequence() || list.size() != N)
+    {
+      fail(source_, "'" + field + "' must be a list of " + std::to_string(N) + " numbers");
+    }
+    for (std::size_t i = 0; i < N; ++i)
+    {
+      values[i] = number(list[i], field + "[" + std::to_string(i) + "]", source_);
+    }
+  }
+  void readSector(const std::string& key, Sector& sector)
+  {
+    std::array<double, 2> v{ sector.from_deg, sector.to_deg };
+    readList(key, v);
+    sector = Sector{ v[0], v[1] };
+  }
+  void finish() const
+  {
+    if (!node_)
+    {
+      return;
+    }
+    for (const auto& kv : node_)
+    {
+      const std::string key = kv.first.as<std::string>();
+      if (known_.count(key) == 0)
+      {
+        fail(source_, "unknown key '" + name_ + "." + key + "'");
+      }
+    }
+  }
+
+private:
+  YAML::Node node_;
+  std::string name_;
+  std::string source_;
+  std::set<std::string> known_;
+};
+}  // namespace
+
+const char* decisionModeName(DecisionMode mode)
+{
+  return mode == DecisionMode::kEveryStep ? "every_step" : "on_state_change";
+}
+
+AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& source,
+                                const std::set<std::string>& also_allowed)
+{
+  AgentConfig c;
+  if (!root || root.IsNull())
+  {
+    return c;
+  }
+  if (!root.IsMap())
+  {
+    fail(source, "the top level must be a map");
+  }
+  const std::set<std::string> scalars = { "decision", "alpha", "gamma", "linear_speed", "seed" };
+  const std::set<std::string> sections = { "state", "reward", "exploration", "episode" };
+  for (const auto& kv : root)
+  {
+    const std::string key = kv.first.as<std::string>();
+    if (scalars.count(key) == 0 && sections.count(key) == 0 && also_allowed.count(key) == 0 && !kv.second.IsMap())
+    {
+      fail(source, "unknown key '" + key + "'");
+    }
+  }
+  if (const YAML::Node d = root["decision"])
+  {
+    const std::string mode = d.IsScalar() ? d.Scalar() : std::string();
+    if (mode == "every_step")
+    {
+      c.decision = DecisionMode::kEveryStep;
+    }
+    else if (mode == "on_state_change")
+    {
+      c.decision = DecisionMode::kOnStateChange;
+    }
+    else
+    {
+      fail(source, "'decision' must be every_step or on_state_change, got '" + mode + "'");
+    }
+  }
+  if (root["alpha"])
+  {
+    c.strategy.alpha = number(root["alpha"], "alpha", source);
+  }
+  if (root["gamma"])
+  {
+    c.strategy.gamma = number(root["gamma"], "gamma", source);
+  }
+  if (root["linear_speed"])
+  {
+    c.action.linear_speed = number(root["linear_speed"], "linear_speed", source);
+  }
+  if (root["seed"])
+  {
+    const double seed = number(root["seed"], "seed", source);
+    if (seed < 0.0 || seed != static_cast<double>(static_cast<std::uint64_t>(seed)))
+    {
+      fail(source, "'seed' must be a non-negative integer");
+    }
+    c.seed = static_cast<std::uint64_t>(seed);
+  }
+
+  Section state(root, "state", source);
+  state.readSector("right_sector", c.state.right);
+  state.readSector("front_sector", c.state.front);
+  state.readSector("diag_sector", c.state.diag);
+  state.readSector("left_sector", c.state.left);
+  state.readList("right_bounds", c.state.right_bounds);
+  state.readList("front_bounds", c.state.front_bounds);
+  state.read("diag_bound", c.state.diag_bound);
+  state.read("left_bound", c.state.left_bound);
+  state.finish();
+
+  Section reward(root, "reward", source);
+  RewardConfig& r = c.reward;
+  reward.read("desired_distance", r.desired_distance);
+  reward.read("band", r.band);
+  reward.read("in_band_reward", r.in_band_reward);
+  reward.read("sine_amplitude", r.sine_amplitude);
+  reward.read("sine_offset", r.sine_offset);
+  reward.read("sine_divisor", r.sine_divisor);
+  reward.read("front_weight", r.front_weight);
+  reward.read("hard_turn_weight", r.hard_turn_weight);
+  reward.read("collision_reward", r.collision_reward);
+  reward.finish();
+
+  Section exploration(root, "exploration", source);
+  exploration.read("epsilon_start", c.exploration.epsilon_start);
+  exploration.read("epsilon_end", c.exploration.epsilon_end);
+  exploration.read("temperature", c.exploration.temperature);
+  exploration.finish();
+
+  Section episode(root, "episode", source);
+  episode.readBool("end_on_collision", c.episode.end_on_collision);
+  episode.read("stuck_time", c.episode.stuck_time);
+  episode.read("time_limit", c.episode.time_limit);
+  episode.read("good_band", c.episode.good_band);
+  episode.finish();
+  return c;
+}
+
+std::map<std::string, double> strategyExtraFromYaml(const YAML::Node& root, const std::string& algorithm,
+                                                    const std::string& source)
+{
+  std::map<std::string, double> extra;
+  if (!root || !root.IsMap() || !root[algorithm])
+  {
+    return extra;
+  }
+  const YAML::Node section = root[algorithm];
+  if (!section.IsMap())
+  {
+    fail(source, "'" + algorithm + "' must be a map of the strategy's parameters");
+  }
+  for (const auto& kv : section)
+  {
+    const std::string key = kv.first.as<std::string>();
+    extra[key] = number(kv.second, algorithm + "." + key, source);
+  }
+  return extra;
+}
+
+YAML::Node loadYamlFile(const std::string& path)
+{
+  try
+  {
+    return YAML::LoadFile(path);
+  }
+  catch (const YAML::BadFile&)
+  {
+    throw std::runtime_error("learner configuration '" + path + "': cannot be opened");
+  }
+  catch (const YAML::Exception& e)
+  {
+    throw std::runtime_error("learner configuration '" + path + "': not valid YAML: " + e.what());
+  }
+}
+
+std::map<std::string, std::string> describeAgentConfig(const AgentConfig& c)
+{
+  std::map<std::string, std::string> m;
+  const auto list = [](const double* v, std::size_t n) {
+    std::string s = "[";
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      s += (i ? ", " : "") + formatDouble(v[i]);
+    }
+    return s + "]";
+  };
+  const auto sector = [&](const Sector& s) {
+    const double v[2] = { s.from_deg, s.to_deg };
+    return list(v, 2);
+  };
+  m["decision"] = decisionModeName(c.decision);
+  m["alpha"] = formatDouble(c.strategy.alpha);
+  m["gamma"] = formatDouble(c.strategy.gamma);
+  m["linear_speed"] = formatDouble(c.action.linear_speed);
+  m["state.right_sector"] = sector(c.state.right);
+  m["state.front_sector"] = sector(c.state.front);
+  m["state.diag_sector"] = sector(c.state.diag);
+  m["state.left_sector"] = sector(c.state.left);
+  m["state.right_bounds"] = list(c.state.right_bounds.data(), c.state.right_bounds.size());
+  m["state.front_bounds"] = list(c.state.front_bounds.data(), c.state.front_bounds.size());
+  m["state.diag_bound"] = formatDouble(c.state.diag_bound);
+  m["state.left_bound"] = formatDouble(c.state.left_bound);
+  const RewardConfig& r = c.reward;
+  m["reward.desired_distance"] = formatDouble(r.desired_distance);
+  m["reward.band"] = formatDouble(r.band);
+  m["reward.in_band_reward"] = formatDouble(r.in_band_reward);
+  m["reward.sine_amplitude"] = formatDouble(r.sine_amplitude);
+  m["reward.sine_offset"] = formatDouble(r.sine_offset);
+  m["reward.sine_divisor"] = formatDouble(r.sine_divisor);
+  m["reward.front_weight"] = formatDouble(r.front_weight);
+  m["reward.hard_turn_weight"] = formatDouble(r.hard_turn_weight);
+  m["reward.collision_reward"] = formatDouble(r.collision_reward);
+  m["exploration.epsilon_start"] = formatDouble(c.exploration.epsilon_start);
+  m["exploration.epsilon_end"] = formatDouble(c.exploration.epsilon_end);
+  m["exploration.temperature"] = formatDouble(c.exploration.temperature);
+  m["episode.end_on_collision"] = c.episode.end_on_collision ? "true" : "false";
+  m["episode.stuck_time"] = formatDouble(c.episode.stuck_time);
+  m["episode.time_limit"] = formatDouble(c.episode.time_limit);
+  m["episode.good_band"] = formatDouble(c.episode.good_band);
+  for (const auto& kv : c.strategy.extra)
+  {
+    m["strategy." + kv.first] = formatDouble(kv.second);
+  }
+  return m;
+}
+
+}  // namespace wallfollow_rl

@@ -1,0 +1,436 @@
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include "wallfollow_rl/q_table.hpp"
+
+namespace wallfollow_rl
+{
+namespace
+{
+const char* const kFormat = "wallfollow_rl/q_table";
+constexpr int kFormatVersion = 1;
+
+[[noreturn]] void fail(const std::string& source, const std::string& what)
+{
+  throw QTableError("Q-table file '" + source + "': " + what);
+}
+
+void checkKeys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& where,
+               const std::string& source)
+{
+  for (const auto& kv : map)
+  {
+    const std::string key = kv.first.as<std::string>();
+    if (allowed.count(key) == 0)
+    {
+      fail(source, "unknown key '" + key + "' in " + where);
+    }
+  }
+}
+
+YAML::Node require(const YAML::Node& map, const std::string& key, const std::string& where, const std::string& source)
+{
+  const YAML::Node n = map[key];
+  if (!n)
+  {
+    fail(source, "missing '" + key + "' in " + where);
+  }
+  return n;
+}
+
+template <typename T>
+T scalarAs(const YAML::Node& n, const std::string& field, const std::string& source, const char* type)
+{
+  if (!n.IsScalar())
+  {
+    fail(source, "'" + field + "' must be a " + type);
+  }
+  try
+  {
+    return n.as<T>();
+  }
+  catch (const YAML::Exception&)
+  {
+    fail(source, "'" + field + "' must be a " + type + ", got '" + n.Scalar() + "'");
+  }
+}
+
+double finiteValue(const YAML::Node& n, const std::string& field, const std::string& source)
+{
+  const std::string text = n.IsScalar() ? n.Scalar() : std::string();
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || end == text.c_str() || *end != '\0')
+  {
+    fail(source, "'" + field + "' must be a number, got '" + text + "'");
+  }
+  if (!std::isfinite(v))
+  {
+    fail(source, "'" + field + "' is not finite (" + text + ")");
+  }
+  return v;
+}
+
+ActionValues readRow(const YAML::Node& n, const std::string& field, const std::string& source)
+{
+  if (!n.IsSequence() || n.size() != static_cast<std::size_t>(kNumActions))
+  {
+    fail(source, "'" + field + "' must be a list of " + std::to_string(kNumActions) + " values");
+  }
+  ActionValues row{};
+  for (std::size_t a = 0; a < row.size(); ++a)
+  {
+    row[a] = finiteValue(n[a], field + "[" + std::to_string(a) + "]", source);
+  }
+  return row;
+}
+
+void emitRow(YAML::Emitter& out, const ActionValues& row)
+{
+  out << YAML::Flow << YAML::BeginSeq;
+  for (double v : row)
+  {
+    out << formatDouble(v);
+  }
+  out << YAML::EndSeq;
+}
+
+QTableMetadata readMetadata(const YAML::Node& m, const std::string& source)
+{
+  if (!m.IsMap())
+  {
+    fail(source, "'metadata' must be a map");
+  }
+  checkKeys(m,
+            { "algorithm", "package_version", "world", "episodes_done", "episodes_total", "seed", "sim_seed",
+              "hyperparameters" },
+            "metadata", source);
+  QTableMetadata md;
+  md.algorithm = scalarAs<std::string>(require(m, "algorithm", "metadata", source), "metadata.algorithm", source,
+                                       "string");
+  if (md.algorithm.empty())
+  {
+    fail(source, "'metadata.algorithm' is empty");
+  }
+  md.episodes_done =
+      scalarAs<int>(require(m, "episodes_done", "metadata", source), "metadata.episodes_done", source, "integer");
+  if (md.episodes_done < 0)
+  {
+    fail(source, "'metadata.episodes_done' is negative");
+  }
+  if (m["episodes_total"])
+  {
+    md.episodes_total = scalarAs<int>(m["episodes_total"], "metadata.episodes_total", source, "integer");
+  }
+  if (m["package_version"])
+  {
+    md.package_version = scalarAs<std::string>(m["package_version"], "metadata.package_version", source, "string");
+  }
+  if (m["world"])
+  {
+    md.world = scalarAs<std::string>(m["world"], "metadata.world", source, "string");
+  }
+  if (m["seed"])
+  {
+    md.seed = scalarAs<std::uint64_t>(m["seed"], "metadata.seed", source, "unsigned integer");
+  }
+  if (m["sim_seed"])
+  {
+    md.sim_seed = scalarAs<std::uint64_t>(m["sim_seed"], "metadata.sim_seed", source, "unsigned integer");
+  }
+  if (const YAML::Node h = m["hyperparameters"])
+  {
+    if (!h.IsMap())
+    {
+      fail(source, "'metadata.hyperparameters' must be a map");
+    }
+    for (const auto& kv : h)
+    {
+      const std::string key = kv.first.as<std::string>();
+      md.hyperparameters[key] =
+          scalarAs<std::string>(kv.second, "metadata.hyperparameters." + key, source, "scalar");
+    }
+  }
+  return md;
+}
+
+void readStates(const YAML::Node& states, QTable& table, const std::string& source)
+{
+  if (!states.IsSequence() || states.size() != static_cast<std::size_t>(kNumStates))
+  {
+    fail(source, "'states' must be a list of " + std::to_string(kNumStates) + " entries, got " +
+                     (states.IsSequence() ? std::to_string(states.size()) : std::string("no list")));
+  }
+  for (int s = 0; s < kNumStates; ++s)
+  {
+    const YAML::Node e = states[static_cast<std::size_t>(s)];
+    const std::string where = "states[" + std::to_string(s) + "]";
+    if (!e.IsMap())
+    {
+      fail(source, "'" + where + "' must be a map");
+    }
+    checkKeys(e, { "index", "label", "q" }, where, source);
+    const int index = scalarAs<int>(require(e, "index", where, source), where + ".index", source, "integer");
+    if (index != s)
+    {
+      fail(source, "'" + where + ".index' is " + std::to_string(index) + ", expected " + std::to_string(s));
+    }
+    const std::string label = scalarAs<std::string>(require(e, "label", where, source), where + ".label", source,
+                                                    "string");
+    if (label != StateSpace::label(s))
+    {
+      fail(source, "'" + where + ".label' is '" + label + "', expected '" + StateSpace::label(s) + "'");
+    }
+    table.row(s) = readRow(require(e, "q", where, source), where + ".q", source);
+  }
+}
+}  // namespace
+
+bool QTable::allFinite() const
+{
+  for (const ActionValues& r : rows_)
+  {
+    for (double v : r)
+    {
+      if (!std::isfinite(v))
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+std::string formatDouble(double v)
+{
+  char buf[40];
+  for (int precision = 1; precision <= 17; ++precision)
+  {
+    std::snprintf(buf, sizeof(buf), "%.*g", precision, v);
+    if (std::strtod(buf, nullptr) == v)
+    {
+      break;
+    }
+  }
+  return buf;
+}
+
+std::string qTableToYaml(const QTableFile& file)
+{
+  if (!file.table.allFinite())
+  {
+    throw QTableError("Q-table holds non-finite values; refusing to write it");
+  }
+  const QTableMetadata& md = file.metadata;
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "format" << YAML::Value << kFormat;
+  out << YAML::Key << "format_version" << YAML::Value << kFormatVersion;
+  out << YAML::Key << "metadata" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "algorithm" << YAML::Value << md.algorithm;
+  out << YAML::Key << "package_version" << YAML::Value << md.package_version;
+  out << YAML::Key << "world" << YAML::Value << md.world;
+  out << YAML::Key << "episodes_done" << YAML::Value << md.episodes_done;
+  out << YAML::Key << "episodes_total" << YAML::Value << md.episodes_total;
+  out << YAML::Key << "seed" << YAML::Value << md.seed;
+  out << YAML::Key << "sim_seed" << YAML::Value << md.sim_seed;
+  out << YAML::Key << "hyperparameters" << YAML::Value << YAML::BeginMap;
+  for (const auto& kv : md.hyperparameters)
+  {
+    out << YAML::Key << kv.first << YAML::Value << kv.second;
+  }
+  out << YAML::EndMap << YAML::EndMap;
+  out << YAML::Key << "actions" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const std::string& name : actionNames())
+  {
+    out << name;
+  }
+  out << YAML::EndSeq;
+  out << YAML::Key << "states" << YAML::Value << YAML::BeginSeq;
+  for (int s = 0; s < kNumStates; ++s)
+  {
+    out << YAML::BeginMap << YAML::Key << "index" << YAML::Value << s;
+    out << YAML::Key << "label" << YAML::Value << StateSpace::label(s);
+    out << YAML::Key << "q" << YAML::Value;
+    emitRow(out, file.table.row(s));
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  if (!file.extra_tables.empty())
+  {
+    out << YAML::Key << "extra_tables" << YAML::Value << YAML::BeginMap;
+    for (const auto& kv : file.extra_tables)
+    {
+      if (!kv.second.allFinite())
+      {
+        throw QTableError("extra table '" + kv.first + "' holds non-finite values; refusing to write it");
+      }
+      out << YAML::Key << kv.first << YAML::Value << YAML::BeginSeq;
+      for (int s = 0; s < kNumStates; ++s)
+      {
+        emitRow(out, kv.second.row(s));
+      }
+      out << YAML::EndSeq;
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+QTableFile qTableFromYaml(const std::string& text, const std::string& source)
+{
+  YAML::Node root;
+  try
+  {
+    root = YAML::Load(text);
+  }
+  catch (const YAML::Exception& e)
+  {
+    fail(source, std::string("not valid YAML: ") + e.what());
+  }
+  if (!root.IsMap())
+  {
+    fail(source, "the top level must be a map");
+  }
+  checkKeys(root, { "format", "format_version", "metadata", "actions", "states", "extra_tables" }, "the top level",
+            source);
+  if (scalarAs<std::string>(require(root, "format", "the top level", source), "format", source, "string") != kFormat)
+  {
+    fail(source, std::string("'format' must be '") + kFormat + "'");
+  }
+  if (scalarAs<int>(require(root, "format_version", "the top level", source), "format_version", source, "integer") !=
+      kFormatVersion)
+  {
+    fail(source, "'format_version' must be " + std::to_string(kFormatVersion));
+  }
+  QTableFile file;
+  file.metadata = readMetadata(require(root, "metadata", "the top level", source), source);
+  const YAML::Node actions = require(root, "actions", "the top level", source);
+  if (!actions.IsSequence() || actions.size() != static_cast<std::size_t>(kNumActions))
+  {
+    fail(source, "'actions' must list the " + std::to_string(kNumActions) + " action names");
+  }
+  for (int a = 0; a < kNumActions; ++a)
+  {
+    const std::string name = scalarAs<std::string>(actions[static_cast<std::size_t>(a)],
+                                                   "actions[" + std::to_string(a) + "]", source, "string");
+    if (name != actionName(a))
+    {
+      fail(source, "'actions[" + std::to_string(a) + "]' is '" + name + "', expected '" + actionName(a) + "'");
+    }
+  }
+  readStates(require(root, "states", "the top level", source), file.table, source);
+  if (const YAML::Node extra = root["extra_tables"])
+  {
+    if (!extra.IsMap())
+    {
+      fail(source, "'extra_tables' must be a map");
+    }
+    for (const auto& kv : extra)
+    {
+      const std::string name = kv.first.as<std::string>();
+      const YAML::Node rows = kv.second;
+      if (!rows.IsSequence() || rows.size() != static_cast<std::size_t>(kNumStates))
+      {
+        fail(source, "'extra_tables." + name + "' must be a list of " + std::to_string(kNumStates) + " rows");
+      }
+      QTable t;
+      for (int s = 0; s < kNumStates; ++s)
+      {
+        t.row(s) = readRow(rows[static_cast<std::size_t>(s)],
+                           "extra_tables." + name + "[" + std::to_string(s) + "]", source);
+      }
+      file.extra_tables[name] = t;
+    }
+  }
+  return file;
+}
+
+void writeFileAtomically(const std::string& path, const std::string& contents)
+{
+  const std::size_t slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+  const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
+  std::string tmpl = dir + "/." + base + ".tmp.XXXXXX";
+  std::vector<char> name(tmpl.begin(), tmpl.end());
+  name.push_back('\0');
+  const int fd = ::mkstemp(name.data());
+  if (fd < 0)
+  {
+    throw QTableError("cannot create a temporary file beside '" + path + "': " + std::strerror(errno));
+  }
+  const std::string tmp(name.data());
+  std::size_t written = 0;
+  bool ok = true;
+  while (written < contents.size())
+  {
+    const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
+    if (n < 0)
+    {
+      if (errno == EINTR)
+      {
+        continue;
+      }
+      ok = false;
+      break;
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  ok = ok && ::fchmod(fd, 0644) == 0 && ::fsync(fd) == 0;
+  const int saved_errno = errno;
+  ok = (::close(fd) == 0) && ok;
+  if (!ok || ::rename(tmp.c_str(), path.c_str()) != 0)
+  {
+    const std::string why = std::strerror(ok ? errno : saved_errno);
+    ::unlink(tmp.c_str());
+    throw QTableError("cannot write '" + path + "': " + why);
+  }
+  const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (dir_fd >= 0)
+  {
+    // Makes the rename itself durable; a failure here leaves a correct file, so it is not fatal.
+    ::fsync(dir_fd);
+    ::close(dir_fd);
+  }
+}
+
+void saveQTable(const std::string& path, const QTableFile& file)
+{
+  std::string text;
+  try
+  {
+    text = qTableToYaml(file);
+  }
+  catch (const QTableError& e)
+  {
+    throw QTableError("Q-table file '" + path + "': " + e.what());
+  }
+  writeFileAtomically(path, text);
+}
+
+QTableFile loadQTable(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in)
+  {
+    throw QTableError("Q-table file '" + path + "': cannot be opened");
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return qTableFromYaml(buffer.str(), path);
+}
+
+}  // namespace wallfollow_rl
