@@ -71,6 +71,8 @@ set(LEARN_CORE_SOURCES
   src/core/agent.cpp
   src/core/agent_config.cpp
   src/core/hand_table.cpp
+  src/core/episode_log.cpp
+  src/core/start_selector.cpp
 )
 
 # ---- end learner core ----
@@ -107,6 +109,14 @@ target_link_libraries(wallfollow_rl_strategies wallfollow_rl_core ${catkin_LIBRA
 
 add_executable(make_hand_table src/tools/make_hand_table.cpp)
 target_link_libraries(make_hand_table wallfollow_rl_core)
+
+add_library(wallfollow_rl_learner_ros src/learner_ros.cpp src/learner_ros_loop.cpp src/learner_params.cpp)
+target_compile_definitions(wallfollow_rl_learner_ros PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}")
+target_link_libraries(wallfollow_rl_learner_ros wallfollow_rl_core ${catkin_LIBRARIES})
+add_dependencies(wallfollow_rl_learner_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+add_executable(learner src/nodes/learner_node.cpp)
+target_link_libraries(learner wallfollow_rl_learner_ros)
 
 
 # ---- end learner targets ----

@@ -137,7 +137,7 @@ public:
 
 private:
   int chooseAndRecord(int state, bool* greedy);
-  int decide(int next_state, const Transition& t, bool* greedy);
+  int decide(int next_state, const Experience& t, bool* greedy);
   void finish(EndReason reason);
 
   AgentConfig config_;

@@ -16,7 +16,7 @@ namespace wallfollow_rl
 class QLearning : public UpdateStrategy
 {
 public:
-  void update(QTable& q, const Transition& t, const NextStep& next, Rng& rng) override;
+  void update(QTable& q, const Experience& t, const NextStep& next, Rng& rng) override;
 };
 
 // Paper eq. 15: target r + gamma^k Q(s', a') with a' the action actually taken next.
@@ -27,7 +27,7 @@ public:
   {
     return true;
   }
-  void update(QTable& q, const Transition& t, const NextStep& next, Rng& rng) override;
+  void update(QTable& q, const Experience& t, const NextStep& next, Rng& rng) override;
 };
 
 // SARSA(lambda) with eligibility traces. Parameters: lambda (default 0.9), replacing_traces
@@ -40,7 +40,7 @@ public:
     return true;
   }
   void beginEpisode() override;
-  void update(QTable& q, const Transition& t, const NextStep& next, Rng& rng) override;
+  void update(QTable& q, const Experience& t, const NextStep& next, Rng& rng) override;
 
   const QTable& traces() const
   {
@@ -60,7 +60,7 @@ private:
 class ExpectedSarsa : public UpdateStrategy
 {
 public:
-  void update(QTable& q, const Transition& t, const NextStep& next, Rng& rng) override;
+  void update(QTable& q, const Experience& t, const NextStep& next, Rng& rng) override;
 };
 
 // Double Q-learning (van Hasselt 2010): a fair coin picks the table to update; it selects
@@ -69,7 +69,7 @@ public:
 class DoubleQLearning : public UpdateStrategy
 {
 public:
-  void update(QTable& q, const Transition& t, const NextStep& next, Rng& rng) override;
+  void update(QTable& q, const Experience& t, const NextStep& next, Rng& rng) override;
   std::map<std::string, QTable> extraTables() const override;
   void restoreTables(const QTable& q, const std::map<std::string, QTable>& extra) override;
 

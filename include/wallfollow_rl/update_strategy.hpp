@@ -20,10 +20,10 @@ struct StrategyParams
   std::map<std::string, double> extra;
 };
 
-// One (semi-)Markov transition. With a decision every scan `steps` is 1; when an action is held
+// One (semi-)Markov transition (named Experience: wallfollow_rl::Transition is the message). With a decision every scan `steps` is 1; when an action is held
 // over k scans, `reward` is the discounted sum r_1 + gamma r_2 + ... + gamma^(k-1) r_k and the
 // bootstrap is discounted by gamma^k.
-struct Transition
+struct Experience
 {
   int state = 0;
   int action = 0;
@@ -76,7 +76,7 @@ public:
   }
 
   // Updates `q`, the table the agent acts on.
-  virtual void update(QTable& q, const Transition& t, const NextStep& next, Rng& rng) = 0;
+  virtual void update(QTable& q, const Experience& t, const NextStep& next, Rng& rng) = 0;
 
   // Strategy state that must be saved to resume (e.g. Double Q's two tables), and its restore.
   // restoreTables() receives the acting table and whatever was saved (possibly nothing, e.g. when
@@ -105,10 +105,10 @@ protected:
   double param(const std::string& key, double fallback);
 
   // gamma^k for a transition held over k steps.
-  double discount(const Transition& t) const;
+  double discount(const Experience& t) const;
 
   // Q(s,a) += alpha * (target - Q(s,a)), i.e. paper eq. 13/15's (1 - alpha) Q + alpha sample.
-  void moveTowards(QTable& q, const Transition& t, double target) const;
+  void moveTowards(QTable& q, const Experience& t, double target) const;
 
 private:
   std::string name_;

@@ -80,7 +80,7 @@ int Agent::chooseAndRecord(int state, bool* greedy)
   return c.action;
 }
 
-int Agent::decide(int next_state, const Transition& t, bool* greedy)
+int Agent::decide(int next_state, const Experience& t, bool* greedy)
 {
   if (!learning())
   {
@@ -140,18 +140,18 @@ StepResult Agent::step(const ScanView& scan, double stamp, bool collision)
                               d.right, d.front };
   state_ = s;
 
-  Transition t;
+  Experience t;
   bool decide_now = true;
   if (config_.decision == DecisionMode::kEveryStep)
   {
-    t = Transition{ result.record.state, action_, r, s, terminal, 1 };
+    t = Experience{ result.record.state, action_, r, s, terminal, 1 };
   }
   else
   {
     hold_return_ += hold_discount_ * r;
     hold_discount_ *= strategy_ ? strategy_->gamma() : config_.strategy.gamma;
     ++hold_steps_;
-    t = Transition{ hold_state_, action_, hold_return_, s, terminal, hold_steps_ };
+    t = Experience{ hold_state_, action_, hold_return_, s, terminal, hold_steps_ };
     decide_now = s != hold_state_;
   }
 

@@ -44,12 +44,12 @@ double UpdateStrategy::param(const std::string& key, double fallback)
   return value;
 }
 
-double UpdateStrategy::discount(const Transition& t) const
+double UpdateStrategy::discount(const Experience& t) const
 {
   return std::pow(params_.gamma, t.steps);
 }
 
-void UpdateStrategy::moveTowards(QTable& q, const Transition& t, double target) const
+void UpdateStrategy::moveTowards(QTable& q, const Experience& t, double target) const
 {
   double& v = q.at(t.state, t.action);
   v += params_.alpha * (target - v);

@@ -5,7 +5,7 @@
 namespace wallfollow_rl
 {
 
-void DoubleQLearning::update(QTable& q, const Transition& t, const NextStep& /*next*/, Rng& rng)
+void DoubleQLearning::update(QTable& q, const Experience& t, const NextStep& /*next*/, Rng& rng)
 {
   const bool update_a = uniform01(rng) < 0.5;
   QTable& learner = update_a ? q_a_ : q_b_;

@@ -5,7 +5,7 @@
 namespace wallfollow_rl
 {
 
-void ExpectedSarsa::update(QTable& q, const Transition& t, const NextStep& next, Rng& /*rng*/)
+void ExpectedSarsa::update(QTable& q, const Experience& t, const NextStep& next, Rng& /*rng*/)
 {
   double expected = 0.0;
   for (int a = 0; a < kNumActions; ++a)

@@ -7,7 +7,7 @@
 namespace wallfollow_rl
 {
 
-void QLearning::update(QTable& q, const Transition& t, const NextStep& /*next*/, Rng& /*rng*/)
+void QLearning::update(QTable& q, const Experience& t, const NextStep& /*next*/, Rng& /*rng*/)
 {
   const ActionValues& next_row = q.row(t.next_state);
   const double bootstrap = t.terminal ? 0.0 : discount(t) * *std::max_element(next_row.begin(), next_row.end());

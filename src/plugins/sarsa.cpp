@@ -7,7 +7,7 @@
 namespace wallfollow_rl
 {
 
-void Sarsa::update(QTable& q, const Transition& t, const NextStep& next, Rng& /*rng*/)
+void Sarsa::update(QTable& q, const Experience& t, const NextStep& next, Rng& /*rng*/)
 {
   if (!t.terminal && next.action < 0)
   {

@@ -29,7 +29,7 @@ void SarsaLambda::beginEpisode()
   traces_.fill(0.0);
 }
 
-void SarsaLambda::update(QTable& q, const Transition& t, const NextStep& next, Rng& /*rng*/)
+void SarsaLambda::update(QTable& q, const Experience& t, const NextStep& next, Rng& /*rng*/)
 {
   if (!t.terminal && next.action < 0)
   {

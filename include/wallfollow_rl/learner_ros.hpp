@@ -1,0 +1,128 @@
+// ROS adapter of the learner (SPEC §3.1): modes train, run and evaluate around wallfollow_rl::Agent.
+#pragma once
+
+#include <geometry_msgs/Twist.h>
+#include <pluginlib/class_loader.hpp>
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+#include <yaml-cpp/yaml.h>
+
+#include <csignal>
+#include <memory>
+#include <string>
+
+#include "wallfollow_rl/Collision.h"
+#include "wallfollow_rl/agent.hpp"
+#include "wallfollow_rl/episode_log.hpp"
+#include "wallfollow_rl/start_selector.hpp"
+#include "wallfollow_rl/update_strategy.hpp"
+
+namespace wallfollow_rl
+{
+
+// The node's own parameters (the learning ones go to AgentConfig).
+struct LearnerSettings
+{
+  std::string mode = "train";          // train | run | evaluate
+  std::string algorithm = "q_learning";
+  int episodes = 100;                  // train / evaluate (with resets)
+  std::string out;                     // output directory (train, evaluate)
+  std::string q_table;                 // run / evaluate: the table; train: optional starting table
+  bool resume = false;                 // train: continue from <out>/checkpoint.yaml
+  int checkpoint_every = 50;           // episodes; 0: only at the end
+  int sim_seed = -1;                   // metadata only; -1: same as seed
+  std::string world;                   // name for the metadata
+  std::string world_file;              // where the start names come from
+  std::string start_selection = "cycle";
+  std::string watched_states;          // YAML file; empty: none
+  bool use_reset = true;               // false: evaluate a played bag, no simulator services
+  double progress_period = 1.0;        // wall s between progress lines
+  double reset_retry = 5.0;            // wall s without a scan after a reset before it is repeated
+};
+
+// Parameter tree (XmlRpc) as YAML, so the core parser reads the learner's private parameters.
+YAML::Node xmlRpcToYaml(const XmlRpc::XmlRpcValue& value);
+
+class LearnerRos
+{
+public:
+  LearnerRos(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~LearnerRos();
+
+  // Reads and checks every parameter, loads tables and the strategy, connects topics. False (with
+  // one clear error logged) on bad configuration.
+  bool init();
+
+  // Processes callbacks until the work is done (training or evaluation over) or `stop` is set by a
+  // signal handler; on a stop during training it saves the table (atomically) and the partial
+  // episode's row, in run mode it stops the robot. Returns the process exit code.
+  int spin(const volatile std::sig_atomic_t& stop);
+
+private:
+  enum class Phase
+  {
+    kConnecting,      // waiting for the simulator's topics and services
+    kAwaitingScan,    // reset done, waiting for the first scan stamped >= reset stamp
+    kRunning,         // inside an episode
+    kDone,
+  };
+
+  bool readSettings();
+  bool setUpTraining(AgentConfig config);
+  bool setUpGreedy(const AgentConfig& config);
+  void scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void collisionCallback(const Collision::ConstPtr& msg);
+  void timerCallback(const ros::WallTimerEvent& event);
+  void runScan(const ScanView& view);
+  void startEpisode();
+  bool requestReset();
+  void endEpisode();
+  void finish();
+  void stopOnSignal();
+  bool learningMode() const
+  {
+    return settings_.mode == "train";
+  }
+  void publishCommand(int action);
+  void publishTransition(const StepRecord& r, const ros::Time& stamp);
+  void publishEpisode(const EpisodeSummary& s, const ros::Time& stamp);
+  void reportProgress(bool force);
+  QTableMetadata metadata(int episodes_done) const;
+  void save(const std::string& path, int episodes_done) const;
+  std::string outPath(const std::string& name) const;
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle pnh_;
+  LearnerSettings settings_;
+  std::uint64_t seed_ = 0;
+  std::map<std::string, std::string> hyperparameters_;
+
+  std::unique_ptr<pluginlib::ClassLoader<UpdateStrategy>> loader_;
+  std::shared_ptr<UpdateStrategy> strategy_;
+  std::unique_ptr<Agent> agent_;
+  std::unique_ptr<StartSelector> starts_;
+  std::unique_ptr<EpisodeCsvWriter> csv_;
+
+  ros::Subscriber scan_sub_;
+  ros::Subscriber collision_sub_;
+  ros::Publisher cmd_pub_;
+  ros::Publisher transition_pub_;
+  ros::Publisher episode_pub_;
+  ros::ServiceClient reset_client_;
+  ros::WallTimer timer_;
+
+  Phase phase_ = Phase::kConnecting;
+  int next_episode_ = 1;       // 1-based number of the episode to run next
+  int episodes_done_ = 0;
+  ros::Time ignore_before_;    // scans stamped earlier belong to the previous episode
+  bool collision_pending_ = false;
+  ros::Time collision_stamp_;
+  ros::WallTime reset_wall_;   // when the last reset was answered (watchdog)
+  ros::WallTime started_wall_;
+  ros::WallTime last_progress_wall_;
+  long total_steps_ = 0;
+  int first_episode_ = 1;
+  int exit_code_ = 0;
+};
+
+}  // namespace wallfollow_rl

@@ -1,0 +1,319 @@
+// The learner's scan-driven loop: episodes, the lockstep protocol with the simulator (COMMON.md),
+// and what it publishes.
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "wallfollow_rl/EpisodeStats.h"
+#include "wallfollow_rl/Reset.h"
+#include "wallfollow_rl/Transition.h"
+#include "wallfollow_rl/learner_ros.hpp"
+
+namespace wallfollow_rl
+{
+namespace
+{
+const char* const kLog = "learner";
+
+ScanView viewOf(const sensor_msgs::LaserScan& scan)
+{
+  ScanView v;
+  v.angle_min = scan.angle_min;
+  v.angle_increment = scan.angle_increment;
+  v.range_min = scan.range_min;
+  v.range_max = scan.range_max;
+  v.ranges = scan.ranges.data();
+  v.size = scan.ranges.size();
+  return v;
+}
+
+std::string formatDuration(double seconds)
+{
+  const long s = static_cast<long>(seconds + 0.5);
+  char buf[32];
+  if (s >= 3600)
+  {
+    std::snprintf(buf, sizeof(buf), "%ldh%02ldm", s / 3600, (s / 60) % 60);
+  }
+  else
+  {
+    std::snprintf(buf, sizeof(buf), "%ldm%02lds", s / 60, s % 60);
+  }
+  return buf;
+}
+}  // namespace
+
+void LearnerRos::collisionCallback(const Collision::ConstPtr& msg)
+{
+  // A contact stamped before the last reset belongs to the previous episode.
+  if (msg->header.stamp < ignore_before_)
+  {
+    return;
+  }
+  if (!collision_pending_ || msg->header.stamp < collision_stamp_)
+  {
+    collision_stamp_ = msg->header.stamp;
+  }
+  collision_pending_ = true;
+}
+
+void LearnerRos::timerCallback(const ros::WallTimerEvent& /*event*/)
+{
+  if (!settings_.use_reset || phase_ == Phase::kDone)
+  {
+    return;
+  }
+  const ros::WallTime now = ros::WallTime::now();
+  if (phase_ == Phase::kConnecting)
+  {
+    // In lockstep a scan or command sent before the other side is connected is lost for good and
+    // both sides would wait forever, so nothing starts before both are connected.
+    if (!reset_client_.exists() || scan_sub_.getNumPublishers() == 0 || cmd_pub_.getNumSubscribers() == 0)
+    {
+      ROS_INFO_STREAM_THROTTLE_NAMED(5.0, kLog, "waiting for the simulator (reset service, scan, cmd_vel)");
+      return;
+    }
+    startEpisode();
+  }
+  else if (phase_ == Phase::kAwaitingScan && (now - reset_wall_).toSec() > settings_.reset_retry)
+  {
+    ROS_WARN_STREAM_NAMED(kLog, "no scan within " << settings_.reset_retry << " s of the reset; resetting again");
+    startEpisode();
+  }
+}
+
+bool LearnerRos::requestReset()
+{
+  wallfollow_rl::Reset srv;
+  if (starts_)
+  {
+    srv.request.start = starts_->startFor(next_episode_);
+  }
+  else
+  {
+    srv.request.random = true;
+  }
+  if (!reset_client_.call(srv) || !srv.response.success)
+  {
+    ROS_ERROR_STREAM_THROTTLE_NAMED(5.0, kLog, "reset of the simulator failed: "
+                                                   << (srv.response.message.empty() ? std::string("no answer")
+                                                                                    : srv.response.message));
+    return false;
+  }
+  ignore_before_ = srv.response.stamp;
+  return true;
+}
+
+void LearnerRos::startEpisode()
+{
+  agent_->beginEpisode(next_episode_, settings_.episodes);
+  collision_pending_ = false;
+  if (!requestReset())
+  {
+    phase_ = Phase::kConnecting;
+    return;
+  }
+  reset_wall_ = ros::WallTime::now();
+  phase_ = Phase::kAwaitingScan;
+}
+
+void LearnerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
+{
+  if (phase_ == Phase::kDone || phase_ == Phase::kConnecting)
+  {
+    return;
+  }
+  const ScanView view = viewOf(*msg);
+  if (settings_.mode == "run")
+  {
+    try
+    {
+      publishCommand(greedyAction(agent_->table().row(agent_->stateSpace().stateOf(view))));
+    }
+    catch (const std::exception& e)
+    {
+      ROS_ERROR_STREAM_THROTTLE_NAMED(5.0, kLog, "bad scan ignored: " << e.what());
+    }
+    return;
+  }
+  const ros::Time stamp = msg->header.stamp;
+  if (settings_.use_reset && stamp < ignore_before_)
+  {
+    return;
+  }
+  if (phase_ == Phase::kAwaitingScan && !settings_.use_reset)
+  {
+    agent_->beginEpisode(next_episode_, settings_.episodes);
+  }
+  phase_ = Phase::kRunning;
+  const bool collided = collision_pending_ && stamp >= collision_stamp_;
+  if (collided)
+  {
+    collision_pending_ = false;
+  }
+  StepResult result;
+  try
+  {
+    result = agent_->step(view, stamp.toSec(), collided);
+  }
+  catch (const std::exception& e)
+  {
+    ROS_ERROR_STREAM_THROTTLE_NAMED(5.0, kLog, "bad scan ignored: " << e.what());
+    return;
+  }
+  if (result.has_record)
+  {
+    ++total_steps_;
+    publishTransition(result.record, stamp);
+  }
+  if (!result.episodeOver())
+  {
+    publishCommand(result.action);
+    return;
+  }
+  publishEpisode(agent_->summary(), stamp);
+  endEpisode();
+}
+
+void LearnerRos::endEpisode()
+{
+  const EpisodeSummary& s = agent_->summary();
+  episodes_done_ = s.episode;
+  next_episode_ = s.episode + 1;
+  try
+  {
+    if (csv_)
+    {
+      csv_->write(s);
+    }
+    if (learningMode() && settings_.checkpoint_every > 0 && episodes_done_ % settings_.checkpoint_every == 0)
+    {
+      save(outPath("checkpoint.yaml"), episodes_done_);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, e.what());
+    exit_code_ = 1;
+    phase_ = Phase::kDone;
+    return;
+  }
+  const bool last = next_episode_ > settings_.episodes;
+  reportProgress(last);
+  if (last)
+  {
+    finish();
+  }
+  else if (settings_.use_reset)
+  {
+    startEpisode();
+  }
+  else
+  {
+    phase_ = Phase::kAwaitingScan;
+  }
+}
+
+void LearnerRos::finish()
+{
+  phase_ = Phase::kDone;
+  if (!learningMode())
+  {
+    ROS_INFO_STREAM_NAMED(kLog, "evaluation finished after " << episodes_done_ << " episodes");
+    return;
+  }
+  try
+  {
+    save(outPath("q_table.yaml"), episodes_done_);
+    save(outPath("checkpoint.yaml"), episodes_done_);
+  }
+  catch (const std::exception& e)
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, e.what());
+    exit_code_ = 1;
+    return;
+  }
+  ROS_INFO_STREAM_NAMED(kLog, "training finished after " << episodes_done_ << " episodes; table saved to "
+                                                         << outPath("q_table.yaml"));
+}
+
+void LearnerRos::publishCommand(int action)
+{
+  geometry_msgs::Twist cmd;
+  cmd.linear.x = agent_->config().action.linear_speed;
+  cmd.angular.z = actionAngular(action);
+  cmd_pub_.publish(cmd);
+}
+
+void LearnerRos::publishTransition(const StepRecord& r, const ros::Time& stamp)
+{
+  wallfollow_rl::Transition msg;
+  msg.header.stamp = stamp;
+  msg.episode = static_cast<std::uint32_t>(r.episode);
+  msg.step = static_cast<std::uint32_t>(r.step);
+  msg.state = static_cast<std::uint16_t>(r.state);
+  msg.state_label = StateSpace::label(r.state);
+  msg.action = static_cast<std::uint8_t>(r.action);
+  msg.action_name = actionName(r.action);
+  msg.reward = r.reward;
+  msg.next_state = static_cast<std::uint16_t>(r.next_state);
+  msg.next_state_label = StateSpace::label(r.next_state);
+  msg.done = r.done;
+  msg.greedy = r.greedy;
+  msg.d_right = r.d_right;
+  msg.d_front = r.d_front;
+  transition_pub_.publish(msg);
+}
+
+void LearnerRos::publishEpisode(const EpisodeSummary& s, const ros::Time& stamp)
+{
+  wallfollow_rl::EpisodeStats msg;
+  msg.header.stamp = stamp;
+  msg.episode = static_cast<std::uint32_t>(s.episode);
+  msg.epsilon = s.epsilon;
+  msg.steps = static_cast<std::uint32_t>(s.steps);
+  msg.sim_time = s.sim_time;
+  msg.total_reward = s.total_reward;
+  msg.end_reason = endReasonName(s.end);
+  msg.distance = s.distance;
+  msg.good_band_share = s.good_band_share;
+  msg.mean_abs_error = s.mean_abs_error;
+  for (int a = 0; a < kNumActions; ++a)
+  {
+    msg.watched_actions.push_back(actionName(a));
+    msg.watched_ratio.push_back(s.watched.ratio(a));
+    msg.watched_visits.push_back(s.watched.visits(a));
+  }
+  episode_pub_.publish(msg);
+}
+
+void LearnerRos::reportProgress(bool force)
+{
+  const ros::WallTime now = ros::WallTime::now();
+  if (!force && (now - last_progress_wall_).toSec() < settings_.progress_period)
+  {
+    return;
+  }
+  last_progress_wall_ = now;
+  const EpisodeSummary& s = agent_->summary();
+  const double elapsed = std::max(1e-9, (now - started_wall_).toSec());
+  const int done_here = episodes_done_ - first_episode_ + 1;
+  const double eta = elapsed / std::max(1, done_here) * (settings_.episodes - episodes_done_);
+  char line[256];
+  std::snprintf(line, sizeof(line),
+                "[%s] episode %d/%d  eps %.3f  steps %d  return %.1f  end %s  %.0f steps/s  ETA %s",
+                settings_.mode.c_str(), s.episode, settings_.episodes, s.epsilon, s.steps, s.total_reward,
+                endReasonName(s.end), total_steps_ / elapsed, formatDuration(eta).c_str());
+  if (isatty(fileno(stdout)))
+  {
+    std::printf("\r\033[K%s%s", line, force ? "\n" : "");
+    std::fflush(stdout);
+  }
+  else
+  {
+    ROS_INFO_STREAM_NAMED("progress", line);
+  }
+}
+
+}  // namespace wallfollow_rl
