@@ -143,6 +143,21 @@ target_link_libraries(learner wallfollow_rl_learner_ros)
 
 
 # =====================================================================================
+# In-process trainer (lead)
+# =====================================================================================
+# ---- lead tools ----
+add_library(wallfollow_rl_in_process src/core/in_process_trainer.cpp)
+target_link_libraries(wallfollow_rl_in_process wallfollow_rl_core)
+
+add_executable(train_fast src/tools/train_fast.cpp)
+target_compile_definitions(train_fast PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}"
+                           WALLFOLLOW_RL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(train_fast wallfollow_rl_in_process wallfollow_rl_strategies ${catkin_LIBRARIES})
+# ---- end lead tools ----
+
+
+
+# =====================================================================================
 # Install
 # =====================================================================================
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})

@@ -1,0 +1,70 @@
+// Training and greedy evaluation with the simulator core and the agent in one process, no ROS.
+// It reproduces the lockstep protocol of the ROS pipeline step for step (a scan at start-up, a
+// reset that advances the clock one period and scans, a command per scan, collisions counted on
+// the scan after them), so for the same seeds it makes the same table as
+// `train.launch lockstep:=true` -- only without the message passing, so about two orders of
+// magnitude faster. Used by the experiment runner and the benchmarks.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "wallfollow_rl/agent.hpp"
+#include "wallfollow_rl/sim_world.hpp"
+#include "wallfollow_rl/start_selector.hpp"
+#include "wallfollow_rl/world.hpp"
+
+namespace wallfollow_rl
+{
+
+struct InProcessConfig
+{
+  double scan_rate = 10.0;  // Hz: one decision per scan, the simulator's control period
+  SimConfig sim;            // as the simulator node builds it (seed, noise, limits)
+};
+
+// What one greedy run from one start achieved.
+struct GreedyRun
+{
+  std::string start;
+  EpisodeSummary summary;
+};
+
+class InProcessTrainer
+{
+public:
+  // `agent` is the learner (its strategy decides whether it learns); the world is copied into the
+  // simulator. Throws std::invalid_argument for a non-positive scan rate.
+  InProcessTrainer(const World& world, const InProcessConfig& config, std::shared_ptr<Agent> agent);
+
+  // Runs 1-based episodes [first, last] of a schedule of `total`, each from the start the selector
+  // gives; `on_episode` (may be empty) sees each finished episode. Returns the steps taken.
+  long train(int first, int last, int total, const StartSelector& starts,
+             const std::function<void(const EpisodeSummary&)>& on_episode);
+
+  // One episode from the named start with the agent as it is (greedy if it does not learn).
+  const EpisodeSummary& runEpisode(const std::string& start, int episode, int total);
+
+  SimWorld& sim()
+  {
+    return *sim_;
+  }
+  Agent& agent()
+  {
+    return *agent_;
+  }
+
+private:
+  ScanView takeScan();
+
+  InProcessConfig config_;
+  double period_;
+  std::unique_ptr<SimWorld> sim_;
+  std::shared_ptr<Agent> agent_;
+  std::vector<float> readings_;
+  ScanView view_;
+};
+
+}  // namespace wallfollow_rl

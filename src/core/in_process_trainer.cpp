@@ -1,0 +1,87 @@
+#include "wallfollow_rl/in_process_trainer.hpp"
+
+#include <stdexcept>
+
+#include "wallfollow_rl/actions.hpp"
+
+namespace wallfollow_rl
+{
+
+InProcessTrainer::InProcessTrainer(const World& world, const InProcessConfig& config, std::shared_ptr<Agent> agent)
+  : config_(config), agent_(std::move(agent))
+{
+  if (!(config_.scan_rate > 0.0))
+  {
+    throw std::invalid_argument("scan_rate must be > 0 Hz");
+  }
+  if (!agent_)
+  {
+    throw std::invalid_argument("the in-process trainer needs an agent");
+  }
+  period_ = 1.0 / config_.scan_rate;
+  sim_ = std::make_unique<SimWorld>(world, config_.sim);
+  // The scan's angles travel as float32 in sensor_msgs/LaserScan; use the same rounded values so
+  // that sectors select the same beams as in the ROS pipeline.
+  const BeamLayout& beams = sim_->config().beams;
+  view_.angle_min = static_cast<float>(beams.angle_min);
+  view_.angle_increment = static_cast<float>(beams.angle_increment);
+  view_.range_min = static_cast<float>(sim_->config().lds.range_min);
+  view_.range_max = static_cast<float>(sim_->config().lds.range_max);
+  // The simulator node publishes a scan as soon as it starts, before any controller is connected;
+  // it draws noise, so it is drawn here too.
+  takeScan();
+}
+
+ScanView InProcessTrainer::takeScan()
+{
+  sim_->scan(readings_);
+  view_.ranges = readings_.data();
+  view_.size = readings_.size();
+  return view_;
+}
+
+const EpisodeSummary& InProcessTrainer::runEpisode(const std::string& start, int episode, int total)
+{
+  const Start* s = sim_->world().findStart(start);
+  if (!s)
+  {
+    throw std::invalid_argument("world '" + sim_->world().name + "' has no start named '" + start + "'");
+  }
+  agent_->beginEpisode(episode, total);
+  sim_->reset(s->pose);
+  sim_->advanceTime(period_);
+  sim_->takeCollisions();
+  ScanView scan = takeScan();
+  bool collided = false;
+  for (;;)
+  {
+    const StepResult result = agent_->step(scan, sim_->time(), collided);
+    if (result.episodeOver())
+    {
+      break;
+    }
+    sim_->setCommand(agent_->config().action.linear_speed, actionAngular(result.action), sim_->time());
+    sim_->step(period_);
+    collided = !sim_->takeCollisions().empty();
+    scan = takeScan();
+  }
+  return agent_->summary();
+}
+
+long InProcessTrainer::train(int first, int last, int total, const StartSelector& starts,
+                             const std::function<void(const EpisodeSummary&)>& on_episode)
+{
+  long steps = 0;
+  for (int episode = first; episode <= last; ++episode)
+  {
+    const EpisodeSummary& summary = runEpisode(starts.startFor(episode), episode, total);
+    steps += summary.steps;
+    if (on_episode)
+    {
+      on_episode(summary);
+    }
+  }
+  return steps;
+}
+
+}  // namespace wallfollow_rl

@@ -1,0 +1,281 @@
+// train_fast: trains (and optionally evaluates greedily) a Q-table with the simulator core and the
+// agent in one process, no ROS master. Same configuration files, same seeds and same outputs
+// (q_table.yaml, episodes.csv) as `roslaunch wallfollow_rl train.launch lockstep:=true`.
+#include <ros/package.h>
+
+#include <sys/stat.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "wallfollow_rl/agent_config.hpp"
+#include "wallfollow_rl/builtin_strategies.hpp"
+#include "wallfollow_rl/episode_log.hpp"
+#include "wallfollow_rl/in_process_trainer.hpp"
+#include "wallfollow_rl/q_table.hpp"
+
+namespace wf = wallfollow_rl;
+
+namespace
+{
+const char* const kUsage =
+    "usage: train_fast [options]\n"
+    "  --world NAME|PATH        world (default paper; a bare name means worlds/NAME.yaml)\n"
+    "  --algorithm NAME         q_learning | sarsa | sarsa_lambda | expected_sarsa | double_q (default q_learning)\n"
+    "  --episodes N             episodes to train (default 1000)\n"
+    "  --seed S                 learner seed; the simulator uses it too unless --sim-seed (default 1)\n"
+    "  --sim-seed S             simulator seed (scan noise uses S + 1)\n"
+    "  --preset NAME|PATH       default | paper | a YAML file (default: default)\n"
+    "  --set KEY=VALUE          override a preset value, e.g. gamma=0.9 or reward.collision_reward=-50;\n"
+    "                           repeatable\n"
+    "  --watched PATH           watched states (default config/watched_states.yaml)\n"
+    "  --start-selection MODE   cycle | random (default cycle)\n"
+    "  --no-noise               exact scans\n"
+    "  --out DIR                write q_table.yaml and episodes.csv there (default: nothing written)\n"
+    "  --eval SECONDS           after training, run the greedy policy from every start for SECONDS of\n"
+    "                           simulated time and print what happened (default 0: no evaluation)\n"
+    "  --quiet                  no progress line\n";
+
+struct Options
+{
+  std::string world = "paper";
+  std::string algorithm = "q_learning";
+  int episodes = 1000;
+  long seed = 1;
+  long sim_seed = -1;
+  std::string preset = "default";
+  std::vector<std::string> sets;
+  std::string watched;
+  std::string start_selection = "cycle";
+  bool noise = true;
+  std::string out;
+  double eval_seconds = 0.0;
+  bool quiet = false;
+};
+
+std::string packageDir()
+{
+  const std::string dir = ros::package::getPath("wallfollow_rl");
+  return dir.empty() ? std::string(WALLFOLLOW_RL_SOURCE_DIR) : dir;
+}
+
+long parseLong(const std::string& flag, const std::string& text)
+{
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0')
+  {
+    throw std::invalid_argument(flag + ": not an integer: '" + text + "'");
+  }
+  return v;
+}
+
+double parseDouble(const std::string& flag, const std::string& text)
+{
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v))
+  {
+    throw std::invalid_argument(flag + ": not a finite number: '" + text + "'");
+  }
+  return v;
+}
+
+Options parseOptions(int argc, char** argv)
+{
+  Options o;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string flag = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc)
+      {
+        throw std::invalid_argument(flag + " needs a value");
+      }
+      return argv[++i];
+    };
+    if (flag == "--world") o.world = value();
+    else if (flag == "--algorithm") o.algorithm = value();
+    else if (flag == "--episodes") o.episodes = static_cast<int>(parseLong(flag, value()));
+    else if (flag == "--seed") o.seed = parseLong(flag, value());
+    else if (flag == "--sim-seed") o.sim_seed = parseLong(flag, value());
+    else if (flag == "--preset") o.preset = value();
+    else if (flag == "--set") o.sets.push_back(value());
+    else if (flag == "--watched") o.watched = value();
+    else if (flag == "--start-selection") o.start_selection = value();
+    else if (flag == "--no-noise") o.noise = false;
+    else if (flag == "--out") o.out = value();
+    else if (flag == "--eval") o.eval_seconds = parseDouble(flag, value());
+    else if (flag == "--quiet") o.quiet = true;
+    else if (flag == "--help" || flag == "-h")
+    {
+      std::cout << kUsage;
+      std::exit(0);
+    }
+    else throw std::invalid_argument("unknown option '" + flag + "'");
+  }
+  if (o.episodes < 1) throw std::invalid_argument("--episodes must be >= 1");
+  if (o.seed < 0) throw std::invalid_argument("--seed must be >= 0");
+  if (o.eval_seconds < 0.0) throw std::invalid_argument("--eval must be >= 0 s");
+  return o;
+}
+
+// Applies "a.b=value" to the YAML tree (numbers, booleans and words stay YAML scalars).
+void applySet(YAML::Node root, const std::string& assignment)
+{
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+  {
+    throw std::invalid_argument("--set expects KEY=VALUE, got '" + assignment + "'");
+  }
+  std::vector<std::string> keys;
+  std::stringstream path(assignment.substr(0, eq));
+  for (std::string k; std::getline(path, k, '.');) keys.push_back(k);
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i)
+  {
+    YAML::Node child = chain.back()[keys[i]];
+    chain.push_back(child);
+  }
+  YAML::Node leaf = chain.back();
+  leaf[keys.back()] = YAML::Load(assignment.substr(eq + 1));
+}
+
+void makeDir(const std::string& dir)
+{
+  std::string partial;
+  std::stringstream ss(dir);
+  if (!dir.empty() && dir[0] == '/') partial = "/";
+  for (std::string part; std::getline(ss, part, '/');)
+  {
+    if (part.empty()) continue;
+    partial += part + "/";
+    if (::mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST)
+    {
+      throw std::runtime_error("cannot create directory '" + partial + "'");
+    }
+  }
+}
+
+int run(const Options& o)
+{
+  const std::string pkg = packageDir();
+  const std::string world_path = wf::resolveWorldPath(o.world, pkg + "/worlds", "");
+  const wf::World world = wf::loadWorld(world_path);
+  const std::string preset_path =
+      (o.preset == "default" || o.preset == "paper") ? pkg + "/config/" + o.preset + ".yaml" : o.preset;
+  YAML::Node root = wf::loadYamlFile(preset_path);
+  for (const std::string& s : o.sets) applySet(root, s);
+  root["seed"] = o.seed;
+  wf::AgentConfig config = wf::agentConfigFromYaml(root, preset_path, {"seed"});
+  config.seed = static_cast<std::uint64_t>(o.seed);
+
+  std::shared_ptr<wf::UpdateStrategy> strategy = wf::createBuiltinStrategy(o.algorithm);
+  if (!strategy)
+  {
+    throw std::invalid_argument("unknown algorithm '" + o.algorithm + "'");
+  }
+  config.strategy.extra = wf::strategyExtraFromYaml(root, o.algorithm, preset_path);
+  strategy->initialize(o.algorithm, config.strategy);
+  const std::string watched_path = o.watched.empty() ? pkg + "/config/watched_states.yaml" : o.watched;
+  auto agent = std::make_shared<wf::Agent>(config, strategy, wf::WatchedStates::load(watched_path));
+
+  wf::InProcessConfig ip;
+  const long sim_seed = o.sim_seed < 0 ? o.seed : o.sim_seed;
+  ip.sim.seed = static_cast<std::uint64_t>(sim_seed);
+  ip.sim.lds.seed = static_cast<std::uint64_t>(sim_seed) + 1U;
+  ip.sim.lds.noise = o.noise;
+  ip.sim.max_substep = 1.0 / ip.scan_rate / 10.0;  // the simulator node's default physics_substeps
+  wf::InProcessTrainer trainer(world, ip, agent);
+
+  wf::StartSelector::Mode mode;
+  if (!wf::StartSelector::parseMode(o.start_selection, &mode))
+  {
+    throw std::invalid_argument("--start-selection must be cycle or random");
+  }
+  std::vector<std::string> names;
+  for (const wf::Start& s : world.starts) names.push_back(s.name);
+  wf::StartSelector starts(names, mode, static_cast<std::uint64_t>(o.seed));
+
+  std::unique_ptr<wf::EpisodeCsvWriter> csv;
+  if (!o.out.empty())
+  {
+    makeDir(o.out);
+    csv = std::make_unique<wf::EpisodeCsvWriter>(o.out + "/episodes.csv", false);
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  long steps = 0;
+  steps = trainer.train(1, o.episodes, o.episodes, starts, [&](const wf::EpisodeSummary& s) {
+    if (csv) csv->write(s);
+    if (!o.quiet && (s.episode % 50 == 0 || s.episode == o.episodes))
+    {
+      std::fprintf(stderr, "\r\033[K[train_fast] episode %d/%d  eps %.3f  steps %d  return %.1f  end %s", s.episode,
+                   o.episodes, s.epsilon, s.steps, s.total_reward, wf::endReasonName(s.end));
+    }
+  });
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!o.quiet) std::fprintf(stderr, "\n");
+  std::printf("trained %s on %s: %d episodes, %ld steps in %.2f s wall (%.0f steps/s)\n", o.algorithm.c_str(),
+              world.name.c_str(), o.episodes, steps, wall, steps / std::max(wall, 1e-9));
+
+  if (!o.out.empty())
+  {
+    wf::QTableMetadata md;
+    md.algorithm = o.algorithm;
+    md.package_version = WALLFOLLOW_RL_VERSION;
+    md.world = world_path;
+    md.episodes_done = o.episodes;
+    md.episodes_total = o.episodes;
+    md.seed = static_cast<std::uint64_t>(o.seed);
+    md.sim_seed = static_cast<std::uint64_t>(sim_seed);
+    md.hyperparameters = wf::describeAgentConfig(config);
+    wf::saveQTable(o.out + "/q_table.yaml", agent->tableFile(md));
+    std::printf("table: %s/q_table.yaml\n", o.out.c_str());
+  }
+
+  if (o.eval_seconds > 0.0)
+  {
+    wf::AgentConfig greedy_cfg = config;
+    greedy_cfg.episode.time_limit = o.eval_seconds;
+    greedy_cfg.episode.stuck_time = o.eval_seconds;
+    auto greedy = std::make_shared<wf::Agent>(greedy_cfg, nullptr);
+    wf::QTableFile file;
+    file.table = agent->table();
+    greedy->setTable(file);
+    wf::InProcessTrainer evaluator(world, ip, greedy);
+    int clean = 0;
+    for (const wf::Start& s : world.starts)
+    {
+      const wf::EpisodeSummary& r = evaluator.runEpisode(s.name, 1, 1);
+      const bool crash = r.end == wf::EndReason::kCollision;
+      clean += crash ? 0 : 1;
+      std::printf("  greedy from %-12s %6.1f s  %-10s  %5.1f m  band %5.1f %%  mean|d-dw| %.3f m\n", s.name.c_str(),
+                  r.sim_time, wf::endReasonName(r.end), r.distance, 100.0 * r.good_band_share, r.mean_abs_error);
+    }
+    std::printf("greedy: %d of %zu starts without a collision in %.0f s\n", clean, world.starts.size(), o.eval_seconds);
+  }
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  try
+  {
+    return run(parseOptions(argc, argv));
+  }
+  catch (const std::exception& e)
+  {
+    std::fprintf(stderr, "train_fast: %s\n%s", e.what(), std::strstr(e.what(), "option") ? kUsage : "");
+    return 2;
+  }
+}
