@@ -86,6 +86,11 @@ target_link_libraries(wallfollow_rl_simulator_ros wallfollow_rl_core ${catkin_LI
 add_executable(simulator src/nodes/simulator_node.cpp)
 target_link_libraries(simulator wallfollow_rl_simulator_ros)
 
+# Benchmarks (bench/): timings are printed, never asserted.
+add_executable(bench_lockstep_controller bench/lockstep_controller.cpp)
+add_dependencies(bench_lockstep_controller ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(bench_lockstep_controller ${catkin_LIBRARIES})
+
 # ---- end simulator targets ----
 
 

@@ -78,10 +78,12 @@ Pose2D compose(const Pose2D& a, const Pose2D& b)
 
 void SimulatorRos::advertise()
 {
-  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
-  scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 10);
-  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 10);
-  truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth", 10);
+  // Latched, so that a controller connecting to a lockstep simulator that is already waiting gets
+  // the scan it must answer (and the time and pose that go with it).
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10, true);
+  scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 10, true);
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 10, true);
+  truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth", 10, true);
   collision_pub_ = nh_.advertise<wallfollow_rl::Collision>("collision", 10);
   world_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("world_markers", 1, true);
   robot_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("robot_markers", 1, true);
@@ -103,12 +105,13 @@ void SimulatorRos::publishClock()
   clock_pub_.publish(c);
 }
 
-void SimulatorRos::publishCollisions()
+bool SimulatorRos::publishCollisions()
 {
-  for (const CollisionEvent& e : sim_->takeCollisions())
+  const std::vector<CollisionEvent> events = sim_->takeCollisions();
+  for (const CollisionEvent& e : events)
   {
     wallfollow_rl::Collision msg;
-    msg.header.stamp = ros::Time(e.time);
+    msg.header.stamp = stampOf(e.time_ns);
     msg.header.frame_id = frame("map");
     msg.pose.x = e.pose.x;
     msg.pose.y = e.pose.y;
@@ -119,6 +122,7 @@ void SimulatorRos::publishCollisions()
     collision_pub_.publish(msg);
     ROS_DEBUG_STREAM_NAMED("simulator", "collision with wall '" << e.wall << "' at t=" << e.time);
   }
+  return !events.empty();
 }
 
 void SimulatorRos::publishState()
@@ -154,6 +158,7 @@ void SimulatorRos::publishState()
   scan.range_max = static_cast<float>(lds.range_max);
   scan.ranges = readings_;
   scan_pub_.publish(scan);
+  last_scan_ = std::move(scan);
   last_scan_wall_ = ros::WallTime::now();
 
   if (params_.trail_length > 0)

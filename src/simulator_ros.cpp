@@ -1,5 +1,6 @@
 #include "wallfollow_rl/simulator_ros.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -51,6 +52,7 @@ bool SimulatorRos::readParams()
   pnh_.param("frame_prefix", p.frame_prefix, p.frame_prefix);
   pnh_.param("trail_length", p.trail_length, p.trail_length);
   pnh_.param("marker_rate", p.marker_rate, p.marker_rate);
+  pnh_.param("collision_lead", p.collision_lead, p.collision_lead);
 
   const auto bad = [this](const std::string& name, const std::string& why) {
     ROS_FATAL_STREAM_NAMED(kLog, "parameter " << pnh_.resolveName(name) << ": " << why);
@@ -67,6 +69,7 @@ bool SimulatorRos::readParams()
     return bad("odom_noise_linear/odom_noise_angular", "must be >= 0");
   if (p.trail_length < 0) return bad("trail_length", "must be >= 0");
   if (!(p.marker_rate > 0.0)) return bad("marker_rate", "must be > 0 Hz");
+  if (!(p.collision_lead >= 0.0 && p.collision_lead <= 1.0)) return bad("collision_lead", "must be in [0, 1] s");
   if (p.world.empty()) return bad("world", "must name a world (e.g. paper) or a world file");
   return true;
 }
@@ -151,6 +154,7 @@ void SimulatorRos::runLockstep()
   while (nh_.ok())
   {
     queue_.callAvailable(kQueueWait);
+    cmd_publishers_ = std::min(cmd_publishers_, cmd_sub_.getNumPublishers());
     if (paused_)
     {
       continue;
@@ -160,6 +164,14 @@ void SimulatorRos::runLockstep()
       cmd_pending_ = false;
       sim_->setCommand(pending_cmd_.linear.x, pending_cmd_.angular.z, sim_->time());
       advancePeriod();
+    }
+    else if (cmd_sub_.getNumPublishers() > cmd_publishers_)
+    {
+      // A controller that just connected may have answered the latched scan before its cmd_vel
+      // connection existed; a second copy of the scan lets it answer again instead of stalling.
+      cmd_publishers_ = cmd_sub_.getNumPublishers();
+      scan_pub_.publish(last_scan_);
+      ROS_DEBUG_STREAM_NAMED(kLog, "new cmd_vel publisher: scan of t=" << sim_->time() << " sent again");
     }
     else if ((ros::WallTime::now() - last_scan_wall_).toSec() >= params_.lockstep_warn_after && wait_throttle_.ready())
     {
@@ -175,7 +187,13 @@ void SimulatorRos::advancePeriod()
 {
   sim_->step(period_);
   publishClock();
-  publishCollisions();
+  if (publishCollisions() && params_.collision_lead > 0.0)
+  {
+    // Collision and scan travel on different connections; a head start makes the controller
+    // (almost always) see the collision before the scan of the same instant, as the protocol
+    // intends. Collisions are rare, so this costs nothing measurable.
+    ros::WallDuration(params_.collision_lead).sleep();
+  }
   publishState();
 }
 

@@ -54,6 +54,7 @@ struct Velocity2D
 struct CollisionEvent
 {
   double time = 0.0;  // s of simulated time when the contact began
+  std::int64_t time_ns = 0;  // the same in ns (exact)
   Pose2D pose;        // base_footprint in the world frame
   Vec2 contact;       // a contact point in the world frame
   std::string wall;

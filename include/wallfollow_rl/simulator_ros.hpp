@@ -17,6 +17,7 @@
 
 #include <geometry_msgs/Point.h>
 #include <geometry_msgs/Twist.h>
+#include <sensor_msgs/LaserScan.h>
 
 #include "wallfollow_rl/Reset.h"
 #include "wallfollow_rl/sim_world.hpp"
@@ -46,6 +47,7 @@ struct SimulatorParams
   std::string frame_prefix;    // prepended to every frame id (several robots on one master)
   int trail_length = 2000;     // points
   double marker_rate = 10.0;   // Hz of wall time, for robot and trail markers
+  double collision_lead = 0.002;  // s of wall time between a collision message and the next scan (lockstep)
 };
 
 // Limits a message to once per period of wall time (roscpp's throttle reads sim time, which a
@@ -84,7 +86,7 @@ private:
   // In simulator_publish.cpp.
   void advertise();
   void publishClock();
-  void publishCollisions();
+  bool publishCollisions();  // true when there was one
   void publishState();  // odom, ground truth, tf, then the scan
   void publishWorldMarkers();
   void publishRobotMarkers(bool force);
@@ -117,6 +119,8 @@ private:
   geometry_msgs::Twist pending_cmd_;
   int substep_count_ = 0;     // real time: substeps since the last scan
   ros::WallTime last_scan_wall_;
+  sensor_msgs::LaserScan last_scan_;
+  std::uint32_t cmd_publishers_ = 0;  // connected cmd_vel publishers seen by the lockstep loop
   std::vector<float> readings_;
   std::deque<geometry_msgs::Point> trail_;
   WallThrottle nan_throttle_{2.0};

@@ -250,7 +250,7 @@ void SimWorld::detectContacts(std::int64_t now_ns)
     if (std::find(touching_.begin(), touching_.end(), h.wall) == touching_.end())
     {
       began = true;
-      collisions_.push_back({static_cast<double>(now_ns) * 1e-9, pose(), {h.geom.pos[0], h.geom.pos[1]},
+      collisions_.push_back({static_cast<double>(now_ns) * 1e-9, now_ns, pose(), {h.geom.pos[0], h.geom.pos[1]},
                              world_.walls[static_cast<std::size_t>(h.wall)].name});
     }
   }
