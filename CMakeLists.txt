@@ -127,6 +127,12 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
 
   # ---- simulator tests ----
+  foreach(t test_world test_ray_caster test_lds_model test_sim_world test_shipped_worlds)
+    catkin_add_gtest(${t} test/${t}.cpp)
+    target_link_libraries(${t} wallfollow_rl_core gtest_main)
+    target_compile_definitions(${t} PRIVATE TEST_WORLDS_DIR="${PROJECT_SOURCE_DIR}/test/worlds"
+                                            WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+  endforeach()
 
   # ---- end simulator tests ----
 

@@ -123,6 +123,8 @@ SimWorld::SimWorld(const World& world, SimConfig config)
   dMass mass;
   dMassSetBoxTotal(&mass, r.mass, length, width, r.height);
   dBodySetMass(o.body, &mass);
+  // Exact rotation for the commanded angular velocity (the default first-order update drifts).
+  dBodySetFiniteRotationMode(o.body, 1);
   o.robot = dCreateBox(nullptr, length, width, r.height);
   dGeomSetBody(o.robot, o.body);
   dGeomSetOffsetPosition(o.robot, centre_x, 0, 0);

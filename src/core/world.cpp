@@ -28,7 +28,7 @@ public:
   {
     if (!map.IsMap())
     {
-      fail(field, "must be a mapping");
+      fail(field.empty() ? "(document)" : field, "must be a mapping");
     }
     for (const auto& kv : map)
     {
@@ -225,7 +225,7 @@ World readWorld(const Reader& r, const YAML::Node& root)
   {
     r.fail("(document)", "is empty");
   }
-  r.onlyKeys(root, "(document)", {"name", "description", "walls", "starts", "regions", "lap", "task"});
+  r.onlyKeys(root, "", {"name", "description", "walls", "starts", "regions", "lap", "task"});
   World w;
   w.name = r.text(r.required(root, "", "name"), "name");
   if (root["description"])

@@ -1,0 +1,263 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <vector>
+
+#include "wallfollow_rl/sim_world.hpp"
+
+namespace wallfollow_rl
+{
+namespace
+{
+constexpr double kExact = 1e-9;
+constexpr double kPeriod = 0.1;
+// ODE integrates the pose with explicit Euler per 10 ms substep; over a few seconds of arc that
+// leaves well under a millimetre.
+constexpr double kArcTolerance = 1e-3;
+// A contact is found at the end of the substep that made it: at 0.26 m/s, within 2.6 mm of travel.
+constexpr double kContactTravel = 0.003;
+
+Wall box(const std::string& name, double cx, double cy, double sx, double sy)
+{
+  Wall w;
+  w.name = name;
+  w.center = {cx, cy};
+  w.size = {sx, sy};
+  return w;
+}
+
+// A 10 x 10 m room with inner faces on x, y = 0 and 10.
+World room()
+{
+  World w;
+  w.name = "room";
+  w.walls = {box("south", 5.0, -0.05, 10.2, 0.1), box("north", 5.0, 10.05, 10.2, 0.1), box("west", -0.05, 5.0, 0.1, 10.2),
+             box("east", 10.05, 5.0, 0.1, 10.2)};
+  w.starts = {{"centre", {5.0, 5.0, 0.0}}, {"left", {2.0, 5.0, M_PI}}, {"up", {5.0, 8.0, M_PI / 2}}};
+  return w;
+}
+
+SimConfig quiet()
+{
+  SimConfig c;
+  c.lds.noise = false;
+  return c;
+}
+
+void drive(SimWorld& sim, double v, double w, double seconds)
+{
+  const int periods = static_cast<int>(std::lround(seconds / kPeriod));
+  for (int i = 0; i < periods; ++i)
+  {
+    sim.setCommand(v, w, sim.time());
+    sim.step(kPeriod);
+  }
+}
+
+TEST(SimWorld, StartsAtTheFirstStartAtRest)
+{
+  SimWorld sim(room(), quiet());
+  EXPECT_DOUBLE_EQ(sim.pose().x, 5.0);
+  EXPECT_DOUBLE_EQ(sim.pose().y, 5.0);
+  EXPECT_DOUBLE_EQ(sim.time(), 0.0);
+  sim.step(1.0);
+  EXPECT_DOUBLE_EQ(sim.pose().x, 5.0);
+  EXPECT_EQ(sim.timeNs(), 1000000000);
+}
+
+TEST(SimWorld, DrivesStraightAndTurnsOnTheSpot)
+{
+  SimWorld sim(room(), quiet());
+  drive(sim, 0.2, 0.0, 2.0);
+  EXPECT_NEAR(sim.pose().x, 5.4, kExact);
+  EXPECT_NEAR(sim.pose().y, 5.0, kExact);
+  EXPECT_NEAR(sim.velocity().linear, 0.2, kExact);
+  drive(sim, 0.0, 0.5, 2.0);
+  EXPECT_NEAR(sim.pose().yaw, 1.0, kExact);
+  EXPECT_NEAR(sim.pose().x, 5.4, kExact);
+  EXPECT_NEAR(sim.velocity().angular, 0.5, kExact);
+}
+
+TEST(SimWorld, FollowsTheDifferentialDriveArc)
+{
+  SimWorld sim(room(), quiet());
+  const double v = 0.2;
+  const double w = 0.5;
+  const double t = 3.0;
+  drive(sim, v, w, t);
+  const double radius = v / w;
+  EXPECT_NEAR(sim.pose().x, 5.0 + radius * std::sin(w * t), kArcTolerance);
+  EXPECT_NEAR(sim.pose().y, 5.0 + radius * (1.0 - std::cos(w * t)), kArcTolerance);
+  EXPECT_NEAR(sim.pose().yaw, w * t, kExact);
+}
+
+TEST(SimWorld, ClampsCommandsAndIgnoresNonFinite)
+{
+  SimWorld sim(room(), quiet());
+  EXPECT_TRUE(sim.setCommand(1.0, -5.0, 0.0));
+  EXPECT_DOUBLE_EQ(sim.command().linear, 0.26);
+  EXPECT_DOUBLE_EQ(sim.command().angular, -1.82);
+  EXPECT_FALSE(sim.setCommand(std::nan(""), 0.0, 0.0));
+  EXPECT_FALSE(sim.setCommand(0.1, INFINITY, 0.0));
+  EXPECT_DOUBLE_EQ(sim.command().linear, 0.26);  // unchanged
+  sim.setCommand(-1.0, 0.0, sim.time());
+  sim.step(0.4);
+  EXPECT_NEAR(sim.pose().x, 5.0 - 0.26 * 0.4, kExact);
+}
+
+TEST(SimWorld, StaleCommandStops)
+{
+  SimConfig c = quiet();
+  c.cmd_timeout = 0.5;
+  SimWorld sim(room(), c);
+  sim.setCommand(0.2, 0.0, 0.0);
+  sim.step(2.0);
+  // Moves for the 0.5 s of the timeout (the substep that crosses it still moves).
+  EXPECT_NEAR(sim.pose().x, 5.0 + 0.2 * 0.51, kExact);
+}
+
+TEST(SimWorld, DrivingIntoAWallReportsOneCollisionAndStops)
+{
+  World w = room();
+  w.starts = {{"near_east", {9.0, 5.0, 0.0}}};
+  SimWorld sim(w, quiet());
+  drive(sim, 0.26, 0.0, 5.0);
+  const std::vector<CollisionEvent> events = sim.takeCollisions();
+  ASSERT_EQ(events.size(), 1U);
+  const CollisionEvent& e = events[0];
+  EXPECT_EQ(e.wall, "east");
+  // The front of the footprint (0.077 m ahead of base_footprint) reached x = 10.
+  EXPECT_NEAR(e.pose.x + 0.077, 10.0, kContactTravel);
+  EXPECT_NEAR(e.contact.x, 10.0, kContactTravel);
+  EXPECT_NEAR(e.time, (10.0 - 0.077 - 9.0) / 0.26, kContactTravel / 0.26 + 0.01);
+  EXPECT_EQ(e.time_ns, static_cast<std::int64_t>(std::llround(e.time * 1e9)));
+  EXPECT_TRUE(sim.inContact());
+  // The contact dropped the command: without a new one the robot stays put.
+  const Pose2D stopped = sim.pose();
+  sim.step(1.0);
+  EXPECT_NEAR(sim.pose().x, stopped.x, kContactTravel);
+  EXPECT_NEAR(sim.velocity().linear, 0.0, kContactTravel);
+  EXPECT_TRUE(sim.takeCollisions().empty());
+  // ODE's contact keeps it out of the wall while it keeps pushing.
+  drive(sim, 0.26, 0.0, 2.0);
+  EXPECT_LT(sim.pose().x + 0.077, 10.0 + kContactTravel);
+  EXPECT_TRUE(sim.takeCollisions().empty());
+  // Backing off ends the contact; a second approach is a new collision.
+  drive(sim, -0.2, 0.0, 1.0);
+  EXPECT_FALSE(sim.inContact());
+  drive(sim, 0.2, 0.0, 2.0);
+  EXPECT_EQ(sim.takeCollisions().size(), 1U);
+}
+
+TEST(SimWorld, DrivingAlongAWallIsNoCollision)
+{
+  World w = room();
+  w.starts = {{"along_south", {1.0, 0.3, 0.0}}};
+  SimWorld sim(w, quiet());
+  drive(sim, 0.26, 0.0, 20.0);
+  EXPECT_TRUE(sim.takeCollisions().empty());
+  EXPECT_FALSE(sim.inContact());
+}
+
+TEST(SimWorld, ScanSeesTheRoomFromTheMount)
+{
+  SimWorld sim(room(), quiet());
+  sim.reset({2.0, 5.0, 0.0});
+  const Pose2D scan = sim.scanPose();
+  EXPECT_NEAR(scan.x, 2.0 - 0.064, kExact);
+  std::vector<double> exact;
+  sim.exactRanges(exact);
+  EXPECT_NEAR(exact[180], 2.0 - 0.064, kExact);
+  EXPECT_NEAR(exact[90], 5.0, kExact);
+  std::vector<float> readings;
+  sim.scan(readings);
+  ASSERT_EQ(readings.size(), 360U);
+  EXPECT_EQ(readings[180], static_cast<float>(exact[180]));
+  EXPECT_EQ(readings[0], 0.0F);  // 8.064 m ahead: beyond 3.5 m, no return
+  sim.reset({2.0, 5.0, M_PI / 2});
+  sim.exactRanges(exact);
+  EXPECT_NEAR(exact[0], 5.064, kExact);  // the mount sits 0.064 m behind, i.e. south
+  EXPECT_NEAR(exact[90], 2.0, kExact);   // left of a robot facing north is west
+}
+
+TEST(SimWorld, ResetClearsMotionOdometryAndContacts)
+{
+  SimWorld sim(room(), quiet());
+  drive(sim, 0.2, 0.3, 2.0);
+  EXPECT_GT(std::hypot(sim.odomPose().x, sim.odomPose().y), 0.3);
+  sim.reset({3.0, 3.0, 1.0});
+  EXPECT_DOUBLE_EQ(sim.odomPose().x, 0.0);
+  EXPECT_DOUBLE_EQ(sim.command().linear, 0.0);
+  sim.step(1.0);
+  EXPECT_NEAR(sim.pose().x, 3.0, kExact);
+  EXPECT_NEAR(sim.pose().yaw, 1.0, kExact);
+  const double before = sim.time();
+  sim.advanceTime(kPeriod);
+  EXPECT_NEAR(sim.time() - before, kPeriod, kExact);
+}
+
+TEST(SimWorld, NoiselessOdometryIsTheTruthSinceReset)
+{
+  SimWorld sim(room(), quiet());
+  sim.reset({5.0, 5.0, 0.0});
+  drive(sim, 0.2, 0.4, 3.0);
+  EXPECT_NEAR(sim.odomPose().x, sim.pose().x - 5.0, kExact);
+  EXPECT_NEAR(sim.odomPose().y, sim.pose().y - 5.0, kExact);
+  EXPECT_NEAR(sim.odomPose().yaw, sim.pose().yaw, kExact);
+  SimConfig noisy = quiet();
+  noisy.odom_noise_linear = 0.05;
+  SimWorld drift(room(), noisy);
+  drive(drift, 0.2, 0.4, 3.0);
+  EXPECT_GT(std::abs(drift.odomPose().x - (drift.pose().x - 5.0)), kExact);
+}
+
+TEST(SimWorld, PoseIsFreeAndRandomStartsAreSeeded)
+{
+  SimWorld sim(room(), quiet());
+  EXPECT_TRUE(sim.poseIsFree({5.0, 5.0, 0.0}));
+  EXPECT_FALSE(sim.poseIsFree({9.95, 5.0, 0.0}));
+  EXPECT_FALSE(sim.poseIsFree({0.1, 5.0, 0.0}));  // the rear overhangs 0.205 m
+  SimWorld again(room(), quiet());
+  std::vector<std::string> a, b;
+  for (int i = 0; i < 20; ++i)
+  {
+    a.push_back(sim.randomStart().name);
+    b.push_back(again.randomStart().name);
+  }
+  EXPECT_EQ(a, b);
+  EXPECT_NE(std::count(a.begin(), a.end(), a.front()), 20);
+}
+
+TEST(SimWorld, SameInputsGiveBitIdenticalRuns)
+{
+  const auto run = [](std::vector<float>& scans, std::vector<double>& poses) {
+    SimConfig c;
+    c.lds.seed = 5;
+    c.odom_noise_linear = 0.02;
+    World w = room();
+    w.starts = {{"s", {8.0, 2.0, 0.3}}};
+    SimWorld sim(w, c);
+    std::vector<float> r;
+    for (int i = 0; i < 300; ++i)
+    {
+      sim.setCommand(0.26, std::sin(0.05 * i) * 1.5, sim.time());
+      sim.step(kPeriod);
+      sim.scan(r);
+      scans.insert(scans.end(), r.begin(), r.end());
+      poses.insert(poses.end(), {sim.pose().x, sim.pose().y, sim.pose().yaw, sim.odomPose().x});
+      if (!sim.takeCollisions().empty()) sim.reset(sim.randomStart().pose);
+    }
+  };
+  std::vector<float> s1, s2;
+  std::vector<double> p1, p2;
+  run(s1, p1);
+  run(s2, p2);
+  ASSERT_EQ(s1.size(), s2.size());
+  ASSERT_EQ(p1.size(), p2.size());
+  EXPECT_EQ(std::memcmp(s1.data(), s2.data(), s1.size() * sizeof(float)), 0);
+  EXPECT_EQ(std::memcmp(p1.data(), p2.data(), p1.size() * sizeof(double)), 0);
+}
+
+}  // namespace
+}  // namespace wallfollow_rl
