@@ -90,6 +90,9 @@ target_link_libraries(simulator wallfollow_rl_simulator_ros)
 add_executable(bench_lockstep_controller bench/lockstep_controller.cpp)
 add_dependencies(bench_lockstep_controller ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(bench_lockstep_controller ${catkin_LIBRARIES})
+add_executable(bench_scan bench/bench_scan.cpp)
+target_link_libraries(bench_scan wallfollow_rl_core)
+target_compile_definitions(bench_scan PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 
 # ---- end simulator targets ----
 
@@ -133,6 +136,14 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(${t} PRIVATE TEST_WORLDS_DIR="${PROJECT_SOURCE_DIR}/test/worlds"
                                             WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
   endforeach()
+
+  add_executable(test_simulator_contract EXCLUDE_FROM_ALL test/test_simulator_contract.cpp)
+  add_dependencies(test_simulator_contract ${PROJECT_NAME}_generate_messages_cpp simulator)
+  add_dependencies(tests test_simulator_contract)
+  target_link_libraries(test_simulator_contract wallfollow_rl_core ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  target_compile_definitions(test_simulator_contract PRIVATE SIMULATOR_EXE="$<TARGET_FILE:simulator>")
+  add_rostest(test/simulator_contract.test DEPENDENCIES test_simulator_contract)
+  add_rostest(test/simulator_realtime.test DEPENDENCIES test_simulator_contract)
 
   # ---- end simulator tests ----
 

@@ -12,6 +12,9 @@
   <arg name="start" default="" doc="initial start pose name; empty = the world's first"/>
   <arg name="no_return" default="zero" doc="zero (the real driver) or inf (REP-117)"/>
   <arg name="use_sim_time" default="true" doc="sets /use_sim_time for every node on this master"/>
+  <arg name="publish_tf" default="true" doc="odom -> base_footprint, map -> odom and the static base_scan mount on /tf"/>
+  <arg name="frame_prefix" default="" doc="prepended to every frame id, e.g. robot1/ when several simulators share /tf"/>
+  <arg name="odom_noise" default="0.0" doc="relative std. dev. of odometry increments (translation and rotation)"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 
@@ -26,6 +29,10 @@
     <param name="scan_rate" value="$(arg scan_rate)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="no_return" value="$(arg no_return)"/>
+    <param name="publish_tf" value="$(arg publish_tf)"/>
+    <param name="frame_prefix" value="$(arg frame_prefix)"/>
+    <param name="odom_noise_linear" value="$(arg odom_noise)"/>
+    <param name="odom_noise_angular" value="$(arg odom_noise)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find wallfollow_rl)/config/wallfollow.rviz"/>

@@ -1,0 +1,93 @@
+// Cost of one 360-beam LDS-01 scan in a world (default worlds/paper.yaml) and of one full
+// simulator step (command, 0.1 s of ODE physics in substeps, contact check, scan), with a plain
+// timing loop. Usage: bench_scan [world.yaml] [iterations]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "wallfollow_rl/ray_caster.hpp"
+#include "wallfollow_rl/sim_world.hpp"
+#include "wallfollow_rl/world.hpp"
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+
+double microsSince(Clock::time_point start, int iterations)
+{
+  return std::chrono::duration<double, std::micro>(Clock::now() - start).count() / iterations;
+}
+
+// Poses spread over the free space of the world: its starts, shifted and turned a little per call.
+std::vector<wallfollow_rl::Pose2D> posesOf(const wallfollow_rl::World& w, int n)
+{
+  std::vector<wallfollow_rl::Pose2D> out;
+  for (int i = 0; i < n; ++i)
+  {
+    const auto& s = w.starts[static_cast<std::size_t>(i) % w.starts.size()].pose;
+    const double k = 0.01 * (i / static_cast<int>(w.starts.size()) % 10);
+    out.push_back({s.x + k * std::cos(s.yaw), s.y + k * std::sin(s.yaw), s.yaw + 3.0 * k});
+  }
+  return out;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  const std::string path = argc > 1 ? argv[1] : std::string(WORLDS_DIR) + "/paper.yaml";
+  const int iterations = argc > 2 ? std::atoi(argv[2]) : 20000;
+  const wallfollow_rl::World world = wallfollow_rl::loadWorld(path);
+  const std::vector<wallfollow_rl::Pose2D> poses = posesOf(world, 64);
+  volatile double sink = 0.0;
+
+  const wallfollow_rl::RayCaster caster(world, wallfollow_rl::BeamLayout{});
+  std::vector<double> ranges;
+  auto t0 = Clock::now();
+  for (int i = 0; i < iterations; ++i)
+  {
+    caster.cast(poses[static_cast<std::size_t>(i) % poses.size()], 7.0, ranges);
+    sink = sink + ranges[90];
+  }
+  const double cast_us = microsSince(t0, iterations);
+
+  wallfollow_rl::SimConfig config;
+  wallfollow_rl::SimWorld sim(world, config);
+  std::vector<float> readings;
+  t0 = Clock::now();
+  for (int i = 0; i < iterations; ++i)
+  {
+    sim.reset(poses[static_cast<std::size_t>(i) % poses.size()]);
+    sim.scan(readings);
+    sink = sink + readings[90];
+  }
+  const double scan_us = microsSince(t0, iterations);
+
+  // Full steps along a wiggly path; a collision resets to the next start, as a trainer would.
+  sim.reset(world.starts.front().pose);
+  int collisions = 0;
+  t0 = Clock::now();
+  for (int i = 0; i < iterations; ++i)
+  {
+    sim.setCommand(0.2, 0.8 * std::sin(0.1 * i), sim.time());
+    sim.step(0.1);
+    sim.scan(readings);
+    sink = sink + readings[0];
+    if (!sim.takeCollisions().empty())
+    {
+      ++collisions;
+      sim.reset(world.starts[static_cast<std::size_t>(collisions) % world.starts.size()].pose);
+    }
+  }
+  const double step_us = microsSince(t0, iterations);
+
+  std::printf("world %s: %zu walls (%zu edges), %d iterations\n", path.c_str(), world.walls.size(),
+              4 * world.walls.size(), iterations);
+  std::printf("ray cast, 360 beams (exact distances): %8.2f us\n", cast_us);
+  std::printf("LDS-01 scan, 360 beams (cast + noise): %8.2f us\n", scan_us - 0.0);
+  std::printf("full step (0.1 s, %d ODE substeps, contacts, scan): %8.2f us  (%d collisions)\n",
+              static_cast<int>(std::ceil(0.1 / config.max_substep - 1e-9)), step_us, collisions);
+  return sink == 12345.678 ? 1 : 0;
+}
