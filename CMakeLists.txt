@@ -52,6 +52,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${ODE_INCLUDE_DIRS} ${YAML_CP
 # ---- simulator core (world, ray casting, robot, LDS-01 model) ----
 set(SIM_CORE_SOURCES
   src/core/world.cpp
+  src/core/world_yaml.cpp
   src/core/ray_caster.cpp
   src/core/lds_model.cpp
   src/core/sim_world.cpp

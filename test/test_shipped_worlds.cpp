@@ -83,5 +83,54 @@ TEST(ShippedWorlds, BehaviourWorldsHaveATask)
   }
 }
 
+// SPEC §4's hand-written table over the 60 states, reduced to what it does: front close -> hard
+// left; right close or tilted close -> slight left; good -> straight; tilted far -> slight right;
+// far -> hard right. It exercises the world, not a policy: one lap without a crash proves that the
+// 0.5 m path around the room exists and meets the checkpoints in the order the file gives.
+double handTable(const std::vector<double>& d)
+{
+  const auto sectorMin = [&d](int from, int to) {
+    double m = 3.5;
+    for (int k = from; k <= to; ++k)
+    {
+      const double r = d[static_cast<std::size_t>((k + 360) % 360)];
+      if (r >= 0.12 && r < m) m = r;
+    }
+    return m;
+  };
+  const double right = sectorMin(245, 335);
+  if (sectorMin(-30, 30) <= 0.5) return M_PI / 2;
+  if (right <= 0.45) return M_PI / 4;
+  if (right <= 0.55) return 0.0;
+  if (right <= 0.75) return -M_PI / 4;
+  return -M_PI / 2;
+}
+
+TEST(ShippedWorlds, HandTableLapsThePaperWorldInCheckpointOrder)
+{
+  const World w = loadWorld(kWorlds + "/paper.yaml");
+  SimConfig config;
+  config.lds.noise = false;
+  SimWorld sim(w, config);
+  sim.reset(w.findStart("west")->pose);
+  std::vector<double> d;
+  std::size_t next = 0;
+  int laps = 0;
+  constexpr int kMaxSteps = 3000;  // 300 s; a lap takes about 200 s at 0.2 m/s
+  for (int i = 0; i < kMaxSteps && laps == 0; ++i)
+  {
+    sim.exactRanges(d);
+    sim.setCommand(0.2, handTable(d), sim.time());
+    sim.step(0.1);
+    ASSERT_TRUE(sim.takeCollisions().empty()) << "collision at t=" << sim.time();
+    const Pose2D p = sim.pose();
+    if (w.findRegion(w.lap[next])->contains(p.x, p.y) && ++next == w.lap.size())
+    {
+      ++laps;
+    }
+  }
+  EXPECT_EQ(laps, 1) << "stopped before checkpoint " << w.lap[next];
+}
+
 }  // namespace
 }  // namespace wallfollow_rl

@@ -32,7 +32,7 @@ regions:
   # Lap checkpoints, in traversal order from the south start.
   - {name: cp_block, box: {min: [3.0, 1.0], max: [5.0, 2.0]}}
   - {name: cp_east, box: {min: [7.0, 1.5], max: [8.0, 3.0]}}
-  - {name: cp_corridor, box: {min: [6.0, 5.0], max: [7.0, 6.0]}}
+  - {name: cp_corridor, box: {min: [6.0, 4.2], max: [7.0, 6.0]}}
   - {name: cp_north, box: {min: [1.0, 5.0], max: [4.0, 6.0]}}
   - {name: cp_i_turn, box: {min: [2.2, 2.3], max: [3.0, 3.7]}}
   - {name: cp_south_west, box: {min: [0.0, 0.0], max: [2.0, 1.0]}}

@@ -1,0 +1,379 @@
+// Reading and validating world YAML (format in worlds/README.md). Every error names the file
+// and the field.
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "wallfollow_rl/world.hpp"
+
+namespace wallfollow_rl
+{
+namespace
+{
+const std::set<std::string> kBehaviours = {"straight", "inside_corner", "outside_corner", "i_turn", "u_turn"};
+
+// Reads one YAML document, always knowing which field it is at, so every error names it.
+class Reader
+{
+public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& problem) const
+  {
+    throw WorldError(source_ + ": " + field + ": " + problem);
+  }
+
+  void onlyKeys(const YAML::Node& map, const std::string& field, const std::set<std::string>& allowed) const
+  {
+    if (!map.IsMap())
+    {
+      fail(field.empty() ? "(document)" : field, "must be a mapping");
+    }
+    for (const auto& kv : map)
+    {
+      const std::string key = kv.first.as<std::string>();
+      if (allowed.count(key) == 0)
+      {
+        fail(join(field, key), "unknown key");
+      }
+    }
+  }
+
+  YAML::Node required(const YAML::Node& map, const std::string& field, const std::string& key) const
+  {
+    const YAML::Node n = map[key];
+    if (!n)
+    {
+      fail(join(field, key), "missing");
+    }
+    return n;
+  }
+
+  double number(const YAML::Node& n, const std::string& field) const
+  {
+    if (!n.IsScalar())
+    {
+      fail(field, "must be a number");
+    }
+    double v = 0.0;
+    try
+    {
+      v = n.as<double>();
+    }
+    catch (const YAML::Exception&)
+    {
+      fail(field, "must be a number, got '" + n.Scalar() + "'");
+    }
+    if (!std::isfinite(v))
+    {
+      fail(field, "must be finite");
+    }
+    return v;
+  }
+
+  std::string text(const YAML::Node& n, const std::string& field) const
+  {
+    if (!n.IsScalar() || n.Scalar().empty())
+    {
+      fail(field, "must be a non-empty string");
+    }
+    return n.Scalar();
+  }
+
+  std::vector<double> numbers(const YAML::Node& n, const std::string& field, std::size_t count) const
+  {
+    if (!n.IsSequence() || n.size() != count)
+    {
+      fail(field, "must be a list of " + std::to_string(count) + " numbers");
+    }
+    std::vector<double> out;
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      out.push_back(number(n[i], field + "[" + std::to_string(i) + "]"));
+    }
+    return out;
+  }
+
+  static std::string join(const std::string& field, const std::string& key)
+  {
+    return field.empty() ? key : field + "." + key;
+  }
+
+  static std::string item(const std::string& field, std::size_t i)
+  {
+    return field + "[" + std::to_string(i) + "]";
+  }
+
+private:
+  std::string source_;
+};
+
+Wall readWall(const Reader& r, const YAML::Node& n, const std::string& f)
+{
+  r.onlyKeys(n, f, {"name", "segment", "thickness", "box"});
+  Wall w;
+  w.name = r.text(r.required(n, f, "name"), f + ".name");
+  const bool has_segment = static_cast<bool>(n["segment"]);
+  const bool has_box = static_cast<bool>(n["box"]);
+  if (has_segment == has_box)
+  {
+    r.fail(f, "needs exactly one of 'segment' or 'box'");
+  }
+  if (has_segment)
+  {
+    const auto s = r.numbers(n["segment"], f + ".segment", 4);
+    const double thickness = r.number(r.required(n, f, "thickness"), f + ".thickness");
+    if (!(thickness > 0.0))
+    {
+      r.fail(f + ".thickness", "must be > 0");
+    }
+    const double length = std::hypot(s[2] - s[0], s[3] - s[1]);
+    if (!(length > 0.0))
+    {
+      r.fail(f + ".segment", "end points must differ");
+    }
+    // Half the thickness beyond each end, so walls whose centre lines meet close their corner.
+    w.center = {0.5 * (s[0] + s[2]), 0.5 * (s[1] + s[3])};
+    w.size = {length + thickness, thickness};
+    w.yaw = std::atan2(s[3] - s[1], s[2] - s[0]);
+    return w;
+  }
+  if (n["thickness"])
+  {
+    r.fail(f + ".thickness", "only allowed with 'segment'");
+  }
+  const YAML::Node b = n["box"];
+  const std::string bf = f + ".box";
+  r.onlyKeys(b, bf, {"center", "size", "yaw"});
+  const auto c = r.numbers(r.required(b, bf, "center"), bf + ".center", 2);
+  const auto s = r.numbers(r.required(b, bf, "size"), bf + ".size", 2);
+  if (!(s[0] > 0.0) || !(s[1] > 0.0))
+  {
+    r.fail(bf + ".size", "both sizes must be > 0");
+  }
+  w.center = {c[0], c[1]};
+  w.size = {s[0], s[1]};
+  w.yaw = b["yaw"] ? r.number(b["yaw"], bf + ".yaw") : 0.0;
+  return w;
+}
+
+Region readRegion(const Reader& r, const YAML::Node& n, const std::string& f)
+{
+  r.onlyKeys(n, f, {"name", "box", "polygon"});
+  Region g;
+  g.name = r.text(r.required(n, f, "name"), f + ".name");
+  const bool has_box = static_cast<bool>(n["box"]);
+  if (has_box == static_cast<bool>(n["polygon"]))
+  {
+    r.fail(f, "needs exactly one of 'box' or 'polygon'");
+  }
+  if (has_box)
+  {
+    const std::string bf = f + ".box";
+    r.onlyKeys(n["box"], bf, {"min", "max"});
+    const auto lo = r.numbers(r.required(n["box"], bf, "min"), bf + ".min", 2);
+    const auto hi = r.numbers(r.required(n["box"], bf, "max"), bf + ".max", 2);
+    if (!(hi[0] > lo[0]) || !(hi[1] > lo[1]))
+    {
+      r.fail(bf + ".max", "must be greater than min in x and y");
+    }
+    g.polygon = {{lo[0], lo[1]}, {hi[0], lo[1]}, {hi[0], hi[1]}, {lo[0], hi[1]}};
+    return g;
+  }
+  const YAML::Node p = n["polygon"];
+  const std::string pf = f + ".polygon";
+  if (!p.IsSequence() || p.size() < 3)
+  {
+    r.fail(pf, "must be a list of at least 3 [x, y] points");
+  }
+  for (std::size_t i = 0; i < p.size(); ++i)
+  {
+    const auto xy = r.numbers(p[i], Reader::item(pf, i), 2);
+    g.polygon.push_back({xy[0], xy[1]});
+  }
+  double twice_area = 0.0;
+  for (std::size_t i = 0; i < g.polygon.size(); ++i)
+  {
+    const Vec2& a = g.polygon[i];
+    const Vec2& b = g.polygon[(i + 1) % g.polygon.size()];
+    twice_area += a.x * b.y - b.x * a.y;
+  }
+  if (std::abs(twice_area) < 1e-12)
+  {
+    r.fail(pf, "has zero area");
+  }
+  return g;
+}
+
+template <typename T>
+void checkUnique(const Reader& r, const std::vector<T>& items, const std::string& field)
+{
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < items.size(); ++i)
+  {
+    if (!seen.insert(items[i].name).second)
+    {
+      r.fail(Reader::item(field, i) + ".name", "duplicate name '" + items[i].name + "'");
+    }
+  }
+}
+
+World readWorld(const Reader& r, const YAML::Node& root)
+{
+  if (!root || root.IsNull())
+  {
+    r.fail("(document)", "is empty");
+  }
+  r.onlyKeys(root, "", {"name", "description", "walls", "starts", "regions", "lap", "task"});
+  World w;
+  w.name = r.text(r.required(root, "", "name"), "name");
+  if (root["description"])
+  {
+    if (!root["description"].IsScalar())
+    {
+      r.fail("description", "must be a string");
+    }
+    w.description = root["description"].Scalar();
+  }
+
+  const YAML::Node walls = r.required(root, "", "walls");
+  if (!walls.IsSequence() || walls.size() == 0)
+  {
+    r.fail("walls", "must be a non-empty list");
+  }
+  for (std::size_t i = 0; i < walls.size(); ++i)
+  {
+    w.walls.push_back(readWall(r, walls[i], Reader::item("walls", i)));
+  }
+  checkUnique(r, w.walls, "walls");
+
+  const YAML::Node starts = r.required(root, "", "starts");
+  if (!starts.IsSequence() || starts.size() == 0)
+  {
+    r.fail("starts", "must be a non-empty list");
+  }
+  for (std::size_t i = 0; i < starts.size(); ++i)
+  {
+    const std::string f = Reader::item("starts", i);
+    r.onlyKeys(starts[i], f, {"name", "pose"});
+    Start s;
+    s.name = r.text(r.required(starts[i], f, "name"), f + ".name");
+    const auto p = r.numbers(r.required(starts[i], f, "pose"), f + ".pose", 3);
+    s.pose = {p[0], p[1], p[2]};
+    for (const Wall& wall : w.walls)
+    {
+      if (wall.contains(s.pose.x, s.pose.y))
+      {
+        r.fail(f + ".pose", "lies inside wall '" + wall.name + "'");
+      }
+    }
+    w.starts.push_back(s);
+  }
+  checkUnique(r, w.starts, "starts");
+
+  if (root["regions"])
+  {
+    const YAML::Node regions = root["regions"];
+    if (!regions.IsSequence())
+    {
+      r.fail("regions", "must be a list");
+    }
+    for (std::size_t i = 0; i < regions.size(); ++i)
+    {
+      w.regions.push_back(readRegion(r, regions[i], Reader::item("regions", i)));
+    }
+    checkUnique(r, w.regions, "regions");
+  }
+
+  if (root["lap"])
+  {
+    const YAML::Node lap = root["lap"];
+    if (!lap.IsSequence() || lap.size() < 2)
+    {
+      r.fail("lap", "must be a list of at least 2 region names");
+    }
+    for (std::size_t i = 0; i < lap.size(); ++i)
+    {
+      const std::string name = r.text(lap[i], Reader::item("lap", i));
+      if (!w.findRegion(name))
+      {
+        r.fail(Reader::item("lap", i), "no region named '" + name + "'");
+      }
+      w.lap.push_back(name);
+    }
+  }
+
+  if (root["task"])
+  {
+    const YAML::Node t = root["task"];
+    r.onlyKeys(t, "task", {"behaviour", "start", "goal", "time_limit"});
+    Task task;
+    task.behaviour = r.text(r.required(t, "task", "behaviour"), "task.behaviour");
+    if (kBehaviours.count(task.behaviour) == 0)
+    {
+      r.fail("task.behaviour", "must be one of straight, inside_corner, outside_corner, i_turn, u_turn");
+    }
+    task.start = r.text(r.required(t, "task", "start"), "task.start");
+    if (!w.findStart(task.start))
+    {
+      r.fail("task.start", "no start named '" + task.start + "'");
+    }
+    task.goal = r.text(r.required(t, "task", "goal"), "task.goal");
+    if (!w.findRegion(task.goal))
+    {
+      r.fail("task.goal", "no region named '" + task.goal + "'");
+    }
+    task.time_limit = r.number(r.required(t, "task", "time_limit"), "task.time_limit");
+    if (!(task.time_limit > 0.0))
+    {
+      r.fail("task.time_limit", "must be > 0");
+    }
+    w.task = task;
+  }
+  return w;
+}
+
+}  // namespace
+
+World parseWorld(const std::string& yaml_text, const std::string& source)
+{
+  const Reader reader(source);
+  YAML::Node root;
+  try
+  {
+    root = YAML::Load(yaml_text);
+  }
+  catch (const YAML::Exception& e)
+  {
+    reader.fail("line " + std::to_string(e.mark.line + 1), "not valid YAML: " + e.msg);
+  }
+  World w;
+  try
+  {
+    w = readWorld(reader, root);
+  }
+  catch (const YAML::Exception& e)
+  {
+    // Safety net for shapes the reader does not anticipate (e.g. a mapping where a key was expected).
+    reader.fail("line " + std::to_string(e.mark.line + 1), e.msg);
+  }
+  w.source = source;
+  return w;
+}
+
+World loadWorld(const std::string& path)
+{
+  std::ifstream in(path);
+  if (!in)
+  {
+    throw WorldError(path + ": (file): cannot be opened");
+  }
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parseWorld(buffer.str(), path);
+}
+
+}  // namespace wallfollow_rl
