@@ -33,6 +33,38 @@ std::vector<wallfollow_rl::Pose2D> posesOf(const wallfollow_rl::World& w, int n)
   }
   return out;
 }
+
+// The world plus 32 small pillars in a grid, for the 40-box comparison figure.
+wallfollow_rl::World withPillars(wallfollow_rl::World w)
+{
+  for (int i = 0; i < 8; ++i)
+  {
+    for (int j = 0; j < 4; ++j)
+    {
+      wallfollow_rl::Wall p;
+      p.name = "pillar_" + std::to_string(i) + "_" + std::to_string(j);
+      p.center = {0.5 + static_cast<double>(i), 0.75 + 1.5 * static_cast<double>(j)};
+      p.size = {0.1, 0.1};
+      p.yaw = 0.1 * i;
+      w.walls.push_back(p);
+    }
+  }
+  return w;
+}
+
+double castMicros(const wallfollow_rl::World& world, const std::vector<wallfollow_rl::Pose2D>& poses, int iterations)
+{
+  const wallfollow_rl::RayCaster caster(world, wallfollow_rl::BeamLayout{});
+  std::vector<double> ranges;
+  volatile double sink = 0.0;
+  const auto t0 = Clock::now();
+  for (int i = 0; i < iterations; ++i)
+  {
+    caster.cast(poses[static_cast<std::size_t>(i) % poses.size()], 7.0, ranges);
+    sink = sink + ranges[90];
+  }
+  return microsSince(t0, iterations);
+}
 }  // namespace
 
 int main(int argc, char** argv)
@@ -43,20 +75,14 @@ int main(int argc, char** argv)
   const std::vector<wallfollow_rl::Pose2D> poses = posesOf(world, 64);
   volatile double sink = 0.0;
 
-  const wallfollow_rl::RayCaster caster(world, wallfollow_rl::BeamLayout{});
-  std::vector<double> ranges;
-  auto t0 = Clock::now();
-  for (int i = 0; i < iterations; ++i)
-  {
-    caster.cast(poses[static_cast<std::size_t>(i) % poses.size()], 7.0, ranges);
-    sink = sink + ranges[90];
-  }
-  const double cast_us = microsSince(t0, iterations);
+  const double cast_us = castMicros(world, poses, iterations);
+  const wallfollow_rl::World cluttered = withPillars(world);
+  const double clutter_us = castMicros(cluttered, poses, iterations);
 
   wallfollow_rl::SimConfig config;
   wallfollow_rl::SimWorld sim(world, config);
   std::vector<float> readings;
-  t0 = Clock::now();
+  auto t0 = Clock::now();
   for (int i = 0; i < iterations; ++i)
   {
     sim.reset(poses[static_cast<std::size_t>(i) % poses.size()]);
@@ -86,7 +112,9 @@ int main(int argc, char** argv)
   std::printf("world %s: %zu walls (%zu edges), %d iterations\n", path.c_str(), world.walls.size(),
               4 * world.walls.size(), iterations);
   std::printf("ray cast, 360 beams (exact distances): %8.2f us\n", cast_us);
-  std::printf("LDS-01 scan, 360 beams (cast + noise): %8.2f us\n", scan_us - 0.0);
+  std::printf("ray cast, 360 beams, same world + 32 pillars (%zu boxes): %8.2f us\n", cluttered.walls.size(),
+              clutter_us);
+  std::printf("LDS-01 scan, 360 beams (reset + cast + noise): %8.2f us\n", scan_us);
   std::printf("full step (0.1 s, %d ODE substeps, contacts, scan): %8.2f us  (%d collisions)\n",
               static_cast<int>(std::ceil(0.1 / config.max_substep - 1e-9)), step_us, collisions);
   return sink == 12345.678 ? 1 : 0;

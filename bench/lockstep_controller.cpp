@@ -47,7 +47,7 @@ private:
 
   void onCollision(const wallfollow_rl::Collision::ConstPtr& msg)
   {
-    ROS_INFO("collision at %.9f wall %s", msg->header.stamp.toSec(), msg->wall.c_str());
+    ROS_DEBUG("collision at %.9f with wall %s", msg->header.stamp.toSec(), msg->wall.c_str());
     collision_stamp_ = msg->header.stamp;
     collided_ = true;
     ++collisions_;
@@ -79,10 +79,13 @@ private:
       if (reset_.call(srv) && srv.response.success)
       {
         ignore_before_ = srv.response.stamp;
-        ROS_INFO("reset at scan %.9f -> %.9f", scan->header.stamp.toSec(), ignore_before_.toSec());
+        ROS_DEBUG("reset at scan %.9f, fresh scan %.9f", scan->header.stamp.toSec(), ignore_before_.toSec());
         ++resets_;
+        return;
       }
-      ROS_INFO("reset failed at scan %.9f", scan->header.stamp.toSec());
+      // Without a reset there is no fresh scan to answer: lockstep would stall, so stop loudly.
+      ROS_ERROR("reset failed at scan %.9f (%s); stopping", scan->header.stamp.toSec(), srv.response.message.c_str());
+      ros::shutdown();
       return;
     }
     const double right = minRange(*scan, 245, 335);

@@ -19,6 +19,7 @@
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 
   <node pkg="wallfollow_rl" type="simulator" name="simulator" output="screen" required="true">
+    <rosparam command="load" file="$(find wallfollow_rl)/config/simulator.yaml"/>
     <param name="world" value="$(arg world)"/>
     <param name="worlds_dir" value="$(find wallfollow_rl)/worlds"/>
     <param name="launch_dir" value="$(optenv PWD)"/>

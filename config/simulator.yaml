@@ -1,0 +1,34 @@
+# Parameters of the `simulator` node (private, ~name), with their defaults. sim.launch loads this
+# file and then sets the ones its arguments control (world, seed, lockstep, noise, scan_rate,
+# real_time_factor, start, no_return, publish_tf, frame_prefix, odom noise).
+
+# World: a bare name is looked up in worlds_dir (sim.launch sets it to the package's worlds/);
+# anything with a '/' or '.' is a path, relative to launch_dir (sim.launch: the user's $PWD).
+world: paper
+start: ""                  # initial start pose name; "" = the world's first
+
+# Time. Real time: the simulation runs at real_time_factor x wall time (0 = as fast as possible).
+# Lockstep: after each scan wait for the next cmd_vel, then advance one period (1/scan_rate).
+lockstep: false
+scan_rate: 10.0            # Hz, (0, 1000]; the paper's step is 0.1 s, the real LDS-01 spins at 5 Hz
+real_time_factor: 1.0
+physics_substeps: 10       # ODE steps per period, [1, 1000]
+cmd_timeout: 0.5           # s (simulated) after which a command stops the robot; <= 0 disables
+lockstep_warn_after: 5.0   # s (wall) without cmd_vel before the lockstep "no cmd_vel" warning
+collision_lead: 0.002      # s (wall) between a collision message and the next scan, in lockstep
+
+# LDS-01: sigma = accuracy / 3 (15 mm under 0.5 m, 5 % beyond; see lds_model.hpp).
+noise: true
+seed: 1                    # random starts and odometry noise; the scan noise uses seed + 1
+no_return: zero            # zero (what the real driver publishes) | inf (REP-117)
+
+# Odometry: relative std. dev. of each substep's translation and rotation increment.
+odom_noise_linear: 0.0
+odom_noise_angular: 0.0
+
+# tf and RViz.
+publish_tf: true           # odom -> base_footprint, static base_footprint -> base_scan
+publish_map_tf: true       # map -> odom (the ground-truth correction), so RViz shows walls with the robot
+frame_prefix: ""           # prepended to every frame id, for several robots on one /tf
+trail_length: 2000         # points of the trail marker (0 = none)
+marker_rate: 10.0          # Hz (wall) of robot and trail markers, only while someone subscribes
