@@ -52,6 +52,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${ODE_INCLUDE_DIRS} ${YAML_CP
 # ---- simulator core (world, ray casting, robot, LDS-01 model) ----
 set(SIM_CORE_SOURCES
   src/core/world.cpp
+  src/core/world_yaml.cpp
   src/core/ray_caster.cpp
   src/core/lds_model.cpp
   src/core/sim_world.cpp
@@ -98,6 +99,14 @@ target_link_libraries(wallfollow_rl_simulator_ros wallfollow_rl_core ${catkin_LI
 
 add_executable(simulator src/nodes/simulator_node.cpp)
 target_link_libraries(simulator wallfollow_rl_simulator_ros)
+
+# Benchmarks (bench/): timings are printed, never asserted.
+add_executable(bench_lockstep_controller bench/lockstep_controller.cpp)
+add_dependencies(bench_lockstep_controller ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(bench_lockstep_controller ${catkin_LIBRARIES})
+add_executable(bench_scan bench/bench_scan.cpp)
+target_link_libraries(bench_scan wallfollow_rl_core)
+target_compile_definitions(bench_scan PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 
 # ---- end simulator targets ----
 
@@ -173,6 +182,20 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
 
   # ---- simulator tests ----
+  foreach(t test_world test_ray_caster test_lds_model test_sim_world test_shipped_worlds)
+    catkin_add_gtest(${t} test/${t}.cpp)
+    target_link_libraries(${t} wallfollow_rl_core gtest_main)
+    target_compile_definitions(${t} PRIVATE TEST_WORLDS_DIR="${PROJECT_SOURCE_DIR}/test/worlds"
+                                            WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+  endforeach()
+
+  add_executable(test_simulator_contract EXCLUDE_FROM_ALL test/test_simulator_contract.cpp)
+  add_dependencies(test_simulator_contract ${PROJECT_NAME}_generate_messages_cpp simulator)
+  add_dependencies(tests test_simulator_contract)
+  target_link_libraries(test_simulator_contract wallfollow_rl_core ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  target_compile_definitions(test_simulator_contract PRIVATE SIMULATOR_EXE="$<TARGET_FILE:simulator>")
+  add_rostest(test/simulator_contract.test DEPENDENCIES test_simulator_contract)
+  add_rostest(test/simulator_realtime.test DEPENDENCIES test_simulator_contract)
 
   # ---- end simulator tests ----
 
