@@ -156,6 +156,21 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_scan_sectors test/test_scan_sectors.cpp)
   target_link_libraries(test_scan_sectors wallfollow_rl_core gtest_main)
 
+  # One gtest per core class; the ones reading config/ get the source directory.
+  foreach(t state_space actions reward exploration q_table episode_tracker watched_states agent
+            agent_config hand_table episode_log start_selector)
+    catkin_add_gtest(test_${t} test/test_${t}.cpp)
+    target_link_libraries(test_${t} wallfollow_rl_core gtest_main)
+    target_compile_definitions(test_${t} PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endforeach()
+  catkin_add_gtest(test_strategies test/test_strategies.cpp)
+  target_link_libraries(test_strategies wallfollow_rl_strategies gtest_main)
+  target_link_libraries(test_agent wallfollow_rl_strategies)
+
+  # pluginlib needs the package path: a rostest.
+  add_rostest_gtest(test_plugin_loading test/plugin_loading.test test/test_plugin_loading.cpp)
+  target_link_libraries(test_plugin_loading wallfollow_rl_strategies ${catkin_LIBRARIES} gtest)
+
   # ---- end learner tests ----
 
 

@@ -71,8 +71,9 @@ double finiteValue(const YAML::Node& n, const std::string& field, const std::str
 {
   const std::string text = n.IsScalar() ? n.Scalar() : std::string();
   char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || end == text.c_str() || *end != '\0')
+  double v = std::strtod(text.c_str(), &end);
+  // YAML spells the special values .nan and .inf, which strtod does not read.
+  if ((text.empty() || end == text.c_str() || *end != '\0') && !YAML::convert<double>::decode(n, v))
   {
     fail(source, "'" + field + "' must be a number, got '" + text + "'");
   }

@@ -1,0 +1,108 @@
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "wallfollow_rl/agent_config.hpp"
+
+namespace wallfollow_rl
+{
+namespace
+{
+const std::string kConfigDir = std::string(WALLFOLLOW_RL_SOURCE_DIR) + "/config/";
+
+std::string errorOf(const std::string& text, const std::set<std::string>& allowed = {})
+{
+  try
+  {
+    agentConfigFromYaml(YAML::Load(text), "p.yaml", allowed);
+  }
+  catch (const std::runtime_error& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(AgentConfig, PaperPresetIsThePaper)
+{
+  const AgentConfig c = agentConfigFromYaml(loadYamlFile(kConfigDir + "paper.yaml"), "paper.yaml");
+  EXPECT_EQ(c.decision, DecisionMode::kEveryStep);
+  EXPECT_EQ(c.strategy.alpha, 0.1);
+  EXPECT_EQ(c.strategy.gamma, 0.8);
+  EXPECT_EQ(c.reward.collision_reward, -5.0);
+  EXPECT_EQ(c.state.right.from_deg, 245.0);
+  EXPECT_EQ(c.state.front.from_deg, -30.0);
+  EXPECT_EQ(c.state.right_bounds[3], 0.75);
+  EXPECT_EQ(c.exploration.temperature, 10.0);
+  const auto extra = strategyExtraFromYaml(loadYamlFile(kConfigDir + "paper.yaml"), "sarsa_lambda", "paper.yaml");
+  EXPECT_EQ(extra.at("lambda"), 0.9);
+  EXPECT_EQ(extra.at("replacing_traces"), 1.0);
+}
+
+TEST(AgentConfig, DefaultPresetDecidesOnStateChange)
+{
+  const AgentConfig c = agentConfigFromYaml(loadYamlFile(kConfigDir + "default.yaml"), "default.yaml");
+  EXPECT_EQ(c.decision, DecisionMode::kOnStateChange);
+  EXPECT_EQ(c.strategy.gamma, 0.95);
+  EXPECT_EQ(c.reward.collision_reward, -100.0);
+}
+
+TEST(AgentConfig, MissingKeysKeepDefaultsAndSeedIsRead)
+{
+  const AgentConfig c = agentConfigFromYaml(YAML::Load("seed: 42\nreward: {band: 0.2}"), "p.yaml");
+  EXPECT_EQ(c.seed, 42U);
+  EXPECT_EQ(c.reward.band, 0.2);
+  EXPECT_EQ(c.reward.in_band_reward, 5.0);
+  EXPECT_EQ(c.episode.time_limit, EpisodeConfig().time_limit);
+}
+
+TEST(AgentConfig, RejectsUnknownAndMalformedKeys)
+{
+  EXPECT_NE(errorOf("reward: {colision_reward: -1}").find("'reward.colision_reward'"), std::string::npos);
+  EXPECT_NE(errorOf("gama: 0.9").find("unknown key 'gama'"), std::string::npos);
+  EXPECT_EQ(errorOf("episodes: 5", { "episodes" }), "");
+  EXPECT_NE(errorOf("decision: sometimes").find("every_step or on_state_change"), std::string::npos);
+  EXPECT_NE(errorOf("alpha: fast").find("'alpha' must be a number"), std::string::npos);
+  EXPECT_NE(errorOf("state: {right_bounds: [0.3, 0.4]}").find("'state.right_bounds' must be a list of 4"),
+            std::string::npos);
+  EXPECT_NE(errorOf("episode: {end_on_collision: maybe}").find("true or false"), std::string::npos);
+  EXPECT_NE(errorOf("seed: -3").find("non-negative integer"), std::string::npos);
+  EXPECT_NE(errorOf("gama: 0.9").find("p.yaml"), std::string::npos);
+}
+
+TEST(AgentConfig, StrategySectionBecomesExtraParameters)
+{
+  const YAML::Node root = YAML::Load("sarsa_lambda: {lambda: 0.7, replacing_traces: false}\nq_learning: {}");
+  const auto extra = strategyExtraFromYaml(root, "sarsa_lambda", "p.yaml");
+  EXPECT_EQ(extra.at("lambda"), 0.7);
+  EXPECT_EQ(extra.at("replacing_traces"), 0.0);
+  EXPECT_TRUE(strategyExtraFromYaml(root, "double_q", "p.yaml").empty());
+}
+
+TEST(AgentConfig, DescribeFlattensEverySetting)
+{
+  AgentConfig c;
+  c.strategy.extra["lambda"] = 0.5;
+  const auto d = describeAgentConfig(c);
+  EXPECT_EQ(d.at("decision"), "every_step");
+  EXPECT_EQ(d.at("reward.collision_reward"), "-5");
+  EXPECT_EQ(d.at("state.right_bounds"), "[0.35, 0.45, 0.55, 0.75]");
+  EXPECT_EQ(d.at("strategy.lambda"), "0.5");
+}
+
+TEST(AgentConfig, MissingFileNamesIt)
+{
+  try
+  {
+    loadYamlFile("/nonexistent/preset.yaml");
+    FAIL();
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/preset.yaml"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace wallfollow_rl

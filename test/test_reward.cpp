@@ -1,0 +1,79 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "wallfollow_rl/actions.hpp"
+#include "wallfollow_rl/reward.hpp"
+
+namespace wallfollow_rl
+{
+namespace
+{
+constexpr double kTol = 1e-12;
+
+TEST(Reward, InBandIsFive)
+{
+  const Reward r;
+  EXPECT_NEAR(r.extrinsic(0.5, 2.0), 5.0, kTol);
+  EXPECT_NEAR(r.extrinsic(0.45, 0.1), 5.0, kTol);
+  EXPECT_NEAR(r.extrinsic(0.59, 3.5), 5.0, kTol);
+}
+
+TEST(Reward, OutsideTheBandFollowsEq16WithRightDistanceAndFront)
+{
+  const Reward r;
+  // -5 sin(pi (0.2 - 0.5) / 6) + 0.3 = 5 sin(pi / 20) + 0.3
+  EXPECT_NEAR(r.extrinsic(0.2, 0.3), 1.0821723252011544, kTol);
+  // -5 sin(pi 0.6 / 6) + 3.5 = -5 sin(pi / 10) + 3.5
+  EXPECT_NEAR(r.extrinsic(1.1, 3.5), 1.9549150281252627, kTol);
+  EXPECT_NEAR(r.extrinsic(0.61, 1.0), 0.7121798652021636, kTol);
+}
+
+TEST(Reward, HardTurnsCostHalfTheirRate)
+{
+  const Reward r;
+  EXPECT_NEAR(r.intrinsic(kHardLeft), -M_PI / 4.0, kTol);
+  EXPECT_NEAR(r.intrinsic(kHardRight), -M_PI / 4.0, kTol);
+  EXPECT_EQ(r.intrinsic(kSlightLeft), 0.0);
+  EXPECT_EQ(r.intrinsic(kStraight), 0.0);
+  EXPECT_EQ(r.intrinsic(kSlightRight), 0.0);
+  EXPECT_NEAR(r(kHardLeft, 0.5, 1.0, false), 5.0 - M_PI / 4.0, kTol);
+}
+
+TEST(Reward, CollisionAddsTheConfiguredReward)
+{
+  EXPECT_NEAR(Reward()(kStraight, 0.5, 1.0, true), 0.0, kTol);  // 5 - 5
+  RewardConfig c;
+  c.collision_reward = -100.0;
+  EXPECT_NEAR(Reward(c)(kStraight, 0.2, 0.3, true), 1.0821723252011544 - 100.0, kTol);
+}
+
+TEST(Reward, EveryConstantIsAParameter)
+{
+  RewardConfig c;
+  c.desired_distance = 0.4;
+  c.band = 0.05;
+  c.in_band_reward = 7.0;
+  EXPECT_NEAR(Reward(c).extrinsic(0.42, 1.0), 7.0, kTol);
+  c.sine_amplitude = 2.0;
+  c.sine_offset = 0.0;
+  c.sine_divisor = 2.0;
+  c.front_weight = 0.0;
+  EXPECT_NEAR(Reward(c).extrinsic(1.0, 3.0), -2.0, kTol);  // -2 sin(pi / 2)
+  c.hard_turn_weight = 1.0;
+  EXPECT_NEAR(Reward(c).intrinsic(kHardRight), -M_PI / 2.0, kTol);
+}
+
+TEST(Reward, RejectsBadConstants)
+{
+  RewardConfig c;
+  c.band = 0.0;
+  EXPECT_THROW(Reward{ c }, std::invalid_argument);
+  RewardConfig d;
+  d.collision_reward = std::nan("");
+  EXPECT_THROW(Reward{ d }, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace wallfollow_rl

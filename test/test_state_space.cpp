@@ -1,0 +1,154 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <stdexcept>
+
+#include "scan_fixtures.hpp"
+#include "wallfollow_rl/state_space.hpp"
+
+namespace wallfollow_rl
+{
+namespace
+{
+constexpr double kAbove = 1e-9;  // a hair above a bin bound
+constexpr double kDeg = M_PI / 180.0;
+
+SectorDistances dist(double right, double front = 3.5, double diag = 3.5, double left = 3.5)
+{
+  return SectorDistances{ right, front, diag, left };
+}
+
+TEST(StateSpace, RightBinBoundariesAreClosedAbove)
+{
+  const StateSpace space;
+  EXPECT_EQ(space.bin(dist(0.0)).right, 0);
+  EXPECT_EQ(space.bin(dist(0.35)).right, 0);
+  EXPECT_EQ(space.bin(dist(0.35 + kAbove)).right, 1);
+  EXPECT_EQ(space.bin(dist(0.45)).right, 1);
+  EXPECT_EQ(space.bin(dist(0.45 + kAbove)).right, 2);
+  EXPECT_EQ(space.bin(dist(0.55)).right, 2);
+  EXPECT_EQ(space.bin(dist(0.55 + kAbove)).right, 3);
+  EXPECT_EQ(space.bin(dist(0.75)).right, 3);
+  EXPECT_EQ(space.bin(dist(0.75 + kAbove)).right, 4);
+  EXPECT_EQ(space.bin(dist(3.5)).right, 4);
+}
+
+TEST(StateSpace, FrontDiagLeftBinBoundaries)
+{
+  const StateSpace space;
+  EXPECT_EQ(space.bin(dist(1, 0.5)).front, 0);
+  EXPECT_EQ(space.bin(dist(1, 0.5 + kAbove)).front, 1);
+  EXPECT_EQ(space.bin(dist(1, 0.75)).front, 1);
+  EXPECT_EQ(space.bin(dist(1, 0.75 + kAbove)).front, 2);
+  EXPECT_EQ(space.bin(dist(1, 1, 0.5)).diag, 0);
+  EXPECT_EQ(space.bin(dist(1, 1, 0.5 + kAbove)).diag, 1);
+  EXPECT_EQ(space.bin(dist(1, 1, 1, 0.75)).left, 0);
+  EXPECT_EQ(space.bin(dist(1, 1, 1, 0.75 + kAbove)).left, 1);
+}
+
+TEST(StateSpace, DiagThresholdIsAParameter)
+{
+  StateConfig c;
+  c.diag_bound = 0.8;
+  const StateSpace space(c);
+  EXPECT_EQ(space.bin(dist(1, 1, 0.7)).diag, 0);
+  EXPECT_EQ(space.bin(dist(1, 1, 0.81)).diag, 1);
+}
+
+TEST(StateSpace, IndexLayoutAndLabels)
+{
+  // index = ((right*3 + front)*2 + diag)*2 + left
+  EXPECT_EQ(StateSpace::index({ 2, 2, 0, 1 }), 33);
+  EXPECT_EQ(StateSpace::label(33), "right=good front=far diag=close left=far");
+  EXPECT_EQ(StateSpace::label(0), "right=close front=close diag=close left=close");
+  EXPECT_EQ(StateSpace::label(59), "right=far front=far diag=far left=far");
+  std::set<std::string> labels;
+  for (int s = 0; s < kNumStates; ++s)
+  {
+    const StateComponents c = StateSpace::components(s);
+    EXPECT_EQ(StateSpace::index(c), s);
+    EXPECT_EQ(StateSpace::fromLabel(StateSpace::label(s)), s);
+    labels.insert(StateSpace::label(s));
+  }
+  EXPECT_EQ(labels.size(), 60U);
+  EXPECT_EQ(StateSpace::fromLabel("right=good"), -1);
+  EXPECT_THROW(StateSpace::components(60), std::out_of_range);
+  EXPECT_THROW(StateSpace::components(-1), std::out_of_range);
+}
+
+TEST(StateSpace, SectorsFrom360Beams)
+{
+  test::TestScan s;
+  s.ranges.assign(360, 3.0F);
+  s.ranges[300] = 0.5F;  // right (and diag)
+  s.ranges[10] = 0.6F;   // front
+  s.ranges[90] = 0.7F;   // left
+  const SectorDistances d = StateSpace().distances(s.view());
+  EXPECT_FLOAT_EQ(d.right, 0.5F);
+  EXPECT_FLOAT_EQ(d.front, 0.6F);
+  EXPECT_FLOAT_EQ(d.diag, 0.5F);
+  EXPECT_FLOAT_EQ(d.left, 0.7F);
+  EXPECT_EQ(StateSpace::label(StateSpace().stateOf(s.view())), "right=good front=medium diag=close left=close");
+}
+
+TEST(StateSpace, SectorsFrom720Beams)
+{
+  test::TestScan s;
+  s.ranges.assign(720, 3.0F);
+  s.angle_increment = 0.5 * kDeg;
+  s.ranges[2 * 340 + 1] = 0.4F;  // 340.5 degrees: front and diag, not right
+  const SectorDistances d = StateSpace().distances(s.view());
+  EXPECT_FLOAT_EQ(d.front, 0.4F);
+  EXPECT_FLOAT_EQ(d.diag, 0.4F);
+  EXPECT_FLOAT_EQ(d.right, 3.0F);
+}
+
+TEST(StateSpace, SectorsFrom230BeamsWithShiftedAngleMin)
+{
+  // 230 beams over the full turn starting at -180 degrees, as some drivers publish.
+  test::TestScan s;
+  s.ranges.assign(230, 3.0F);
+  s.angle_min = -M_PI;
+  s.angle_increment = 2.0 * M_PI / 230.0;
+  // The beam nearest to -70 degrees (= 290): right and diag.
+  const auto i = static_cast<std::size_t>(std::lround((-70.0 * kDeg + M_PI) / s.angle_increment));
+  s.ranges[i] = 0.3F;
+  // The beam nearest to +100 degrees: left only.
+  const auto j = static_cast<std::size_t>(std::lround((100.0 * kDeg + M_PI) / s.angle_increment));
+  s.ranges[j] = 0.6F;
+  const SectorDistances d = StateSpace().distances(s.view());
+  EXPECT_FLOAT_EQ(d.right, 0.3F);
+  EXPECT_FLOAT_EQ(d.diag, 0.3F);
+  EXPECT_FLOAT_EQ(d.left, 0.6F);
+  EXPECT_FLOAT_EQ(d.front, 3.0F);
+}
+
+TEST(StateSpace, NoReturnReadingsAreFreeSpace)
+{
+  test::TestScan s;  // all 0.0
+  EXPECT_EQ(StateSpace().stateOf(s.view()), 59);
+  for (float r : { 0.0F, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(), 0.05F })
+  {
+    test::TestScan t = test::rightWallScan(0.5F);
+    for (int k = 245; k <= 329; ++k)
+    {
+      t.ranges[static_cast<std::size_t>(k)] = r;
+    }
+    EXPECT_EQ(StateSpace().distances(t.view()).right, 3.5) << "reading " << r;
+  }
+}
+
+TEST(StateSpace, RejectsBadBounds)
+{
+  StateConfig c;
+  c.right_bounds = { 0.35, 0.3, 0.55, 0.75 };
+  EXPECT_THROW(StateSpace{ c }, std::invalid_argument);
+  StateConfig d;
+  d.left_bound = 0.0;
+  EXPECT_THROW(StateSpace{ d }, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace wallfollow_rl
