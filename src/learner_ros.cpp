@@ -1,6 +1,7 @@
 // The learner node's set-up (parameters, strategy, tables) and its shutdown.
 #include "wallfollow_rl/learner_ros.hpp"
 
+#include <boost/bind/bind.hpp>
 #include <ros/callback_queue.h>
 
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include "wallfollow_rl/Reset.h"
 #include "wallfollow_rl/Transition.h"
 #include "wallfollow_rl/agent_config.hpp"
+#include "wallfollow_rl/world.hpp"
 
 #ifndef WALLFOLLOW_RL_VERSION
 #define WALLFOLLOW_RL_VERSION "unknown"
@@ -40,12 +42,20 @@ bool LearnerRos::readSettings()
   pnh_.param("checkpoint_every", s.checkpoint_every, s.checkpoint_every);
   pnh_.param("sim_seed", s.sim_seed, s.sim_seed);
   pnh_.param("world", s.world, s.world);
-  pnh_.param("world_file", s.world_file, s.world_file);
+  pnh_.param("worlds_dir", s.worlds_dir, s.worlds_dir);
+  pnh_.param("launch_dir", s.launch_dir, s.launch_dir);
+  pnh_.param("scan_timeout", s.scan_timeout, s.scan_timeout);
+  pnh_.param("lockstep", s.lockstep, s.lockstep);
+  pnh_.param("contact_range", s.contact_range, s.contact_range);
+  pnh_.param("collision_wait", s.collision_wait, s.collision_wait);
   pnh_.param("start_selection", s.start_selection, s.start_selection);
   pnh_.param("watched_states", s.watched_states, s.watched_states);
   pnh_.param("use_reset", s.use_reset, s.use_reset);
   pnh_.param("progress_period", s.progress_period, s.progress_period);
   pnh_.param("reset_retry", s.reset_retry, s.reset_retry);
+  s.out = resolvePath(s.out);
+  s.q_table = resolvePath(s.q_table);
+  s.watched_states = resolvePath(s.watched_states);
   const std::string ns = pnh_.getNamespace();
   if (s.mode != "train" && s.mode != "run" && s.mode != "evaluate")
   {
@@ -94,8 +104,9 @@ bool LearnerRos::init()
     }
     const std::set<std::string> node_keys = { "mode",           "algorithm",   "episodes",   "out",
                                               "q_table",        "resume",      "checkpoint_every", "sim_seed",
-                                              "world",          "world_file",  "start_selection",  "watched_states",
-                                              "use_reset",      "progress_period", "reset_retry",  "lockstep" };
+                                              "world",          "worlds_dir",  "launch_dir",       "start_selection",
+                                              "watched_states", "use_reset",   "progress_period",  "reset_retry",
+                                              "scan_timeout",   "lockstep",    "contact_range",    "collision_wait" };
     config = agentConfigFromYaml(root, source, node_keys);
     config.strategy.extra = strategyExtraFromYaml(root, settings_.algorithm, source);
   }
@@ -113,15 +124,22 @@ bool LearnerRos::init()
   }
 
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
+  if (settings_.mode != "run")
+  {
+    ros::SubscribeOptions options = ros::SubscribeOptions::create<Collision>(
+        "collision", 100, boost::bind(&LearnerRos::collisionCallback, this, boost::placeholders::_1), ros::VoidPtr(), &collision_queue_);
+    options.transport_hints = hints;
+    collision_sub_ = nh_.subscribe(options);
+  }
   scan_sub_ = nh_.subscribe("scan", 10, &LearnerRos::scanCallback, this, hints);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   if (settings_.mode == "run")
   {
     ROS_INFO_STREAM_NAMED(kLog, "run: driving greedily from " << settings_.q_table);
     phase_ = Phase::kRunning;
+    timer_ = nh_.createWallTimer(ros::WallDuration(0.25), &LearnerRos::timerCallback, this);
     return true;
   }
-  collision_sub_ = nh_.subscribe("collision", 10, &LearnerRos::collisionCallback, this, hints);
   transition_pub_ = nh_.advertise<wallfollow_rl::Transition>("transition", 100);
   episode_pub_ = nh_.advertise<wallfollow_rl::EpisodeStats>("episode", 100);
   if (settings_.use_reset)
@@ -190,16 +208,14 @@ bool LearnerRos::setUpTraining(AgentConfig config)
     next_episode_ = episodes_done_ + 1;
     first_episode_ = next_episode_;
     csv_ = std::make_unique<EpisodeCsvWriter>(outPath("episodes.csv"), settings_.resume);
-    if (settings_.use_reset && !settings_.world_file.empty())
-    {
-      StartSelector::Mode mode;
-      StartSelector::parseMode(settings_.start_selection, &mode);
-      starts_ = std::make_unique<StartSelector>(worldStartNames(settings_.world_file), mode, seed_);
-    }
   }
   catch (const std::exception& e)
   {
     ROS_ERROR_STREAM_NAMED(kLog, e.what());
+    return false;
+  }
+  if (!setUpStarts())
+  {
     return false;
   }
   ROS_INFO_STREAM_NAMED(kLog, "train: " << settings_.algorithm << ", " << settings_.episodes << " episodes, decision "
@@ -226,12 +242,6 @@ bool LearnerRos::setUpGreedy(const AgentConfig& config)
       {
         std::filesystem::create_directories(settings_.out);
         csv_ = std::make_unique<EpisodeCsvWriter>(outPath("episodes.csv"), false);
-      }
-      if (settings_.use_reset && !settings_.world_file.empty())
-      {
-        StartSelector::Mode mode;
-        StartSelector::parseMode(settings_.start_selection, &mode);
-        starts_ = std::make_unique<StartSelector>(worldStartNames(settings_.world_file), mode, seed_);
       }
     }
   }
@@ -309,6 +319,37 @@ QTableMetadata LearnerRos::metadata(int episodes_done) const
 void LearnerRos::save(const std::string& path, int episodes_done) const
 {
   saveQTable(path, agent_->tableFile(metadata(episodes_done)));
+}
+
+bool LearnerRos::setUpStarts()
+{
+  if (!settings_.use_reset || settings_.world.empty())
+  {
+    // Without the world's start names the simulator draws the start (Reset.random).
+    return true;
+  }
+  const std::string path = resolveWorldPath(settings_.world, settings_.worlds_dir, settings_.launch_dir);
+  try
+  {
+    StartSelector::Mode mode = StartSelector::Mode::kCycle;
+    StartSelector::parseMode(settings_.start_selection, &mode);
+    starts_ = std::make_unique<StartSelector>(worldStartNames(path), mode, seed_);
+  }
+  catch (const std::exception& e)
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, e.what());
+    return false;
+  }
+  return true;
+}
+
+std::string LearnerRos::resolvePath(const std::string& path) const
+{
+  if (path.empty() || path[0] == '/' || settings_.launch_dir.empty())
+  {
+    return path;
+  }
+  return (std::filesystem::path(settings_.launch_dir) / path).string();
 }
 
 std::string LearnerRos::outPath(const std::string& name) const

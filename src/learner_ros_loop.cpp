@@ -58,20 +58,65 @@ void LearnerRos::collisionCallback(const Collision::ConstPtr& msg)
   collision_pending_ = true;
 }
 
+bool LearnerRos::collidedAt(const ros::Time& stamp, const ScanView& view)
+{
+  collision_queue_.callAvailable(ros::WallDuration(0));
+  const auto touched = [&] { return collision_pending_ && stamp >= collision_stamp_; };
+  if (!touched() && settings_.lockstep && settings_.collision_wait > 0.0)
+  {
+    double nearest = view.range_max;
+    for (std::size_t i = 0; i < view.size; ++i)
+    {
+      if (isReturn(view.ranges[i], view.range_min, view.range_max) && view.ranges[i] < nearest)
+      {
+        nearest = view.ranges[i];
+      }
+    }
+    if (nearest < settings_.contact_range)
+    {
+      // Either the contact message is a moment behind its scan or there was no contact; the
+      // simulator waits for our command meanwhile, so the wait changes nothing but wall time.
+      const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(settings_.collision_wait);
+      for (ros::WallTime now = ros::WallTime::now(); !touched() && now < until; now = ros::WallTime::now())
+      {
+        collision_queue_.callAvailable(until - now);
+      }
+    }
+  }
+  if (!touched())
+  {
+    return false;
+  }
+  collision_pending_ = false;
+  return true;
+}
+
 void LearnerRos::timerCallback(const ros::WallTimerEvent& /*event*/)
 {
+  const ros::WallTime now = ros::WallTime::now();
+  if (settings_.mode == "run")
+  {
+    // No scan: stop rather than drive blind. A lockstep simulator that published its first scan
+    // before this node connected is waiting for a command; the stop command makes it step and scan.
+    if ((now - scan_wall_).toSec() > settings_.scan_timeout && cmd_pub_.getNumSubscribers() > 0)
+    {
+      ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kLog, "no scan for " << settings_.scan_timeout << " s: stopping the robot");
+      cmd_pub_.publish(geometry_msgs::Twist());
+    }
+    return;
+  }
   if (!settings_.use_reset || phase_ == Phase::kDone)
   {
     return;
   }
-  const ros::WallTime now = ros::WallTime::now();
   if (phase_ == Phase::kConnecting)
   {
     // In lockstep a scan or command sent before the other side is connected is lost for good and
     // both sides would wait forever, so nothing starts before both are connected.
-    if (!reset_client_.exists() || scan_sub_.getNumPublishers() == 0 || cmd_pub_.getNumSubscribers() == 0)
+    if (!reset_client_.exists() || scan_sub_.getNumPublishers() == 0 || collision_sub_.getNumPublishers() == 0 ||
+        cmd_pub_.getNumSubscribers() == 0)
     {
-      ROS_INFO_STREAM_THROTTLE_NAMED(5.0, kLog, "waiting for the simulator (reset service, scan, cmd_vel)");
+      ROS_INFO_STREAM_THROTTLE_NAMED(5.0, kLog, "waiting for the simulator (reset service, scan, collision, cmd_vel)");
       return;
     }
     startEpisode();
@@ -127,6 +172,7 @@ void LearnerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
   const ScanView view = viewOf(*msg);
   if (settings_.mode == "run")
   {
+    scan_wall_ = ros::WallTime::now();
     try
     {
       publishCommand(greedyAction(agent_->table().row(agent_->stateSpace().stateOf(view))));
@@ -147,11 +193,7 @@ void LearnerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
     agent_->beginEpisode(next_episode_, settings_.episodes);
   }
   phase_ = Phase::kRunning;
-  const bool collided = collision_pending_ && stamp >= collision_stamp_;
-  if (collided)
-  {
-    collision_pending_ = false;
-  }
+  const bool collided = collidedAt(stamp, view);
   StepResult result;
   try
   {

@@ -216,6 +216,9 @@ TEST(QTable, FormatDoubleRoundTrips)
   }
   EXPECT_EQ(formatDouble(0.1), "0.1");
   EXPECT_EQ(formatDouble(5.0), "5");
+  EXPECT_EQ(formatDouble(30.0), "30");
+  EXPECT_EQ(formatDouble(-100.0), "-100");
+  EXPECT_EQ(formatDouble(1e-300), "1e-300");
 }
 
 TEST(QTable, StartsAtZeroAndChecksFiniteness)

@@ -3,6 +3,7 @@
 
 #include <geometry_msgs/Twist.h>
 #include <pluginlib/class_loader.hpp>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <yaml-cpp/yaml.h>
@@ -28,16 +29,26 @@ struct LearnerSettings
   int episodes = 100;                  // train / evaluate (with resets)
   std::string out;                     // output directory (train, evaluate)
   std::string q_table;                 // run / evaluate: the table; train: optional starting table
+  std::string launch_dir;              // relative out / q_table / world paths start here (user's cwd)
   bool resume = false;                 // train: continue from <out>/checkpoint.yaml
   int checkpoint_every = 50;           // episodes; 0: only at the end
   int sim_seed = -1;                   // metadata only; -1: same as seed
-  std::string world;                   // name for the metadata
-  std::string world_file;              // where the start names come from
+  std::string world;                   // bare name (worlds_dir/<name>.yaml) or path: start names, metadata
+  std::string worlds_dir;
   std::string start_selection = "cycle";
   std::string watched_states;          // YAML file; empty: none
   bool use_reset = true;               // false: evaluate a played bag, no simulator services
   double progress_period = 1.0;        // wall s between progress lines
   double reset_retry = 5.0;            // wall s without a scan after a reset before it is repeated
+  double scan_timeout = 1.0;           // run: wall s without a scan before the robot is stopped
+  bool lockstep = false;               // the simulator waits for every command
+  // Lockstep: a scan with a return closer than contact_range (m) may follow a contact whose message
+  // is still in flight (it travels on its own connection, and roscpp writes both asynchronously);
+  // wait up to collision_wait (wall s) for it. The body reaches at most 0.21 m from the LDS-01
+  // (+5 % noise), so a farther scan cannot follow a contact. Late messages were measured at most
+  // 0.3 ms behind their scan; without the wait, runs were not repeatable.
+  double contact_range = 0.28;
+  double collision_wait = 0.003;
 };
 
 // Parameter tree (XmlRpc) as YAML, so the core parser reads the learner's private parameters.
@@ -72,6 +83,7 @@ private:
   bool setUpGreedy(const AgentConfig& config);
   void scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg);
   void collisionCallback(const Collision::ConstPtr& msg);
+  bool collidedAt(const ros::Time& stamp, const ScanView& view);
   void timerCallback(const ros::WallTimerEvent& event);
   void runScan(const ScanView& view);
   void startEpisode();
@@ -90,6 +102,8 @@ private:
   QTableMetadata metadata(int episodes_done) const;
   void save(const std::string& path, int episodes_done) const;
   std::string outPath(const std::string& name) const;
+  std::string resolvePath(const std::string& path) const;
+  bool setUpStarts();
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
@@ -103,6 +117,7 @@ private:
   std::unique_ptr<StartSelector> starts_;
   std::unique_ptr<EpisodeCsvWriter> csv_;
 
+  ros::CallbackQueue collision_queue_;  // drained by the scan callback, so a contact precedes its scan
   ros::Subscriber scan_sub_;
   ros::Subscriber collision_sub_;
   ros::Publisher cmd_pub_;
@@ -118,6 +133,7 @@ private:
   bool collision_pending_ = false;
   ros::Time collision_stamp_;
   ros::WallTime reset_wall_;   // when the last reset was answered (watchdog)
+  ros::WallTime scan_wall_;    // when the last scan arrived (run-mode watchdog)
   ros::WallTime started_wall_;
   ros::WallTime last_progress_wall_;
   long total_steps_ = 0;

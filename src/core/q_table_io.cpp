@@ -216,11 +216,13 @@ bool QTable::allFinite() const
 
 std::string formatDouble(double v)
 {
+  // Plain notation for ordinary magnitudes: "30", not the equally short "3e+01".
+  const bool plain = v == 0.0 || (std::abs(v) >= 1e-4 && std::abs(v) < 1e15);
   char buf[40];
   for (int precision = 1; precision <= 17; ++precision)
   {
     std::snprintf(buf, sizeof(buf), "%.*g", precision, v);
-    if (std::strtod(buf, nullptr) == v)
+    if (std::strtod(buf, nullptr) == v && (!plain || std::strchr(buf, 'e') == nullptr || precision == 17))
     {
       break;
     }

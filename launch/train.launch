@@ -1,0 +1,63 @@
+<!-- Train a Q-table: the simulator and the learner (SPEC §3, §7). Ends by itself when training ends,
+     with q_table.yaml, checkpoint.yaml and episodes.csv in `out`.
+     roslaunch wallfollow_rl train.launch algorithm:=sarsa episodes:=15 world:=paper seed:=7 lockstep:=true out:=/tmp/run1
+     Relative names only: include it inside a <group ns> (with /clock remapped) to run several. -->
+<launch>
+  <arg name="algorithm" default="q_learning" doc="q_learning | sarsa | sarsa_lambda | expected_sarsa | double_q, or a plugin of another package"/>
+  <arg name="episodes" default="1000"/>
+  <arg name="world" default="paper" doc="a world name in worlds/ or a path to a world file"/>
+  <arg name="seed" default="1" doc="seed of the learner and the simulator"/>
+  <arg name="lockstep" default="true" doc="true: one period per command, as fast as the CPU allows (deterministic)"/>
+  <arg name="out" default="out" doc="output directory (relative: from the current directory)"/>
+  <arg name="record" default="false" doc="true: rosbag record of the run into out/train.bag"/>
+  <arg name="preset" default="default" doc="default | paper (config/NAME.yaml) or a path to a preset YAML"/>
+  <arg name="resume" default="false" doc="true: continue from out/checkpoint.yaml, epsilon schedule included"/>
+  <arg name="checkpoint_every" default="50" doc="episodes between checkpoints (0: only at the end)"/>
+  <arg name="start_selection" default="cycle" doc="cycle through the world's start poses, or random (seeded)"/>
+  <arg name="q_table" default="" doc="optional table to start from"/>
+  <arg name="rviz" default="false"/>
+  <arg name="noise" default="true" doc="LDS-01 range noise"/>
+  <!-- Optional overrides of the preset (empty: the preset's value). -->
+  <arg name="decision" default="" doc="every_step | on_state_change"/>
+  <arg name="alpha" default=""/>
+  <arg name="gamma" default=""/>
+  <arg name="collision_reward" default=""/>
+
+  <arg name="preset_file" value="$(eval arg('preset') if ('/' in str(arg('preset')) or str(arg('preset')).endswith('.yaml')) else find('wallfollow_rl') + '/config/' + str(arg('preset')) + '.yaml')"/>
+
+  <arg name="out_dir" value="$(eval arg('out') if str(arg('out')).startswith('/') else env('PWD') + '/' + str(arg('out')))"/>
+
+  <include file="$(find wallfollow_rl)/launch/sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="noise" value="$(arg noise)"/>
+  </include>
+
+  <node pkg="wallfollow_rl" type="learner" name="learner" output="screen" required="true">
+    <rosparam command="load" file="$(arg preset_file)"/>
+    <param name="mode" value="train"/>
+    <param name="algorithm" value="$(arg algorithm)"/>
+    <param name="episodes" value="$(arg episodes)"/>
+    <param name="seed" value="$(arg seed)"/>
+    <param name="sim_seed" value="$(arg seed)"/>
+    <param name="world" value="$(arg world)"/>
+    <param name="worlds_dir" value="$(find wallfollow_rl)/worlds"/>
+    <param name="launch_dir" value="$(optenv PWD)"/>
+    <param name="out" value="$(arg out_dir)"/>
+    <param name="q_table" value="$(arg q_table)"/>
+    <param name="resume" value="$(arg resume)"/>
+    <param name="checkpoint_every" value="$(arg checkpoint_every)"/>
+    <param name="start_selection" value="$(arg start_selection)"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="watched_states" value="$(find wallfollow_rl)/config/watched_states.yaml"/>
+    <param if="$(eval str(arg('decision')) != '')" name="decision" value="$(arg decision)"/>
+    <param if="$(eval str(arg('alpha')) != '')" name="alpha" value="$(arg alpha)"/>
+    <param if="$(eval str(arg('gamma')) != '')" name="gamma" value="$(arg gamma)"/>
+    <param if="$(eval str(arg('collision_reward')) != '')" name="reward/collision_reward" value="$(arg collision_reward)"/>
+  </node>
+
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record"
+        args="-O $(arg out_dir)/train.bag scan odom cmd_vel ground_truth collision episode transition /clock /tf /tf_static"/>
+</launch>
