@@ -197,6 +197,11 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_plugin_loading test/plugin_loading.test test/test_plugin_loading.cpp)
   target_link_libraries(test_plugin_loading wallfollow_rl_strategies ${catkin_LIBRARIES} gtest)
 
+  # Trains a few episodes against the simulator through train.launch.
+  add_rostest_gtest(test_train_end_to_end test/train_end_to_end.test test/test_train_end_to_end.cpp)
+  target_link_libraries(test_train_end_to_end wallfollow_rl_core ${catkin_LIBRARIES} gtest)
+  add_dependencies(test_train_end_to_end ${PROJECT_NAME}_generate_messages_cpp learner simulator)
+
   # ---- end learner tests ----
 
 

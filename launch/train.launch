@@ -22,6 +22,7 @@
   <arg name="alpha" default=""/>
   <arg name="gamma" default=""/>
   <arg name="collision_reward" default=""/>
+  <arg name="required" default="true" doc="the launch ends when the learner ends (false: for rostest)"/>
 
   <arg name="preset_file" value="$(eval arg('preset') if ('/' in str(arg('preset')) or str(arg('preset')).endswith('.yaml')) else find('wallfollow_rl') + '/config/' + str(arg('preset')) + '.yaml')"/>
 
@@ -35,7 +36,7 @@
     <arg name="noise" value="$(arg noise)"/>
   </include>
 
-  <node pkg="wallfollow_rl" type="learner" name="learner" output="screen" required="true">
+  <node pkg="wallfollow_rl" type="learner" name="learner" output="screen" required="$(arg required)">
     <rosparam command="load" file="$(arg preset_file)"/>
     <param name="mode" value="train"/>
     <param name="algorithm" value="$(arg algorithm)"/>
