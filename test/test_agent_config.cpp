@@ -78,6 +78,9 @@ TEST(AgentConfig, StrategySectionBecomesExtraParameters)
   EXPECT_EQ(extra.at("lambda"), 0.7);
   EXPECT_EQ(extra.at("replacing_traces"), 0.0);
   EXPECT_TRUE(strategyExtraFromYaml(root, "double_q", "p.yaml").empty());
+  EXPECT_TRUE(strategyExtraFromYaml(root, "q_learning", "p.yaml").empty());
+  const YAML::Node nested = YAML::Load("my_pkg: {td_zero: {eta: 2}}");
+  EXPECT_EQ(strategyExtraFromYaml(nested, "my_pkg/td_zero", "p.yaml").at("eta"), 2.0);
 }
 
 TEST(AgentConfig, DescribeFlattensEverySetting)

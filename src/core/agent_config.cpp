@@ -117,6 +117,19 @@ private:
   std::string source_;
   std::set<std::string> known_;
 };
+
+// root["a"]["b"] for "a/b" (a strategy named "my_pkg/td_zero" has a nested parameter namespace);
+// an undefined node when any part is missing.
+YAML::Node lookupPath(const YAML::Node& node, const std::string& path)
+{
+  if (!node || !node.IsMap())
+  {
+    return YAML::Node(YAML::NodeType::Undefined);
+  }
+  const std::size_t slash = path.find('/');
+  const YAML::Node child = node[path.substr(0, slash)];
+  return slash == std::string::npos ? child : lookupPath(child, path.substr(slash + 1));
+}
 }  // namespace
 
 const char* decisionModeName(DecisionMode mode)
@@ -227,11 +240,11 @@ std::map<std::string, double> strategyExtraFromYaml(const YAML::Node& root, cons
                                                     const std::string& source)
 {
   std::map<std::string, double> extra;
-  if (!root || !root.IsMap() || !root[algorithm])
+  const YAML::Node section = lookupPath(root, algorithm);
+  if (!section || section.IsNull() || (section.IsMap() && section.size() == 0))
   {
     return extra;
   }
-  const YAML::Node section = root[algorithm];
   if (!section.IsMap())
   {
     fail(source, "'" + algorithm + "' must be a map of the strategy's parameters");
