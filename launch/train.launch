@@ -59,6 +59,8 @@
     <param if="$(eval str(arg('collision_reward')) != '')" name="reward/collision_reward" value="$(arg collision_reward)"/>
   </node>
 
+  <!-- The prefix makes the directory first: the learner may not have created it yet. -->
   <node if="$(arg record)" pkg="rosbag" type="record" name="record"
+        launch-prefix="bash -c 'mkdir -p &quot;$(arg out_dir)&quot; &amp;&amp; exec &quot;$0&quot; &quot;$@&quot;'"
         args="-O $(arg out_dir)/train.bag scan odom cmd_vel ground_truth collision episode transition /clock /tf /tf_static"/>
 </launch>
