@@ -69,6 +69,7 @@ set(LEARN_CORE_SOURCES
   src/core/reward.cpp
   src/core/exploration.cpp
   src/core/q_table_io.cpp
+  src/core/atomic_write.cpp
   src/core/update_strategy.cpp
   src/core/episode_tracker.cpp
   src/core/watched_states.cpp
