@@ -70,6 +70,7 @@ set(LEARN_CORE_SOURCES
   src/core/reward.cpp
   src/core/exploration.cpp
   src/core/q_table_io.cpp
+  src/core/atomic_write.cpp
   src/core/update_strategy.cpp
   src/core/episode_tracker.cpp
   src/core/watched_states.cpp
@@ -204,6 +205,26 @@ if(CATKIN_ENABLE_TESTING)
   # ---- learner tests ----
   catkin_add_gtest(test_scan_sectors test/test_scan_sectors.cpp)
   target_link_libraries(test_scan_sectors wallfollow_rl_core gtest_main)
+
+  # One gtest per core class; the ones reading config/ get the source directory.
+  foreach(t state_space actions reward exploration q_table episode_tracker watched_states agent
+            agent_config hand_table episode_log start_selector)
+    catkin_add_gtest(test_${t} test/test_${t}.cpp)
+    target_link_libraries(test_${t} wallfollow_rl_core gtest_main)
+    target_compile_definitions(test_${t} PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endforeach()
+  catkin_add_gtest(test_strategies test/test_strategies.cpp)
+  target_link_libraries(test_strategies wallfollow_rl_strategies gtest_main)
+  target_link_libraries(test_agent wallfollow_rl_strategies)
+
+  # pluginlib needs the package path: a rostest.
+  add_rostest_gtest(test_plugin_loading test/plugin_loading.test test/test_plugin_loading.cpp)
+  target_link_libraries(test_plugin_loading wallfollow_rl_strategies ${catkin_LIBRARIES} gtest)
+
+  # Trains a few episodes against the simulator through train.launch.
+  add_rostest_gtest(test_train_end_to_end test/train_end_to_end.test test/test_train_end_to_end.cpp)
+  target_link_libraries(test_train_end_to_end wallfollow_rl_core ${catkin_LIBRARIES} gtest)
+  add_dependencies(test_train_end_to_end ${PROJECT_NAME}_generate_messages_cpp learner simulator)
 
   # ---- end learner tests ----
 
