@@ -64,9 +64,16 @@ set(LEARN_CORE_SOURCES
 
 # ---- end learner core ----
 
+# ---- evaluation core (metrics accumulator, PD baseline) ----
+set(EVAL_CORE_SOURCES
+  src/core/evaluation.cpp
+  src/core/pd_wall_follower.cpp
+)
+# ---- end evaluation core ----
 
 
-add_library(wallfollow_rl_core ${SIM_CORE_SOURCES} ${LEARN_CORE_SOURCES})
+
+add_library(wallfollow_rl_core ${SIM_CORE_SOURCES} ${LEARN_CORE_SOURCES} ${EVAL_CORE_SOURCES})
 target_link_libraries(wallfollow_rl_core ${ODE_LIBRARIES} ${YAML_CPP_LIBRARIES})
 
 
@@ -125,6 +132,10 @@ if(CATKIN_ENABLE_TESTING)
 
 
   # ---- evaluation tests ----
+  catkin_add_gtest(test_evaluation test/test_evaluation.cpp)
+  target_link_libraries(test_evaluation wallfollow_rl_core gtest_main)
+  catkin_add_gtest(test_pd_wall_follower test/test_pd_wall_follower.cpp)
+  target_link_libraries(test_pd_wall_follower wallfollow_rl_core gtest_main)
 
   # ---- end evaluation tests ----
 endif()
