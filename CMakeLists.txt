@@ -68,6 +68,7 @@ set(LEARN_CORE_SOURCES
 set(EVAL_CORE_SOURCES
   src/core/evaluation.cpp
   src/core/pd_wall_follower.cpp
+  src/core/evaluation_report.cpp
 )
 # ---- end evaluation core ----
 
@@ -97,6 +98,15 @@ target_link_libraries(wallfollow_rl_core ${ODE_LIBRARIES} ${YAML_CPP_LIBRARIES})
 # =====================================================================================
 # Evaluation, baselines and tools
 # =====================================================================================
+# ---- evaluation targets ----
+add_executable(evaluator src/nodes/evaluator_node.cpp src/evaluator_ros.cpp)
+target_link_libraries(evaluator wallfollow_rl_core ${catkin_LIBRARIES})
+add_dependencies(evaluator ${PROJECT_NAME}_generate_messages_cpp)
+
+add_executable(pd_follower src/nodes/pd_follower_node.cpp src/pd_follower_ros.cpp)
+target_link_libraries(pd_follower wallfollow_rl_core ${catkin_LIBRARIES})
+
+install(TARGETS evaluator pd_follower RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- end evaluation targets ----
 
@@ -136,6 +146,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_evaluation wallfollow_rl_core gtest_main)
   catkin_add_gtest(test_pd_wall_follower test/test_pd_wall_follower.cpp)
   target_link_libraries(test_pd_wall_follower wallfollow_rl_core gtest_main)
+  catkin_add_gtest(test_evaluation_report test/test_evaluation_report.cpp)
+  target_link_libraries(test_evaluation_report wallfollow_rl_core gtest_main)
 
   # ---- end evaluation tests ----
 endif()

@@ -1,0 +1,108 @@
+// ROS adapter of the evaluator: listens to scan, ground_truth, cmd_vel and collision, turns them
+// into time-ordered evaluation samples, and writes evaluation.yaml, trajectory.csv and a summary
+// when a stop condition holds (then the node exits, so `required="true"` ends a launch).
+#pragma once
+
+#include <ros/ros.h>
+
+#include <deque>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/Odometry.h>
+#include <sensor_msgs/LaserScan.h>
+
+#include "wallfollow_rl/Collision.h"
+#include "wallfollow_rl/evaluation.hpp"
+#include "wallfollow_rl/evaluation_report.hpp"
+
+namespace wallfollow_rl
+{
+
+class EvaluatorRos
+{
+public:
+  EvaluatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+
+  // Reads and checks parameters, loads the world's task and lap, opens the outputs, subscribes.
+  // False (after one clear error) on bad configuration.
+  bool init();
+  // Spins until a stop condition, a stall or shutdown; writes the outputs. Exit code for main().
+  int run();
+
+private:
+  struct ScanRecord
+  {
+    double t = 0.0;
+    double d_right = 0.0;
+    bool has_cmd = false;  // real-time mode: the command in force when the next scan arrived
+    geometry_msgs::Twist cmd;
+  };
+  struct PoseRecord
+  {
+    double t = 0.0;
+    double x = 0.0;
+    double y = 0.0;
+    double yaw = 0.0;
+  };
+  struct CollisionRecord
+  {
+    double t = 0.0;
+    double x = 0.0;
+    double y = 0.0;
+    std::string wall;
+  };
+
+  bool readParameters();
+  bool loadWorld(const std::string& path);
+  bool waitForTopics();
+  bool resetRobot();
+
+  void scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void groundTruthCallback(const nav_msgs::Odometry::ConstPtr& msg);
+  void cmdCallback(const geometry_msgs::Twist::ConstPtr& msg);
+  void collisionCallback(const wallfollow_rl::Collision::ConstPtr& msg);
+
+  // Turns buffered messages into samples while everything a sample needs has arrived; with
+  // `flush`, also the last scans (shutdown or stall).
+  void assemble(bool flush);
+  bool poseAt(double t, PoseRecord* pose) const;
+  void feedCollisionsUpTo(double t, bool* any);
+  int finish(const std::string& why);
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle pnh_;
+  ros::Subscriber scan_sub_;
+  ros::Subscriber ground_truth_sub_;
+  ros::Subscriber cmd_sub_;
+  ros::Subscriber collision_sub_;
+
+  EvaluationConfig config_;
+  std::unique_ptr<Evaluation> evaluation_;
+  ReportContext context_;
+  MessageCounts counts_;
+  std::string out_dir_;
+  std::ofstream trajectory_;
+
+  bool lockstep_ = true;
+  std::string reset_start_;
+  double scan_period_ = 0.1;   // s, for counting gaps
+  double wait_timeout_ = 60.0; // wall s for the topics to appear
+  double stall_timeout_ = 30.0; // wall s without a scan before giving up
+
+  double start_stamp_ = 0.0;   // messages stamped earlier belong to before the evaluation
+  bool started_ = false;
+  std::deque<ScanRecord> scans_;
+  std::deque<PoseRecord> poses_;
+  std::deque<geometry_msgs::Twist> cmds_;
+  std::deque<CollisionRecord> collisions_;
+  bool have_cmd_ = false;
+  geometry_msgs::Twist last_cmd_;
+  double last_scan_stamp_ = -1.0;
+  double last_sample_w_ = 0.0;
+  ros::WallTime last_scan_wall_;
+};
+
+}  // namespace wallfollow_rl

@@ -1,0 +1,34 @@
+// ROS adapter of the PD wall-follower baseline: one cmd_vel per scan (so it drives the lockstep
+// simulator exactly like the learner does), parameters under ~ named as PdWallFollowerConfig.
+#pragma once
+
+#include <ros/ros.h>
+
+#include <memory>
+
+#include <sensor_msgs/LaserScan.h>
+
+#include "wallfollow_rl/pd_wall_follower.hpp"
+
+namespace wallfollow_rl
+{
+
+class PdFollowerRos
+{
+public:
+  PdFollowerRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+
+  // Reads, checks and logs the parameters; subscribes. False after one clear error.
+  bool init();
+
+private:
+  void scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg);
+
+  ros::NodeHandle nh_;
+  ros::NodeHandle pnh_;
+  ros::Subscriber scan_sub_;
+  ros::Publisher cmd_pub_;
+  std::unique_ptr<PdWallFollower> follower_;
+};
+
+}  // namespace wallfollow_rl

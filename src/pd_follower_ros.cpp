@@ -1,0 +1,80 @@
+#include "wallfollow_rl/pd_follower_ros.hpp"
+
+#include <geometry_msgs/Twist.h>
+
+#include <stdexcept>
+
+namespace wallfollow_rl
+{
+namespace
+{
+constexpr char kName[] = "pd_follower";
+// In lockstep every scan must be answered, so none may be dropped from the queue.
+constexpr uint32_t kScanQueue = 100;
+}  // namespace
+
+PdFollowerRos::PdFollowerRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh)
+{
+}
+
+bool PdFollowerRos::init()
+{
+  PdWallFollowerConfig c;
+  pnh_.param("linear_speed", c.linear_speed, c.linear_speed);
+  pnh_.param("wall_distance", c.wall_distance, c.wall_distance);
+  pnh_.param("kp", c.kp, c.kp);
+  pnh_.param("kd", c.kd, c.kd);
+  pnh_.param("max_angular", c.max_angular, c.max_angular);
+  pnh_.param("front_turn_distance", c.front_turn_distance, c.front_turn_distance);
+  pnh_.param("lost_distance", c.lost_distance, c.lost_distance);
+  pnh_.param("search_radius", c.search_radius, c.search_radius);
+  pnh_.param("fit_radius", c.fit_radius, c.fit_radius);
+  pnh_.param("corridor_left", c.corridor_left, c.corridor_left);
+  pnh_.param("corridor_wall_distance", c.corridor_wall_distance, c.corridor_wall_distance);
+  try
+  {
+    follower_ = std::make_unique<PdWallFollower>(c);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    ROS_ERROR_STREAM_NAMED(kName, "bad parameters: " << e.what());
+    return false;
+  }
+  ROS_INFO_STREAM_NAMED(kName, "PD wall follower: v " << c.linear_speed << " m/s, d_w " << c.wall_distance
+                                                      << " m, kp " << c.kp << ", kd " << c.kd << ", front turn "
+                                                      << c.front_turn_distance << " m, lost " << c.lost_distance
+                                                      << " m, corridor target " << c.corridor_wall_distance
+                                                      << " m");
+  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
+  scan_sub_ = nh_.subscribe("scan", kScanQueue, &PdFollowerRos::scanCallback, this,
+                            ros::TransportHints().tcpNoDelay());
+  return true;
+}
+
+void PdFollowerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
+{
+  ScanView view;
+  view.angle_min = msg->angle_min;
+  view.angle_increment = msg->angle_increment;
+  view.range_min = msg->range_min;
+  view.range_max = msg->range_max;
+  view.ranges = msg->ranges.data();
+  view.size = msg->ranges.size();
+  geometry_msgs::Twist cmd;
+  try
+  {
+    const PdCommand pd = follower_->compute(view);
+    cmd.linear.x = pd.v;
+    cmd.angular.z = pd.w;
+    ROS_DEBUG_STREAM_NAMED(kName, "t " << msg->header.stamp << " " << toString(pd.mode) << " d " << pd.distance
+                                       << " bearing " << pd.bearing << " w " << pd.w);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    // Still answer the scan (lockstep waits for it), but stand still on data we cannot read.
+    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kName, "malformed scan, stopping: " << e.what());
+  }
+  cmd_pub_.publish(cmd);
+}
+
+}  // namespace wallfollow_rl
