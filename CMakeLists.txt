@@ -107,6 +107,14 @@ add_executable(pd_follower src/nodes/pd_follower_node.cpp src/pd_follower_ros.cp
 target_link_libraries(pd_follower wallfollow_rl_core ${catkin_LIBRARIES})
 
 install(TARGETS evaluator pd_follower RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS
+  scripts/evaluate_behaviours.py
+  scripts/run_experiments.py
+  scripts/plot_learning.py
+  scripts/plot_trajectory.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# The scripts import this module from their own directory.
+install(FILES scripts/eval_common.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- end evaluation targets ----
 
@@ -148,6 +156,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_pd_wall_follower wallfollow_rl_core gtest_main)
   catkin_add_gtest(test_evaluation_report test/test_evaluation_report.cpp)
   target_link_libraries(test_evaluation_report wallfollow_rl_core gtest_main)
+  catkin_add_gtest(test_plot_scripts test/test_plot_scripts.cpp)
+  target_link_libraries(test_plot_scripts gtest_main)
+  target_compile_definitions(test_plot_scripts PRIVATE
+    WALLFOLLOW_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
+    WALLFOLLOW_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/fixtures")
 
   # ---- end evaluation tests ----
 endif()

@@ -14,9 +14,9 @@ constexpr double kTol = 1e-9;
 constexpr double kDt = 0.1;
 constexpr double kSpeed = 0.2;
 
-Region box(const std::string& name, double x0, double y0, double x1, double y1)
+EvaluationRegion box(const std::string& name, double x0, double y0, double x1, double y1)
 {
-  return Region{name, [=](double x, double y) { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }};
+  return EvaluationRegion{name, [=](double x, double y) { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }};
 }
 
 EvaluationSample sampleAt(double t, double x, double y, double d, double w = 0.0)
@@ -78,7 +78,7 @@ TEST(Evaluation, ErrorsAreTimeWeightedAndBandIsInclusive)
 TEST(Evaluation, HittingAWallFailsTheBehaviourAndStops)
 {
   Evaluation eval;
-  eval.setTask(Task{"straight", box("goal", 5.0, -1.0, 6.0, 1.0), 60.0});
+  eval.setTask(EvaluationTask{"straight", box("goal", 5.0, -1.0, 6.0, 1.0), 60.0});
   // Drives towards a wall at x = 1 m; the contact begins at t = 5 s, before the goal.
   for (int i = 0; i <= 50; ++i)
   {
@@ -105,7 +105,7 @@ TEST(Evaluation, HittingAWallFailsTheBehaviourAndStops)
 TEST(Evaluation, ReachingTheGoalInTimeSucceedsAndLateDoesNot)
 {
   Evaluation eval;
-  eval.setTask(Task{"straight", box("goal", 1.0, -1.0, 2.0, 1.0), 60.0});
+  eval.setTask(EvaluationTask{"straight", box("goal", 1.0, -1.0, 2.0, 1.0), 60.0});
   driveStraight(&eval, 60, 0.5);
   EXPECT_TRUE(eval.done());
   EvaluationMetrics m = eval.metrics();
@@ -115,7 +115,7 @@ TEST(Evaluation, ReachingTheGoalInTimeSucceedsAndLateDoesNot)
   EXPECT_NEAR(m.goal_time, 5.0, 1e-6);  // x = 1.0 m at 0.2 m/s
 
   Evaluation late;
-  late.setTask(Task{"straight", box("goal", 1.0, -1.0, 2.0, 1.0), 4.0});
+  late.setTask(EvaluationTask{"straight", box("goal", 1.0, -1.0, 2.0, 1.0), 4.0});
   for (int i = 0; i <= 60 && !late.done(); ++i)
   {
     late.addSample(sampleAt(i * kDt, kSpeed * i * kDt, 0.0, 0.5));
@@ -132,7 +132,7 @@ TEST(Evaluation, RunEndingEarlyIsNotReached)
   EvaluationConfig config;
   config.stop.duration = 2.0;
   Evaluation eval(config);
-  eval.setTask(Task{"u_turn", box("goal", 10.0, 10.0, 11.0, 11.0), 60.0});
+  eval.setTask(EvaluationTask{"u_turn", box("goal", 10.0, 10.0, 11.0, 11.0), 60.0});
   driveStraight(&eval, 100, 0.5);
   const EvaluationMetrics m = eval.metrics();
   EXPECT_EQ(m.stop_reason, "duration");
@@ -141,7 +141,7 @@ TEST(Evaluation, RunEndingEarlyIsNotReached)
 
 // A square lap around the origin through four checkpoint boxes at the corners, visited by
 // teleport-free steps of at most 0.02 m along the square's edges.
-std::vector<Region> squareLap()
+std::vector<EvaluationRegion> squareLap()
 {
   return {box("cp1", 0.85, -1.15, 1.15, -0.85), box("cp2", 0.85, 0.85, 1.15, 1.15),
           box("cp3", -1.15, 0.85, -0.85, 1.15), box("cp4", -1.15, -1.15, -0.85, -0.85)};
@@ -325,7 +325,7 @@ TEST(Evaluation, RejectsBadInput)
   negative.stop.duration = -1.0;
   EXPECT_THROW(Evaluation{negative}, std::invalid_argument);
   Evaluation eval;
-  EXPECT_THROW(eval.setTask(Task{"straight", Region{"goal", nullptr}, 10.0}), std::invalid_argument);
+  EXPECT_THROW(eval.setTask(EvaluationTask{"straight", EvaluationRegion{"goal", nullptr}, 10.0}), std::invalid_argument);
   EXPECT_THROW(eval.setLap({}), std::invalid_argument);
   eval.addSample(sampleAt(1.0, 0.0, 0.0, 0.5));
   EXPECT_THROW(eval.addSample(sampleAt(1.0, 0.0, 0.0, 0.5)), std::invalid_argument);

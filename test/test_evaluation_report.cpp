@@ -19,13 +19,13 @@ namespace
 {
 TEST(EvaluationReport, BoxAndPolygonRegions)
 {
-  const Region b = boxRegion("goal", 1.0, 2.0, 3.0, 4.0);
+  const EvaluationRegion b = boxRegion("goal", 1.0, 2.0, 3.0, 4.0);
   EXPECT_TRUE(b.contains(1.0, 2.0));
   EXPECT_TRUE(b.contains(2.0, 3.0));
   EXPECT_FALSE(b.contains(0.9, 3.0));
   EXPECT_FALSE(b.contains(2.0, 4.1));
   // An L-shaped (concave) polygon.
-  const Region l = polygonRegion("cp", {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
+  const EvaluationRegion l = polygonRegion("cp", {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
   EXPECT_TRUE(l.contains(0.5, 1.5));
   EXPECT_TRUE(l.contains(1.5, 0.5));
   EXPECT_FALSE(l.contains(1.5, 1.5));
@@ -37,7 +37,7 @@ TEST(EvaluationReport, BoxAndPolygonRegions)
 TEST(EvaluationReport, YamlHasEveryMetricAndReadsBack)
 {
   Evaluation eval;
-  eval.setTask(Task{"straight", boxRegion("goal", 0.5, -1.0, 1.0, 1.0), 60.0});
+  eval.setTask(EvaluationTask{"straight", boxRegion("goal", 0.5, -1.0, 1.0, 1.0), 60.0});
   for (int i = 0; i <= 40 && !eval.done(); ++i)
   {
     EvaluationSample s;

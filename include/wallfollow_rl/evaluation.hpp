@@ -40,7 +40,7 @@ namespace wallfollow_rl
 {
 
 // An area of the world, as a point test in world coordinates (m).
-struct Region
+struct EvaluationRegion
 {
   std::string name;
   std::function<bool(double x, double y)> contains;
@@ -69,10 +69,10 @@ struct EvaluationConfig
 };
 
 // A behaviour check: reach `goal` within `time_limit` s without a collision.
-struct Task
+struct EvaluationTask
 {
   std::string behaviour;
-  Region goal;
+  EvaluationRegion goal;
   double time_limit = 0.0;  // s; <= 0 means no limit
 };
 
@@ -124,9 +124,9 @@ public:
   explicit Evaluation(const EvaluationConfig& config = EvaluationConfig());
 
   // Throws std::invalid_argument for a task without a goal predicate.
-  void setTask(const Task& task);
+  void setTask(const EvaluationTask& task);
   // Checkpoints of a lap in visiting order (at least one, each with a predicate).
-  void setLap(const std::vector<Region>& checkpoints);
+  void setLap(const std::vector<EvaluationRegion>& checkpoints);
 
   // Samples must come in increasing time; an older or repeated sample throws std::invalid_argument.
   void addSample(const EvaluationSample& sample);
@@ -146,8 +146,8 @@ private:
 
   EvaluationConfig config_;
   bool has_task_ = false;
-  Task task_;
-  std::vector<Region> lap_;
+  EvaluationTask task_;
+  std::vector<EvaluationRegion> lap_;
 
   bool have_last_ = false;
   EvaluationSample last_;

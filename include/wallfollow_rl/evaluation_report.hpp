@@ -29,8 +29,8 @@ struct MessageCounts
 };
 
 // Box [min, max] and polygon (any simple polygon, even-odd rule) regions.
-Region boxRegion(const std::string& name, double min_x, double min_y, double max_x, double max_y);
-Region polygonRegion(const std::string& name, const std::vector<std::pair<double, double>>& vertices);
+EvaluationRegion boxRegion(const std::string& name, double min_x, double min_y, double max_x, double max_y);
+EvaluationRegion polygonRegion(const std::string& name, const std::vector<std::pair<double, double>>& vertices);
 
 // evaluation.yaml, written atomically (temp file + rename). Throws std::runtime_error naming the
 // file when it cannot be written.

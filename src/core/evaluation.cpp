@@ -36,7 +36,7 @@ Evaluation::Evaluation(const EvaluationConfig& config) : config_(config)
   }
 }
 
-void Evaluation::setTask(const Task& task)
+void Evaluation::setTask(const EvaluationTask& task)
 {
   if (!task.goal.contains)
   {
@@ -46,13 +46,13 @@ void Evaluation::setTask(const Task& task)
   has_task_ = true;
 }
 
-void Evaluation::setLap(const std::vector<Region>& checkpoints)
+void Evaluation::setLap(const std::vector<EvaluationRegion>& checkpoints)
 {
   if (checkpoints.empty())
   {
     throw std::invalid_argument("evaluation lap needs at least one checkpoint");
   }
-  for (const Region& r : checkpoints)
+  for (const EvaluationRegion& r : checkpoints)
   {
     if (!r.contains)
     {

@@ -33,22 +33,22 @@ std::string percent(double share)
 }
 }  // namespace
 
-Region boxRegion(const std::string& name, double min_x, double min_y, double max_x, double max_y)
+EvaluationRegion boxRegion(const std::string& name, double min_x, double min_y, double max_x, double max_y)
 {
   if (!(min_x <= max_x) || !(min_y <= max_y))
   {
     throw std::invalid_argument("region '" + name + "': box min must not exceed max");
   }
-  return Region{name, [=](double x, double y) { return x >= min_x && x <= max_x && y >= min_y && y <= max_y; }};
+  return EvaluationRegion{name, [=](double x, double y) { return x >= min_x && x <= max_x && y >= min_y && y <= max_y; }};
 }
 
-Region polygonRegion(const std::string& name, const std::vector<std::pair<double, double>>& vertices)
+EvaluationRegion polygonRegion(const std::string& name, const std::vector<std::pair<double, double>>& vertices)
 {
   if (vertices.size() < 3)
   {
     throw std::invalid_argument("region '" + name + "': a polygon needs at least 3 vertices");
   }
-  return Region{name, [vertices](double x, double y) {
+  return EvaluationRegion{name, [vertices](double x, double y) {
                   bool inside = false;
                   for (std::size_t i = 0, j = vertices.size() - 1; i < vertices.size(); j = i++)
                   {

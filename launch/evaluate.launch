@@ -1,0 +1,49 @@
+<!-- Evaluates one controller on one world (SPEC §4): the simulator, the controller and the
+     evaluator, which writes <out>/evaluation.yaml and <out>/trajectory.csv and then exits, ending
+     the launch. Relative names only: include it in a <group ns> with <remap from="/clock" to="clock"/>
+     to run several evaluations on one master (scripts/run_experiments.py does).
+       roslaunch wallfollow_rl evaluate.launch world:=straight controller:=pd out:=/tmp/eval_straight
+       roslaunch wallfollow_rl evaluate.launch world:=paper controller:=table q_table:=/path/q_table.yaml duration:=600 laps:=2 out:=/tmp/eval_paper -->
+<launch>
+  <arg name="world" default="paper" doc="a world name in worlds/ (paper, straight, inside_corner, outside_corner, i_turn, u_turn) or a path"/>
+  <arg name="controller" default="pd" doc="pd: the PD baseline; table: the learner in run mode on q_table"/>
+  <arg name="q_table" default="" doc="Q-table YAML (controller:=table)"/>
+  <arg name="start" default="" doc="start pose name; empty = the world's task start, else its first start"/>
+  <arg name="lockstep" default="true"/>
+  <arg name="duration" default="0" doc="s of simulated time; 0 = none (a behaviour world stops at its goal or time limit)"/>
+  <arg name="laps" default="0" doc="stop after this many laps (worlds with a lap); 0 = none"/>
+  <arg name="stop_on_collision" default="true"/>
+  <arg name="out" doc="output directory of evaluation.yaml and trajectory.csv"/>
+  <arg name="seed" default="1" doc="simulator seed (scan noise)"/>
+  <arg name="noise" default="true"/>
+  <arg name="rviz" default="false"/>
+
+  <include file="$(find wallfollow_rl)/launch/sim.launch">
+    <arg name="world" value="$(arg world)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="start" value="$(arg start)"/>
+    <arg name="noise" value="$(arg noise)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+  </include>
+
+  <node if="$(eval controller == 'pd')" pkg="wallfollow_rl" type="pd_follower" name="pd_follower" output="log">
+    <rosparam command="load" file="$(find wallfollow_rl)/config/pd_follower.yaml"/>
+  </node>
+
+  <node pkg="wallfollow_rl" type="evaluator" name="evaluator" output="screen" required="true">
+    <param name="world" value="$(arg world)"/>
+    <param name="worlds_dir" value="$(find wallfollow_rl)/worlds"/>
+    <param name="launch_dir" value="$(optenv PWD)"/>
+    <param name="start" value="$(arg start)"/>
+    <param name="reset" value="true"/>
+    <param name="lockstep" value="$(arg lockstep)"/>
+    <param name="duration" value="$(arg duration)"/>
+    <param name="laps" value="$(arg laps)"/>
+    <param name="stop_on_collision" value="$(arg stop_on_collision)"/>
+    <param name="out" value="$(arg out)"/>
+    <param name="controller" value="$(arg controller)"/>
+    <param name="q_table" value="$(arg q_table)"/>
+    <param name="seed" value="$(arg seed)"/>
+  </node>
+</launch>

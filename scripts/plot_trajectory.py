@@ -1,0 +1,194 @@
+#!/usr/bin/env python3
+"""Top-down PNG of an evaluated run over its world map (SPEC §5): walls as rectangles, regions as
+dashed outlines, the path coloured by the right-wall distance, collisions as red crosses and the
+start as a green triangle.
+
+    plot_trajectory.py /tmp/eval/trajectory.csv --world straight --out /tmp/eval/trajectory.png
+
+The world defaults to the one named in evaluation.yaml beside the CSV. A reset (a jump of the
+robot) breaks the path instead of drawing a line across the map.
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+import eval_common as ec  # noqa: E402
+
+COLUMNS = ["t", "x", "y", "yaw", "d_right", "v", "w", "collision"]
+RESET_SPEED = 1.0  # m/s, as the evaluator: only a reset moves the robot faster
+
+
+def read_trajectory(path):
+    if not os.path.isfile(path):
+        raise ec.UsageError("trajectory %s does not exist" % path)
+    rows = []
+    with open(path, newline="") as f:
+        reader = csv.reader(f)
+        header = next(reader, None)
+        if header is None:
+            raise ec.UsageError("trajectory %s is empty (expected the header %s)" % (path, ",".join(COLUMNS)))
+        missing = [c for c in COLUMNS if c not in header]
+        if missing:
+            raise ec.UsageError("trajectory %s: header lacks column(s) %s" % (path, ", ".join(missing)))
+        index = [header.index(c) for c in COLUMNS]
+        for line_no, row in enumerate(reader, start=2):
+            if not row:
+                continue
+            try:
+                rows.append([float(row[i]) for i in index])
+            except (ValueError, IndexError):
+                raise ec.UsageError("trajectory %s:%d: expected %d numbers" % (path, line_no, len(header)))
+    return rows
+
+
+def numbers(value, count, where):
+    if not isinstance(value, (list, tuple)) or len(value) != count:
+        raise ec.UsageError("%s: expected a list of %d numbers" % (where, count))
+    try:
+        return [float(v) for v in value]
+    except (TypeError, ValueError):
+        raise ec.UsageError("%s: expected numbers" % where)
+
+
+def wall_rectangles(world, path):
+    """Each wall as (center_x, center_y, length, width, yaw), as the simulator builds it."""
+    walls = world.get("walls")
+    if not isinstance(walls, list) or not walls:
+        raise ec.UsageError("world %s: walls: expected a non-empty list" % path)
+    out = []
+    for i, w in enumerate(walls):
+        where = "world %s: walls[%d]" % (path, i)
+        if not isinstance(w, dict):
+            raise ec.UsageError(where + ": expected a mapping")
+        if "segment" in w:
+            x1, y1, x2, y2 = numbers(w["segment"], 4, where + ".segment")
+            try:
+                t = float(w.get("thickness"))
+            except (TypeError, ValueError):
+                raise ec.UsageError(where + ".thickness: expected a number")
+            length = math.hypot(x2 - x1, y2 - y1)
+            # Half the thickness beyond each end, as the simulator does, so corners close.
+            out.append(((x1 + x2) / 2, (y1 + y2) / 2, length + t, t, math.atan2(y2 - y1, x2 - x1)))
+        elif isinstance(w.get("box"), dict):
+            b = w["box"]
+            cx, cy = numbers(b.get("center"), 2, where + ".box.center")
+            sx, sy = numbers(b.get("size"), 2, where + ".box.size")
+            out.append((cx, cy, sx, sy, float(b.get("yaw", 0.0))))
+        else:
+            raise ec.UsageError(where + ": needs 'segment' or 'box'")
+    return out
+
+
+def region_outlines(world, path):
+    out = []
+    for i, r in enumerate(world.get("regions") or []):
+        where = "world %s: regions[%d]" % (path, i)
+        if not isinstance(r, dict):
+            raise ec.UsageError(where + ": expected a mapping")
+        if isinstance(r.get("box"), dict):
+            x0, y0 = numbers(r["box"].get("min"), 2, where + ".box.min")
+            x1, y1 = numbers(r["box"].get("max"), 2, where + ".box.max")
+            pts = [(x0, y0), (x1, y0), (x1, y1), (x0, y1)]
+        elif isinstance(r.get("polygon"), list):
+            pts = [tuple(numbers(p, 2, where + ".polygon")) for p in r["polygon"]]
+        else:
+            raise ec.UsageError(where + ": needs 'box' or 'polygon'")
+        out.append((str(r.get("name", "?")), pts))
+    return out
+
+
+def rectangle_corners(cx, cy, length, width, yaw):
+    c, s = math.cos(yaw), math.sin(yaw)
+    return [(cx + c * dx - s * dy, cy + s * dx + c * dy)
+            for dx, dy in ((-length / 2, -width / 2), (length / 2, -width / 2), (length / 2, width / 2),
+                           (-length / 2, width / 2))]
+
+
+def world_from_args(args):
+    if args.world:
+        return ec.resolve_world(args.world)
+    beside = os.path.join(os.path.dirname(os.path.abspath(args.trajectory)), "evaluation.yaml")
+    if os.path.isfile(beside):
+        world = ec.load_evaluation(beside)["evaluated"].get("world")
+        if world:
+            return ec.resolve_world(str(world))
+    raise ec.UsageError("no --world given and no evaluation.yaml naming one beside %s" % args.trajectory)
+
+
+def main(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("trajectory", help="trajectory.csv written by the evaluator")
+    p.add_argument("--world", default="", help="world name or file (default: from evaluation.yaml beside the CSV)")
+    p.add_argument("--out", default="", help="PNG path (default: trajectory.png beside the CSV)")
+    p.add_argument("--title", default="")
+    p.add_argument("--d-min", type=float, default=0.25, help="colour scale of d_right (m), centred on d_w")
+    p.add_argument("--d-max", type=float, default=0.75)
+    p.add_argument("--dpi", type=int, default=120)
+    args = p.parse_args(argv)
+    try:
+        rows = read_trajectory(args.trajectory)
+        world_path = world_from_args(args)
+        world = ec.load_yaml(world_path, "world")
+        walls = wall_rectangles(world, world_path)
+        regions = region_outlines(world, world_path)
+    except ec.UsageError as e:
+        ec.fail(str(e))
+    out = args.out or os.path.join(os.path.dirname(os.path.abspath(args.trajectory)), "trajectory.png")
+
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.collections import LineCollection
+    from matplotlib.patches import Polygon
+
+    fig, ax = plt.subplots(figsize=(8, 7))
+    for rect in walls:
+        ax.add_patch(Polygon(rectangle_corners(*rect), closed=True, facecolor="0.35", edgecolor="0.2"))
+    for name, pts in regions:
+        ax.add_patch(Polygon(pts, closed=True, fill=False, edgecolor="tab:blue", linestyle="--", linewidth=1))
+        ax.text(sum(x for x, _ in pts) / len(pts), sum(y for _, y in pts) / len(pts), name, color="tab:blue",
+                fontsize=7, ha="center", va="center", alpha=0.8)
+    segments, colours = [], []
+    for a, b in zip(rows, rows[1:]):
+        dt = b[0] - a[0]
+        if dt > 0 and math.hypot(b[1] - a[1], b[2] - a[2]) <= RESET_SPEED * dt:
+            segments.append([(a[1], a[2]), (b[1], b[2])])
+            colours.append(a[4])
+    if segments:
+        lc = LineCollection(segments, cmap="coolwarm", linewidths=2.0)
+        lc.set_array(__import__("numpy").asarray(colours))
+        lc.set_clim(args.d_min, args.d_max)
+        ax.add_collection(lc)
+        fig.colorbar(lc, ax=ax, label="right-wall distance d_right (m)", shrink=0.7)
+    if rows:
+        x0, y0, yaw0 = rows[0][1], rows[0][2], rows[0][3]
+        ax.plot([x0], [y0], marker=(3, 0, math.degrees(yaw0) - 90), markersize=12, color="tab:green",
+                linestyle="none", label="start")
+        hits = [r for r in rows if r[7] > 0.5]
+        if hits:
+            ax.plot([r[1] for r in hits], [r[2] for r in hits], "x", color="red", markersize=10, mew=2.5,
+                    label="collision (%d)" % len(hits))
+        ax.legend(loc="best", fontsize=8)
+    ax.set_aspect("equal")
+    ax.autoscale_view()
+    xs = [c[0] for rect in walls for c in rectangle_corners(*rect)] + [r[1] for r in rows]
+    ys = [c[1] for rect in walls for c in rectangle_corners(*rect)] + [r[2] for r in rows]
+    ax.set_xlim(min(xs) - 0.3, max(xs) + 0.3)
+    ax.set_ylim(min(ys) - 0.3, max(ys) + 0.3)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    ax.set_title(args.title or "%s: %d samples, %.1f s" % (
+        world.get("name", os.path.basename(world_path)), len(rows), rows[-1][0] - rows[0][0] if rows else 0.0))
+    ax.grid(alpha=0.25)
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    fig.savefig(out, dpi=args.dpi)
+    print(out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,314 @@
+#!/usr/bin/env python3
+"""K seeds x the algorithms: trains each (algorithm, seed) with an independent simulator/learner
+pair in its own ROS namespace, evaluates its final Q-table on the behaviour worlds and paper.yaml,
+and aggregates everything into one table with the median and spread over seeds.
+
+    run_experiments.py --seeds 1-5 --algorithms q_learning,sarsa --episodes 1000 --out exp/
+    run_experiments.py --seeds 1-3 --algorithms q_learning --preset paper --baselines --jobs 2 --out exp/
+
+Layout: <out>/<algorithm>/seed_<k>/ holds run.yaml (the settings), the learner's q_table.yaml,
+episodes.csv and checkpoint.yaml, train.log, eval/ (evaluate_behaviours.py output) and COMPLETE
+(written last). A complete run is skipped; a run that finished training but not evaluation is
+only evaluated; any other partial run directory is moved aside to seed_<k>.incomplete-<n> (never
+deleted) and run again. A run directory made with other settings is an error, not overwritten.
+--baselines adds the algorithms `pd` (the PD follower) and `hand_table` (config/hand_table.yaml),
+evaluated with each seed and not trained. Aggregate: <out>/summary.{yaml,csv,md}, plots in
+<out>/plots/.
+
+All runs share one master (ours, on a free port, unless --master-uri names one); each runs in the
+namespace exp_<algorithm>_s<k> with /clock remapped into it, so parallel runs do not share a clock.
+--backend inprocess trains with the ROS-free `train_fast` executable (--train-fast, or found in the
+workspace), called with the same arguments as train.launch: --algorithm A --episodes N --world W
+--seed K --preset P --out DIR.
+"""
+import argparse
+import concurrent.futures
+import os
+import statistics
+import subprocess
+import sys
+import threading
+
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+import eval_common as ec  # noqa: E402
+import evaluate_behaviours as eb  # noqa: E402
+
+ALGORITHMS = ["q_learning", "sarsa", "sarsa_lambda", "expected_sarsa", "double_q"]
+BASELINES = ["pd", "hand_table"]
+PRINT_LOCK = threading.Lock()
+
+
+def say(text):
+    with PRINT_LOCK:
+        print(text, flush=True)
+
+
+def parse_seeds(text):
+    seeds = []
+    for part in text.split(","):
+        part = part.strip()
+        if not part:
+            continue
+        try:
+            if "-" in part:
+                a, b = (int(v) for v in part.split("-", 1))
+                seeds.extend(range(a, b + 1))
+            else:
+                seeds.append(int(part))
+        except ValueError:
+            raise ec.UsageError("--seeds: '%s' is not a seed, a range a-b or a list" % part)
+    if not seeds:
+        raise ec.UsageError("--seeds: no seed given")
+    return sorted(set(seeds))
+
+
+def parse_args(argv=None):
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--seeds", default="1-5", help="e.g. 1-5 or 1,2,7 (default 1-5)")
+    p.add_argument("--algorithms", default="q_learning,sarsa", help="comma-separated: " + ", ".join(ALGORITHMS))
+    p.add_argument("--episodes", type=int, default=1000)
+    p.add_argument("--preset", default="default", help="learner preset (config/<preset>.yaml): default, paper")
+    p.add_argument("--world", default="paper", help="training world")
+    p.add_argument("--jobs", type=int, default=2, help="runs in parallel")
+    p.add_argument("--out", required=True)
+    p.add_argument("--baselines", action="store_true", help="also evaluate pd and hand_table with each seed")
+    p.add_argument("--eval-worlds", default=",".join(ec.BEHAVIOUR_WORLDS + [ec.LAP_WORLD]))
+    p.add_argument("--paper-duration", type=float, default=600.0)
+    p.add_argument("--paper-laps", type=int, default=2)
+    p.add_argument("--backend", choices=["ros", "inprocess"], default="ros")
+    p.add_argument("--train-fast", default="", help="path of the in-process trainer (backend inprocess)")
+    p.add_argument("--master-uri", default="", help="use this master instead of starting one")
+    p.add_argument("--train-timeout", type=float, default=24 * 3600.0, help="wall s per training run")
+    p.add_argument("--eval-timeout", type=float, default=900.0, help="wall s per evaluation world")
+    args = p.parse_args(argv)
+    args.seed_list = parse_seeds(args.seeds)
+    args.algorithm_list = [a for a in args.algorithms.split(",") if a]
+    for a in args.algorithm_list:
+        if a not in ALGORITHMS:
+            raise ec.UsageError("--algorithms: unknown '%s' (known: %s)" % (a, ", ".join(ALGORITHMS)))
+    if args.baselines:
+        args.algorithm_list += [b for b in BASELINES if b not in args.algorithm_list]
+    if args.episodes < 1 or args.jobs < 1:
+        raise ec.UsageError("--episodes and --jobs must be >= 1")
+    return args
+
+
+def run_settings(args, algorithm, seed):
+    s = {"algorithm": algorithm, "seed": seed, "world": args.world, "eval_worlds": args.eval_worlds,
+         "paper_duration": args.paper_duration, "paper_laps": args.paper_laps}
+    if algorithm not in BASELINES:
+        s.update({"episodes": args.episodes, "preset": args.preset, "backend": args.backend})
+    return s
+
+
+def prepare_dir(run_dir, settings):
+    """Returns 'complete', 'evaluate' or 'train' after making run_dir ready for that."""
+    if os.path.isdir(run_dir):
+        recorded = ec.load_yaml(os.path.join(run_dir, "run.yaml"), "run settings") \
+            if os.path.isfile(os.path.join(run_dir, "run.yaml")) else None
+        if recorded is not None and recorded != settings:
+            raise ec.UsageError("%s was run with other settings (%s); use another --out" % (run_dir, recorded))
+        if os.path.isfile(os.path.join(run_dir, "COMPLETE")):
+            return "complete"
+        if recorded is not None and (settings["algorithm"] in BASELINES
+                                     or os.path.isfile(os.path.join(run_dir, "q_table.yaml"))):
+            return "evaluate"
+        n = 1
+        while os.path.exists("%s.incomplete-%d" % (run_dir, n)):
+            n += 1
+        os.rename(run_dir, "%s.incomplete-%d" % (run_dir, n))
+        say("moved the unfinished %s aside to %s.incomplete-%d" % (run_dir, run_dir, n))
+    os.makedirs(run_dir)
+    ec.write_yaml(os.path.join(run_dir, "run.yaml"), settings)
+    return "evaluate" if settings["algorithm"] in BASELINES else "train"
+
+
+def find_train_fast(args):
+    if args.train_fast:
+        if not os.access(args.train_fast, os.X_OK):
+            raise ec.UsageError("--train-fast %s is not an executable" % args.train_fast)
+        return args.train_fast
+    dirs = [os.path.join(p, "lib", ec.PACKAGE) for p in os.environ.get("CMAKE_PREFIX_PATH", "").split(":") if p]
+    path = ec.which("train_fast", dirs)
+    if not path:
+        raise ec.UsageError("--backend inprocess: no train_fast executable found (give --train-fast)")
+    return path
+
+
+def train(master, args, algorithm, seed, run_dir, ns):
+    train_args = {"algorithm": algorithm, "episodes": args.episodes, "world": args.world, "seed": seed,
+                  "preset": args.preset, "out": os.path.abspath(run_dir)}
+    log = os.path.join(run_dir, "train.log")
+    if args.backend == "inprocess":
+        cmd = [find_train_fast(args)]
+        for k, v in train_args.items():
+            cmd += ["--" + k, str(v)]
+        with open(log, "a") as f:
+            status = subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT, timeout=args.train_timeout).returncode
+    else:
+        train_args.update({"lockstep": "true", "record": "false"})
+        launch = os.path.join(run_dir, "train_run.launch")
+        ec.namespaced_launch(launch, ns, os.path.join(ec.package_dir(), "launch", "train.launch"), train_args)
+        status = ec.run_launch(master, launch, log, args.train_timeout)
+    if not os.path.isfile(os.path.join(run_dir, "q_table.yaml")):
+        raise RuntimeError("training %s seed %d wrote no q_table.yaml (status %s; see %s)"
+                           % (algorithm, seed, status, log))
+
+
+def evaluate(master, args, algorithm, seed, run_dir, ns):
+    eval_args = eb.parse_args(["--out", os.path.join(run_dir, "eval"), "--seed", str(seed),
+                               "--worlds", args.eval_worlds, "--paper-duration", str(args.paper_duration),
+                               "--paper-laps", str(args.paper_laps), "--ns", ns,
+                               "--timeout", str(args.eval_timeout)])
+    if algorithm == "pd":
+        eval_args.controller = "pd"
+    else:
+        eval_args.controller = "table"
+        eval_args.q_table = (os.path.join(ec.package_dir(), "config", "hand_table.yaml") if algorithm == "hand_table"
+                             else os.path.join(run_dir, "q_table.yaml"))
+    summary = eb.evaluate_all(eval_args, master)
+    if summary["errors"]:
+        raise RuntimeError("evaluation of %s seed %d: %s" % (algorithm, seed, "; ".join(summary["errors"])))
+    return summary
+
+
+def one_run(master, args, algorithm, seed):
+    run_dir = os.path.join(args.out, algorithm, "seed_%d" % seed)
+    ns = ec.safe_ns("exp_%s_s%d" % (algorithm, seed))
+    state = prepare_dir(run_dir, run_settings(args, algorithm, seed))
+    if state == "complete":
+        say("%-15s seed %-3d complete, skipped" % (algorithm, seed))
+        return
+    if state == "train":
+        say("%-15s seed %-3d training (%d episodes, ns /%s)" % (algorithm, seed, args.episodes, ns))
+        train(master, args, algorithm, seed, run_dir, ns)
+    say("%-15s seed %-3d evaluating" % (algorithm, seed))
+    s = evaluate(master, args, algorithm, seed, run_dir, ns)
+    ec.write_yaml(os.path.join(run_dir, "COMPLETE"), {"behaviours_passed": s["behaviours_passed"],
+                                                      "paper_laps_without_crash": s["paper_laps_without_crash"]})
+    say("%-15s seed %-3d done: %d/%d behaviours, %s paper laps without a crash" % (
+        algorithm, seed, s["behaviours_passed"], s["behaviours_evaluated"], s["paper_laps_without_crash"]))
+
+
+# ---- aggregation ----------------------------------------------------------------------------
+
+def spread(values):
+    v = sorted(x for x in values if isinstance(x, (int, float)) and x == x)
+    if not v:
+        return None
+    if len(v) == 1:
+        q1 = q3 = v[0]
+    else:
+        q1, _, q3 = statistics.quantiles(v, n=4, method="inclusive")
+    return {"median": statistics.median(v), "q1": q1, "q3": q3, "min": v[0], "max": v[-1], "n": len(v)}
+
+
+def last_share_mean(path, column, share=0.1):
+    try:
+        import plot_learning
+        data = plot_learning.read_episodes(path)
+    except ec.UsageError:
+        return None
+    values = data[column]
+    tail = [x for x in values[-max(1, int(len(values) * share)):] if x == x]
+    return sum(tail) / len(tail) if tail else None
+
+
+def aggregate(args):
+    per_algorithm = {}
+    rows = []
+    for algorithm in args.algorithm_list:
+        seeds = {}
+        for seed in args.seed_list:
+            run_dir = os.path.join(args.out, algorithm, "seed_%d" % seed)
+            summary_path = os.path.join(run_dir, "eval", "summary.yaml")
+            if not os.path.isfile(os.path.join(run_dir, "COMPLETE")) or not os.path.isfile(summary_path):
+                continue
+            s = ec.load_yaml(summary_path, "evaluation summary")
+            worlds = {w["world"]: w for w in s.get("worlds", [])}
+            paper = worlds.get(ec.LAP_WORLD, {})
+            m = {"behaviours_passed": s.get("behaviours_passed"),
+                 "paper_laps_without_crash": s.get("paper_laps_without_crash"),
+                 "paper_band_percent": paper.get("band_percent"),
+                 "paper_mean_abs_error": paper.get("mean_abs_error"),
+                 "paper_rms_error": paper.get("rms_error"),
+                 "paper_speed": paper.get("along_wall_speed"),
+                 "paper_collisions_per_100m": paper.get("collisions_per_100m"),
+                 "paper_switches_per_metre": paper.get("switches_per_metre")}
+            for b in ec.BEHAVIOUR_WORLDS:
+                if b in worlds:
+                    m["success_" + b] = 1.0 if worlds[b].get("success") else 0.0
+            episodes = os.path.join(run_dir, "episodes.csv")
+            if os.path.isfile(episodes):
+                m["final_return"] = last_share_mean(episodes, "total_reward")
+                for a in ["hard_left", "slight_left", "straight", "slight_right", "hard_right"]:
+                    m["final_watched_" + a] = last_share_mean(episodes, "watched_" + a)
+            seeds[seed] = m
+        keys = sorted({k for m in seeds.values() for k in m})
+        stats = {k: spread([m.get(k) for m in seeds.values()]) for k in keys}
+        per_algorithm[algorithm] = {"seeds": sorted(seeds), "metrics": stats, "per_seed": seeds}
+        row = {"algorithm": algorithm, "seeds": len(seeds)}
+        for k, st in stats.items():
+            if st is not None:
+                row[k] = st["median"]
+                row[k + "_iqr"] = "%s-%s" % (ec.fmt(st["q1"], 2), ec.fmt(st["q3"], 2))
+        rows.append(row)
+    ec.write_yaml(os.path.join(args.out, "summary.yaml"), {
+        "settings": {"seeds": args.seed_list, "algorithms": args.algorithm_list, "episodes": args.episodes,
+                     "preset": args.preset, "world": args.world, "backend": args.backend},
+        "spread": "median, quartiles (q1, q3), min, max over seeds",
+        "algorithms": per_algorithm})
+    shown = ["behaviours_passed"] + ["success_" + b for b in ec.BEHAVIOUR_WORLDS] + [
+        "paper_laps_without_crash", "paper_band_percent", "paper_mean_abs_error", "paper_speed",
+        "paper_collisions_per_100m", "paper_switches_per_metre", "final_return"]
+    columns = [("algorithm", "algorithm"), ("seeds", "seeds")]
+    for k in shown:
+        columns += [(k, k.replace("_", " ") + " (median)"), (k + "_iqr", "IQR")]
+    ec.write_table(rows, columns, os.path.join(args.out, "summary"),
+                   "Experiments: median and interquartile range over seeds (success: share of seeds)")
+    return rows
+
+
+def plot(args):
+    specs = []
+    for algorithm in args.algorithm_list:
+        paths = [os.path.join(args.out, algorithm, "seed_%d" % s, "episodes.csv") for s in args.seed_list]
+        specs += ["%s=%s" % (algorithm, p) for p in paths if os.path.isfile(p)]
+    if not specs:
+        return
+    cmd = [sys.executable, os.path.join(os.path.dirname(os.path.realpath(__file__)), "plot_learning.py")] + specs + [
+        "--out", os.path.join(args.out, "plots")]
+    if subprocess.run(cmd, stdout=subprocess.DEVNULL).returncode != 0:
+        say("warning: plot_learning.py failed")
+
+
+def main():
+    try:
+        args = parse_args()
+    except ec.UsageError as e:
+        ec.fail(str(e))
+    os.makedirs(args.out, exist_ok=True)
+    if args.master_uri:
+        os.environ["ROS_MASTER_URI"] = args.master_uri
+    master = ec.Master(log_dir=args.out) if not args.master_uri else ec.Master()
+    failures = []
+    try:
+        with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+            futures = {pool.submit(one_run, master, args, a, s): (a, s)
+                       for s in args.seed_list for a in args.algorithm_list}
+            for f in concurrent.futures.as_completed(futures):
+                try:
+                    f.result()
+                except (RuntimeError, ec.UsageError, subprocess.TimeoutExpired) as e:
+                    failures.append(str(e))
+                    say("FAILED: %s" % e)
+    finally:
+        master.close()
+    aggregate(args)
+    plot(args)
+    say("summary: %s (%d failed runs)" % (os.path.join(args.out, "summary.md"), len(failures)))
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

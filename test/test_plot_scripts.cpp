@@ -1,0 +1,101 @@
+// Runs the plot scripts on fixture files (test/fixtures) and checks that they write PNGs, and that
+// malformed input gives a clear error and exit status 2 instead of a traceback or an image.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace
+{
+namespace fs = std::filesystem;
+
+const std::string kScripts = WALLFOLLOW_SCRIPTS_DIR;
+const std::string kFixtures = WALLFOLLOW_FIXTURES_DIR;
+
+class PlotScripts : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    dir_ = fs::temp_directory_path() / ("test_plot_scripts_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Exit status of `/usr/bin/python3 <script> <args>`, with its stderr in dir_/stderr.txt.
+  int run(const std::string& script, const std::string& args)
+  {
+    const std::string cmd = "/usr/bin/python3 " + kScripts + "/" + script + " " + args + " > " +
+                            (dir_ / "stdout.txt").string() + " 2> " + (dir_ / "stderr.txt").string();
+    const int status = std::system(cmd.c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+
+  std::string stderrText() const
+  {
+    std::ifstream in(dir_ / "stderr.txt");
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+
+  static bool isPng(const fs::path& p)
+  {
+    std::ifstream in(p, std::ios::binary);
+    char sig[8] = {};
+    in.read(sig, 8);
+    return in && std::string(sig + 1, 3) == "PNG" && fs::file_size(p) > 1000;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(PlotScripts, LearningCurvesFromTwoSeeds)
+{
+  const std::string out = (dir_ / "plots").string();
+  ASSERT_EQ(run("plot_learning.py", "demo=" + kFixtures + "/episodes_seed1.csv demo=" + kFixtures +
+                                        "/episodes_seed2.csv --window 5 --out " + out),
+            0)
+      << stderrText();
+  for (const char* png : {"watched_demo.png", "return.png", "length.png", "good_band.png"})
+  {
+    EXPECT_TRUE(isPng(fs::path(out) / png)) << png;
+  }
+}
+
+TEST_F(PlotScripts, TrajectoryOverTheWorld)
+{
+  const fs::path png = dir_ / "trajectory.png";
+  ASSERT_EQ(run("plot_trajectory.py",
+                kFixtures + "/trajectory.csv --world " + kFixtures + "/world.yaml --out " + png.string()),
+            0)
+      << stderrText();
+  EXPECT_TRUE(isPng(png));
+}
+
+TEST_F(PlotScripts, MalformedInputIsAClearError)
+{
+  const fs::path bad = dir_ / "episodes.csv";
+  std::ofstream(bad) << "episode,epsilon\n1,0.9\n";
+  EXPECT_EQ(run("plot_learning.py", bad.string() + " --out " + (dir_ / "p").string()), 2);
+  EXPECT_NE(stderrText().find("header lacks column"), std::string::npos) << stderrText();
+  EXPECT_FALSE(fs::exists(dir_ / "p" / "return.png"));
+
+  EXPECT_EQ(run("plot_trajectory.py", (dir_ / "missing.csv").string() + " --world " + kFixtures + "/world.yaml"), 2);
+  EXPECT_NE(stderrText().find("does not exist"), std::string::npos) << stderrText();
+
+  const fs::path world = dir_ / "world.yaml";
+  std::ofstream(world) << "name: broken\nwalls:\n  - {name: w, segment: [0, 0, 1]}\n";
+  EXPECT_EQ(run("plot_trajectory.py", kFixtures + "/trajectory.csv --world " + world.string() + " --out " +
+                                          (dir_ / "t.png").string()),
+            2);
+  EXPECT_NE(stderrText().find("walls[0].segment"), std::string::npos) << stderrText();
+  EXPECT_FALSE(fs::exists(dir_ / "t.png"));
+}
+
+}  // namespace
