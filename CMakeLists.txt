@@ -51,6 +51,10 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${ODE_INCLUDE_DIRS} ${YAML_CP
 
 # ---- simulator core (world, ray casting, robot, LDS-01 model) ----
 set(SIM_CORE_SOURCES
+  src/core/world.cpp
+  src/core/ray_caster.cpp
+  src/core/lds_model.cpp
+  src/core/sim_world.cpp
 )
 
 # ---- end simulator core ----
@@ -60,6 +64,19 @@ set(SIM_CORE_SOURCES
 # ---- learner core (discretiser, reward, exploration, Q-table, episodes) ----
 set(LEARN_CORE_SOURCES
   src/core/scan_sectors.cpp
+  src/core/actions.cpp
+  src/core/state_space.cpp
+  src/core/reward.cpp
+  src/core/exploration.cpp
+  src/core/q_table_io.cpp
+  src/core/update_strategy.cpp
+  src/core/episode_tracker.cpp
+  src/core/watched_states.cpp
+  src/core/agent.cpp
+  src/core/agent_config.cpp
+  src/core/hand_table.cpp
+  src/core/episode_log.cpp
+  src/core/start_selector.cpp
 )
 
 # ---- end learner core ----
@@ -82,6 +99,13 @@ target_link_libraries(wallfollow_rl_core ${ODE_LIBRARIES} ${YAML_CPP_LIBRARIES})
 # =====================================================================================
 # Simulator: ROS adapter and node
 # =====================================================================================
+# ---- simulator targets ----
+add_library(wallfollow_rl_simulator_ros src/simulator_ros.cpp src/simulator_publish.cpp)
+add_dependencies(wallfollow_rl_simulator_ros ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(wallfollow_rl_simulator_ros wallfollow_rl_core ${catkin_LIBRARIES})
+
+add_executable(simulator src/nodes/simulator_node.cpp)
+target_link_libraries(simulator wallfollow_rl_simulator_ros)
 
 # ---- end simulator targets ----
 
@@ -90,6 +114,29 @@ target_link_libraries(wallfollow_rl_core ${ODE_LIBRARIES} ${YAML_CPP_LIBRARIES})
 # =====================================================================================
 # Learner: update-strategy plugins, ROS adapter and node
 # =====================================================================================
+# ---- learner targets ----
+# The plugin library's name is fixed by strategies_plugins.xml.
+add_library(wallfollow_rl_strategies
+  src/plugins/q_learning.cpp
+  src/plugins/sarsa.cpp
+  src/plugins/sarsa_lambda.cpp
+  src/plugins/expected_sarsa.cpp
+  src/plugins/double_q.cpp
+  src/plugins/builtin_strategies.cpp
+)
+target_link_libraries(wallfollow_rl_strategies wallfollow_rl_core ${catkin_LIBRARIES})
+
+add_executable(make_hand_table src/tools/make_hand_table.cpp)
+target_link_libraries(make_hand_table wallfollow_rl_core)
+
+add_library(wallfollow_rl_learner_ros src/learner_ros.cpp src/learner_ros_loop.cpp src/learner_params.cpp)
+target_compile_definitions(wallfollow_rl_learner_ros PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}")
+target_link_libraries(wallfollow_rl_learner_ros wallfollow_rl_core ${catkin_LIBRARIES})
+add_dependencies(wallfollow_rl_learner_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+add_executable(learner src/nodes/learner_node.cpp)
+target_link_libraries(learner wallfollow_rl_learner_ros)
+
 
 # ---- end learner targets ----
 
@@ -117,6 +164,21 @@ catkin_install_python(PROGRAMS
 install(FILES scripts/eval_common.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- end evaluation targets ----
+
+
+
+# =====================================================================================
+# In-process trainer (lead)
+# =====================================================================================
+# ---- lead tools ----
+add_library(wallfollow_rl_in_process src/core/in_process_trainer.cpp)
+target_link_libraries(wallfollow_rl_in_process wallfollow_rl_core)
+
+add_executable(train_fast src/tools/train_fast.cpp)
+target_compile_definitions(train_fast PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}"
+                           WALLFOLLOW_RL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(train_fast wallfollow_rl_in_process wallfollow_rl_strategies ${catkin_LIBRARIES})
+# ---- end lead tools ----
 
 
 
