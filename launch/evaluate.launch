@@ -31,6 +31,11 @@
     <rosparam command="load" file="$(find wallfollow_rl)/config/pd_follower.yaml"/>
   </node>
 
+  <node if="$(eval controller == 'table')" pkg="wallfollow_rl" type="learner" name="learner" output="log">
+    <param name="mode" value="run"/>
+    <param name="q_table" value="$(arg q_table)"/>
+  </node>
+
   <node pkg="wallfollow_rl" type="evaluator" name="evaluator" output="screen" required="true">
     <param name="world" value="$(arg world)"/>
     <param name="worlds_dir" value="$(find wallfollow_rl)/worlds"/>

@@ -2,6 +2,7 @@
 
 #include <ros/callback_queue.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +10,7 @@
 
 #include "wallfollow_rl/Reset.h"
 #include "wallfollow_rl/scan_sectors.hpp"
+#include "wallfollow_rl/world.hpp"
 
 namespace wallfollow_rl
 {
@@ -19,6 +21,9 @@ constexpr char kName[] = "evaluator";
 constexpr double kStampTolerance = 1e-6;
 // Large enough that a lockstep run never drops a message while the evaluator writes its output.
 constexpr uint32_t kQueueSize = 100000;
+// Wall seconds without a command after a reset before the reset is repeated, and how often.
+constexpr double kKickAfter = 2.0;
+constexpr int kMaxKicks = 5;
 
 std::string paramText(XmlRpc::XmlRpcValue& v)
 {
@@ -59,7 +64,8 @@ bool EvaluatorRos::readParameters()
   pnh_.param("band_low", config_.band_low, config_.band_low);
   pnh_.param("band_high", config_.band_high, config_.band_high);
   pnh_.param("lockstep", lockstep_, true);
-  pnh_.param("reset_start", reset_start_, std::string());
+  pnh_.param("reset", reset_, true);
+  pnh_.param("start", reset_start_, std::string());
   pnh_.param("scan_period", scan_period_, 0.1);
   pnh_.param("wait_timeout", wait_timeout_, 60.0);
   pnh_.param("stall_timeout", stall_timeout_, 30.0);
@@ -83,10 +89,10 @@ bool EvaluatorRos::readParameters()
     return false;
   }
   // Labels of what is evaluated, recorded as given (the launch file passes them through).
-  for (const char* key : {"controller", "q_table", "seed", "start"})
+  for (const char* key : {"controller", "q_table", "seed"})
   {
     XmlRpc::XmlRpcValue value;
-    if (pnh_.getParam(key, value))
+    if (pnh_.getParam(key, value) && !paramText(value).empty())
     {
       context_.emplace_back(key, paramText(value));
     }
@@ -140,13 +146,16 @@ bool EvaluatorRos::init()
 bool EvaluatorRos::waitForTopics()
 {
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wait_timeout_);
-  while (ros::ok() && (scan_sub_.getNumPublishers() == 0 || ground_truth_sub_.getNumPublishers() == 0))
+  // The controller must be up before the reset: its first command answers the reset's scan.
+  while (ros::ok() && (scan_sub_.getNumPublishers() == 0 || ground_truth_sub_.getNumPublishers() == 0 ||
+                       cmd_sub_.getNumPublishers() == 0))
   {
     if (ros::WallTime::now() > deadline)
     {
-      ROS_ERROR_STREAM_NAMED(kName, "no publisher of " << scan_sub_.getTopic() << " and "
-                                                       << ground_truth_sub_.getTopic() << " after " << wait_timeout_
-                                                       << " s (is the simulator running?)");
+      ROS_ERROR_STREAM_NAMED(kName, "no publisher of " << scan_sub_.getTopic() << ", "
+                                                       << ground_truth_sub_.getTopic() << " or " << cmd_sub_.getTopic()
+                                                       << " after " << wait_timeout_
+                                                       << " s (are the simulator and a controller running?)");
       return false;
     }
     ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
@@ -170,19 +179,24 @@ bool EvaluatorRos::resetRobot()
     return false;
   }
   start_stamp_ = srv.response.stamp.toSec();
+  if (std::find_if(context_.begin(), context_.end(), [](const auto& kv) { return kv.first == "start"; }) ==
+      context_.end())
+  {
+    context_.emplace_back("start", reset_start_);
+  }
   ROS_INFO_STREAM_NAMED(kName, "robot reset to '" << reset_start_ << "', evaluating from t = " << start_stamp_);
   return true;
 }
 
 void EvaluatorRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
 {
-  ++counts_.scans;
   last_scan_wall_ = ros::WallTime::now();
   const double t = msg->header.stamp.toSec();
-  if (!started_ || t < start_stamp_ - kStampTolerance)
+  if (!counting(t))
   {
     return;
   }
+  scan_stamps_.push_back(t);
   if (!lockstep_ && !scans_.empty())
   {
     scans_.back().has_cmd = have_cmd_;
@@ -223,7 +237,11 @@ void EvaluatorRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
 
 void EvaluatorRos::groundTruthCallback(const nav_msgs::Odometry::ConstPtr& msg)
 {
-  ++counts_.ground_truth;
+  if (!counting(msg->header.stamp.toSec()))
+  {
+    return;
+  }
+  ground_truth_stamps_.push_back(msg->header.stamp.toSec());
   PoseRecord p;
   p.t = msg->header.stamp.toSec();
   p.x = msg->pose.pose.position.x;
@@ -235,10 +253,10 @@ void EvaluatorRos::groundTruthCallback(const nav_msgs::Odometry::ConstPtr& msg)
 
 void EvaluatorRos::cmdCallback(const geometry_msgs::Twist::ConstPtr& msg)
 {
-  ++counts_.cmd_vel;
   last_cmd_ = *msg;
   have_cmd_ = true;
-  if (started_ && last_scan_stamp_ >= 0.0)
+  // Unstamped: it belongs to the evaluation once a scan of the evaluation has come in.
+  if (started_ && !evaluation_->done() && last_scan_stamp_ >= 0.0)
   {
     cmds_.push_back(*msg);
   }
@@ -247,15 +265,20 @@ void EvaluatorRos::cmdCallback(const geometry_msgs::Twist::ConstPtr& msg)
 
 void EvaluatorRos::collisionCallback(const wallfollow_rl::Collision::ConstPtr& msg)
 {
-  ++counts_.collisions;
   const double t = msg->header.stamp.toSec();
-  if (!started_ || t < start_stamp_ - kStampTolerance)
+  if (!counting(t))
   {
     return;
   }
+  ++counts_.collisions;
   collisions_.push_back(CollisionRecord{t, msg->pose.x, msg->pose.y, msg->wall});
   ROS_INFO_STREAM_NAMED(kName, "collision with '" << msg->wall << "' at t = " << t);
   assemble(false);
+}
+
+bool EvaluatorRos::counting(double stamp) const
+{
+  return started_ && !evaluation_->done() && stamp >= start_stamp_ - kStampTolerance;
 }
 
 bool EvaluatorRos::poseAt(double t, PoseRecord* pose) const
@@ -314,6 +337,10 @@ void EvaluatorRos::assemble(bool flush)
       }
       pose = poses_.back();
     }
+    if (std::fabs(pose.t - scan.t) > kStampTolerance)
+    {
+      ++counts_.pose_mismatch;
+    }
     EvaluationSample sample;
     sample.t = scan.t;
     sample.x = pose.x;
@@ -332,6 +359,7 @@ void EvaluatorRos::assemble(bool flush)
         sample.v = cmds_.front().linear.x;
         sample.w = cmds_.front().angular.z;
         cmds_.pop_front();
+        ++counts_.cmd_vel;
         commanded = true;
       }
       else if (!reset_next && !flush)
@@ -343,6 +371,7 @@ void EvaluatorRos::assemble(bool flush)
     {
       sample.v = scan.cmd.linear.x;
       sample.w = scan.cmd.angular.z;
+      ++counts_.cmd_vel;
       commanded = true;
     }
     if (!commanded)
@@ -365,17 +394,72 @@ void EvaluatorRos::assemble(bool flush)
   }
 }
 
-bool EvaluatorRos::loadWorld(const std::string& path)
+bool EvaluatorRos::loadWorld(const std::string& name)
 {
-  // Filled in from wallfollow_rl::World once the simulator's loader is merged.
-  ROS_ERROR_STREAM_NAMED(kName, "~world " << path << ": world regions are not supported yet");
-  return false;
+  std::string worlds_dir;
+  std::string launch_dir;
+  pnh_.param("worlds_dir", worlds_dir, std::string());
+  pnh_.param("launch_dir", launch_dir, std::string());
+  const std::string path = resolveWorldPath(name, worlds_dir, launch_dir);
+  World world;
+  try
+  {
+    world = wallfollow_rl::loadWorld(path);
+  }
+  catch (const WorldError& e)
+  {
+    ROS_ERROR_STREAM_NAMED(kName, "bad world file: " << e.what());
+    return false;
+  }
+  context_.insert(context_.begin(), {"world_name", world.name});
+  context_.insert(context_.begin(), {"world", path});
+  // The world was validated on load: task.goal and every lap entry name a region.
+  const auto regionOf = [&world](const std::string& region_name) {
+    const Region* r = world.findRegion(region_name);
+    const Region copy = *r;
+    return EvaluationRegion{region_name, [copy](double x, double y) { return copy.contains(x, y); }};
+  };
+  if (world.task)
+  {
+    evaluation_->setTask(EvaluationTask{world.task->behaviour, regionOf(world.task->goal), world.task->time_limit});
+    context_.emplace_back("task", world.task->behaviour + ": reach '" + world.task->goal + "' from '" +
+                                      world.task->start + "' within " + std::to_string(world.task->time_limit) +
+                                      " s");
+  }
+  if (!world.lap.empty())
+  {
+    std::vector<EvaluationRegion> lap;
+    for (const std::string& cp : world.lap)
+    {
+      lap.push_back(regionOf(cp));
+    }
+    evaluation_->setLap(lap);
+  }
+  if (reset_ && reset_start_.empty())
+  {
+    reset_start_ = world.task ? world.task->start : world.starts.front().name;
+  }
+  if (!reset_start_.empty() && world.findStart(reset_start_) == nullptr)
+  {
+    ROS_ERROR_STREAM_NAMED(kName, "parameter " << pnh_.resolveName("start") << ": world " << path
+                                               << " has no start named '" << reset_start_ << "'");
+    return false;
+  }
+  return true;
 }
 
 int EvaluatorRos::finish(const std::string& why)
 {
   assemble(true);
   const EvaluationMetrics metrics = evaluation_->metrics();
+  // Streams arrive independently: count what was stamped within the evaluated span.
+  const auto within = [&metrics](const std::vector<double>& stamps) {
+    return static_cast<std::size_t>(std::count_if(stamps.begin(), stamps.end(), [&metrics](double t) {
+      return t <= metrics.end_time + kStampTolerance;
+    }));
+  };
+  counts_.scans = within(scan_stamps_);
+  counts_.ground_truth = within(ground_truth_stamps_);
   trajectory_.flush();
   int code = 0;
   try
@@ -408,16 +492,33 @@ int EvaluatorRos::run()
   {
     return 1;
   }
-  if (!reset_start_.empty() && !resetRobot())
+  if (reset_ && !reset_start_.empty() && !resetRobot())
   {
     return 1;
   }
   started_ = true;
   last_scan_wall_ = ros::WallTime::now();
+  ros::WallTime last_reset_wall = last_scan_wall_;
+  int kicks = 0;
   ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
   while (ros::ok() && !evaluation_->done())
   {
     queue->callAvailable(ros::WallDuration(0.05));
+    // A controller that connected to the simulator just after the reset missed its scan, and the
+    // lockstep simulator waits for ever: place the robot again, which publishes a new scan.
+    if (reset_ && !reset_start_.empty() && counts_.samples == 0 && cmds_.empty() && kicks < kMaxKicks &&
+        (ros::WallTime::now() - last_reset_wall).toSec() > kKickAfter)
+    {
+      ++kicks;
+      ROS_WARN_STREAM_NAMED(kName, "no command after the reset; resetting again (" << kicks << ")");
+      scans_.clear();
+      last_scan_stamp_ = -1.0;
+      if (!resetRobot())
+      {
+        return 1;
+      }
+      last_reset_wall = ros::WallTime::now();
+    }
     if ((ros::WallTime::now() - last_scan_wall_).toSec() > stall_timeout_)
     {
       return finish("no scan for " + std::to_string(stall_timeout_) + " s");

@@ -16,16 +16,18 @@ namespace wallfollow_rl
 // unless they parse as numbers or booleans.
 using ReportContext = std::vector<std::pair<std::string, std::string>>;
 
-// How many messages the node saw: lets a reader check that nothing was dropped.
+// Messages of the evaluated span: with nothing dropped, scans == ground_truth == samples,
+// cmd_vel == samples - uncommanded, and scan_gaps == pose_mismatch == 0.
 struct MessageCounts
 {
-  std::size_t scans = 0;
-  std::size_t ground_truth = 0;
-  std::size_t cmd_vel = 0;
+  std::size_t scans = 0;           // stamped in [start, end]
+  std::size_t ground_truth = 0;    // stamped in [start, end]
+  std::size_t cmd_vel = 0;         // paired with a sample
   std::size_t collisions = 0;
   std::size_t samples = 0;         // scans turned into evaluation samples
   std::size_t scan_gaps = 0;       // consecutive scans further apart than 1.5 periods
   std::size_t uncommanded = 0;     // samples without a command of their own (reset, lost message)
+  std::size_t pose_mismatch = 0;   // samples without a ground-truth pose of the scan's own stamp
 };
 
 // Box [min, max] and polygon (any simple polygon, even-odd rule) regions.

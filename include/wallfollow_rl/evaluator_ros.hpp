@@ -9,6 +9,7 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
@@ -68,6 +69,8 @@ private:
   // Turns buffered messages into samples while everything a sample needs has arrived; with
   // `flush`, also the last scans (shutdown or stall).
   void assemble(bool flush);
+  // True for messages stamped inside the evaluation (after its start, before it is done).
+  bool counting(double stamp) const;
   bool poseAt(double t, PoseRecord* pose) const;
   void feedCollisionsUpTo(double t, bool* any);
   int finish(const std::string& why);
@@ -87,7 +90,8 @@ private:
   std::ofstream trajectory_;
 
   bool lockstep_ = true;
-  std::string reset_start_;
+  bool reset_ = true;          // place the robot at reset_start_ before evaluating
+  std::string reset_start_;   // "" with a world: its task's start, else its first start
   double scan_period_ = 0.1;   // s, for counting gaps
   double wait_timeout_ = 60.0; // wall s for the topics to appear
   double stall_timeout_ = 30.0; // wall s without a scan before giving up
@@ -98,6 +102,8 @@ private:
   std::deque<PoseRecord> poses_;
   std::deque<geometry_msgs::Twist> cmds_;
   std::deque<CollisionRecord> collisions_;
+  std::vector<double> scan_stamps_;          // of every scan and ground truth inside the evaluation,
+  std::vector<double> ground_truth_stamps_;  // to count them over the evaluated span at the end
   bool have_cmd_ = false;
   geometry_msgs::Twist last_cmd_;
   double last_scan_stamp_ = -1.0;

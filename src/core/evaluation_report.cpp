@@ -124,6 +124,7 @@ void writeEvaluationYaml(const std::string& path, const ReportContext& context, 
   y << YAML::Key << "samples" << YAML::Value << counts.samples;
   y << YAML::Key << "scan_gaps" << YAML::Value << counts.scan_gaps;
   y << YAML::Key << "uncommanded" << YAML::Value << counts.uncommanded;
+  y << YAML::Key << "pose_mismatch" << YAML::Value << counts.pose_mismatch;
   y << YAML::EndMap;
   y << YAML::EndMap;
   if (!y.good())
@@ -186,7 +187,8 @@ std::string formatSummary(const ReportContext& context, const EvaluationMetrics&
   line("messages", std::to_string(counts.scans) + " scans, " + std::to_string(counts.ground_truth) +
                        " ground truth, " + std::to_string(counts.cmd_vel) + " cmd_vel, " +
                        std::to_string(counts.collisions) + " collisions; " + std::to_string(counts.scan_gaps) +
-                       " scan gaps, " + std::to_string(counts.uncommanded) + " uncommanded");
+                       " scan gaps, " + std::to_string(counts.uncommanded) + " uncommanded, " +
+                       std::to_string(counts.pose_mismatch) + " pose mismatches");
   return s.str();
 }
 
