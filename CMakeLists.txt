@@ -223,6 +223,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_plot_scripts PRIVATE
     WALLFOLLOW_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
     WALLFOLLOW_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/fixtures")
+  add_rostest(test/evaluator_pd.test)
 
   # ---- end evaluation tests ----
 endif()

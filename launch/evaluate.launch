@@ -17,6 +17,7 @@
   <arg name="seed" default="1" doc="simulator seed (scan noise)"/>
   <arg name="noise" default="true"/>
   <arg name="rviz" default="false"/>
+  <arg name="exit_when_done" default="true" doc="false keeps the evaluator (and the launch) up after it wrote its results"/>
 
   <include file="$(find wallfollow_rl)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -50,5 +51,6 @@
     <param name="controller" value="$(arg controller)"/>
     <param name="q_table" value="$(arg q_table)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="exit_when_done" value="$(arg exit_when_done)"/>
   </node>
 </launch>

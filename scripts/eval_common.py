@@ -188,6 +188,7 @@ def safe_ns(text):
 # ---- tables ---------------------------------------------------------------------------------
 
 def fmt(value, digits=3):
+    """Readable cell: n/a for missing or NaN, yes/no for booleans, `digits` decimals for floats."""
     if value is None:
         return "n/a"
     if isinstance(value, bool):
@@ -200,18 +201,18 @@ def fmt(value, digits=3):
 
 
 def write_table(rows, columns, stem, title):
-    """rows: list of dicts; writes <stem>.csv, <stem>.md (and the caller writes YAML)."""
+    """rows: list of dicts; columns: (key, heading[, decimals]); writes <stem>.csv and <stem>.md."""
     with open(stem + ".csv", "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow([c for c, _ in columns])
+        w.writerow([c[0] for c in columns])
         for r in rows:
-            w.writerow([r.get(c, "") for c, _ in columns])
+            w.writerow([r.get(c[0], "") for c in columns])
     with open(stem + ".md", "w") as f:
         f.write("# %s\n\n" % title)
-        f.write("| " + " | ".join(h for _, h in columns) + " |\n")
+        f.write("| " + " | ".join(c[1] for c in columns) + " |\n")
         f.write("|" + "|".join("---" for _ in columns) + "|\n")
         for r in rows:
-            f.write("| " + " | ".join(fmt(r.get(c)) for c, _ in columns) + " |\n")
+            f.write("| " + " | ".join(fmt(r.get(c[0]), c[2] if len(c) > 2 else 3) for c in columns) + " |\n")
 
 
 def write_yaml(path, data):

@@ -171,7 +171,7 @@ def main(argv=None):
         if hits:
             ax.plot([r[1] for r in hits], [r[2] for r in hits], "x", color="red", markersize=10, mew=2.5,
                     label="collision (%d)" % len(hits))
-        ax.legend(loc="best", fontsize=8)
+        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=2, fontsize=8)
     ax.set_aspect("equal")
     ax.autoscale_view()
     xs = [c[0] for rect in walls for c in rectangle_corners(*rect)] + [r[1] for r in rows]

@@ -8,6 +8,8 @@
 #include <iostream>
 #include <stdexcept>
 
+#include <std_msgs/String.h>
+
 #include "wallfollow_rl/Reset.h"
 #include "wallfollow_rl/scan_sectors.hpp"
 #include "wallfollow_rl/world.hpp"
@@ -69,6 +71,7 @@ bool EvaluatorRos::readParameters()
   pnh_.param("scan_period", scan_period_, 0.1);
   pnh_.param("wait_timeout", wait_timeout_, 60.0);
   pnh_.param("stall_timeout", stall_timeout_, 30.0);
+  pnh_.param("exit_when_done", exit_when_done_, true);
   if (!pnh_.getParam("out", out_dir_) || out_dir_.empty())
   {
     ROS_ERROR_STREAM_NAMED(kName, "parameter ~out (output directory) is required");
@@ -132,6 +135,7 @@ bool EvaluatorRos::init()
   }
   trajectory_ << trajectoryCsvHeader() << '\n';
 
+  result_pub_ = pnh_.advertise<std_msgs::String>("result", 1, true);
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   scan_sub_ = nh_.subscribe("scan", kQueueSize, &EvaluatorRos::scanCallback, this, hints);
   ground_truth_sub_ = nh_.subscribe("ground_truth", kQueueSize, &EvaluatorRos::groundTruthCallback, this, hints);
@@ -475,6 +479,9 @@ int EvaluatorRos::finish(const std::string& why)
   {
     ROS_WARN_STREAM_NAMED(kName, counts_.scan_gaps << " scan gaps: scans were lost or the clock jumped");
   }
+  std_msgs::String done;
+  done.data = out_dir_ + "/evaluation.yaml";
+  result_pub_.publish(done);
   std::cout << formatSummary(context_, metrics, counts_) << "  results               " << out_dir_
             << "/evaluation.yaml\n"
             << std::flush;
@@ -524,7 +531,13 @@ int EvaluatorRos::run()
       return finish("no scan for " + std::to_string(stall_timeout_) + " s");
     }
   }
-  return finish(ros::ok() ? std::string() : std::string("shut down before a stop condition"));
+  const int code = finish(ros::ok() ? std::string() : std::string("shut down before a stop condition"));
+  if (!exit_when_done_)
+  {
+    // Keeps the latched ~result for a test that connects late.
+    ros::waitForShutdown();
+  }
+  return code;
 }
 
 }  // namespace wallfollow_rl

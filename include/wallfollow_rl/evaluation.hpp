@@ -112,7 +112,7 @@ struct EvaluationMetrics
   bool has_task = false;
   std::string behaviour;
   bool success = false;
-  double goal_time = 0.0;          // s after the start; NaN when not reached
+  double goal_time = 0.0;          // s after the start; NaN when not reached or no task
   std::string outcome;             // success | collision | time_limit | not_reached ("" without task)
   std::string stop_reason;         // goal | collision | time_limit | duration | laps ("" if running)
 };

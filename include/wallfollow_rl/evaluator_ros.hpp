@@ -81,6 +81,7 @@ private:
   ros::Subscriber ground_truth_sub_;
   ros::Subscriber cmd_sub_;
   ros::Subscriber collision_sub_;
+  ros::Publisher result_pub_;  // latched ~result: the path of evaluation.yaml once written
 
   EvaluationConfig config_;
   std::unique_ptr<Evaluation> evaluation_;
@@ -95,6 +96,7 @@ private:
   double scan_period_ = 0.1;   // s, for counting gaps
   double wait_timeout_ = 60.0; // wall s for the topics to appear
   double stall_timeout_ = 30.0; // wall s without a scan before giving up
+  bool exit_when_done_ = true;  // false: stay up (for tests) until shutdown
 
   double start_stamp_ = 0.0;   // messages stamped earlier belong to before the evaluation
   bool started_ = false;

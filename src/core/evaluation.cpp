@@ -250,6 +250,7 @@ EvaluationMetrics Evaluation::metrics() const
   m.laps_before_collision = collisions_ > 0 ? laps_before_collision_ : lap_times_.size();
   m.lap_times = lap_times_;
   m.has_task = has_task_;
+  m.goal_time = kNaN;
   m.stop_reason = stop_reason_;
   if (has_task_)
   {
