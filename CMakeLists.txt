@@ -146,7 +146,7 @@ target_link_libraries(learner wallfollow_rl_learner_ros)
 # Evaluation, baselines and tools
 # =====================================================================================
 # ---- evaluation targets ----
-add_executable(evaluator src/nodes/evaluator_node.cpp src/evaluator_ros.cpp)
+add_executable(evaluator src/nodes/evaluator_node.cpp src/evaluator_ros.cpp src/evaluator_ros_samples.cpp)
 target_link_libraries(evaluator wallfollow_rl_core ${catkin_LIBRARIES})
 add_dependencies(evaluator ${PROJECT_NAME}_generate_messages_cpp)
 

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <iterator>
+#include <limits>
 #include <stdexcept>
 
 #include <std_msgs/String.h>
@@ -19,8 +21,6 @@ namespace wallfollow_rl
 namespace
 {
 constexpr char kName[] = "evaluator";
-// Messages are matched by stamp; the simulator stamps ground truth and scan of one step alike.
-constexpr double kStampTolerance = 1e-6;
 // Large enough that a lockstep run never drops a message while the evaluator writes its output.
 constexpr uint32_t kQueueSize = 100000;
 // Wall seconds without a command after a reset before the reset is repeated, and how often.
@@ -44,10 +44,6 @@ std::string paramText(XmlRpc::XmlRpcValue& v)
   }
 }
 
-double yawOf(const geometry_msgs::Quaternion& q)
-{
-  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-}
 }  // namespace
 
 EvaluatorRos::EvaluatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh)
@@ -72,19 +68,21 @@ bool EvaluatorRos::readParameters()
   pnh_.param("wait_timeout", wait_timeout_, 60.0);
   pnh_.param("stall_timeout", stall_timeout_, 30.0);
   pnh_.param("exit_when_done", exit_when_done_, true);
+  pnh_.param("late_collision_grace", late_collision_grace_, 0.5);
   if (!pnh_.getParam("out", out_dir_) || out_dir_.empty())
   {
     ROS_ERROR_STREAM_NAMED(kName, "parameter ~out (output directory) is required");
     return false;
   }
-  if (!(scan_period_ > 0.0) || !(wait_timeout_ > 0.0) || !(stall_timeout_ > 0.0))
+  if (!(scan_period_ > 0.0) || !(wait_timeout_ > 0.0) || !(stall_timeout_ > 0.0) || !(late_collision_grace_ >= 0.0))
   {
-    ROS_ERROR_STREAM_NAMED(kName, "~scan_period, ~wait_timeout and ~stall_timeout must be positive");
+    ROS_ERROR_STREAM_NAMED(kName, "~scan_period, ~wait_timeout and ~stall_timeout must be positive, "
+                                  "~late_collision_grace not negative");
     return false;
   }
   try
   {
-    evaluation_ = std::make_unique<Evaluation>(config_);
+    evaluation_ = makeEvaluation();
   }
   catch (const std::invalid_argument& e)
   {
@@ -192,210 +190,62 @@ bool EvaluatorRos::resetRobot()
   return true;
 }
 
-void EvaluatorRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
+void EvaluatorRos::countMessages(double end_time)
 {
-  last_scan_wall_ = ros::WallTime::now();
-  const double t = msg->header.stamp.toSec();
-  if (!counting(t))
+  // Streams arrive independently: count what was stamped within the evaluated span.
+  std::vector<double> scans;
+  std::copy_if(scan_stamps_.begin(), scan_stamps_.end(), std::back_inserter(scans),
+               [end_time](double t) { return t <= end_time + kStampTolerance; });
+  std::sort(scans.begin(), scans.end());
+  counts_.scans = scans.size();
+  counts_.scan_gaps = 0;
+  for (std::size_t i = 1; i < scans.size(); ++i)
   {
-    return;
+    counts_.scan_gaps += scans[i] - scans[i - 1] > 1.5 * scan_period_ ? 1 : 0;
   }
-  scan_stamps_.push_back(t);
-  if (!lockstep_ && !scans_.empty())
-  {
-    scans_.back().has_cmd = have_cmd_;
-    scans_.back().cmd = last_cmd_;
-  }
-  if (last_scan_stamp_ < 0.0)
-  {
-    // Commands queued so far answered scans from before the evaluation.
-    cmds_.clear();
-  }
-  else if (t - last_scan_stamp_ > 1.5 * scan_period_)
-  {
-    ++counts_.scan_gaps;
-    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kName, "scan gap of " << t - last_scan_stamp_ << " s at t = " << t);
-  }
-  last_scan_stamp_ = t;
-  ScanView view;
-  view.angle_min = msg->angle_min;
-  view.angle_increment = msg->angle_increment;
-  view.range_min = msg->range_min;
-  view.range_max = msg->range_max;
-  view.ranges = msg->ranges.data();
-  view.size = msg->ranges.size();
-  ScanRecord record;
-  record.t = t;
-  try
-  {
-    record.d_right = sectorMin(view, Sector{kRightSectorFromDeg, kRightSectorToDeg});
-  }
-  catch (const std::invalid_argument& e)
-  {
-    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kName, "ignoring a malformed scan: " << e.what());
-    return;
-  }
-  scans_.push_back(record);
-  assemble(false);
+  counts_.ground_truth = static_cast<std::size_t>(
+      std::count_if(ground_truth_stamps_.begin(), ground_truth_stamps_.end(),
+                    [end_time](double t) { return t <= end_time + kStampTolerance; }));
+  counts_.samples = samples_.size();
+  counts_.cmd_vel = static_cast<std::size_t>(
+      std::count_if(samples_.begin(), samples_.end(), [](const SampleRecord& r) { return r.commanded; }));
+  counts_.uncommanded = counts_.samples - counts_.cmd_vel;
+  counts_.pose_mismatch = static_cast<std::size_t>(
+      std::count_if(samples_.begin(), samples_.end(), [](const SampleRecord& r) { return !r.exact_pose; }));
+  counts_.collisions = static_cast<std::size_t>(
+      std::count_if(collision_log_.begin(), collision_log_.end(),
+                    [end_time](const CollisionRecord& c) { return c.t <= end_time + kStampTolerance; }));
 }
 
-void EvaluatorRos::groundTruthCallback(const nav_msgs::Odometry::ConstPtr& msg)
+void EvaluatorRos::writeTrajectory()
 {
-  if (!counting(msg->header.stamp.toSec()))
+  std::size_t c = 0;
+  double previous = -std::numeric_limits<double>::infinity();
+  for (const SampleRecord& r : samples_)
   {
-    return;
-  }
-  ground_truth_stamps_.push_back(msg->header.stamp.toSec());
-  PoseRecord p;
-  p.t = msg->header.stamp.toSec();
-  p.x = msg->pose.pose.position.x;
-  p.y = msg->pose.pose.position.y;
-  p.yaw = yawOf(msg->pose.pose.orientation);
-  poses_.push_back(p);
-  assemble(false);
-}
-
-void EvaluatorRos::cmdCallback(const geometry_msgs::Twist::ConstPtr& msg)
-{
-  last_cmd_ = *msg;
-  have_cmd_ = true;
-  // Unstamped: it belongs to the evaluation once a scan of the evaluation has come in.
-  if (started_ && !evaluation_->done() && last_scan_stamp_ >= 0.0)
-  {
-    cmds_.push_back(*msg);
-  }
-  assemble(false);
-}
-
-void EvaluatorRos::collisionCallback(const wallfollow_rl::Collision::ConstPtr& msg)
-{
-  const double t = msg->header.stamp.toSec();
-  if (!counting(t))
-  {
-    return;
-  }
-  ++counts_.collisions;
-  collisions_.push_back(CollisionRecord{t, msg->pose.x, msg->pose.y, msg->wall});
-  ROS_INFO_STREAM_NAMED(kName, "collision with '" << msg->wall << "' at t = " << t);
-  assemble(false);
-}
-
-bool EvaluatorRos::counting(double stamp) const
-{
-  return started_ && !evaluation_->done() && stamp >= start_stamp_ - kStampTolerance;
-}
-
-bool EvaluatorRos::poseAt(double t, PoseRecord* pose) const
-{
-  // The newest pose stamped at or before t, once a pose at or after t proves none better follows.
-  const PoseRecord* best = nullptr;
-  bool seen_later = false;
-  for (const PoseRecord& p : poses_)
-  {
-    if (p.t <= t + kStampTolerance)
-    {
-      best = &p;
-    }
-    if (p.t >= t - kStampTolerance)
-    {
-      seen_later = true;
-      break;
-    }
-  }
-  if (!seen_later || best == nullptr)
-  {
-    return false;
-  }
-  *pose = *best;
-  return true;
-}
-
-void EvaluatorRos::feedCollisionsUpTo(double t, bool* any)
-{
-  while (!collisions_.empty() && collisions_.front().t <= t + kStampTolerance)
-  {
-    const CollisionRecord& c = collisions_.front();
-    evaluation_->addCollision(c.t, c.x, c.y, c.wall);
-    *any = true;
-    collisions_.pop_front();
-  }
-}
-
-void EvaluatorRos::assemble(bool flush)
-{
-  // A sample is complete when the next scan is in (by then its collision and ground truth have
-  // arrived, and in lockstep its command, unless a reset replaced it).
-  while (!evaluation_->done() && (scans_.size() >= 2 || (flush && !scans_.empty())))
-  {
-    const ScanRecord& scan = scans_.front();
-    PoseRecord pose;
-    if (!poseAt(scan.t, &pose))
-    {
-      if (!flush)
-      {
-        return;
-      }
-      if (poses_.empty())
-      {
-        break;
-      }
-      pose = poses_.back();
-    }
-    if (std::fabs(pose.t - scan.t) > kStampTolerance)
-    {
-      ++counts_.pose_mismatch;
-    }
-    EvaluationSample sample;
-    sample.t = scan.t;
-    sample.x = pose.x;
-    sample.y = pose.y;
-    sample.yaw = pose.yaw;
-    sample.d_right = scan.d_right;
-    bool commanded = false;
-    if (lockstep_)
-    {
-      PoseRecord next;
-      const bool reset_next = scans_.size() >= 2 && poseAt(scans_[1].t, &next) &&
-                              std::hypot(next.x - pose.x, next.y - pose.y) >
-                                  config_.reset_speed * (scans_[1].t - scan.t);
-      if (!reset_next && !cmds_.empty())
-      {
-        sample.v = cmds_.front().linear.x;
-        sample.w = cmds_.front().angular.z;
-        cmds_.pop_front();
-        ++counts_.cmd_vel;
-        commanded = true;
-      }
-      else if (!reset_next && !flush)
-      {
-        return;  // its command is still on its way
-      }
-    }
-    else if (scan.has_cmd)
-    {
-      sample.v = scan.cmd.linear.x;
-      sample.w = scan.cmd.angular.z;
-      ++counts_.cmd_vel;
-      commanded = true;
-    }
-    if (!commanded)
-    {
-      // No command of its own: holding the previous w does not count as a switch.
-      sample.w = last_sample_w_;
-      ++counts_.uncommanded;
-    }
-    last_sample_w_ = sample.w;
     bool collided = false;
-    feedCollisionsUpTo(sample.t, &collided);
-    evaluation_->addSample(sample);
-    ++counts_.samples;
-    writeTrajectoryRow(trajectory_, sample, collided);
-    scans_.pop_front();
-    while (poses_.size() > 1 && poses_[1].t <= sample.t + kStampTolerance)
+    for (; c < collision_log_.size() && collision_log_[c].t <= r.sample.t + kStampTolerance; ++c)
     {
-      poses_.pop_front();
+      collided = collided || collision_log_[c].t > previous + kStampTolerance;
     }
+    writeTrajectoryRow(trajectory_, r.sample, collided);
+    previous = r.sample.t;
   }
+  trajectory_.flush();
+}
+
+std::unique_ptr<Evaluation> EvaluatorRos::makeEvaluation() const
+{
+  auto evaluation = std::make_unique<Evaluation>(config_);
+  if (task_)
+  {
+    evaluation->setTask(*task_);
+  }
+  if (!lap_.empty())
+  {
+    evaluation->setLap(lap_);
+  }
+  return evaluation;
 }
 
 bool EvaluatorRos::loadWorld(const std::string& name)
@@ -425,10 +275,11 @@ bool EvaluatorRos::loadWorld(const std::string& name)
   };
   if (world.task)
   {
-    evaluation_->setTask(EvaluationTask{world.task->behaviour, regionOf(world.task->goal), world.task->time_limit});
+    task_ = EvaluationTask{world.task->behaviour, regionOf(world.task->goal), world.task->time_limit};
+    evaluation_->setTask(*task_);
     context_.emplace_back("task", world.task->behaviour + ": reach '" + world.task->goal + "' from '" +
-                                      world.task->start + "' within " + std::to_string(world.task->time_limit) +
-                                      " s");
+                                      world.task->start + "' within " +
+                                      std::to_string(static_cast<int>(std::lround(world.task->time_limit))) + " s");
   }
   if (!world.lap.empty())
   {
@@ -438,6 +289,7 @@ bool EvaluatorRos::loadWorld(const std::string& name)
       lap.push_back(regionOf(cp));
     }
     evaluation_->setLap(lap);
+    lap_ = lap;
   }
   if (reset_ && reset_start_.empty())
   {
@@ -455,16 +307,16 @@ bool EvaluatorRos::loadWorld(const std::string& name)
 int EvaluatorRos::finish(const std::string& why)
 {
   assemble(true);
+  // Collisions travel on their own connection and may trail the scans: wait a moment for those
+  // stamped inside the evaluated span before the result is final.
+  const ros::WallTime grace_end = ros::WallTime::now() + ros::WallDuration(late_collision_grace_);
+  while (ros::ok() && ros::WallTime::now() < grace_end)
+  {
+    ros::getGlobalCallbackQueue()->callAvailable(grace_end - ros::WallTime::now());
+  }
   const EvaluationMetrics metrics = evaluation_->metrics();
-  // Streams arrive independently: count what was stamped within the evaluated span.
-  const auto within = [&metrics](const std::vector<double>& stamps) {
-    return static_cast<std::size_t>(std::count_if(stamps.begin(), stamps.end(), [&metrics](double t) {
-      return t <= metrics.end_time + kStampTolerance;
-    }));
-  };
-  counts_.scans = within(scan_stamps_);
-  counts_.ground_truth = within(ground_truth_stamps_);
-  trajectory_.flush();
+  countMessages(metrics.end_time);
+  writeTrajectory();
   int code = 0;
   try
   {
@@ -475,9 +327,10 @@ int EvaluatorRos::finish(const std::string& why)
     ROS_ERROR_STREAM_NAMED(kName, e.what());
     code = 1;
   }
-  if (counts_.scan_gaps > 0)
+  if (counts_.scan_gaps > 0 || counts_.uncommanded > 0 || counts_.pose_mismatch > 0)
   {
-    ROS_WARN_STREAM_NAMED(kName, counts_.scan_gaps << " scan gaps: scans were lost or the clock jumped");
+    ROS_WARN_STREAM_NAMED(kName, counts_.scan_gaps << " scan gaps, " << counts_.uncommanded << " samples without a "
+                                                   << "command, " << counts_.pose_mismatch << " without a pose of their own");
   }
   std_msgs::String done;
   done.data = out_dir_ + "/evaluation.yaml";
@@ -513,7 +366,7 @@ int EvaluatorRos::run()
     queue->callAvailable(ros::WallDuration(0.05));
     // A controller that connected to the simulator just after the reset missed its scan, and the
     // lockstep simulator waits for ever: place the robot again, which publishes a new scan.
-    if (reset_ && !reset_start_.empty() && counts_.samples == 0 && cmds_.empty() && kicks < kMaxKicks &&
+    if (reset_ && !reset_start_.empty() && samples_.empty() && cmds_.empty() && kicks < kMaxKicks &&
         (ros::WallTime::now() - last_reset_wall).toSec() > kKickAfter)
     {
       ++kicks;

@@ -8,6 +8,7 @@
 #include <deque>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,9 @@ public:
   int run();
 
 private:
+  // Messages are matched by stamp; the simulator stamps ground truth and scan of one step alike.
+  static constexpr double kStampTolerance = 1e-6;
+
   struct ScanRecord
   {
     double t = 0.0;
@@ -47,6 +51,12 @@ private:
     double x = 0.0;
     double y = 0.0;
     double yaw = 0.0;
+  };
+  struct SampleRecord
+  {
+    EvaluationSample sample;
+    bool commanded = false;   // had a command of its own
+    bool exact_pose = false;  // ground truth of the scan's own stamp
   };
   struct CollisionRecord
   {
@@ -72,7 +82,11 @@ private:
   // True for messages stamped inside the evaluation (after its start, before it is done).
   bool counting(double stamp) const;
   bool poseAt(double t, PoseRecord* pose) const;
-  void feedCollisionsUpTo(double t, bool* any);
+  void feedCollisionsUpTo(double t);
+  std::unique_ptr<Evaluation> makeEvaluation() const;
+  void replay();
+  void countMessages(double end_time);
+  void writeTrajectory();
   int finish(const std::string& why);
 
   ros::NodeHandle nh_;
@@ -84,7 +98,11 @@ private:
   ros::Publisher result_pub_;  // latched ~result: the path of evaluation.yaml once written
 
   EvaluationConfig config_;
+  std::optional<EvaluationTask> task_;
+  std::vector<EvaluationRegion> lap_;
   std::unique_ptr<Evaluation> evaluation_;
+  std::vector<SampleRecord> samples_;        // fed to evaluation_, in time order
+  std::vector<CollisionRecord> collision_log_;  // fed to evaluation_
   ReportContext context_;
   MessageCounts counts_;
   std::string out_dir_;
@@ -97,6 +115,7 @@ private:
   double wait_timeout_ = 60.0; // wall s for the topics to appear
   double stall_timeout_ = 30.0; // wall s without a scan before giving up
   bool exit_when_done_ = true;  // false: stay up (for tests) until shutdown
+  double late_collision_grace_ = 0.5;  // wall s to wait for trailing collision messages
 
   double start_stamp_ = 0.0;   // messages stamped earlier belong to before the evaluation
   bool started_ = false;

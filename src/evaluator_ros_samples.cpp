@@ -1,0 +1,261 @@
+// Sample assembly of EvaluatorRos: buffers the four streams and turns them into time-ordered
+// evaluation samples (see evaluator_ros.hpp).
+#include <algorithm>
+#include <cmath>
+
+#include "wallfollow_rl/evaluator_ros.hpp"
+#include "wallfollow_rl/scan_sectors.hpp"
+
+namespace wallfollow_rl
+{
+namespace
+{
+constexpr char kName[] = "evaluator";
+
+double yawOf(const geometry_msgs::Quaternion& q)
+{
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+}  // namespace
+
+void EvaluatorRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
+{
+  last_scan_wall_ = ros::WallTime::now();
+  const double t = msg->header.stamp.toSec();
+  if (!counting(t))
+  {
+    return;
+  }
+  scan_stamps_.push_back(t);
+  if (!lockstep_ && !scans_.empty())
+  {
+    scans_.back().has_cmd = have_cmd_;
+    scans_.back().cmd = last_cmd_;
+  }
+  if (last_scan_stamp_ < 0.0)
+  {
+    // Commands queued so far answered scans from before the evaluation.
+    cmds_.clear();
+  }
+  else if (t - last_scan_stamp_ > 1.5 * scan_period_)
+  {
+    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kName, "scan gap of " << t - last_scan_stamp_ << " s at t = " << t);
+  }
+  last_scan_stamp_ = t;
+  ScanView view;
+  view.angle_min = msg->angle_min;
+  view.angle_increment = msg->angle_increment;
+  view.range_min = msg->range_min;
+  view.range_max = msg->range_max;
+  view.ranges = msg->ranges.data();
+  view.size = msg->ranges.size();
+  ScanRecord record;
+  record.t = t;
+  try
+  {
+    record.d_right = sectorMin(view, Sector{kRightSectorFromDeg, kRightSectorToDeg});
+  }
+  catch (const std::invalid_argument& e)
+  {
+    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kName, "ignoring a malformed scan: " << e.what());
+    return;
+  }
+  scans_.push_back(record);
+  assemble(false);
+}
+
+void EvaluatorRos::groundTruthCallback(const nav_msgs::Odometry::ConstPtr& msg)
+{
+  if (!counting(msg->header.stamp.toSec()))
+  {
+    return;
+  }
+  ground_truth_stamps_.push_back(msg->header.stamp.toSec());
+  PoseRecord p;
+  p.t = msg->header.stamp.toSec();
+  p.x = msg->pose.pose.position.x;
+  p.y = msg->pose.pose.position.y;
+  p.yaw = yawOf(msg->pose.pose.orientation);
+  poses_.push_back(p);
+  assemble(false);
+}
+
+void EvaluatorRos::cmdCallback(const geometry_msgs::Twist::ConstPtr& msg)
+{
+  last_cmd_ = *msg;
+  have_cmd_ = true;
+  // Unstamped: it belongs to the evaluation once a scan of the evaluation has come in.
+  if (started_ && !evaluation_->done() && last_scan_stamp_ >= 0.0)
+  {
+    cmds_.push_back(*msg);
+  }
+  assemble(false);
+}
+
+void EvaluatorRos::collisionCallback(const wallfollow_rl::Collision::ConstPtr& msg)
+{
+  const double t = msg->header.stamp.toSec();
+  const double last_t = samples_.empty() ? -1.0 : samples_.back().sample.t;
+  // Still wanted after the stop when it is older than the last sample: it arrived late.
+  if (!started_ || t < start_stamp_ - kStampTolerance || (evaluation_->done() && t > last_t + kStampTolerance))
+  {
+    return;
+  }
+  const CollisionRecord record{t, msg->pose.x, msg->pose.y, msg->wall};
+  ROS_INFO_STREAM_NAMED(kName, "collision with '" << msg->wall << "' at t = " << t);
+  if (t <= last_t + kStampTolerance)
+  {
+    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kName, "collision stamped " << t << " arrived after the sample at " << last_t
+                                                                     << "; scoring the run again");
+    collision_log_.push_back(record);
+    replay();
+  }
+  else
+  {
+    collisions_.push_back(record);
+  }
+  assemble(false);
+}
+
+bool EvaluatorRos::counting(double stamp) const
+{
+  return started_ && !evaluation_->done() && stamp >= start_stamp_ - kStampTolerance;
+}
+
+bool EvaluatorRos::poseAt(double t, PoseRecord* pose) const
+{
+  // The newest pose stamped at or before t, once a pose at or after t proves none better follows.
+  const PoseRecord* best = nullptr;
+  bool seen_later = false;
+  for (const PoseRecord& p : poses_)
+  {
+    if (p.t <= t + kStampTolerance)
+    {
+      best = &p;
+    }
+    if (p.t >= t - kStampTolerance)
+    {
+      seen_later = true;
+      break;
+    }
+  }
+  if (!seen_later || best == nullptr)
+  {
+    return false;
+  }
+  *pose = *best;
+  return true;
+}
+
+void EvaluatorRos::feedCollisionsUpTo(double t)
+{
+  while (!collisions_.empty() && collisions_.front().t <= t + kStampTolerance)
+  {
+    const CollisionRecord& c = collisions_.front();
+    evaluation_->addCollision(c.t, c.x, c.y, c.wall);
+    collision_log_.push_back(c);
+    collisions_.pop_front();
+  }
+}
+
+void EvaluatorRos::replay()
+{
+  // A collision came in after samples later than its stamp: score the run again from the start,
+  // in time order as assemble() does, so that the collision ends the run (or fails the behaviour)
+  // at the first sample stamped at or after it.
+  std::stable_sort(collision_log_.begin(), collision_log_.end(),
+                   [](const CollisionRecord& a, const CollisionRecord& b) { return a.t < b.t; });
+  evaluation_ = makeEvaluation();
+  std::size_t next_collision = 0;
+  std::size_t kept = 0;
+  while (kept < samples_.size() && !evaluation_->done())
+  {
+    const EvaluationSample& s = samples_[kept].sample;
+    for (; next_collision < collision_log_.size() && collision_log_[next_collision].t <= s.t + kStampTolerance;
+         ++next_collision)
+    {
+      const CollisionRecord& c = collision_log_[next_collision];
+      evaluation_->addCollision(c.t, c.x, c.y, c.wall);
+    }
+    evaluation_->addSample(s);
+    ++kept;
+  }
+  samples_.resize(kept);
+  if (kept > 0)
+  {
+    last_sample_w_ = samples_.back().sample.w;
+  }
+}
+
+void EvaluatorRos::assemble(bool flush)
+{
+  // A sample is complete when the next scan is in (by then its collision and ground truth have
+  // arrived, and in lockstep its command, unless a reset replaced it).
+  while (!evaluation_->done() && (scans_.size() >= 2 || (flush && !scans_.empty())))
+  {
+    const ScanRecord& scan = scans_.front();
+    PoseRecord pose;
+    if (!poseAt(scan.t, &pose))
+    {
+      if (!flush)
+      {
+        return;
+      }
+      if (poses_.empty())
+      {
+        break;
+      }
+      pose = poses_.back();
+    }
+    SampleRecord record;
+    record.exact_pose = std::fabs(pose.t - scan.t) <= kStampTolerance;
+    EvaluationSample& sample = record.sample;
+    sample.t = scan.t;
+    sample.x = pose.x;
+    sample.y = pose.y;
+    sample.yaw = pose.yaw;
+    sample.d_right = scan.d_right;
+    bool commanded = false;
+    if (lockstep_)
+    {
+      PoseRecord next;
+      const bool reset_next = scans_.size() >= 2 && poseAt(scans_[1].t, &next) &&
+                              std::hypot(next.x - pose.x, next.y - pose.y) >
+                                  config_.reset_speed * (scans_[1].t - scan.t);
+      if (!reset_next && !cmds_.empty())
+      {
+        sample.v = cmds_.front().linear.x;
+        sample.w = cmds_.front().angular.z;
+        cmds_.pop_front();
+        commanded = true;
+      }
+      else if (!reset_next && !flush)
+      {
+        return;  // its command is still on its way
+      }
+    }
+    else if (scan.has_cmd)
+    {
+      sample.v = scan.cmd.linear.x;
+      sample.w = scan.cmd.angular.z;
+      commanded = true;
+    }
+    if (!commanded)
+    {
+      // No command of its own: holding the previous w does not count as a switch.
+      sample.w = last_sample_w_;
+    }
+    record.commanded = commanded;
+    last_sample_w_ = sample.w;
+    feedCollisionsUpTo(sample.t);
+    evaluation_->addSample(sample);
+    samples_.push_back(record);
+    scans_.pop_front();
+    while (poses_.size() > 1 && poses_[1].t <= sample.t + kStampTolerance)
+    {
+      poses_.pop_front();
+    }
+  }
+}
+
+}  // namespace wallfollow_rl
