@@ -224,6 +224,7 @@ if(CATKIN_ENABLE_TESTING)
     WALLFOLLOW_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
     WALLFOLLOW_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/fixtures")
   add_rostest(test/evaluator_pd.test)
+  add_rostest(test/evaluator_late_collision.test)
 
   # ---- end evaluation tests ----
 endif()
