@@ -9,8 +9,10 @@ and aggregates everything into one table with the median and spread over seeds.
 Layout: <out>/<algorithm>/seed_<k>/ holds run.yaml (the settings), the learner's q_table.yaml,
 episodes.csv and checkpoint.yaml, train.log, eval/ (evaluate_behaviours.py output) and COMPLETE
 (written last). A complete run is skipped; a run that finished training but not evaluation is
-only evaluated; any other partial run directory is moved aside to seed_<k>.incomplete-<n> (never
-deleted) and run again. A run directory made with other settings is an error, not overwritten.
+only evaluated (worlds already evaluated are kept); an interrupted ROS training with a
+checkpoint.yaml resumes from it (train.launch resume:=true); any other partial run directory is
+moved aside to seed_<k>.incomplete-<n> (never deleted) and run again. A run directory made with
+other settings is an error, not overwritten.
 --baselines adds the algorithms `pd` (the PD follower) and `hand_table` (config/hand_table.yaml),
 evaluated with each seed and not trained. Aggregate: <out>/summary.{yaml,csv,md}, plots in
 <out>/plots/.
@@ -101,8 +103,21 @@ def run_settings(args, algorithm, seed):
     return s
 
 
+def training_done(run_dir, episodes):
+    """True when q_table.yaml holds all `episodes` (an interrupted learner also saves one)."""
+    path = os.path.join(run_dir, "q_table.yaml")
+    if not os.path.isfile(path):
+        return False
+    try:
+        meta = ec.load_yaml(path, "Q-table").get("metadata") or {}
+        return int(meta.get("episodes_done", 0)) >= episodes
+    except (ec.UsageError, TypeError, ValueError):
+        return False
+
+
 def prepare_dir(run_dir, settings):
-    """Returns 'complete', 'evaluate' or 'train' after making run_dir ready for that."""
+    """Returns 'complete', 'evaluate', 'resume' or 'train' after making run_dir ready for that."""
+    baseline = settings["algorithm"] in BASELINES
     if os.path.isdir(run_dir):
         recorded = ec.load_yaml(os.path.join(run_dir, "run.yaml"), "run settings") \
             if os.path.isfile(os.path.join(run_dir, "run.yaml")) else None
@@ -110,9 +125,11 @@ def prepare_dir(run_dir, settings):
             raise ec.UsageError("%s was run with other settings (%s); use another --out" % (run_dir, recorded))
         if os.path.isfile(os.path.join(run_dir, "COMPLETE")):
             return "complete"
-        if recorded is not None and (settings["algorithm"] in BASELINES
-                                     or os.path.isfile(os.path.join(run_dir, "q_table.yaml"))):
-            return "evaluate"
+        if recorded is not None:
+            if baseline or training_done(run_dir, settings["episodes"]):
+                return "evaluate"  # evaluate_behaviours keeps and skips worlds already evaluated
+            if settings.get("backend") == "ros" and os.path.isfile(os.path.join(run_dir, "checkpoint.yaml")):
+                return "resume"
         n = 1
         while os.path.exists("%s.incomplete-%d" % (run_dir, n)):
             n += 1
@@ -120,7 +137,7 @@ def prepare_dir(run_dir, settings):
         say("moved the unfinished %s aside to %s.incomplete-%d" % (run_dir, run_dir, n))
     os.makedirs(run_dir)
     ec.write_yaml(os.path.join(run_dir, "run.yaml"), settings)
-    return "evaluate" if settings["algorithm"] in BASELINES else "train"
+    return "evaluate" if baseline else "train"
 
 
 def find_train_fast(args):
@@ -135,7 +152,7 @@ def find_train_fast(args):
     return path
 
 
-def train(master, args, algorithm, seed, run_dir, ns):
+def train(master, args, algorithm, seed, run_dir, ns, resume=False):
     train_args = {"algorithm": algorithm, "episodes": args.episodes, "world": args.world, "seed": seed,
                   "preset": args.preset, "out": os.path.abspath(run_dir)}
     log = os.path.join(run_dir, "train.log")
@@ -143,16 +160,17 @@ def train(master, args, algorithm, seed, run_dir, ns):
         cmd = [find_train_fast(args)]
         for k, v in train_args.items():
             cmd += ["--" + k, str(v)]
+        cmd.append("--quiet")
         with open(log, "a") as f:
             status = subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT, timeout=args.train_timeout).returncode
     else:
-        train_args.update({"lockstep": "true", "record": "false"})
+        train_args.update({"lockstep": "true", "record": "false", "resume": "true" if resume else "false"})
         launch = os.path.join(run_dir, "train_run.launch")
         ec.namespaced_launch(launch, ns, os.path.join(ec.package_dir(), "launch", "train.launch"), train_args)
         status = ec.run_launch(master, launch, log, args.train_timeout)
-    if not os.path.isfile(os.path.join(run_dir, "q_table.yaml")):
-        raise RuntimeError("training %s seed %d wrote no q_table.yaml (status %s; see %s)"
-                           % (algorithm, seed, status, log))
+    if not training_done(run_dir, args.episodes):
+        raise RuntimeError("training %s seed %d did not finish its %d episodes (status %s; see %s)"
+                           % (algorithm, seed, args.episodes, status, log))
 
 
 def evaluate(master, args, algorithm, seed, run_dir, ns):
@@ -179,9 +197,10 @@ def one_run(master, args, algorithm, seed):
     if state == "complete":
         say("%-15s seed %-3d complete, skipped" % (algorithm, seed))
         return
-    if state == "train":
-        say("%-15s seed %-3d training (%d episodes, ns /%s)" % (algorithm, seed, args.episodes, ns))
-        train(master, args, algorithm, seed, run_dir, ns)
+    if state in ("train", "resume"):
+        say("%-15s seed %-3d %s (%d episodes, ns /%s)" % (
+            algorithm, seed, "training" if state == "train" else "resuming from checkpoint.yaml", args.episodes, ns))
+        train(master, args, algorithm, seed, run_dir, ns, resume=state == "resume")
     say("%-15s seed %-3d evaluating" % (algorithm, seed))
     s = evaluate(master, args, algorithm, seed, run_dir, ns)
     ec.write_yaml(os.path.join(run_dir, "COMPLETE"), {"behaviours_passed": s["behaviours_passed"],
@@ -214,13 +233,32 @@ def last_share_mean(path, column, share=0.1):
     return sum(tail) / len(tail) if tail else None
 
 
+def completed_runs(out):
+    """{algorithm: [seed, ...]} of every complete run under `out`, whatever call made it."""
+    runs = {}
+    for algorithm in sorted(os.listdir(out)):
+        base = os.path.join(out, algorithm)
+        if not os.path.isdir(base):
+            continue
+        for name in os.listdir(base):
+            if name.startswith("seed_") and name[5:].isdigit() and os.path.isfile(os.path.join(base, name, "COMPLETE")):
+                runs.setdefault(algorithm, []).append(int(name[5:]))
+    order = {a: i for i, a in enumerate(ALGORITHMS + BASELINES)}
+    return {a: sorted(runs[a]) for a in sorted(runs, key=lambda a: (order.get(a, len(order)), a))}
+
+
 def aggregate(args):
+    """summary.{yaml,csv,md} over every complete run in args.out (earlier calls included)."""
     per_algorithm = {}
     rows = []
-    for algorithm in args.algorithm_list:
+    for algorithm, seed_list in completed_runs(args.out).items():
         seeds = {}
-        for seed in args.seed_list:
+        settings = None
+        for seed in seed_list:
             run_dir = os.path.join(args.out, algorithm, "seed_%d" % seed)
+            if settings is None and os.path.isfile(os.path.join(run_dir, "run.yaml")):
+                settings = ec.load_yaml(os.path.join(run_dir, "run.yaml"), "run settings")
+                settings.pop("seed", None)
             summary_path = os.path.join(run_dir, "eval", "summary.yaml")
             if not os.path.isfile(os.path.join(run_dir, "COMPLETE")) or not os.path.isfile(summary_path):
                 continue
@@ -246,33 +284,59 @@ def aggregate(args):
             seeds[seed] = m
         keys = sorted({k for m in seeds.values() for k in m})
         stats = {k: spread([m.get(k) for m in seeds.values()]) for k in keys}
-        per_algorithm[algorithm] = {"seeds": sorted(seeds), "metrics": stats, "per_seed": seeds}
+        per_algorithm[algorithm] = {"settings": settings, "seeds": sorted(seeds), "metrics": stats,
+                                    "per_seed": seeds}
         row = {"algorithm": algorithm, "seeds": len(seeds)}
         for k, st in stats.items():
             if st is not None:
-                row[k] = st["median"]
-                row[k + "_iqr"] = "%s-%s" % (ec.fmt(st["q1"], 2), ec.fmt(st["q3"], 2))
+                row.update({k + "_median": st["median"], k + "_q1": st["q1"], k + "_q3": st["q3"]})
         rows.append(row)
     ec.write_yaml(os.path.join(args.out, "summary.yaml"), {
-        "settings": {"seeds": args.seed_list, "algorithms": args.algorithm_list, "episodes": args.episodes,
-                     "preset": args.preset, "world": args.world, "backend": args.backend},
         "spread": "median, quartiles (q1, q3), min, max over seeds",
         "algorithms": per_algorithm})
-    shown = ["behaviours_passed"] + ["success_" + b for b in ec.BEHAVIOUR_WORLDS] + [
-        "paper_laps_without_crash", "paper_band_percent", "paper_mean_abs_error", "paper_speed",
-        "paper_collisions_per_100m", "paper_switches_per_metre", "final_return"]
-    columns = [("algorithm", "algorithm"), ("seeds", "seeds")]
-    for k in shown:
-        columns += [(k, k.replace("_", " ") + " (median)"), (k + "_iqr", "IQR")]
-    ec.write_table(rows, columns, os.path.join(args.out, "summary"),
-                   "Experiments: median and interquartile range over seeds (success: share of seeds)")
+    write_summary_tables(rows, os.path.join(args.out, "summary"))
     return rows
+
+
+SHOWN = [("behaviours_passed", "behaviours passed /5", 1)] + [
+    ("success_" + b, b.replace("_", " ") + " success", 2) for b in ec.BEHAVIOUR_WORLDS] + [
+    ("paper_laps_without_crash", "paper laps w/o crash", 1), ("paper_band_percent", "paper % in band", 1),
+    ("paper_mean_abs_error", "paper mean abs error m", 3), ("paper_speed", "paper speed m/s", 3),
+    ("paper_collisions_per_100m", "paper coll./100 m", 1), ("paper_switches_per_metre", "paper switches/m", 1),
+    ("final_return", "final return", 1)]
+
+
+def write_summary_tables(rows, stem):
+    """CSV with median, q1, q3 columns per metric; markdown with 'median [q1, q3]' cells."""
+    import csv
+    keys = [k for k, _, _ in SHOWN]
+    with open(stem + ".csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["algorithm", "seeds"] + ["%s_%s" % (k, q) for k in keys for q in ("median", "q1", "q3")])
+        for r in rows:
+            w.writerow([r["algorithm"], r["seeds"]] + [r.get("%s_%s" % (k, q), "") for k in keys
+                                                       for q in ("median", "q1", "q3")])
+    with open(stem + ".md", "w") as f:
+        f.write("# Experiments: median [interquartile range] over seeds\n\n")
+        f.write("Success columns are the share of seeds that passed the behaviour.\n\n")
+        f.write("| algorithm | seeds | " + " | ".join(h for _, h, _ in SHOWN) + " |\n")
+        f.write("|---|---|" + "---|" * len(SHOWN) + "\n")
+        for r in rows:
+            cells = []
+            for k, _, d in SHOWN:
+                if k + "_median" not in r:
+                    cells.append("n/a")
+                elif r[k + "_q1"] == r[k + "_q3"]:
+                    cells.append(ec.fmt(float(r[k + "_median"]), d))
+                else:
+                    cells.append("%s [%s, %s]" % tuple(ec.fmt(float(r[k + q]), d) for q in ("_median", "_q1", "_q3")))
+            f.write("| %s | %d | %s |\n" % (r["algorithm"], r["seeds"], " | ".join(cells)))
 
 
 def plot(args):
     specs = []
-    for algorithm in args.algorithm_list:
-        paths = [os.path.join(args.out, algorithm, "seed_%d" % s, "episodes.csv") for s in args.seed_list]
+    for algorithm, seed_list in completed_runs(args.out).items():
+        paths = [os.path.join(args.out, algorithm, "seed_%d" % s, "episodes.csv") for s in seed_list]
         specs += ["%s=%s" % (algorithm, p) for p in paths if os.path.isfile(p)]
     if not specs:
         return
