@@ -83,9 +83,17 @@ set(LEARN_CORE_SOURCES
 
 # ---- end learner core ----
 
+# ---- evaluation core (metrics accumulator, PD baseline) ----
+set(EVAL_CORE_SOURCES
+  src/core/evaluation.cpp
+  src/core/pd_wall_follower.cpp
+  src/core/evaluation_report.cpp
+)
+# ---- end evaluation core ----
 
 
-add_library(wallfollow_rl_core ${SIM_CORE_SOURCES} ${LEARN_CORE_SOURCES})
+
+add_library(wallfollow_rl_core ${SIM_CORE_SOURCES} ${LEARN_CORE_SOURCES} ${EVAL_CORE_SOURCES})
 target_link_libraries(wallfollow_rl_core ${ODE_LIBRARIES} ${YAML_CPP_LIBRARIES})
 
 
@@ -147,6 +155,23 @@ target_link_libraries(learner wallfollow_rl_learner_ros)
 # =====================================================================================
 # Evaluation, baselines and tools
 # =====================================================================================
+# ---- evaluation targets ----
+add_executable(evaluator src/nodes/evaluator_node.cpp src/evaluator_ros.cpp src/evaluator_ros_samples.cpp)
+target_link_libraries(evaluator wallfollow_rl_core ${catkin_LIBRARIES})
+add_dependencies(evaluator ${PROJECT_NAME}_generate_messages_cpp)
+
+add_executable(pd_follower src/nodes/pd_follower_node.cpp src/pd_follower_ros.cpp)
+target_link_libraries(pd_follower wallfollow_rl_core ${catkin_LIBRARIES})
+
+install(TARGETS evaluator pd_follower RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS
+  scripts/evaluate_behaviours.py
+  scripts/run_experiments.py
+  scripts/plot_learning.py
+  scripts/plot_trajectory.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# The scripts import this module from their own directory.
+install(FILES scripts/eval_common.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- end evaluation targets ----
 
@@ -231,6 +256,19 @@ if(CATKIN_ENABLE_TESTING)
 
 
   # ---- evaluation tests ----
+  catkin_add_gtest(test_evaluation test/test_evaluation.cpp)
+  target_link_libraries(test_evaluation wallfollow_rl_core gtest_main)
+  catkin_add_gtest(test_pd_wall_follower test/test_pd_wall_follower.cpp)
+  target_link_libraries(test_pd_wall_follower wallfollow_rl_core gtest_main)
+  catkin_add_gtest(test_evaluation_report test/test_evaluation_report.cpp)
+  target_link_libraries(test_evaluation_report wallfollow_rl_core gtest_main)
+  catkin_add_gtest(test_plot_scripts test/test_plot_scripts.cpp)
+  target_link_libraries(test_plot_scripts gtest_main)
+  target_compile_definitions(test_plot_scripts PRIVATE
+    WALLFOLLOW_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
+    WALLFOLLOW_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/fixtures")
+  add_rostest(test/evaluator_pd.test)
+  add_rostest(test/evaluator_late_collision.test)
 
   # ---- end evaluation tests ----
 endif()

@@ -1,0 +1,396 @@
+#include "wallfollow_rl/evaluator_ros.hpp"
+
+#include <ros/callback_queue.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <iterator>
+#include <limits>
+#include <stdexcept>
+
+#include <std_msgs/String.h>
+
+#include "wallfollow_rl/Reset.h"
+#include "wallfollow_rl/scan_sectors.hpp"
+#include "wallfollow_rl/world.hpp"
+
+namespace wallfollow_rl
+{
+namespace
+{
+constexpr char kName[] = "evaluator";
+// Large enough that a lockstep run never drops a message while the evaluator writes its output.
+constexpr uint32_t kQueueSize = 100000;
+// Wall seconds without a command after a reset before the reset is repeated, and how often.
+constexpr double kKickAfter = 2.0;
+constexpr int kMaxKicks = 5;
+
+std::string paramText(XmlRpc::XmlRpcValue& v)
+{
+  switch (v.getType())
+  {
+    case XmlRpc::XmlRpcValue::TypeString:
+      return static_cast<std::string>(v);
+    case XmlRpc::XmlRpcValue::TypeInt:
+      return std::to_string(static_cast<int>(v));
+    case XmlRpc::XmlRpcValue::TypeDouble:
+      return std::to_string(static_cast<double>(v));
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      return static_cast<bool>(v) ? "true" : "false";
+    default:
+      return v.toXml();
+  }
+}
+
+}  // namespace
+
+EvaluatorRos::EvaluatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh)
+{
+}
+
+bool EvaluatorRos::readParameters()
+{
+  StopConditions& stop = config_.stop;
+  pnh_.param("duration", stop.duration, 0.0);
+  pnh_.param("laps", stop.laps, 0);
+  pnh_.param("stop_on_goal", stop.on_goal, true);
+  pnh_.param("stop_on_time_limit", stop.on_time_limit, true);
+  pnh_.param("stop_on_collision", stop.on_collision, true);
+  pnh_.param("wall_distance", config_.wall_distance, config_.wall_distance);
+  pnh_.param("band_low", config_.band_low, config_.band_low);
+  pnh_.param("band_high", config_.band_high, config_.band_high);
+  pnh_.param("lockstep", lockstep_, true);
+  pnh_.param("reset", reset_, true);
+  pnh_.param("start", reset_start_, std::string());
+  pnh_.param("scan_period", scan_period_, 0.1);
+  pnh_.param("wait_timeout", wait_timeout_, 60.0);
+  pnh_.param("stall_timeout", stall_timeout_, 30.0);
+  pnh_.param("exit_when_done", exit_when_done_, true);
+  pnh_.param("late_collision_grace", late_collision_grace_, 0.5);
+  if (!pnh_.getParam("out", out_dir_) || out_dir_.empty())
+  {
+    ROS_ERROR_STREAM_NAMED(kName, "parameter ~out (output directory) is required");
+    return false;
+  }
+  if (!(scan_period_ > 0.0) || !(wait_timeout_ > 0.0) || !(stall_timeout_ > 0.0) || !(late_collision_grace_ >= 0.0))
+  {
+    ROS_ERROR_STREAM_NAMED(kName, "~scan_period, ~wait_timeout and ~stall_timeout must be positive, "
+                                  "~late_collision_grace not negative");
+    return false;
+  }
+  try
+  {
+    evaluation_ = makeEvaluation();
+  }
+  catch (const std::invalid_argument& e)
+  {
+    ROS_ERROR_STREAM_NAMED(kName, "bad evaluation parameters: " << e.what());
+    return false;
+  }
+  // Labels of what is evaluated, recorded as given (the launch file passes them through).
+  for (const char* key : {"controller", "q_table", "seed"})
+  {
+    XmlRpc::XmlRpcValue value;
+    if (pnh_.getParam(key, value) && !paramText(value).empty())
+    {
+      context_.emplace_back(key, paramText(value));
+    }
+  }
+  context_.emplace_back("lockstep", lockstep_ ? "true" : "false");
+  context_.emplace_back("namespace", nh_.getNamespace());
+  return true;
+}
+
+bool EvaluatorRos::init()
+{
+  if (!readParameters())
+  {
+    return false;
+  }
+  std::string world;
+  pnh_.param("world", world, std::string());
+  if (!world.empty() && !loadWorld(world))
+  {
+    return false;
+  }
+  try
+  {
+    std::filesystem::create_directories(out_dir_);
+  }
+  catch (const std::filesystem::filesystem_error& e)
+  {
+    ROS_ERROR_STREAM_NAMED(kName, "cannot create output directory " << out_dir_ << ": " << e.what());
+    return false;
+  }
+  const std::string csv = out_dir_ + "/trajectory.csv";
+  trajectory_.open(csv);
+  if (!trajectory_)
+  {
+    ROS_ERROR_STREAM_NAMED(kName, "cannot write " << csv);
+    return false;
+  }
+  trajectory_ << trajectoryCsvHeader() << '\n';
+
+  result_pub_ = pnh_.advertise<std_msgs::String>("result", 1, true);
+  const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
+  scan_sub_ = nh_.subscribe("scan", kQueueSize, &EvaluatorRos::scanCallback, this, hints);
+  ground_truth_sub_ = nh_.subscribe("ground_truth", kQueueSize, &EvaluatorRos::groundTruthCallback, this, hints);
+  cmd_sub_ = nh_.subscribe("cmd_vel", kQueueSize, &EvaluatorRos::cmdCallback, this, hints);
+  collision_sub_ = nh_.subscribe("collision", kQueueSize, &EvaluatorRos::collisionCallback, this, hints);
+  ROS_INFO_STREAM_NAMED(kName, "evaluating into " << out_dir_ << " (lockstep " << (lockstep_ ? "on" : "off")
+                                                  << ", duration " << config_.stop.duration << " s, laps "
+                                                  << config_.stop.laps << ")");
+  return true;
+}
+
+bool EvaluatorRos::waitForTopics()
+{
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wait_timeout_);
+  // The controller must be up before the reset: its first command answers the reset's scan.
+  while (ros::ok() && (scan_sub_.getNumPublishers() == 0 || ground_truth_sub_.getNumPublishers() == 0 ||
+                       cmd_sub_.getNumPublishers() == 0))
+  {
+    if (ros::WallTime::now() > deadline)
+    {
+      ROS_ERROR_STREAM_NAMED(kName, "no publisher of " << scan_sub_.getTopic() << ", "
+                                                       << ground_truth_sub_.getTopic() << " or " << cmd_sub_.getTopic()
+                                                       << " after " << wait_timeout_
+                                                       << " s (are the simulator and a controller running?)");
+      return false;
+    }
+    ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
+  }
+  return ros::ok();
+}
+
+bool EvaluatorRos::resetRobot()
+{
+  ros::ServiceClient client = nh_.serviceClient<wallfollow_rl::Reset>("reset");
+  if (!client.waitForExistence(ros::Duration(wait_timeout_)))
+  {
+    ROS_ERROR_STREAM_NAMED(kName, "service " << client.getService() << " not available");
+    return false;
+  }
+  wallfollow_rl::Reset srv;
+  srv.request.start = reset_start_;
+  if (!client.call(srv) || !srv.response.success)
+  {
+    ROS_ERROR_STREAM_NAMED(kName, "reset to start '" << reset_start_ << "' failed: " << srv.response.message);
+    return false;
+  }
+  start_stamp_ = srv.response.stamp.toSec();
+  if (std::find_if(context_.begin(), context_.end(), [](const auto& kv) { return kv.first == "start"; }) ==
+      context_.end())
+  {
+    context_.emplace_back("start", reset_start_);
+  }
+  ROS_INFO_STREAM_NAMED(kName, "robot reset to '" << reset_start_ << "', evaluating from t = " << start_stamp_);
+  return true;
+}
+
+void EvaluatorRos::countMessages(double end_time)
+{
+  // Streams arrive independently: count what was stamped within the evaluated span.
+  std::vector<double> scans;
+  std::copy_if(scan_stamps_.begin(), scan_stamps_.end(), std::back_inserter(scans),
+               [end_time](double t) { return t <= end_time + kStampTolerance; });
+  std::sort(scans.begin(), scans.end());
+  counts_.scans = scans.size();
+  counts_.scan_gaps = 0;
+  for (std::size_t i = 1; i < scans.size(); ++i)
+  {
+    counts_.scan_gaps += scans[i] - scans[i - 1] > 1.5 * scan_period_ ? 1 : 0;
+  }
+  counts_.ground_truth = static_cast<std::size_t>(
+      std::count_if(ground_truth_stamps_.begin(), ground_truth_stamps_.end(),
+                    [end_time](double t) { return t <= end_time + kStampTolerance; }));
+  counts_.samples = samples_.size();
+  counts_.cmd_vel = static_cast<std::size_t>(
+      std::count_if(samples_.begin(), samples_.end(), [](const SampleRecord& r) { return r.commanded; }));
+  counts_.uncommanded = counts_.samples - counts_.cmd_vel;
+  counts_.pose_mismatch = static_cast<std::size_t>(
+      std::count_if(samples_.begin(), samples_.end(), [](const SampleRecord& r) { return !r.exact_pose; }));
+  counts_.collisions = static_cast<std::size_t>(
+      std::count_if(collision_log_.begin(), collision_log_.end(),
+                    [end_time](const CollisionRecord& c) { return c.t <= end_time + kStampTolerance; }));
+}
+
+void EvaluatorRos::writeTrajectory()
+{
+  std::size_t c = 0;
+  double previous = -std::numeric_limits<double>::infinity();
+  for (const SampleRecord& r : samples_)
+  {
+    bool collided = false;
+    for (; c < collision_log_.size() && collision_log_[c].t <= r.sample.t + kStampTolerance; ++c)
+    {
+      collided = collided || collision_log_[c].t > previous + kStampTolerance;
+    }
+    writeTrajectoryRow(trajectory_, r.sample, collided);
+    previous = r.sample.t;
+  }
+  trajectory_.flush();
+}
+
+std::unique_ptr<Evaluation> EvaluatorRos::makeEvaluation() const
+{
+  auto evaluation = std::make_unique<Evaluation>(config_);
+  if (task_)
+  {
+    evaluation->setTask(*task_);
+  }
+  if (!lap_.empty())
+  {
+    evaluation->setLap(lap_);
+  }
+  return evaluation;
+}
+
+bool EvaluatorRos::loadWorld(const std::string& name)
+{
+  std::string worlds_dir;
+  std::string launch_dir;
+  pnh_.param("worlds_dir", worlds_dir, std::string());
+  pnh_.param("launch_dir", launch_dir, std::string());
+  const std::string path = resolveWorldPath(name, worlds_dir, launch_dir);
+  World world;
+  try
+  {
+    world = wallfollow_rl::loadWorld(path);
+  }
+  catch (const WorldError& e)
+  {
+    ROS_ERROR_STREAM_NAMED(kName, "bad world file: " << e.what());
+    return false;
+  }
+  context_.insert(context_.begin(), {"world_name", world.name});
+  context_.insert(context_.begin(), {"world", path});
+  // The world was validated on load: task.goal and every lap entry name a region.
+  const auto regionOf = [&world](const std::string& region_name) {
+    const Region* r = world.findRegion(region_name);
+    const Region copy = *r;
+    return EvaluationRegion{region_name, [copy](double x, double y) { return copy.contains(x, y); }};
+  };
+  if (world.task)
+  {
+    task_ = EvaluationTask{world.task->behaviour, regionOf(world.task->goal), world.task->time_limit};
+    evaluation_->setTask(*task_);
+    context_.emplace_back("task", world.task->behaviour + ": reach '" + world.task->goal + "' from '" +
+                                      world.task->start + "' within " +
+                                      std::to_string(static_cast<int>(std::lround(world.task->time_limit))) + " s");
+  }
+  if (!world.lap.empty())
+  {
+    std::vector<EvaluationRegion> lap;
+    for (const std::string& cp : world.lap)
+    {
+      lap.push_back(regionOf(cp));
+    }
+    evaluation_->setLap(lap);
+    lap_ = lap;
+  }
+  if (reset_ && reset_start_.empty())
+  {
+    reset_start_ = world.task ? world.task->start : world.starts.front().name;
+  }
+  if (!reset_start_.empty() && world.findStart(reset_start_) == nullptr)
+  {
+    ROS_ERROR_STREAM_NAMED(kName, "parameter " << pnh_.resolveName("start") << ": world " << path
+                                               << " has no start named '" << reset_start_ << "'");
+    return false;
+  }
+  return true;
+}
+
+int EvaluatorRos::finish(const std::string& why)
+{
+  assemble(true);
+  // Collisions travel on their own connection and may trail the scans: wait a moment for those
+  // stamped inside the evaluated span before the result is final.
+  const ros::WallTime grace_end = ros::WallTime::now() + ros::WallDuration(late_collision_grace_);
+  while (ros::ok() && ros::WallTime::now() < grace_end)
+  {
+    ros::getGlobalCallbackQueue()->callAvailable(grace_end - ros::WallTime::now());
+  }
+  const EvaluationMetrics metrics = evaluation_->metrics();
+  countMessages(metrics.end_time);
+  writeTrajectory();
+  int code = 0;
+  try
+  {
+    writeEvaluationYaml(out_dir_ + "/evaluation.yaml", context_, config_.stop, metrics, counts_);
+  }
+  catch (const std::runtime_error& e)
+  {
+    ROS_ERROR_STREAM_NAMED(kName, e.what());
+    code = 1;
+  }
+  if (counts_.scan_gaps > 0 || counts_.uncommanded > 0 || counts_.pose_mismatch > 0)
+  {
+    ROS_WARN_STREAM_NAMED(kName, counts_.scan_gaps << " scan gaps, " << counts_.uncommanded << " samples without a "
+                                                   << "command, " << counts_.pose_mismatch << " without a pose of their own");
+  }
+  std_msgs::String done;
+  done.data = out_dir_ + "/evaluation.yaml";
+  result_pub_.publish(done);
+  std::cout << formatSummary(context_, metrics, counts_) << "  results               " << out_dir_
+            << "/evaluation.yaml\n"
+            << std::flush;
+  if (!why.empty())
+  {
+    ROS_WARN_STREAM_NAMED(kName, "evaluation ended early: " << why);
+    code = code == 0 ? 2 : code;
+  }
+  return code;
+}
+
+int EvaluatorRos::run()
+{
+  if (!waitForTopics())
+  {
+    return 1;
+  }
+  if (reset_ && !reset_start_.empty() && !resetRobot())
+  {
+    return 1;
+  }
+  started_ = true;
+  last_scan_wall_ = ros::WallTime::now();
+  ros::WallTime last_reset_wall = last_scan_wall_;
+  int kicks = 0;
+  ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
+  while (ros::ok() && !evaluation_->done())
+  {
+    queue->callAvailable(ros::WallDuration(0.05));
+    // A controller that connected to the simulator just after the reset missed its scan, and the
+    // lockstep simulator waits for ever: place the robot again, which publishes a new scan.
+    if (reset_ && !reset_start_.empty() && samples_.empty() && cmds_.empty() && kicks < kMaxKicks &&
+        (ros::WallTime::now() - last_reset_wall).toSec() > kKickAfter)
+    {
+      ++kicks;
+      ROS_WARN_STREAM_NAMED(kName, "no command after the reset; resetting again (" << kicks << ")");
+      scans_.clear();
+      last_scan_stamp_ = -1.0;
+      if (!resetRobot())
+      {
+        return 1;
+      }
+      last_reset_wall = ros::WallTime::now();
+    }
+    if ((ros::WallTime::now() - last_scan_wall_).toSec() > stall_timeout_)
+    {
+      return finish("no scan for " + std::to_string(stall_timeout_) + " s");
+    }
+  }
+  const int code = finish(ros::ok() ? std::string() : std::string("shut down before a stop condition"));
+  if (!exit_when_done_)
+  {
+    // Keeps the latched ~result for a test that connects late.
+    ros::waitForShutdown();
+  }
+  return code;
+}
+
+}  // namespace wallfollow_rl
