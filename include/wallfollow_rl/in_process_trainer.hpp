@@ -44,8 +44,12 @@ public:
   long train(int first, int last, int total, const StartSelector& starts,
              const std::function<void(const EpisodeSummary&)>& on_episode);
 
+  // Sees every scan of an episode after the agent decided on it (for trajectories and tests).
+  using StepObserver = std::function<void(const SimWorld& sim, const StepResult& result)>;
+
   // One episode from the named start with the agent as it is (greedy if it does not learn).
-  const EpisodeSummary& runEpisode(const std::string& start, int episode, int total);
+  const EpisodeSummary& runEpisode(const std::string& start, int episode, int total,
+                                   const StepObserver& observer = StepObserver());
 
   SimWorld& sim()
   {

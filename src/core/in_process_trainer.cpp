@@ -40,7 +40,8 @@ ScanView InProcessTrainer::takeScan()
   return view_;
 }
 
-const EpisodeSummary& InProcessTrainer::runEpisode(const std::string& start, int episode, int total)
+const EpisodeSummary& InProcessTrainer::runEpisode(const std::string& start, int episode, int total,
+                                                   const StepObserver& observer)
 {
   const Start* s = sim_->world().findStart(start);
   if (!s)
@@ -56,6 +57,10 @@ const EpisodeSummary& InProcessTrainer::runEpisode(const std::string& start, int
   for (;;)
   {
     const StepResult result = agent_->step(scan, sim_->time(), collided);
+    if (observer)
+    {
+      observer(*sim_, result);
+    }
     if (result.episodeOver())
     {
       break;

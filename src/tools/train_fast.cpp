@@ -43,6 +43,9 @@ const char* const kUsage =
     "  --out DIR                write q_table.yaml and episodes.csv there (default: nothing written)\n"
     "  --eval SECONDS           after training, run the greedy policy from every start for SECONDS of\n"
     "                           simulated time and print what happened (default 0: no evaluation)\n"
+    "  --table PATH             start from this Q-table (with --episodes 0: only evaluate it)\n"
+    "  --trajectory PATH        with --eval: write every greedy step (start,t,x,y,yaw,state,action,\n"
+    "                           d_right,collision) to this CSV\n"
     "  --quiet                  no progress line\n";
 
 struct Options
@@ -60,6 +63,8 @@ struct Options
   std::string out;
   double eval_seconds = 0.0;
   bool quiet = false;
+  std::string table;
+  std::string trajectory;
 };
 
 std::string packageDir()
@@ -116,6 +121,8 @@ Options parseOptions(int argc, char** argv)
     else if (flag == "--out") o.out = value();
     else if (flag == "--eval") o.eval_seconds = parseDouble(flag, value());
     else if (flag == "--quiet") o.quiet = true;
+    else if (flag == "--table") o.table = value();
+    else if (flag == "--trajectory") o.trajectory = value();
     else if (flag == "--help" || flag == "-h")
     {
       std::cout << kUsage;
@@ -123,7 +130,8 @@ Options parseOptions(int argc, char** argv)
     }
     else throw std::invalid_argument("unknown option '" + flag + "'");
   }
-  if (o.episodes < 1) throw std::invalid_argument("--episodes must be >= 1");
+  if (o.episodes < 0 || (o.episodes == 0 && o.table.empty()))
+    throw std::invalid_argument("--episodes must be >= 1 (0 only with --table)");
   if (o.seed < 0) throw std::invalid_argument("--seed must be >= 0");
   if (o.eval_seconds < 0.0) throw std::invalid_argument("--eval must be >= 0 s");
   return o;
@@ -188,6 +196,10 @@ int run(const Options& o)
   strategy->initialize(o.algorithm, config.strategy);
   const std::string watched_path = o.watched.empty() ? pkg + "/config/watched_states.yaml" : o.watched;
   auto agent = std::make_shared<wf::Agent>(config, strategy, wf::WatchedStates::load(watched_path));
+  if (!o.table.empty())
+  {
+    agent->setTable(wf::loadQTable(o.table));
+  }
 
   wf::InProcessConfig ip;
   const long sim_seed = o.sim_seed < 0 ? o.seed : o.sim_seed;
@@ -214,7 +226,7 @@ int run(const Options& o)
   }
   const auto t0 = std::chrono::steady_clock::now();
   long steps = 0;
-  steps = trainer.train(1, o.episodes, o.episodes, starts, [&](const wf::EpisodeSummary& s) {
+  if (o.episodes > 0) steps = trainer.train(1, o.episodes, o.episodes, starts, [&](const wf::EpisodeSummary& s) {
     if (csv) csv->write(s);
     if (!o.quiet && (s.episode % 50 == 0 || s.episode == o.episodes))
     {
@@ -253,15 +265,54 @@ int run(const Options& o)
     greedy->setTable(file);
     wf::InProcessTrainer evaluator(world, ip, greedy);
     int clean = 0;
+    std::FILE* traj = nullptr;
+    if (!o.trajectory.empty())
+    {
+      traj = std::fopen(o.trajectory.c_str(), "w");
+      if (!traj) throw std::runtime_error("cannot write '" + o.trajectory + "'");
+      std::fprintf(traj, "start,t,x,y,yaw,state,action,d_right,collision\n");
+    }
+    std::vector<const wf::Region*> checkpoints;
+    for (const std::string& name : world.lap) checkpoints.push_back(world.findRegion(name));
+    int total_laps = 0;
     for (const wf::Start& s : world.starts)
     {
-      const wf::EpisodeSummary& r = evaluator.runEpisode(s.name, 1, 1);
+      // A lap: the checkpoints in their cyclic order, starting from the first one entered and
+      // ending on re-entering it.
+      int first = -1;
+      int next = -1;
+      int laps = 0;
+      const wf::EpisodeSummary& r = evaluator.runEpisode(s.name, 1, 1, [&](const wf::SimWorld& sim, const wf::StepResult& step) {
+        const wf::Pose2D p = sim.pose();
+        if (!checkpoints.empty())
+        {
+          const int n = static_cast<int>(checkpoints.size());
+          if (first < 0)
+          {
+            for (int k = 0; k < n; ++k)
+              if (checkpoints[k]->contains(p.x, p.y)) first = k, next = (k + 1) % n;
+          }
+          else if (checkpoints[next]->contains(p.x, p.y))
+          {
+            if (next == first) ++laps;
+            next = (next + 1) % n;
+          }
+        }
+        if (!traj) return;
+        std::fprintf(traj, "%s,%.2f,%.4f,%.4f,%.4f,%d,%d,%.4f,%d\n", s.name.c_str(), sim.time(), p.x, p.y, p.yaw,
+                     step.has_record ? step.record.next_state : -1, step.action,
+                     step.has_record ? step.record.d_right : -1.0, step.end == wf::EndReason::kCollision ? 1 : 0);
+      });
       const bool crash = r.end == wf::EndReason::kCollision;
       clean += crash ? 0 : 1;
-      std::printf("  greedy from %-12s %6.1f s  %-10s  %5.1f m  band %5.1f %%  mean|d-dw| %.3f m\n", s.name.c_str(),
-                  r.sim_time, wf::endReasonName(r.end), r.distance, 100.0 * r.good_band_share, r.mean_abs_error);
+      total_laps += laps;
+      std::printf("  greedy from %-12s %6.1f s  %-10s  %5.1f m  laps %d  band %5.1f %%  mean|d-dw| %.3f m\n",
+                  s.name.c_str(), r.sim_time, wf::endReasonName(r.end), r.distance, laps, 100.0 * r.good_band_share,
+                  r.mean_abs_error);
     }
-    std::printf("greedy: %d of %zu starts without a collision in %.0f s\n", clean, world.starts.size(), o.eval_seconds);
+    if (traj) std::fclose(traj);
+    std::printf("greedy: %d of %zu starts without a collision in %.0f s, %d laps in all\n", clean, world.starts.size(),
+                o.eval_seconds, total_laps);
   }
   return 0;
 }
