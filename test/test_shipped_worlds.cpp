@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "wallfollow_rl/ray_caster.hpp"
+#include "wallfollow_rl/pd_wall_follower.hpp"
 #include "wallfollow_rl/sim_world.hpp"
 #include "wallfollow_rl/world.hpp"
 
@@ -54,16 +55,17 @@ TEST(ShippedWorlds, PaperWorldHasALapAndSaneStarts)
   EXPECT_GE(w.starts.size(), 4U);
   EXPECT_GE(w.lap.size(), 4U);
   checkStarts(w);
-  // The corridor is one tile wide and two deep; the thin wall's free end stands 2.2 m out.
+  // The corridor between the thin corridor wall and the east wall's inner face (x = 8) is one
+  // tile wide and two deep.
   const Wall* cw = nullptr;
-  const Wall* ce = nullptr;
+  const Wall* east = nullptr;
   for (const Wall& wall : w.walls)
   {
-    if (wall.name == "corridor_west") cw = &wall;
-    if (wall.name == "corridor_east") ce = &wall;
+    if (wall.name == "corridor_wall") cw = &wall;
+    if (wall.name == "east") east = &wall;
   }
-  ASSERT_TRUE(cw && ce);
-  EXPECT_NEAR((ce->center.x - 0.5 * ce->size.x) - (cw->center.x + 0.5 * cw->size.x), 1.0, 1e-12);
+  ASSERT_TRUE(cw && east);
+  EXPECT_NEAR((east->center.x - 0.05) - (cw->center.x + 0.5 * cw->size.x), 1.0, 1e-12);
   EXPECT_NEAR(cw->size.y, 2.0, 1e-12);
 }
 
@@ -83,44 +85,33 @@ TEST(ShippedWorlds, BehaviourWorldsHaveATask)
   }
 }
 
-// SPEC §4's hand-written table over the 60 states, reduced to what it does: front close -> hard
-// left; right close or tilted close -> slight left; good -> straight; tilted far -> slight right;
-// far -> hard right. It exercises the world, not a policy: one lap without a crash proves that the
-// 0.5 m path around the room exists and meets the checkpoints in the order the file gives.
-double handTable(const std::vector<double>& d)
-{
-  const auto sectorMin = [&d](int from, int to) {
-    double m = 3.5;
-    for (int k = from; k <= to; ++k)
-    {
-      const double r = d[static_cast<std::size_t>((k + 360) % 360)];
-      if (r >= 0.12 && r < m) m = r;
-    }
-    return m;
-  };
-  const double right = sectorMin(245, 335);
-  if (sectorMin(-30, 30) <= 0.5) return M_PI / 2;
-  if (right <= 0.45) return M_PI / 4;
-  if (right <= 0.55) return 0.0;
-  if (right <= 0.75) return -M_PI / 4;
-  return -M_PI / 2;
-}
-
-TEST(ShippedWorlds, HandTableLapsThePaperWorldInCheckpointOrder)
+// The classical PD baseline on exact ranges. It exercises the world, not a policy: one lap without
+// a crash proves that the 0.5 m path around the room, U-turn included, exists and meets the
+// checkpoints in the order the file gives.
+TEST(ShippedWorlds, PdFollowerLapsThePaperWorldInCheckpointOrder)
 {
   const World w = loadWorld(kWorlds + "/paper.yaml");
   SimConfig config;
   config.lds.noise = false;
   SimWorld sim(w, config);
   sim.reset(w.findStart("west")->pose);
-  std::vector<double> d;
+  const PdWallFollower pd;
+  std::vector<float> r;
   std::size_t next = 0;
   int laps = 0;
   constexpr int kMaxSteps = 3000;  // 300 s; a lap takes about 200 s at 0.2 m/s
   for (int i = 0; i < kMaxSteps && laps == 0; ++i)
   {
-    sim.exactRanges(d);
-    sim.setCommand(0.2, handTable(d), sim.time());
+    sim.scan(r);
+    ScanView view;
+    view.angle_min = sim.config().beams.angle_min;
+    view.angle_increment = sim.config().beams.angle_increment;
+    view.range_min = sim.config().lds.range_min;
+    view.range_max = sim.config().lds.range_max;
+    view.ranges = r.data();
+    view.size = r.size();
+    const PdCommand cmd = pd.compute(view);
+    sim.setCommand(cmd.v, cmd.w, sim.time());
     sim.step(0.1);
     ASSERT_TRUE(sim.takeCollisions().empty()) << "collision at t=" << sim.time();
     const Pose2D p = sim.pose();

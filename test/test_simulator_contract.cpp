@@ -106,7 +106,7 @@ TEST(SimulatorContract, RangesMatchTheGeometryAfterAReset)
   };
   const std::vector<Case> cases = {
       {1.0, 0.5, 0.0, {{0, 3.0 - (1.0 - kMount)}, {90, 2.975 - 0.5}, {180, 1.0 - kMount}, {270, 0.5}}},
-      {6.5, 4.6, M_PI / 2, {{0, 6.0 - (4.6 - kMount)}, {90, 0.5}, {270, 0.5}}},
+      {7.5, 4.6, M_PI / 2, {{0, 6.0 - (4.6 - kMount)}, {90, 0.5}, {270, 0.5}}},
   };
   for (const Case& c : cases)
   {

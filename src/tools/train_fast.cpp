@@ -200,6 +200,12 @@ int run(const Options& o)
   {
     agent->setTable(wf::loadQTable(o.table));
   }
+  else if (const char* q0 = std::getenv("WALLFOLLOW_INITIAL_Q"))
+  {
+    wf::QTableFile init;
+    init.table.fill(std::atof(q0));
+    agent->setTable(init);
+  }
 
   wf::InProcessConfig ip;
   const long sim_seed = o.sim_seed < 0 ? o.seed : o.sim_seed;
@@ -282,8 +288,13 @@ int run(const Options& o)
       int first = -1;
       int next = -1;
       int laps = 0;
+      double goal_time = -1.0;
+      double t0 = -1.0;
+      const wf::Region* goal = world.task ? world.findRegion(world.task->goal) : nullptr;
       const wf::EpisodeSummary& r = evaluator.runEpisode(s.name, 1, 1, [&](const wf::SimWorld& sim, const wf::StepResult& step) {
         const wf::Pose2D p = sim.pose();
+        if (t0 < 0.0) t0 = sim.time();
+        if (goal && goal_time < 0.0 && goal->contains(p.x, p.y)) goal_time = sim.time();
         if (!checkpoints.empty())
         {
           const int n = static_cast<int>(checkpoints.size());
@@ -306,6 +317,12 @@ int run(const Options& o)
       const bool crash = r.end == wf::EndReason::kCollision;
       clean += crash ? 0 : 1;
       total_laps += laps;
+      if (goal)
+      {
+        // The episode ends on a collision, so a goal reached at all was reached before any crash.
+        const bool success = goal_time >= 0.0 && goal_time - t0 <= world.task->time_limit;
+        std::printf("  task %s: %s\n", world.task->behaviour.c_str(), success ? "success" : "FAILED");
+      }
       std::printf("  greedy from %-12s %6.1f s  %-10s  %5.1f m  laps %d  band %5.1f %%  mean|d-dw| %.3f m\n",
                   s.name.c_str(), r.sim_time, wf::endReasonName(r.end), r.distance, laps, 100.0 * r.good_band_share,
                   r.mean_abs_error);

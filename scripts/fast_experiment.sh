@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Trains with the in-process trainer (train_fast) for several seeds and checks each greedy table on
+# the four behaviour worlds and on a lap of paper.yaml; prints one line per seed and a total. This
+# is how the package defaults were chosen (README "Why these defaults").
+#   usage: fast_experiment.sh "TRAIN_FAST ARGS" SEED...
+#   e.g.   fast_experiment.sh "--algorithm sarsa_lambda --episodes 1000" 1 2 3 4 5
+# Evaluation uses the same --preset/--set options as training (the discretiser must match).
+set -eo pipefail
+export PATH="/usr/bin:/bin:$PATH"
+args="$1"; shift
+[ $# -gt 0 ] || { echo "usage: $0 \"TRAIN_FAST ARGS\" SEED..." >&2; exit 2; }
+# Options that change the state or the agent must reach the evaluation too.
+eval_args=$(echo " $args" | grep -oE -- '--(set|preset) [^ ]+' | tr '\n' ' ' || true)
+out_root="${FAST_EXPERIMENT_OUT:-/tmp/wallfollow_fast_experiment}"
+passed_all=0
+mkdir -p "$out_root"
+for seed in "$@"; do
+  out="$out_root/seed_$seed"
+  rosrun wallfollow_rl train_fast --quiet --seed "$seed" $args --out "$out" > "$out.train.txt" 2>&1 || { cat "$out.train.txt"; exit 1; }
+  line="seed $seed:"
+  ok=0
+  for w in straight inside_corner outside_corner i_turn u_turn; do
+    r=$(rosrun wallfollow_rl train_fast --world "$w" --episodes 0 --table "$out/q_table.yaml" $eval_args --eval 60 | grep -c "success" || true)
+    line="$line $w=$([ "$r" = 1 ] && echo ok || echo FAIL)"
+    ok=$((ok + r))
+  done
+  lap=$(rosrun wallfollow_rl train_fast --world paper --episodes 0 --table "$out/q_table.yaml" $eval_args --eval 300 | tail -1)
+  echo "$line | paper: ${lap#greedy: }"
+  [ "$ok" = 5 ] && passed_all=$((passed_all + 1))
+done
+echo "all four behaviours (five worlds) passed for $passed_all of $# seeds"
