@@ -92,7 +92,10 @@ bool LearnerRos::init()
   {
     return false;
   }
-  const std::string source = "parameters under " + pnh_.getNamespace();
+  std::string preset;
+  pnh_.param("preset", preset, preset);
+  const std::string source =
+      "parameters under " + pnh_.getNamespace() + (preset.empty() ? std::string() : " (preset " + preset + ")");
   AgentConfig config;
   try
   {
@@ -106,7 +109,8 @@ bool LearnerRos::init()
                                               "q_table",        "resume",      "checkpoint_every", "sim_seed",
                                               "world",          "worlds_dir",  "launch_dir",       "start_selection",
                                               "watched_states", "use_reset",   "progress_period",  "reset_retry",
-                                              "scan_timeout",   "lockstep",    "contact_range",    "collision_wait" };
+                                              "scan_timeout",   "lockstep",    "contact_range",    "collision_wait",
+                                              "preset" };
     config = agentConfigFromYaml(root, source, node_keys);
     config.strategy.extra = strategyExtraFromYaml(root, settings_.algorithm, source);
   }
@@ -137,6 +141,7 @@ bool LearnerRos::init()
   {
     ROS_INFO_STREAM_NAMED(kLog, "run: driving greedily from " << settings_.q_table);
     phase_ = Phase::kRunning;
+    scan_wall_ = ros::WallTime::now();
     timer_ = nh_.createWallTimer(ros::WallDuration(0.25), &LearnerRos::timerCallback, this);
     return true;
   }
