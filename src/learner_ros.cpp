@@ -338,7 +338,12 @@ bool LearnerRos::setUpStarts()
   {
     StartSelector::Mode mode = StartSelector::Mode::kCycle;
     StartSelector::parseMode(settings_.start_selection, &mode);
-    starts_ = std::make_unique<StartSelector>(worldStartNames(path), mode, seed_);
+    std::vector<std::string> names;
+    for (const Start& start : loadWorld(path).starts)
+    {
+      names.push_back(start.name);
+    }
+    starts_ = std::make_unique<StartSelector>(names, mode, seed_);
   }
   catch (const std::exception& e)
   {

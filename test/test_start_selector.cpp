@@ -1,8 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <stdexcept>
 
@@ -37,20 +34,6 @@ TEST(StartSelector, RandomDependsOnlyOnSeedAndEpisode)
   EXPECT_TRUE(StartSelector::parseMode("random", &m));
   EXPECT_EQ(m, StartSelector::Mode::kRandom);
   EXPECT_FALSE(StartSelector::parseMode("shuffle", &m));
-}
-
-TEST(StartSelector, ReadsStartNamesFromAWorldFile)
-{
-  char tmpl[] = "/tmp/wallfollow_rl_world_XXXXXX";
-  const std::string dir = ::mkdtemp(tmpl);
-  const std::string path = dir + "/w.yaml";
-  std::ofstream(path) << "name: w\nwalls:\n  - {name: s, segment: [0, 0, 1, 0], thickness: 0.05}\n"
-                         "starts:\n  - {name: s1, pose: [0, 0, 0]}\n  - {name: s2, pose: [1, 0, 0]}\n";
-  EXPECT_EQ(worldStartNames(path), (std::vector<std::string>{ "s1", "s2" }));
-  std::ofstream(path) << "name: w\nstarts: []\n";
-  EXPECT_THROW(worldStartNames(path), std::runtime_error);
-  EXPECT_THROW(worldStartNames(dir + "/missing.yaml"), std::runtime_error);
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -9,10 +9,6 @@
 namespace wallfollow_rl
 {
 
-// The `name`s of the `starts` list of a world file (worlds/*.yaml). Throws std::runtime_error
-// naming the file when it cannot be read or has no named start.
-std::vector<std::string> worldStartNames(const std::string& world_file);
-
 class StartSelector
 {
 public:
