@@ -52,6 +52,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${ODE_INCLUDE_DIRS} ${YAML_CP
 # ---- simulator core (world, ray casting, robot, LDS-01 model) ----
 set(SIM_CORE_SOURCES
   src/core/world.cpp
+  src/core/world_yaml.cpp
   src/core/ray_caster.cpp
   src/core/lds_model.cpp
   src/core/sim_world.cpp
@@ -82,9 +83,17 @@ set(LEARN_CORE_SOURCES
 
 # ---- end learner core ----
 
+# ---- evaluation core (metrics accumulator, PD baseline) ----
+set(EVAL_CORE_SOURCES
+  src/core/evaluation.cpp
+  src/core/pd_wall_follower.cpp
+  src/core/evaluation_report.cpp
+)
+# ---- end evaluation core ----
 
 
-add_library(wallfollow_rl_core ${SIM_CORE_SOURCES} ${LEARN_CORE_SOURCES})
+
+add_library(wallfollow_rl_core ${SIM_CORE_SOURCES} ${LEARN_CORE_SOURCES} ${EVAL_CORE_SOURCES})
 target_link_libraries(wallfollow_rl_core ${ODE_LIBRARIES} ${YAML_CPP_LIBRARIES})
 
 
@@ -99,6 +108,14 @@ target_link_libraries(wallfollow_rl_simulator_ros wallfollow_rl_core ${catkin_LI
 
 add_executable(simulator src/nodes/simulator_node.cpp)
 target_link_libraries(simulator wallfollow_rl_simulator_ros)
+
+# Benchmarks (bench/): timings are printed, never asserted.
+add_executable(bench_lockstep_controller bench/lockstep_controller.cpp)
+add_dependencies(bench_lockstep_controller ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(bench_lockstep_controller ${catkin_LIBRARIES})
+add_executable(bench_scan bench/bench_scan.cpp)
+target_link_libraries(bench_scan wallfollow_rl_core)
+target_compile_definitions(bench_scan PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 
 # ---- end simulator targets ----
 
@@ -138,6 +155,23 @@ target_link_libraries(learner wallfollow_rl_learner_ros)
 # =====================================================================================
 # Evaluation, baselines and tools
 # =====================================================================================
+# ---- evaluation targets ----
+add_executable(evaluator src/nodes/evaluator_node.cpp src/evaluator_ros.cpp src/evaluator_ros_samples.cpp)
+target_link_libraries(evaluator wallfollow_rl_core ${catkin_LIBRARIES})
+add_dependencies(evaluator ${PROJECT_NAME}_generate_messages_cpp)
+
+add_executable(pd_follower src/nodes/pd_follower_node.cpp src/pd_follower_ros.cpp)
+target_link_libraries(pd_follower wallfollow_rl_core ${catkin_LIBRARIES})
+
+install(TARGETS evaluator pd_follower RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS
+  scripts/evaluate_behaviours.py
+  scripts/run_experiments.py
+  scripts/plot_learning.py
+  scripts/plot_trajectory.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# The scripts import this module from their own directory.
+install(FILES scripts/eval_common.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- end evaluation targets ----
 
@@ -174,6 +208,20 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
 
   # ---- simulator tests ----
+  foreach(t test_world test_ray_caster test_lds_model test_sim_world test_shipped_worlds)
+    catkin_add_gtest(${t} test/${t}.cpp)
+    target_link_libraries(${t} wallfollow_rl_core gtest_main)
+    target_compile_definitions(${t} PRIVATE TEST_WORLDS_DIR="${PROJECT_SOURCE_DIR}/test/worlds"
+                                            WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+  endforeach()
+
+  add_executable(test_simulator_contract EXCLUDE_FROM_ALL test/test_simulator_contract.cpp)
+  add_dependencies(test_simulator_contract ${PROJECT_NAME}_generate_messages_cpp simulator)
+  add_dependencies(tests test_simulator_contract)
+  target_link_libraries(test_simulator_contract wallfollow_rl_core ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  target_compile_definitions(test_simulator_contract PRIVATE SIMULATOR_EXE="$<TARGET_FILE:simulator>")
+  add_rostest(test/simulator_contract.test DEPENDENCIES test_simulator_contract)
+  add_rostest(test/simulator_realtime.test DEPENDENCIES test_simulator_contract)
 
   # ---- end simulator tests ----
 
@@ -208,6 +256,19 @@ if(CATKIN_ENABLE_TESTING)
 
 
   # ---- evaluation tests ----
+  catkin_add_gtest(test_evaluation test/test_evaluation.cpp)
+  target_link_libraries(test_evaluation wallfollow_rl_core gtest_main)
+  catkin_add_gtest(test_pd_wall_follower test/test_pd_wall_follower.cpp)
+  target_link_libraries(test_pd_wall_follower wallfollow_rl_core gtest_main)
+  catkin_add_gtest(test_evaluation_report test/test_evaluation_report.cpp)
+  target_link_libraries(test_evaluation_report wallfollow_rl_core gtest_main)
+  catkin_add_gtest(test_plot_scripts test/test_plot_scripts.cpp)
+  target_link_libraries(test_plot_scripts gtest_main)
+  target_compile_definitions(test_plot_scripts PRIVATE
+    WALLFOLLOW_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
+    WALLFOLLOW_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/fixtures")
+  add_rostest(test/evaluator_pd.test)
+  add_rostest(test/evaluator_late_collision.test)
 
   # ---- end evaluation tests ----
 endif()
