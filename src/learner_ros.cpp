@@ -239,8 +239,17 @@ bool LearnerRos::setUpGreedy(const AgentConfig& config)
     {
       watched = WatchedStates::load(settings_.watched_states);
     }
-    agent_ = std::make_unique<Agent>(config, nullptr, watched);
-    agent_->setTable(loadQTable(settings_.q_table));
+    const QTableFile table = loadQTable(settings_.q_table);
+    // Drive the table with the discretiser it was trained with, whatever the preset says.
+    AgentConfig greedy = config;
+    greedy.state = stateConfigFromMetadata(table.metadata.hyperparameters, config.state, settings_.q_table);
+    if (describeAgentConfig(greedy) != describeAgentConfig(config))
+    {
+      ROS_INFO_STREAM_NAMED(kLog, "using the state discretisation stored in " << settings_.q_table
+                                                                             << " (it differs from the preset's)");
+    }
+    agent_ = std::make_unique<Agent>(greedy, nullptr, watched);
+    agent_->setTable(table);
     if (settings_.mode == "evaluate")
     {
       if (!settings_.out.empty())

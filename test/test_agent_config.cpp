@@ -94,6 +94,32 @@ TEST(AgentConfig, DescribeFlattensEverySetting)
   EXPECT_EQ(d.at("strategy.lambda"), "0.5");
 }
 
+TEST(AgentConfig, StateConfigComesBackFromTableMetadata)
+{
+  AgentConfig trained;
+  trained.state.diag_bound = 0.8;
+  trained.state.front = Sector{ -25.0, 25.0 };
+  const auto hp = describeAgentConfig(trained);
+  StateConfig fallback;
+  fallback.diag_bound = 0.3;
+  const StateConfig got = stateConfigFromMetadata(hp, fallback, "t.yaml");
+  EXPECT_DOUBLE_EQ(got.diag_bound, 0.8);
+  EXPECT_DOUBLE_EQ(got.front.from_deg, -25.0);
+  EXPECT_DOUBLE_EQ(got.front.to_deg, 25.0);
+  // A table without state metadata (hand-written) keeps the fallback.
+  EXPECT_DOUBLE_EQ(stateConfigFromMetadata({}, fallback, "t.yaml").diag_bound, 0.3);
+  // A malformed value names the file.
+  try
+  {
+    stateConfigFromMetadata({ { "state.diag_bound", "[1, 2" } }, fallback, "t.yaml");
+    FAIL() << "expected an error";
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("t.yaml"), std::string::npos) << e.what();
+  }
+}
+
 TEST(AgentConfig, MissingFileNamesIt)
 {
   try

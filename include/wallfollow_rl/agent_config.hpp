@@ -33,4 +33,12 @@ std::map<std::string, std::string> describeAgentConfig(const AgentConfig& config
 
 const char* decisionModeName(DecisionMode mode);
 
+// The discretiser a table was trained with, from its metadata's "state.*" hyperparameters (as
+// written by describeAgentConfig). A table must be driven with the sectors and bounds it learned
+// on: a greedy run that used the preset's instead would silently map scans to other states.
+// Keys the metadata lacks (hand-written tables, older files) keep `fallback`'s values. Throws
+// std::runtime_error naming `source` for a value that does not parse.
+StateConfig stateConfigFromMetadata(const std::map<std::string, std::string>& hyperparameters,
+                                    const StateConfig& fallback, const std::string& source);
+
 }  // namespace wallfollow_rl

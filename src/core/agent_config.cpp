@@ -325,3 +325,41 @@ std::map<std::string, std::string> describeAgentConfig(const AgentConfig& c)
 }
 
 }  // namespace wallfollow_rl
+
+namespace wallfollow_rl
+{
+
+StateConfig stateConfigFromMetadata(const std::map<std::string, std::string>& hyperparameters,
+                                    const StateConfig& fallback, const std::string& source)
+{
+  AgentConfig base;
+  base.state = fallback;
+  std::map<std::string, std::string> merged = describeAgentConfig(base);
+  for (const auto& kv : hyperparameters)
+  {
+    if (kv.first.rfind("state.", 0) == 0)
+    {
+      merged[kv.first] = kv.second;
+    }
+  }
+  YAML::Node root;
+  for (const auto& kv : merged)
+  {
+    if (kv.first.rfind("state.", 0) != 0)
+    {
+      continue;
+    }
+    try
+    {
+      root["state"][kv.first.substr(6)] = YAML::Load(kv.second);
+    }
+    catch (const YAML::Exception& e)
+    {
+      throw std::runtime_error("Q-table file '" + source + "': metadata.hyperparameters." + kv.first +
+                               ": not YAML: '" + kv.second + "'");
+    }
+  }
+  return agentConfigFromYaml(root, source + " (metadata.hyperparameters)").state;
+}
+
+}  // namespace wallfollow_rl

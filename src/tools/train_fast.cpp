@@ -198,7 +198,11 @@ int run(const Options& o)
   auto agent = std::make_shared<wf::Agent>(config, strategy, wf::WatchedStates::load(watched_path));
   if (!o.table.empty())
   {
-    agent->setTable(wf::loadQTable(o.table));
+    const wf::QTableFile table = wf::loadQTable(o.table);
+    // A table is driven with the discretiser it was trained with (see stateConfigFromMetadata).
+    config.state = wf::stateConfigFromMetadata(table.metadata.hyperparameters, config.state, o.table);
+    agent = std::make_shared<wf::Agent>(config, strategy, wf::WatchedStates::load(watched_path));
+    agent->setTable(table);
   }
   else if (const char* q0 = std::getenv("WALLFOLLOW_INITIAL_Q"))
   {
