@@ -1,7 +1,14 @@
-# The package default (SPEC §4 calibration): decide only when the discrete state changes, with a
-# semi-Markov update over the hold, gamma 0.95 and a crash reward of -100. In a 2D model of the
-# paper world this learned crash-free policies where the paper's settings did not. Provisional:
-# to be tuned by experiment. Keys as in paper.yaml.
+# The package default: the paper's state space, actions, reward and exploration, with four changes,
+# each backed by an experiment in the README ("Why these defaults"):
+# - decide only when the discrete state changes, with a semi-Markov update over the hold (SPEC §4):
+#   with an update every 0.1 s the state rarely changes between steps and Q(s, .) converges to
+#   nearly the same value for every action;
+# - gamma 0.95 per 0.1 s step (a 2 s horizon) instead of 0.8 (0.5 s): the paper's gamma cannot
+#   see a crash coming; 0.9 and 0.99 did worse;
+# - a crash reward of -100 (the paper is silent; -5 is lost among the +5 in-band rewards);
+# - the right-diagonal close/far bound at 0.75 m, not 0.5 m = d_w: at 0.5 m a robot holding d_w
+#   sees the diagonal flicker between close and far on every scan.
+# Keys as in paper.yaml.
 
 decision: on_state_change
 alpha: 0.1
@@ -9,7 +16,7 @@ gamma: 0.95
 linear_speed: 0.2
 
 state:
-  diag_bound: 0.5
+  diag_bound: 0.75
 
 reward:
   collision_reward: -100.0

@@ -25,7 +25,7 @@ namespace wallfollow_rl
 struct LearnerSettings
 {
   std::string mode = "train";          // train | run | evaluate
-  std::string algorithm = "q_learning";
+  std::string algorithm = "sarsa_lambda";
   int episodes = 100;                  // train / evaluate (with resets)
   std::string out;                     // output directory (train, evaluate)
   std::string q_table;                 // run / evaluate: the table; train: optional starting table

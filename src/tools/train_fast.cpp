@@ -30,7 +30,7 @@ namespace
 const char* const kUsage =
     "usage: train_fast [options]\n"
     "  --world NAME|PATH        world (default paper; a bare name means worlds/NAME.yaml)\n"
-    "  --algorithm NAME         q_learning | sarsa | sarsa_lambda | expected_sarsa | double_q (default q_learning)\n"
+    "  --algorithm NAME         q_learning | sarsa | sarsa_lambda | expected_sarsa | double_q (default sarsa_lambda)\n"
     "  --episodes N             episodes to train (default 1000)\n"
     "  --seed S                 learner seed; the simulator uses it too unless --sim-seed (default 1)\n"
     "  --sim-seed S             simulator seed (scan noise uses S + 1)\n"
@@ -51,7 +51,7 @@ const char* const kUsage =
 struct Options
 {
   std::string world = "paper";
-  std::string algorithm = "q_learning";
+  std::string algorithm = "sarsa_lambda";
   int episodes = 1000;
   long seed = 1;
   long sim_seed = -1;
