@@ -86,6 +86,7 @@ set(EVAL_CORE_SOURCES
   src/core/evaluation.cpp
   src/core/pd_wall_follower.cpp
   src/core/evaluation_report.cpp
+  src/core/command_alignment.cpp
 )
 # ---- end evaluation core ----
 
@@ -218,6 +219,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_pd_wall_follower wallfollow_rl_core gtest_main)
   catkin_add_gtest(test_evaluation_report test/test_evaluation_report.cpp)
   target_link_libraries(test_evaluation_report wallfollow_rl_core gtest_main)
+  catkin_add_gtest(test_command_alignment test/test_command_alignment.cpp)
+  target_link_libraries(test_command_alignment wallfollow_rl_core gtest_main)
   catkin_add_gtest(test_plot_scripts test/test_plot_scripts.cpp)
   target_link_libraries(test_plot_scripts gtest_main)
   target_compile_definitions(test_plot_scripts PRIVATE

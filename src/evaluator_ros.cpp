@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include <std_msgs/String.h>
+#include <std_srvs/Empty.h>
 
 #include "wallfollow_rl/Reset.h"
 #include "wallfollow_rl/scan_sectors.hpp"
@@ -26,6 +27,10 @@ constexpr uint32_t kQueueSize = 100000;
 // Wall seconds without a command after a reset before the reset is repeated, and how often.
 constexpr double kKickAfter = 2.0;
 constexpr int kMaxKicks = 5;
+// Before a reset: the controller counts as settled after this long without a command (wall s),
+// waiting at most kSettleMax.
+constexpr double kSettleQuiet = 0.3;
+constexpr double kSettleMax = 3.0;
 
 std::string paramText(XmlRpc::XmlRpcValue& v)
 {
@@ -165,6 +170,33 @@ bool EvaluatorRos::waitForTopics()
   return ros::ok();
 }
 
+bool EvaluatorRos::pauseAndSettle(ros::ServiceClient* resume)
+{
+  ros::ServiceClient pause = nh_.serviceClient<std_srvs::Empty>("pause");
+  *resume = nh_.serviceClient<std_srvs::Empty>("resume");
+  std_srvs::Empty empty;
+  if (!pause.exists() || !resume->exists() || !pause.call(empty))
+  {
+    ROS_WARN_STREAM_NAMED(kName, "no pause/resume services: resetting a running simulator");
+    *resume = ros::ServiceClient();
+    return false;
+  }
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(kSettleMax);
+  std::size_t seen = cmds_received_;
+  ros::WallTime quiet_since = ros::WallTime::now();
+  while (ros::ok() && ros::WallTime::now() < deadline &&
+         (ros::WallTime::now() - quiet_since).toSec() < kSettleQuiet)
+  {
+    ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.01));
+    if (cmds_received_ != seen)
+    {
+      seen = cmds_received_;
+      quiet_since = ros::WallTime::now();
+    }
+  }
+  return true;
+}
+
 bool EvaluatorRos::resetRobot()
 {
   ros::ServiceClient client = nh_.serviceClient<wallfollow_rl::Reset>("reset");
@@ -173,9 +205,18 @@ bool EvaluatorRos::resetRobot()
     ROS_ERROR_STREAM_NAMED(kName, "service " << client.getService() << " not available");
     return false;
   }
+  ros::ServiceClient resume;
+  const bool paused = pauseAndSettle(&resume);
   wallfollow_rl::Reset srv;
   srv.request.start = reset_start_;
-  if (!client.call(srv) || !srv.response.success)
+  const bool reset_ok = client.call(srv) && srv.response.success;
+  std_srvs::Empty empty;
+  if (paused && !resume.call(empty))
+  {
+    ROS_ERROR_STREAM_NAMED(kName, "service " << resume.getService() << " failed");
+    return false;
+  }
+  if (!reset_ok)
   {
     ROS_ERROR_STREAM_NAMED(kName, "reset to start '" << reset_start_ << "' failed: " << srv.response.message);
     return false;
@@ -313,6 +354,10 @@ int EvaluatorRos::finish(const std::string& why)
   while (ros::ok() && ros::WallTime::now() < grace_end)
   {
     ros::getGlobalCallbackQueue()->callAvailable(grace_end - ros::WallTime::now());
+  }
+  if (lockstep_)
+  {
+    checkCommandAlignment();
   }
   const EvaluationMetrics metrics = evaluation_->metrics();
   countMessages(metrics.end_time);

@@ -2,7 +2,9 @@
 // evaluation samples (see evaluator_ros.hpp).
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "wallfollow_rl/command_alignment.hpp"
 #include "wallfollow_rl/evaluator_ros.hpp"
 #include "wallfollow_rl/scan_sectors.hpp"
 
@@ -11,6 +13,10 @@ namespace wallfollow_rl
 namespace
 {
 constexpr char kName[] = "evaluator";
+// Below the TurtleBot3's 1.82 rad/s limit, so that the ground truth shows the command unclamped.
+constexpr double kUnclampedRate = 1.75;
+// A late command connection at 1,000+ lockstep steps per second can miss a few hundred commands.
+constexpr int kMaxCommandShift = 400;
 
 double yawOf(const geometry_msgs::Quaternion& q)
 {
@@ -82,12 +88,14 @@ void EvaluatorRos::groundTruthCallback(const nav_msgs::Odometry::ConstPtr& msg)
 
 void EvaluatorRos::cmdCallback(const geometry_msgs::Twist::ConstPtr& msg)
 {
+  ++cmds_received_;
   last_cmd_ = *msg;
   have_cmd_ = true;
   // Unstamped: it belongs to the evaluation once a scan of the evaluation has come in.
   if (started_ && !evaluation_->done() && last_scan_stamp_ >= 0.0)
   {
     cmds_.push_back(*msg);
+    cmd_log_.push_back(*msg);
   }
   assemble(false);
 }
@@ -187,6 +195,69 @@ void EvaluatorRos::replay()
   }
 }
 
+void EvaluatorRos::checkCommandAlignment()
+{
+  const std::size_t n = samples_.size();
+  std::vector<double> t(n);
+  std::vector<double> yaw(n);
+  std::vector<long> index(n);
+  std::vector<double> w(cmd_log_.size());
+  std::vector<bool> usable(n > 0 ? n - 1 : 0);
+  const double first_collision = collision_log_.empty() ? std::numeric_limits<double>::infinity()
+                                                        : collision_log_.front().t;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const EvaluationSample& s = samples_[i].sample;
+    t[i] = s.t;
+    yaw[i] = s.yaw;
+    index[i] = samples_[i].cmd_index;
+    if (i + 1 < n)
+    {
+      const EvaluationSample& e = samples_[i + 1].sample;
+      const double dt = e.t - s.t;
+      const double rate = std::atan2(std::sin(e.yaw - s.yaw), std::cos(e.yaw - s.yaw)) / dt;
+      // Contact, resets and the simulator's clamp hide the command.
+      usable[i] = e.t < first_collision && std::hypot(e.x - s.x, e.y - s.y) <= config_.reset_speed * dt &&
+                  std::fabs(rate) < kUnclampedRate;
+    }
+  }
+  for (std::size_t k = 0; k < cmd_log_.size(); ++k)
+  {
+    w[k] = cmd_log_[k].angular.z;
+  }
+  const CommandAlignment a = alignCommands(t, yaw, index, w, usable, kMaxCommandShift);
+  counts_.command_shift = a.shift;
+  counts_.command_error = a.error_after;
+  if (a.shift == 0)
+  {
+    return;
+  }
+  ROS_WARN_STREAM_NAMED(kName, "commands were paired " << a.shift << " places off (the ground truth turned at "
+                                                       << a.error_before << " rad/s from the paired commands, "
+                                                       << a.error_after << " after re-pairing); re-scoring");
+  for (SampleRecord& r : samples_)
+  {
+    const long k = r.cmd_index < 0 ? -1 : r.cmd_index + a.shift;
+    r.commanded = k >= 0 && k < static_cast<long>(cmd_log_.size());
+    r.cmd_index = r.commanded ? k : -1;
+    if (r.commanded)
+    {
+      r.sample.v = cmd_log_[static_cast<std::size_t>(k)].linear.x;
+      r.sample.w = cmd_log_[static_cast<std::size_t>(k)].angular.z;
+    }
+  }
+  // Samples left without a command hold the next known one, so they add no switches.
+  for (std::size_t i = samples_.size(); i-- > 1;)
+  {
+    if (!samples_[i - 1].commanded)
+    {
+      samples_[i - 1].sample.v = samples_[i].sample.v;
+      samples_[i - 1].sample.w = samples_[i].sample.w;
+    }
+  }
+  replay();
+}
+
 void EvaluatorRos::assemble(bool flush)
 {
   // A sample is complete when the next scan is in (by then its collision and ground truth have
@@ -226,6 +297,7 @@ void EvaluatorRos::assemble(bool flush)
       {
         sample.v = cmds_.front().linear.x;
         sample.w = cmds_.front().angular.z;
+        record.cmd_index = static_cast<long>(cmd_log_.size() - cmds_.size());
         cmds_.pop_front();
         commanded = true;
       }

@@ -57,6 +57,7 @@ private:
     EvaluationSample sample;
     bool commanded = false;   // had a command of its own
     bool exact_pose = false;  // ground truth of the scan's own stamp
+    long cmd_index = -1;      // position of its command in cmd_log_
   };
   struct CollisionRecord
   {
@@ -70,6 +71,9 @@ private:
   bool loadWorld(const std::string& path);
   bool waitForTopics();
   bool resetRobot();
+  // Pauses the simulator and waits until the controller has answered its last scan, so that no
+  // command is in flight when the reset comes (it would be applied to the reset's scan).
+  bool pauseAndSettle(ros::ServiceClient* resume);
 
   void scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg);
   void groundTruthCallback(const nav_msgs::Odometry::ConstPtr& msg);
@@ -85,6 +89,8 @@ private:
   void feedCollisionsUpTo(double t);
   std::unique_ptr<Evaluation> makeEvaluation() const;
   void replay();
+  // Lockstep: re-pairs samples and commands when the ground truth shows a shifted pairing.
+  void checkCommandAlignment();
   void countMessages(double end_time);
   void writeTrajectory();
   int finish(const std::string& why);
@@ -121,11 +127,13 @@ private:
   bool started_ = false;
   std::deque<ScanRecord> scans_;
   std::deque<PoseRecord> poses_;
-  std::deque<geometry_msgs::Twist> cmds_;
+  std::deque<geometry_msgs::Twist> cmds_;   // received, not yet paired (lockstep)
+  std::vector<geometry_msgs::Twist> cmd_log_;  // every command of the evaluation, in arrival order
   std::deque<CollisionRecord> collisions_;
   std::vector<double> scan_stamps_;          // of every scan and ground truth inside the evaluation,
   std::vector<double> ground_truth_stamps_;  // to count them over the evaluated span at the end
   bool have_cmd_ = false;
+  std::size_t cmds_received_ = 0;  // all, also before the evaluation
   geometry_msgs::Twist last_cmd_;
   double last_scan_stamp_ = -1.0;
   double last_sample_w_ = 0.0;
