@@ -52,6 +52,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${ODE_INCLUDE_DIRS} ${YAML_CP
 # ---- simulator core (world, ray casting, robot, LDS-01 model) ----
 set(SIM_CORE_SOURCES
   src/core/world.cpp
+  src/core/world_yaml.cpp
   src/core/ray_caster.cpp
   src/core/lds_model.cpp
   src/core/sim_world.cpp
@@ -69,6 +70,7 @@ set(LEARN_CORE_SOURCES
   src/core/reward.cpp
   src/core/exploration.cpp
   src/core/q_table_io.cpp
+  src/core/atomic_write.cpp
   src/core/update_strategy.cpp
   src/core/episode_tracker.cpp
   src/core/watched_states.cpp
@@ -107,6 +109,14 @@ target_link_libraries(wallfollow_rl_simulator_ros wallfollow_rl_core ${catkin_LI
 
 add_executable(simulator src/nodes/simulator_node.cpp)
 target_link_libraries(simulator wallfollow_rl_simulator_ros)
+
+# Benchmarks (bench/): timings are printed, never asserted.
+add_executable(bench_lockstep_controller bench/lockstep_controller.cpp)
+add_dependencies(bench_lockstep_controller ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(bench_lockstep_controller ${catkin_LIBRARIES})
+add_executable(bench_scan bench/bench_scan.cpp)
+target_link_libraries(bench_scan wallfollow_rl_core)
+target_compile_definitions(bench_scan PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 
 # ---- end simulator targets ----
 
@@ -199,6 +209,20 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
 
   # ---- simulator tests ----
+  foreach(t test_world test_ray_caster test_lds_model test_sim_world test_shipped_worlds)
+    catkin_add_gtest(${t} test/${t}.cpp)
+    target_link_libraries(${t} wallfollow_rl_core gtest_main)
+    target_compile_definitions(${t} PRIVATE TEST_WORLDS_DIR="${PROJECT_SOURCE_DIR}/test/worlds"
+                                            WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+  endforeach()
+
+  add_executable(test_simulator_contract EXCLUDE_FROM_ALL test/test_simulator_contract.cpp)
+  add_dependencies(test_simulator_contract ${PROJECT_NAME}_generate_messages_cpp simulator)
+  add_dependencies(tests test_simulator_contract)
+  target_link_libraries(test_simulator_contract wallfollow_rl_core ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  target_compile_definitions(test_simulator_contract PRIVATE SIMULATOR_EXE="$<TARGET_FILE:simulator>")
+  add_rostest(test/simulator_contract.test DEPENDENCIES test_simulator_contract)
+  add_rostest(test/simulator_realtime.test DEPENDENCIES test_simulator_contract)
 
   # ---- end simulator tests ----
 
@@ -207,6 +231,26 @@ if(CATKIN_ENABLE_TESTING)
   # ---- learner tests ----
   catkin_add_gtest(test_scan_sectors test/test_scan_sectors.cpp)
   target_link_libraries(test_scan_sectors wallfollow_rl_core gtest_main)
+
+  # One gtest per core class; the ones reading config/ get the source directory.
+  foreach(t state_space actions reward exploration q_table episode_tracker watched_states agent
+            agent_config hand_table episode_log start_selector)
+    catkin_add_gtest(test_${t} test/test_${t}.cpp)
+    target_link_libraries(test_${t} wallfollow_rl_core gtest_main)
+    target_compile_definitions(test_${t} PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  endforeach()
+  catkin_add_gtest(test_strategies test/test_strategies.cpp)
+  target_link_libraries(test_strategies wallfollow_rl_strategies gtest_main)
+  target_link_libraries(test_agent wallfollow_rl_strategies)
+
+  # pluginlib needs the package path: a rostest.
+  add_rostest_gtest(test_plugin_loading test/plugin_loading.test test/test_plugin_loading.cpp)
+  target_link_libraries(test_plugin_loading wallfollow_rl_strategies ${catkin_LIBRARIES} gtest)
+
+  # Trains a few episodes against the simulator through train.launch.
+  add_rostest_gtest(test_train_end_to_end test/train_end_to_end.test test/test_train_end_to_end.cpp)
+  target_link_libraries(test_train_end_to_end wallfollow_rl_core ${catkin_LIBRARIES} gtest)
+  add_dependencies(test_train_end_to_end ${PROJECT_NAME}_generate_messages_cpp learner simulator)
 
   # ---- end learner tests ----
 
