@@ -408,7 +408,15 @@ int EvaluatorRos::run()
   ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
   while (ros::ok() && !evaluation_->done())
   {
-    queue->callAvailable(ros::WallDuration(0.05));
+    try
+    {
+      queue->callAvailable(ros::WallDuration(0.05));
+    }
+    catch (const std::exception& e)
+    {
+      ROS_ERROR_STREAM_NAMED(kName, "evaluation failed: " << e.what());
+      return finish(std::string("internal error: ") + e.what());
+    }
     // A controller that connected to the simulator just after the reset missed its scan, and the
     // lockstep simulator waits for ever: place the robot again, which publishes a new scan.
     if (reset_ && !reset_start_.empty() && samples_.empty() && cmds_.empty() && kicks < kMaxKicks &&

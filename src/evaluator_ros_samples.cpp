@@ -318,6 +318,14 @@ void EvaluatorRos::assemble(bool flush)
       sample.w = last_sample_w_;
     }
     record.commanded = commanded;
+    if (!samples_.empty() && !(sample.t > samples_.back().sample.t))
+    {
+      // Cannot happen with one simulator per namespace; a second clock source would cause it.
+      ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kName, "dropping a scan stamped " << sample.t << " after the sample at "
+                                                                           << samples_.back().sample.t);
+      scans_.pop_front();
+      continue;
+    }
     last_sample_w_ = sample.w;
     feedCollisionsUpTo(sample.t);
     evaluation_->addSample(sample);
