@@ -10,4 +10,4 @@ lost_distance: 1.0           # m: no right return nearer -> the wall is lost, ar
 search_radius: 0.5           # m: radius of that arc
 fit_radius: 0.3              # m: returns this close to the nearest right return form the wall
 corridor_left: 0.65          # m: a left wall nearer than this means a corridor ...
-corridor_wall_distance: 0.42 # m: ... where the target moves right to leave room for a U-turn
+corridor_wall_distance: 0.47 # m: ... where the target moves right, leaving the U-turn a margin

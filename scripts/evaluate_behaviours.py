@@ -54,27 +54,32 @@ def parse_args(argv=None):
     return p.parse_args(argv)
 
 
+def real(value):
+    """A YAML number as float (yaml-cpp writes 24.0 as 24); None for anything else."""
+    return float(value) if isinstance(value, (int, float)) and not isinstance(value, bool) else None
+
+
 def row_of(world, data):
     m = data["metrics"]
     b = data["behaviour"]
-    band = m.get("band_share")
+    band = real(m.get("band_share"))
     return {
         "world": world,
         "behaviour": b.get("name") or "-",
         "success": b.get("success") if b.get("evaluated") else None,
         "outcome": b.get("outcome") or "-",
-        "goal_time": b.get("goal_time"),
+        "goal_time": real(b.get("goal_time")),
         "laps": m.get("laps"),
         "laps_before_collision": m.get("laps_before_collision"),
         "band_percent": None if band is None else 100.0 * band,
-        "mean_abs_error": m.get("mean_abs_error"),
-        "rms_error": m.get("rms_error"),
-        "along_wall_speed": m.get("along_wall_speed"),
+        "mean_abs_error": real(m.get("mean_abs_error")),
+        "rms_error": real(m.get("rms_error")),
+        "along_wall_speed": real(m.get("along_wall_speed")),
         "collisions": m.get("collisions"),
-        "collisions_per_100m": m.get("collisions_per_100m"),
-        "switches_per_metre": m.get("switches_per_metre"),
-        "duration": m.get("duration"),
-        "distance": m.get("distance"),
+        "collisions_per_100m": real(m.get("collisions_per_100m")),
+        "switches_per_metre": real(m.get("switches_per_metre")),
+        "duration": real(m.get("duration")),
+        "distance": real(m.get("distance")),
         "stop_reason": m.get("stop_reason") or "-",
     }
 

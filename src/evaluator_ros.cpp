@@ -207,6 +207,7 @@ bool EvaluatorRos::resetRobot()
   }
   ros::ServiceClient resume;
   const bool paused = pauseAndSettle(&resume);
+  settled_ = paused;
   wallfollow_rl::Reset srv;
   srv.request.start = reset_start_;
   const bool reset_ok = client.call(srv) && srv.response.success;
@@ -424,12 +425,18 @@ int EvaluatorRos::run()
     {
       ++kicks;
       ROS_WARN_STREAM_NAMED(kName, "no command after the reset; resetting again (" << kicks << ")");
-      scans_.clear();
-      last_scan_stamp_ = -1.0;
+      started_ = false;
       if (!resetRobot())
       {
         return 1;
       }
+      scans_.clear();
+      cmds_.clear();
+      cmd_log_.clear();
+      scan_stamps_.clear();
+      ground_truth_stamps_.clear();
+      last_scan_stamp_ = -1.0;
+      started_ = true;
       last_reset_wall = ros::WallTime::now();
     }
     if ((ros::WallTime::now() - last_scan_wall_).toSec() > stall_timeout_)

@@ -91,8 +91,9 @@ void EvaluatorRos::cmdCallback(const geometry_msgs::Twist::ConstPtr& msg)
   ++cmds_received_;
   last_cmd_ = *msg;
   have_cmd_ = true;
-  // Unstamped: it belongs to the evaluation once a scan of the evaluation has come in.
-  if (started_ && !evaluation_->done() && last_scan_stamp_ >= 0.0)
+  // Unstamped: after a settled reset every command answers a scan of the evaluation (even one
+  // that overtook the reset's scan); otherwise only those after the first scan of the evaluation.
+  if (started_ && !evaluation_->done() && (settled_ || last_scan_stamp_ >= 0.0))
   {
     cmds_.push_back(*msg);
     cmd_log_.push_back(*msg);

@@ -169,7 +169,9 @@ TEST(PdWallFollower, CorridorMovesTheTargetRight)
   const Segment left{-5.0, 0.45, 5.0, 0.45};
   const PdCommand cmd = pd.compute(FakeScan({rightWall(0.5), left}).view());
   EXPECT_DOUBLE_EQ(cmd.target, pd.config().corridor_wall_distance);
-  EXPECT_LT(cmd.w, -0.3);
+  EXPECT_LT(cmd.target, pd.config().wall_distance);
+  // Right of the target: turn right, by kp times the shift.
+  EXPECT_NEAR(cmd.w, -pd.config().kp * (0.5 - cmd.target), 0.05);
 }
 
 TEST(PdWallFollower, OutputIsClampedAndBadConfigRejected)

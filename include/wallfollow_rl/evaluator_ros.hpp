@@ -125,6 +125,7 @@ private:
 
   double start_stamp_ = 0.0;   // messages stamped earlier belong to before the evaluation
   bool started_ = false;
+  bool settled_ = false;       // the reset came with the simulator paused and the controller quiet
   std::deque<ScanRecord> scans_;
   std::deque<PoseRecord> poses_;
   std::deque<geometry_msgs::Twist> cmds_;   // received, not yet paired (lockstep)

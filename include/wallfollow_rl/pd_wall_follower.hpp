@@ -17,8 +17,9 @@
 //    straight wall. The bearing is the geometric derivative of the error: d' = -v sin(bearing).
 //    Linearised, e'' + kd e' + v kp e = 0, so kd = 2 zeta omega and kp = omega^2 / v.
 //    d_target is wall_distance, or corridor_wall_distance when the left wall is nearer than
-//    corridor_left: a 180° turn at 0.2 m/s sweeps 0.34 m around its centre, which fits a one-tile
-//    dead end only from right of the corridor's centre line.
+//    corridor_left: a 180° turn at 0.2 m/s sweeps 0.34 m around its centre, so in a one-tile dead
+//    end a start a few cm right of the centre line leaves the far wall a margin (worlds/u_turn.yaml
+//    passed with 0.50 too; 0.47 keeps 84 % of the corridor in the band, 0.42 only 8 %).
 // Always v = linear_speed.
 #pragma once
 
@@ -42,7 +43,7 @@ struct PdWallFollowerConfig
   double search_radius = 0.5;     // m: radius of the right arc that looks for a lost wall
   double fit_radius = 0.3;        // m: returns this close to the nearest one form the wall segment
   double corridor_left = 0.65;    // m: left range below this means a corridor
-  double corridor_wall_distance = 0.42;  // m: target distance inside a corridor
+  double corridor_wall_distance = 0.47;  // m: target distance inside a corridor
   // Narrower than the learner's [-30, 30]: at -30° a parallel wall 0.3 m away reads 0.6 m and
   // would look like a blocked front.
   Sector front{-20.0, 20.0};      // deg
