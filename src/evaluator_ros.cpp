@@ -138,6 +138,9 @@ bool EvaluatorRos::init()
   }
   trajectory_ << trajectoryCsvHeader() << '\n';
 
+  // Without a reset the evaluation starts with the first message: keep those that arrive while
+  // waiting for the other topics.
+  started_ = !(reset_ && !reset_start_.empty());
   result_pub_ = pnh_.advertise<std_msgs::String>("result", 1, true);
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   scan_sub_ = nh_.subscribe("scan", kQueueSize, &EvaluatorRos::scanCallback, this, hints);

@@ -32,6 +32,12 @@ void EvaluatorRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
   {
     return;
   }
+  if (last_scan_stamp_ >= 0.0 && std::fabs(t - last_scan_stamp_) <= kStampTolerance)
+  {
+    // The simulator sends its scan again when a controller connects late.
+    ++counts_.duplicate_scans;
+    return;
+  }
   scan_stamps_.push_back(t);
   if (!lockstep_ && !scans_.empty())
   {

@@ -28,6 +28,7 @@ struct MessageCounts
   std::size_t scan_gaps = 0;       // consecutive scans further apart than 1.5 periods
   std::size_t uncommanded = 0;     // samples without a command of their own (reset, lost message)
   std::size_t pose_mismatch = 0;   // samples without a ground-truth pose of the scan's own stamp
+  std::size_t duplicate_scans = 0; // scans repeating the previous stamp (ignored)
   long command_shift = 0;          // commands re-paired by this many places (see command_alignment.hpp)
   double command_error = 0.0;      // mean |w_command - w_ground_truth| after that (rad/s)
 };

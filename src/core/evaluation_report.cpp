@@ -125,6 +125,7 @@ void writeEvaluationYaml(const std::string& path, const ReportContext& context, 
   y << YAML::Key << "scan_gaps" << YAML::Value << counts.scan_gaps;
   y << YAML::Key << "uncommanded" << YAML::Value << counts.uncommanded;
   y << YAML::Key << "pose_mismatch" << YAML::Value << counts.pose_mismatch;
+  y << YAML::Key << "duplicate_scans" << YAML::Value << counts.duplicate_scans;
   y << YAML::Key << "command_shift" << YAML::Value << counts.command_shift;
   y << YAML::Key << "command_error" << YAML::Value << counts.command_error;
   y << YAML::EndMap;
