@@ -92,7 +92,10 @@ bool LearnerRos::init()
   {
     return false;
   }
-  const std::string source = "parameters under " + pnh_.getNamespace();
+  std::string preset;
+  pnh_.param("preset", preset, preset);
+  const std::string source =
+      "parameters under " + pnh_.getNamespace() + (preset.empty() ? std::string() : " (preset " + preset + ")");
   AgentConfig config;
   try
   {
@@ -106,7 +109,8 @@ bool LearnerRos::init()
                                               "q_table",        "resume",      "checkpoint_every", "sim_seed",
                                               "world",          "worlds_dir",  "launch_dir",       "start_selection",
                                               "watched_states", "use_reset",   "progress_period",  "reset_retry",
-                                              "scan_timeout",   "lockstep",    "contact_range",    "collision_wait" };
+                                              "scan_timeout",   "lockstep",    "contact_range",    "collision_wait",
+                                              "preset" };
     config = agentConfigFromYaml(root, source, node_keys);
     config.strategy.extra = strategyExtraFromYaml(root, settings_.algorithm, source);
   }
@@ -137,6 +141,7 @@ bool LearnerRos::init()
   {
     ROS_INFO_STREAM_NAMED(kLog, "run: driving greedily from " << settings_.q_table);
     phase_ = Phase::kRunning;
+    scan_wall_ = ros::WallTime::now();
     timer_ = nh_.createWallTimer(ros::WallDuration(0.25), &LearnerRos::timerCallback, this);
     return true;
   }
@@ -234,8 +239,17 @@ bool LearnerRos::setUpGreedy(const AgentConfig& config)
     {
       watched = WatchedStates::load(settings_.watched_states);
     }
-    agent_ = std::make_unique<Agent>(config, nullptr, watched);
-    agent_->setTable(loadQTable(settings_.q_table));
+    const QTableFile table = loadQTable(settings_.q_table);
+    // Drive the table with the discretiser it was trained with, whatever the preset says.
+    AgentConfig greedy = config;
+    greedy.state = stateConfigFromMetadata(table.metadata.hyperparameters, config.state, settings_.q_table);
+    if (describeAgentConfig(greedy) != describeAgentConfig(config))
+    {
+      ROS_INFO_STREAM_NAMED(kLog, "using the state discretisation stored in " << settings_.q_table
+                                                                             << " (it differs from the preset's)");
+    }
+    agent_ = std::make_unique<Agent>(greedy, nullptr, watched);
+    agent_->setTable(table);
     if (settings_.mode == "evaluate")
     {
       if (!settings_.out.empty())
@@ -333,7 +347,12 @@ bool LearnerRos::setUpStarts()
   {
     StartSelector::Mode mode = StartSelector::Mode::kCycle;
     StartSelector::parseMode(settings_.start_selection, &mode);
-    starts_ = std::make_unique<StartSelector>(worldStartNames(path), mode, seed_);
+    std::vector<std::string> names;
+    for (const Start& start : loadWorld(path).starts)
+    {
+      names.push_back(start.name);
+    }
+    starts_ = std::make_unique<StartSelector>(names, mode, seed_);
   }
   catch (const std::exception& e)
   {
