@@ -1,7 +1,9 @@
 // Sample assembly of EvaluatorRos: buffers the four streams and turns them into time-ordered
-// evaluation samples (see evaluator_ros.hpp).
+// evaluation samples, re-scores on late collisions and shifted commands, and counts what came in
+// (see evaluator_ros.hpp).
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "wallfollow_rl/command_alignment.hpp"
@@ -343,6 +345,50 @@ void EvaluatorRos::assemble(bool flush)
       poses_.pop_front();
     }
   }
+}
+
+void EvaluatorRos::countMessages(double end_time)
+{
+  // Streams arrive independently: count what was stamped within the evaluated span.
+  std::vector<double> scans;
+  std::copy_if(scan_stamps_.begin(), scan_stamps_.end(), std::back_inserter(scans),
+               [end_time](double t) { return t <= end_time + kStampTolerance; });
+  std::sort(scans.begin(), scans.end());
+  counts_.scans = scans.size();
+  counts_.scan_gaps = 0;
+  for (std::size_t i = 1; i < scans.size(); ++i)
+  {
+    counts_.scan_gaps += scans[i] - scans[i - 1] > 1.5 * scan_period_ ? 1 : 0;
+  }
+  counts_.ground_truth = static_cast<std::size_t>(
+      std::count_if(ground_truth_stamps_.begin(), ground_truth_stamps_.end(),
+                    [end_time](double t) { return t <= end_time + kStampTolerance; }));
+  counts_.samples = samples_.size();
+  counts_.cmd_vel = static_cast<std::size_t>(
+      std::count_if(samples_.begin(), samples_.end(), [](const SampleRecord& r) { return r.commanded; }));
+  counts_.uncommanded = counts_.samples - counts_.cmd_vel;
+  counts_.pose_mismatch = static_cast<std::size_t>(
+      std::count_if(samples_.begin(), samples_.end(), [](const SampleRecord& r) { return !r.exact_pose; }));
+  counts_.collisions = static_cast<std::size_t>(
+      std::count_if(collision_log_.begin(), collision_log_.end(),
+                    [end_time](const CollisionRecord& c) { return c.t <= end_time + kStampTolerance; }));
+}
+
+void EvaluatorRos::writeTrajectory()
+{
+  std::size_t c = 0;
+  double previous = -std::numeric_limits<double>::infinity();
+  for (const SampleRecord& r : samples_)
+  {
+    bool collided = false;
+    for (; c < collision_log_.size() && collision_log_[c].t <= r.sample.t + kStampTolerance; ++c)
+    {
+      collided = collided || collision_log_[c].t > previous + kStampTolerance;
+    }
+    writeTrajectoryRow(trajectory_, r.sample, collided);
+    previous = r.sample.t;
+  }
+  trajectory_.flush();
 }
 
 }  // namespace wallfollow_rl
