@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include <std_msgs/String.h>
+#include <std_srvs/Empty.h>
 
 #include "wallfollow_rl/Reset.h"
 #include "wallfollow_rl/scan_sectors.hpp"
@@ -26,6 +27,10 @@ constexpr uint32_t kQueueSize = 100000;
 // Wall seconds without a command after a reset before the reset is repeated, and how often.
 constexpr double kKickAfter = 2.0;
 constexpr int kMaxKicks = 5;
+// Before a reset: the controller counts as settled after this long without a command (wall s),
+// waiting at most kSettleMax.
+constexpr double kSettleQuiet = 0.3;
+constexpr double kSettleMax = 3.0;
 
 std::string paramText(XmlRpc::XmlRpcValue& v)
 {
@@ -133,6 +138,9 @@ bool EvaluatorRos::init()
   }
   trajectory_ << trajectoryCsvHeader() << '\n';
 
+  // Without a reset the evaluation starts with the first message: keep those that arrive while
+  // waiting for the other topics.
+  started_ = !(reset_ && !reset_start_.empty());
   result_pub_ = pnh_.advertise<std_msgs::String>("result", 1, true);
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   scan_sub_ = nh_.subscribe("scan", kQueueSize, &EvaluatorRos::scanCallback, this, hints);
@@ -165,6 +173,33 @@ bool EvaluatorRos::waitForTopics()
   return ros::ok();
 }
 
+bool EvaluatorRos::pauseAndSettle(ros::ServiceClient* resume)
+{
+  ros::ServiceClient pause = nh_.serviceClient<std_srvs::Empty>("pause");
+  *resume = nh_.serviceClient<std_srvs::Empty>("resume");
+  std_srvs::Empty empty;
+  if (!pause.exists() || !resume->exists() || !pause.call(empty))
+  {
+    ROS_WARN_STREAM_NAMED(kName, "no pause/resume services: resetting a running simulator");
+    *resume = ros::ServiceClient();
+    return false;
+  }
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(kSettleMax);
+  std::size_t seen = cmds_received_;
+  ros::WallTime quiet_since = ros::WallTime::now();
+  while (ros::ok() && ros::WallTime::now() < deadline &&
+         (ros::WallTime::now() - quiet_since).toSec() < kSettleQuiet)
+  {
+    ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.01));
+    if (cmds_received_ != seen)
+    {
+      seen = cmds_received_;
+      quiet_since = ros::WallTime::now();
+    }
+  }
+  return true;
+}
+
 bool EvaluatorRos::resetRobot()
 {
   ros::ServiceClient client = nh_.serviceClient<wallfollow_rl::Reset>("reset");
@@ -173,9 +208,19 @@ bool EvaluatorRos::resetRobot()
     ROS_ERROR_STREAM_NAMED(kName, "service " << client.getService() << " not available");
     return false;
   }
+  ros::ServiceClient resume;
+  const bool paused = pauseAndSettle(&resume);
+  settled_ = paused;
   wallfollow_rl::Reset srv;
   srv.request.start = reset_start_;
-  if (!client.call(srv) || !srv.response.success)
+  const bool reset_ok = client.call(srv) && srv.response.success;
+  std_srvs::Empty empty;
+  if (paused && !resume.call(empty))
+  {
+    ROS_ERROR_STREAM_NAMED(kName, "service " << resume.getService() << " failed");
+    return false;
+  }
+  if (!reset_ok)
   {
     ROS_ERROR_STREAM_NAMED(kName, "reset to start '" << reset_start_ << "' failed: " << srv.response.message);
     return false;
@@ -188,50 +233,6 @@ bool EvaluatorRos::resetRobot()
   }
   ROS_INFO_STREAM_NAMED(kName, "robot reset to '" << reset_start_ << "', evaluating from t = " << start_stamp_);
   return true;
-}
-
-void EvaluatorRos::countMessages(double end_time)
-{
-  // Streams arrive independently: count what was stamped within the evaluated span.
-  std::vector<double> scans;
-  std::copy_if(scan_stamps_.begin(), scan_stamps_.end(), std::back_inserter(scans),
-               [end_time](double t) { return t <= end_time + kStampTolerance; });
-  std::sort(scans.begin(), scans.end());
-  counts_.scans = scans.size();
-  counts_.scan_gaps = 0;
-  for (std::size_t i = 1; i < scans.size(); ++i)
-  {
-    counts_.scan_gaps += scans[i] - scans[i - 1] > 1.5 * scan_period_ ? 1 : 0;
-  }
-  counts_.ground_truth = static_cast<std::size_t>(
-      std::count_if(ground_truth_stamps_.begin(), ground_truth_stamps_.end(),
-                    [end_time](double t) { return t <= end_time + kStampTolerance; }));
-  counts_.samples = samples_.size();
-  counts_.cmd_vel = static_cast<std::size_t>(
-      std::count_if(samples_.begin(), samples_.end(), [](const SampleRecord& r) { return r.commanded; }));
-  counts_.uncommanded = counts_.samples - counts_.cmd_vel;
-  counts_.pose_mismatch = static_cast<std::size_t>(
-      std::count_if(samples_.begin(), samples_.end(), [](const SampleRecord& r) { return !r.exact_pose; }));
-  counts_.collisions = static_cast<std::size_t>(
-      std::count_if(collision_log_.begin(), collision_log_.end(),
-                    [end_time](const CollisionRecord& c) { return c.t <= end_time + kStampTolerance; }));
-}
-
-void EvaluatorRos::writeTrajectory()
-{
-  std::size_t c = 0;
-  double previous = -std::numeric_limits<double>::infinity();
-  for (const SampleRecord& r : samples_)
-  {
-    bool collided = false;
-    for (; c < collision_log_.size() && collision_log_[c].t <= r.sample.t + kStampTolerance; ++c)
-    {
-      collided = collided || collision_log_[c].t > previous + kStampTolerance;
-    }
-    writeTrajectoryRow(trajectory_, r.sample, collided);
-    previous = r.sample.t;
-  }
-  trajectory_.flush();
 }
 
 std::unique_ptr<Evaluation> EvaluatorRos::makeEvaluation() const
@@ -314,6 +315,10 @@ int EvaluatorRos::finish(const std::string& why)
   {
     ros::getGlobalCallbackQueue()->callAvailable(grace_end - ros::WallTime::now());
   }
+  if (lockstep_)
+  {
+    checkCommandAlignment();
+  }
   const EvaluationMetrics metrics = evaluation_->metrics();
   countMessages(metrics.end_time);
   writeTrajectory();
@@ -363,7 +368,15 @@ int EvaluatorRos::run()
   ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
   while (ros::ok() && !evaluation_->done())
   {
-    queue->callAvailable(ros::WallDuration(0.05));
+    try
+    {
+      queue->callAvailable(ros::WallDuration(0.05));
+    }
+    catch (const std::exception& e)
+    {
+      ROS_ERROR_STREAM_NAMED(kName, "evaluation failed: " << e.what());
+      return finish(std::string("internal error: ") + e.what());
+    }
     // A controller that connected to the simulator just after the reset missed its scan, and the
     // lockstep simulator waits for ever: place the robot again, which publishes a new scan.
     if (reset_ && !reset_start_.empty() && samples_.empty() && cmds_.empty() && kicks < kMaxKicks &&
@@ -371,12 +384,18 @@ int EvaluatorRos::run()
     {
       ++kicks;
       ROS_WARN_STREAM_NAMED(kName, "no command after the reset; resetting again (" << kicks << ")");
-      scans_.clear();
-      last_scan_stamp_ = -1.0;
+      started_ = false;
       if (!resetRobot())
       {
         return 1;
       }
+      scans_.clear();
+      cmds_.clear();
+      cmd_log_.clear();
+      scan_stamps_.clear();
+      ground_truth_stamps_.clear();
+      last_scan_stamp_ = -1.0;
+      started_ = true;
       last_reset_wall = ros::WallTime::now();
     }
     if ((ros::WallTime::now() - last_scan_wall_).toSec() > stall_timeout_)

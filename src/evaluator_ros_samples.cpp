@@ -1,8 +1,12 @@
 // Sample assembly of EvaluatorRos: buffers the four streams and turns them into time-ordered
-// evaluation samples (see evaluator_ros.hpp).
+// evaluation samples, re-scores on late collisions and shifted commands, and counts what came in
+// (see evaluator_ros.hpp).
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <limits>
 
+#include "wallfollow_rl/command_alignment.hpp"
 #include "wallfollow_rl/evaluator_ros.hpp"
 #include "wallfollow_rl/scan_sectors.hpp"
 
@@ -11,6 +15,10 @@ namespace wallfollow_rl
 namespace
 {
 constexpr char kName[] = "evaluator";
+// Below the TurtleBot3's 1.82 rad/s limit, so that the ground truth shows the command unclamped.
+constexpr double kUnclampedRate = 1.75;
+// A late command connection at 1,000+ lockstep steps per second can miss a few hundred commands.
+constexpr int kMaxCommandShift = 400;
 
 double yawOf(const geometry_msgs::Quaternion& q)
 {
@@ -24,6 +32,12 @@ void EvaluatorRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
   const double t = msg->header.stamp.toSec();
   if (!counting(t))
   {
+    return;
+  }
+  if (last_scan_stamp_ >= 0.0 && std::fabs(t - last_scan_stamp_) <= kStampTolerance)
+  {
+    // The simulator sends its scan again when a controller connects late.
+    ++counts_.duplicate_scans;
     return;
   }
   scan_stamps_.push_back(t);
@@ -82,12 +96,15 @@ void EvaluatorRos::groundTruthCallback(const nav_msgs::Odometry::ConstPtr& msg)
 
 void EvaluatorRos::cmdCallback(const geometry_msgs::Twist::ConstPtr& msg)
 {
+  ++cmds_received_;
   last_cmd_ = *msg;
   have_cmd_ = true;
-  // Unstamped: it belongs to the evaluation once a scan of the evaluation has come in.
-  if (started_ && !evaluation_->done() && last_scan_stamp_ >= 0.0)
+  // Unstamped: after a settled reset every command answers a scan of the evaluation (even one
+  // that overtook the reset's scan); otherwise only those after the first scan of the evaluation.
+  if (started_ && !evaluation_->done() && (settled_ || last_scan_stamp_ >= 0.0))
   {
     cmds_.push_back(*msg);
+    cmd_log_.push_back(*msg);
   }
   assemble(false);
 }
@@ -187,6 +204,69 @@ void EvaluatorRos::replay()
   }
 }
 
+void EvaluatorRos::checkCommandAlignment()
+{
+  const std::size_t n = samples_.size();
+  std::vector<double> t(n);
+  std::vector<double> yaw(n);
+  std::vector<long> index(n);
+  std::vector<double> w(cmd_log_.size());
+  std::vector<bool> usable(n > 0 ? n - 1 : 0);
+  const double first_collision = collision_log_.empty() ? std::numeric_limits<double>::infinity()
+                                                        : collision_log_.front().t;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const EvaluationSample& s = samples_[i].sample;
+    t[i] = s.t;
+    yaw[i] = s.yaw;
+    index[i] = samples_[i].cmd_index;
+    if (i + 1 < n)
+    {
+      const EvaluationSample& e = samples_[i + 1].sample;
+      const double dt = e.t - s.t;
+      const double rate = std::atan2(std::sin(e.yaw - s.yaw), std::cos(e.yaw - s.yaw)) / dt;
+      // Contact, resets and the simulator's clamp hide the command.
+      usable[i] = e.t < first_collision && std::hypot(e.x - s.x, e.y - s.y) <= config_.reset_speed * dt &&
+                  std::fabs(rate) < kUnclampedRate;
+    }
+  }
+  for (std::size_t k = 0; k < cmd_log_.size(); ++k)
+  {
+    w[k] = cmd_log_[k].angular.z;
+  }
+  const CommandAlignment a = alignCommands(t, yaw, index, w, usable, kMaxCommandShift);
+  counts_.command_shift = a.shift;
+  counts_.command_error = a.error_after;
+  if (a.shift == 0)
+  {
+    return;
+  }
+  ROS_WARN_STREAM_NAMED(kName, "commands were paired " << a.shift << " places off (the ground truth turned at "
+                                                       << a.error_before << " rad/s from the paired commands, "
+                                                       << a.error_after << " after re-pairing); re-scoring");
+  for (SampleRecord& r : samples_)
+  {
+    const long k = r.cmd_index < 0 ? -1 : r.cmd_index + a.shift;
+    r.commanded = k >= 0 && k < static_cast<long>(cmd_log_.size());
+    r.cmd_index = r.commanded ? k : -1;
+    if (r.commanded)
+    {
+      r.sample.v = cmd_log_[static_cast<std::size_t>(k)].linear.x;
+      r.sample.w = cmd_log_[static_cast<std::size_t>(k)].angular.z;
+    }
+  }
+  // Samples left without a command hold the next known one, so they add no switches.
+  for (std::size_t i = samples_.size(); i-- > 1;)
+  {
+    if (!samples_[i - 1].commanded)
+    {
+      samples_[i - 1].sample.v = samples_[i].sample.v;
+      samples_[i - 1].sample.w = samples_[i].sample.w;
+    }
+  }
+  replay();
+}
+
 void EvaluatorRos::assemble(bool flush)
 {
   // A sample is complete when the next scan is in (by then its collision and ground truth have
@@ -226,6 +306,7 @@ void EvaluatorRos::assemble(bool flush)
       {
         sample.v = cmds_.front().linear.x;
         sample.w = cmds_.front().angular.z;
+        record.cmd_index = static_cast<long>(cmd_log_.size() - cmds_.size());
         cmds_.pop_front();
         commanded = true;
       }
@@ -246,6 +327,14 @@ void EvaluatorRos::assemble(bool flush)
       sample.w = last_sample_w_;
     }
     record.commanded = commanded;
+    if (!samples_.empty() && !(sample.t > samples_.back().sample.t))
+    {
+      // Cannot happen with one simulator per namespace; a second clock source would cause it.
+      ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kName, "dropping a scan stamped " << sample.t << " after the sample at "
+                                                                           << samples_.back().sample.t);
+      scans_.pop_front();
+      continue;
+    }
     last_sample_w_ = sample.w;
     feedCollisionsUpTo(sample.t);
     evaluation_->addSample(sample);
@@ -256,6 +345,50 @@ void EvaluatorRos::assemble(bool flush)
       poses_.pop_front();
     }
   }
+}
+
+void EvaluatorRos::countMessages(double end_time)
+{
+  // Streams arrive independently: count what was stamped within the evaluated span.
+  std::vector<double> scans;
+  std::copy_if(scan_stamps_.begin(), scan_stamps_.end(), std::back_inserter(scans),
+               [end_time](double t) { return t <= end_time + kStampTolerance; });
+  std::sort(scans.begin(), scans.end());
+  counts_.scans = scans.size();
+  counts_.scan_gaps = 0;
+  for (std::size_t i = 1; i < scans.size(); ++i)
+  {
+    counts_.scan_gaps += scans[i] - scans[i - 1] > 1.5 * scan_period_ ? 1 : 0;
+  }
+  counts_.ground_truth = static_cast<std::size_t>(
+      std::count_if(ground_truth_stamps_.begin(), ground_truth_stamps_.end(),
+                    [end_time](double t) { return t <= end_time + kStampTolerance; }));
+  counts_.samples = samples_.size();
+  counts_.cmd_vel = static_cast<std::size_t>(
+      std::count_if(samples_.begin(), samples_.end(), [](const SampleRecord& r) { return r.commanded; }));
+  counts_.uncommanded = counts_.samples - counts_.cmd_vel;
+  counts_.pose_mismatch = static_cast<std::size_t>(
+      std::count_if(samples_.begin(), samples_.end(), [](const SampleRecord& r) { return !r.exact_pose; }));
+  counts_.collisions = static_cast<std::size_t>(
+      std::count_if(collision_log_.begin(), collision_log_.end(),
+                    [end_time](const CollisionRecord& c) { return c.t <= end_time + kStampTolerance; }));
+}
+
+void EvaluatorRos::writeTrajectory()
+{
+  std::size_t c = 0;
+  double previous = -std::numeric_limits<double>::infinity();
+  for (const SampleRecord& r : samples_)
+  {
+    bool collided = false;
+    for (; c < collision_log_.size() && collision_log_[c].t <= r.sample.t + kStampTolerance; ++c)
+    {
+      collided = collided || collision_log_[c].t > previous + kStampTolerance;
+    }
+    writeTrajectoryRow(trajectory_, r.sample, collided);
+    previous = r.sample.t;
+  }
+  trajectory_.flush();
 }
 
 }  // namespace wallfollow_rl
