@@ -28,15 +28,7 @@
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
 
-  <node if="$(eval controller == 'pd')" pkg="wallfollow_rl" type="pd_follower" name="pd_follower" output="log">
-    <rosparam command="load" file="$(find wallfollow_rl)/config/pd_follower.yaml"/>
-  </node>
-
-  <node if="$(eval controller == 'table')" pkg="wallfollow_rl" type="learner" name="learner" output="log">
-    <param name="mode" value="run"/>
-    <param name="q_table" value="$(arg q_table)"/>
-  </node>
-
+  <!-- Declared first so that it usually pauses the simulator before a controller drives it. -->
   <node pkg="wallfollow_rl" type="evaluator" name="evaluator" output="screen" required="true">
     <param name="world" value="$(arg world)"/>
     <param name="worlds_dir" value="$(find wallfollow_rl)/worlds"/>
@@ -53,4 +45,13 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>
   </node>
+  <node if="$(eval controller == 'pd')" pkg="wallfollow_rl" type="pd_follower" name="pd_follower" output="log">
+    <rosparam command="load" file="$(find wallfollow_rl)/config/pd_follower.yaml"/>
+  </node>
+
+  <node if="$(eval controller == 'table')" pkg="wallfollow_rl" type="learner" name="learner" output="log">
+    <param name="mode" value="run"/>
+    <param name="q_table" value="$(arg q_table)"/>
+  </node>
+
 </launch>

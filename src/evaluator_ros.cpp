@@ -353,6 +353,17 @@ int EvaluatorRos::finish(const std::string& why)
 
 int EvaluatorRos::run()
 {
+  if (reset_ && !reset_start_.empty())
+  {
+    // Hold the simulator before a controller can drive it: the scan noise generator is not reset
+    // with the robot, so steps taken before our reset would change the evaluated run.
+    ros::ServiceClient pause = nh_.serviceClient<std_srvs::Empty>("pause");
+    std_srvs::Empty empty;
+    if (pause.waitForExistence(ros::Duration(wait_timeout_)) && pause.call(empty))
+    {
+      ROS_DEBUG_STREAM_NAMED(kName, "simulator paused until the reset");
+    }
+  }
   if (!waitForTopics())
   {
     return 1;
