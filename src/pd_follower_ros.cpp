@@ -53,6 +53,13 @@ bool PdFollowerRos::init()
 
 void PdFollowerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
 {
+  // The lockstep simulator sends its last scan again when a controller connects; answering both
+  // copies would put two commands on one period and leave lockstep a command behind.
+  if (!last_scan_stamp_.isZero() && msg->header.stamp == last_scan_stamp_)
+  {
+    return;
+  }
+  last_scan_stamp_ = msg->header.stamp;
   ScanView view;
   view.angle_min = msg->angle_min;
   view.angle_increment = msg->angle_increment;

@@ -298,6 +298,8 @@ bool SimulatorRos::onReset(Reset::Request& req, Reset::Response& res)
   trail_.clear();
   cmd_pending_ = false;
   substep_count_ = 0;
+  // The fresh scan below reaches every controller connected now: no need to send it again.
+  cmd_publishers_ = cmd_sub_.getNumPublishers();
   publishClock();
   publishState();
   publishRobotMarkers(true);

@@ -130,6 +130,7 @@ private:
   int next_episode_ = 1;       // 1-based number of the episode to run next
   int episodes_done_ = 0;
   ros::Time ignore_before_;    // scans stamped earlier belong to the previous episode
+  ros::Time last_scan_stamp_;  // a scan with the same stamp again is a re-sent copy
   bool collision_pending_ = false;
   ros::Time collision_stamp_;
   ros::WallTime reset_wall_;   // when the last reset was answered (watchdog)

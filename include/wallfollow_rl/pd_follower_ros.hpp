@@ -27,6 +27,7 @@ private:
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
   ros::Subscriber scan_sub_;
+  ros::Time last_scan_stamp_;  // a scan with the same stamp again is a re-sent copy
   ros::Publisher cmd_pub_;
   std::unique_ptr<PdWallFollower> follower_;
 };

@@ -1,0 +1,22 @@
+#!/usr/bin/env bash
+# Regenerates the README's results: trains every algorithm over several seeds with the package
+# defaults (10 seeds for the default algorithm, 5 for the others), the paper's exact settings, and
+# evaluates each final table -- and the PD and hand-written baselines -- on the four behaviours
+# (five worlds) and on laps of paper.yaml through ROS (lockstep). Resumable: re-running skips
+# finished runs. Training uses the in-process trainer (identical tables to train.launch, faster);
+# pass --backend ros to train through train.launch instead.
+#   usage: reproduce_results.sh [OUT_DIR] [extra run_experiments.py options]
+set -eo pipefail
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+source_ws
+OUT="${1:-$WS/runs/results}"
+shift || true
+backend=(--backend inprocess)
+[[ " $* " == *" --backend "* ]] && backend=()
+run() { rosrun wallfollow_rl run_experiments.py --episodes 1000 --jobs 2 "${backend[@]}" "$@"; }
+start=$(date +%s)
+run --out "$OUT/default" --preset default --algorithms sarsa_lambda --seeds 1-10 --baselines "$@"
+log "10-seed sarsa_lambda experiment (training + evaluation) took $(( $(date +%s) - start )) s"
+run --out "$OUT/default" --preset default --algorithms q_learning,sarsa,expected_sarsa,double_q --seeds 1-5 "$@"
+run --out "$OUT/paper" --preset paper --algorithms q_learning,sarsa --seeds 1-5 "$@"
+log "all experiments took $(( $(date +%s) - start )) s; summaries: $OUT/default/summary.md $OUT/paper/summary.md"
