@@ -1,4 +1,4 @@
-# The package default: the paper's state space, actions, reward and exploration, with four changes,
+# The package default: the paper's state space, actions, reward and exploration, with three changes,
 # each backed by an experiment in the README ("Why these defaults"):
 # - decide only when the discrete state changes, with a semi-Markov update over the hold (SPEC §4):
 #   with an update every 0.1 s the state rarely changes between steps and Q(s, .) converges to
@@ -6,8 +6,10 @@
 # - gamma 0.95 per 0.1 s step (a 2 s horizon) instead of 0.8 (0.5 s): the paper's gamma cannot
 #   see a crash coming; 0.9 and 0.99 did worse;
 # - a crash reward of -100 (the paper is silent; -5 is lost among the +5 in-band rewards);
-# - the right-diagonal close/far bound at 0.75 m, not 0.5 m = d_w: at 0.5 m a robot holding d_w
-#   sees the diagonal flicker between close and far on every scan.
+# The right-diagonal close/far bound (the paper gives none) stays at 0.5 m = d_w: there it tells,
+# inside the "good" band, whether the wall ahead-right is closing in or falling away, a heading
+# cue the other sectors lack. 0.75 m did worse (README: 4 of 10 seeds passed all behaviours
+# against 6 of 10).
 # Keys as in paper.yaml.
 
 decision: on_state_change
@@ -16,7 +18,7 @@ gamma: 0.95
 linear_speed: 0.2
 
 state:
-  diag_bound: 0.75
+  diag_bound: 0.5
 
 reward:
   collision_reward: -100.0

@@ -13,10 +13,13 @@ OUT="${1:-$WS/runs/results}"
 shift || true
 backend=(--backend inprocess)
 [[ " $* " == *" --backend "* ]] && backend=()
-run() { rosrun wallfollow_rl run_experiments.py --episodes 1000 --jobs 2 "${backend[@]}" "$@"; }
+failed=0
+# A failed run is reported and the others still run; re-running this script retries it.
+run() { rosrun wallfollow_rl run_experiments.py --episodes 1000 --jobs 2 "${backend[@]}" "$@" || failed=1; }
 start=$(date +%s)
 run --out "$OUT/default" --preset default --algorithms sarsa_lambda --seeds 1-10 --baselines "$@"
 log "10-seed sarsa_lambda experiment (training + evaluation) took $(( $(date +%s) - start )) s"
 run --out "$OUT/default" --preset default --algorithms q_learning,sarsa,expected_sarsa,double_q --seeds 1-5 "$@"
 run --out "$OUT/paper" --preset paper --algorithms q_learning,sarsa --seeds 1-5 "$@"
 log "all experiments took $(( $(date +%s) - start )) s; summaries: $OUT/default/summary.md $OUT/paper/summary.md"
+[ "$failed" = 0 ] || { log "some runs failed (see above); run this script again to retry them"; exit 1; }
