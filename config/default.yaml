@@ -4,7 +4,7 @@
 #   with an update every 0.1 s the state rarely changes between steps and Q(s, .) converges to
 #   nearly the same value for every action;
 # - gamma 0.95 per 0.1 s step (a 2 s horizon) instead of 0.8 (0.5 s): the paper's gamma cannot
-#   see a crash coming; 0.9 and 0.99 did worse;
+#   see a crash coming;
 # - a crash reward of -100 (the paper is silent; -5 is lost among the +5 in-band rewards);
 # The right-diagonal close/far bound (the paper gives none) stays at 0.5 m = d_w: there it tells,
 # inside the "good" band, whether the wall ahead-right is closing in or falling away, a heading
