@@ -192,6 +192,24 @@ target_link_libraries(train_fast wallfollow_rl_in_process wallfollow_rl_strategi
 
 
 
+# ---- rosbag tools ----
+# Offline learning (core, ROS-free) and the bag comparison of evaluate mode join the existing
+# libraries here, so the other sections stay untouched.
+target_sources(wallfollow_rl_core PRIVATE src/core/offline_learner.cpp src/core/recorded_actions.cpp)
+target_sources(wallfollow_rl_learner_ros PRIVATE src/learner_ros_bag.cpp)
+
+add_library(wallfollow_rl_bag src/tools/bag_steps.cpp)
+add_dependencies(wallfollow_rl_bag ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(wallfollow_rl_bag wallfollow_rl_core ${catkin_LIBRARIES})
+
+add_executable(learn_from_bag src/tools/learn_from_bag.cpp)
+target_compile_definitions(learn_from_bag PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}")
+target_link_libraries(learn_from_bag wallfollow_rl_bag wallfollow_rl_strategies ${catkin_LIBRARIES})
+install(TARGETS learn_from_bag RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# ---- end rosbag tools ----
+
+
+
 # =====================================================================================
 # Install
 # =====================================================================================
@@ -271,4 +289,12 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/evaluator_late_collision.test)
 
   # ---- end evaluation tests ----
+  # ---- rosbag tests ----
+  catkin_add_gtest(test_offline_learner test/test_offline_learner.cpp)
+  target_link_libraries(test_offline_learner wallfollow_rl_strategies gtest_main)
+  catkin_add_gtest(test_recorded_actions test/test_recorded_actions.cpp)
+  target_link_libraries(test_recorded_actions wallfollow_rl_core gtest_main)
+  # Records a lockstep training run and a run-mode run, checks the bags, plays one back into evaluate.
+  add_rostest(test/bag_record_play.test DEPENDENCIES learner simulator learn_from_bag)
+  # ---- end rosbag tests ----
 endif()

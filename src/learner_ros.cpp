@@ -53,6 +53,8 @@ bool LearnerRos::readSettings()
   pnh_.param("use_reset", s.use_reset, s.use_reset);
   pnh_.param("progress_period", s.progress_period, s.progress_period);
   pnh_.param("reset_retry", s.reset_retry, s.reset_retry);
+  pnh_.param("compare_recorded", s.compare_recorded, s.compare_recorded);
+  pnh_.param("bag_end_timeout", s.bag_end_timeout, s.bag_end_timeout);
   s.out = resolvePath(s.out);
   s.q_table = resolvePath(s.q_table);
   s.watched_states = resolvePath(s.watched_states);
@@ -110,7 +112,7 @@ bool LearnerRos::init()
                                               "world",          "worlds_dir",  "launch_dir",       "start_selection",
                                               "watched_states", "use_reset",   "progress_period",  "reset_retry",
                                               "scan_timeout",   "lockstep",    "contact_range",    "collision_wait",
-                                              "preset" };
+                                              "preset",         "compare_recorded", "bag_end_timeout" };
     config = agentConfigFromYaml(root, source, node_keys);
     config.strategy.extra = strategyExtraFromYaml(root, settings_.algorithm, source);
   }
@@ -137,6 +139,8 @@ bool LearnerRos::init()
   }
   scan_sub_ = nh_.subscribe("scan", 10, &LearnerRos::scanCallback, this, hints);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
+  transition_pub_ = nh_.advertise<wallfollow_rl::Transition>("transition", 100);
+  setUpBag();
   if (settings_.mode == "run")
   {
     ROS_INFO_STREAM_NAMED(kLog, "run: driving greedily from " << settings_.q_table);
@@ -145,7 +149,6 @@ bool LearnerRos::init()
     timer_ = nh_.createWallTimer(ros::WallDuration(0.25), &LearnerRos::timerCallback, this);
     return true;
   }
-  transition_pub_ = nh_.advertise<wallfollow_rl::Transition>("transition", 100);
   episode_pub_ = nh_.advertise<wallfollow_rl::EpisodeStats>("episode", 100);
   if (settings_.use_reset)
   {
@@ -291,6 +294,7 @@ void LearnerRos::stopOnSignal()
   }
   if (!learningMode())
   {
+    writeBagReport();
     return;
   }
   if (phase_ == Phase::kRunning)

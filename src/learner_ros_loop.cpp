@@ -105,6 +105,12 @@ void LearnerRos::timerCallback(const ros::WallTimerEvent& /*event*/)
     }
     return;
   }
+  if (recorded_ && phase_ != Phase::kDone && bagEnded(now))
+  {
+    writeBagReport();
+    phase_ = Phase::kDone;
+    return;
+  }
   if (!settings_.use_reset || phase_ == Phase::kDone)
   {
     return;
@@ -175,7 +181,9 @@ void LearnerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
     scan_wall_ = ros::WallTime::now();
     try
     {
-      publishCommand(greedyAction(agent_->table().row(agent_->stateSpace().stateOf(view))));
+      const int action = greedyAction(agent_->table().row(agent_->stateSpace().stateOf(view)));
+      publishCommand(action);
+      publishRunTransition(view, msg->header.stamp, action);
     }
     catch (const std::exception& e)
     {
@@ -187,6 +195,10 @@ void LearnerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
   if (settings_.use_reset && stamp < ignore_before_)
   {
     return;
+  }
+  if (recorded_)
+  {
+    compareScan(view, stamp);
   }
   if (phase_ == Phase::kAwaitingScan && !settings_.use_reset)
   {
@@ -262,6 +274,7 @@ void LearnerRos::finish()
   phase_ = Phase::kDone;
   if (!learningMode())
   {
+    writeBagReport();
     ROS_INFO_STREAM_NAMED(kLog, "evaluation finished after " << episodes_done_ << " episodes");
     return;
   }

@@ -9,12 +9,16 @@
 #include <yaml-cpp/yaml.h>
 
 #include <csignal>
+#include <fstream>
 #include <memory>
 #include <string>
 
 #include "wallfollow_rl/Collision.h"
+#include "wallfollow_rl/Transition.h"
 #include "wallfollow_rl/agent.hpp"
 #include "wallfollow_rl/episode_log.hpp"
+#include "wallfollow_rl/recorded_actions.hpp"
+#include "wallfollow_rl/reward.hpp"
 #include "wallfollow_rl/start_selector.hpp"
 #include "wallfollow_rl/update_strategy.hpp"
 
@@ -49,6 +53,10 @@ struct LearnerSettings
   // 0.3 ms behind their scan; without the wait, runs were not repeatable.
   double contact_range = 0.28;
   double collision_wait = 0.003;
+  // evaluate on a played bag (use_reset false): compare with the recorded actions on
+  // recorded/transition (or recorded/cmd_vel), and end when no scan came for bag_end_timeout wall s.
+  bool compare_recorded = false;
+  double bag_end_timeout = 3.0;
 };
 
 // Parameter tree (XmlRpc) as YAML, so the core parser reads the learner's private parameters.
@@ -104,6 +112,15 @@ private:
   std::string outPath(const std::string& name) const;
   std::string resolvePath(const std::string& path) const;
   bool setUpStarts();
+  // learner_ros_bag.cpp: run-mode transitions and the comparison with a recording.
+  void setUpBag();
+  void publishRunTransition(const ScanView& view, const ros::Time& stamp, int action);
+  void compareScan(const ScanView& view, const ros::Time& stamp);
+  void recordedTransitionCallback(const Transition::ConstPtr& msg);
+  void recordedCommandCallback(const geometry_msgs::Twist::ConstPtr& msg);
+  void logComparison(const ActionComparison& c);
+  bool bagEnded(const ros::WallTime& now) const;
+  void writeBagReport();
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
@@ -139,6 +156,21 @@ private:
   long total_steps_ = 0;
   int first_episode_ = 1;
   int exit_code_ = 0;
+
+  // Run mode: the previous scan's state and action, for its `transition`.
+  std::unique_ptr<Reward> run_reward_;
+  bool run_has_previous_ = false;
+  int run_state_ = 0;
+  int run_action_ = 0;
+  int run_step_ = 0;
+  ros::Time run_stamp_;
+  // Evaluate on a played bag.
+  std::unique_ptr<RecordedActions> recorded_;
+  ros::Subscriber recorded_transition_sub_;
+  ros::Subscriber recorded_cmd_sub_;
+  std::ofstream comparison_csv_;
+  ros::WallTime last_scan_wall_;
+  bool bag_report_written_ = false;
 };
 
 }  // namespace wallfollow_rl

@@ -1,0 +1,173 @@
+#include "wallfollow_rl/bag_steps.hpp"
+
+#include <geometry_msgs/Twist.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/LaserScan.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "wallfollow_rl/Collision.h"
+#include "wallfollow_rl/Transition.h"
+#include "wallfollow_rl/actions.hpp"
+#include "wallfollow_rl/recorded_actions.hpp"
+
+namespace wallfollow_rl
+{
+namespace
+{
+std::string topic(const std::string& ns, const std::string& name)
+{
+  std::string prefix = ns;
+  if (!prefix.empty() && prefix.front() != '/') prefix = "/" + prefix;
+  while (!prefix.empty() && prefix.back() == '/') prefix.pop_back();
+  return prefix + "/" + name;
+}
+
+struct ScanEvent
+{
+  double bag_time = 0.0;
+  double stamp = 0.0;
+  int state = 0;
+  double d_right = 0.0;
+  double d_front = 0.0;
+  int action = -1;  // first command after it
+};
+
+template <class Fn>
+void forEach(const std::string& path, const std::vector<std::string>& topics, Fn fn)
+{
+  rosbag::Bag bag;
+  try
+  {
+    bag.open(path, rosbag::bagmode::Read);
+    rosbag::View view(bag, rosbag::TopicQuery(topics));
+    for (const rosbag::MessageInstance& m : view) fn(m);
+  }
+  catch (const rosbag::BagException& e)
+  {
+    throw std::runtime_error("bag '" + path + "': " + e.what());
+  }
+}
+
+void fromTransitions(const std::vector<std::string>& bags, const std::string& name, BagSteps* out)
+{
+  int last_episode = -1;
+  for (const std::string& path : bags)
+  {
+    forEach(path, { name }, [&](const rosbag::MessageInstance& m) {
+      const Transition::ConstPtr t = m.instantiate<Transition>();
+      if (!t) return;
+      out->steps.push_back(RecordedStep{ static_cast<int>(t->episode), static_cast<int>(t->step), t->state, t->action,
+                                         t->reward, t->next_state, t->done != 0 });
+      if (static_cast<int>(t->episode) != last_episode)
+      {
+        ++out->episodes;
+        last_episode = static_cast<int>(t->episode);
+      }
+    });
+  }
+}
+
+void fromScans(const std::vector<std::string>& bags, const BagStepsOptions& o, BagSteps* out)
+{
+  const StateSpace states(o.state);
+  const Reward reward(o.reward);
+  const std::string scan_topic = topic(o.ns, "scan");
+  const std::string cmd_topic = topic(o.ns, "cmd_vel");
+  const std::string collision_topic = topic(o.ns, "collision");
+  std::vector<ScanEvent> scans;
+  std::vector<double> collisions;
+  for (const std::string& path : bags)
+  {
+    forEach(path, { scan_topic, cmd_topic, collision_topic }, [&](const rosbag::MessageInstance& m) {
+      const double bag_time = m.getTime().toSec();
+      if (const sensor_msgs::LaserScan::ConstPtr s = m.instantiate<sensor_msgs::LaserScan>())
+      {
+        ScanView v;
+        v.angle_min = s->angle_min;
+        v.angle_increment = s->angle_increment;
+        v.range_min = s->range_min;
+        v.range_max = s->range_max;
+        v.ranges = s->ranges.data();
+        v.size = s->ranges.size();
+        const SectorDistances d = states.distances(v);
+        scans.push_back(ScanEvent{ bag_time, s->header.stamp.toSec(), StateSpace::index(states.bin(d)), d.right,
+                                   d.front, -1 });
+      }
+      else if (const geometry_msgs::Twist::ConstPtr c = m.instantiate<geometry_msgs::Twist>())
+      {
+        // Equal bag times: the command answers the scan recorded with it. A stop (no forward
+        // speed) is not one of the five actions.
+        if (!scans.empty() && scans.back().action < 0 && bag_time >= scans.back().bag_time &&
+            std::abs(c->linear.x) > 1e-6)
+        {
+          scans.back().action = nearestAction(c->angular.z);
+        }
+      }
+      else if (const Collision::ConstPtr c = m.instantiate<Collision>())
+      {
+        collisions.push_back(c->header.stamp.toSec());
+      }
+    });
+  }
+  std::sort(collisions.begin(), collisions.end());
+  std::vector<double> gaps;
+  for (std::size_t i = 1; i < scans.size(); ++i) gaps.push_back(scans[i].stamp - scans[i - 1].stamp);
+  double period = 0.1;
+  if (!gaps.empty())
+  {
+    std::nth_element(gaps.begin(), gaps.begin() + static_cast<long>(gaps.size() / 2), gaps.end());
+    period = gaps[gaps.size() / 2];
+  }
+  int episode = 1;
+  int step = 0;
+  for (std::size_t i = 0; i + 1 < scans.size(); ++i)
+  {
+    const ScanEvent& a = scans[i];
+    const ScanEvent& b = scans[i + 1];
+    const bool chained = a.action >= 0 && b.stamp > a.stamp && b.stamp - a.stamp <= 1.5 * period;
+    if (!chained)
+    {
+      if (step > 0) ++episode;
+      step = 0;
+      continue;
+    }
+    const auto hit = std::upper_bound(collisions.begin(), collisions.end(), a.stamp);
+    const bool collision = hit != collisions.end() && *hit <= b.stamp;
+    const bool done = collision && o.end_on_collision;
+    out->steps.push_back(
+        RecordedStep{ episode, step, a.state, a.action, reward(a.action, b.d_right, b.d_front, collision), b.state, done });
+    ++step;
+    if (done)
+    {
+      ++episode;
+      step = 0;
+    }
+  }
+  out->episodes = out->steps.empty() ? 0 : out->steps.back().episode;
+}
+}  // namespace
+
+BagSteps readBagSteps(const std::vector<std::string>& bags, const BagStepsOptions& options)
+{
+  if (options.source != "auto" && options.source != "transition" && options.source != "scan")
+  {
+    throw std::invalid_argument("source must be auto, transition or scan");
+  }
+  BagSteps out;
+  if (options.source != "scan")
+  {
+    fromTransitions(bags, topic(options.ns, "transition"), &out);
+    out.source = "transition";
+    if (!out.steps.empty() || options.source == "transition") return out;
+  }
+  out = BagSteps();
+  fromScans(bags, options, &out);
+  out.source = "scan";
+  return out;
+}
+
+}  // namespace wallfollow_rl

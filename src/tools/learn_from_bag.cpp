@@ -1,0 +1,201 @@
+// learn_from_bag: offline RL from recorded runs (docs/rosbag.md). Reads the `transition` messages
+// of one or more bags (or, without them, the scans and commands), runs N sweeps of an update
+// strategy over them and writes a q_table.yaml like online training does.
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <ros/package.h>
+
+#include "wallfollow_rl/agent_config.hpp"
+#include "wallfollow_rl/bag_steps.hpp"
+#include "wallfollow_rl/builtin_strategies.hpp"
+#include "wallfollow_rl/offline_learner.hpp"
+
+#ifndef WALLFOLLOW_RL_VERSION
+#define WALLFOLLOW_RL_VERSION "unknown"
+#endif
+
+namespace wf = wallfollow_rl;
+
+namespace
+{
+const char* const kUsage =
+    "usage: learn_from_bag --out FILE [options] BAG [BAG...]\n"
+    "  --out FILE               the Q-table YAML to write (atomically)\n"
+    "  --algorithm NAME         q_learning | sarsa | sarsa_lambda | expected_sarsa | double_q (default q_learning)\n"
+    "  --sweeps N               passes over the data (default 20)\n"
+    "  --seed N                 seed of the strategy's randomness (default 1)\n"
+    "  --preset NAME|PATH       default | paper | a YAML file (default: default): alpha, gamma, decision, reward, state\n"
+    "  --set KEY=VALUE          override a preset value, e.g. gamma=0.9 or decision=every_step\n"
+    "  --source auto|transition|scan  transition messages, or steps rebuilt from scan + cmd_vel + collision\n"
+    "                           (auto: transitions when the bags have them; default auto)\n"
+    "  --ns NS                  the topics are under namespace NS (e.g. /robot1)\n"
+    "  --state-from FILE        take the state discretiser from this table's metadata (the table the\n"
+    "                           recorded learner drove), instead of the preset's\n"
+    "  --table FILE             start from this table instead of zeros\n"
+    "  --epsilon E              Expected SARSA's target policy epsilon (default: the preset's epsilon_end)\n"
+    "Bags are read in the order given (the parts of a split recording: in order).\n";
+
+struct Options
+{
+  std::string out;
+  std::string algorithm = "q_learning";
+  int sweeps = 20;
+  long seed = 1;
+  std::string preset = "default";
+  std::vector<std::string> sets;
+  std::string source = "auto";
+  std::string ns;
+  std::string state_from;
+  std::string table;
+  double epsilon = -1.0;
+  std::vector<std::string> bags;
+};
+
+long parseLong(const std::string& flag, const std::string& v)
+{
+  char* end = nullptr;
+  const long x = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0') throw std::invalid_argument(flag + " expects an integer, got '" + v + "'");
+  return x;
+}
+
+double parseDouble(const std::string& flag, const std::string& v)
+{
+  char* end = nullptr;
+  const double x = std::strtod(v.c_str(), &end);
+  if (v.empty() || *end != '\0') throw std::invalid_argument(flag + " expects a number, got '" + v + "'");
+  return x;
+}
+
+Options parse(int argc, char** argv)
+{
+  Options o;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string flag = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
+      return argv[++i];
+    };
+    if (flag == "--out") o.out = value();
+    else if (flag == "--algorithm") o.algorithm = value();
+    else if (flag == "--sweeps") o.sweeps = static_cast<int>(parseLong(flag, value()));
+    else if (flag == "--seed") o.seed = parseLong(flag, value());
+    else if (flag == "--preset") o.preset = value();
+    else if (flag == "--set") o.sets.push_back(value());
+    else if (flag == "--source") o.source = value();
+    else if (flag == "--ns") o.ns = value();
+    else if (flag == "--state-from") o.state_from = value();
+    else if (flag == "--table") o.table = value();
+    else if (flag == "--epsilon") o.epsilon = parseDouble(flag, value());
+    else if (flag == "--help" || flag == "-h")
+    {
+      std::cout << kUsage;
+      std::exit(0);
+    }
+    else if (!flag.empty() && flag[0] == '-') throw std::invalid_argument("unknown option " + flag);
+    else o.bags.push_back(flag);
+  }
+  if (o.out.empty()) throw std::invalid_argument("--out is required");
+  if (o.bags.empty()) throw std::invalid_argument("no bag given");
+  if (o.sweeps < 1) throw std::invalid_argument("--sweeps must be >= 1");
+  if (o.seed < 0) throw std::invalid_argument("--seed must be >= 0");
+  if (o.source != "auto" && o.source != "transition" && o.source != "scan")
+    throw std::invalid_argument("--source must be auto, transition or scan, got '" + o.source + "'");
+  return o;
+}
+
+void applySet(YAML::Node root, const std::string& assignment)
+{
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--set expects KEY=VALUE, got '" + assignment + "'");
+  std::vector<std::string> keys;
+  std::stringstream path(assignment.substr(0, eq));
+  for (std::string k; std::getline(path, k, '.');) keys.push_back(k);
+  std::vector<YAML::Node> chain{ root };
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) chain.push_back(chain.back()[keys[i]]);
+  chain.back()[keys.back()] = YAML::Load(assignment.substr(eq + 1));
+}
+
+int run(const Options& o)
+{
+  const std::string preset_path = (o.preset == "default" || o.preset == "paper")
+                                      ? ros::package::getPath("wallfollow_rl") + "/config/" + o.preset + ".yaml"
+                                      : o.preset;
+  YAML::Node root = wf::loadYamlFile(preset_path);
+  for (const std::string& s : o.sets) applySet(root, s);
+  wf::AgentConfig config = wf::agentConfigFromYaml(root, preset_path, { "seed" });
+  config.seed = static_cast<std::uint64_t>(o.seed);
+  if (!o.state_from.empty())
+  {
+    config.state = wf::stateConfigFromMetadata(wf::loadQTable(o.state_from).metadata.hyperparameters, config.state,
+                                               o.state_from);
+  }
+  std::shared_ptr<wf::UpdateStrategy> strategy = wf::createBuiltinStrategy(o.algorithm);
+  if (!strategy) throw std::invalid_argument("unknown algorithm '" + o.algorithm + "'");
+  config.strategy.extra = wf::strategyExtraFromYaml(root, o.algorithm, preset_path);
+  strategy->initialize(o.algorithm, config.strategy);
+
+  wf::BagStepsOptions bo;
+  bo.ns = o.ns;
+  bo.source = o.source;
+  bo.state = config.state;
+  bo.reward = config.reward;
+  bo.end_on_collision = config.episode.end_on_collision;
+  const wf::BagSteps data = wf::readBagSteps(o.bags, bo);
+  if (data.steps.empty()) throw std::runtime_error("the bags hold no usable steps (" + data.source + ")");
+
+  wf::OfflineConfig oc;
+  oc.sweeps = o.sweeps;
+  oc.seed = static_cast<std::uint64_t>(o.seed);
+  oc.decision = config.decision;
+  oc.epsilon = o.epsilon >= 0.0 ? o.epsilon : config.exploration.epsilon_end;
+  oc.temperature = config.exploration.temperature;
+  wf::OfflineLearner learner(strategy, oc);
+  if (!o.table.empty()) learner.setTable(wf::loadQTable(o.table));
+  const wf::SweepStats stats = learner.learn(data.steps);
+
+  wf::QTableMetadata md;
+  md.algorithm = o.algorithm;
+  md.package_version = WALLFOLLOW_RL_VERSION;
+  md.episodes_done = data.episodes;
+  md.episodes_total = data.episodes;
+  md.seed = static_cast<std::uint64_t>(o.seed);
+  md.hyperparameters = wf::describeAgentConfig(config);
+  for (const auto& kv : strategy->describe()) md.hyperparameters[kv.first] = kv.second;
+  std::string bags;
+  for (const std::string& b : o.bags) bags += (bags.empty() ? "" : ",") + b;
+  md.hyperparameters["offline.source_bags"] = bags;
+  md.hyperparameters["offline.source"] = data.source;
+  md.hyperparameters["offline.sweeps"] = std::to_string(o.sweeps);
+  md.hyperparameters["offline.steps"] = std::to_string(data.steps.size());
+  md.hyperparameters["offline.epsilon"] = wf::formatDouble(oc.epsilon);
+  md.hyperparameters["offline.preset"] = preset_path;
+  wf::saveQTable(o.out, learner.tableFile(md));
+
+  std::printf("learn_from_bag: %zu steps in %d episodes from %zu bag(s) (%s), %s, %d sweeps: %ld updates/sweep, "
+              "%ld skipped; table: %s\n",
+              data.steps.size(), data.episodes, o.bags.size(), data.source.c_str(), o.algorithm.c_str(), o.sweeps,
+              stats.updates, stats.skipped, o.out.c_str());
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  try
+  {
+    return run(parse(argc, argv));
+  }
+  catch (const std::exception& e)
+  {
+    std::fprintf(stderr, "learn_from_bag: %s\n%s", e.what(), kUsage);
+    return 1;
+  }
+}
