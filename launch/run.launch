@@ -6,8 +6,12 @@
   <arg name="world" default="paper" doc="a world name in worlds/ or a path to a world file"/>
   <arg name="start" default="" doc="start pose name; empty = the world's first"/>
   <arg name="lockstep" default="false" doc="false: real time (a demo); true: as fast as possible"/>
-  <arg name="record" default="false" doc="true: rosbag record of the run"/>
-  <arg name="bag" default="run" doc="bag name prefix (relative: from the current directory)"/>
+  <arg name="record" default="false" doc="true: rosbag record of the run (see record.launch, docs/rosbag.md)"/>
+  <arg name="bag" default="run" doc="bag name prefix, may hold a directory (relative: from the current directory)"/>
+  <arg name="record_profile" default="full" doc="full | learning"/>
+  <arg name="split_size" default="1024" doc="MB per bag part (0: one file)"/>
+  <arg name="record_rate" default="200" doc="recording: at most this many steps per wall second (0: no limit; a loaded machine then loses messages of a lockstep run)"/>
+  <arg name="required" default="true" doc="the launch ends when the learner ends"/>
   <arg name="seed" default="1"/>
   <arg name="rviz" default="false"/>
 
@@ -19,12 +23,21 @@
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
 
-  <node pkg="wallfollow_rl" type="learner" name="learner" output="screen" required="true">
+  <node pkg="wallfollow_rl" type="learner" name="learner" output="screen" required="$(arg required)">
     <param name="mode" value="run"/>
+    <!-- Recording: no command before the recorder listens, so the bag holds every step. -->
+    <param name="wait_for_recorder" value="$(arg record)"/>
+    <param if="$(arg record)" name="max_step_rate" value="$(arg record_rate)"/>
     <param name="q_table" value="$(arg q_table)"/>
     <param name="launch_dir" value="$(optenv PWD)"/>
   </node>
 
-  <node if="$(arg record)" pkg="rosbag" type="record" name="record"
-        args="-o $(optenv PWD)/$(arg bag) scan odom cmd_vel ground_truth collision /clock /tf /tf_static"/>
+  <!-- The bag says what run it is: BAG_TABLE_WORLD_DATE-TIME_0.bag, TABLE the table's file name. -->
+  <include if="$(arg record)" file="$(find wallfollow_rl)/launch/record.launch">
+    <arg name="name" value="$(eval str(arg('bag')).split('/')[-1] + '_' + str(arg('q_table')).split('/')[-1].replace('.yaml', '') + '_' + str(arg('world')).split('/')[-1].replace('.yaml', ''))"/>
+    <arg name="out" value="$(eval '/'.join(str(arg('bag')).split('/')[:-1]) or '.')"/>
+    <arg name="stamp" value="true"/>
+    <arg name="profile" value="$(arg record_profile)"/>
+    <arg name="split_size" value="$(arg split_size)"/>
+  </include>
 </launch>

@@ -9,7 +9,10 @@
   <arg name="seed" default="1" doc="seed of the learner and the simulator"/>
   <arg name="lockstep" default="true" doc="true: one period per command, as fast as the CPU allows (deterministic)"/>
   <arg name="out" default="out" doc="output directory (relative: from the current directory)"/>
-  <arg name="record" default="false" doc="true: rosbag record of the run into out/train.bag"/>
+  <arg name="record" default="false" doc="true: rosbag record of the run into out/ (see record.launch, docs/rosbag.md)"/>
+  <arg name="record_profile" default="full" doc="full | learning (no scans, odom, tf: much smaller)"/>
+  <arg name="split_size" default="1024" doc="MB per bag part (0: one file)"/>
+  <arg name="record_rate" default="200" doc="recording: at most this many steps per wall second (0: no limit; a loaded machine then loses messages of a lockstep run)"/>
   <arg name="preset" default="default" doc="default | paper (config/NAME.yaml) or a path to a preset YAML"/>
   <arg name="resume" default="false" doc="true: continue from out/checkpoint.yaml, epsilon schedule included"/>
   <arg name="checkpoint_every" default="50" doc="episodes between checkpoints (0: only at the end)"/>
@@ -54,14 +57,20 @@
     <param name="start_selection" value="$(arg start_selection)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="watched_states" value="$(find wallfollow_rl)/config/watched_states.yaml"/>
+    <!-- Recording: no step before the recorder listens, so the bag holds every transition. -->
+    <param name="wait_for_recorder" value="$(arg record)"/>
+    <param if="$(arg record)" name="max_step_rate" value="$(arg record_rate)"/>
     <param if="$(eval str(arg('decision')) != '')" name="decision" value="$(arg decision)"/>
     <param if="$(eval str(arg('alpha')) != '')" name="alpha" value="$(arg alpha)"/>
     <param if="$(eval str(arg('gamma')) != '')" name="gamma" value="$(arg gamma)"/>
     <param if="$(eval str(arg('collision_reward')) != '')" name="reward/collision_reward" value="$(arg collision_reward)"/>
   </node>
 
-  <!-- The prefix makes the directory first: the learner may not have created it yet. -->
-  <node if="$(arg record)" pkg="rosbag" type="record" name="record"
-        launch-prefix="bash -c 'mkdir -p &quot;$(arg out_dir)&quot; &amp;&amp; exec &quot;$0&quot; &quot;$@&quot;'"
-        args="-O $(arg out_dir)/train.bag scan odom cmd_vel ground_truth collision episode transition /clock /tf /tf_static"/>
+  <!-- The bag says what run it is: out/train_ALGORITHM_WORLD_seedSEED_0.bag (split parts _1, _2...). -->
+  <include if="$(arg record)" file="$(find wallfollow_rl)/launch/record.launch">
+    <arg name="name" value="$(eval 'train_' + str(arg('algorithm')).split('/')[-1] + '_' + str(arg('world')).split('/')[-1].replace('.yaml', '') + '_seed' + str(arg('seed')))"/>
+    <arg name="out" value="$(arg out_dir)"/>
+    <arg name="profile" value="$(arg record_profile)"/>
+    <arg name="split_size" value="$(arg split_size)"/>
+  </include>
 </launch>

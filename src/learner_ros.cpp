@@ -55,6 +55,8 @@ bool LearnerRos::readSettings()
   pnh_.param("reset_retry", s.reset_retry, s.reset_retry);
   pnh_.param("compare_recorded", s.compare_recorded, s.compare_recorded);
   pnh_.param("bag_end_timeout", s.bag_end_timeout, s.bag_end_timeout);
+  pnh_.param("wait_for_recorder", s.wait_for_recorder, s.wait_for_recorder);
+  pnh_.param("max_step_rate", s.max_step_rate, s.max_step_rate);
   s.out = resolvePath(s.out);
   s.q_table = resolvePath(s.q_table);
   s.watched_states = resolvePath(s.watched_states);
@@ -112,7 +114,7 @@ bool LearnerRos::init()
                                               "world",          "worlds_dir",  "launch_dir",       "start_selection",
                                               "watched_states", "use_reset",   "progress_period",  "reset_retry",
                                               "scan_timeout",   "lockstep",    "contact_range",    "collision_wait",
-                                              "preset",         "compare_recorded", "bag_end_timeout" };
+                                              "preset",         "compare_recorded", "bag_end_timeout", "wait_for_recorder", "max_step_rate" };
     config = agentConfigFromYaml(root, source, node_keys);
     config.strategy.extra = strategyExtraFromYaml(root, settings_.algorithm, source);
   }
@@ -137,7 +139,8 @@ bool LearnerRos::init()
     options.transport_hints = hints;
     collision_sub_ = nh_.subscribe(options);
   }
-  scan_sub_ = nh_.subscribe("scan", 10, &LearnerRos::scanCallback, this, hints);
+  // A played bag does not wait for a busy evaluator: room for a few seconds of scans.
+  scan_sub_ = nh_.subscribe("scan", settings_.compare_recorded ? 1000 : 10, &LearnerRos::scanCallback, this, hints);
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   transition_pub_ = nh_.advertise<wallfollow_rl::Transition>("transition", 100);
   setUpBag();

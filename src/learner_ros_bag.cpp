@@ -75,7 +75,10 @@ void LearnerRos::compareScan(const ScanView& view, const ros::Time& stamp)
   try
   {
     const int state = agent_->stateSpace().stateOf(view);
-    recorded_->addScan(stamp.toSec(), state, greedyAction(agent_->table().row(state)));
+    for (const ActionComparison& c : recorded_->addScan(stamp.toSec(), state, greedyAction(agent_->table().row(state))))
+    {
+      logComparison(c);
+    }
   }
   catch (const std::exception& e)
   {
@@ -90,15 +93,9 @@ void LearnerRos::recordedTransitionCallback(const Transition::ConstPtr& msg)
     ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kLog, "recorded transition with a state or action out of range ignored");
     return;
   }
-  if (const auto c = recorded_->addTransition(msg->header.stamp.toSec(), msg->state, msg->action))
+  for (const ActionComparison& c : recorded_->addTransition(msg->header.stamp.toSec(), msg->state, msg->action))
   {
-    if (!c->state_matches)
-    {
-      ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kLog, "recorded state " << msg->state_label << " differs from this table's "
-                                                                  << StateSpace::label(c->state)
-                                                                  << ": another discretiser recorded the bag?");
-    }
-    logComparison(*c);
+    logComparison(c);
   }
 }
 
@@ -118,6 +115,12 @@ void LearnerRos::recordedCommandCallback(const geometry_msgs::Twist::ConstPtr& m
 void LearnerRos::logComparison(const ActionComparison& c)
 {
   const bool agree = c.greedy == c.recorded;
+  if (!c.state_matches)
+  {
+    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kLog, "a recorded state differs from this table's "
+                                                  << StateSpace::label(c.state)
+                                                  << ": was the bag recorded with another discretiser?");
+  }
   ROS_DEBUG_STREAM_NAMED(kLog, "t " << c.stamp << " state " << StateSpace::label(c.state) << " greedy "
                                     << actionName(c.greedy) << " recorded " << actionName(c.recorded));
   ROS_INFO_STREAM_THROTTLE_NAMED(2.0, kLog, "bag: " << recorded_->compared() << " steps compared, agreement "

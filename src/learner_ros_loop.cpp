@@ -120,7 +120,7 @@ void LearnerRos::timerCallback(const ros::WallTimerEvent& /*event*/)
     // In lockstep a scan or command sent before the other side is connected is lost for good and
     // both sides would wait forever, so nothing starts before both are connected.
     if (!reset_client_.exists() || scan_sub_.getNumPublishers() == 0 || collision_sub_.getNumPublishers() == 0 ||
-        cmd_pub_.getNumSubscribers() == 0)
+        cmd_pub_.getNumSubscribers() == 0 || !recorderReady())
     {
       ROS_INFO_STREAM_THROTTLE_NAMED(5.0, kLog, "waiting for the simulator (reset service, scan, collision, cmd_vel)");
       return;
@@ -178,6 +178,12 @@ void LearnerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
   const ScanView view = viewOf(*msg);
   if (settings_.mode == "run")
   {
+    if (!recorderReady())
+    {
+      // A lockstep simulator waits meanwhile; the stop command of the timer restarts it.
+      ROS_INFO_STREAM_THROTTLE_NAMED(5.0, kLog, "waiting for the recorder to subscribe to transition");
+      return;
+    }
     scan_wall_ = ros::WallTime::now();
     try
     {
@@ -295,6 +301,16 @@ void LearnerRos::finish()
 
 void LearnerRos::publishCommand(int action)
 {
+  if (settings_.max_step_rate > 0.0)
+  {
+    const ros::WallTime next = last_command_wall_ + ros::WallDuration(1.0 / settings_.max_step_rate);
+    const ros::WallTime now = ros::WallTime::now();
+    if (now < next)
+    {
+      (next - now).sleep();
+    }
+    last_command_wall_ = ros::WallTime::now();
+  }
   geometry_msgs::Twist cmd;
   cmd.linear.x = agent_->config().action.linear_speed;
   cmd.angular.z = actionAngular(action);

@@ -15,15 +15,17 @@ TEST(RecordedActions, TransitionAnswersTheScanBeforeItsStamp)
   r.addScan(1.1, 11, kHardLeft);
   // s' of this transition is the scan of 1.1: its action was taken on the scan of 1.0.
   const auto c = r.addTransition(1.1, 10, kStraight);
-  ASSERT_TRUE(c.has_value());
-  EXPECT_DOUBLE_EQ(c->stamp, 1.0);
-  EXPECT_EQ(c->greedy, kStraight);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_DOUBLE_EQ(c[0].stamp, 1.0);
+  EXPECT_EQ(c[0].greedy, kStraight);
   // The same scan is not compared twice.
-  EXPECT_FALSE(r.addTransition(1.1, 10, kStraight).has_value());
-  // Arrives before the scan of 1.2: still the scan of 1.1.
-  const auto d = r.addTransition(1.2, 11, kSlightRight);
-  ASSERT_TRUE(d.has_value());
-  EXPECT_EQ(d->recorded, kSlightRight);
+  EXPECT_TRUE(r.addTransition(1.1, 10, kStraight).empty());
+  // Arrives before the scan of 1.2 (its s'): it waits for it, then answers the scan of 1.1.
+  EXPECT_TRUE(r.addTransition(1.2, 11, kSlightRight).empty());
+  const auto d = r.addScan(1.2, 12, kStraight);
+  ASSERT_EQ(d.size(), 1U);
+  EXPECT_DOUBLE_EQ(d[0].stamp, 1.1);
+  EXPECT_EQ(d[0].recorded, kSlightRight);
   EXPECT_EQ(r.compared(), 2);
   EXPECT_EQ(r.agreed(), 1);
   EXPECT_DOUBLE_EQ(r.agreement(), 0.5);
@@ -34,9 +36,10 @@ TEST(RecordedActions, StateMismatchIsReportedNotCompared)
 {
   RecordedActions r;
   r.addScan(2.0, 5, kStraight);
+  r.addScan(2.1, 5, kStraight);
   const auto c = r.addTransition(2.1, 6, kStraight);
-  ASSERT_TRUE(c.has_value());
-  EXPECT_FALSE(c->state_matches);
+  ASSERT_EQ(c.size(), 1U);
+  EXPECT_FALSE(c[0].state_matches);
   EXPECT_EQ(r.stateMismatches(), 1);
   EXPECT_EQ(r.compared(), 0);
   EXPECT_TRUE(std::isnan(r.agreement()));
@@ -59,7 +62,7 @@ TEST(RecordedActions, CommandsAnswerTheLatestScanOnce)
   EXPECT_STREQ(r.source(), "cmd_vel");
   // Once stamped transitions arrive, commands are ignored.
   r.addScan(0.3, 4, kSlightLeft);
-  r.addTransition(0.3, 4, kSlightLeft);
+  r.addTransition(0.4, 4, kSlightLeft);
   r.addScan(0.4, 4, kSlightLeft);
   EXPECT_FALSE(r.addCommand(kSlightLeft).has_value());
 }
@@ -69,9 +72,10 @@ TEST(RecordedActions, ReportHoldsTheHistogram)
   RecordedActions r;
   r.addScan(0.0, 0, kHardLeft);
   r.addTransition(0.1, 0, kHardLeft);
+  r.addScan(0.1, 0, kHardLeft);
   const std::string y = r.reportYaml("t.yaml");
   EXPECT_NE(y.find("agreement: 1\n"), std::string::npos) << y;
-  EXPECT_NE(y.find("\"" + StateSpace::label(0) + "\": 1"), std::string::npos) << y;
+  EXPECT_NE(y.find("\"" + StateSpace::label(0) + "\": 2"), std::string::npos) << y;
 }
 
 }  // namespace wallfollow_rl

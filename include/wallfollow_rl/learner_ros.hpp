@@ -56,6 +56,11 @@ struct LearnerSettings
   // evaluate on a played bag (use_reset false): compare with the recorded actions on
   // recorded/transition (or recorded/cmd_vel), and end when no scan came for bag_end_timeout wall s.
   bool compare_recorded = false;
+  // A recorder listens on `transition` (train, run: record:=true): nothing starts before it does.
+  bool wait_for_recorder = false;
+  // Wall-clock pace of the commands (Hz), 0: as fast as the simulator answers. A recorder that
+  // falls behind a lockstep run loses messages (its queues hold 100), so recording launches pace.
+  double max_step_rate = 0.0;
   double bag_end_timeout = 3.0;
 };
 
@@ -120,6 +125,10 @@ private:
   void recordedCommandCallback(const geometry_msgs::Twist::ConstPtr& msg);
   void logComparison(const ActionComparison& c);
   bool bagEnded(const ros::WallTime& now) const;
+  bool recorderReady() const
+  {
+    return !settings_.wait_for_recorder || (transition_pub_.getNumSubscribers() > 0 && cmd_pub_.getNumSubscribers() > 1);
+  }
   void writeBagReport();
 
   ros::NodeHandle nh_;
@@ -164,6 +173,7 @@ private:
   int run_action_ = 0;
   int run_step_ = 0;
   ros::Time run_stamp_;
+  ros::WallTime last_command_wall_;
   // Evaluate on a played bag.
   std::unique_ptr<RecordedActions> recorded_;
   ros::Subscriber recorded_transition_sub_;

@@ -7,6 +7,7 @@
 #include <deque>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "wallfollow_rl/actions.hpp"
 #include "wallfollow_rl/state_space.hpp"
@@ -30,13 +31,15 @@ int nearestAction(double angular_z);
 class RecordedActions
 {
 public:
-  // A scan the table was evaluated on.
-  void addScan(double stamp, int state, int greedy);
+  // A scan the table was evaluated on; the comparisons of transitions that waited for it.
+  std::vector<ActionComparison> addScan(double stamp, int state, int greedy);
 
   // A recorded transition whose s' came from the scan stamped `next_stamp`: its action was taken
-  // on the latest scan stamped before it. Nothing when no such scan is pending (not received, or
-  // already compared).
-  std::optional<ActionComparison> addTransition(double next_stamp, int recorded_state, int recorded_action);
+  // on the latest scan stamped before it. A bag plays topics in the order of its record times,
+  // which in lockstep runs need not follow the stamps, so a transition may come before that
+  // scan: it waits until a scan stamped >= next_stamp arrives. Empty when it waits or its scan
+  // is missing or already compared.
+  std::vector<ActionComparison> addTransition(double next_stamp, int recorded_state, int recorded_action);
 
   // A recorded command, unstamped: it answers the latest scan if that one is not compared yet.
   // Ignored once transitions have been seen (they are stamped, commands are not).
@@ -79,8 +82,16 @@ private:
     int greedy;
     bool compared;
   };
+  struct Waiting
+  {
+    double next_stamp;
+    int state;
+    int action;
+  };
   ActionComparison count(Pending& p, int recorded_state, int recorded_action, bool check_state);
+  void match(const Waiting& w, std::vector<ActionComparison>* out);
 
+  std::deque<Waiting> waiting_;
   std::deque<Pending> pending_;
   std::array<int, kNumStates> visits_{};
   std::array<int, kNumActions> recorded_per_action_{};

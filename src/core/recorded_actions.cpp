@@ -27,7 +27,7 @@ int nearestAction(double angular_z)
   return best;
 }
 
-void RecordedActions::addScan(double stamp, int state, int greedy)
+std::vector<ActionComparison> RecordedActions::addScan(double stamp, int state, int greedy)
 {
   ++scans_;
   ++visits_[static_cast<std::size_t>(state)];
@@ -36,6 +36,13 @@ void RecordedActions::addScan(double stamp, int state, int greedy)
   {
     pending_.pop_front();
   }
+  std::vector<ActionComparison> out;
+  while (!waiting_.empty() && waiting_.front().next_stamp <= stamp)
+  {
+    match(waiting_.front(), &out);
+    waiting_.pop_front();
+  }
+  return out;
 }
 
 ActionComparison RecordedActions::count(Pending& p, int recorded_state, int recorded_action, bool check_state)
@@ -57,22 +64,39 @@ ActionComparison RecordedActions::count(Pending& p, int recorded_state, int reco
   return c;
 }
 
-std::optional<ActionComparison> RecordedActions::addTransition(double next_stamp, int recorded_state,
-                                                               int recorded_action)
+void RecordedActions::match(const Waiting& w, std::vector<ActionComparison>* out)
 {
-  seen_transitions_ = true;
   for (auto it = pending_.rbegin(); it != pending_.rend(); ++it)
   {
-    if (it->stamp < next_stamp)
+    if (it->stamp < w.next_stamp)
     {
-      if (it->compared)
+      if (!it->compared)
       {
-        return std::nullopt;
+        out->push_back(count(*it, w.state, w.action, true));
       }
-      return count(*it, recorded_state, recorded_action, true);
+      return;
     }
   }
-  return std::nullopt;
+}
+
+std::vector<ActionComparison> RecordedActions::addTransition(double next_stamp, int recorded_state,
+                                                             int recorded_action)
+{
+  seen_transitions_ = true;
+  std::vector<ActionComparison> out;
+  const Waiting w{ next_stamp, recorded_state, recorded_action };
+  if (!pending_.empty() && pending_.back().stamp >= next_stamp)
+  {
+    match(w, &out);
+    return out;
+  }
+  // Transitions arrive in stamp order (one topic); keep the queue bounded.
+  waiting_.push_back(w);
+  while (waiting_.size() > kMaxPending)
+  {
+    waiting_.pop_front();
+  }
+  return out;
 }
 
 std::optional<ActionComparison> RecordedActions::addCommand(int recorded_action)

@@ -18,12 +18,24 @@ namespace wallfollow_rl
 {
 namespace
 {
-std::string topic(const std::string& ns, const std::string& name)
+// A bag stores topics as the recorder was given them: "scan" (record.launch) or "/scan".
+std::vector<std::string> topics(const std::string& ns, const std::string& name)
 {
   std::string prefix = ns;
-  if (!prefix.empty() && prefix.front() != '/') prefix = "/" + prefix;
+  while (!prefix.empty() && prefix.front() == '/') prefix.erase(0, 1);
   while (!prefix.empty() && prefix.back() == '/') prefix.pop_back();
-  return prefix + "/" + name;
+  const std::string relative = prefix.empty() ? name : prefix + "/" + name;
+  return { relative, "/" + relative };
+}
+
+std::vector<std::string> topics(const std::string& ns, const std::vector<std::string>& names)
+{
+  std::vector<std::string> all;
+  for (const std::string& n : names)
+  {
+    for (const std::string& t : topics(ns, n)) all.push_back(t);
+  }
+  return all;
 }
 
 struct ScanEvent
@@ -52,12 +64,12 @@ void forEach(const std::string& path, const std::vector<std::string>& topics, Fn
   }
 }
 
-void fromTransitions(const std::vector<std::string>& bags, const std::string& name, BagSteps* out)
+void fromTransitions(const std::vector<std::string>& bags, const std::vector<std::string>& names, BagSteps* out)
 {
   int last_episode = -1;
   for (const std::string& path : bags)
   {
-    forEach(path, { name }, [&](const rosbag::MessageInstance& m) {
+    forEach(path, names, [&](const rosbag::MessageInstance& m) {
       const Transition::ConstPtr t = m.instantiate<Transition>();
       if (!t) return;
       out->steps.push_back(RecordedStep{ static_cast<int>(t->episode), static_cast<int>(t->step), t->state, t->action,
@@ -75,14 +87,11 @@ void fromScans(const std::vector<std::string>& bags, const BagStepsOptions& o, B
 {
   const StateSpace states(o.state);
   const Reward reward(o.reward);
-  const std::string scan_topic = topic(o.ns, "scan");
-  const std::string cmd_topic = topic(o.ns, "cmd_vel");
-  const std::string collision_topic = topic(o.ns, "collision");
   std::vector<ScanEvent> scans;
   std::vector<double> collisions;
   for (const std::string& path : bags)
   {
-    forEach(path, { scan_topic, cmd_topic, collision_topic }, [&](const rosbag::MessageInstance& m) {
+    forEach(path, topics(o.ns, { "scan", "cmd_vel", "collision" }), [&](const rosbag::MessageInstance& m) {
       const double bag_time = m.getTime().toSec();
       if (const sensor_msgs::LaserScan::ConstPtr s = m.instantiate<sensor_msgs::LaserScan>())
       {
@@ -160,7 +169,7 @@ BagSteps readBagSteps(const std::vector<std::string>& bags, const BagStepsOption
   BagSteps out;
   if (options.source != "scan")
   {
-    fromTransitions(bags, topic(options.ns, "transition"), &out);
+    fromTransitions(bags, topics(options.ns, "transition"), &out);
     out.source = "transition";
     if (!out.steps.empty() || options.source == "transition") return out;
   }
