@@ -206,6 +206,8 @@ add_executable(learn_from_bag src/tools/learn_from_bag.cpp)
 target_compile_definitions(learn_from_bag PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}")
 target_link_libraries(learn_from_bag wallfollow_rl_bag wallfollow_rl_strategies ${catkin_LIBRARIES})
 install(TARGETS learn_from_bag RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# Imported by plot_learning.py and plot_trajectory.py for bag inputs.
+install(FILES scripts/bag_data.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # ---- end rosbag tools ----
 
 

@@ -2,6 +2,7 @@
 """Learning curves as PNG from one or many learner episodes.csv files (SPEC §5, paper Figs. 3-4).
 
     plot_learning.py run/episodes.csv --out plots/
+    plot_learning.py run/train_q_learning_paper_seed1_0.bag --out plots/   (a recorded training run)
     plot_learning.py q_learning=exp/q_learning/seed_*/episodes.csv sarsa=exp/sarsa/seed_*/episodes.csv --out plots/
 
 Each argument is [LABEL=]PATH, where PATH is an episodes.csv, a directory searched for them, or a
@@ -28,6 +29,9 @@ NUMERIC = [c for c in HEADER if c != "end_reason"]
 
 def read_episodes(path):
     """Returns {column: list of floats} (NaN where the CSV says nan); UsageError on a bad file."""
+    if path.endswith(".bag"):  # the `episode` messages of a recording (docs/rosbag.md)
+        import bag_data
+        return bag_data.episodes_from_bag(path)
     import csv
     if not os.path.isfile(path):
         raise ec.UsageError("%s does not exist" % path)

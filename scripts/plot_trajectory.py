@@ -22,6 +22,9 @@ RESET_SPEED = 1.0  # m/s, as the evaluator: only a reset moves the robot faster
 
 
 def read_trajectory(path):
+    if path.endswith(".bag"):  # ground_truth, transition/scan and collision of a recording (docs/rosbag.md)
+        import bag_data
+        return bag_data.trajectory_from_bag(path)
     if not os.path.isfile(path):
         raise ec.UsageError("trajectory %s does not exist" % path)
     rows = []
@@ -120,7 +123,7 @@ def world_from_args(args):
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("trajectory", help="trajectory.csv written by the evaluator")
+    p.add_argument("trajectory", help="trajectory.csv written by the evaluator, or a recorded bag")
     p.add_argument("--world", default="", help="world name or file (default: from evaluation.yaml beside the CSV)")
     p.add_argument("--out", default="", help="PNG path (default: trajectory.png beside the CSV)")
     p.add_argument("--title", default="")
