@@ -139,6 +139,18 @@ class BagRecordPlay(unittest.TestCase):
                              stdout=self.log, stderr=self.log)
         self.assertNotEqual(rc, 0)
 
+    def test_2b_plots_from_the_bag(self):
+        bag = getattr(self.__class__, 'train_bag', None)
+        self.assertIsNotNone(bag, 'needs the training bag of test_1')
+        scripts = os.path.join(subprocess.check_output(['rospack', 'find', PKG]).decode().strip(), 'scripts')
+        out = os.path.join(self.dir, 'plots')
+        subprocess.check_call(['/usr/bin/python3', os.path.join(scripts, 'plot_learning.py'), bag, '--out', out,
+                               '--window', '1'], stdout=self.log, stderr=self.log)
+        subprocess.check_call(['/usr/bin/python3', os.path.join(scripts, 'plot_trajectory.py'), bag, '--world', 'paper',
+                               '--out', os.path.join(out, 'trajectory.png')], stdout=self.log, stderr=self.log)
+        for png in ['return.png', 'length.png', 'trajectory.png']:
+            self.assertGreater(os.path.getsize(os.path.join(out, png)), 1000, png)
+
     def test_3_run_bag_plays_back_into_evaluate(self):
         prefix = os.path.join(self.dir, 'demo', 'run')
         seen = []

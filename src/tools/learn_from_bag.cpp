@@ -39,6 +39,8 @@ const char* const kUsage =
     "                           recorded learner drove), instead of the preset's\n"
     "  --table FILE             start from this table instead of zeros\n"
     "  --epsilon E              Expected SARSA's target policy epsilon (default: the preset's epsilon_end)\n"
+    "  --initial-q V            value of every pair before learning (default 0); a low value keeps\n"
+    "                           actions the recording never took from looking best\n"
     "Bags are read in the order given (the parts of a split recording: in order).\n";
 
 struct Options
@@ -54,6 +56,7 @@ struct Options
   std::string state_from;
   std::string table;
   double epsilon = -1.0;
+  double initial_q = 0.0;
   std::vector<std::string> bags;
 };
 
@@ -94,6 +97,7 @@ Options parse(int argc, char** argv)
     else if (flag == "--state-from") o.state_from = value();
     else if (flag == "--table") o.table = value();
     else if (flag == "--epsilon") o.epsilon = parseDouble(flag, value());
+    else if (flag == "--initial-q") o.initial_q = parseDouble(flag, value());
     else if (flag == "--help" || flag == "-h")
     {
       std::cout << kUsage;
@@ -158,7 +162,16 @@ int run(const Options& o)
   oc.epsilon = o.epsilon >= 0.0 ? o.epsilon : config.exploration.epsilon_end;
   oc.temperature = config.exploration.temperature;
   wf::OfflineLearner learner(strategy, oc);
-  if (!o.table.empty()) learner.setTable(wf::loadQTable(o.table));
+  if (!o.table.empty())
+  {
+    learner.setTable(wf::loadQTable(o.table));
+  }
+  else if (o.initial_q != 0.0)
+  {
+    wf::QTableFile initial;
+    initial.table.fill(o.initial_q);
+    learner.setTable(initial);
+  }
   const wf::SweepStats stats = learner.learn(data.steps);
 
   wf::QTableMetadata md;
@@ -177,6 +190,7 @@ int run(const Options& o)
   md.hyperparameters["offline.steps"] = std::to_string(data.steps.size());
   md.hyperparameters["offline.epsilon"] = wf::formatDouble(oc.epsilon);
   md.hyperparameters["offline.preset"] = preset_path;
+  md.hyperparameters["offline.initial_q"] = o.table.empty() ? wf::formatDouble(o.initial_q) : o.table;
   wf::saveQTable(o.out, learner.tableFile(md));
 
   std::printf("learn_from_bag: %zu steps in %d episodes from %zu bag(s) (%s), %s, %d sweeps: %ld updates/sweep, "
