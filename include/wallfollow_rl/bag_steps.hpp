@@ -29,8 +29,8 @@ struct BagSteps
 };
 
 // Reads the bags in order. `transition`: the messages as published. `scan`: step k goes from
-// scan k to scan k+1 with the action nearest to the first cmd_vel after scan k (bag order, a
-// command recorded at the same time as its scan counting as after it); a scan without a command
+// scan k to scan k+1 with the action nearest to the cmd_vel recorded at or after scan k's stamp
+// (and before scan k+1's); a scan without a command
 // before the next scan (a reset), or a gap of more than 1.5 periods, ends the chain; a collision
 // stamped in (t_k, t_k+1] makes the step terminal. Throws std::runtime_error naming the bag.
 BagSteps readBagSteps(const std::vector<std::string>& bags, const BagStepsOptions& options);

@@ -6,6 +6,7 @@
 #include <sensor_msgs/LaserScan.h>
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <stdexcept>
 
@@ -88,6 +89,7 @@ void fromScans(const std::vector<std::string>& bags, const BagStepsOptions& o, B
   const StateSpace states(o.state);
   const Reward reward(o.reward);
   std::vector<ScanEvent> scans;
+  std::vector<std::pair<double, int>> commands;  // record time, action
   std::vector<double> collisions;
   for (const std::string& path : bags)
   {
@@ -108,13 +110,8 @@ void fromScans(const std::vector<std::string>& bags, const BagStepsOptions& o, B
       }
       else if (const geometry_msgs::Twist::ConstPtr c = m.instantiate<geometry_msgs::Twist>())
       {
-        // Equal bag times: the command answers the scan recorded with it. A stop (no forward
-        // speed) is not one of the five actions.
-        if (!scans.empty() && scans.back().action < 0 && bag_time >= scans.back().bag_time &&
-            std::abs(c->linear.x) > 1e-6)
-        {
-          scans.back().action = nearestAction(c->angular.z);
-        }
+        // A stop (no forward speed) is not one of the five actions.
+        if (std::abs(c->linear.x) > 1e-6) commands.push_back({ bag_time, nearestAction(c->angular.z) });
       }
       else if (const Collision::ConstPtr c = m.instantiate<Collision>())
       {
@@ -123,6 +120,22 @@ void fromScans(const std::vector<std::string>& bags, const BagStepsOptions& o, B
     });
   }
   std::sort(collisions.begin(), collisions.end());
+  // A command answers the latest scan stamped at or before its record time: the simulator's clock
+  // reached the scan's stamp before the scan went out, and the record clock is that clock. Bags
+  // record at the clock's resolution, so record order within one time says nothing. A command
+  // for a scan that already has one (the recorder's clock lagging by a period) moves to the next.
+  std::stable_sort(scans.begin(), scans.end(),
+                   [](const ScanEvent& a, const ScanEvent& b) { return a.stamp < b.stamp; });
+  std::vector<double> stamps;
+  for (const ScanEvent& e : scans) stamps.push_back(e.stamp);
+  for (const auto& c : commands)
+  {
+    const auto it = std::upper_bound(stamps.begin(), stamps.end(), c.first + 1e-6);
+    if (it == stamps.begin()) continue;
+    std::size_t i = static_cast<std::size_t>(it - stamps.begin()) - 1;
+    if (scans[i].action >= 0 && i + 1 < scans.size() && scans[i + 1].action < 0) ++i;
+    if (scans[i].action < 0) scans[i].action = c.second;
+  }
   std::vector<double> gaps;
   for (std::size_t i = 1; i < scans.size(); ++i) gaps.push_back(scans[i].stamp - scans[i - 1].stamp);
   double period = 0.1;
