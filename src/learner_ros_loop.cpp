@@ -105,6 +105,12 @@ void LearnerRos::timerCallback(const ros::WallTimerEvent& /*event*/)
     }
     return;
   }
+  if (recorded_ && phase_ != Phase::kDone && bagEnded(now))
+  {
+    writeBagReport();
+    phase_ = Phase::kDone;
+    return;
+  }
   if (!settings_.use_reset || phase_ == Phase::kDone)
   {
     return;
@@ -114,7 +120,7 @@ void LearnerRos::timerCallback(const ros::WallTimerEvent& /*event*/)
     // In lockstep a scan or command sent before the other side is connected is lost for good and
     // both sides would wait forever, so nothing starts before both are connected.
     if (!reset_client_.exists() || scan_sub_.getNumPublishers() == 0 || collision_sub_.getNumPublishers() == 0 ||
-        cmd_pub_.getNumSubscribers() == 0)
+        cmd_pub_.getNumSubscribers() == 0 || !recorderReady())
     {
       ROS_INFO_STREAM_THROTTLE_NAMED(5.0, kLog, "waiting for the simulator (reset service, scan, collision, cmd_vel)");
       return;
@@ -179,10 +185,18 @@ void LearnerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
   const ScanView view = viewOf(*msg);
   if (settings_.mode == "run")
   {
+    if (!recorderReady())
+    {
+      // A lockstep simulator waits meanwhile; the stop command of the timer restarts it.
+      ROS_INFO_STREAM_THROTTLE_NAMED(5.0, kLog, "waiting for the recorder to subscribe to transition");
+      return;
+    }
     scan_wall_ = ros::WallTime::now();
     try
     {
-      publishCommand(greedyAction(agent_->table().row(agent_->stateSpace().stateOf(view))));
+      const int action = greedyAction(agent_->table().row(agent_->stateSpace().stateOf(view)));
+      publishCommand(action);
+      publishRunTransition(view, msg->header.stamp, action);
     }
     catch (const std::exception& e)
     {
@@ -194,6 +208,10 @@ void LearnerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
   if (settings_.use_reset && stamp < ignore_before_)
   {
     return;
+  }
+  if (recorded_)
+  {
+    compareScan(view, stamp);
   }
   if (phase_ == Phase::kAwaitingScan && !settings_.use_reset)
   {
@@ -269,6 +287,7 @@ void LearnerRos::finish()
   phase_ = Phase::kDone;
   if (!learningMode())
   {
+    writeBagReport();
     ROS_INFO_STREAM_NAMED(kLog, "evaluation finished after " << episodes_done_ << " episodes");
     return;
   }
@@ -289,6 +308,16 @@ void LearnerRos::finish()
 
 void LearnerRos::publishCommand(int action)
 {
+  if (settings_.max_step_rate > 0.0)
+  {
+    const ros::WallTime next = last_command_wall_ + ros::WallDuration(1.0 / settings_.max_step_rate);
+    const ros::WallTime now = ros::WallTime::now();
+    if (now < next)
+    {
+      (next - now).sleep();
+    }
+    last_command_wall_ = ros::WallTime::now();
+  }
   geometry_msgs::Twist cmd;
   cmd.linear.x = agent_->config().action.linear_speed;
   cmd.angular.z = actionAngular(action);
