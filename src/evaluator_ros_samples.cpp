@@ -8,6 +8,7 @@
 
 #include "wallfollow_rl/command_alignment.hpp"
 #include "wallfollow_rl/evaluator_ros.hpp"
+#include "wallfollow_rl/scan_view_ros.hpp"
 #include "wallfollow_rl/scan_sectors.hpp"
 
 namespace wallfollow_rl
@@ -56,13 +57,7 @@ void EvaluatorRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
     ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kName, "scan gap of " << t - last_scan_stamp_ << " s at t = " << t);
   }
   last_scan_stamp_ = t;
-  ScanView view;
-  view.angle_min = msg->angle_min;
-  view.angle_increment = msg->angle_increment;
-  view.range_min = msg->range_min;
-  view.range_max = msg->range_max;
-  view.ranges = msg->ranges.data();
-  view.size = msg->ranges.size();
+  const ScanView view = scanViewOf(*msg);
   ScanRecord record;
   record.t = t;
   try

@@ -9,6 +9,7 @@
 #include "wallfollow_rl/Reset.h"
 #include "wallfollow_rl/Transition.h"
 #include "wallfollow_rl/learner_ros.hpp"
+#include "wallfollow_rl/scan_view_ros.hpp"
 
 namespace wallfollow_rl
 {
@@ -16,17 +17,6 @@ namespace
 {
 const char* const kLog = "learner";
 
-ScanView viewOf(const sensor_msgs::LaserScan& scan)
-{
-  ScanView v;
-  v.angle_min = scan.angle_min;
-  v.angle_increment = scan.angle_increment;
-  v.range_min = scan.range_min;
-  v.range_max = scan.range_max;
-  v.ranges = scan.ranges.data();
-  v.size = scan.ranges.size();
-  return v;
-}
 
 std::string formatDuration(double seconds)
 {
@@ -182,7 +172,7 @@ void LearnerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
     return;
   }
   last_scan_stamp_ = msg->header.stamp;
-  const ScanView view = viewOf(*msg);
+  const ScanView view = scanViewOf(*msg);
   if (settings_.mode == "run")
   {
     if (!recorderReady())

@@ -1,4 +1,5 @@
 #include "wallfollow_rl/pd_follower_ros.hpp"
+#include "wallfollow_rl/scan_view_ros.hpp"
 
 #include <geometry_msgs/Twist.h>
 
@@ -60,13 +61,7 @@ void PdFollowerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
     return;
   }
   last_scan_stamp_ = msg->header.stamp;
-  ScanView view;
-  view.angle_min = msg->angle_min;
-  view.angle_increment = msg->angle_increment;
-  view.range_min = msg->range_min;
-  view.range_max = msg->range_max;
-  view.ranges = msg->ranges.data();
-  view.size = msg->ranges.size();
+  const ScanView view = scanViewOf(*msg);
   geometry_msgs::Twist cmd;
   try
   {

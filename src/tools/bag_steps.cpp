@@ -1,4 +1,5 @@
 #include "wallfollow_rl/bag_steps.hpp"
+#include "wallfollow_rl/scan_view_ros.hpp"
 
 #include <geometry_msgs/Twist.h>
 #include <rosbag/bag.h>
@@ -97,13 +98,7 @@ void fromScans(const std::vector<std::string>& bags, const BagStepsOptions& o, B
       const double bag_time = m.getTime().toSec();
       if (const sensor_msgs::LaserScan::ConstPtr s = m.instantiate<sensor_msgs::LaserScan>())
       {
-        ScanView v;
-        v.angle_min = s->angle_min;
-        v.angle_increment = s->angle_increment;
-        v.range_min = s->range_min;
-        v.range_max = s->range_max;
-        v.ranges = s->ranges.data();
-        v.size = s->ranges.size();
+        const ScanView v = scanViewOf(*s);
         const SectorDistances d = states.distances(v);
         scans.push_back(ScanEvent{ bag_time, s->header.stamp.toSec(), StateSpace::index(states.bin(d)), d.right,
                                    d.front, -1 });
