@@ -122,6 +122,16 @@ void LearnerRos::timerCallback(const ros::WallTimerEvent& /*event*/)
     ROS_WARN_STREAM_NAMED(kLog, "no scan within " << settings_.reset_retry << " s of the reset; resetting again");
     startEpisode();
   }
+  else if (phase_ == Phase::kRunning && settings_.lockstep && cmd_outstanding_ &&
+           (now - last_cmd_wall_).toSec() > settings_.reset_retry)
+  {
+    // A lockstep simulator waits for the command forever; if it was lost (a connection that broke
+    // and came back), sending it again is the only way on. Seen once in many runs under load.
+    ROS_WARN_STREAM_NAMED(kLog, "no scan within " << settings_.reset_retry
+                                                  << " s of the last command; sending it again");
+    cmd_pub_.publish(last_cmd_);
+    last_cmd_wall_ = now;
+  }
 }
 
 bool LearnerRos::requestReset()
@@ -172,6 +182,7 @@ void LearnerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
     return;
   }
   last_scan_stamp_ = msg->header.stamp;
+  cmd_outstanding_ = false;
   const ScanView view = scanViewOf(*msg);
   if (settings_.mode == "run")
   {
@@ -312,6 +323,9 @@ void LearnerRos::publishCommand(int action)
   cmd.linear.x = agent_->config().action.linear_speed;
   cmd.angular.z = actionAngular(action);
   cmd_pub_.publish(cmd);
+  last_cmd_ = cmd;
+  last_cmd_wall_ = ros::WallTime::now();
+  cmd_outstanding_ = true;
 }
 
 void LearnerRos::publishTransition(const StepRecord& r, const ros::Time& stamp)

@@ -157,6 +157,10 @@ private:
   int episodes_done_ = 0;
   ros::Time ignore_before_;    // scans stamped earlier belong to the previous episode
   ros::Time last_scan_stamp_;  // a scan with the same stamp again is a re-sent copy
+  // The command answering the last scan, until the next scan arrives (lockstep watchdog).
+  geometry_msgs::Twist last_cmd_;
+  ros::WallTime last_cmd_wall_;
+  bool cmd_outstanding_ = false;
   bool collision_pending_ = false;
   ros::Time collision_stamp_;
   ros::WallTime reset_wall_;   // when the last reset was answered (watchdog)
