@@ -54,15 +54,7 @@ bool LearnerRos::collidedAt(const ros::Time& stamp, const ScanView& view)
   const auto touched = [&] { return collision_pending_ && stamp >= collision_stamp_; };
   if (!touched() && settings_.lockstep && settings_.collision_wait > 0.0)
   {
-    double nearest = view.range_max;
-    for (std::size_t i = 0; i < view.size; ++i)
-    {
-      if (isReturn(view.ranges[i], view.range_min, view.range_max) && view.ranges[i] < nearest)
-      {
-        nearest = view.ranges[i];
-      }
-    }
-    if (nearest < settings_.contact_range)
+    if (sectorMin(view, Sector{ 0.0, 360.0 }) < settings_.contact_range)
     {
       // Either the contact message is a moment behind its scan or there was no contact; the
       // simulator waits for our command meanwhile, so the wait changes nothing but wall time.
@@ -311,13 +303,12 @@ void LearnerRos::publishCommand(int action)
 {
   if (settings_.max_step_rate > 0.0)
   {
-    const ros::WallTime next = last_command_wall_ + ros::WallDuration(1.0 / settings_.max_step_rate);
+    const ros::WallTime next = last_cmd_wall_ + ros::WallDuration(1.0 / settings_.max_step_rate);
     const ros::WallTime now = ros::WallTime::now();
     if (now < next)
     {
       (next - now).sleep();
     }
-    last_command_wall_ = ros::WallTime::now();
   }
   geometry_msgs::Twist cmd;
   cmd.linear.x = agent_->config().action.linear_speed;

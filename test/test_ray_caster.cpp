@@ -5,6 +5,7 @@
 #include <random>
 #include <vector>
 
+#include "brute_force_ray.hpp"
 #include "wallfollow_rl/ray_caster.hpp"
 
 namespace wallfollow_rl
@@ -36,27 +37,7 @@ Wall box(const std::string& name, double cx, double cy, double sx, double sy, do
 // Reference: every beam against every edge, by segment intersection.
 double bruteForce(const World& world, const Pose2D& o, double angle)
 {
-  const double dx = std::cos(angle);
-  const double dy = std::sin(angle);
-  double best = kInf;
-  for (const Wall& w : world.walls)
-  {
-    if (w.contains(o.x, o.y)) return 0.0;
-    const auto c = w.corners();
-    for (std::size_t i = 0; i < 4; ++i)
-    {
-      const Vec2 a = c[i];
-      const Vec2 b = c[(i + 1) % 4];
-      const double ex = b.x - a.x;
-      const double ey = b.y - a.y;
-      const double den = dx * ey - dy * ex;
-      if (std::abs(den) < 1e-15) continue;
-      const double t = ((a.x - o.x) * ey - (a.y - o.y) * ex) / den;
-      const double s = ((a.x - o.x) * dy - (a.y - o.y) * dx) / den;
-      if (t > 0.0 && s >= 0.0 && s <= 1.0) best = std::min(best, t);
-    }
-  }
-  return best;
+  return bruteForceRange(world, o.x, o.y, angle);
 }
 
 TEST(RayCaster, HandComputedDistancesToABox)

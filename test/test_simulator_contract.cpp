@@ -12,6 +12,7 @@
 #include <memory>
 #include <sys/wait.h>
 
+#include "brute_force_ray.hpp"
 #include "sim_client.hpp"
 #include "wallfollow_rl/world.hpp"
 
@@ -28,31 +29,6 @@ bool g_lockstep = true;
 bool g_twins = false;
 std::string g_exact_ns;
 std::unique_ptr<SimClient> g_sim;
-
-// Reference distance by brute-force segment intersection against the world file's rectangles.
-double analytic(const World& world, double ox, double oy, double angle)
-{
-  const double dx = std::cos(angle);
-  const double dy = std::sin(angle);
-  double best = std::numeric_limits<double>::infinity();
-  for (const Wall& w : world.walls)
-  {
-    const auto c = w.corners();
-    for (std::size_t i = 0; i < 4; ++i)
-    {
-      const Vec2 a = c[i];
-      const Vec2 b = c[(i + 1) % 4];
-      const double ex = b.x - a.x;
-      const double ey = b.y - a.y;
-      const double den = dx * ey - dy * ex;
-      if (std::abs(den) < 1e-15) continue;
-      const double t = ((a.x - ox) * ey - (a.y - oy) * ex) / den;
-      const double s = ((a.x - ox) * dy - (a.y - oy) * dx) / den;
-      if (t > 0.0 && s >= 0.0 && s <= 1.0) best = std::min(best, t);
-    }
-  }
-  return best;
-}
 
 World paperWorld()
 {
@@ -119,7 +95,7 @@ TEST(SimulatorContract, RangesMatchTheGeometryAfterAReset)
     const double oy = c.y - kMount * std::sin(c.yaw);
     for (std::size_t i = 0; i < 360; ++i)
     {
-      const double d = analytic(world, ox, oy, c.yaw + static_cast<double>(i) * M_PI / 180.0);
+      const double d = bruteForceRange(world, ox, oy, c.yaw + static_cast<double>(i) * M_PI / 180.0);
       if (d >= 0.12 && d <= 3.5)
         EXPECT_NEAR(scan->ranges[i], d, kFloatRange) << "beam " << i;
       else

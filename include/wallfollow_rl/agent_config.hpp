@@ -25,6 +25,10 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
 std::map<std::string, double> strategyExtraFromYaml(const YAML::Node& root, const std::string& algorithm,
                                                     const std::string& source);
 
+// Applies a command-line override "a.b=value" to a preset tree (the value is parsed as YAML, so
+// numbers, booleans and lists keep their type). Throws std::invalid_argument without a "=".
+void applyYamlOverride(YAML::Node root, const std::string& assignment);
+
 // Parses a YAML file; throws std::runtime_error naming it.
 YAML::Node loadYamlFile(const std::string& path);
 

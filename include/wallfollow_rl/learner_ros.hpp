@@ -98,7 +98,6 @@ private:
   void collisionCallback(const Collision::ConstPtr& msg);
   bool collidedAt(const ros::Time& stamp, const ScanView& view);
   void timerCallback(const ros::WallTimerEvent& event);
-  void runScan(const ScanView& view);
   void startEpisode();
   bool requestReset();
   void endEpisode();
@@ -178,7 +177,6 @@ private:
   int run_action_ = 0;
   int run_step_ = 0;
   ros::Time run_stamp_;
-  ros::WallTime last_command_wall_;
   // Evaluate on a played bag.
   std::unique_ptr<RecordedActions> recorded_;
   ros::Subscriber recorded_transition_sub_;

@@ -1,6 +1,8 @@
 #include "wallfollow_rl/agent_config.hpp"
 
 #include <stdexcept>
+#include <vector>
+#include <sstream>
 
 namespace wallfollow_rl
 {
@@ -360,6 +362,33 @@ StateConfig stateConfigFromMetadata(const std::map<std::string, std::string>& hy
     }
   }
   return agentConfigFromYaml(root, source + " (metadata.hyperparameters)").state;
+}
+
+}  // namespace wallfollow_rl
+
+namespace wallfollow_rl
+{
+
+void applyYamlOverride(YAML::Node root, const std::string& assignment)
+{
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+  {
+    throw std::invalid_argument("--set expects KEY=VALUE, got '" + assignment + "'");
+  }
+  std::vector<std::string> keys;
+  std::stringstream path(assignment.substr(0, eq));
+  for (std::string k; std::getline(path, k, '.');)
+  {
+    keys.push_back(k);
+  }
+  // Each map is entered through a copy of the handle, which still refers to the same tree.
+  std::vector<YAML::Node> chain{ root };
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i)
+  {
+    chain.push_back(chain.back()[keys[i]]);
+  }
+  chain.back()[keys.back()] = YAML::Load(assignment.substr(eq + 1));
 }
 
 }  // namespace wallfollow_rl

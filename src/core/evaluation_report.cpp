@@ -1,4 +1,5 @@
 #include "wallfollow_rl/evaluation_report.hpp"
+#include "wallfollow_rl/world.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -48,21 +49,14 @@ EvaluationRegion polygonRegion(const std::string& name, const std::vector<std::p
   {
     throw std::invalid_argument("region '" + name + "': a polygon needs at least 3 vertices");
   }
-  return EvaluationRegion{name, [vertices](double x, double y) {
-                  bool inside = false;
-                  for (std::size_t i = 0, j = vertices.size() - 1; i < vertices.size(); j = i++)
-                  {
-                    const double xi = vertices[i].first;
-                    const double yi = vertices[i].second;
-                    const double xj = vertices[j].first;
-                    const double yj = vertices[j].second;
-                    if ((yi > y) != (yj > y) && x < (xj - xi) * (y - yi) / (yj - yi) + xi)
-                    {
-                      inside = !inside;
-                    }
-                  }
-                  return inside;
-                }};
+  // The same even-odd test the world's regions use.
+  Region region;
+  region.name = name;
+  for (const auto& v : vertices)
+  {
+    region.polygon.push_back(Vec2{ v.first, v.second });
+  }
+  return EvaluationRegion{name, [region](double x, double y) { return region.contains(x, y); }};
 }
 
 void writeEvaluationYaml(const std::string& path, const ReportContext& context, const StopConditions& stop,

@@ -1,4 +1,5 @@
 #include "wallfollow_rl/pd_wall_follower.hpp"
+#include "wallfollow_rl/pose2d.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,11 +18,6 @@ struct Point
 
 // Fewer returns than this near the nearest one cannot give a line direction.
 constexpr std::size_t kMinFitPoints = 3;
-
-double wrapPi(double a)
-{
-  return std::atan2(std::sin(a), std::cos(a));
-}
 
 // The point of the wall segment through `pts` nearest to the scanner, and whether it is an end.
 Point nearestOnSegment(const std::vector<Point>& pts, bool* is_end)
@@ -150,7 +146,7 @@ PdCommand PdWallFollower::compute(const ScanView& scan) const
   bool is_end = true;
   const Point q = segment.size() >= kMinFitPoints ? nearestOnSegment(segment, &is_end) : p0;
   cmd.distance = std::hypot(q.x, q.y);
-  cmd.bearing = wrapPi(std::atan2(q.y, q.x) + M_PI / 2.0);
+  cmd.bearing = normalizeAngle(std::atan2(q.y, q.x) + M_PI / 2.0);
   cmd.mode = is_end ? PdMode::circle_end : PdMode::follow_wall;
   if (sectorMin(scan, c.left) < c.corridor_left)
   {

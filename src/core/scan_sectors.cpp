@@ -69,11 +69,19 @@ std::vector<std::size_t> sectorBeams(const ScanView& scan, const Sector& sector)
 
 double sectorMin(const ScanView& scan, const Sector& sector)
 {
+  checkScan(scan);
+  // Same beam selection as sectorBeams, without building the index list on every scan.
+  constexpr double kRadToDeg = 180.0 / M_PI;
   double best = scan.range_max;
-  for (std::size_t i : sectorBeams(scan, sector))
+  for (std::size_t i = 0; i < scan.size; ++i)
   {
     const float r = scan.ranges[i];
-    if (isReturn(r, scan.range_min, scan.range_max) && r < best)
+    if (!isReturn(r, scan.range_min, scan.range_max) || !(r < best))
+    {
+      continue;
+    }
+    const double beam_deg = (scan.angle_min + static_cast<double>(i) * scan.angle_increment) * kRadToDeg;
+    if (insideSector(beam_deg, sector))
     {
       best = r;
     }

@@ -27,13 +27,6 @@ double clampAbs(double v, double limit)
   return std::max(-limit, std::min(limit, v));
 }
 
-Pose2D compose(const Pose2D& a, const Pose2D& b)
-{
-  const double c = std::cos(a.yaw);
-  const double s = std::sin(a.yaw);
-  return {a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y, normalizeAngle(a.yaw + b.yaw)};
-}
-
 void setPlanarPose(dGeomID geom, const Pose2D& p, double z)
 {
   dMatrix3 r;

@@ -115,25 +115,13 @@ Options parse(int argc, char** argv)
   return o;
 }
 
-void applySet(YAML::Node root, const std::string& assignment)
-{
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0) throw std::invalid_argument("--set expects KEY=VALUE, got '" + assignment + "'");
-  std::vector<std::string> keys;
-  std::stringstream path(assignment.substr(0, eq));
-  for (std::string k; std::getline(path, k, '.');) keys.push_back(k);
-  std::vector<YAML::Node> chain{ root };
-  for (std::size_t i = 0; i + 1 < keys.size(); ++i) chain.push_back(chain.back()[keys[i]]);
-  chain.back()[keys.back()] = YAML::Load(assignment.substr(eq + 1));
-}
-
 int run(const Options& o)
 {
   const std::string preset_path = (o.preset == "default" || o.preset == "paper")
                                       ? ros::package::getPath("wallfollow_rl") + "/config/" + o.preset + ".yaml"
                                       : o.preset;
   YAML::Node root = wf::loadYamlFile(preset_path);
-  for (const std::string& s : o.sets) applySet(root, s);
+  for (const std::string& s : o.sets) wf::applyYamlOverride(root, s);
   wf::AgentConfig config = wf::agentConfigFromYaml(root, preset_path, { "seed" });
   config.seed = static_cast<std::uint64_t>(o.seed);
   if (!o.state_from.empty())

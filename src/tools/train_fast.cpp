@@ -3,9 +3,9 @@
 // (q_table.yaml, episodes.csv) as `roslaunch wallfollow_rl train.launch lockstep:=true`.
 #include <ros/package.h>
 
-#include <sys/stat.h>
 
 #include <chrono>
+#include <filesystem>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -44,6 +44,7 @@ const char* const kUsage =
     "  --eval SECONDS           after training, run the greedy policy from every start for SECONDS of\n"
     "                           simulated time and print what happened (default 0: no evaluation)\n"
     "  --table PATH             start from this Q-table (with --episodes 0: only evaluate it)\n"
+    "  --initial-q V            start from a table filled with V instead of 0 (optimistic values)\n"
     "  --trajectory PATH        with --eval: write every greedy step (start,t,x,y,yaw,state,action,\n"
     "                           d_right,collision) to this CSV\n"
     "  --quiet                  no progress line\n";
@@ -65,6 +66,7 @@ struct Options
   bool quiet = false;
   std::string table;
   std::string trajectory;
+  double initial_q = 0.0;
 };
 
 std::string packageDir()
@@ -123,6 +125,7 @@ Options parseOptions(int argc, char** argv)
     else if (flag == "--quiet") o.quiet = true;
     else if (flag == "--table") o.table = value();
     else if (flag == "--trajectory") o.trajectory = value();
+    else if (flag == "--initial-q") o.initial_q = parseDouble(flag, value());
     else if (flag == "--help" || flag == "-h")
     {
       std::cout << kUsage;
@@ -137,43 +140,6 @@ Options parseOptions(int argc, char** argv)
   return o;
 }
 
-// Applies "a.b=value" to the YAML tree (numbers, booleans and words stay YAML scalars).
-void applySet(YAML::Node root, const std::string& assignment)
-{
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-  {
-    throw std::invalid_argument("--set expects KEY=VALUE, got '" + assignment + "'");
-  }
-  std::vector<std::string> keys;
-  std::stringstream path(assignment.substr(0, eq));
-  for (std::string k; std::getline(path, k, '.');) keys.push_back(k);
-  std::vector<YAML::Node> chain{root};
-  for (std::size_t i = 0; i + 1 < keys.size(); ++i)
-  {
-    YAML::Node child = chain.back()[keys[i]];
-    chain.push_back(child);
-  }
-  YAML::Node leaf = chain.back();
-  leaf[keys.back()] = YAML::Load(assignment.substr(eq + 1));
-}
-
-void makeDir(const std::string& dir)
-{
-  std::string partial;
-  std::stringstream ss(dir);
-  if (!dir.empty() && dir[0] == '/') partial = "/";
-  for (std::string part; std::getline(ss, part, '/');)
-  {
-    if (part.empty()) continue;
-    partial += part + "/";
-    if (::mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST)
-    {
-      throw std::runtime_error("cannot create directory '" + partial + "'");
-    }
-  }
-}
-
 int run(const Options& o)
 {
   const std::string pkg = packageDir();
@@ -182,7 +148,7 @@ int run(const Options& o)
   const std::string preset_path =
       (o.preset == "default" || o.preset == "paper") ? pkg + "/config/" + o.preset + ".yaml" : o.preset;
   YAML::Node root = wf::loadYamlFile(preset_path);
-  for (const std::string& s : o.sets) applySet(root, s);
+  for (const std::string& s : o.sets) wf::applyYamlOverride(root, s);
   root["seed"] = o.seed;
   wf::AgentConfig config = wf::agentConfigFromYaml(root, preset_path, {"seed"});
   config.seed = static_cast<std::uint64_t>(o.seed);
@@ -195,21 +161,19 @@ int run(const Options& o)
   config.strategy.extra = wf::strategyExtraFromYaml(root, o.algorithm, preset_path);
   strategy->initialize(o.algorithm, config.strategy);
   const std::string watched_path = o.watched.empty() ? pkg + "/config/watched_states.yaml" : o.watched;
-  auto agent = std::make_shared<wf::Agent>(config, strategy, wf::WatchedStates::load(watched_path));
+  wf::QTableFile start;
   if (!o.table.empty())
   {
-    const wf::QTableFile table = wf::loadQTable(o.table);
+    start = wf::loadQTable(o.table);
     // A table is driven with the discretiser it was trained with (see stateConfigFromMetadata).
-    config.state = wf::stateConfigFromMetadata(table.metadata.hyperparameters, config.state, o.table);
-    agent = std::make_shared<wf::Agent>(config, strategy, wf::WatchedStates::load(watched_path));
-    agent->setTable(table);
+    config.state = wf::stateConfigFromMetadata(start.metadata.hyperparameters, config.state, o.table);
   }
-  else if (const char* q0 = std::getenv("WALLFOLLOW_INITIAL_Q"))
+  else
   {
-    wf::QTableFile init;
-    init.table.fill(std::atof(q0));
-    agent->setTable(init);
+    start.table.fill(o.initial_q);
   }
+  auto agent = std::make_shared<wf::Agent>(config, strategy, wf::WatchedStates::load(watched_path));
+  agent->setTable(start);
 
   wf::InProcessConfig ip;
   const long sim_seed = o.sim_seed < 0 ? o.seed : o.sim_seed;
@@ -231,7 +195,7 @@ int run(const Options& o)
   std::unique_ptr<wf::EpisodeCsvWriter> csv;
   if (!o.out.empty())
   {
-    makeDir(o.out);
+    std::filesystem::create_directories(o.out);
     csv = std::make_unique<wf::EpisodeCsvWriter>(o.out + "/episodes.csv", false);
   }
   const auto t0 = std::chrono::steady_clock::now();
