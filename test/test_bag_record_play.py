@@ -27,6 +27,23 @@ def nearest_action(z):
     return min(range(len(ACTIONS)), key=lambda a: abs(ACTIONS[a] - z))
 
 
+MAX_START_OFFSET = 20   # steps one topic's recording may begin after the other's
+
+
+def first_alignment(actions, commands, max_offset):
+    """The offset o (|o| <= max_offset) with the smallest |o| at which the recorded actions and the
+    recorded commands agree over their whole overlap: o > 0 means the commands' recording began o
+    steps earlier, o < 0 that the actions' did. None if there is no such offset."""
+    for magnitude in range(max_offset + 1):
+        for o in sorted({magnitude, -magnitude}, reverse=True):
+            a = actions[max(0, -o):]
+            c = commands[max(0, o):]
+            n = min(len(a), len(c))
+            if n >= max(1, len(actions) - max_offset) and a[:n] == c[:n]:
+                return o
+    return None
+
+
 def wait_exit(proc, timeout):
     """Waits for a launch to end by itself; False (and the launch stopped) on timeout."""
     try:
@@ -173,9 +190,14 @@ class BagRecordPlay(unittest.TestCase):
         counts, transitions, _, commands = self.read(bags[0])
         self.assertGreaterEqual(len(transitions), RUN_STEPS)
         self.assertTrue(all(t.greedy for t in transitions))
-        # The recorded transitions carry the commanded actions.
+        # The recorded transitions carry the commanded actions. rosbag record connects to each topic
+        # on its own, so one topic's recording may begin a few steps after the other's: align the
+        # two sequences by the smallest start offset at which they agree, and require it to be small.
         driving = [nearest_action(c.angular.z) for c in commands if abs(c.linear.x) > 1e-6]
-        self.assertEqual([t.action for t in transitions], driving[:len(transitions)])
+        actions = [t.action for t in transitions]
+        offset = first_alignment(actions, driving, MAX_START_OFFSET)
+        self.assertIsNotNone(offset, 'recorded actions %s... do not match the recorded commands %s...'
+                             % (actions[:100], driving[:100 + MAX_START_OFFSET]))
 
         out = os.path.join(self.dir, 'eval')
         proc = self.launch('play.launch', 'bag:=' + bags[0], 'evaluate:=true', 'q_table:=' + self.table,
