@@ -32,11 +32,15 @@ straight:
 
 slight_right:
   # Right wall at 0.55-0.75 m, free ahead: close in gently towards 0.5 m.
-  - "right=tilted_far front=far diag=close left=far"
-  # Drifting away while the wall ahead-right falls off too: close in before losing it.
   - "right=tilted_far front=far diag=far left=far"
   # Same in a corridor: the left wall does not change which way to correct.
-  - "right=tilted_far front=far diag=close left=close"
+  - "right=tilted_far front=far diag=far left=close"
+  # Drifted out with a wall 0.5-0.75 m ahead: keep closing in; the turn belongs to "front close"
+  # (as for the straight state with front=medium above).
+  - "right=tilted_far front=medium diag=far left=far"
+  # Not "diag=close" with right=tilted_far: the diagonal sector [-90, 0] lies inside the right
+  # [245, 335] and front [-30, 30] sectors, so a diagonal reading under 0.5 m makes the right
+  # distance < 0.5 m or the front close. Such a state never occurs and would say nothing.
 
 hard_right:
   # Nothing within 0.75 m on the right or ahead: the wall ended (outside corner or the free end of

@@ -1,10 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <set>
 #include <stdexcept>
 #include <string>
 
 #include "wallfollow_rl/hand_table.hpp"
+#include "wallfollow_rl/state_space.hpp"
 #include "wallfollow_rl/watched_states.hpp"
 
 namespace wallfollow_rl
@@ -36,6 +39,60 @@ TEST(WatchedStates, ShippedFileHasThreeStatesPerActionAndTheHandTableGetsThemRig
     for (int s : states)
     {
       EXPECT_EQ(handWrittenAction(s), a) << StateSpace::label(s);
+    }
+  }
+}
+
+// The states that some scan can produce: piecewise-constant 360-beam scans with levels in every bin
+// of every sector. The sectors overlap (the right diagonal lies inside the right and front
+// sectors), so not every one of the 60 labels can occur.
+std::set<int> reachableStates(const StateConfig& config)
+{
+  const StateSpace space(config);
+  const std::vector<float> levels = { 0.2F, 0.4F, 0.48F, 0.52F, 0.6F, 0.7F, 0.8F, 1.2F, 3.0F, 0.0F };
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> pieces(1, 12);
+  std::uniform_int_distribution<int> beam(0, 359);
+  std::uniform_int_distribution<std::size_t> level(0, levels.size() - 1);
+  std::vector<float> ranges(360);
+  ScanView scan;
+  scan.angle_increment = M_PI / 180.0;
+  scan.range_min = 0.12;
+  scan.range_max = 3.5;
+  scan.ranges = ranges.data();
+  scan.size = ranges.size();
+  std::set<int> reached;
+  for (int i = 0; i < 200000; ++i)
+  {
+    std::fill(ranges.begin(), ranges.end(), levels[level(rng)]);
+    for (int p = pieces(rng); p > 0; --p)
+    {
+      const int from = beam(rng);
+      const int length = beam(rng) / 2;
+      const float value = levels[level(rng)];
+      for (int k = 0; k < length; ++k)
+      {
+        ranges[(from + k) % 360] = value;
+      }
+    }
+    reached.insert(space.stateOf(scan));
+  }
+  return reached;
+}
+
+TEST(WatchedStates, EveryShippedStateCanOccur)
+{
+  const std::set<int> reached = reachableStates(StateConfig());
+  // A diagonal reading under 0.5 m lies in the right or the front sector, so these never occur.
+  EXPECT_EQ(reached.count(StateSpace::fromLabel("right=tilted_far front=far diag=close left=far")), 0U);
+  EXPECT_EQ(reached.count(StateSpace::fromLabel("right=far front=medium diag=close left=close")), 0U);
+  EXPECT_EQ(reached.count(StateSpace::fromLabel("right=good front=far diag=far left=far")), 1U);
+  const WatchedStates w = WatchedStates::load(kShipped);
+  for (int a = 0; a < kNumActions; ++a)
+  {
+    for (int s : w.statesOf(a))
+    {
+      EXPECT_EQ(reached.count(s), 1U) << actionName(a) << ": " << StateSpace::label(s) << " cannot occur";
     }
   }
 }
