@@ -22,6 +22,7 @@
   <arg name="noise" default="true" doc="LDS-01 range noise"/>
   <!-- Optional overrides of the preset (empty: the preset's value). -->
   <arg name="decision" default="" doc="every_step | on_state_change"/>
+  <arg name="discount" default="" doc="per_scan | per_decision (how a held action is discounted)"/>
   <arg name="alpha" default=""/>
   <arg name="gamma" default=""/>
   <arg name="collision_reward" default=""/>
@@ -61,6 +62,7 @@
     <param name="wait_for_recorder" value="$(arg record)"/>
     <param if="$(arg record)" name="max_step_rate" value="$(arg record_rate)"/>
     <param if="$(eval str(arg('decision')) != '')" name="decision" value="$(arg decision)"/>
+    <param if="$(eval str(arg('discount')) != '')" name="discount" value="$(arg discount)"/>
     <param if="$(eval str(arg('alpha')) != '')" name="alpha" value="$(arg alpha)"/>
     <param if="$(eval str(arg('gamma')) != '')" name="gamma" value="$(arg gamma)"/>
     <param if="$(eval str(arg('collision_reward')) != '')" name="reward/collision_reward" value="$(arg collision_reward)"/>

@@ -230,7 +230,8 @@ bool LearnerRos::setUpTraining(AgentConfig config)
     return false;
   }
   ROS_INFO_STREAM_NAMED(kLog, "train: " << settings_.algorithm << ", " << settings_.episodes << " episodes, decision "
-                                        << decisionModeName(config.decision) << ", alpha " << strategy_->alpha()
+                                        << decisionModeName(config.decision) << ", discount "
+                                        << discountModeName(config.discount) << ", alpha " << strategy_->alpha()
                                         << ", gamma " << strategy_->gamma() << ", seed " << seed_ << ", out "
                                         << settings_.out);
   return true;

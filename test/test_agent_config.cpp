@@ -28,6 +28,7 @@ TEST(AgentConfig, PaperPresetIsThePaper)
 {
   const AgentConfig c = agentConfigFromYaml(loadYamlFile(kConfigDir + "paper.yaml"), "paper.yaml");
   EXPECT_EQ(c.decision, DecisionMode::kEveryStep);
+  EXPECT_EQ(c.discount, DiscountMode::kPerScan);
   EXPECT_EQ(c.strategy.alpha, 0.1);
   EXPECT_EQ(c.strategy.gamma, 0.8);
   EXPECT_EQ(c.reward.collision_reward, -5.0);
@@ -44,6 +45,7 @@ TEST(AgentConfig, DefaultPresetDecidesOnStateChange)
 {
   const AgentConfig c = agentConfigFromYaml(loadYamlFile(kConfigDir + "default.yaml"), "default.yaml");
   EXPECT_EQ(c.decision, DecisionMode::kOnStateChange);
+  EXPECT_EQ(c.discount, DiscountMode::kPerDecision);
   EXPECT_EQ(c.strategy.gamma, 0.95);
   EXPECT_EQ(c.reward.collision_reward, -100.0);
 }
@@ -63,6 +65,8 @@ TEST(AgentConfig, RejectsUnknownAndMalformedKeys)
   EXPECT_NE(errorOf("gama: 0.9").find("unknown key 'gama'"), std::string::npos);
   EXPECT_EQ(errorOf("episodes: 5", { "episodes" }), "");
   EXPECT_NE(errorOf("decision: sometimes").find("every_step or on_state_change"), std::string::npos);
+  EXPECT_NE(errorOf("discount: per_hour").find("'discount' must be per_scan or per_decision, got 'per_hour'"),
+            std::string::npos);
   EXPECT_NE(errorOf("alpha: fast").find("'alpha' must be a number"), std::string::npos);
   EXPECT_NE(errorOf("state: {right_bounds: [0.3, 0.4]}").find("'state.right_bounds' must be a list of 4"),
             std::string::npos);
@@ -89,6 +93,9 @@ TEST(AgentConfig, DescribeFlattensEverySetting)
   c.strategy.extra["lambda"] = 0.5;
   const auto d = describeAgentConfig(c);
   EXPECT_EQ(d.at("decision"), "every_step");
+  EXPECT_EQ(d.at("discount"), "per_scan");
+  c.discount = DiscountMode::kPerDecision;
+  EXPECT_EQ(describeAgentConfig(c).at("discount"), "per_decision");
   EXPECT_EQ(d.at("reward.collision_reward"), "-5");
   EXPECT_EQ(d.at("state.right_bounds"), "[0.35, 0.45, 0.55, 0.75]");
   EXPECT_EQ(d.at("strategy.lambda"), "0.5");

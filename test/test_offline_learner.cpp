@@ -23,10 +23,11 @@ std::shared_ptr<UpdateStrategy> makeStrategy(const std::string& name)
   return s;
 }
 
-AgentConfig agentConfig(DecisionMode decision)
+AgentConfig agentConfig(DecisionMode decision, DiscountMode discount = DiscountMode::kPerScan)
 {
   AgentConfig c;
   c.decision = decision;
+  c.discount = discount;
   c.exploration.epsilon_start = kEpsilon;
   c.exploration.epsilon_end = kEpsilon;
   c.episode.time_limit = 15.0;
@@ -36,9 +37,10 @@ AgentConfig agentConfig(DecisionMode decision)
 
 // Three online episodes on a seeded random walk of the right-wall distance; returns the steps the
 // learner would publish and leaves the online table in *online.
-std::vector<RecordedStep> runOnline(const std::string& algorithm, DecisionMode decision, QTable* online)
+std::vector<RecordedStep> runOnline(const std::string& algorithm, DecisionMode decision, QTable* online,
+                                    DiscountMode discount = DiscountMode::kPerScan)
 {
-  Agent agent(agentConfig(decision), makeStrategy(algorithm));
+  Agent agent(agentConfig(decision, discount), makeStrategy(algorithm));
   std::mt19937_64 walk(7);
   std::vector<RecordedStep> steps;
   for (int episode = 1; episode <= 3; ++episode)
@@ -97,6 +99,26 @@ TEST(OfflineLearner, OneSweepReproducesTheOnlineUpdates)
       // Same updates in the same order: bit for bit.
       EXPECT_TRUE(offline.table() == online);
     }
+  }
+}
+
+TEST(OfflineLearner, OneSweepReproducesPerDecisionUpdates)
+{
+  for (const std::string algorithm : { "q_learning", "sarsa_lambda" })
+  {
+    SCOPED_TRACE(algorithm);
+    QTable online;
+    const std::vector<RecordedStep> steps =
+        runOnline(algorithm, DecisionMode::kOnStateChange, &online, DiscountMode::kPerDecision);
+    OfflineConfig config = offlineConfig(DecisionMode::kOnStateChange, 1);
+    config.discount = DiscountMode::kPerDecision;
+    OfflineLearner offline(makeStrategy(algorithm), config);
+    offline.sweep(steps);
+    EXPECT_TRUE(offline.table() == online);
+    // The per-scan grouping of the same steps gives another table.
+    OfflineLearner per_scan(makeStrategy(algorithm), offlineConfig(DecisionMode::kOnStateChange, 1));
+    per_scan.sweep(steps);
+    EXPECT_FALSE(per_scan.table() == online);
   }
 }
 

@@ -29,6 +29,28 @@ enum class DecisionMode
   kOnStateChange,
 };
 
+// How a held action's transition is discounted (with DecisionMode::kOnStateChange; with a
+// decision every scan both are the same).
+enum class DiscountMode
+{
+  // The hold of k scans is a semi-Markov step: reward r_1 + gamma r_2 + ... + gamma^(k-1) r_k,
+  // bootstrap discounted by gamma^k. gamma is per 0.1 s scan.
+  kPerScan,
+  // The hold is one step of a process over decisions: reward the mean reward per scan over the
+  // hold (the episode's last scan, e.g. a crash, counted in full: perDecisionReward), bootstrap
+  // discounted by gamma once. gamma is per decision, so the horizon follows the state changes,
+  // not the clock.
+  kPerDecision,
+};
+
+// The reward of a hold of `steps` scans under DiscountMode::kPerDecision: the mean reward per scan,
+// except that the scan which ends the episode counts in full (a crash after a long hold must not
+// look cheap): (sum - last) / steps + last when `terminal`, sum / steps otherwise.
+inline double perDecisionReward(double sum, double last, int steps, bool terminal)
+{
+  return terminal ? (sum - last) / steps + last : sum / steps;
+}
+
 struct AgentConfig
 {
   StateConfig state;
@@ -38,6 +60,7 @@ struct AgentConfig
   ActionConfig action;
   StrategyParams strategy;
   DecisionMode decision = DecisionMode::kEveryStep;
+  DiscountMode discount = DiscountMode::kPerScan;
   std::uint64_t seed = 0;
 };
 
@@ -159,8 +182,9 @@ private:
   // The hold of on_state_change: where it began and the discounted reward so far.
   int hold_state_ = 0;
   int hold_steps_ = 0;
-  double hold_return_ = 0.0;
+  double hold_return_ = 0.0;    // discounted sum of the hold's rewards (DiscountMode::kPerScan)
   double hold_discount_ = 1.0;
+  double hold_sum_ = 0.0;       // plain sum of the hold's rewards (DiscountMode::kPerDecision)
   EpisodeSummary summary_;
 };
 

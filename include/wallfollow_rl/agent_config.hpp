@@ -36,6 +36,7 @@ YAML::Node loadYamlFile(const std::string& path);
 std::map<std::string, std::string> describeAgentConfig(const AgentConfig& config);
 
 const char* decisionModeName(DecisionMode mode);
+const char* discountModeName(DiscountMode mode);
 
 // The discretiser a table was trained with, from its metadata's "state.*" hyperparameters (as
 // written by describeAgentConfig). A table must be driven with the sectors and bounds it learned

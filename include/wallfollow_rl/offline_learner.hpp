@@ -33,6 +33,7 @@ struct OfflineConfig
   // How the steps are grouped into updates, as the online learner did: every step, or one
   // semi-Markov update per hold of an action in one state.
   DecisionMode decision = DecisionMode::kEveryStep;
+  DiscountMode discount = DiscountMode::kPerScan;  // as the online learner's (agent.hpp)
   // Expected SARSA's pi(.|s'): the behaviour probabilities are not in a recording, so the target
   // policy is the epsilon-greedy/softmax policy of the table being learned.
   double epsilon = 0.1;

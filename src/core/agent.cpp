@@ -127,6 +127,7 @@ StepResult Agent::step(const ScanView& scan, double stamp, bool collision)
     hold_steps_ = 0;
     hold_return_ = 0.0;
     hold_discount_ = 1.0;
+    hold_sum_ = 0.0;
     action_ = chooseAndRecord(s, &action_greedy_);
     result.action = action_;
     return result;
@@ -150,8 +151,16 @@ StepResult Agent::step(const ScanView& scan, double stamp, bool collision)
   {
     hold_return_ += hold_discount_ * r;
     hold_discount_ *= strategy_ ? strategy_->gamma() : config_.strategy.gamma;
+    hold_sum_ += r;
     ++hold_steps_;
-    t = Experience{ hold_state_, action_, hold_return_, s, terminal, hold_steps_ };
+    if (config_.discount == DiscountMode::kPerScan)
+    {
+      t = Experience{ hold_state_, action_, hold_return_, s, terminal, hold_steps_ };
+    }
+    else
+    {
+      t = Experience{ hold_state_, action_, perDecisionReward(hold_sum_, r, hold_steps_, terminal), s, terminal, 1 };
+    }
     decide_now = s != hold_state_;
   }
 
@@ -172,6 +181,7 @@ StepResult Agent::step(const ScanView& scan, double stamp, bool collision)
     hold_steps_ = 0;
     hold_return_ = 0.0;
     hold_discount_ = 1.0;
+    hold_sum_ = 0.0;
   }
   else
   {

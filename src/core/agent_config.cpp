@@ -139,6 +139,11 @@ const char* decisionModeName(DecisionMode mode)
   return mode == DecisionMode::kEveryStep ? "every_step" : "on_state_change";
 }
 
+const char* discountModeName(DiscountMode mode)
+{
+  return mode == DiscountMode::kPerScan ? "per_scan" : "per_decision";
+}
+
 AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& source,
                                 const std::set<std::string>& also_allowed)
 {
@@ -151,7 +156,7 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
   {
     fail(source, "the top level must be a map");
   }
-  const std::set<std::string> scalars = { "decision", "alpha", "gamma", "linear_speed", "seed" };
+  const std::set<std::string> scalars = { "decision", "discount", "alpha", "gamma", "linear_speed", "seed" };
   const std::set<std::string> sections = { "state", "reward", "exploration", "episode" };
   for (const auto& kv : root)
   {
@@ -175,6 +180,22 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
     else
     {
       fail(source, "'decision' must be every_step or on_state_change, got '" + mode + "'");
+    }
+  }
+  if (const YAML::Node d = root["discount"])
+  {
+    const std::string mode = d.IsScalar() ? d.Scalar() : std::string();
+    if (mode == "per_scan")
+    {
+      c.discount = DiscountMode::kPerScan;
+    }
+    else if (mode == "per_decision")
+    {
+      c.discount = DiscountMode::kPerDecision;
+    }
+    else
+    {
+      fail(source, "'discount' must be per_scan or per_decision, got '" + mode + "'");
     }
   }
   if (root["alpha"])
@@ -291,6 +312,7 @@ std::map<std::string, std::string> describeAgentConfig(const AgentConfig& c)
     return list(v, 2);
   };
   m["decision"] = decisionModeName(c.decision);
+  m["discount"] = discountModeName(c.discount);
   m["alpha"] = formatDouble(c.strategy.alpha);
   m["gamma"] = formatDouble(c.strategy.gamma);
   m["linear_speed"] = formatDouble(c.action.linear_speed);

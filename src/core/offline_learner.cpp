@@ -84,6 +84,8 @@ SweepStats OfflineLearner::sweep(const std::vector<RecordedStep>& steps)
   int hold_steps = 0;
   double hold_return = 0.0;
   double hold_discount = 1.0;
+  double hold_sum = 0.0;
+  const bool per_decision = config_.discount == DiscountMode::kPerDecision;
   for (std::size_t i = 0; i < steps.size(); ++i)
   {
     const RecordedStep& r = steps[i];
@@ -98,9 +100,11 @@ SweepStats OfflineLearner::sweep(const std::vector<RecordedStep>& steps)
       hold_steps = 0;
       hold_return = 0.0;
       hold_discount = 1.0;
+      hold_sum = 0.0;
     }
     hold_return += hold_discount * r.reward;
     hold_discount *= strategy_->gamma();
+    hold_sum += r.reward;
     ++hold_steps;
 
     const bool has_next = i + 1 < steps.size() && continues(r, steps[i + 1]);
@@ -110,13 +114,18 @@ SweepStats OfflineLearner::sweep(const std::vector<RecordedStep>& steps)
     const bool decided = per_step || r.done || !has_next || r.next_state != hold_state || next_action != hold_action;
     if (decided)
     {
-      const Experience t{ hold_state, hold_action, hold_return, r.next_state, r.done, hold_steps };
+      const Experience t = per_decision ? Experience{ hold_state, hold_action,
+                                                      perDecisionReward(hold_sum, r.reward, hold_steps, r.done),
+                                                      r.next_state, r.done, 1 }
+                                        : Experience{ hold_state, hold_action, hold_return, r.next_state, r.done,
+                                                      hold_steps };
       update(t, next_action, &stats);
       hold_state = r.next_state;
       hold_action = next_action;
       hold_steps = 0;
       hold_return = 0.0;
       hold_discount = 1.0;
+      hold_sum = 0.0;
     }
     chain_open = has_next;
   }

@@ -147,6 +147,7 @@ int run(const Options& o)
   oc.sweeps = o.sweeps;
   oc.seed = static_cast<std::uint64_t>(o.seed);
   oc.decision = config.decision;
+  oc.discount = config.discount;
   oc.epsilon = o.epsilon >= 0.0 ? o.epsilon : config.exploration.epsilon_end;
   oc.temperature = config.exploration.temperature;
   wf::OfflineLearner learner(strategy, oc);
