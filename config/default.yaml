@@ -1,12 +1,12 @@
-# The package default: the paper's state space, actions, reward and exploration, with three changes,
+# The package default: the paper's state space, actions, reward and exploration, with four changes,
 # each backed by an experiment in the README ("Why these defaults"):
 # - decide only when the discrete state changes, with a semi-Markov update over the hold (SPEC §4):
 #   with an update every 0.1 s the state rarely changes between steps and Q(s, .) converges to
 #   nearly the same value for every action;
-# - gamma 0.95 per decision instead of 0.8 per 0.1 s scan, with the reward of a hold its mean per
-#   scan (the episode's last scan, a crash, counted in full): the horizon then spans about 20
-#   decisions however long each is held, long enough to tie the offset held in a corridor to the
-#   U-turn at its end (discount: per_scan discounts per scan, gamma 0.95 being a 2 s horizon);
+# - gamma 0.95 per decision instead of 0.8 per 0.1 s scan, a hold's rewards summed undiscounted
+#   (discount: per_decision): the horizon then spans about 20 decisions however long each is
+#   held, long enough to tie the offset held in a corridor to the U-turn at its end
+#   (discount: per_scan discounts per scan; gamma 0.95 is then a 2 s horizon);
 # - a crash reward of -100 (the paper is silent; -5 is lost among the +5 in-band rewards);
 # The right-diagonal close/far bound (the paper gives none) stays at 0.5 m = d_w: there it tells,
 # inside the "good" band, whether the wall ahead-right is closing in or falling away, a heading

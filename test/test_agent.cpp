@@ -104,7 +104,7 @@ TEST(Agent, OnStateChangeMakesOneSemiMarkovUpdate)
   EXPECT_EQ(r.record.step, 2);
 }
 
-TEST(Agent, PerDecisionDiscountUsesTheMeanRewardAndOneGamma)
+TEST(Agent, PerDecisionDiscountSumsTheHoldAndDiscountsOnce)
 {
   AgentConfig c = greedyConfig();
   c.decision = DecisionMode::kOnStateChange;
@@ -123,22 +123,19 @@ TEST(Agent, PerDecisionDiscountUsesTheMeanRewardAndOneGamma)
   agent.step(good.view(), 0.2, false);
   StepResult r = agent.step(far.view(), 0.3, false);
   // The same hold as above: rewards 5, 5 and r3 = 3.107704521360775 over three scans.
-  // R = (5 + 5 + r3) / 3; Q = 1 + 0.1 (R + 0.95 * max Q(far-state, .) - 1), max = 2, one gamma.
-  const double mean = (10.0 + 3.107704521360775) / 3.0;
-  EXPECT_NEAR(agent.table().at(kGood, kStraight), 1.0 + 0.1 * (mean + 0.95 * 2.0 - 1.0), kFloatTol);
+  // R = 5 + 5 + r3 (no discount inside the hold); Q = 1 + 0.1 (R + 0.95 * max Q(far-state, .) - 1)
+  // with max = 2 and gamma applied once.
+  EXPECT_NEAR(agent.table().at(kGood, kStraight), 1.0 + 0.1 * (13.107704521360775 + 0.95 * 2.0 - 1.0), kFloatTol);
   EXPECT_EQ(r.record.step, 2);
   ASSERT_EQ(r.action, kHardRight);
-  // A hold of two scans that ends in a crash: the last scan's reward (with the -100) counts in
-  // full, the others are averaged: R = r1 / 2 + r2. No bootstrap.
+  // A hold of two scans that ends in a crash: R = r1 + r2, no bootstrap.
   const double before = agent.table().at(far_state, kHardRight);
   const StepResult r1 = agent.step(far.view(), 0.4, false);
   const StepResult r2 = agent.step(far.view(), 0.5, true);
   ASSERT_TRUE(r2.episodeOver());
   EXPECT_NEAR(r2.record.reward, r1.record.reward - 100.0, kTol);  // same scan, plus the crash
-  const double expected = r1.record.reward / 2.0 + r2.record.reward;
-  EXPECT_NEAR(agent.table().at(far_state, kHardRight), before + 0.1 * (expected - before), kTol);
-  EXPECT_NEAR(perDecisionReward(10.0, 4.0, 4, false), 2.5, kTol);
-  EXPECT_NEAR(perDecisionReward(10.0, 4.0, 4, true), 5.5, kTol);
+  EXPECT_NEAR(agent.table().at(far_state, kHardRight), before + 0.1 * (r1.record.reward + r2.record.reward - before),
+              kTol);
 }
 
 TEST(Agent, GreedyAgentWithoutStrategyNeverLearns)

@@ -36,20 +36,11 @@ enum class DiscountMode
   // The hold of k scans is a semi-Markov step: reward r_1 + gamma r_2 + ... + gamma^(k-1) r_k,
   // bootstrap discounted by gamma^k. gamma is per 0.1 s scan.
   kPerScan,
-  // The hold is one step of a process over decisions: reward the mean reward per scan over the
-  // hold (the episode's last scan, e.g. a crash, counted in full: perDecisionReward), bootstrap
-  // discounted by gamma once. gamma is per decision, so the horizon follows the state changes,
-  // not the clock.
+  // The hold is one step of a process over decisions: reward the plain sum r_1 + ... + r_k,
+  // bootstrap discounted by gamma once. gamma is per decision, so the horizon follows the state
+  // changes, not the clock.
   kPerDecision,
 };
-
-// The reward of a hold of `steps` scans under DiscountMode::kPerDecision: the mean reward per scan,
-// except that the scan which ends the episode counts in full (a crash after a long hold must not
-// look cheap): (sum - last) / steps + last when `terminal`, sum / steps otherwise.
-inline double perDecisionReward(double sum, double last, int steps, bool terminal)
-{
-  return terminal ? (sum - last) / steps + last : sum / steps;
-}
 
 struct AgentConfig
 {

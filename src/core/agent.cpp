@@ -159,7 +159,7 @@ StepResult Agent::step(const ScanView& scan, double stamp, bool collision)
     }
     else
     {
-      t = Experience{ hold_state_, action_, perDecisionReward(hold_sum_, r, hold_steps_, terminal), s, terminal, 1 };
+      t = Experience{ hold_state_, action_, hold_sum_, s, terminal, 1 };
     }
     decide_now = s != hold_state_;
   }

@@ -114,9 +114,7 @@ SweepStats OfflineLearner::sweep(const std::vector<RecordedStep>& steps)
     const bool decided = per_step || r.done || !has_next || r.next_state != hold_state || next_action != hold_action;
     if (decided)
     {
-      const Experience t = per_decision ? Experience{ hold_state, hold_action,
-                                                      perDecisionReward(hold_sum, r.reward, hold_steps, r.done),
-                                                      r.next_state, r.done, 1 }
+      const Experience t = per_decision ? Experience{ hold_state, hold_action, hold_sum, r.next_state, r.done, 1 }
                                         : Experience{ hold_state, hold_action, hold_return, r.next_state, r.done,
                                                       hold_steps };
       update(t, next_action, &stats);
