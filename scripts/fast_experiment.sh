@@ -13,6 +13,8 @@ args="$1"; shift
 eval_args=$(echo " $args" | grep -oE -- '--(set|preset) [^ ]+' | tr '\n' ' ' || true)
 out_root="${FAST_EXPERIMENT_OUT:-/tmp/wallfollow_fast_experiment}"
 passed_all=0
+lapped=0
+both=0
 mkdir -p "$out_root"
 for seed in "$@"; do
   out="$out_root/seed_$seed"
@@ -27,5 +29,8 @@ for seed in "$@"; do
   lap=$(rosrun wallfollow_rl train_fast --world paper --episodes 0 --table "$out/q_table.yaml" $eval_args --eval 300 | tail -1)
   echo "$line | paper: ${lap#greedy: }"
   [ "$ok" = 5 ] && passed_all=$((passed_all + 1))
+  laps=$(echo "$lap" | grep -oE '[0-9]+ laps' | grep -oE '[0-9]+' || echo 0)
+  [ "${laps:-0}" -gt 0 ] && lapped=$((lapped + 1)) && [ "$ok" = 5 ] && both=$((both + 1))
 done
 echo "all four behaviours (five worlds) passed for $passed_all of $# seeds"
+echo "a crash-free lap of paper.yaml from some start for $lapped of $# seeds; both for $both"
