@@ -1,6 +1,8 @@
 #include "wallfollow_rl/agent_config.hpp"
 
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 #include <sstream>
 
@@ -11,6 +13,25 @@ namespace
 [[noreturn]] void fail(const std::string& source, const std::string& what)
 {
   throw std::runtime_error("learner configuration '" + source + "': " + what);
+}
+
+// The value of `node` among the named options, in the order given; anything else is an error
+// that lists them ("'decision' must be every_step or on_state_change, got 'x'").
+template <typename T>
+T choice(const YAML::Node& node, const std::string& key, const std::vector<std::pair<std::string, T>>& options,
+         const std::string& source)
+{
+  const std::string value = node.IsScalar() ? node.Scalar() : std::string();
+  std::string names;
+  for (std::size_t i = 0; i < options.size(); ++i)
+  {
+    if (options[i].first == value)
+    {
+      return options[i].second;
+    }
+    names += (i == 0 ? "" : (i + 1 == options.size() ? " or " : ", ")) + options[i].first;
+  }
+  fail(source, "'" + key + "' must be " + names + ", got '" + value + "'");
 }
 
 double number(const YAML::Node& n, const std::string& field, const std::string& source)
@@ -166,37 +187,19 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
       fail(source, "unknown key '" + key + "'");
     }
   }
-  if (const YAML::Node d = root["decision"])
+  if (root["decision"])
   {
-    const std::string mode = d.IsScalar() ? d.Scalar() : std::string();
-    if (mode == "every_step")
-    {
-      c.decision = DecisionMode::kEveryStep;
-    }
-    else if (mode == "on_state_change")
-    {
-      c.decision = DecisionMode::kOnStateChange;
-    }
-    else
-    {
-      fail(source, "'decision' must be every_step or on_state_change, got '" + mode + "'");
-    }
+    c.decision = choice<DecisionMode>(root["decision"], "decision",
+                                      { { "every_step", DecisionMode::kEveryStep },
+                                        { "on_state_change", DecisionMode::kOnStateChange } },
+                                      source);
   }
-  if (const YAML::Node d = root["discount"])
+  if (root["discount"])
   {
-    const std::string mode = d.IsScalar() ? d.Scalar() : std::string();
-    if (mode == "per_scan")
-    {
-      c.discount = DiscountMode::kPerScan;
-    }
-    else if (mode == "per_decision")
-    {
-      c.discount = DiscountMode::kPerDecision;
-    }
-    else
-    {
-      fail(source, "'discount' must be per_scan or per_decision, got '" + mode + "'");
-    }
+    c.discount = choice<DiscountMode>(root["discount"], "discount",
+                                      { { "per_scan", DiscountMode::kPerScan },
+                                        { "per_decision", DiscountMode::kPerDecision } },
+                                      source);
   }
   if (root["alpha"])
   {
