@@ -42,6 +42,43 @@ enum class DiscountMode
   kPerDecision,
 };
 
+// The transition of an action held over scans, accumulated scan by scan; the online agent and the
+// offline learner build their updates with it, so both discount a hold the same way.
+class HeldReturn
+{
+public:
+  HeldReturn(DiscountMode mode, double gamma) : mode_(mode), gamma_(gamma)
+  {
+  }
+  void reset()
+  {
+    steps_ = 0;
+    reward_ = 0.0;
+    discount_ = 1.0;
+  }
+  void add(double r)
+  {
+    reward_ += discount_ * r;
+    if (mode_ == DiscountMode::kPerScan)
+    {
+      discount_ *= gamma_;
+    }
+    ++steps_;
+  }
+  // The hold so far as one transition from `state` with `action` to `next_state`.
+  Experience experience(int state, int action, int next_state, bool terminal) const
+  {
+    return Experience{ state, action, reward_, next_state, terminal, mode_ == DiscountMode::kPerScan ? steps_ : 1 };
+  }
+
+private:
+  DiscountMode mode_;
+  double gamma_;
+  int steps_ = 0;
+  double reward_ = 0.0;
+  double discount_ = 1.0;
+};
+
 struct AgentConfig
 {
   StateConfig state;
@@ -170,12 +207,9 @@ private:
   int state_ = 0;          // state of the last scan
   int action_ = 0;         // action commanded since the last scan
   bool action_greedy_ = false;
-  // The hold of on_state_change: where it began and the discounted reward so far.
+  // The hold of on_state_change: where it began and its reward so far.
   int hold_state_ = 0;
-  int hold_steps_ = 0;
-  double hold_return_ = 0.0;    // discounted sum of the hold's rewards (DiscountMode::kPerScan)
-  double hold_discount_ = 1.0;
-  double hold_sum_ = 0.0;       // plain sum of the hold's rewards (DiscountMode::kPerDecision)
+  HeldReturn hold_;
   EpisodeSummary summary_;
 };
 

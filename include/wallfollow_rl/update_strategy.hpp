@@ -20,9 +20,10 @@ struct StrategyParams
   std::map<std::string, double> extra;
 };
 
-// One (semi-)Markov transition (named Experience: wallfollow_rl::Transition is the message). With a decision every scan `steps` is 1; when an action is held
-// over k scans, `reward` is the discounted sum r_1 + gamma r_2 + ... + gamma^(k-1) r_k and the
-// bootstrap is discounted by gamma^k.
+// One (semi-)Markov transition (named Experience: wallfollow_rl::Transition is the message). The
+// bootstrap is discounted by gamma^steps. With a decision every scan `steps` is 1; an action held
+// over k scans is built by HeldReturn (agent.hpp): per scan, reward r_1 + gamma r_2 + ... +
+// gamma^(k-1) r_k and steps k; per decision, reward r_1 + ... + r_k and steps 1.
 struct Experience
 {
   int state = 0;

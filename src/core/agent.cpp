@@ -13,6 +13,7 @@ Agent::Agent(const AgentConfig& config, std::shared_ptr<UpdateStrategy> strategy
   , tracker_(config.episode, config.reward.desired_distance)
   , strategy_(std::move(strategy))
   , watched_(std::move(watched))
+  , hold_(config.discount, strategy_ ? strategy_->gamma() : config.strategy.gamma)
 {
   const ExplorationConfig& e = config.exploration;
   if (!(e.epsilon_start >= 0.0 && e.epsilon_start <= 1.0 && e.epsilon_end >= 0.0 && e.epsilon_end <= 1.0))
@@ -124,10 +125,7 @@ StepResult Agent::step(const ScanView& scan, double stamp, bool collision)
       return result;
     }
     hold_state_ = s;
-    hold_steps_ = 0;
-    hold_return_ = 0.0;
-    hold_discount_ = 1.0;
-    hold_sum_ = 0.0;
+    hold_.reset();
     action_ = chooseAndRecord(s, &action_greedy_);
     result.action = action_;
     return result;
@@ -149,18 +147,8 @@ StepResult Agent::step(const ScanView& scan, double stamp, bool collision)
   }
   else
   {
-    hold_return_ += hold_discount_ * r;
-    hold_discount_ *= strategy_ ? strategy_->gamma() : config_.strategy.gamma;
-    hold_sum_ += r;
-    ++hold_steps_;
-    if (config_.discount == DiscountMode::kPerScan)
-    {
-      t = Experience{ hold_state_, action_, hold_return_, s, terminal, hold_steps_ };
-    }
-    else
-    {
-      t = Experience{ hold_state_, action_, hold_sum_, s, terminal, 1 };
-    }
+    hold_.add(r);
+    t = hold_.experience(hold_state_, action_, s, terminal);
     decide_now = s != hold_state_;
   }
 
@@ -178,10 +166,7 @@ StepResult Agent::step(const ScanView& scan, double stamp, bool collision)
   {
     action_ = decide(s, t, &action_greedy_);
     hold_state_ = s;
-    hold_steps_ = 0;
-    hold_return_ = 0.0;
-    hold_discount_ = 1.0;
-    hold_sum_ = 0.0;
+    hold_.reset();
   }
   else
   {

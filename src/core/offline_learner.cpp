@@ -81,11 +81,7 @@ SweepStats OfflineLearner::sweep(const std::vector<RecordedStep>& steps)
   bool chain_open = false;  // the previous step continues into this one
   int hold_state = 0;
   int hold_action = 0;
-  int hold_steps = 0;
-  double hold_return = 0.0;
-  double hold_discount = 1.0;
-  double hold_sum = 0.0;
-  const bool per_decision = config_.discount == DiscountMode::kPerDecision;
+  HeldReturn hold(config_.discount, strategy_->gamma());
   for (std::size_t i = 0; i < steps.size(); ++i)
   {
     const RecordedStep& r = steps[i];
@@ -97,15 +93,9 @@ SweepStats OfflineLearner::sweep(const std::vector<RecordedStep>& steps)
     {
       hold_state = r.state;
       hold_action = r.action;
-      hold_steps = 0;
-      hold_return = 0.0;
-      hold_discount = 1.0;
-      hold_sum = 0.0;
+      hold.reset();
     }
-    hold_return += hold_discount * r.reward;
-    hold_discount *= strategy_->gamma();
-    hold_sum += r.reward;
-    ++hold_steps;
+    hold.add(r.reward);
 
     const bool has_next = i + 1 < steps.size() && continues(r, steps[i + 1]);
     const int next_action = has_next ? steps[i + 1].action : -1;
@@ -114,16 +104,10 @@ SweepStats OfflineLearner::sweep(const std::vector<RecordedStep>& steps)
     const bool decided = per_step || r.done || !has_next || r.next_state != hold_state || next_action != hold_action;
     if (decided)
     {
-      const Experience t = per_decision ? Experience{ hold_state, hold_action, hold_sum, r.next_state, r.done, 1 }
-                                        : Experience{ hold_state, hold_action, hold_return, r.next_state, r.done,
-                                                      hold_steps };
-      update(t, next_action, &stats);
+      update(hold.experience(hold_state, hold_action, r.next_state, r.done), next_action, &stats);
       hold_state = r.next_state;
       hold_action = next_action;
-      hold_steps = 0;
-      hold_return = 0.0;
-      hold_discount = 1.0;
-      hold_sum = 0.0;
+      hold.reset();
     }
     chain_open = has_next;
   }
