@@ -14,34 +14,18 @@ import rosbag
 import rospy
 import rostest
 import yaml
-from wallfollow_rl.msg import Transition
+from sensor_msgs.msg import LaserScan
 
 PKG = 'wallfollow_rl'
 EPISODES = 3
 RUN_STEPS = 300          # run-mode steps to record
+SCAN_MARGIN = 20         # scans the learner may let pass while it waits for the recorder
 LAUNCH_TIMEOUT = 180.0   # wall s for a launch to finish by itself
 ACTIONS = [1.5707963267948966, 0.7853981633974483, 0.0, -0.7853981633974483, -1.5707963267948966]
 
 
 def nearest_action(z):
     return min(range(len(ACTIONS)), key=lambda a: abs(ACTIONS[a] - z))
-
-
-MAX_START_OFFSET = 20   # steps one topic's recording may begin after the other's
-
-
-def first_alignment(actions, commands, max_offset):
-    """The offset o (|o| <= max_offset) with the smallest |o| at which the recorded actions and the
-    recorded commands agree over their whole overlap: o > 0 means the commands' recording began o
-    steps earlier, o < 0 that the actions' did. None if there is no such offset."""
-    for magnitude in range(max_offset + 1):
-        for o in sorted({magnitude, -magnitude}, reverse=True):
-            a = actions[max(0, -o):]
-            c = commands[max(0, o):]
-            n = min(len(a), len(c))
-            if n >= max(1, len(actions) - max_offset) and a[:n] == c[:n]:
-                return o
-    return None
 
 
 def wait_exit(proc, timeout):
@@ -173,12 +157,15 @@ class BagRecordPlay(unittest.TestCase):
         seen = []
         enough = threading.Event()
 
-        def on_transition(msg):
-            seen.append(msg.step)
-            if len(seen) >= RUN_STEPS:
+        def on_scan(msg):
+            seen.append(msg.header.stamp)
+            if len(seen) >= RUN_STEPS + SCAN_MARGIN:
                 enough.set()
 
-        sub = rospy.Subscriber('/transition', Transition, on_transition)
+        # Progress is counted on the simulator's scans, not on `transition` or `cmd_vel`: the learner
+        # waits for the recorder by counting those topics' subscribers, and a subscriber of ours
+        # would pass for the recorder.
+        sub = rospy.Subscriber('/scan', LaserScan, on_scan)
         proc = self.launch('run.launch', 'q_table:=' + self.table, 'lockstep:=true', 'record:=true',
                            'bag:=' + prefix)
         enough.wait(timeout=LAUNCH_TIMEOUT)
@@ -190,14 +177,15 @@ class BagRecordPlay(unittest.TestCase):
         counts, transitions, _, commands = self.read(bags[0])
         self.assertGreaterEqual(len(transitions), RUN_STEPS)
         self.assertTrue(all(t.greedy for t in transitions))
-        # The recorded transitions carry the commanded actions. rosbag record connects to each topic
-        # on its own, so one topic's recording may begin a few steps after the other's: align the
-        # two sequences by the smallest start offset at which they agree, and require it to be small.
+        # The recorded transitions carry the commanded actions: transition k (its `step`) is the
+        # k-th driving command. Matched by that number, not by position, so that a transition the
+        # recorder lost (rosbag's limit, docs/rosbag.md; CI saw one early in a run) shifts nothing.
         driving = [nearest_action(c.angular.z) for c in commands if abs(c.linear.x) > 1e-6]
-        actions = [t.action for t in transitions]
-        offset = first_alignment(actions, driving, MAX_START_OFFSET)
-        self.assertIsNotNone(offset, 'recorded actions %s... do not match the recorded commands %s...'
-                             % (actions[:100], driving[:100 + MAX_START_OFFSET]))
+        steps = [t.step for t in transitions]
+        self.assertEqual(steps, sorted(set(steps)), 'transition steps must increase')
+        self.assertLess(steps[-1], len(driving), 'each transition follows its command')
+        self.assertEqual([t.action for t in transitions], [driving[k] for k in steps])
+        self.assertGreaterEqual(len(transitions), 0.99 * (steps[-1] + 1), 'more than 1 % of the transitions lost')
 
         out = os.path.join(self.dir, 'eval')
         proc = self.launch('play.launch', 'bag:=' + bags[0], 'evaluate:=true', 'q_table:=' + self.table,

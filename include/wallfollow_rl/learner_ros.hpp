@@ -124,6 +124,9 @@ private:
   void recordedCommandCallback(const geometry_msgs::Twist::ConstPtr& msg);
   void logComparison(const ActionComparison& c);
   bool bagEnded(const ros::WallTime& now) const;
+  // The recorder is taken to listen once `transition` has a subscriber and `cmd_vel` one besides
+  // the simulator. Any other subscriber counts too (a `rostopic echo transition` started before the
+  // recorder makes the bag begin late), so tests count progress on `scan`.
   bool recorderReady() const
   {
     return !settings_.wait_for_recorder || (transition_pub_.getNumSubscribers() > 0 && cmd_pub_.getNumSubscribers() > 1);
