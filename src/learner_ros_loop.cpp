@@ -167,13 +167,10 @@ void LearnerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
   {
     return;
   }
-  // The lockstep simulator sends its last scan again when a controller connects; answering both
-  // copies would put two commands on one period and leave lockstep a command behind.
-  if (!last_scan_stamp_.isZero() && msg->header.stamp == last_scan_stamp_)
+  if (!resent_.isNew(msg->header.stamp))
   {
     return;
   }
-  last_scan_stamp_ = msg->header.stamp;
   cmd_outstanding_ = false;
   const ScanView view = scanViewOf(*msg);
   if (settings_.mode == "run")

@@ -54,13 +54,10 @@ bool PdFollowerRos::init()
 
 void PdFollowerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
 {
-  // The lockstep simulator sends its last scan again when a controller connects; answering both
-  // copies would put two commands on one period and leave lockstep a command behind.
-  if (!last_scan_stamp_.isZero() && msg->header.stamp == last_scan_stamp_)
+  if (!resent_.isNew(msg->header.stamp))
   {
     return;
   }
-  last_scan_stamp_ = msg->header.stamp;
   const ScanView view = scanViewOf(*msg);
   geometry_msgs::Twist cmd;
   try

@@ -177,15 +177,10 @@ class BagRecordPlay(unittest.TestCase):
         counts, transitions, _, commands = self.read(bags[0])
         self.assertGreaterEqual(len(transitions), RUN_STEPS)
         self.assertTrue(all(t.greedy for t in transitions))
-        # The recorded transitions carry the commanded actions: transition k (its `step`) is the
-        # k-th driving command. Matched by that number, not by position, so that a transition the
-        # recorder lost (rosbag's limit, docs/rosbag.md; CI saw one early in a run) shifts nothing.
+        # The recorded transitions carry the commanded actions (one command per scan: CI twice saw
+        # an extra command, the learner answering both copies of the first scan, stamp 0.0).
         driving = [nearest_action(c.angular.z) for c in commands if abs(c.linear.x) > 1e-6]
-        steps = [t.step for t in transitions]
-        self.assertEqual(steps, sorted(set(steps)), 'transition steps must increase')
-        self.assertLess(steps[-1], len(driving), 'each transition follows its command')
-        self.assertEqual([t.action for t in transitions], [driving[k] for k in steps])
-        self.assertGreaterEqual(len(transitions), 0.99 * (steps[-1] + 1), 'more than 1 % of the transitions lost')
+        self.assertEqual([t.action for t in transitions], driving[:len(transitions)])
 
         out = os.path.join(self.dir, 'eval')
         proc = self.launch('play.launch', 'bag:=' + bags[0], 'evaluate:=true', 'q_table:=' + self.table,

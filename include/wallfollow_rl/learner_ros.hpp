@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 
+#include "wallfollow_rl/scan_view_ros.hpp"
 #include "wallfollow_rl/Collision.h"
 #include "wallfollow_rl/Transition.h"
 #include "wallfollow_rl/agent.hpp"
@@ -158,7 +159,7 @@ private:
   int next_episode_ = 1;       // 1-based number of the episode to run next
   int episodes_done_ = 0;
   ros::Time ignore_before_;    // scans stamped earlier belong to the previous episode
-  ros::Time last_scan_stamp_;  // a scan with the same stamp again is a re-sent copy
+  ResentScanFilter resent_;
   // The command answering the last scan, until the next scan arrives (lockstep watchdog).
   geometry_msgs::Twist last_cmd_;
   ros::WallTime last_cmd_wall_;

@@ -8,6 +8,7 @@
 
 #include <sensor_msgs/LaserScan.h>
 
+#include "wallfollow_rl/scan_view_ros.hpp"
 #include "wallfollow_rl/pd_wall_follower.hpp"
 
 namespace wallfollow_rl
@@ -27,7 +28,7 @@ private:
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
   ros::Subscriber scan_sub_;
-  ros::Time last_scan_stamp_;  // a scan with the same stamp again is a re-sent copy
+  ResentScanFilter resent_;
   ros::Publisher cmd_pub_;
   std::unique_ptr<PdWallFollower> follower_;
 };
