@@ -26,6 +26,7 @@
   <arg name="alpha" default=""/>
   <arg name="gamma" default=""/>
   <arg name="collision_reward" default=""/>
+  <arg name="wait_for_episode_subscriber" default="false" doc="true: training starts only once something subscribes to episode (a monitor that must see every episode)"/>
   <arg name="required" default="true" doc="the launch ends when the learner ends (false: for rostest)"/>
 
   <arg name="preset_file" value="$(eval arg('preset') if ('/' in str(arg('preset')) or str(arg('preset')).endswith('.yaml')) else find('wallfollow_rl') + '/config/' + str(arg('preset')) + '.yaml')"/>
@@ -61,6 +62,7 @@
     <!-- Recording: no step before the recorder listens, so the bag holds every transition. -->
     <param name="wait_for_recorder" value="$(arg record)"/>
     <param if="$(arg record)" name="max_step_rate" value="$(arg record_rate)"/>
+    <param name="wait_for_episode_subscriber" value="$(arg wait_for_episode_subscriber)"/>
     <param if="$(eval str(arg('decision')) != '')" name="decision" value="$(arg decision)"/>
     <param if="$(eval str(arg('discount')) != '')" name="discount" value="$(arg discount)"/>
     <param if="$(eval str(arg('alpha')) != '')" name="alpha" value="$(arg alpha)"/>

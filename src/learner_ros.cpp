@@ -57,6 +57,7 @@ bool LearnerRos::readSettings()
   pnh_.param("bag_end_timeout", s.bag_end_timeout, s.bag_end_timeout);
   pnh_.param("wait_for_recorder", s.wait_for_recorder, s.wait_for_recorder);
   pnh_.param("max_step_rate", s.max_step_rate, s.max_step_rate);
+  pnh_.param("wait_for_episode_subscriber", s.wait_for_episode_subscriber, s.wait_for_episode_subscriber);
   s.out = resolvePath(s.out);
   s.q_table = resolvePath(s.q_table);
   s.watched_states = resolvePath(s.watched_states);
@@ -114,7 +115,8 @@ bool LearnerRos::init()
                                               "world",          "worlds_dir",  "launch_dir",       "start_selection",
                                               "watched_states", "use_reset",   "progress_period",  "reset_retry",
                                               "scan_timeout",   "lockstep",    "contact_range",    "collision_wait",
-                                              "preset",         "compare_recorded", "bag_end_timeout", "wait_for_recorder", "max_step_rate" };
+                                              "preset",         "compare_recorded", "bag_end_timeout", "wait_for_recorder", "max_step_rate",
+                                              "wait_for_episode_subscriber" };
     config = agentConfigFromYaml(root, source, node_keys);
     config.strategy.extra = strategyExtraFromYaml(root, settings_.algorithm, source);
   }

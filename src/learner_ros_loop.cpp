@@ -107,6 +107,11 @@ void LearnerRos::timerCallback(const ros::WallTimerEvent& /*event*/)
       ROS_INFO_STREAM_THROTTLE_NAMED(5.0, kLog, "waiting for the simulator (reset service, scan, collision, cmd_vel)");
       return;
     }
+    if (!episodeSubscriberReady())
+    {
+      ROS_INFO_STREAM_THROTTLE_NAMED(5.0, kLog, "waiting for a subscriber of episode (~wait_for_episode_subscriber)");
+      return;
+    }
     startEpisode();
   }
   else if (phase_ == Phase::kAwaitingScan && (now - reset_wall_).toSec() > settings_.reset_retry)

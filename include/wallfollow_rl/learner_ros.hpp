@@ -59,6 +59,9 @@ struct LearnerSettings
   bool compare_recorded = false;
   // A recorder listens on `transition` (train, run: record:=true): nothing starts before it does.
   bool wait_for_recorder = false;
+  // Train: nothing starts before something subscribes to `episode` (a monitor that must see every
+  // episode, e.g. the end-to-end rostest; a short run can otherwise end before it connects).
+  bool wait_for_episode_subscriber = false;
   // Wall-clock pace of the commands (Hz), 0: as fast as the simulator answers. A recorder that
   // falls behind a lockstep run loses messages (its queues hold 100), so recording launches pace.
   double max_step_rate = 0.0;
@@ -131,6 +134,10 @@ private:
   bool recorderReady() const
   {
     return !settings_.wait_for_recorder || (transition_pub_.getNumSubscribers() > 0 && cmd_pub_.getNumSubscribers() > 1);
+  }
+  bool episodeSubscriberReady() const
+  {
+    return !settings_.wait_for_episode_subscriber || episode_pub_.getNumSubscribers() > 0;
   }
   void writeBagReport();
 
