@@ -48,6 +48,7 @@ TEST(AgentConfig, DefaultPresetDecidesOnStateChange)
   EXPECT_EQ(c.discount, DiscountMode::kPerDecision);
   EXPECT_EQ(c.strategy.gamma, 0.95);
   EXPECT_EQ(c.reward.collision_reward, -100.0);
+  EXPECT_EQ(c.exploration.temperature, 100.0);
 }
 
 TEST(AgentConfig, MissingKeysKeepDefaultsAndSeedIsRead)
