@@ -1,0 +1,131 @@
+#!/usr/bin/env python3
+"""Do the "correct" actions of the watched states drive better than what a table learned?
+
+    watched_counterfactual.py TABLE.yaml [TABLE.yaml ...] [--watched FILE] [--out DIR]
+
+For each table, and for each action A of the watched-state file (plus "all"), writes a copy of the
+table whose greedy choice in A's watched states is A (the value of A is raised just above the
+row's maximum; nothing else changes), then checks the original and every copy in-process with
+train_fast: the five behaviour worlds (60 s each) and the 8 starts of paper.yaml (300 s each).
+Prints one line per table and variant and a total per variant. If forcing the watched actions
+makes tables fail behaviours they passed, those actions are not the better choice there, and a
+low watched-state ratio says nothing against the table (README "Results").
+The tables must use the shipped discretisation (train_fast is run without --preset/--set).
+"""
+import argparse
+import os
+import re
+import subprocess
+import sys
+
+import yaml
+
+ACTIONS = ["hard_left", "slight_left", "straight", "slight_right", "hard_right"]
+WORLDS = ["straight", "inside_corner", "outside_corner", "i_turn", "u_turn"]
+
+
+def die(text):
+    sys.stderr.write("watched_counterfactual.py: %s\n" % text)
+    sys.exit(1)
+
+
+def package_dir():
+    try:
+        return subprocess.check_output(["rospack", "find", "wallfollow_rl"], text=True).strip()
+    except (OSError, subprocess.CalledProcessError):
+        die("rospack cannot find wallfollow_rl: source the workspace's devel/setup.bash first")
+
+
+def load_table(path):
+    try:
+        with open(path) as f:
+            table = yaml.safe_load(f)
+        rows = {s["label"]: s for s in table["states"]}
+    except (OSError, yaml.YAMLError, KeyError, TypeError) as e:
+        die("%s: not a Q-table (%s)" % (path, e))
+    if table.get("actions") != ACTIONS:
+        die("%s: actions are %s, expected %s" % (path, table.get("actions"), ACTIONS))
+    return table, rows
+
+
+def forced_copy(path, labels, action, out_path):
+    """Writes `path` with `action` greedy in every state of `labels`."""
+    table, rows = load_table(path)
+    a = ACTIONS.index(action)
+    for label in labels:
+        if label not in rows:
+            die("%s: no state %r" % (path, label))
+        q = rows[label]["q"]
+        top = max(q)
+        if q[a] < top or q.count(top) > 1:
+            q[a] = top + max(1.0, abs(top) * 1e-3)
+    with open(out_path, "w") as f:
+        yaml.safe_dump(table, f, sort_keys=False)
+
+
+def train_fast(args):
+    return subprocess.run(["rosrun", "wallfollow_rl", "train_fast"] + args, capture_output=True, text=True)
+
+
+def check(table):
+    """(behaviour worlds passed, starts without a crash, laps) of a table, in-process."""
+    passed = 0
+    for w in WORLDS:
+        r = train_fast(["--world", w, "--episodes", "0", "--table", table, "--eval", "60"])
+        if r.returncode != 0:
+            die("train_fast failed on %s with %s:\n%s" % (w, table, r.stderr))
+        passed += "success" in r.stdout
+    r = train_fast(["--world", "paper", "--episodes", "0", "--table", table, "--eval", "300"])
+    if r.returncode != 0:
+        die("train_fast failed on paper with %s:\n%s" % (table, r.stderr))
+    last = r.stdout.strip().splitlines()[-1] if r.stdout.strip() else ""
+    m = re.search(r"(\d+) of (\d+) starts without a collision", last)
+    laps = re.search(r"(\d+) laps", last)
+    return passed, int(m.group(1)) if m else 0, int(laps.group(1)) if laps else 0
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("tables", nargs="+")
+    p.add_argument("--watched", default=None, help="watched-state YAML (default: the shipped one)")
+    p.add_argument("--out", default="/tmp/wallfollow_watched_counterfactual", help="where the copies go")
+    args = p.parse_args()
+    watched_path = args.watched or os.path.join(package_dir(), "config", "watched_states.yaml")
+    try:
+        with open(watched_path) as f:
+            watched = yaml.safe_load(f)
+    except (OSError, yaml.YAMLError) as e:
+        die("%s: %s" % (watched_path, e))
+    if not isinstance(watched, dict) or set(watched) != set(ACTIONS):
+        die("%s: expected one list of states per action %s" % (watched_path, ACTIONS))
+    os.makedirs(args.out, exist_ok=True)
+    variants = ["learned"] + ACTIONS + ["all"]
+    totals = {v: [0, 0, 0, 0] for v in variants}  # tables passing all five, worlds, starts, laps
+    for i, path in enumerate(args.tables):
+        for v in variants:
+            table = path
+            if v != "learned":
+                table = os.path.join(args.out, "table%d_%s.yaml" % (i, v))
+                if v == "all":
+                    forced_copy(path, [], ACTIONS[0], table)
+                    for a in ACTIONS:
+                        forced_copy(table, watched[a], a, table)
+                else:
+                    forced_copy(path, watched[v], v, table)
+            passed, starts, laps = check(table)
+            t = totals[v]
+            t[0] += passed == len(WORLDS)
+            t[1] += passed
+            t[2] += starts
+            t[3] += laps
+            print("%s %-12s behaviour worlds %d/5, paper starts without a crash %d/8, laps %d"
+                  % (path, v, passed, starts, laps), flush=True)
+    n = len(args.tables)
+    print("variant: tables passing all five worlds / worlds passed / paper starts without a crash / laps (of %d tables)" % n)
+    for v in variants:
+        t = totals[v]
+        print("  %-12s %d of %d   %d of %d   %d of %d   %d" % (v, t[0], n, t[1], 5 * n, t[2], 8 * n, t[3]))
+
+
+if __name__ == "__main__":
+    main()
