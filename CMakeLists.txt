@@ -170,6 +170,7 @@ catkin_install_python(PROGRAMS
   scripts/run_experiments.py
   scripts/plot_learning.py
   scripts/plot_trajectory.py
+  scripts/watched_counterfactual.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # The scripts import this module from their own directory.
 install(FILES scripts/eval_common.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

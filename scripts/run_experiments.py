@@ -21,7 +21,10 @@ All runs share one master (ours, on a free port, unless --master-uri names one);
 namespace exp_<algorithm>_s<k> with /clock remapped into it, so parallel runs do not share a clock.
 --backend inprocess trains with the ROS-free `train_fast` executable (--train-fast, or found in the
 workspace), called with the same arguments as train.launch: --algorithm A --episodes N --world W
---seed K --preset P --out DIR.
+--seed K --preset P --out DIR, plus --lap-check-every N (default 50): every N episodes the greedy
+table drives from the world's first start for 300 s, and the first episode whose table drives a
+lap without a crash is the "episodes to first clean lap" of the summary (lap_checks.csv in the run
+directory; not available with --backend ros). Every training's wall time goes to train_time.yaml.
 """
 import argparse
 import concurrent.futures
@@ -30,6 +33,7 @@ import statistics
 import subprocess
 import sys
 import threading
+import time
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 import eval_common as ec  # noqa: E402
@@ -79,6 +83,8 @@ def parse_args(argv=None):
     p.add_argument("--paper-laps", type=int, default=2)
     p.add_argument("--backend", choices=["ros", "inprocess"], default="ros")
     p.add_argument("--train-fast", default="", help="path of the in-process trainer (backend inprocess)")
+    p.add_argument("--lap-check-every", type=int, default=50,
+                   help="backend inprocess: episodes between greedy lap checks (0: none)")
     p.add_argument("--master-uri", default="", help="use this master instead of starting one")
     p.add_argument("--train-timeout", type=float, default=24 * 3600.0, help="wall s per training run")
     p.add_argument("--eval-timeout", type=float, default=900.0, help="wall s per evaluation world")
@@ -92,6 +98,8 @@ def parse_args(argv=None):
         args.algorithm_list += [b for b in BASELINES if b not in args.algorithm_list]
     if args.episodes < 1 or args.jobs < 1:
         raise ec.UsageError("--episodes and --jobs must be >= 1")
+    if args.lap_check_every < 0:
+        raise ec.UsageError("--lap-check-every must be >= 0")
     return args
 
 
@@ -100,6 +108,8 @@ def run_settings(args, algorithm, seed):
          "paper_duration": args.paper_duration, "paper_laps": args.paper_laps}
     if algorithm not in BASELINES:
         s.update({"episodes": args.episodes, "preset": args.preset, "backend": args.backend})
+        if args.backend == "inprocess":
+            s["lap_check_every"] = args.lap_check_every
     return s
 
 
@@ -160,17 +170,25 @@ def train(master, args, algorithm, seed, run_dir, ns, resume=False):
         cmd = [find_train_fast(args)]
         for k, v in train_args.items():
             cmd += ["--" + k, str(v)]
-        cmd.append("--quiet")
+        cmd += ["--lap-check-every", str(args.lap_check_every), "--quiet"]
+        start = time.monotonic()
         with open(log, "a") as f:
             status = subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT, timeout=args.train_timeout).returncode
     else:
         train_args.update({"lockstep": "true", "record": "false", "resume": "true" if resume else "false"})
         launch = os.path.join(run_dir, "train_run.launch")
         ec.namespaced_launch(launch, ns, os.path.join(ec.package_dir(), "launch", "train.launch"), train_args)
+        start = time.monotonic()
         status = ec.run_launch(master, launch, log, args.train_timeout)
+    wall = time.monotonic() - start
     if not training_done(run_dir, args.episodes):
         raise RuntimeError("training %s seed %d did not finish its %d episodes (status %s; see %s)"
                            % (algorithm, seed, args.episodes, status, log))
+    # A resumed ROS training adds its time to the interrupted one's.
+    timing = os.path.join(run_dir, "train_time.yaml")
+    earlier = ec.load_yaml(timing, "training time").get("wall_seconds", 0.0) if resume and os.path.isfile(timing) else 0.0
+    ec.write_yaml(timing, {"wall_seconds": round(earlier + wall, 2), "backend": args.backend,
+                           "jobs_in_parallel": args.jobs})
 
 
 def evaluate(master, args, algorithm, seed, run_dir, ns):
@@ -233,6 +251,21 @@ def last_share_mean(path, column, share=0.1):
     return sum(tail) / len(tail) if tail else None
 
 
+def first_clean_lap(path):
+    """(checked, first episode whose greedy table drove a lap without a crash, or None)."""
+    if not os.path.isfile(path):
+        return False, None
+    import csv
+    with open(path, newline="") as f:
+        for row in csv.DictReader(f):
+            try:
+                if int(row["laps"]) > 0:
+                    return True, int(row["episode"])
+            except (KeyError, ValueError):
+                raise ec.UsageError("%s: not a lap_checks.csv (row %s)" % (path, row))
+    return True, None
+
+
 def completed_runs(out):
     """{algorithm: [seed, ...]} of every complete run under `out`, whatever call made it."""
     runs = {}
@@ -281,6 +314,13 @@ def aggregate(args):
                 m["final_return"] = last_share_mean(episodes, "total_reward")
                 for a in ["hard_left", "slight_left", "straight", "slight_right", "hard_right"]:
                     m["final_watched_" + a] = last_share_mean(episodes, "watched_" + a)
+            checked, first = first_clean_lap(os.path.join(run_dir, "lap_checks.csv"))
+            if checked:
+                m["lap_check_reached"] = 0.0 if first is None else 1.0
+                m["episodes_to_first_clean_lap"] = first
+            timing = os.path.join(run_dir, "train_time.yaml")
+            if os.path.isfile(timing):
+                m["train_wall_seconds"] = ec.load_yaml(timing, "training time").get("wall_seconds")
             seeds[seed] = m
         keys = sorted({k for m in seeds.values() for k in m})
         stats = {k: spread([m.get(k) for m in seeds.values()]) for k in keys}
@@ -303,7 +343,9 @@ SHOWN = [("behaviours_passed", "behaviours passed /5", 1)] + [
     ("paper_laps_without_crash", "paper laps w/o crash", 1), ("paper_band_percent", "paper % in band", 1),
     ("paper_mean_abs_error", "paper mean abs error m", 3), ("paper_speed", "paper speed m/s", 3),
     ("paper_collisions_per_100m", "paper coll./100 m", 1), ("paper_switches_per_metre", "paper switches/m", 1),
-    ("final_return", "final return", 1)]
+    ("episodes_to_first_clean_lap", "episodes to first clean lap", 0),
+    ("lap_check_reached", "share with a clean lap in training checks", 2),
+    ("train_wall_seconds", "training wall s", 1), ("final_return", "final return", 1)]
 
 
 def write_summary_tables(rows, stem):

@@ -47,6 +47,11 @@ const char* const kUsage =
     "  --initial-q V            start from a table filled with V instead of 0 (optimistic values)\n"
     "  --trajectory PATH        with --eval: write every greedy step (start,t,x,y,yaw,state,action,\n"
     "                           d_right,collision) to this CSV\n"
+    "  --lap-check-every N      every N episodes (and after the last) run the greedy table from one start\n"
+    "                           of the world and record whether it drives a lap before any collision:\n"
+    "                           out/lap_checks.csv and the first such episode (default 0: no checks)\n"
+    "  --lap-check-start NAME   start of those runs (default: the world's first start)\n"
+    "  --lap-check-seconds S    simulated seconds of each check run (default 300)\n"
     "  --quiet                  no progress line\n";
 
 struct Options
@@ -67,6 +72,9 @@ struct Options
   std::string table;
   std::string trajectory;
   double initial_q = 0.0;
+  int lap_check_every = 0;
+  std::string lap_check_start;
+  double lap_check_seconds = 300.0;
 };
 
 std::string packageDir()
@@ -126,6 +134,9 @@ Options parseOptions(int argc, char** argv)
     else if (flag == "--table") o.table = value();
     else if (flag == "--trajectory") o.trajectory = value();
     else if (flag == "--initial-q") o.initial_q = parseDouble(flag, value());
+    else if (flag == "--lap-check-every") o.lap_check_every = static_cast<int>(parseLong(flag, value()));
+    else if (flag == "--lap-check-start") o.lap_check_start = value();
+    else if (flag == "--lap-check-seconds") o.lap_check_seconds = parseDouble(flag, value());
     else if (flag == "--help" || flag == "-h")
     {
       std::cout << kUsage;
@@ -137,7 +148,53 @@ Options parseOptions(int argc, char** argv)
     throw std::invalid_argument("--episodes must be >= 1 (0 only with --table)");
   if (o.seed < 0) throw std::invalid_argument("--seed must be >= 0");
   if (o.eval_seconds < 0.0) throw std::invalid_argument("--eval must be >= 0 s");
+  if (o.lap_check_every < 0) throw std::invalid_argument("--lap-check-every must be >= 0");
+  if (!(o.lap_check_seconds > 0.0)) throw std::invalid_argument("--lap-check-seconds must be > 0 s");
   return o;
+}
+
+// Laps of a world's checkpoint cycle: counted from the first checkpoint entered, one each time it
+// is entered again after all the others in their cyclic order.
+class LapCounter
+{
+public:
+  explicit LapCounter(const wf::World& world)
+  {
+    for (const std::string& name : world.lap) checkpoints_.push_back(world.findRegion(name));
+  }
+  void update(double x, double y)
+  {
+    const int n = static_cast<int>(checkpoints_.size());
+    if (n == 0) return;
+    if (first_ < 0)
+    {
+      for (int k = 0; k < n; ++k)
+        if (checkpoints_[k]->contains(x, y)) first_ = k, next_ = (k + 1) % n;
+    }
+    else if (checkpoints_[next_]->contains(x, y))
+    {
+      if (next_ == first_) ++laps_;
+      next_ = (next_ + 1) % n;
+    }
+  }
+  int laps() const
+  {
+    return laps_;
+  }
+
+private:
+  std::vector<const wf::Region*> checkpoints_;
+  int first_ = -1;
+  int next_ = -1;
+  int laps_ = 0;
+};
+
+// A greedy agent with `config`, episodes ending only on a collision or after `seconds`.
+std::shared_ptr<wf::Agent> greedyAgent(wf::AgentConfig config, double seconds)
+{
+  config.episode.time_limit = seconds;
+  config.episode.stuck_time = seconds;
+  return std::make_shared<wf::Agent>(config, nullptr);
 }
 
 int run(const Options& o)
@@ -198,10 +255,50 @@ int run(const Options& o)
     std::filesystem::create_directories(o.out);
     csv = std::make_unique<wf::EpisodeCsvWriter>(o.out + "/episodes.csv", false);
   }
+
+  // Lap checks run in their own simulator, so training sees exactly what it would without them.
+  std::shared_ptr<wf::Agent> checker_agent;
+  std::unique_ptr<wf::InProcessTrainer> checker;
+  std::string check_start = o.lap_check_start;
+  std::FILE* checks = nullptr;
+  int first_clean_lap = -1;
+  if (o.lap_check_every > 0 && o.episodes > 0)
+  {
+    if (world.lap.empty()) throw std::invalid_argument("--lap-check-every: world '" + world.name + "' has no lap");
+    if (check_start.empty()) check_start = world.starts.front().name;
+    if (!world.findStart(check_start))
+      throw std::invalid_argument("--lap-check-start: world '" + world.name + "' has no start '" + check_start + "'");
+    checker_agent = greedyAgent(config, o.lap_check_seconds);
+    checker = std::make_unique<wf::InProcessTrainer>(world, ip, checker_agent);
+    if (!o.out.empty())
+    {
+      checks = std::fopen((o.out + "/lap_checks.csv").c_str(), "w");
+      if (!checks) throw std::runtime_error("cannot write '" + o.out + "/lap_checks.csv'");
+      std::fprintf(checks, "episode,start,laps,end_reason,sim_time\n");
+    }
+  }
+  auto checkLap = [&](int episode) {
+    wf::QTableFile file;
+    file.table = agent->table();
+    checker_agent->setTable(file);
+    LapCounter counter(world);
+    const wf::EpisodeSummary& r = checker->runEpisode(check_start, 1, 1, [&](const wf::SimWorld& sim, const wf::StepResult&) {
+      counter.update(sim.pose().x, sim.pose().y);
+    });
+    // The run ends on a collision, so every lap counted was driven before any crash.
+    if (counter.laps() > 0 && first_clean_lap < 0) first_clean_lap = episode;
+    if (checks)
+    {
+      std::fprintf(checks, "%d,%s,%d,%s,%.1f\n", episode, check_start.c_str(), counter.laps(), wf::endReasonName(r.end),
+                   r.sim_time);
+      std::fflush(checks);
+    }
+  };
   const auto t0 = std::chrono::steady_clock::now();
   long steps = 0;
   if (o.episodes > 0) steps = trainer.train(1, o.episodes, o.episodes, starts, [&](const wf::EpisodeSummary& s) {
     if (csv) csv->write(s);
+    if (checker && (s.episode % o.lap_check_every == 0 || s.episode == o.episodes)) checkLap(s.episode);
     if (!o.quiet && (s.episode % 50 == 0 || s.episode == o.episodes))
     {
       std::fprintf(stderr, "\r\033[K[train_fast] episode %d/%d  eps %.3f  steps %d  return %.1f  end %s", s.episode,
@@ -212,6 +309,16 @@ int run(const Options& o)
   if (!o.quiet) std::fprintf(stderr, "\n");
   std::printf("trained %s on %s: %d episodes, %ld steps in %.2f s wall (%.0f steps/s)\n", o.algorithm.c_str(),
               world.name.c_str(), o.episodes, steps, wall, steps / std::max(wall, 1e-9));
+  if (checks) std::fclose(checks);
+  if (checker)
+  {
+    if (first_clean_lap > 0)
+      std::printf("first clean lap: episode %d (greedy from %s for %.0f s, checked every %d episodes)\n",
+                  first_clean_lap, check_start.c_str(), o.lap_check_seconds, o.lap_check_every);
+    else
+      std::printf("first clean lap: none (greedy from %s for %.0f s, checked every %d episodes)\n", check_start.c_str(),
+                  o.lap_check_seconds, o.lap_check_every);
+  }
 
   if (!o.out.empty())
   {
@@ -230,10 +337,7 @@ int run(const Options& o)
 
   if (o.eval_seconds > 0.0)
   {
-    wf::AgentConfig greedy_cfg = config;
-    greedy_cfg.episode.time_limit = o.eval_seconds;
-    greedy_cfg.episode.stuck_time = o.eval_seconds;
-    auto greedy = std::make_shared<wf::Agent>(greedy_cfg, nullptr);
+    auto greedy = greedyAgent(config, o.eval_seconds);
     wf::QTableFile file;
     file.table = agent->table();
     greedy->setTable(file);
@@ -246,16 +350,10 @@ int run(const Options& o)
       if (!traj) throw std::runtime_error("cannot write '" + o.trajectory + "'");
       std::fprintf(traj, "start,t,x,y,yaw,state,action,d_right,collision\n");
     }
-    std::vector<const wf::Region*> checkpoints;
-    for (const std::string& name : world.lap) checkpoints.push_back(world.findRegion(name));
     int total_laps = 0;
     for (const wf::Start& s : world.starts)
     {
-      // A lap: the checkpoints in their cyclic order, starting from the first one entered and
-      // ending on re-entering it.
-      int first = -1;
-      int next = -1;
-      int laps = 0;
+      LapCounter counter(world);
       double goal_time = -1.0;
       double t0 = -1.0;
       const wf::Region* goal = world.task ? world.findRegion(world.task->goal) : nullptr;
@@ -263,25 +361,13 @@ int run(const Options& o)
         const wf::Pose2D p = sim.pose();
         if (t0 < 0.0) t0 = sim.time();
         if (goal && goal_time < 0.0 && goal->contains(p.x, p.y)) goal_time = sim.time();
-        if (!checkpoints.empty())
-        {
-          const int n = static_cast<int>(checkpoints.size());
-          if (first < 0)
-          {
-            for (int k = 0; k < n; ++k)
-              if (checkpoints[k]->contains(p.x, p.y)) first = k, next = (k + 1) % n;
-          }
-          else if (checkpoints[next]->contains(p.x, p.y))
-          {
-            if (next == first) ++laps;
-            next = (next + 1) % n;
-          }
-        }
+        counter.update(p.x, p.y);
         if (!traj) return;
         std::fprintf(traj, "%s,%.2f,%.4f,%.4f,%.4f,%d,%d,%.4f,%d\n", s.name.c_str(), sim.time(), p.x, p.y, p.yaw,
                      step.has_record ? step.record.next_state : -1, step.action,
                      step.has_record ? step.record.d_right : -1.0, step.end == wf::EndReason::kCollision ? 1 : 0);
       });
+      const int laps = counter.laps();
       const bool crash = r.end == wf::EndReason::kCollision;
       clean += crash ? 0 : 1;
       total_laps += laps;
