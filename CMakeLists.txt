@@ -291,6 +291,10 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_plot_scripts PRIVATE
     WALLFOLLOW_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
     WALLFOLLOW_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/fixtures")
+  catkin_add_gtest(test_train_fast test/test_train_fast.cpp)
+  target_link_libraries(test_train_fast gtest_main)
+  add_dependencies(test_train_fast train_fast)
+  target_compile_definitions(test_train_fast PRIVATE TRAIN_FAST_PATH="$<TARGET_FILE:train_fast>")
   add_rostest(test/evaluator_pd.test)
   add_rostest(test/evaluator_late_collision.test)
 
