@@ -237,7 +237,13 @@ def spread(values):
         q1 = q3 = v[0]
     else:
         q1, _, q3 = statistics.quantiles(v, n=4, method="inclusive")
-    return {"median": statistics.median(v), "q1": q1, "q3": q3, "min": v[0], "max": v[-1], "n": len(v)}
+    return {"median": statistics.median(v), "q1": q1, "q3": q3, "min": v[0], "max": v[-1], "n": len(v),
+            "mean": statistics.fmean(v)}
+
+
+def is_share(key):
+    """Metrics that are 1 or 0 per seed: the table shows their mean, the share of seeds."""
+    return key.startswith("success_") or key == "lap_check_reached"
 
 
 def last_share_mean(path, column, share=0.1):
@@ -329,7 +335,8 @@ def aggregate(args):
         row = {"algorithm": algorithm, "seeds": len(seeds)}
         for k, st in stats.items():
             if st is not None:
-                row.update({k + "_median": st["median"], k + "_q1": st["q1"], k + "_q3": st["q3"]})
+                row.update({k + "_median": st["median"], k + "_q1": st["q1"], k + "_q3": st["q3"],
+                            k + "_mean": st["mean"]})
         rows.append(row)
     ec.write_yaml(os.path.join(args.out, "summary.yaml"), {
         "spread": "median, quartiles (q1, q3), min, max over seeds",
@@ -349,18 +356,20 @@ SHOWN = [("behaviours_passed", "behaviours passed /5", 1)] + [
 
 
 def write_summary_tables(rows, stem):
-    """CSV with median, q1, q3 columns per metric; markdown with 'median [q1, q3]' cells."""
+    """CSV with median, q1, q3 and mean columns per metric; markdown with 'median [q1, q3]' cells
+    (the mean, a share of seeds, for the yes/no metrics)."""
     import csv
     keys = [k for k, _, _ in SHOWN]
     with open(stem + ".csv", "w", newline="") as f:
         w = csv.writer(f)
-        w.writerow(["algorithm", "seeds"] + ["%s_%s" % (k, q) for k in keys for q in ("median", "q1", "q3")])
+        w.writerow(["algorithm", "seeds"] + ["%s_%s" % (k, q) for k in keys for q in ("median", "q1", "q3", "mean")])
         for r in rows:
             w.writerow([r["algorithm"], r["seeds"]] + [r.get("%s_%s" % (k, q), "") for k in keys
-                                                       for q in ("median", "q1", "q3")])
+                                                       for q in ("median", "q1", "q3", "mean")])
     with open(stem + ".md", "w") as f:
         f.write("# Experiments: median [interquartile range] over seeds\n\n")
-        f.write("Success columns are the share of seeds that passed the behaviour.\n\n")
+        f.write("Success columns and the clean-lap share are the share of seeds (the mean of 1 = yes, 0 = no); "
+                "the others are medians.\n\n")
         f.write("| algorithm | seeds | " + " | ".join(h for _, h, _ in SHOWN) + " |\n")
         f.write("|---|---|" + "---|" * len(SHOWN) + "\n")
         for r in rows:
@@ -368,6 +377,8 @@ def write_summary_tables(rows, stem):
             for k, _, d in SHOWN:
                 if k + "_median" not in r:
                     cells.append("n/a")
+                elif is_share(k):
+                    cells.append(ec.fmt(float(r[k + "_mean"]), d))
                 elif r[k + "_q1"] == r[k + "_q3"]:
                     cells.append(ec.fmt(float(r[k + "_median"]), d))
                 else:
