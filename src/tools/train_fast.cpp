@@ -12,6 +12,7 @@
 #include <cstring>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -260,7 +261,7 @@ int run(const Options& o)
   std::shared_ptr<wf::Agent> checker_agent;
   std::unique_ptr<wf::InProcessTrainer> checker;
   std::string check_start = o.lap_check_start;
-  std::FILE* checks = nullptr;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> checks(nullptr, &std::fclose);
   int first_clean_lap = -1;
   if (o.lap_check_every > 0 && o.episodes > 0)
   {
@@ -272,9 +273,9 @@ int run(const Options& o)
     checker = std::make_unique<wf::InProcessTrainer>(world, ip, checker_agent);
     if (!o.out.empty())
     {
-      checks = std::fopen((o.out + "/lap_checks.csv").c_str(), "w");
+      checks.reset(std::fopen((o.out + "/lap_checks.csv").c_str(), "w"));
       if (!checks) throw std::runtime_error("cannot write '" + o.out + "/lap_checks.csv'");
-      std::fprintf(checks, "episode,start,laps,end_reason,sim_time\n");
+      std::fprintf(checks.get(), "episode,start,laps,end_reason,sim_time\n");
     }
   }
   auto checkLap = [&](int episode) {
@@ -289,9 +290,9 @@ int run(const Options& o)
     if (counter.laps() > 0 && first_clean_lap < 0) first_clean_lap = episode;
     if (checks)
     {
-      std::fprintf(checks, "%d,%s,%d,%s,%.1f\n", episode, check_start.c_str(), counter.laps(), wf::endReasonName(r.end),
-                   r.sim_time);
-      std::fflush(checks);
+      std::fprintf(checks.get(), "%d,%s,%d,%s,%.1f\n", episode, check_start.c_str(), counter.laps(),
+                   wf::endReasonName(r.end), r.sim_time);
+      std::fflush(checks.get());
     }
   };
   const auto t0 = std::chrono::steady_clock::now();
@@ -309,7 +310,7 @@ int run(const Options& o)
   if (!o.quiet) std::fprintf(stderr, "\n");
   std::printf("trained %s on %s: %d episodes, %ld steps in %.2f s wall (%.0f steps/s)\n", o.algorithm.c_str(),
               world.name.c_str(), o.episodes, steps, wall, steps / std::max(wall, 1e-9));
-  if (checks) std::fclose(checks);
+  checks.reset();
   if (checker)
   {
     if (first_clean_lap > 0)
