@@ -89,6 +89,7 @@ set(EVAL_CORE_SOURCES
   src/core/pd_wall_follower.cpp
   src/core/evaluation_report.cpp
   src/core/command_alignment.cpp
+  src/core/world_evaluation.cpp
 )
 # ---- end evaluation core ----
 

@@ -1,4 +1,5 @@
 #include "wallfollow_rl/evaluator_ros.hpp"
+#include "wallfollow_rl/world_evaluation.hpp"
 
 #include <ros/callback_queue.h>
 
@@ -269,28 +270,18 @@ bool EvaluatorRos::loadWorld(const std::string& name)
   context_.insert(context_.begin(), {"world_name", world.name});
   context_.insert(context_.begin(), {"world", path});
   // The world was validated on load: task.goal and every lap entry name a region.
-  const auto regionOf = [&world](const std::string& region_name) {
-    const Region* r = world.findRegion(region_name);
-    const Region copy = *r;
-    return EvaluationRegion{region_name, [copy](double x, double y) { return copy.contains(x, y); }};
-  };
-  if (world.task)
+  task_ = evaluationTaskOf(world);
+  if (task_)
   {
-    task_ = EvaluationTask{world.task->behaviour, regionOf(world.task->goal), world.task->time_limit};
     evaluation_->setTask(*task_);
     context_.emplace_back("task", world.task->behaviour + ": reach '" + world.task->goal + "' from '" +
                                       world.task->start + "' within " +
                                       std::to_string(static_cast<int>(std::lround(world.task->time_limit))) + " s");
   }
-  if (!world.lap.empty())
+  lap_ = lapCheckpointsOf(world);
+  if (!lap_.empty())
   {
-    std::vector<EvaluationRegion> lap;
-    for (const std::string& cp : world.lap)
-    {
-      lap.push_back(regionOf(cp));
-    }
-    evaluation_->setLap(lap);
-    lap_ = lap;
+    evaluation_->setLap(lap_);
   }
   if (reset_ && reset_start_.empty())
   {

@@ -23,6 +23,7 @@
 #include "wallfollow_rl/episode_log.hpp"
 #include "wallfollow_rl/in_process_trainer.hpp"
 #include "wallfollow_rl/q_table.hpp"
+#include "wallfollow_rl/world_evaluation.hpp"
 
 namespace wf = wallfollow_rl;
 
@@ -154,41 +155,20 @@ Options parseOptions(int argc, char** argv)
   return o;
 }
 
-// Laps of a world's checkpoint cycle: counted from the first checkpoint entered, one each time it
-// is entered again after all the others in their cyclic order.
-class LapCounter
+// Feeds one greedy step to the evaluator's core (goals and laps are judged as the ROS evaluator
+// judges them); a collision ends the step's interval.
+void addStep(wf::Evaluation& evaluation, const wf::SimWorld& sim, const wf::StepResult& step)
 {
-public:
-  explicit LapCounter(const wf::World& world)
-  {
-    for (const std::string& name : world.lap) checkpoints_.push_back(world.findRegion(name));
-  }
-  void update(double x, double y)
-  {
-    const int n = static_cast<int>(checkpoints_.size());
-    if (n == 0) return;
-    if (first_ < 0)
-    {
-      for (int k = 0; k < n; ++k)
-        if (checkpoints_[k]->contains(x, y)) first_ = k, next_ = (k + 1) % n;
-    }
-    else if (checkpoints_[next_]->contains(x, y))
-    {
-      if (next_ == first_) ++laps_;
-      next_ = (next_ + 1) % n;
-    }
-  }
-  int laps() const
-  {
-    return laps_;
-  }
-
-private:
-  std::vector<const wf::Region*> checkpoints_;
-  int first_ = -1;
-  int next_ = -1;
-  int laps_ = 0;
-};
+  const wf::Pose2D p = sim.pose();
+  wf::EvaluationSample sample;
+  sample.t = sim.time();
+  sample.x = p.x;
+  sample.y = p.y;
+  sample.yaw = p.yaw;
+  sample.d_right = step.has_record ? step.record.d_right : 0.0;
+  evaluation.addSample(sample);
+  if (step.end == wf::EndReason::kCollision) evaluation.addCollision(sample.t, p.x, p.y, "");
+}
 
 // A greedy agent with `config`, episodes ending only on a collision or after `seconds`.
 std::shared_ptr<wf::Agent> greedyAgent(wf::AgentConfig config, double seconds)
@@ -282,16 +262,16 @@ int run(const Options& o)
     wf::QTableFile file;
     file.table = agent->table();
     checker_agent->setTable(file);
-    LapCounter counter(world);
-    const wf::EpisodeSummary& r = checker->runEpisode(check_start, 1, 1, [&](const wf::SimWorld& sim, const wf::StepResult&) {
-      counter.update(sim.pose().x, sim.pose().y);
+    wf::Evaluation evaluation = wf::evaluationOf(world);
+    const wf::EpisodeSummary& r = checker->runEpisode(check_start, 1, 1, [&](const wf::SimWorld& sim, const wf::StepResult& step) {
+      addStep(evaluation, sim, step);
     });
-    // The run ends on a collision, so every lap counted was driven before any crash.
-    if (counter.laps() > 0 && first_clean_lap < 0) first_clean_lap = episode;
+    const std::size_t laps = evaluation.metrics().laps_before_collision;
+    if (laps > 0 && first_clean_lap < 0) first_clean_lap = episode;
     if (checks)
     {
-      std::fprintf(checks.get(), "%d,%s,%d,%s,%.1f\n", episode, check_start.c_str(), counter.laps(),
-                   wf::endReasonName(r.end), r.sim_time);
+      std::fprintf(checks.get(), "%d,%s,%zu,%s,%.1f\n", episode, check_start.c_str(), laps, wf::endReasonName(r.end),
+                   r.sim_time);
       std::fflush(checks.get());
     }
   };
@@ -351,39 +331,33 @@ int run(const Options& o)
       if (!traj) throw std::runtime_error("cannot write '" + o.trajectory + "'");
       std::fprintf(traj, "start,t,x,y,yaw,state,action,d_right,collision\n");
     }
-    int total_laps = 0;
+    std::size_t total_laps = 0;
     for (const wf::Start& s : world.starts)
     {
-      LapCounter counter(world);
-      double goal_time = -1.0;
-      double t0 = -1.0;
-      const wf::Region* goal = world.task ? world.findRegion(world.task->goal) : nullptr;
+      wf::Evaluation evaluation = wf::evaluationOf(world);
       const wf::EpisodeSummary& r = evaluator.runEpisode(s.name, 1, 1, [&](const wf::SimWorld& sim, const wf::StepResult& step) {
-        const wf::Pose2D p = sim.pose();
-        if (t0 < 0.0) t0 = sim.time();
-        if (goal && goal_time < 0.0 && goal->contains(p.x, p.y)) goal_time = sim.time();
-        counter.update(p.x, p.y);
+        addStep(evaluation, sim, step);
         if (!traj) return;
+        const wf::Pose2D p = sim.pose();
         std::fprintf(traj, "%s,%.2f,%.4f,%.4f,%.4f,%d,%d,%.4f,%d\n", s.name.c_str(), sim.time(), p.x, p.y, p.yaw,
                      step.has_record ? step.record.next_state : -1, step.action,
                      step.has_record ? step.record.d_right : -1.0, step.end == wf::EndReason::kCollision ? 1 : 0);
       });
-      const int laps = counter.laps();
+      const wf::EvaluationMetrics m = evaluation.metrics();
+      const std::size_t laps = m.laps_before_collision;
       const bool crash = r.end == wf::EndReason::kCollision;
       clean += crash ? 0 : 1;
       total_laps += laps;
-      if (goal)
+      if (m.has_task)
       {
-        // The episode ends on a collision, so a goal reached at all was reached before any crash.
-        const bool success = goal_time >= 0.0 && goal_time - t0 <= world.task->time_limit;
-        std::printf("  task %s: %s\n", world.task->behaviour.c_str(), success ? "success" : "FAILED");
+        std::printf("  task %s: %s\n", m.behaviour.c_str(), m.success ? "success" : "FAILED");
       }
-      std::printf("  greedy from %-12s %6.1f s  %-10s  %5.1f m  laps %d  band %5.1f %%  mean|d-dw| %.3f m\n",
+      std::printf("  greedy from %-12s %6.1f s  %-10s  %5.1f m  laps %zu  band %5.1f %%  mean|d-dw| %.3f m\n",
                   s.name.c_str(), r.sim_time, wf::endReasonName(r.end), r.distance, laps, 100.0 * r.good_band_share,
                   r.mean_abs_error);
     }
     if (traj) std::fclose(traj);
-    std::printf("greedy: %d of %zu starts without a collision in %.0f s, %d laps in all\n", clean, world.starts.size(),
+    std::printf("greedy: %d of %zu starts without a collision in %.0f s, %zu laps in all\n", clean, world.starts.size(),
                 o.eval_seconds, total_laps);
   }
   return 0;
