@@ -2,14 +2,11 @@
 // malformed input gives a clear error and exit status 2 instead of a traceback or an image.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include "scratch_dir.hpp"
 
 namespace
 {
@@ -18,31 +15,17 @@ namespace fs = std::filesystem;
 const std::string kScripts = WALLFOLLOW_SCRIPTS_DIR;
 const std::string kFixtures = WALLFOLLOW_FIXTURES_DIR;
 
-class PlotScripts : public ::testing::Test
+class PlotScripts : public wallfollow_rl::test::ScratchDirTest
 {
 protected:
-  void SetUp() override
-  {
-    dir_ = fs::temp_directory_path() / ("test_plot_scripts_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // Exit status of `/usr/bin/python3 <script> <args>`, with its stderr in dir_/stderr.txt.
   int run(const std::string& script, const std::string& args)
   {
-    const std::string cmd = "/usr/bin/python3 " + kScripts + "/" + script + " " + args + " > " +
-                            (dir_ / "stdout.txt").string() + " 2> " + (dir_ / "stderr.txt").string();
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return shell("/usr/bin/python3 " + kScripts + "/" + script + " " + args + " > " + (dir_ / "stdout.txt").string() +
+                 " 2> " + (dir_ / "stderr.txt").string());
   }
 
-  std::string stderrText() const
-  {
-    std::ifstream in(dir_ / "stderr.txt");
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
+  std::string stderrText() const { return readFile(dir_ / "stderr.txt"); }
 
   static bool isPng(const fs::path& p)
   {
@@ -52,7 +35,6 @@ protected:
     return in && std::string(sig + 1, 3) == "PNG" && fs::file_size(p) > 1000;
   }
 
-  fs::path dir_;
 };
 
 TEST_F(PlotScripts, LearningCurvesFromTwoSeeds)

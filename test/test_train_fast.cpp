@@ -3,66 +3,45 @@
 // and reject bad options with a clear message and exit status 2.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "scratch_dir.hpp"
 
 namespace
 {
 namespace fs = std::filesystem;
 
-class TrainFast : public ::testing::Test
+class TrainFast : public wallfollow_rl::test::ScratchDirTest
 {
 protected:
-  void SetUp() override
-  {
-    dir_ = fs::temp_directory_path() / ("test_train_fast_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // Exit status of `train_fast <args>`; its stdout and stderr go to dir_/out.txt.
   int run(const std::string& args)
   {
-    const std::string cmd = std::string(TRAIN_FAST_PATH) + " " + args + " > " + (dir_ / "out.txt").string() + " 2>&1";
-    const int status = std::system(cmd.c_str());
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return shell(std::string(TRAIN_FAST_PATH) + " " + args + " > " + (dir_ / "out.txt").string() + " 2>&1");
   }
-
-  static std::string read(const fs::path& p)
-  {
-    std::ifstream in(p);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  }
-
-  fs::path dir_;
 };
 
 TEST_F(TrainFast, LapChecksAreRecordedAndLeaveTrainingUntouched)
 {
   const fs::path plain = dir_ / "plain";
   const fs::path checked = dir_ / "checked";
-  ASSERT_EQ(run("--quiet --seed 3 --episodes 30 --out " + plain.string()), 0) << read(dir_ / "out.txt");
+  ASSERT_EQ(run("--quiet --seed 3 --episodes 30 --out " + plain.string()), 0) << readFile(dir_ / "out.txt");
   ASSERT_EQ(run("--quiet --seed 3 --episodes 30 --lap-check-every 20 --lap-check-seconds 30 --out " + checked.string()), 0)
-      << read(dir_ / "out.txt");
-  EXPECT_NE(read(dir_ / "out.txt").find("first clean lap: "), std::string::npos) << read(dir_ / "out.txt");
+      << readFile(dir_ / "out.txt");
+  EXPECT_NE(readFile(dir_ / "out.txt").find("first clean lap: "), std::string::npos) << readFile(dir_ / "out.txt");
   EXPECT_FALSE(fs::exists(plain / "lap_checks.csv"));
-  EXPECT_EQ(read(plain / "q_table.yaml"), read(checked / "q_table.yaml"));
-  EXPECT_EQ(read(plain / "episodes.csv"), read(checked / "episodes.csv"));
+  EXPECT_EQ(readFile(plain / "q_table.yaml"), readFile(checked / "q_table.yaml"));
+  EXPECT_EQ(readFile(plain / "episodes.csv"), readFile(checked / "episodes.csv"));
 
   // A check every 20 episodes and one after the last: episodes 20 and 30, from the first start.
-  std::istringstream csv(read(checked / "lap_checks.csv"));
+  std::istringstream csv(readFile(checked / "lap_checks.csv"));
   std::string line;
   std::vector<std::string> rows;
   while (std::getline(csv, line)) rows.push_back(line);
-  ASSERT_EQ(rows.size(), 3U) << read(checked / "lap_checks.csv");
+  ASSERT_EQ(rows.size(), 3U) << readFile(checked / "lap_checks.csv");
   EXPECT_EQ(rows[0], "episode,start,laps,end_reason,sim_time");
   EXPECT_EQ(rows[1].rfind("20,south,", 0), 0U) << rows[1];
   EXPECT_EQ(rows[2].rfind("30,south,", 0), 0U) << rows[2];
@@ -77,13 +56,13 @@ TEST_F(TrainFast, LapChecksAreRecordedAndLeaveTrainingUntouched)
 TEST_F(TrainFast, BadLapCheckOptionsAreRejected)
 {
   EXPECT_EQ(run("--episodes 5 --lap-check-every -1"), 2);
-  EXPECT_NE(read(dir_ / "out.txt").find("--lap-check-every must be >= 0"), std::string::npos) << read(dir_ / "out.txt");
+  EXPECT_NE(readFile(dir_ / "out.txt").find("--lap-check-every must be >= 0"), std::string::npos) << readFile(dir_ / "out.txt");
   EXPECT_EQ(run("--episodes 5 --lap-check-every 2 --lap-check-start nowhere"), 2);
-  EXPECT_NE(read(dir_ / "out.txt").find("has no start 'nowhere'"), std::string::npos) << read(dir_ / "out.txt");
+  EXPECT_NE(readFile(dir_ / "out.txt").find("has no start 'nowhere'"), std::string::npos) << readFile(dir_ / "out.txt");
   EXPECT_EQ(run("--world u_turn --episodes 5 --lap-check-every 2"), 2);
-  EXPECT_NE(read(dir_ / "out.txt").find("has no lap"), std::string::npos) << read(dir_ / "out.txt");
+  EXPECT_NE(readFile(dir_ / "out.txt").find("has no lap"), std::string::npos) << readFile(dir_ / "out.txt");
   EXPECT_EQ(run("--episodes 5 --lap-check-seconds 0"), 2);
-  EXPECT_NE(read(dir_ / "out.txt").find("--lap-check-seconds must be > 0 s"), std::string::npos) << read(dir_ / "out.txt");
+  EXPECT_NE(readFile(dir_ / "out.txt").find("--lap-check-seconds must be > 0 s"), std::string::npos) << readFile(dir_ / "out.txt");
 }
 
 }  // namespace

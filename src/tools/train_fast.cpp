@@ -238,7 +238,6 @@ int run(const Options& o)
   }
 
   // Lap checks run in their own simulator, so training sees exactly what it would without them.
-  std::shared_ptr<wf::Agent> checker_agent;
   std::unique_ptr<wf::InProcessTrainer> checker;
   std::string check_start = o.lap_check_start;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> checks(nullptr, &std::fclose);
@@ -249,8 +248,7 @@ int run(const Options& o)
     if (check_start.empty()) check_start = world.starts.front().name;
     if (!world.findStart(check_start))
       throw std::invalid_argument("--lap-check-start: world '" + world.name + "' has no start '" + check_start + "'");
-    checker_agent = greedyAgent(config, o.lap_check_seconds);
-    checker = std::make_unique<wf::InProcessTrainer>(world, ip, checker_agent);
+    checker = std::make_unique<wf::InProcessTrainer>(world, ip, greedyAgent(config, o.lap_check_seconds));
     if (!o.out.empty())
     {
       checks.reset(std::fopen((o.out + "/lap_checks.csv").c_str(), "w"));
@@ -261,7 +259,7 @@ int run(const Options& o)
   auto checkLap = [&](int episode) {
     wf::QTableFile file;
     file.table = agent->table();
-    checker_agent->setTable(file);
+    checker->agent().setTable(file);
     wf::Evaluation evaluation = wf::evaluationOf(world);
     const wf::EpisodeSummary& r = checker->runEpisode(check_start, 1, 1, [&](const wf::SimWorld& sim, const wf::StepResult& step) {
       addStep(evaluation, sim, step);
