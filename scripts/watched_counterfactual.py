@@ -48,17 +48,18 @@ def load_table(path):
     return table, rows
 
 
-def forced_copy(path, labels, action, out_path):
-    """Writes `path` with `action` greedy in every state of `labels`."""
+def forced_copy(path, forced, out_path):
+    """Writes `path` with, for each action of `forced`, that action greedy in its listed states."""
     table, rows = load_table(path)
-    a = ACTIONS.index(action)
-    for label in labels:
-        if label not in rows:
-            die("%s: no state %r" % (path, label))
-        q = rows[label]["q"]
-        top = max(q)
-        if q[a] < top or q.count(top) > 1:
-            q[a] = top + max(1.0, abs(top) * 1e-3)
+    for action, labels in forced.items():
+        a = ACTIONS.index(action)
+        for label in labels:
+            if label not in rows:
+                die("%s: no state %r" % (path, label))
+            q = rows[label]["q"]
+            top = max(q)
+            if q[a] < top or q.count(top) > 1:
+                q[a] = top + max(1.0, abs(top) * 1e-3)
     with open(out_path, "w") as f:
         yaml.safe_dump(table, f, sort_keys=False)
 
@@ -106,12 +107,7 @@ def main():
             table = path
             if v != "learned":
                 table = os.path.join(args.out, "table%d_%s.yaml" % (i, v))
-                if v == "all":
-                    forced_copy(path, [], ACTIONS[0], table)
-                    for a in ACTIONS:
-                        forced_copy(table, watched[a], a, table)
-                else:
-                    forced_copy(path, watched[v], v, table)
+                forced_copy(path, watched if v == "all" else {v: watched[v]}, table)
             passed, starts, laps = check(table)
             t = totals[v]
             t[0] += passed == len(WORLDS)
