@@ -191,6 +191,12 @@ add_executable(train_fast src/tools/train_fast.cpp)
 target_compile_definitions(train_fast PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}"
                            WALLFOLLOW_RL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(train_fast wallfollow_rl_in_process wallfollow_rl_strategies ${catkin_LIBRARIES})
+
+# The PD baseline's nearest actions per discrete state (a learner-independent look at the watched
+# states).
+add_executable(pd_state_actions src/tools/pd_state_actions.cpp)
+target_compile_definitions(pd_state_actions PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(pd_state_actions wallfollow_rl_core ${catkin_LIBRARIES})
 # ---- end lead tools ----
 
 
@@ -221,6 +227,14 @@ install(FILES scripts/bag_data.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY launch worlds config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES strategies_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The nodes and tools, and the shared libraries they (and the strategy plugins) load.
+install(TARGETS simulator learner make_hand_table train_fast pd_state_actions bench_scan bench_lockstep_controller
+        RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS wallfollow_rl_core wallfollow_rl_simulator_ros wallfollow_rl_strategies wallfollow_rl_learner_ros
+                wallfollow_rl_in_process wallfollow_rl_bag
+        ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+        LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+        RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
 
 
 
@@ -296,6 +310,10 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_train_fast gtest_main)
   add_dependencies(test_train_fast train_fast)
   target_compile_definitions(test_train_fast PRIVATE TRAIN_FAST_PATH="$<TARGET_FILE:train_fast>")
+  catkin_add_gtest(test_pd_state_actions test/test_pd_state_actions.cpp)
+  target_link_libraries(test_pd_state_actions gtest_main)
+  add_dependencies(test_pd_state_actions pd_state_actions)
+  target_compile_definitions(test_pd_state_actions PRIVATE PD_STATE_ACTIONS_PATH="$<TARGET_FILE:pd_state_actions>")
   add_rostest(test/evaluator_pd.test)
   add_rostest(test/evaluator_late_collision.test)
 

@@ -25,6 +25,7 @@ reward:                     # eq. 16-18
   sine_offset: 0.5
   sine_divisor: 6.0
   front_weight: 1.0
+  mirror_close: false       # the sine as written: for d < 0.5 m it is a reward, not a cost
   hard_turn_weight: 0.5
   collision_reward: -5.0    # the paper is silent; SPEC §4's "crash reward -5"
 

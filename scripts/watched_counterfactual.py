@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Do the "correct" actions of the watched states drive better than what a table learned?
 
-    watched_counterfactual.py TABLE.yaml [TABLE.yaml ...] [--watched FILE] [--out DIR]
+    watched_counterfactual.py TABLE.yaml [TABLE.yaml ...] [--watched FILE] [--out DIR] [--per-state]
 
 For each table, and for each action A of the watched-state file (plus "all"), writes a copy of the
 table whose greedy choice in A's watched states is A (the value of A is raised just above the
@@ -10,6 +10,8 @@ train_fast: the five behaviour worlds (60 s each) and the 8 starts of paper.yaml
 Prints one line per table and variant and a total per variant. If forcing the watched actions
 makes tables fail behaviours they passed, those actions are not the better choice there, and a
 low watched-state ratio says nothing against the table (README "Results").
+With --per-state the variants are the watched states one at a time (each forced alone), to tell
+which of an action's states its low ratio comes from.
 The tables must use the shipped discretisation (train_fast is run without --preset/--set).
 """
 import argparse
@@ -90,6 +92,7 @@ def main():
     p.add_argument("tables", nargs="+")
     p.add_argument("--watched", default=None, help="watched-state YAML (default: the shipped one)")
     p.add_argument("--out", default="/tmp/wallfollow_watched_counterfactual", help="where the copies go")
+    p.add_argument("--per-state", action="store_true", help="force each watched state alone")
     args = p.parse_args()
     watched_path = args.watched or os.path.join(package_dir(), "config", "watched_states.yaml")
     try:
@@ -100,27 +103,36 @@ def main():
     if not isinstance(watched, dict) or set(watched) != set(ACTIONS):
         die("%s: expected one list of states per action %s" % (watched_path, ACTIONS))
     os.makedirs(args.out, exist_ok=True)
-    variants = ["learned"] + ACTIONS + ["all"]
+    # variant name -> {action: [states]} forced in its copies (None: the table as learned)
+    forced = {"learned": None}
+    if args.per_state:
+        for action in ACTIONS:
+            for label in watched[action]:
+                forced["%s <- %s" % (label, action)] = {action: [label]}
+    else:
+        forced.update({a: {a: watched[a]} for a in ACTIONS})
+        forced["all"] = watched
+    variants = list(forced)
     totals = {v: [0, 0, 0, 0] for v in variants}  # tables passing all five, worlds, starts, laps
     for i, path in enumerate(args.tables):
         for v in variants:
             table = path
-            if v != "learned":
-                table = os.path.join(args.out, "table%d_%s.yaml" % (i, v))
-                forced_copy(path, watched if v == "all" else {v: watched[v]}, table)
+            if forced[v] is not None:
+                table = os.path.join(args.out, "table%d_%d.yaml" % (i, variants.index(v)))
+                forced_copy(path, forced[v], table)
             passed, starts, laps = check(table)
             t = totals[v]
             t[0] += passed == len(WORLDS)
             t[1] += passed
             t[2] += starts
             t[3] += laps
-            print("%s %-12s behaviour worlds %d/5, paper starts without a crash %d/8, laps %d"
+            print("%s %-12s  behaviour worlds %d/5, paper starts without a crash %d/8, laps %d"
                   % (path, v, passed, starts, laps), flush=True)
     n = len(args.tables)
     print("variant: tables passing all five worlds / worlds passed / paper starts without a crash / laps (of %d tables)" % n)
     for v in variants:
         t = totals[v]
-        print("  %-12s %d of %d   %d of %d   %d of %d   %d" % (v, t[0], n, t[1], 5 * n, t[2], 8 * n, t[3]))
+        print("  %-12s  %d of %d   %d of %d   %d of %d   %d" % (v, t[0], n, t[1], 5 * n, t[2], 8 * n, t[3]))
 
 
 if __name__ == "__main__":

@@ -57,6 +57,8 @@ TEST(AgentConfig, MissingKeysKeepDefaultsAndSeedIsRead)
   EXPECT_EQ(c.seed, 42U);
   EXPECT_EQ(c.reward.band, 0.2);
   EXPECT_EQ(c.reward.in_band_reward, 5.0);
+  EXPECT_FALSE(c.reward.mirror_close);
+  EXPECT_TRUE(agentConfigFromYaml(YAML::Load("reward: {mirror_close: true}"), "p.yaml").reward.mirror_close);
   EXPECT_EQ(c.episode.time_limit, EpisodeConfig().time_limit);
 }
 
@@ -72,6 +74,7 @@ TEST(AgentConfig, RejectsUnknownAndMalformedKeys)
   EXPECT_NE(errorOf("state: {right_bounds: [0.3, 0.4]}").find("'state.right_bounds' must be a list of 4"),
             std::string::npos);
   EXPECT_NE(errorOf("episode: {end_on_collision: maybe}").find("true or false"), std::string::npos);
+  EXPECT_NE(errorOf("reward: {mirror_close: 1.5}").find("reward.mirror_close"), std::string::npos);
   EXPECT_NE(errorOf("seed: -3").find("non-negative integer"), std::string::npos);
   EXPECT_NE(errorOf("gama: 0.9").find("p.yaml"), std::string::npos);
 }

@@ -30,6 +30,19 @@ TEST(Reward, OutsideTheBandFollowsEq16WithRightDistanceAndFront)
   EXPECT_NEAR(r.extrinsic(0.61, 1.0), 0.7121798652021636, kTol);
 }
 
+TEST(Reward, MirrorCloseMakesTooCloseCostLikeTooFar)
+{
+  RewardConfig c;
+  c.mirror_close = true;
+  const Reward mirrored(c);
+  // 0.2 m is 0.3 m too close: -5 sin(pi 0.3 / 6) + 0.3, the cost of being at 0.8 m.
+  EXPECT_NEAR(mirrored.extrinsic(0.2, 0.3), -5.0 * std::sin(M_PI / 20.0) + 0.3, kTol);
+  EXPECT_NEAR(mirrored.extrinsic(0.2, 0.3), Reward().extrinsic(0.8, 0.3), kTol);
+  // Too far and in the band are unchanged.
+  EXPECT_NEAR(mirrored.extrinsic(1.1, 3.5), Reward().extrinsic(1.1, 3.5), kTol);
+  EXPECT_NEAR(mirrored.extrinsic(0.45, 0.1), 5.0, kTol);
+}
+
 TEST(Reward, HardTurnsCostHalfTheirRate)
 {
   const Reward r;

@@ -15,6 +15,11 @@ struct RewardConfig
   double sine_offset = 0.5;  // m
   double sine_divisor = 6.0;
   double front_weight = 1.0;  // per m of d_front
+  // false (the paper): the sine term as written, which for d < sine_offset is a reward (up to
+  // +1.3 at the wall). true: -sine_amplitude * sin(pi * |d - sine_offset| / sine_divisor), so being
+  // too close costs as much as being as far too far (the package default, README "Why these
+  // defaults").
+  bool mirror_close = false;
   // r_int = -hard_turn_weight * |omega| for the hard turns (|omega| = pi/2), paper eq. 17.
   double hard_turn_weight = 0.5;
   // Added on the step that ends in a collision. The paper is silent; -5 mirrors the size of its

@@ -243,6 +243,7 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
   reward.read("sine_offset", r.sine_offset);
   reward.read("sine_divisor", r.sine_divisor);
   reward.read("front_weight", r.front_weight);
+  reward.readBool("mirror_close", r.mirror_close);
   reward.read("hard_turn_weight", r.hard_turn_weight);
   reward.read("collision_reward", r.collision_reward);
   reward.finish();
@@ -335,6 +336,7 @@ std::map<std::string, std::string> describeAgentConfig(const AgentConfig& c)
   m["reward.sine_offset"] = formatDouble(r.sine_offset);
   m["reward.sine_divisor"] = formatDouble(r.sine_divisor);
   m["reward.front_weight"] = formatDouble(r.front_weight);
+  m["reward.mirror_close"] = r.mirror_close ? "true" : "false";
   m["reward.hard_turn_weight"] = formatDouble(r.hard_turn_weight);
   m["reward.collision_reward"] = formatDouble(r.collision_reward);
   m["exploration.epsilon_start"] = formatDouble(c.exploration.epsilon_start);

@@ -33,8 +33,8 @@ double Reward::extrinsic(double d_right, double d_front) const
   {
     return config_.in_band_reward;
   }
-  return -config_.sine_amplitude * std::sin(M_PI * (d_right - config_.sine_offset) / config_.sine_divisor) +
-         config_.front_weight * d_front;
+  const double x = config_.mirror_close ? std::abs(d_right - config_.sine_offset) : d_right - config_.sine_offset;
+  return -config_.sine_amplitude * std::sin(M_PI * x / config_.sine_divisor) + config_.front_weight * d_front;
 }
 
 double Reward::intrinsic(int action) const

@@ -1,0 +1,207 @@
+// What the PD baseline does in each discrete state: drives the hand-tuned PD wall follower
+// in-process from every start of a world, discretises each scan as the learner does and maps each
+// PD command to the nearest of the five actions. Prints, for the watched states, the share of
+// scans in which that action was the watched "correct" one -- the learner's watched-state ratio,
+// measured on a controller that was not learned -- and writes the counts of all 60 states as CSV.
+// A learner-independent check of the watched-state file (README "Results").
+#include <ros/package.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "wallfollow_rl/actions.hpp"
+#include "wallfollow_rl/agent_config.hpp"
+#include "wallfollow_rl/pd_wall_follower.hpp"
+#include "wallfollow_rl/recorded_actions.hpp"
+#include "wallfollow_rl/sim_world.hpp"
+#include "wallfollow_rl/state_space.hpp"
+#include "wallfollow_rl/watched_states.hpp"
+#include "wallfollow_rl/world.hpp"
+
+namespace wf = wallfollow_rl;
+
+namespace
+{
+const char* const kUsage =
+    "usage: pd_state_actions [options]\n"
+    "  --world NAME|PATH   world (default paper; a bare name means worlds/NAME.yaml)\n"
+    "  --seconds S         simulated seconds from each start, or until a collision (default 300)\n"
+    "  --preset NAME|PATH  the state discretisation: default | paper | a YAML file (default: default)\n"
+    "  --watched PATH      watched states (default config/watched_states.yaml)\n"
+    "  --seed S            simulator and scan-noise seed (default 1)\n"
+    "  --no-noise          exact scans\n"
+    "  --out PATH          write scans per state and nearest PD action as CSV\n"
+    "The PD uses its built-in gains, which config/pd_follower.yaml repeats.\n";
+
+struct Options
+{
+  std::string world = "paper";
+  double seconds = 300.0;
+  std::string preset = "default";
+  std::string watched;
+  long seed = 1;
+  bool noise = true;
+  std::string out;
+};
+
+Options parseOptions(int argc, char** argv)
+{
+  Options o;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string flag = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
+      return argv[++i];
+    };
+    auto number = [&](const std::string& text) {
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (text.empty() || *end != '\0' || !std::isfinite(v))
+        throw std::invalid_argument(flag + ": not a finite number: '" + text + "'");
+      return v;
+    };
+    if (flag == "--world") o.world = value();
+    else if (flag == "--seconds") o.seconds = number(value());
+    else if (flag == "--preset") o.preset = value();
+    else if (flag == "--watched") o.watched = value();
+    else if (flag == "--seed")
+    {
+      const double s = number(value());
+      if (s < 0.0 || s != std::floor(s)) throw std::invalid_argument("--seed must be a non-negative integer");
+      o.seed = static_cast<long>(s);
+    }
+    else if (flag == "--no-noise") o.noise = false;
+    else if (flag == "--out") o.out = value();
+    else if (flag == "--help" || flag == "-h")
+    {
+      std::cout << kUsage;
+      std::exit(0);
+    }
+    else throw std::invalid_argument("unknown option '" + flag + "'");
+  }
+  if (!(o.seconds > 0.0)) throw std::invalid_argument("--seconds must be > 0");
+  return o;
+}
+
+using Counts = std::array<std::array<long, wf::kNumActions>, wf::kNumStates>;
+
+int run(const Options& o)
+{
+  std::string pkg = ros::package::getPath("wallfollow_rl");
+  if (pkg.empty()) pkg = WALLFOLLOW_RL_SOURCE_DIR;
+  const wf::World world = wf::loadWorld(wf::resolveWorldPath(o.world, pkg + "/worlds", ""));
+  const std::string preset_path =
+      (o.preset == "default" || o.preset == "paper") ? pkg + "/config/" + o.preset + ".yaml" : o.preset;
+  const wf::AgentConfig config = wf::agentConfigFromYaml(wf::loadYamlFile(preset_path), preset_path);
+  const wf::WatchedStates watched =
+      wf::WatchedStates::load(o.watched.empty() ? pkg + "/config/watched_states.yaml" : o.watched);
+  const wf::StateSpace space(config.state);
+  const wf::PdWallFollower pd;
+
+  wf::SimConfig sim_config;
+  sim_config.seed = static_cast<std::uint64_t>(o.seed);
+  sim_config.lds.seed = static_cast<std::uint64_t>(o.seed) + 1U;
+  sim_config.lds.noise = o.noise;
+  sim_config.max_substep = 0.01;
+  wf::SimWorld sim(world, sim_config);
+  constexpr double kPeriod = 0.1;  // s: the learner's scan period
+  const int steps = static_cast<int>(std::ceil(o.seconds / kPeriod));
+
+  Counts counts{};
+  std::vector<float> ranges;
+  for (const wf::Start& start : world.starts)
+  {
+    sim.reset(start.pose);
+    sim.takeCollisions();
+    int step = 0;
+    bool collided = false;
+    for (; step < steps && !collided; ++step)
+    {
+      sim.scan(ranges);
+      wf::ScanView view;
+      view.angle_min = sim.config().beams.angle_min;
+      view.angle_increment = sim.config().beams.angle_increment;
+      view.range_min = sim.config().lds.range_min;
+      view.range_max = sim.config().lds.range_max;
+      view.ranges = ranges.data();
+      view.size = ranges.size();
+      const int state = wf::StateSpace::index(space.bin(space.distances(view)));
+      const wf::PdCommand cmd = pd.compute(view);
+      ++counts[static_cast<std::size_t>(state)][static_cast<std::size_t>(wf::nearestAction(cmd.w))];
+      sim.setCommand(cmd.v, cmd.w, sim.time());
+      sim.step(kPeriod);
+      collided = !sim.takeCollisions().empty();
+    }
+    std::printf("PD from %-12s %6.1f s%s\n", start.name.c_str(), step * kPeriod, collided ? "  collision" : "");
+  }
+
+  std::printf("\nwatched states: scans, the PD's nearest action (share of scans), share that is the watched one\n");
+  for (int a = 0; a < wf::kNumActions; ++a)
+  {
+    long visits = 0;
+    long agree = 0;
+    for (int s : watched.statesOf(a))
+    {
+      const auto& row = counts[static_cast<std::size_t>(s)];
+      long n = 0;
+      for (long c : row) n += c;
+      visits += n;
+      agree += row[static_cast<std::size_t>(a)];
+      std::printf("  %-12s %-48s %6ld", wf::actionName(a).c_str(), wf::StateSpace::label(s).c_str(), n);
+      for (int b = 0; b < wf::kNumActions; ++b)
+      {
+        if (n > 0 && row[static_cast<std::size_t>(b)] > 0)
+          std::printf("  %s %.2f", wf::actionName(b).c_str(), static_cast<double>(row[static_cast<std::size_t>(b)]) / n);
+      }
+      std::printf("\n");
+    }
+    if (visits > 0)
+      std::printf("%s: %.2f of %ld scans in its watched states\n", wf::actionName(a).c_str(),
+                  static_cast<double>(agree) / visits, visits);
+    else
+      std::printf("%s: its watched states were not visited\n", wf::actionName(a).c_str());
+  }
+
+  if (!o.out.empty())
+  {
+    std::ofstream f(o.out);
+    if (!f) throw std::runtime_error("cannot write " + o.out);
+    f << "state,label,scans";
+    for (const std::string& name : wf::actionNames()) f << ',' << name;
+    f << ",watched\n";
+    for (int s = 0; s < wf::kNumStates; ++s)
+    {
+      const auto& row = counts[static_cast<std::size_t>(s)];
+      long n = 0;
+      for (long c : row) n += c;
+      f << s << ",\"" << wf::StateSpace::label(s) << "\"," << n;
+      for (long c : row) f << ',' << c;
+      const int correct = watched.correctAction(s);
+      f << ',' << (correct < 0 ? std::string() : wf::actionName(correct)) << '\n';
+    }
+    if (!f) throw std::runtime_error("error writing " + o.out);
+  }
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  try
+  {
+    return run(parseOptions(argc, argv));
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "pd_state_actions: " << e.what() << "\n" << kUsage;
+    return 2;
+  }
+}
