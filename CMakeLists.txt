@@ -196,7 +196,7 @@ target_link_libraries(train_fast wallfollow_rl_in_process wallfollow_rl_strategi
 # states).
 add_executable(pd_state_actions src/tools/pd_state_actions.cpp)
 target_compile_definitions(pd_state_actions PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(pd_state_actions wallfollow_rl_core ${catkin_LIBRARIES})
+target_link_libraries(pd_state_actions wallfollow_rl_in_process ${catkin_LIBRARIES})
 # ---- end lead tools ----
 
 
@@ -251,6 +251,7 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(${t} PRIVATE TEST_WORLDS_DIR="${PROJECT_SOURCE_DIR}/test/worlds"
                                             WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
   endforeach()
+  target_link_libraries(test_shipped_worlds wallfollow_rl_in_process)  # scanLayoutOf
 
   add_executable(test_simulator_contract EXCLUDE_FROM_ALL test/test_simulator_contract.cpp)
   add_dependencies(test_simulator_contract ${PROJECT_NAME}_generate_messages_cpp simulator)

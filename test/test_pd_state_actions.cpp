@@ -42,7 +42,8 @@ std::vector<std::string> splitCsv(const std::string& line)
 TEST_F(PdStateActions, CountsEveryScanOnceAndMapsTheReferenceStateToStraight)
 {
   const std::string csv_path = (dir_ / "states.csv").string();
-  ASSERT_EQ(run("--world straight --seconds 40 --no-noise --out " + csv_path), 0) << readFile(dir_ / "out.txt");
+  // With scan noise (seeded): without it the robot rides at exactly 0.5 m, on the diagonal bound.
+  ASSERT_EQ(run("--world straight --seconds 40 --out " + csv_path), 0) << readFile(dir_ / "out.txt");
   const std::string out = readFile(dir_ / "out.txt");
   // One line per start; the PD drives the straight wall without a collision.
   int starts = 0;

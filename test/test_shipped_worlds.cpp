@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "wallfollow_rl/ray_caster.hpp"
+#include "wallfollow_rl/in_process_trainer.hpp"
 #include "wallfollow_rl/pd_wall_follower.hpp"
 #include "wallfollow_rl/sim_world.hpp"
 #include "wallfollow_rl/world.hpp"
@@ -104,11 +105,7 @@ TEST(ShippedWorlds, PdFollowerLapsThePaperWorldInCheckpointOrder)
   for (int i = 0; i < kMaxSteps && laps == 0; ++i)
   {
     sim.scan(r);
-    ScanView view;
-    view.angle_min = sim.config().beams.angle_min;
-    view.angle_increment = sim.config().beams.angle_increment;
-    view.range_min = sim.config().lds.range_min;
-    view.range_max = sim.config().lds.range_max;
+    ScanView view = scanLayoutOf(sim.config());
     view.ranges = r.data();
     view.size = r.size();
     const PdCommand cmd = pd.compute(view);

@@ -25,6 +25,11 @@ struct InProcessConfig
   SimConfig sim;            // as the simulator node builds it (seed, noise, limits)
 };
 
+// The scan metadata a controller of the simulator with `config` sees over ROS, without ranges: the
+// angles and limits rounded to float32 as sensor_msgs/LaserScan carries them, so that sectors
+// select the same beams in-process as in the ROS pipeline.
+ScanView scanLayoutOf(const SimConfig& config);
+
 // What one greedy run from one start achieved.
 struct GreedyRun
 {

@@ -7,6 +7,16 @@
 namespace wallfollow_rl
 {
 
+ScanView scanLayoutOf(const SimConfig& config)
+{
+  ScanView view;
+  view.angle_min = static_cast<float>(config.beams.angle_min);
+  view.angle_increment = static_cast<float>(config.beams.angle_increment);
+  view.range_min = static_cast<float>(config.lds.range_min);
+  view.range_max = static_cast<float>(config.lds.range_max);
+  return view;
+}
+
 InProcessTrainer::InProcessTrainer(const World& world, const InProcessConfig& config, std::shared_ptr<Agent> agent)
   : config_(config), agent_(std::move(agent))
 {
@@ -20,13 +30,7 @@ InProcessTrainer::InProcessTrainer(const World& world, const InProcessConfig& co
   }
   period_ = 1.0 / config_.scan_rate;
   sim_ = std::make_unique<SimWorld>(world, config_.sim);
-  // The scan's angles travel as float32 in sensor_msgs/LaserScan; use the same rounded values so
-  // that sectors select the same beams as in the ROS pipeline.
-  const BeamLayout& beams = sim_->config().beams;
-  view_.angle_min = static_cast<float>(beams.angle_min);
-  view_.angle_increment = static_cast<float>(beams.angle_increment);
-  view_.range_min = static_cast<float>(sim_->config().lds.range_min);
-  view_.range_max = static_cast<float>(sim_->config().lds.range_max);
+  view_ = scanLayoutOf(sim_->config());
   // The simulator node publishes a scan as soon as it starts, before any controller is connected;
   // it draws noise, so it is drawn here too.
   takeScan();

@@ -18,6 +18,7 @@
 
 #include "wallfollow_rl/actions.hpp"
 #include "wallfollow_rl/agent_config.hpp"
+#include "wallfollow_rl/in_process_trainer.hpp"
 #include "wallfollow_rl/pd_wall_follower.hpp"
 #include "wallfollow_rl/recorded_actions.hpp"
 #include "wallfollow_rl/sim_world.hpp"
@@ -115,6 +116,7 @@ int run(const Options& o)
   constexpr double kPeriod = 0.1;  // s: the learner's scan period
   const int steps = static_cast<int>(std::ceil(o.seconds / kPeriod));
 
+  const wf::ScanView layout = wf::scanLayoutOf(sim.config());
   Counts counts{};
   std::vector<float> ranges;
   for (const wf::Start& start : world.starts)
@@ -126,11 +128,7 @@ int run(const Options& o)
     for (; step < steps && !collided; ++step)
     {
       sim.scan(ranges);
-      wf::ScanView view;
-      view.angle_min = sim.config().beams.angle_min;
-      view.angle_increment = sim.config().beams.angle_increment;
-      view.range_min = sim.config().lds.range_min;
-      view.range_max = sim.config().lds.range_max;
+      wf::ScanView view = layout;
       view.ranges = ranges.data();
       view.size = ranges.size();
       const int state = wf::StateSpace::index(space.bin(space.distances(view)));
