@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Trains with the in-process trainer (train_fast) for several seeds and checks each greedy table on
-# the four behaviour worlds and on a lap of paper.yaml; prints one line per seed and a total. This
-# is how the package defaults were chosen (README "Why these defaults").
+# the four behaviour worlds and on a lap of paper.yaml; prints one line per seed, the watched-state
+# ratios and a total. This is how the package defaults were chosen (README "Why these defaults").
 #   usage: fast_experiment.sh "TRAIN_FAST ARGS" SEED...
 #   e.g.   fast_experiment.sh "--algorithm sarsa_lambda --episodes 1000" 1 2 3 4 5
 # Evaluation uses the same --preset/--set options as training (the discretiser must match).
@@ -32,5 +32,24 @@ for seed in "$@"; do
   laps=$(echo "$lap" | grep -oE '[0-9]+ laps' | grep -oE '[0-9]+' || echo 0)
   [ "${laps:-0}" -gt 0 ] && lapped=$((lapped + 1)) && [ "$ok" = 5 ] && both=$((both + 1))
 done
+# Watched-state ratios as the README reports them: per seed, the correct share of all visits to an
+# action's watched states over the last 100 training episodes; then the median over the seeds.
+watched=$(python3 - "$out_root" "$@" <<'PY'
+import csv, statistics, sys
+root, seeds = sys.argv[1], sys.argv[2:]
+actions = ["hard_left", "slight_left", "straight", "slight_right", "hard_right"]
+per = {a: [] for a in actions}
+for seed in seeds:
+    with open("%s/seed_%s/episodes.csv" % (root, seed)) as f:
+        rows = list(csv.DictReader(f))[-100:]
+    for a in actions:
+        visits = [int(r["visits_" + a]) for r in rows]
+        correct = sum(float(r["watched_" + a]) * v for r, v in zip(rows, visits) if v > 0)
+        if sum(visits) > 0:
+            per[a].append(correct / sum(visits))
+print(" ".join("%s %s" % (a, "%.2f" % statistics.median(per[a]) if per[a] else "n/a") for a in actions))
+PY
+)
+echo "watched-state ratios, last 100 episodes, median over seeds: $watched"
 echo "all four behaviours (five worlds) passed for $passed_all of $# seeds"
 echo "a crash-free lap of paper.yaml from some start for $lapped of $# seeds; both for $both"

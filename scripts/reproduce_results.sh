@@ -3,7 +3,7 @@
 # defaults (10 seeds for the default algorithm, 5 for the others), the paper's exact settings, and
 # evaluates each final table -- and the PD and hand-written baselines -- on the four behaviours
 # (five worlds) and on laps of paper.yaml through ROS (lockstep). Resumable: re-running skips
-# finished runs. Training uses the in-process trainer (identical tables to train.launch, faster);
+# finished runs; then checks the watched states (PD in them, forced actions). Training uses the in-process trainer (identical tables to train.launch, faster);
 # pass --backend ros to train through train.launch instead.
 #   usage: reproduce_results.sh [OUT_DIR] [extra run_experiments.py options]
 set -eo pipefail
@@ -21,5 +21,19 @@ run --out "$OUT/default" --preset default --algorithms sarsa_lambda --seeds 1-10
 log "10-seed sarsa_lambda experiment (training + evaluation) took $(( $(date +%s) - start )) s"
 run --out "$OUT/default" --preset default --algorithms q_learning,sarsa,expected_sarsa,double_q --seeds 1-5 "$@"
 run --out "$OUT/paper" --preset paper --algorithms q_learning,sarsa --seeds 1-5 "$@"
-log "all experiments took $(( $(date +%s) - start )) s; summaries: $OUT/default/summary.md $OUT/paper/summary.md"
+# The README's checks of the watched states (learner-independent): what the PD baseline does in
+# them, and the default tables with each watched state's action forced, one state at a time.
+checks="$OUT/default/watched_checks"
+mkdir -p "$checks"
+rosrun wallfollow_rl pd_state_actions --world paper --seconds 300 --out "$checks/pd_state_actions.csv" \
+  > "$checks/pd_state_actions.txt" || failed=1
+tables=("$OUT"/default/sarsa_lambda/seed_*/q_table.yaml)
+if [ -s "$checks/per_state.txt" ] && grep -q '^variant:' "$checks/per_state.txt"; then
+  log "watched-state counterfactual done before: $checks/per_state.txt"
+elif [ -e "${tables[0]}" ]; then
+  log "forcing each watched state's action into ${#tables[@]} sarsa_lambda tables (about a minute per table)"
+  rosrun wallfollow_rl watched_counterfactual.py "${tables[@]}" --per-state --out "$checks/tables" \
+    > "$checks/per_state.txt.part" && mv "$checks/per_state.txt.part" "$checks/per_state.txt" || failed=1
+fi
+log "all experiments took $(( $(date +%s) - start )) s; summaries: $OUT/default/summary.md $OUT/paper/summary.md, watched-state checks: $checks"
 [ "$failed" = 0 ] || { log "some runs failed (see above); run this script again to retry them"; exit 1; }

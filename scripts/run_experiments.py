@@ -257,6 +257,22 @@ def last_share_mean(path, column, share=0.1):
     return sum(tail) / len(tail) if tail else None
 
 
+def last_watched_ratio(path, action, share=0.1):
+    """The watched-state ratio of `action` over the last `share` of the episodes, as the paper
+    defines it: correct greedy choices over all visits to the action's watched states (each
+    episode's ratio weighted by its visits). None when they were not visited."""
+    try:
+        import plot_learning
+        data = plot_learning.read_episodes(path)
+    except ec.UsageError:
+        return None
+    n = max(1, int(len(data["episode"]) * share))
+    ratios, visits = data["watched_" + action][-n:], data["visits_" + action][-n:]
+    seen = [(r, v) for r, v in zip(ratios, visits) if v > 0 and r == r]
+    total = sum(v for _, v in seen)
+    return sum(r * v for r, v in seen) / total if total > 0 else None
+
+
 def first_clean_lap(path):
     """(checked, first episode whose greedy table drove a lap without a crash, or None)."""
     if not os.path.isfile(path):
@@ -319,7 +335,7 @@ def aggregate(args):
             if os.path.isfile(episodes):
                 m["final_return"] = last_share_mean(episodes, "total_reward")
                 for a in ["hard_left", "slight_left", "straight", "slight_right", "hard_right"]:
-                    m["final_watched_" + a] = last_share_mean(episodes, "watched_" + a)
+                    m["final_watched_" + a] = last_watched_ratio(episodes, a)
             checked, first = first_clean_lap(os.path.join(run_dir, "lap_checks.csv"))
             if checked:
                 m["lap_check_reached"] = 0.0 if first is None else 1.0

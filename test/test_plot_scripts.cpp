@@ -60,6 +60,20 @@ TEST_F(PlotScripts, TrajectoryOverTheWorld)
   EXPECT_TRUE(isPng(png));
 }
 
+// The experiment summary's final watched-state ratio pools the visits of the last 10 % of the
+// episodes (the paper: correct choices over all occurrences), it does not average the episodes'
+// ratios. In the fixture's last 4 episodes slight_right has 0.752, 0.840, 0.678, 0.752 over 27,
+// 27, 21, 19 visits: 71.51 / 94 = 0.7607; the plain mean would be 0.7555.
+TEST_F(PlotScripts, ExperimentSummaryPoolsWatchedVisits)
+{
+  ASSERT_EQ(shell("/usr/bin/python3 -c \"import sys; sys.path.insert(0, '" + kScripts +
+                  "'); import run_experiments as r; print('%.4f' % r.last_watched_ratio('" + kFixtures +
+                  "/episodes_seed1.csv', 'slight_right'))\" > " + (dir_ / "stdout.txt").string() + " 2>&1"),
+            0)
+      << readFile(dir_ / "stdout.txt");
+  EXPECT_EQ(readFile(dir_ / "stdout.txt"), "0.7607\n");
+}
+
 TEST_F(PlotScripts, MalformedInputIsAClearError)
 {
   const fs::path bad = dir_ / "episodes.csv";
