@@ -16,6 +16,7 @@
   <arg name="out" doc="output directory of evaluation.yaml and trajectory.csv"/>
   <arg name="seed" default="1" doc="simulator seed (scan noise)"/>
   <arg name="noise" default="true"/>
+  <arg name="scan_rate" default="10.0" doc="Hz: scans and decisions per second (the real LDS-01 spins at 5 Hz; docs/real_robot.md)"/>
   <arg name="rviz" default="false"/>
   <arg name="exit_when_done" default="true" doc="false keeps the evaluator (and the launch) up after it wrote its results"/>
 
@@ -25,6 +26,7 @@
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="start" value="$(arg start)"/>
     <arg name="noise" value="$(arg noise)"/>
+    <arg name="scan_rate" value="$(arg scan_rate)"/>
     <arg name="rviz" value="$(arg rviz)"/>
   </include>
 

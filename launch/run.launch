@@ -14,6 +14,7 @@
   <arg name="required" default="true" doc="the launch ends when the learner ends"/>
   <arg name="seed" default="1"/>
   <arg name="rviz" default="false"/>
+  <arg name="scan_rate" default="10.0" doc="Hz: scans and decisions per second (the real LDS-01 spins at 5 Hz; docs/real_robot.md)"/>
 
   <include file="$(find wallfollow_rl)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -21,6 +22,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="scan_rate" value="$(arg scan_rate)"/>
   </include>
 
   <node pkg="wallfollow_rl" type="learner" name="learner" output="screen" required="$(arg required)">

@@ -20,6 +20,7 @@
   <arg name="q_table" default="" doc="optional table to start from"/>
   <arg name="rviz" default="false"/>
   <arg name="noise" default="true" doc="LDS-01 range noise"/>
+  <arg name="scan_rate" default="10.0" doc="Hz: scans and decisions per second (the real LDS-01 spins at 5 Hz; docs/real_robot.md)"/>
   <!-- Optional overrides of the preset (empty: the preset's value). -->
   <arg name="decision" default="" doc="every_step | on_state_change"/>
   <arg name="discount" default="" doc="per_scan | per_decision (how a held action is discounted)"/>
@@ -39,6 +40,7 @@
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="noise" value="$(arg noise)"/>
+    <arg name="scan_rate" value="$(arg scan_rate)"/>
   </include>
 
   <node pkg="wallfollow_rl" type="learner" name="learner" output="screen" required="$(arg required)">

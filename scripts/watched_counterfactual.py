@@ -76,11 +76,11 @@ def check(table):
     for w in WORLDS:
         r = train_fast(["--world", w, "--episodes", "0", "--table", table, "--eval", "60"])
         if r.returncode != 0:
-            die("train_fast failed on %s with %s:\n%s" % (w, table, r.stderr))
+            die("train_fast failed (exit status %d) on %s with %s:\n%s" % (r.returncode, w, table, r.stderr))
         passed += "success" in r.stdout
     r = train_fast(["--world", "paper", "--episodes", "0", "--table", table, "--eval", "300"])
     if r.returncode != 0:
-        die("train_fast failed on paper with %s:\n%s" % (table, r.stderr))
+        die("train_fast failed (exit status %d) on paper with %s:\n%s" % (r.returncode, table, r.stderr))
     last = r.stdout.strip().splitlines()[-1] if r.stdout.strip() else ""
     m = re.search(r"(\d+) of (\d+) starts without a collision", last)
     laps = re.search(r"(\d+) laps", last)

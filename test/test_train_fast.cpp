@@ -53,6 +53,32 @@ TEST_F(TrainFast, LapChecksAreRecordedAndLeaveTrainingUntouched)
   }
 }
 
+// --scan-rate sets the control period: one step (a scan and a decision) per 1/rate s of simulated time.
+TEST_F(TrainFast, ScanRateSetsTheControlPeriod)
+{
+  const fs::path out = dir_ / "five_hz";
+  ASSERT_EQ(run("--quiet --seed 2 --episodes 4 --scan-rate 5 --out " + out.string()), 0) << readFile(dir_ / "out.txt");
+  std::istringstream csv(readFile(out / "episodes.csv"));
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));  // header: episode,epsilon,steps,sim_time,...
+  int rows = 0;
+  while (std::getline(csv, line))
+  {
+    std::istringstream fields(line);
+    std::string episode, epsilon, steps, sim_time;
+    std::getline(fields, episode, ',');
+    std::getline(fields, epsilon, ',');
+    std::getline(fields, steps, ',');
+    std::getline(fields, sim_time, ',');
+    ASSERT_GT(std::stoi(steps), 0) << line;
+    EXPECT_NEAR(std::stod(sim_time), 0.2 * std::stoi(steps), 1e-6) << line;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4);
+  EXPECT_EQ(run("--episodes 5 --scan-rate 0"), 2);
+  EXPECT_NE(readFile(dir_ / "out.txt").find("--scan-rate must be > 0 Hz"), std::string::npos) << readFile(dir_ / "out.txt");
+}
+
 TEST_F(TrainFast, BadLapCheckOptionsAreRejected)
 {
   EXPECT_EQ(run("--episodes 5 --lap-check-every -1"), 2);

@@ -42,6 +42,7 @@ const char* const kUsage =
     "  --watched PATH           watched states (default config/watched_states.yaml)\n"
     "  --start-selection MODE   cycle | random (default cycle)\n"
     "  --no-noise               exact scans\n"
+    "  --scan-rate HZ           scans (and decisions) per second (default 10; the real LDS-01 spins at 5)\n"
     "  --out DIR                write q_table.yaml and episodes.csv there (default: nothing written)\n"
     "  --eval SECONDS           after training, run the greedy policy from every start for SECONDS of\n"
     "                           simulated time and print what happened (default 0: no evaluation)\n"
@@ -68,6 +69,7 @@ struct Options
   std::string watched;
   std::string start_selection = "cycle";
   bool noise = true;
+  double scan_rate = 10.0;
   std::string out;
   double eval_seconds = 0.0;
   bool quiet = false;
@@ -130,6 +132,7 @@ Options parseOptions(int argc, char** argv)
     else if (flag == "--watched") o.watched = value();
     else if (flag == "--start-selection") o.start_selection = value();
     else if (flag == "--no-noise") o.noise = false;
+    else if (flag == "--scan-rate") o.scan_rate = parseDouble(flag, value());
     else if (flag == "--out") o.out = value();
     else if (flag == "--eval") o.eval_seconds = parseDouble(flag, value());
     else if (flag == "--quiet") o.quiet = true;
@@ -150,6 +153,7 @@ Options parseOptions(int argc, char** argv)
     throw std::invalid_argument("--episodes must be >= 1 (0 only with --table)");
   if (o.seed < 0) throw std::invalid_argument("--seed must be >= 0");
   if (o.eval_seconds < 0.0) throw std::invalid_argument("--eval must be >= 0 s");
+  if (!(o.scan_rate > 0.0)) throw std::invalid_argument("--scan-rate must be > 0 Hz");
   if (o.lap_check_every < 0) throw std::invalid_argument("--lap-check-every must be >= 0");
   if (!(o.lap_check_seconds > 0.0)) throw std::invalid_argument("--lap-check-seconds must be > 0 s");
   return o;
@@ -214,6 +218,7 @@ int run(const Options& o)
   agent->setTable(start);
 
   wf::InProcessConfig ip;
+  ip.scan_rate = o.scan_rate;
   const long sim_seed = o.sim_seed < 0 ? o.seed : o.sim_seed;
   ip.sim.seed = static_cast<std::uint64_t>(sim_seed);
   ip.sim.lds.seed = static_cast<std::uint64_t>(sim_seed) + 1U;
