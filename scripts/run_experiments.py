@@ -368,7 +368,9 @@ SHOWN = [("behaviours_passed", "behaviours passed /5", 1)] + [
     ("paper_collisions_per_100m", "paper coll./100 m", 1), ("paper_switches_per_metre", "paper switches/m", 1),
     ("episodes_to_first_clean_lap", "episodes to first clean lap", 0),
     ("lap_check_reached", "share with a clean lap in training checks", 2),
-    ("train_wall_seconds", "training wall s", 1), ("final_return", "final return", 1)]
+    ("train_wall_seconds", "training wall s", 1), ("final_return", "final return", 1)] + [
+    ("final_watched_" + a, "watched " + a.replace("_", " "), 2)
+    for a in ["hard_left", "slight_left", "straight", "slight_right", "hard_right"]]
 
 
 def write_summary_tables(rows, stem):
