@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -92,7 +93,13 @@ Options parseOptions(int argc, char** argv)
   return o;
 }
 
-using Counts = std::array<std::array<long, wf::kNumActions>, wf::kNumStates>;
+using Row = std::array<long, wf::kNumActions>;
+using Counts = std::array<Row, wf::kNumStates>;
+
+long scansOf(const Row& row)
+{
+  return std::accumulate(row.begin(), row.end(), 0L);
+}
 
 int run(const Options& o)
 {
@@ -148,9 +155,8 @@ int run(const Options& o)
     long agree = 0;
     for (int s : watched.statesOf(a))
     {
-      const auto& row = counts[static_cast<std::size_t>(s)];
-      long n = 0;
-      for (long c : row) n += c;
+      const Row& row = counts[static_cast<std::size_t>(s)];
+      const long n = scansOf(row);
       visits += n;
       agree += row[static_cast<std::size_t>(a)];
       std::printf("  %-12s %-48s %6ld", wf::actionName(a).c_str(), wf::StateSpace::label(s).c_str(), n);
@@ -177,9 +183,8 @@ int run(const Options& o)
     f << ",watched\n";
     for (int s = 0; s < wf::kNumStates; ++s)
     {
-      const auto& row = counts[static_cast<std::size_t>(s)];
-      long n = 0;
-      for (long c : row) n += c;
+      const Row& row = counts[static_cast<std::size_t>(s)];
+      const long n = scansOf(row);
       f << s << ",\"" << wf::StateSpace::label(s) << "\"," << n;
       for (long c : row) f << ',' << c;
       const int correct = watched.correctAction(s);
