@@ -290,7 +290,7 @@ int run(const Options& o)
     }
   });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!o.quiet) std::fprintf(stderr, "\n");
+  if (!o.quiet && o.episodes > 0) std::fprintf(stderr, "\n");  // ends the progress line
   std::printf("trained %s on %s: %d episodes, %ld steps in %.2f s wall (%.0f steps/s)\n", o.algorithm.c_str(),
               world.name.c_str(), o.episodes, steps, wall, steps / std::max(wall, 1e-9));
   checks.reset();
