@@ -44,6 +44,9 @@ def parse_args(argv=None):
     p.add_argument("--q-table", default="", help="Q-table YAML for --controller table")
     p.add_argument("--out", required=True, help="output directory")
     p.add_argument("--seed", type=int, default=1, help="simulator seed")
+    p.add_argument("--scan-rate", type=float, default=10.0,
+                   help="Hz: scans and decisions per second (5 for the real LDS-01; docs/real_robot.md); "
+                        "results of another rate belong in another --out")
     p.add_argument("--worlds", default=",".join(ec.BEHAVIOUR_WORLDS + [ec.LAP_WORLD]),
                    help="comma-separated world names or paths (default: the five behaviours and paper)")
     p.add_argument("--paper-duration", type=float, default=600.0, help="s of simulated time on paper.yaml")
@@ -51,7 +54,10 @@ def parse_args(argv=None):
     p.add_argument("--ns", default="", help="namespace prefix of the runs (default: eval_<pid>)")
     p.add_argument("--timeout", type=float, default=900.0, help="wall-clock limit per world (s)")
     p.add_argument("--force", action="store_true", help="re-run worlds that already have results")
-    return p.parse_args(argv)
+    args = p.parse_args(argv)
+    if not args.scan_rate > 0.0:
+        p.error("--scan-rate must be > 0 Hz")
+    return args
 
 
 def real(value):
@@ -95,6 +101,7 @@ def evaluate_world(master, world, args, out_dir, ns):
         "controller": args.controller,
         "q_table": os.path.abspath(args.q_table) if args.q_table else "",
         "seed": args.seed,
+        "scan_rate": args.scan_rate,
         "lockstep": "true",
         "out": os.path.abspath(out_dir),
     }

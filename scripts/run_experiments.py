@@ -82,6 +82,8 @@ def parse_args(argv=None):
     p.add_argument("--paper-duration", type=float, default=600.0)
     p.add_argument("--paper-laps", type=int, default=2)
     p.add_argument("--backend", choices=["ros", "inprocess"], default="ros")
+    p.add_argument("--scan-rate", type=float, default=10.0,
+                   help="Hz: scans and decisions per second, in training and evaluation (5: the real LDS-01)")
     p.add_argument("--train-fast", default="", help="path of the in-process trainer (backend inprocess)")
     p.add_argument("--lap-check-every", type=int, default=50,
                    help="backend inprocess: episodes between greedy lap checks (0: none)")
@@ -100,12 +102,16 @@ def parse_args(argv=None):
         raise ec.UsageError("--episodes and --jobs must be >= 1")
     if args.lap_check_every < 0:
         raise ec.UsageError("--lap-check-every must be >= 0")
+    if not args.scan_rate > 0.0:
+        raise ec.UsageError("--scan-rate must be > 0 Hz")
     return args
 
 
 def run_settings(args, algorithm, seed):
     s = {"algorithm": algorithm, "seed": seed, "world": args.world, "eval_worlds": args.eval_worlds,
          "paper_duration": args.paper_duration, "paper_laps": args.paper_laps}
+    if args.scan_rate != 10.0:  # recorded only when not the default, so older directories still match
+        s["scan_rate"] = args.scan_rate
     if algorithm not in BASELINES:
         s.update({"episodes": args.episodes, "preset": args.preset, "backend": args.backend})
         if args.backend == "inprocess":
@@ -170,12 +176,13 @@ def train(master, args, algorithm, seed, run_dir, ns, resume=False):
         cmd = [find_train_fast(args)]
         for k, v in train_args.items():
             cmd += ["--" + k, str(v)]
-        cmd += ["--lap-check-every", str(args.lap_check_every), "--quiet"]
+        cmd += ["--lap-check-every", str(args.lap_check_every), "--scan-rate", str(args.scan_rate), "--quiet"]
         start = time.monotonic()
         with open(log, "a") as f:
             status = subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT, timeout=args.train_timeout).returncode
     else:
-        train_args.update({"lockstep": "true", "record": "false", "resume": "true" if resume else "false"})
+        train_args.update({"lockstep": "true", "record": "false", "resume": "true" if resume else "false",
+                           "scan_rate": args.scan_rate})
         launch = os.path.join(run_dir, "train_run.launch")
         ec.namespaced_launch(launch, ns, os.path.join(ec.package_dir(), "launch", "train.launch"), train_args)
         start = time.monotonic()
@@ -195,7 +202,7 @@ def evaluate(master, args, algorithm, seed, run_dir, ns):
     eval_args = eb.parse_args(["--out", os.path.join(run_dir, "eval"), "--seed", str(seed),
                                "--worlds", args.eval_worlds, "--paper-duration", str(args.paper_duration),
                                "--paper-laps", str(args.paper_laps), "--ns", ns,
-                               "--timeout", str(args.eval_timeout)])
+                               "--timeout", str(args.eval_timeout), "--scan-rate", str(args.scan_rate)])
     if algorithm == "pd":
         eval_args.controller = "pd"
     else:
