@@ -306,7 +306,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_plot_scripts gtest_main)
   target_compile_definitions(test_plot_scripts PRIVATE
     WALLFOLLOW_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
-    WALLFOLLOW_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/fixtures")
+    WALLFOLLOW_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/fixtures"
+    WALLFOLLOW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")
   catkin_add_gtest(test_train_fast test/test_train_fast.cpp)
   target_link_libraries(test_train_fast gtest_main)
   add_dependencies(test_train_fast train_fast)

@@ -12,6 +12,7 @@ unless --force is given.
 """
 import argparse
 import os
+import shutil
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
@@ -54,9 +55,14 @@ def parse_args(argv=None):
     p.add_argument("--ns", default="", help="namespace prefix of the runs (default: eval_<pid>)")
     p.add_argument("--timeout", type=float, default=900.0, help="wall-clock limit per world (s)")
     p.add_argument("--force", action="store_true", help="re-run worlds that already have results")
+    p.add_argument("--retries", type=int, default=2,
+                   help="re-runs of a world whose run lost messages (scan gaps, scans without a command or "
+                        "a pose; a loaded machine); the last run is kept either way")
     args = p.parse_args(argv)
     if not args.scan_rate > 0.0:
         p.error("--scan-rate must be > 0 Hz")
+    if args.retries < 0:
+        p.error("--retries must be >= 0")
     return args
 
 
@@ -90,11 +96,38 @@ def row_of(world, data):
     }
 
 
+def lost_messages(path):
+    """What a lockstep run at `path` lost ('' when it is complete): the evaluator counts scans more
+    than 1.5 periods apart, scans without a command and scans without a pose of their own."""
+    m = ec.load_evaluation(path).get("messages") or {}
+    return ", ".join("%s %s" % (k, m[k]) for k in ("scan_gaps", "uncommanded", "pose_mismatch") if m.get(k))
+
+
 def evaluate_world(master, world, args, out_dir, ns):
-    """Runs one evaluation unless its result exists; returns the path of its evaluation.yaml."""
+    """Runs one evaluation unless a complete result exists; a run that lost messages is repeated
+    up to args.retries times (the incomplete results are kept beside it as
+    evaluation.yaml.incomplete-N). Returns the path of its evaluation.yaml."""
     result = os.path.join(out_dir, "evaluation.yaml")
-    if os.path.isfile(result) and not args.force:
+    if os.path.isfile(result) and not args.force and not lost_messages(result):
         return result
+    for attempt in range(args.retries + 1):
+        run_world(master, world, args, out_dir, ns)
+        lost = lost_messages(result)
+        if not lost:
+            break
+        n = 1
+        while os.path.exists("%s.incomplete-%d" % (result, n)):
+            n += 1
+        shutil.copyfile(result, "%s.incomplete-%d" % (result, n))
+        print("%-15s the run lost messages (%s)%s" % (
+            os.path.basename(out_dir), lost, "; running it again" if attempt < args.retries else "; kept as it is"),
+            flush=True)
+    return result
+
+
+def run_world(master, world, args, out_dir, ns):
+    """One run of evaluate.launch on `world` into out_dir; RuntimeError when it wrote no result."""
+    result = os.path.join(out_dir, "evaluation.yaml")
     os.makedirs(out_dir, exist_ok=True)
     launch_args = {
         "world": ec.resolve_world(world),
@@ -117,7 +150,6 @@ def evaluate_world(master, world, args, out_dir, ns):
     if not os.path.isfile(result):
         raise RuntimeError("%s: no evaluation.yaml (roslaunch status %s; see %s)"
                            % (world, status, os.path.join(out_dir, "launch.log")))
-    return result
 
 
 def evaluate_all(args, master=None):

@@ -74,6 +74,35 @@ TEST_F(PlotScripts, ExperimentSummaryPoolsWatchedVisits)
   EXPECT_EQ(readFile(dir_ / "stdout.txt"), "0.7607\n");
 }
 
+// The behaviour suite repeats a lockstep run that lost messages. Two real evaluator outputs of the
+// same table: a complete run, and one from a loaded machine with 2 scan gaps, a scan without a
+// command and 89 scans without a pose of their own.
+TEST_F(PlotScripts, BehaviourSuiteTellsRunsThatLostMessages)
+{
+  ASSERT_EQ(shell("/usr/bin/python3 -c \"import sys; sys.path.insert(0, '" + kScripts +
+                  "'); import evaluate_behaviours as eb; print(repr(eb.lost_messages('" + kFixtures +
+                  "/evaluation_complete.yaml'))); print(eb.lost_messages('" + kFixtures +
+                  "/evaluation_lost_messages.yaml'))\" > " + (dir_ / "stdout.txt").string() + " 2>&1"),
+            0)
+      << readFile(dir_ / "stdout.txt");
+  EXPECT_EQ(readFile(dir_ / "stdout.txt"), "''\nscan_gaps 2, uncommanded 1, pose_mismatch 89\n");
+}
+
+// ... and keeps the repeat when it is complete, or the last run when retries are off.
+TEST_F(PlotScripts, BehaviourSuiteRepeatsARunThatLostMessages)
+{
+  const std::string check = "/usr/bin/python3 " + std::string(WALLFOLLOW_TEST_DIR) + "/check_behaviour_retries.py " +
+                            kScripts + " " + kFixtures + " ";
+  ASSERT_EQ(shell(check + (dir_ / "a").string() + " 2 > " + (dir_ / "stdout.txt").string() + " 2>&1"), 0)
+      << readFile(dir_ / "stdout.txt");
+  EXPECT_NE(readFile(dir_ / "stdout.txt").find("runs 2, kept complete, incomplete copies 1"), std::string::npos)
+      << readFile(dir_ / "stdout.txt");
+  ASSERT_EQ(shell(check + (dir_ / "b").string() + " 0 > " + (dir_ / "stdout.txt").string() + " 2>&1"), 0)
+      << readFile(dir_ / "stdout.txt");
+  EXPECT_NE(readFile(dir_ / "stdout.txt").find("runs 1, kept incomplete, incomplete copies 1"), std::string::npos)
+      << readFile(dir_ / "stdout.txt");
+}
+
 TEST_F(PlotScripts, MalformedInputIsAClearError)
 {
   const fs::path bad = dir_ / "episodes.csv";
