@@ -36,6 +36,7 @@ COLUMNS = [
     ("duration", "sim s", 1),
     ("distance", "m", 2),
     ("stop_reason", "stopped by"),
+    ("lost_messages", "lost messages"),
 ]
 
 
@@ -93,14 +94,19 @@ def row_of(world, data):
         "duration": real(m.get("duration")),
         "distance": real(m.get("distance")),
         "stop_reason": m.get("stop_reason") or "-",
+        "lost_messages": lost_in(data) or "-",
     }
 
 
-def lost_messages(path):
-    """What a lockstep run at `path` lost ('' when it is complete): the evaluator counts scans more
-    than 1.5 periods apart, scans without a command and scans without a pose of their own."""
-    m = ec.load_evaluation(path).get("messages") or {}
+def lost_in(data):
+    """What a lockstep run lost ('' when it is complete), from its evaluation: the evaluator counts
+    scans more than 1.5 periods apart, scans without a command and scans without a pose of their own."""
+    m = data.get("messages") or {}
     return ", ".join("%s %s" % (k, m[k]) for k in ("scan_gaps", "uncommanded", "pose_mismatch") if m.get(k))
+
+
+def lost_messages(path):
+    return lost_in(ec.load_evaluation(path))
 
 
 def evaluate_world(master, world, args, out_dir, ns):

@@ -228,6 +228,10 @@ def one_run(master, args, algorithm, seed):
         train(master, args, algorithm, seed, run_dir, ns, resume=state == "resume")
     say("%-15s seed %-3d evaluating" % (algorithm, seed))
     s = evaluate(master, args, algorithm, seed, run_dir, ns)
+    for w in s["worlds"]:
+        if w.get("lost_messages", "-") != "-":
+            say("warning: %s seed %d, %s: the evaluation lost messages after its retries (%s)"
+                % (algorithm, seed, w["world"], w["lost_messages"]))
     ec.write_yaml(os.path.join(run_dir, "COMPLETE"), {"behaviours_passed": s["behaviours_passed"],
                                                       "paper_laps_without_crash": s["paper_laps_without_crash"]})
     say("%-15s seed %-3d done: %d/%d behaviours, %s paper laps without a crash" % (
