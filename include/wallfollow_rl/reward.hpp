@@ -17,8 +17,7 @@ struct RewardConfig
   double front_weight = 1.0;  // per m of d_front
   // false (the paper): the sine term as written, which for d < sine_offset is a reward (up to
   // +1.3 at the wall). true: -sine_amplitude * sin(pi * |d - sine_offset| / sine_divisor), so being
-  // too close costs as much as being as far too far (the package default, README "Why these
-  // defaults").
+  // too close costs as much as being as far too far (an option; it did not help, README "Results").
   bool mirror_close = false;
   // r_int = -hard_turn_weight * |omega| for the hard turns (|omega| = pi/2), paper eq. 17.
   double hard_turn_weight = 0.5;
