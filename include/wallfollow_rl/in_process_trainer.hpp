@@ -6,6 +6,7 @@
 // magnitude faster. Used by the experiment runner and the benchmarks.
 #pragma once
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -24,6 +25,11 @@ struct InProcessConfig
   double scan_rate = 10.0;  // Hz: one decision per scan, the simulator's control period
   SimConfig sim;            // as the simulator node builds it (seed, noise, limits)
 };
+
+// What the simulator node runs with simulator seed `seed` (scan noise seeded with seed + 1, as the
+// node does), scan noise on or off, one control period per scan at `scan_rate` Hz and the node's
+// default 10 physics substeps per period.
+InProcessConfig inProcessConfig(std::uint64_t seed, bool noise, double scan_rate = 10.0);
 
 // The scan metadata a controller of the simulator with `config` sees over ROS, without ranges: the
 // angles and limits rounded to float32 as sensor_msgs/LaserScan carries them, so that sectors

@@ -7,6 +7,17 @@
 namespace wallfollow_rl
 {
 
+InProcessConfig inProcessConfig(std::uint64_t seed, bool noise, double scan_rate)
+{
+  InProcessConfig ip;
+  ip.scan_rate = scan_rate;
+  ip.sim.seed = seed;
+  ip.sim.lds.seed = seed + 1U;
+  ip.sim.lds.noise = noise;
+  ip.sim.max_substep = 1.0 / scan_rate / 10.0;
+  return ip;
+}
+
 ScanView scanLayoutOf(const SimConfig& config)
 {
   ScanView view;

@@ -9,12 +9,11 @@
 #include <string>
 #include <vector>
 
-#include <ros/package.h>
-
 #include "wallfollow_rl/agent_config.hpp"
 #include "wallfollow_rl/bag_steps.hpp"
 #include "wallfollow_rl/builtin_strategies.hpp"
 #include "wallfollow_rl/offline_learner.hpp"
+#include "wallfollow_rl/tool_args.hpp"
 
 #ifndef WALLFOLLOW_RL_VERSION
 #define WALLFOLLOW_RL_VERSION "unknown"
@@ -60,21 +59,8 @@ struct Options
   std::vector<std::string> bags;
 };
 
-long parseLong(const std::string& flag, const std::string& v)
-{
-  char* end = nullptr;
-  const long x = std::strtol(v.c_str(), &end, 10);
-  if (v.empty() || *end != '\0') throw std::invalid_argument(flag + " expects an integer, got '" + v + "'");
-  return x;
-}
-
-double parseDouble(const std::string& flag, const std::string& v)
-{
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (v.empty() || *end != '\0') throw std::invalid_argument(flag + " expects a number, got '" + v + "'");
-  return x;
-}
+using wf::tools::parseDouble;
+using wf::tools::parseLong;
 
 Options parse(int argc, char** argv)
 {
@@ -117,9 +103,7 @@ Options parse(int argc, char** argv)
 
 int run(const Options& o)
 {
-  const std::string preset_path = (o.preset == "default" || o.preset == "paper")
-                                      ? ros::package::getPath("wallfollow_rl") + "/config/" + o.preset + ".yaml"
-                                      : o.preset;
+  const std::string preset_path = wf::tools::presetPath(o.preset, wf::tools::packageDir());
   YAML::Node root = wf::loadYamlFile(preset_path);
   for (const std::string& s : o.sets) wf::applyYamlOverride(root, s);
   wf::AgentConfig config = wf::agentConfigFromYaml(root, preset_path, { "seed" });

@@ -4,8 +4,6 @@
 // scans in which that action was the watched "correct" one -- the learner's watched-state ratio,
 // measured on a controller that was not learned -- and writes the counts of all 60 states as CSV.
 // A learner-independent check of the watched-state file (README "Results").
-#include <ros/package.h>
-
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -24,6 +22,7 @@
 #include "wallfollow_rl/recorded_actions.hpp"
 #include "wallfollow_rl/sim_world.hpp"
 #include "wallfollow_rl/state_space.hpp"
+#include "wallfollow_rl/tool_args.hpp"
 #include "wallfollow_rl/watched_states.hpp"
 #include "wallfollow_rl/world.hpp"
 
@@ -63,23 +62,11 @@ Options parseOptions(int argc, char** argv)
       if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
       return argv[++i];
     };
-    auto number = [&](const std::string& text) {
-      char* end = nullptr;
-      const double v = std::strtod(text.c_str(), &end);
-      if (text.empty() || *end != '\0' || !std::isfinite(v))
-        throw std::invalid_argument(flag + ": not a finite number: '" + text + "'");
-      return v;
-    };
     if (flag == "--world") o.world = value();
-    else if (flag == "--seconds") o.seconds = number(value());
+    else if (flag == "--seconds") o.seconds = wf::tools::parseDouble(flag, value());
     else if (flag == "--preset") o.preset = value();
     else if (flag == "--watched") o.watched = value();
-    else if (flag == "--seed")
-    {
-      const double s = number(value());
-      if (s < 0.0 || s != std::floor(s)) throw std::invalid_argument("--seed must be a non-negative integer");
-      o.seed = static_cast<long>(s);
-    }
+    else if (flag == "--seed") o.seed = wf::tools::parseLong(flag, value());
     else if (flag == "--no-noise") o.noise = false;
     else if (flag == "--out") o.out = value();
     else if (flag == "--help" || flag == "-h")
@@ -90,6 +77,7 @@ Options parseOptions(int argc, char** argv)
     else throw std::invalid_argument("unknown option '" + flag + "'");
   }
   if (!(o.seconds > 0.0)) throw std::invalid_argument("--seconds must be > 0");
+  if (o.seed < 0) throw std::invalid_argument("--seed must be >= 0");
   return o;
 }
 
@@ -103,25 +91,19 @@ long scansOf(const Row& row)
 
 int run(const Options& o)
 {
-  std::string pkg = ros::package::getPath("wallfollow_rl");
-  if (pkg.empty()) pkg = WALLFOLLOW_RL_SOURCE_DIR;
+  const std::string pkg = wf::tools::packageDir(WALLFOLLOW_RL_SOURCE_DIR);
   const wf::World world = wf::loadWorld(wf::resolveWorldPath(o.world, pkg + "/worlds", ""));
-  const std::string preset_path =
-      (o.preset == "default" || o.preset == "paper") ? pkg + "/config/" + o.preset + ".yaml" : o.preset;
+  const std::string preset_path = wf::tools::presetPath(o.preset, pkg);
   const wf::AgentConfig config = wf::agentConfigFromYaml(wf::loadYamlFile(preset_path), preset_path);
   const wf::WatchedStates watched =
       wf::WatchedStates::load(o.watched.empty() ? pkg + "/config/watched_states.yaml" : o.watched);
   const wf::StateSpace space(config.state);
   const wf::PdWallFollower pd;
 
-  wf::SimConfig sim_config;
-  sim_config.seed = static_cast<std::uint64_t>(o.seed);
-  sim_config.lds.seed = static_cast<std::uint64_t>(o.seed) + 1U;
-  sim_config.lds.noise = o.noise;
-  sim_config.max_substep = 0.01;
-  wf::SimWorld sim(world, sim_config);
-  constexpr double kPeriod = 0.1;  // s: the learner's scan period
-  const int steps = static_cast<int>(std::ceil(o.seconds / kPeriod));
+  const wf::InProcessConfig ip = wf::inProcessConfig(static_cast<std::uint64_t>(o.seed), o.noise);
+  wf::SimWorld sim(world, ip.sim);
+  const double period = 1.0 / ip.scan_rate;  // s: one scan and one command
+  const int steps = static_cast<int>(std::ceil(o.seconds / period));
 
   const wf::ScanView layout = wf::scanLayoutOf(sim.config());
   Counts counts{};
@@ -142,10 +124,10 @@ int run(const Options& o)
       const wf::PdCommand cmd = pd.compute(view);
       ++counts[static_cast<std::size_t>(state)][static_cast<std::size_t>(wf::nearestAction(cmd.w))];
       sim.setCommand(cmd.v, cmd.w, sim.time());
-      sim.step(kPeriod);
+      sim.step(period);
       collided = !sim.takeCollisions().empty();
     }
-    std::printf("PD from %-12s %6.1f s%s\n", start.name.c_str(), step * kPeriod, collided ? "  collision" : "");
+    std::printf("PD from %-12s %6.1f s%s\n", start.name.c_str(), step * period, collided ? "  collision" : "");
   }
 
   std::printf("\nwatched states: scans, the PD's nearest action (share of scans), share that is the watched one\n");

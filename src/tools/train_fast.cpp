@@ -1,7 +1,6 @@
 // train_fast: trains (and optionally evaluates greedily) a Q-table with the simulator core and the
 // agent in one process, no ROS master. Same configuration files, same seeds and same outputs
 // (q_table.yaml, episodes.csv) as `roslaunch wallfollow_rl train.launch lockstep:=true`.
-#include <ros/package.h>
 
 
 #include <chrono>
@@ -23,6 +22,7 @@
 #include "wallfollow_rl/episode_log.hpp"
 #include "wallfollow_rl/in_process_trainer.hpp"
 #include "wallfollow_rl/q_table.hpp"
+#include "wallfollow_rl/tool_args.hpp"
 #include "wallfollow_rl/world_evaluation.hpp"
 
 namespace wf = wallfollow_rl;
@@ -81,33 +81,8 @@ struct Options
   double lap_check_seconds = 300.0;
 };
 
-std::string packageDir()
-{
-  const std::string dir = ros::package::getPath("wallfollow_rl");
-  return dir.empty() ? std::string(WALLFOLLOW_RL_SOURCE_DIR) : dir;
-}
-
-long parseLong(const std::string& flag, const std::string& text)
-{
-  char* end = nullptr;
-  const long v = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0')
-  {
-    throw std::invalid_argument(flag + ": not an integer: '" + text + "'");
-  }
-  return v;
-}
-
-double parseDouble(const std::string& flag, const std::string& text)
-{
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v))
-  {
-    throw std::invalid_argument(flag + ": not a finite number: '" + text + "'");
-  }
-  return v;
-}
+using wf::tools::parseDouble;
+using wf::tools::parseLong;
 
 Options parseOptions(int argc, char** argv)
 {
@@ -184,11 +159,10 @@ std::shared_ptr<wf::Agent> greedyAgent(wf::AgentConfig config, double seconds)
 
 int run(const Options& o)
 {
-  const std::string pkg = packageDir();
+  const std::string pkg = wf::tools::packageDir(WALLFOLLOW_RL_SOURCE_DIR);
   const std::string world_path = wf::resolveWorldPath(o.world, pkg + "/worlds", "");
   const wf::World world = wf::loadWorld(world_path);
-  const std::string preset_path =
-      (o.preset == "default" || o.preset == "paper") ? pkg + "/config/" + o.preset + ".yaml" : o.preset;
+  const std::string preset_path = wf::tools::presetPath(o.preset, pkg);
   YAML::Node root = wf::loadYamlFile(preset_path);
   for (const std::string& s : o.sets) wf::applyYamlOverride(root, s);
   root["seed"] = o.seed;
@@ -217,13 +191,8 @@ int run(const Options& o)
   auto agent = std::make_shared<wf::Agent>(config, strategy, wf::WatchedStates::load(watched_path));
   agent->setTable(start);
 
-  wf::InProcessConfig ip;
-  ip.scan_rate = o.scan_rate;
   const long sim_seed = o.sim_seed < 0 ? o.seed : o.sim_seed;
-  ip.sim.seed = static_cast<std::uint64_t>(sim_seed);
-  ip.sim.lds.seed = static_cast<std::uint64_t>(sim_seed) + 1U;
-  ip.sim.lds.noise = o.noise;
-  ip.sim.max_substep = 1.0 / ip.scan_rate / 10.0;  // the simulator node's default physics_substeps
+  const wf::InProcessConfig ip = wf::inProcessConfig(static_cast<std::uint64_t>(sim_seed), o.noise, o.scan_rate);
   wf::InProcessTrainer trainer(world, ip, agent);
 
   wf::StartSelector::Mode mode;

@@ -1,0 +1,54 @@
+// Shared by the command-line tools (train_fast, learn_from_bag, pd_state_actions): option values
+// and where the package's files are. Not part of the ROS-free core: it asks rospack.
+#pragma once
+
+#include <ros/package.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+namespace wallfollow_rl
+{
+namespace tools
+{
+
+// The package directory as rospack finds it, or `fallback` (e.g. the source tree) when it does not.
+inline std::string packageDir(const std::string& fallback = "")
+{
+  const std::string dir = ros::package::getPath("wallfollow_rl");
+  return dir.empty() ? fallback : dir;
+}
+
+// "default" and "paper" name the package's config/<preset>.yaml; anything else is a path.
+inline std::string presetPath(const std::string& preset, const std::string& package_dir)
+{
+  return (preset == "default" || preset == "paper") ? package_dir + "/config/" + preset + ".yaml" : preset;
+}
+
+// The value of option `flag`; std::invalid_argument naming the flag for anything else.
+inline long parseLong(const std::string& flag, const std::string& text)
+{
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0')
+  {
+    throw std::invalid_argument(flag + ": not an integer: '" + text + "'");
+  }
+  return v;
+}
+
+inline double parseDouble(const std::string& flag, const std::string& text)
+{
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v))
+  {
+    throw std::invalid_argument(flag + ": not a finite number: '" + text + "'");
+  }
+  return v;
+}
+
+}  // namespace tools
+}  // namespace wallfollow_rl
