@@ -12,7 +12,7 @@ import math
 
 import eval_common as ec
 
-ACTIONS = ["hard_left", "slight_left", "straight", "slight_right", "hard_right"]
+ACTIONS = ec.ACTIONS
 RIGHT_SECTOR_DEG = (245.0, 335.0)  # as the learner's default discretiser (SPEC 3.2)
 
 

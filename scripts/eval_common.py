@@ -16,6 +16,8 @@ import yaml
 
 PACKAGE = "wallfollow_rl"
 BEHAVIOUR_WORLDS = ["straight", "inside_corner", "outside_corner", "i_turn", "u_turn"]
+# The five actions in the learner's index order (include/wallfollow_rl/actions.hpp).
+ACTIONS = ["hard_left", "slight_left", "straight", "slight_right", "hard_right"]
 LAP_WORLD = "paper"
 
 

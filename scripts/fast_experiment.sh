@@ -33,24 +33,24 @@ for seed in "$@"; do
   laps=$(echo "$lap" | grep -oE '[0-9]+ laps' | grep -oE '[0-9]+' || echo 0)
   [ "${laps:-0}" -gt 0 ] && lapped=$((lapped + 1)) && [ "$ok" = 5 ] && both=$((both + 1))
 done
-# Watched-state ratios as the README reports them: per seed, the correct share of all visits to an
-# action's watched states over the last 100 training episodes; then the median over the seeds.
-watched=$(python3 - "$out_root" "$@" <<'PY'
-import csv, statistics, sys
-root, seeds = sys.argv[1], sys.argv[2:]
-actions = ["hard_left", "slight_left", "straight", "slight_right", "hard_right"]
-per = {a: [] for a in actions}
+# Watched-state ratios as the README and the experiment summary report them: per seed, correct
+# choices over all visits to an action's watched states in the last 10 % of the episodes
+# (run_experiments.py computes them); then the median over the seeds.
+watched=$(python3 - "$(dirname "${BASH_SOURCE[0]}")" "$out_root" "$@" <<'PY'
+import statistics, sys
+sys.path.insert(0, sys.argv[1])
+import eval_common as ec
+import run_experiments as rx
+root, seeds = sys.argv[2], sys.argv[3:]
+per = {a: [] for a in ec.ACTIONS}
 for seed in seeds:
-    with open("%s/seed_%s/episodes.csv" % (root, seed)) as f:
-        rows = list(csv.DictReader(f))[-100:]
-    for a in actions:
-        visits = [int(r["visits_" + a]) for r in rows]
-        correct = sum(float(r["watched_" + a]) * v for r, v in zip(rows, visits) if v > 0)
-        if sum(visits) > 0:
-            per[a].append(correct / sum(visits))
-print(" ".join("%s %s" % (a, "%.2f" % statistics.median(per[a]) if per[a] else "n/a") for a in actions))
+    m = rx.final_episode_metrics("%s/seed_%s/episodes.csv" % (root, seed))
+    for a in ec.ACTIONS:
+        if m.get("final_watched_" + a) is not None:
+            per[a].append(m["final_watched_" + a])
+print(" ".join("%s %s" % (a, "%.2f" % statistics.median(per[a]) if per[a] else "n/a") for a in ec.ACTIONS))
 PY
 )
-echo "watched-state ratios, last 100 episodes, median over seeds: $watched"
+echo "watched-state ratios, last 10 % of the episodes, median over seeds: $watched"
 echo "all four behaviours (five worlds) passed for $passed_all of $# seeds"
 echo "a crash-free lap of paper.yaml from some start for $lapped of $# seeds; both for $both"

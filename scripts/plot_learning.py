@@ -21,7 +21,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 import eval_common as ec  # noqa: E402
 
-ACTIONS = ["hard_left", "slight_left", "straight", "slight_right", "hard_right"]
+ACTIONS = ec.ACTIONS
 HEADER = ("episode,epsilon,steps,sim_time,total_reward,end_reason,distance,good_band_share,mean_abs_error,"
           + ",".join("watched_" + a for a in ACTIONS) + "," + ",".join("visits_" + a for a in ACTIONS)).split(",")
 NUMERIC = [c for c in HEADER if c != "end_reason"]

@@ -257,31 +257,34 @@ def is_share(key):
     return key.startswith("success_") or key == "lap_check_reached"
 
 
-def last_share_mean(path, column, share=0.1):
-    try:
-        import plot_learning
-        data = plot_learning.read_episodes(path)
-    except ec.UsageError:
-        return None
-    values = data[column]
-    tail = [x for x in values[-max(1, int(len(values) * share)):] if x == x]
-    return sum(tail) / len(tail) if tail else None
-
-
-def last_watched_ratio(path, action, share=0.1):
-    """The watched-state ratio of `action` over the last `share` of the episodes, as the paper
-    defines it: correct greedy choices over all visits to the action's watched states (each
-    episode's ratio weighted by its visits). None when they were not visited."""
-    try:
-        import plot_learning
-        data = plot_learning.read_episodes(path)
-    except ec.UsageError:
-        return None
-    n = max(1, int(len(data["episode"]) * share))
+def pooled_watched_ratio(data, action, n):
+    """The watched-state ratio of `action` over the last `n` episodes of `data` (read_episodes), as
+    the paper defines it: correct greedy choices over all visits to the action's watched states
+    (each episode's ratio weighted by its visits). None when they were not visited."""
     ratios, visits = data["watched_" + action][-n:], data["visits_" + action][-n:]
     seen = [(r, v) for r, v in zip(ratios, visits) if v > 0 and r == r]
     total = sum(v for _, v in seen)
     return sum(r * v for r, v in seen) / total if total > 0 else None
+
+
+def final_episode_metrics(path, share=0.1):
+    """The mean return and the watched-state ratios over the last `share` of the episodes of one
+    episodes.csv, read once; {} for a file that cannot be read."""
+    try:
+        import plot_learning
+        data = plot_learning.read_episodes(path)
+    except ec.UsageError:
+        return {}
+    n = max(1, int(len(data["episode"]) * share))
+    returns = [x for x in data["total_reward"][-n:] if x == x]
+    m = {"final_return": sum(returns) / len(returns) if returns else None}
+    for a in ec.ACTIONS:
+        m["final_watched_" + a] = pooled_watched_ratio(data, a, n)
+    return m
+
+
+def last_watched_ratio(path, action, share=0.1):
+    return final_episode_metrics(path, share).get("final_watched_" + action)
 
 
 def first_clean_lap(path):
@@ -344,9 +347,7 @@ def aggregate(args):
                     m["success_" + b] = 1.0 if worlds[b].get("success") else 0.0
             episodes = os.path.join(run_dir, "episodes.csv")
             if os.path.isfile(episodes):
-                m["final_return"] = last_share_mean(episodes, "total_reward")
-                for a in ["hard_left", "slight_left", "straight", "slight_right", "hard_right"]:
-                    m["final_watched_" + a] = last_watched_ratio(episodes, a)
+                m.update(final_episode_metrics(episodes))
             checked, first = first_clean_lap(os.path.join(run_dir, "lap_checks.csv"))
             if checked:
                 m["lap_check_reached"] = 0.0 if first is None else 1.0
@@ -380,8 +381,7 @@ SHOWN = [("behaviours_passed", "behaviours passed /5", 1)] + [
     ("episodes_to_first_clean_lap", "episodes to first clean lap", 0),
     ("lap_check_reached", "share with a clean lap in training checks", 2),
     ("train_wall_seconds", "training wall s", 1), ("final_return", "final return", 1)] + [
-    ("final_watched_" + a, "watched " + a.replace("_", " "), 2)
-    for a in ["hard_left", "slight_left", "straight", "slight_right", "hard_right"]]
+    ("final_watched_" + a, "watched " + a.replace("_", " "), 2) for a in ec.ACTIONS]
 
 
 def write_summary_tables(rows, stem):

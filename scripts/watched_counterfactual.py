@@ -22,20 +22,16 @@ import sys
 
 import yaml
 
-ACTIONS = ["hard_left", "slight_left", "straight", "slight_right", "hard_right"]
-WORLDS = ["straight", "inside_corner", "outside_corner", "i_turn", "u_turn"]
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
+import eval_common as ec  # noqa: E402
+
+ACTIONS = ec.ACTIONS
+WORLDS = ec.BEHAVIOUR_WORLDS
 
 
 def die(text):
     sys.stderr.write("watched_counterfactual.py: %s\n" % text)
     sys.exit(1)
-
-
-def package_dir():
-    try:
-        return subprocess.check_output(["rospack", "find", "wallfollow_rl"], text=True).strip()
-    except (OSError, subprocess.CalledProcessError):
-        die("rospack cannot find wallfollow_rl: source the workspace's devel/setup.bash first")
 
 
 def load_table(path):
@@ -94,7 +90,10 @@ def main():
     p.add_argument("--out", default="/tmp/wallfollow_watched_counterfactual", help="where the copies go")
     p.add_argument("--per-state", action="store_true", help="force each watched state alone")
     args = p.parse_args()
-    watched_path = args.watched or os.path.join(package_dir(), "config", "watched_states.yaml")
+    try:
+        watched_path = args.watched or os.path.join(ec.package_dir(), "config", "watched_states.yaml")
+    except ec.UsageError as e:
+        die(str(e))
     try:
         with open(watched_path) as f:
             watched = yaml.safe_load(f)
