@@ -172,6 +172,7 @@ catkin_install_python(PROGRAMS
   scripts/plot_learning.py
   scripts/plot_trajectory.py
   scripts/watched_counterfactual.py
+  scripts/launch_checked.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # The scripts import this module from their own directory.
 install(FILES scripts/eval_common.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -318,6 +319,17 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_pd_state_actions PRIVATE PD_STATE_ACTIONS_PATH="$<TARGET_FILE:pd_state_actions>")
   add_rostest(test/evaluator_pd.test)
   add_rostest(test/evaluator_late_collision.test)
+
+  # scripts/lib.sh and package.xml cover every module, command and package used (dpkg -S).
+  catkin_add_gtest(test_dependencies test/test_dependencies.cpp)
+  target_link_libraries(test_dependencies gtest_main)
+  target_compile_definitions(test_dependencies PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+  # launch_checked.py: the exit status and last line of setup.sh's training.
+  catkin_add_gtest(test_launch_checked test/test_launch_checked.cpp)
+  target_link_libraries(test_launch_checked gtest_main)
+  add_dependencies(test_launch_checked learner simulator)
+  target_compile_definitions(test_launch_checked PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   # ---- end evaluation tests ----
   # ---- rosbag tests ----

@@ -31,6 +31,10 @@
   <depend>yaml-cpp</depend>
 
   <exec_depend>rospy</exec_depend>
+  <exec_depend>roslaunch</exec_depend>
+  <exec_depend>rosbash</exec_depend>
+  <exec_depend>rviz</exec_depend>
+  <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

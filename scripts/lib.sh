@@ -9,12 +9,18 @@ WS="${WALLFOLLOW_WS:-$(dirname "$REPO")/$(basename "$REPO")_ws}"
 export PATH="/usr/bin:/bin:/usr/sbin:/sbin:$PATH"
 export PYTHONNOUSERSITE=1
 
+# Every package the code, the scripts and the tests use, each named directly (a package that only
+# comes along as another one's dependency today may not tomorrow). test/check_dependencies.py
+# asks dpkg which package owns each module, command and CMake package used and fails naming any
+# owner missing here. The C++ message packages (lib*-msgs-dev) do not bring the Python ones.
 DEB_PACKAGES=(
   build-essential cmake catkin
-  ros-core-dev ros-message-generation ros-message-runtime
+  ros-core-dev libroscpp-dev ros-message-generation ros-message-runtime
   libsensor-msgs-dev libgeometry-msgs-dev libnav-msgs-dev libstd-srvs-dev libstd-msgs-dev
   libtf2-ros-dev libvisualization-msgs-dev pluginlib-dev librosbag-dev
-  python3-rosbag python3-rostest librostest-dev python3-rospy python3-yaml
+  python3-rosbag python3-rostest librostest-dev python3-rospy python3-roslaunch python3-rospkg python3-yaml
+  python3-std-msgs python3-geometry-msgs python3-nav-msgs python3-sensor-msgs
+  rosbash rospack-tools rviz
   libode-dev libyaml-cpp-dev googletest libgtest-dev
   python3-matplotlib python3-numpy
 )

@@ -11,6 +11,8 @@ source_ws
 OUT="${WALLFOLLOW_OUT:-$WS/runs/first_run}"
 mkdir -p "$OUT"
 log "training on the default world; results go to $OUT"
-roslaunch wallfollow_rl train.launch out:="$OUT" "$@"
+# launch_checked.py runs train.launch and exits with the learner's status (roslaunch itself exits 0
+# when the learner fails); set -e then stops here with its reason.
+python3 "$REPO/scripts/launch_checked.py" --expect "$OUT/q_table.yaml" train.launch out:="$OUT" "$@"
 log "Q-table: $OUT/q_table.yaml   statistics: $OUT/episodes.csv"
 log "drive it:  source $WS/devel/setup.bash && roslaunch wallfollow_rl run.launch q_table:=$OUT/q_table.yaml"

@@ -1,0 +1,139 @@
+#!/usr/bin/env python3
+"""Runs one of the package's launch files like roslaunch, but ends with its main node's verdict.
+
+roslaunch ends a run by a required node's death, printing a red "REQUIRED process [...] has died!"
+banner even when the node finished its work, and exits 0 even when the node failed. This runs the
+same launch file through roslaunch's own API with the main node not required: when the main node
+ends, the launch is shut down, one line says how it ended, and the exit status is the node's (0 on
+success). When another node ends first (the simulator, say), the run fails naming it.
+
+  launch_checked.py train.launch out:=/tmp/run episodes:=20
+  launch_checked.py evaluate.launch q_table:=... out:=...
+  launch_checked.py --main learner --expect /tmp/run/q_table.yaml train.launch out:=/tmp/run
+
+--main NODE    the node whose end ends the run (default: evaluator for evaluate.launch, else learner)
+--expect FILE  after a successful end, FILE must exist (else the run fails)
+Exit status: the main node's (1 when it was killed by a signal), 1 when another node ended first,
+2 on bad usage.
+"""
+import argparse
+import os
+import sys
+import threading
+import time
+
+import roslaunch
+import roslaunch.parent
+import roslaunch.pmon
+import roslaunch.rlutil
+import rospkg
+from roslaunch.core import RLException
+
+DEFAULT_MAIN = {"evaluate.launch": "evaluator"}
+
+
+def say(msg):
+    print("\033[1m[wallfollow_rl]\033[0m " + msg, flush=True)
+
+
+class Watch(roslaunch.pmon.ProcessListener):
+    """Remembers how the first process that ended did so."""
+
+    def __init__(self, main):
+        self.main = main
+        self.ended = threading.Event()
+        self.name = None
+        self.exit_code = None
+
+    def process_died(self, process_name, exit_code):
+        if self.ended.is_set():
+            return
+        # roslaunch names processes NODE-N.
+        self.name = process_name.rsplit("-", 1)[0]
+        self.exit_code = exit_code
+        self.ended.set()
+
+
+class Parent(roslaunch.parent.ROSLaunchParent):
+    """ROSLaunchParent whose main node is not required, so that its end prints no banner."""
+
+    def __init__(self, main, *args, **kwargs):
+        self._main = main
+        super().__init__(*args, **kwargs)
+
+    def _load_config(self):
+        super()._load_config()
+        found = [n for n in self.config.nodes if n.name == self._main]
+        if not found:
+            raise RLException(
+                "the launch has no node named '%s' (--main)" % self._main)
+        for node in found:
+            node.required = False
+
+
+def resolve(launch):
+    if os.path.isfile(launch):
+        return os.path.abspath(launch)
+    path = os.path.join(rospkg.RosPack().get_path("wallfollow_rl"), "launch", launch)
+    if not os.path.isfile(path):
+        raise SystemExit("launch_checked: no launch file %s (neither a path nor in the package's "
+                         "launch/)" % launch)
+    return path
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--main", help="the node whose end ends the run")
+    ap.add_argument("--expect", help="a file the main node must have written")
+    ap.add_argument("launch")
+    ap.add_argument("launch_args", nargs="*", metavar="name:=value")
+    args = ap.parse_args(argv)
+    bad = [a for a in args.launch_args if ":=" not in a]
+    if bad:
+        ap.error("launch arguments are name:=value, not %s" % " ".join(bad))
+    main_node = args.main or DEFAULT_MAIN.get(os.path.basename(args.launch), "learner")
+    path = resolve(args.launch)
+
+    watch = Watch(main_node)
+    uuid = roslaunch.rlutil.get_or_generate_uuid(None, False)
+    roslaunch.configure_logging(uuid)
+    parent = Parent(main_node, uuid, [(path, args.launch_args)], process_listeners=[watch])
+    try:
+        parent.start()
+    except RLException as e:
+        say("launch failed: %s" % e)
+        return 1
+    try:
+        while not watch.ended.is_set() and parent.runner is not None and \
+                not parent.pm.is_shutdown:
+            parent.spin_once()
+            time.sleep(0.05)
+    except KeyboardInterrupt:
+        say("interrupted; shutting the launch down")
+        parent.shutdown()
+        return 130
+    parent.shutdown()
+
+    if not watch.ended.is_set():
+        say("the launch ended before %s did" % main_node)
+        return 1
+    if watch.name != main_node:
+        say("FAILED: %s ended (exit code %s) before %s was done" % (watch.name, watch.exit_code,
+                                                                     main_node))
+        return 1
+    code = watch.exit_code if watch.exit_code is not None else 1
+    if code < 0:
+        say("FAILED: %s was killed by signal %d" % (main_node, -code))
+        return 1
+    if code != 0:
+        say("FAILED: %s exited with status %d (its messages above say why)" % (main_node, code))
+        return code
+    if args.expect and not os.path.isfile(args.expect):
+        say("FAILED: %s ended without writing %s" % (main_node, args.expect))
+        return 1
+    say("done: %s finished successfully%s" % (main_node, " (%s)" % args.expect if args.expect else ""))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
