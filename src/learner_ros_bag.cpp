@@ -48,7 +48,7 @@ void LearnerRos::setUpBag()
 void LearnerRos::publishRunTransition(const ScanView& view, const ros::Time& stamp, int action)
 {
   const SectorDistances d = agent_->stateSpace().distances(view);
-  const int state = StateSpace::index(agent_->stateSpace().bin(d));
+  const int state = agent_->stateSpace().index(agent_->stateSpace().bin(d));
   if (run_has_previous_ && stamp > run_stamp_)
   {
     StepRecord r;
@@ -88,7 +88,7 @@ void LearnerRos::compareScan(const ScanView& view, const ros::Time& stamp)
 
 void LearnerRos::recordedTransitionCallback(const Transition::ConstPtr& msg)
 {
-  if (msg->state >= kNumStates || msg->action >= kNumActions)
+  if (msg->state >= agent_->stateSpace().numStates() || msg->action >= kNumActions)
   {
     ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kLog, "recorded transition with a state or action out of range ignored");
     return;
@@ -118,16 +118,16 @@ void LearnerRos::logComparison(const ActionComparison& c)
   if (!c.state_matches)
   {
     ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kLog, "a recorded state differs from this table's "
-                                                  << StateSpace::label(c.state)
+                                                  << agent_->stateSpace().label(c.state)
                                                   << ": was the bag recorded with another discretiser?");
   }
-  ROS_DEBUG_STREAM_NAMED(kLog, "t " << c.stamp << " state " << StateSpace::label(c.state) << " greedy "
+  ROS_DEBUG_STREAM_NAMED(kLog, "t " << c.stamp << " state " << agent_->stateSpace().label(c.state) << " greedy "
                                     << actionName(c.greedy) << " recorded " << actionName(c.recorded));
   ROS_INFO_STREAM_THROTTLE_NAMED(2.0, kLog, "bag: " << recorded_->compared() << " steps compared, agreement "
                                                     << 100.0 * recorded_->agreement() << " %");
   if (comparison_csv_.is_open())
   {
-    comparison_csv_ << formatDouble(c.stamp) << ',' << c.state << ",\"" << StateSpace::label(c.state) << "\","
+    comparison_csv_ << formatDouble(c.stamp) << ',' << c.state << ",\"" << agent_->stateSpace().label(c.state) << "\","
                     << actionName(c.greedy) << ',' << actionName(c.recorded) << ',' << (agree ? 1 : 0) << ','
                     << (c.state_matches ? 1 : 0) << '\n';
   }

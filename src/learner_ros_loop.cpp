@@ -328,12 +328,12 @@ void LearnerRos::publishTransition(const StepRecord& r, const ros::Time& stamp)
   msg.episode = static_cast<std::uint32_t>(r.episode);
   msg.step = static_cast<std::uint32_t>(r.step);
   msg.state = static_cast<std::uint16_t>(r.state);
-  msg.state_label = StateSpace::label(r.state);
+  msg.state_label = agent_->stateSpace().label(r.state);
   msg.action = static_cast<std::uint8_t>(r.action);
   msg.action_name = actionName(r.action);
   msg.reward = r.reward;
   msg.next_state = static_cast<std::uint16_t>(r.next_state);
-  msg.next_state_label = StateSpace::label(r.next_state);
+  msg.next_state_label = agent_->stateSpace().label(r.next_state);
   msg.done = r.done;
   msg.greedy = r.greedy;
   msg.d_right = r.d_right;

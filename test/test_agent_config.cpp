@@ -71,7 +71,12 @@ TEST(AgentConfig, RejectsUnknownAndMalformedKeys)
   EXPECT_NE(errorOf("discount: per_hour").find("'discount' must be per_scan or per_decision, got 'per_hour'"),
             std::string::npos);
   EXPECT_NE(errorOf("alpha: fast").find("'alpha' must be a number"), std::string::npos);
-  EXPECT_NE(errorOf("state: {right_bounds: [0.3, 0.4]}").find("'state.right_bounds' must be a list of 4"),
+  // Any number of right bounds is a state space now (finer bins); none is not.
+  EXPECT_NE(errorOf("state: {right_bounds: []}").find("'state.right_bounds' must be a list of at least 1"),
+            std::string::npos);
+  EXPECT_NE(errorOf("state: {front_bounds: [0.3]}").find("'state.front_bounds' must be a list of 2"),
+            std::string::npos);
+  EXPECT_NE(errorOf("state: {heading_min_points: 2.5}").find("'state.heading_min_points' must be an integer"),
             std::string::npos);
   EXPECT_NE(errorOf("episode: {end_on_collision: maybe}").find("true or false"), std::string::npos);
   EXPECT_NE(errorOf("reward: {mirror_close: 1.5}").find("reward.mirror_close"), std::string::npos);

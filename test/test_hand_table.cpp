@@ -10,7 +10,7 @@ namespace
 {
 int stateOf(const std::string& label)
 {
-  const int s = StateSpace::fromLabel(label);
+  const int s = paperStateSpace().fromLabel(label);
   EXPECT_GE(s, 0) << label;
   return s;
 }

@@ -75,7 +75,7 @@ TEST(RecordedActions, ReportHoldsTheHistogram)
   r.addScan(0.1, 0, kHardLeft);
   const std::string y = r.reportYaml("t.yaml");
   EXPECT_NE(y.find("agreement: 1\n"), std::string::npos) << y;
-  EXPECT_NE(y.find("\"" + StateSpace::label(0) + "\": 2"), std::string::npos) << y;
+  EXPECT_NE(y.find("\"" + paperStateSpace().label(0) + "\": 2"), std::string::npos) << y;
 }
 
 }  // namespace wallfollow_rl

@@ -88,5 +88,33 @@ TEST(Reward, RejectsBadConstants)
   EXPECT_THROW(Reward{ d }, std::invalid_argument);
 }
 
+TEST(Reward, GradedPaysMostAtTheDesiredDistance)
+{
+  RewardConfig c;
+  c.graded = true;
+  const Reward r(c);
+  EXPECT_DOUBLE_EQ(r.extrinsic(0.5, 3.5), 5.0);
+  // 0.45 m: half the band off, 5 * (1 - 0.25).
+  EXPECT_NEAR(r.extrinsic(0.45, 3.5), 3.75, 1e-12);
+  EXPECT_NEAR(r.extrinsic(0.55, 3.5), 3.75, 1e-12);
+  // Outside the band the paper's eq. 16 as before.
+  EXPECT_DOUBLE_EQ(r.extrinsic(0.8, 1.0), Reward().extrinsic(0.8, 1.0));
+}
+
+TEST(Reward, ClearanceCostsBelowTheClearanceOnly)
+{
+  RewardConfig c;
+  c.clearance = 0.3;
+  c.clearance_weight = 6.0;
+  const Reward r(c);
+  EXPECT_DOUBLE_EQ(r.extrinsic(0.5, 0.3), Reward().extrinsic(0.5, 0.3));
+  // Front at 0.15 m: half the clearance missing, 6 * 0.5 = 3 off the in-band 5.
+  EXPECT_DOUBLE_EQ(r.extrinsic(0.5, 0.15), 2.0);
+  // Right at 0.2 m (outside the band): the sine term plus front, minus 6 * (0.1 / 0.3).
+  EXPECT_NEAR(r.extrinsic(0.2, 3.5), Reward().extrinsic(0.2, 3.5) - 2.0, 1e-12);
+  c.clearance = -0.1;
+  EXPECT_THROW(Reward{ c }, std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace wallfollow_rl

@@ -60,22 +60,22 @@ TEST(StateSpace, DiagThresholdIsAParameter)
 TEST(StateSpace, IndexLayoutAndLabels)
 {
   // index = ((right*3 + front)*2 + diag)*2 + left
-  EXPECT_EQ(StateSpace::index({ 2, 2, 0, 1 }), 33);
-  EXPECT_EQ(StateSpace::label(33), "right=good front=far diag=close left=far");
-  EXPECT_EQ(StateSpace::label(0), "right=close front=close diag=close left=close");
-  EXPECT_EQ(StateSpace::label(59), "right=far front=far diag=far left=far");
+  EXPECT_EQ(paperStateSpace().index({ 2, 2, 0, 1 }), 33);
+  EXPECT_EQ(paperStateSpace().label(33), "right=good front=far diag=close left=far");
+  EXPECT_EQ(paperStateSpace().label(0), "right=close front=close diag=close left=close");
+  EXPECT_EQ(paperStateSpace().label(59), "right=far front=far diag=far left=far");
   std::set<std::string> labels;
   for (int s = 0; s < kNumStates; ++s)
   {
-    const StateComponents c = StateSpace::components(s);
-    EXPECT_EQ(StateSpace::index(c), s);
-    EXPECT_EQ(StateSpace::fromLabel(StateSpace::label(s)), s);
-    labels.insert(StateSpace::label(s));
+    const StateComponents c = paperStateSpace().components(s);
+    EXPECT_EQ(paperStateSpace().index(c), s);
+    EXPECT_EQ(paperStateSpace().fromLabel(paperStateSpace().label(s)), s);
+    labels.insert(paperStateSpace().label(s));
   }
   EXPECT_EQ(labels.size(), 60U);
-  EXPECT_EQ(StateSpace::fromLabel("right=good"), -1);
-  EXPECT_THROW(StateSpace::components(60), std::out_of_range);
-  EXPECT_THROW(StateSpace::components(-1), std::out_of_range);
+  EXPECT_EQ(paperStateSpace().fromLabel("right=good"), -1);
+  EXPECT_THROW(paperStateSpace().components(60), std::out_of_range);
+  EXPECT_THROW(paperStateSpace().components(-1), std::out_of_range);
 }
 
 TEST(StateSpace, SectorsFrom360Beams)
@@ -90,7 +90,7 @@ TEST(StateSpace, SectorsFrom360Beams)
   EXPECT_FLOAT_EQ(d.front, 0.6F);
   EXPECT_FLOAT_EQ(d.diag, 0.5F);
   EXPECT_FLOAT_EQ(d.left, 0.7F);
-  EXPECT_EQ(StateSpace::label(StateSpace().stateOf(s.view())), "right=good front=medium diag=close left=close");
+  EXPECT_EQ(paperStateSpace().label(StateSpace().stateOf(s.view())), "right=good front=medium diag=close left=close");
 }
 
 TEST(StateSpace, SectorsFrom720Beams)
@@ -148,6 +148,86 @@ TEST(StateSpace, RejectsBadBounds)
   StateConfig d;
   d.left_bound = 0.0;
   EXPECT_THROW(StateSpace{ d }, std::invalid_argument);
+}
+
+// A straight wall on the robot's right at perpendicular distance `d`, turned by `deg` (positive:
+// the wall ahead comes closer, i.e. the robot heads into it).
+test::TestScan wallOnTheRight(double d, double deg)
+{
+  test::TestScan s;
+  const double a = deg * kDeg;
+  // The wall's line: points p with n . p = -d, n = (sin a, -cos a) rotated with the wall.
+  const double nx = std::sin(a), ny = -std::cos(a);
+  for (int i = 0; i < 360; ++i)
+  {
+    const double bx = std::cos(i * kDeg), by = std::sin(i * kDeg);
+    const double along = nx * bx + ny * by;  // how fast the beam approaches the wall
+    if (along > 1e-6)
+    {
+      const double r = d / along;
+      if (r < 3.5) s.ranges[static_cast<std::size_t>(i)] = static_cast<float>(r);
+    }
+  }
+  return s;
+}
+
+TEST(StateSpace, WallHeadingIsTheFittedLinesAngle)
+{
+  const Sector right{ 230.0, 310.0 };
+  EXPECT_NEAR(wallHeading(wallOnTheRight(0.5, 0.0).view(), right, 1.2, 6), 0.0, 1e-6);
+  EXPECT_NEAR(wallHeading(wallOnTheRight(0.5, 15.0).view(), right, 1.2, 6), 15.0, 1e-4);
+  EXPECT_NEAR(wallHeading(wallOnTheRight(0.5, -20.0).view(), right, 1.2, 6), -20.0, 1e-4);
+  // No wall within reach on the right: no heading, 0.
+  EXPECT_EQ(wallHeading(test::TestScan().view(), right, 1.2, 6), 0.0);
+}
+
+TEST(StateSpace, HeadingIsAnOptionalLastDigit)
+{
+  StateConfig c;
+  c.heading_bounds = { -10.0, 10.0 };
+  const StateSpace space(c);
+  EXPECT_EQ(space.numStates(), 180);
+  EXPECT_FALSE(space.isPaperLayout());
+  EXPECT_TRUE(StateSpace().isPaperLayout());
+  // The paper's index times three plus the heading bin: right=good front=far diag=close left=far is
+  // paper state 33.
+  const int parallel = space.stateOf(wallOnTheRight(0.5, 0.0).view());
+  EXPECT_EQ(space.label(parallel), "right=good front=far diag=close left=far heading=parallel");
+  EXPECT_EQ(parallel, 33 * 3 + 1);
+  EXPECT_EQ(space.bin(space.distances(wallOnTheRight(0.5, 25.0).view())).heading, 2);   // toward
+  EXPECT_EQ(space.bin(space.distances(wallOnTheRight(0.5, -25.0).view())).heading, 0);  // away
+  for (int s = 0; s < space.numStates(); ++s)
+  {
+    EXPECT_EQ(space.index(space.components(s)), s);
+    EXPECT_EQ(space.fromLabel(space.label(s)), s);
+  }
+  EXPECT_THROW(space.components(180), std::out_of_range);
+}
+
+TEST(StateSpace, FinerRightBinsAreNamedByTheirRange)
+{
+  StateConfig c;
+  c.right_bounds = { 0.35, 0.45, 0.5, 0.55, 0.75 };
+  const StateSpace space(c);
+  EXPECT_EQ(space.numStates(), 72);
+  EXPECT_EQ(space.bin(dist(0.48)).right, 2);
+  EXPECT_EQ(space.bin(dist(0.52)).right, 3);
+  EXPECT_EQ(space.label(space.index({ 2, 2, 0, 1, 0 })), "right=45-50 front=far diag=close left=far");
+  EXPECT_EQ(space.label(space.index({ 5, 2, 0, 1, 0 })), "right=75+ front=far diag=close left=far");
+  EXPECT_EQ(space.label(space.index({ 0, 2, 0, 1, 0 })), "right=0-35 front=far diag=close left=far");
+}
+
+TEST(StateSpace, BadHeadingSettingsAreRejected)
+{
+  StateConfig c;
+  c.heading_bounds = { 10.0, -10.0 };
+  EXPECT_THROW(StateSpace{ c }, std::invalid_argument);
+  c.heading_bounds = { -10.0, 10.0 };
+  c.heading_min_points = 1;
+  EXPECT_THROW(StateSpace{ c }, std::invalid_argument);
+  c = StateConfig();
+  c.right_bounds.clear();
+  EXPECT_THROW(StateSpace{ c }, std::invalid_argument);
 }
 
 }  // namespace

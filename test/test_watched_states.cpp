@@ -38,7 +38,7 @@ TEST(WatchedStates, ShippedFileHasThreeStatesPerActionAndTheHandTableGetsThemRig
     EXPECT_EQ(states.size(), 3U) << actionName(a);
     for (int s : states)
     {
-      EXPECT_EQ(handWrittenAction(s), a) << StateSpace::label(s);
+      EXPECT_EQ(handWrittenAction(s), a) << paperStateSpace().label(s);
     }
   }
 }
@@ -84,15 +84,15 @@ TEST(WatchedStates, EveryShippedStateCanOccur)
 {
   const std::set<int> reached = reachableStates(StateConfig());
   // A diagonal reading under 0.5 m lies in the right or the front sector, so these never occur.
-  EXPECT_EQ(reached.count(StateSpace::fromLabel("right=tilted_far front=far diag=close left=far")), 0U);
-  EXPECT_EQ(reached.count(StateSpace::fromLabel("right=far front=medium diag=close left=close")), 0U);
-  EXPECT_EQ(reached.count(StateSpace::fromLabel("right=good front=far diag=far left=far")), 1U);
+  EXPECT_EQ(reached.count(paperStateSpace().fromLabel("right=tilted_far front=far diag=close left=far")), 0U);
+  EXPECT_EQ(reached.count(paperStateSpace().fromLabel("right=far front=medium diag=close left=close")), 0U);
+  EXPECT_EQ(reached.count(paperStateSpace().fromLabel("right=good front=far diag=far left=far")), 1U);
   const WatchedStates w = WatchedStates::load(kShipped);
   for (int a = 0; a < kNumActions; ++a)
   {
     for (int s : w.statesOf(a))
     {
-      EXPECT_EQ(reached.count(s), 1U) << actionName(a) << ": " << StateSpace::label(s) << " cannot occur";
+      EXPECT_EQ(reached.count(s), 1U) << actionName(a) << ": " << paperStateSpace().label(s) << " cannot occur";
     }
   }
 }
@@ -115,7 +115,7 @@ TEST(WatchedTally, CountsOnlyAUniqueCorrectMaximum)
   const WatchedStates w = WatchedStates::fromYaml("straight: [\"right=good front=far diag=close left=far\"]\n"
                                                   "hard_right: [\"right=far front=far diag=far left=far\"]",
                                                   "w.yaml");
-  const int good = StateSpace::fromLabel("right=good front=far diag=close left=far");
+  const int good = paperStateSpace().fromLabel("right=good front=far diag=close left=far");
   WatchedTally t;
   t.reset();
   t.observe(w, good, { 0, 0, 1, 0, 0 });   // correct

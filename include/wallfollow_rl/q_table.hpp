@@ -1,4 +1,5 @@
-// The 60 x 5 table of action values and its YAML file (SPEC §3.9).
+// The table of action values (a row of five per state: the paper's 60 states by default, or as
+// many as the preset's state space has) and its YAML file.
 #pragma once
 
 #include <array>
@@ -6,6 +7,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "wallfollow_rl/exploration.hpp"
 #include "wallfollow_rl/state_space.hpp"
@@ -16,9 +18,13 @@ namespace wallfollow_rl
 class QTable
 {
 public:
-  QTable()
+  explicit QTable(int num_states = kNumStates) : rows_(static_cast<std::size_t>(num_states))
   {
     fill(0.0);
+  }
+  int numStates() const
+  {
+    return static_cast<int>(rows_.size());
   }
 
   // Unchecked access: indices come from StateSpace and the action enum.
@@ -52,7 +58,7 @@ public:
   }
 
 private:
-  std::array<ActionValues, kNumStates> rows_;
+  std::vector<ActionValues> rows_;
 };
 
 struct QTableMetadata
@@ -82,6 +88,10 @@ class QTableError : public std::runtime_error
 public:
   using std::runtime_error::runtime_error;
 };
+
+// The state space a table's metadata declares (its hyperparameters' state.* keys over the
+// paper's defaults); throws QTableError naming `source` when they are invalid.
+StateSpace tableStateSpace(const QTableMetadata& metadata, const std::string& source);
 
 // Serialisation to and from text; `source` names the file in error messages.
 std::string qTableToYaml(const QTableFile& file);

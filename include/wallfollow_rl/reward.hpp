@@ -19,6 +19,14 @@ struct RewardConfig
   // +1.3 at the wall). true: -sine_amplitude * sin(pi * |d - sine_offset| / sine_divisor), so being
   // too close costs as much as being as far too far (an option; it did not help, README "Results").
   bool mirror_close = false;
+  // false (the paper): in_band_reward anywhere in the band, so 0.41 m pays what 0.50 m pays.
+  // true: in_band_reward * (1 - (|d - d_w| / band)^2) in the band, highest at d_w itself.
+  bool graded = false;
+  // Clearance (off at 0): when the right or front minimum is below `clearance` (m), a cost of
+  // clearance_weight * (clearance - d) / clearance, so that running close to a wall costs before
+  // the footprint touches it (a collision costs only once it happens).
+  double clearance = 0.0;
+  double clearance_weight = 0.0;
   // r_int = -hard_turn_weight * |omega| for the hard turns (|omega| = pi/2), paper eq. 17.
   double hard_turn_weight = 0.5;
   // Added on the step that ends in a collision. The paper is silent; -5 mirrors the size of its

@@ -1,10 +1,13 @@
-// The paper's 60 discrete states (§II.A, SPEC §3.2): four scan sectors, each reduced to its
-// minimum range and binned. Index layout and labels are shared with every other component
-// (COMMON.md): index = ((right*3 + front)*2 + diag)*2 + left.
+// The discrete states (paper §II.A): four scan sectors, each reduced to its minimum range and
+// binned, and optionally the heading of the right wall. With the paper's bins and no heading
+// these are the paper's 60 states, index = ((right*3 + front)*2 + diag)*2 + left; finer right bins
+// and a heading feature (the preset's state section) extend the same layout: the right bin count
+// follows right_bounds, and the heading bin is the last digit (index*heading_bins + heading).
 #pragma once
 
 #include <array>
 #include <string>
+#include <vector>
 
 #include "wallfollow_rl/scan_sectors.hpp"
 
@@ -15,6 +18,7 @@ constexpr int kRightBins = 5;
 constexpr int kFrontBins = 3;
 constexpr int kDiagBins = 2;
 constexpr int kLeftBins = 2;
+// The paper's state count; a StateSpace with other bins has numStates() states.
 constexpr int kNumStates = kRightBins * kFrontBins * kDiagBins * kLeftBins;
 
 struct StateConfig
@@ -25,13 +29,25 @@ struct StateConfig
   Sector diag{ -90.0, 0.0 };
   Sector left{ 45.0, 135.0 };
   // Upper bounds (inclusive) of every bin but the last, in m (paper eqs. 5-7; eq. 7 means d_left).
-  std::array<double, kRightBins - 1> right_bounds{ 0.35, 0.45, 0.55, 0.75 };
+  // Any number of right bounds: 4 are the paper's bins with its names (close ... far); other
+  // counts name each bin by its range in cm ("right=45-50").
+  std::vector<double> right_bounds{ 0.35, 0.45, 0.55, 0.75 };
   std::array<double, kFrontBins - 1> front_bounds{ 0.5, 0.75 };
   // The paper gives no bins for the right diagonal. 0.5 m = d_w: the diagonal sector overlaps
   // most of the right sector, so with the wall at d_w it reads about d_w; "far" then means the
   // wall ahead-right falls away (an outside corner), "close" that it is there or closing in.
   double diag_bound = 0.5;
   double left_bound = 0.75;
+  // Heading of the right wall relative to the robot (off with no bounds, as in the paper): the
+  // angle, in degrees, of a line fitted to the returns of heading_sector closer than
+  // heading_max_range, positive when the wall ahead comes closer (the robot heads into it).
+  // Bounds split it into bins; two bounds {-b, b} give away / parallel / toward, other counts
+  // h0 .. hN from away to toward. Fewer than heading_min_points returns (no wall on the right)
+  // count as parallel (0 degrees).
+  std::vector<double> heading_bounds{};
+  Sector heading_sector{ 230.0, 310.0 };
+  double heading_max_range = 1.2;
+  int heading_min_points = 6;
 };
 
 // The four sector minima of one scan (m), no-return readings counted as range_max.
@@ -41,6 +57,7 @@ struct SectorDistances
   double front = 0.0;
   double diag = 0.0;
   double left = 0.0;
+  double heading = 0.0;  // degrees, 0 when the state has no heading feature
 };
 
 // Bin of each sector: right 0..4 (close, tilted_close, good, tilted_far, far), front 0..2
@@ -51,17 +68,42 @@ struct StateComponents
   int front = 0;
   int diag = 0;
   int left = 0;
+  int heading = 0;  // 0 when the state has no heading feature
 };
 
 class StateSpace
 {
 public:
-  // Throws std::invalid_argument when the bin bounds are not strictly increasing and positive.
+  // Throws std::invalid_argument when the bin bounds are not strictly increasing and positive
+  // (heading bounds: strictly increasing), or a heading setting is out of range.
   explicit StateSpace(const StateConfig& config = StateConfig());
 
   const StateConfig& config() const
   {
     return config_;
+  }
+
+  int numStates() const
+  {
+    return num_states_;
+  }
+  int rightBins() const
+  {
+    return static_cast<int>(config_.right_bounds.size()) + 1;
+  }
+  int headingBins() const
+  {
+    return config_.heading_bounds.empty() ? 1 : static_cast<int>(config_.heading_bounds.size()) + 1;
+  }
+  bool hasHeading() const
+  {
+    return !config_.heading_bounds.empty();
+  }
+  // True for the paper's 60 states (its bins, no heading), where the watched states and the hand
+  // table are defined.
+  bool isPaperLayout() const
+  {
+    return num_states_ == kNumStates && !hasHeading();
   }
 
   SectorDistances distances(const ScanView& scan) const;
@@ -71,16 +113,34 @@ public:
     return index(bin(distances(scan)));
   }
 
-  static int index(const StateComponents& c);
-  // Throws std::out_of_range for an index outside [0, 60).
-  static StateComponents components(int index);
-  // e.g. "right=good front=far diag=close left=far".
-  static std::string label(int index);
+  int index(const StateComponents& c) const;
+  // Throws std::out_of_range for an index outside [0, numStates()).
+  StateComponents components(int index) const;
+  // e.g. "right=good front=far diag=close left=far" (+ " heading=toward" with a heading).
+  std::string label(int index) const;
   // Index of a label as produced by label(), or -1 when it is not one.
-  static int fromLabel(const std::string& label);
+  int fromLabel(const std::string& label) const;
+  // All labels in index order.
+  const std::vector<std::string>& labels() const
+  {
+    return labels_;
+  }
 
 private:
+  std::string makeLabel(int index) const;
+
   StateConfig config_;
+  int num_states_ = 0;
+  std::vector<std::string> labels_;
 };
+
+// The paper's 60 states (default StateConfig), for what is defined only there: the watched
+// states and the hand-written table.
+const StateSpace& paperStateSpace();
+
+// Angle in degrees of the line fitted (total least squares) to the returns of `sector` closer
+// than max_range, in (-90, 90], positive when the line runs towards the robot's left ahead; 0
+// when fewer than min_points returns qualify.
+double wallHeading(const ScanView& scan, const Sector& sector, double max_range, int min_points);
 
 }  // namespace wallfollow_rl

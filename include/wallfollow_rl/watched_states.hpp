@@ -29,7 +29,7 @@ public:
   // The correct action in `state`, or -1 when the state is not watched.
   int correctAction(int state) const
   {
-    return correct_[static_cast<std::size_t>(state)];
+    return state >= 0 && state < kNumStates ? correct_[static_cast<std::size_t>(state)] : -1;
   }
   std::vector<int> statesOf(int action) const;
 

@@ -9,6 +9,7 @@ namespace wallfollow_rl
 Agent::Agent(const AgentConfig& config, std::shared_ptr<UpdateStrategy> strategy, WatchedStates watched)
   : config_(config)
   , states_(config.state)
+  , table_(states_.numStates())
   , reward_(config.reward)
   , tracker_(config.episode, config.reward.desired_distance)
   , strategy_(std::move(strategy))
@@ -28,6 +29,11 @@ Agent::Agent(const AgentConfig& config, std::shared_ptr<UpdateStrategy> strategy
   {
     throw std::invalid_argument("linear_speed must be finite");
   }
+  if (!states_.isPaperLayout())
+  {
+    // The watched states are labels of the paper's 60 states: with other bins they do not exist.
+    watched_ = WatchedStates();
+  }
   if (strategy_)
   {
     strategy_->restoreTables(table_, {});
@@ -39,6 +45,11 @@ void Agent::setTable(const QTableFile& file)
   if (!file.table.allFinite())
   {
     throw std::invalid_argument("the Q-table holds non-finite values");
+  }
+  if (file.table.numStates() != states_.numStates())
+  {
+    throw std::invalid_argument("the Q-table has " + std::to_string(file.table.numStates()) +
+                                " states but the configured state space has " + std::to_string(states_.numStates()));
   }
   table_ = file.table;
   if (strategy_)
@@ -111,7 +122,7 @@ StepResult Agent::step(const ScanView& scan, double stamp, bool collision)
     throw std::logic_error("Agent::step() called outside an episode");
   }
   const SectorDistances d = states_.distances(scan);
-  const int s = StateSpace::index(states_.bin(d));
+  const int s = states_.index(states_.bin(d));
   StepResult result;
   if (!started_)
   {

@@ -1,5 +1,6 @@
 #include "wallfollow_rl/agent_config.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -85,6 +86,16 @@ public:
       value = number(node_[key], name_ + "." + key, source_);
     }
   }
+  void readInt(const std::string& key, int& value)
+  {
+    double v = value;
+    read(key, v);
+    if (v != std::floor(v) || std::abs(v) > 1e6)
+    {
+      fail(source_, "'" + name_ + "." + key + "' must be an integer");
+    }
+    value = static_cast<int>(v);
+  }
   void readBool(const std::string& key, bool& value)
   {
     known_.insert(key);
@@ -108,6 +119,26 @@ public:
       fail(source_, "'" + field + "' must be a list of " + std::to_string(N) + " numbers");
     }
     for (std::size_t i = 0; i < N; ++i)
+    {
+      values[i] = number(list[i], field + "[" + std::to_string(i) + "]", source_);
+    }
+  }
+  // A list of any length of at least `min_size`.
+  void readVector(const std::string& key, std::vector<double>& values, std::size_t min_size)
+  {
+    known_.insert(key);
+    if (!node_ || !node_[key])
+    {
+      return;
+    }
+    const YAML::Node list = node_[key];
+    const std::string field = name_ + "." + key;
+    if (!list.IsSequence() || list.size() < min_size)
+    {
+      fail(source_, "'" + field + "' must be a list of at least " + std::to_string(min_size) + " numbers");
+    }
+    values.assign(list.size(), 0.0);
+    for (std::size_t i = 0; i < list.size(); ++i)
     {
       values[i] = number(list[i], field + "[" + std::to_string(i) + "]", source_);
     }
@@ -228,10 +259,14 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
   state.readSector("front_sector", c.state.front);
   state.readSector("diag_sector", c.state.diag);
   state.readSector("left_sector", c.state.left);
-  state.readList("right_bounds", c.state.right_bounds);
+  state.readVector("right_bounds", c.state.right_bounds, 1);
   state.readList("front_bounds", c.state.front_bounds);
   state.read("diag_bound", c.state.diag_bound);
   state.read("left_bound", c.state.left_bound);
+  state.readVector("heading_bounds", c.state.heading_bounds, 0);
+  state.readSector("heading_sector", c.state.heading_sector);
+  state.read("heading_max_range", c.state.heading_max_range);
+  state.readInt("heading_min_points", c.state.heading_min_points);
   state.finish();
 
   Section reward(root, "reward", source);
@@ -244,6 +279,9 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
   reward.read("sine_divisor", r.sine_divisor);
   reward.read("front_weight", r.front_weight);
   reward.readBool("mirror_close", r.mirror_close);
+  reward.readBool("graded", r.graded);
+  reward.read("clearance", r.clearance);
+  reward.read("clearance_weight", r.clearance_weight);
   reward.read("hard_turn_weight", r.hard_turn_weight);
   reward.read("collision_reward", r.collision_reward);
   reward.finish();
@@ -328,6 +366,14 @@ std::map<std::string, std::string> describeAgentConfig(const AgentConfig& c)
   m["state.front_bounds"] = list(c.state.front_bounds.data(), c.state.front_bounds.size());
   m["state.diag_bound"] = formatDouble(c.state.diag_bound);
   m["state.left_bound"] = formatDouble(c.state.left_bound);
+  if (!c.state.heading_bounds.empty())
+  {
+    // Only with a heading feature, so that tables without one keep their metadata.
+    m["state.heading_bounds"] = list(c.state.heading_bounds.data(), c.state.heading_bounds.size());
+    m["state.heading_sector"] = sector(c.state.heading_sector);
+    m["state.heading_max_range"] = formatDouble(c.state.heading_max_range);
+    m["state.heading_min_points"] = std::to_string(c.state.heading_min_points);
+  }
   const RewardConfig& r = c.reward;
   m["reward.desired_distance"] = formatDouble(r.desired_distance);
   m["reward.band"] = formatDouble(r.band);
@@ -337,6 +383,13 @@ std::map<std::string, std::string> describeAgentConfig(const AgentConfig& c)
   m["reward.sine_divisor"] = formatDouble(r.sine_divisor);
   m["reward.front_weight"] = formatDouble(r.front_weight);
   m["reward.mirror_close"] = r.mirror_close ? "true" : "false";
+  if (r.graded || r.clearance > 0.0)
+  {
+    // Only when used, so that tables trained without them keep their metadata.
+    m["reward.graded"] = r.graded ? "true" : "false";
+    m["reward.clearance"] = formatDouble(r.clearance);
+    m["reward.clearance_weight"] = formatDouble(r.clearance_weight);
+  }
   m["reward.hard_turn_weight"] = formatDouble(r.hard_turn_weight);
   m["reward.collision_reward"] = formatDouble(r.collision_reward);
   m["exploration.epsilon_start"] = formatDouble(c.exploration.epsilon_start);

@@ -5,7 +5,7 @@ namespace wallfollow_rl
 
 int handWrittenAction(int state)
 {
-  const StateComponents c = StateSpace::components(state);
+  const StateComponents c = paperStateSpace().components(state);
   constexpr int kFrontClose = 0;
   if (c.front == kFrontClose)
   {

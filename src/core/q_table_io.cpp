@@ -10,6 +10,8 @@
 
 #include "wallfollow_rl/q_table.hpp"
 
+#include "wallfollow_rl/agent_config.hpp"
+
 namespace wallfollow_rl
 {
 namespace
@@ -162,14 +164,17 @@ QTableMetadata readMetadata(const YAML::Node& m, const std::string& source)
   return md;
 }
 
-void readStates(const YAML::Node& states, QTable& table, const std::string& source)
+void readStates(const YAML::Node& states, const StateSpace& space, QTable& table, const std::string& source)
 {
-  if (!states.IsSequence() || states.size() != static_cast<std::size_t>(kNumStates))
+  const int n = space.numStates();
+  if (!states.IsSequence() || states.size() != static_cast<std::size_t>(n))
   {
-    fail(source, "'states' must be a list of " + std::to_string(kNumStates) + " entries, got " +
-                     (states.IsSequence() ? std::to_string(states.size()) : std::string("no list")));
+    fail(source, "'states' must be a list of " + std::to_string(n) + " entries, got " +
+                     (states.IsSequence() ? std::to_string(states.size()) : std::string("no list")) +
+                     " (the state space of metadata.hyperparameters has " + std::to_string(n) + " states)");
   }
-  for (int s = 0; s < kNumStates; ++s)
+  table = QTable(n);
+  for (int s = 0; s < n; ++s)
   {
     const YAML::Node e = states[static_cast<std::size_t>(s)];
     const std::string where = "states[" + std::to_string(s) + "]";
@@ -185,14 +190,26 @@ void readStates(const YAML::Node& states, QTable& table, const std::string& sour
     }
     const std::string label = scalarAs<std::string>(require(e, "label", where, source), where + ".label", source,
                                                     "string");
-    if (label != StateSpace::label(s))
+    if (label != space.label(s))
     {
-      fail(source, "'" + where + ".label' is '" + label + "', expected '" + StateSpace::label(s) + "'");
+      fail(source, "'" + where + ".label' is '" + label + "', expected '" + space.label(s) + "'");
     }
     table.row(s) = readRow(require(e, "q", where, source), where + ".q", source);
   }
 }
 }  // namespace
+
+StateSpace tableStateSpace(const QTableMetadata& metadata, const std::string& source)
+{
+  try
+  {
+    return StateSpace(stateConfigFromMetadata(metadata.hyperparameters, StateConfig(), source));
+  }
+  catch (const std::exception& e)
+  {
+    throw QTableError(std::string("Q-table '") + source + "': its stored state space is invalid: " + e.what());
+  }
+}
 
 bool QTable::allFinite() const
 {
@@ -232,6 +249,12 @@ std::string qTableToYaml(const QTableFile& file)
     throw QTableError("Q-table holds non-finite values; refusing to write it");
   }
   const QTableMetadata& md = file.metadata;
+  const StateSpace space = tableStateSpace(md, "the table to write");
+  if (file.table.numStates() != space.numStates())
+  {
+    throw QTableError("Q-table has " + std::to_string(file.table.numStates()) + " rows but its state space has " +
+                      std::to_string(space.numStates()) + " states; refusing to write it");
+  }
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "format" << YAML::Value << kFormat;
@@ -257,10 +280,10 @@ std::string qTableToYaml(const QTableFile& file)
   }
   out << YAML::EndSeq;
   out << YAML::Key << "states" << YAML::Value << YAML::BeginSeq;
-  for (int s = 0; s < kNumStates; ++s)
+  for (int s = 0; s < space.numStates(); ++s)
   {
     out << YAML::BeginMap << YAML::Key << "index" << YAML::Value << s;
-    out << YAML::Key << "label" << YAML::Value << StateSpace::label(s);
+    out << YAML::Key << "label" << YAML::Value << space.label(s);
     out << YAML::Key << "q" << YAML::Value;
     emitRow(out, file.table.row(s));
     out << YAML::EndMap;
@@ -276,7 +299,7 @@ std::string qTableToYaml(const QTableFile& file)
         throw QTableError("extra table '" + kv.first + "' holds non-finite values; refusing to write it");
       }
       out << YAML::Key << kv.first << YAML::Value << YAML::BeginSeq;
-      for (int s = 0; s < kNumStates; ++s)
+      for (int s = 0; s < kv.second.numStates(); ++s)
       {
         emitRow(out, kv.second.row(s));
       }
@@ -330,7 +353,8 @@ QTableFile qTableFromYaml(const std::string& text, const std::string& source)
       fail(source, "'actions[" + std::to_string(a) + "]' is '" + name + "', expected '" + actionName(a) + "'");
     }
   }
-  readStates(require(root, "states", "the top level", source), file.table, source);
+  const StateSpace space = tableStateSpace(file.metadata, source);
+  readStates(require(root, "states", "the top level", source), space, file.table, source);
   if (const YAML::Node extra = root["extra_tables"])
   {
     if (!extra.IsMap())
@@ -341,12 +365,13 @@ QTableFile qTableFromYaml(const std::string& text, const std::string& source)
     {
       const std::string name = kv.first.as<std::string>();
       const YAML::Node rows = kv.second;
-      if (!rows.IsSequence() || rows.size() != static_cast<std::size_t>(kNumStates))
+      const int n = space.numStates();
+      if (!rows.IsSequence() || rows.size() != static_cast<std::size_t>(n))
       {
-        fail(source, "'extra_tables." + name + "' must be a list of " + std::to_string(kNumStates) + " rows");
+        fail(source, "'extra_tables." + name + "' must be a list of " + std::to_string(n) + " rows");
       }
-      QTable t;
-      for (int s = 0; s < kNumStates; ++s)
+      QTable t(n);
+      for (int s = 0; s < n; ++s)
       {
         t.row(s) = readRow(rows[static_cast<std::size_t>(s)],
                            "extra_tables." + name + "[" + std::to_string(s) + "]", source);

@@ -30,7 +30,10 @@ int nearestAction(double angular_z)
 std::vector<ActionComparison> RecordedActions::addScan(double stamp, int state, int greedy)
 {
   ++scans_;
-  ++visits_[static_cast<std::size_t>(state)];
+  if (state >= 0 && state < kNumStates)
+  {
+    ++visits_[static_cast<std::size_t>(state)];
+  }
   pending_.push_back(Pending{ stamp, state, greedy, false });
   while (pending_.size() > kMaxPending)
   {
@@ -135,7 +138,7 @@ std::string RecordedActions::reportYaml(const std::string& q_table) const
   {
     if (visits_[static_cast<std::size_t>(s)] > 0)
     {
-      y << "  \"" << StateSpace::label(s) << "\": " << visits_[static_cast<std::size_t>(s)] << "\n";
+      y << "  \"" << paperStateSpace().label(s) << "\": " << visits_[static_cast<std::size_t>(s)] << "\n";
     }
   }
   return y.str();

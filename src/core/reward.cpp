@@ -1,5 +1,6 @@
 #include "wallfollow_rl/reward.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -13,7 +14,7 @@ Reward::Reward(const RewardConfig& config) : config_(config)
 {
   const double all[] = { config.desired_distance, config.band,        config.in_band_reward,   config.sine_amplitude,
                          config.sine_offset,      config.sine_divisor, config.front_weight,     config.hard_turn_weight,
-                         config.collision_reward };
+                         config.collision_reward, config.clearance, config.clearance_weight };
   for (double v : all)
   {
     if (!std::isfinite(v))
@@ -25,16 +26,28 @@ Reward::Reward(const RewardConfig& config) : config_(config)
   {
     throw std::invalid_argument("reward band must be positive and sine_divisor non-zero");
   }
+  if (config.clearance < 0.0)
+  {
+    throw std::invalid_argument("reward clearance must not be negative");
+  }
 }
 
 double Reward::extrinsic(double d_right, double d_front) const
 {
-  if (std::abs(d_right - config_.desired_distance) < config_.band)
+  double cost = 0.0;
+  const double nearest = std::min(d_right, d_front);
+  if (nearest < config_.clearance)
   {
-    return config_.in_band_reward;
+    cost = config_.clearance_weight * (config_.clearance - nearest) / config_.clearance;
+  }
+  const double error = std::abs(d_right - config_.desired_distance);
+  if (error < config_.band)
+  {
+    const double share = error / config_.band;
+    return (config_.graded ? config_.in_band_reward * (1.0 - share * share) : config_.in_band_reward) - cost;
   }
   const double x = config_.mirror_close ? std::abs(d_right - config_.sine_offset) : d_right - config_.sine_offset;
-  return -config_.sine_amplitude * std::sin(M_PI * x / config_.sine_divisor) + config_.front_weight * d_front;
+  return -config_.sine_amplitude * std::sin(M_PI * x / config_.sine_divisor) + config_.front_weight * d_front - cost;
 }
 
 double Reward::intrinsic(int action) const

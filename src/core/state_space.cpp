@@ -1,5 +1,7 @@
 #include "wallfollow_rl/state_space.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace wallfollow_rl
@@ -9,11 +11,13 @@ namespace
 const std::array<const char*, kRightBins> kRightNames = { "close", "tilted_close", "good", "tilted_far", "far" };
 const std::array<const char*, kFrontBins> kFrontNames = { "close", "medium", "far" };
 const std::array<const char*, 2> kCloseFar = { "close", "far" };
+const std::array<const char*, 3> kHeadingNames = { "away", "parallel", "toward" };
+constexpr double kPi = 3.14159265358979323846;
 
 // Bins are closed above (paper: close = [0, 0.35], tilted close = (0.35, 0.45], ...), so the bin
-// is the number of bounds the distance exceeds.
-template <std::size_t N>
-int binOf(double d, const std::array<double, N>& bounds)
+// is the number of bounds the value exceeds.
+template <typename Bounds>
+int binOf(double d, const Bounds& bounds)
 {
   int b = 0;
   for (double bound : bounds)
@@ -26,25 +30,61 @@ int binOf(double d, const std::array<double, N>& bounds)
   return b;
 }
 
-template <std::size_t N>
-void checkBounds(const std::array<double, N>& bounds, const char* name)
+template <typename Bounds>
+void checkBounds(const Bounds& bounds, const char* name, bool positive = true)
 {
-  for (std::size_t i = 0; i < N; ++i)
+  for (std::size_t i = 0; i < bounds.size(); ++i)
   {
-    if (!(bounds[i] > 0.0) || (i > 0 && !(bounds[i] > bounds[i - 1])))
+    if (!std::isfinite(bounds[i]) || (positive && !(bounds[i] > 0.0)) || (i > 0 && !(bounds[i] > bounds[i - 1])))
     {
-      throw std::invalid_argument(std::string("state bounds '") + name + "' must be positive and strictly increasing");
+      throw std::invalid_argument(std::string("state bounds '") + name + "' must be " +
+                                  (positive ? "positive and " : "finite and ") + "strictly increasing");
     }
   }
+}
+
+// "45-50": the bin's range in cm, for right bins other than the paper's five.
+std::string rangeName(const std::vector<double>& bounds, int bin)
+{
+  char text[48];
+  if (bin == 0)
+  {
+    std::snprintf(text, sizeof text, "0-%.0f", bounds[0] * 100.0);
+  }
+  else if (bin == static_cast<int>(bounds.size()))
+  {
+    std::snprintf(text, sizeof text, "%.0f+", bounds.back() * 100.0);
+  }
+  else
+  {
+    std::snprintf(text, sizeof text, "%.0f-%.0f", bounds[static_cast<std::size_t>(bin) - 1] * 100.0,
+                  bounds[static_cast<std::size_t>(bin)] * 100.0);
+  }
+  return text;
 }
 }  // namespace
 
 StateSpace::StateSpace(const StateConfig& config) : config_(config)
 {
+  if (config_.right_bounds.empty())
+  {
+    throw std::invalid_argument("state bounds 'right' need at least one bound");
+  }
   checkBounds(config_.right_bounds, "right");
   checkBounds(config_.front_bounds, "front");
   checkBounds(std::array<double, 1>{ config_.diag_bound }, "diag");
   checkBounds(std::array<double, 1>{ config_.left_bound }, "left");
+  checkBounds(config_.heading_bounds, "heading", false);
+  if (hasHeading() && (!(config_.heading_max_range > 0.0) || config_.heading_min_points < 2))
+  {
+    throw std::invalid_argument("state heading needs heading_max_range > 0 and heading_min_points >= 2");
+  }
+  num_states_ = rightBins() * kFrontBins * kDiagBins * kLeftBins * headingBins();
+  labels_.reserve(static_cast<std::size_t>(num_states_));
+  for (int s = 0; s < num_states_; ++s)
+  {
+    labels_.push_back(makeLabel(s));
+  }
 }
 
 SectorDistances StateSpace::distances(const ScanView& scan) const
@@ -54,6 +94,10 @@ SectorDistances StateSpace::distances(const ScanView& scan) const
   d.front = sectorMin(scan, config_.front);
   d.diag = sectorMin(scan, config_.diag);
   d.left = sectorMin(scan, config_.left);
+  if (hasHeading())
+  {
+    d.heading = wallHeading(scan, config_.heading_sector, config_.heading_max_range, config_.heading_min_points);
+  }
   return d;
 }
 
@@ -64,21 +108,25 @@ StateComponents StateSpace::bin(const SectorDistances& d) const
   c.front = binOf(d.front, config_.front_bounds);
   c.diag = d.diag > config_.diag_bound ? 1 : 0;
   c.left = d.left > config_.left_bound ? 1 : 0;
+  c.heading = hasHeading() ? binOf(d.heading, config_.heading_bounds) : 0;
   return c;
 }
 
-int StateSpace::index(const StateComponents& c)
+int StateSpace::index(const StateComponents& c) const
 {
-  return ((c.right * kFrontBins + c.front) * kDiagBins + c.diag) * kLeftBins + c.left;
+  return (((c.right * kFrontBins + c.front) * kDiagBins + c.diag) * kLeftBins + c.left) * headingBins() + c.heading;
 }
 
-StateComponents StateSpace::components(int index)
+StateComponents StateSpace::components(int index) const
 {
-  if (index < 0 || index >= kNumStates)
+  if (index < 0 || index >= num_states_)
   {
-    throw std::out_of_range("state index " + std::to_string(index) + " is not in [0, 60)");
+    throw std::out_of_range("state index " + std::to_string(index) + " is not in [0, " + std::to_string(num_states_) +
+                            ")");
   }
   StateComponents c;
+  c.heading = index % headingBins();
+  index /= headingBins();
   c.left = index % kLeftBins;
   index /= kLeftBins;
   c.diag = index % kDiagBins;
@@ -88,23 +136,84 @@ StateComponents StateSpace::components(int index)
   return c;
 }
 
-std::string StateSpace::label(int index)
+std::string StateSpace::makeLabel(int index) const
 {
   const StateComponents c = components(index);
-  return std::string("right=") + kRightNames[c.right] + " front=" + kFrontNames[c.front] +
-         " diag=" + kCloseFar[c.diag] + " left=" + kCloseFar[c.left];
+  std::string label = "right=";
+  label += rightBins() == kRightBins ? kRightNames[static_cast<std::size_t>(c.right)] :
+                                       rangeName(config_.right_bounds, c.right);
+  label += std::string(" front=") + kFrontNames[static_cast<std::size_t>(c.front)] + " diag=" +
+           kCloseFar[static_cast<std::size_t>(c.diag)] + " left=" + kCloseFar[static_cast<std::size_t>(c.left)];
+  if (hasHeading())
+  {
+    label += " heading=";
+    label += headingBins() == 3 ? std::string(kHeadingNames[static_cast<std::size_t>(c.heading)]) :
+                                  "h" + std::to_string(c.heading);
+  }
+  return label;
 }
 
-int StateSpace::fromLabel(const std::string& text)
+std::string StateSpace::label(int index) const
 {
-  for (int s = 0; s < kNumStates; ++s)
+  if (index < 0 || index >= num_states_)
   {
-    if (label(s) == text)
+    components(index);  // throws the range error
+  }
+  return labels_[static_cast<std::size_t>(index)];
+}
+
+int StateSpace::fromLabel(const std::string& text) const
+{
+  for (int s = 0; s < num_states_; ++s)
+  {
+    if (labels_[static_cast<std::size_t>(s)] == text)
     {
       return s;
     }
   }
   return -1;
+}
+
+const StateSpace& paperStateSpace()
+{
+  static const StateSpace paper;
+  return paper;
+}
+
+double wallHeading(const ScanView& scan, const Sector& sector, double max_range, int min_points)
+{
+  // Total least squares: the wall's direction is the principal axis of the returns' scatter.
+  double sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
+  int n = 0;
+  for (std::size_t i : sectorBeams(scan, sector))
+  {
+    const float r = scan.ranges[i];
+    if (!isReturn(r, scan.range_min, scan.range_max) || r > max_range)
+    {
+      continue;
+    }
+    const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    const double x = r * std::cos(a);
+    const double y = r * std::sin(a);
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    syy += y * y;
+    sxy += x * y;
+    ++n;
+  }
+  if (n < min_points)
+  {
+    return 0.0;
+  }
+  const double mx = sx / n, my = sy / n;
+  const double cxx = sxx / n - mx * mx, cyy = syy / n - my * my, cxy = sxy / n - mx * my;
+  double deg = 0.5 * std::atan2(2.0 * cxy, cxx - cyy) * 180.0 / kPi;  // (-90, 90]
+  if (deg <= -90.0)
+  {
+    deg += 180.0;
+  }
+  return deg;
 }
 
 }  // namespace wallfollow_rl

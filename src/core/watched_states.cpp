@@ -50,7 +50,7 @@ WatchedStates WatchedStates::fromYaml(const std::string& text, const std::string
       const std::string field = name + "[" + std::to_string(i) + "]";
       const YAML::Node item = kv.second[i];
       const std::string label = item.IsScalar() ? item.Scalar() : std::string();
-      const int state = StateSpace::fromLabel(label);
+      const int state = paperStateSpace().fromLabel(label);
       if (state < 0)
       {
         fail(source, "'" + field + "' is not a state label: '" + label + "'");

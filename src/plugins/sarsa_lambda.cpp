@@ -37,11 +37,15 @@ void SarsaLambda::update(QTable& q, const Experience& t, const NextStep& next, R
   }
   const double bootstrap = t.terminal ? 0.0 : discount(t) * q.at(t.next_state, next.action);
   const double delta = t.reward + bootstrap - q.at(t.state, t.action);
+  if (traces_.numStates() != q.numStates())
+  {
+    traces_ = QTable(q.numStates());
+  }
   double& e = traces_.at(t.state, t.action);
   e = replacing_ ? 1.0 : e + 1.0;
   // Over a hold of k steps the trace decays once per step, as k single-step updates would.
   const double decay = std::pow(gamma() * lambda_, t.steps);
-  for (int s = 0; s < kNumStates; ++s)
+  for (int s = 0; s < q.numStates(); ++s)
   {
     for (int a = 0; a < kNumActions; ++a)
     {

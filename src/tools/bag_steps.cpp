@@ -100,7 +100,7 @@ void fromScans(const std::vector<std::string>& bags, const BagStepsOptions& o, B
       {
         const ScanView v = scanViewOf(*s);
         const SectorDistances d = states.distances(v);
-        scans.push_back(ScanEvent{ bag_time, s->header.stamp.toSec(), StateSpace::index(states.bin(d)), d.right,
+        scans.push_back(ScanEvent{ bag_time, s->header.stamp.toSec(), states.index(states.bin(d)), d.right,
                                    d.front, -1 });
       }
       else if (const geometry_msgs::Twist::ConstPtr c = m.instantiate<geometry_msgs::Twist>())

@@ -120,7 +120,7 @@ int run(const Options& o)
       wf::ScanView view = layout;
       view.ranges = ranges.data();
       view.size = ranges.size();
-      const int state = wf::StateSpace::index(space.bin(space.distances(view)));
+      const int state = space.stateOf(view);
       const wf::PdCommand cmd = pd.compute(view);
       ++counts[static_cast<std::size_t>(state)][static_cast<std::size_t>(wf::nearestAction(cmd.w))];
       sim.setCommand(cmd.v, cmd.w, sim.time());
@@ -141,7 +141,7 @@ int run(const Options& o)
       const long n = scansOf(row);
       visits += n;
       agree += row[static_cast<std::size_t>(a)];
-      std::printf("  %-12s %-48s %6ld", wf::actionName(a).c_str(), wf::StateSpace::label(s).c_str(), n);
+      std::printf("  %-12s %-48s %6ld", wf::actionName(a).c_str(), wf::paperStateSpace().label(s).c_str(), n);
       for (int b = 0; b < wf::kNumActions; ++b)
       {
         if (n > 0 && row[static_cast<std::size_t>(b)] > 0)
@@ -167,7 +167,7 @@ int run(const Options& o)
     {
       const Row& row = counts[static_cast<std::size_t>(s)];
       const long n = scansOf(row);
-      f << s << ",\"" << wf::StateSpace::label(s) << "\"," << n;
+      f << s << ",\"" << wf::paperStateSpace().label(s) << "\"," << n;
       for (long c : row) f << ',' << c;
       const int correct = watched.correctAction(s);
       f << ',' << (correct < 0 ? std::string() : wf::actionName(correct)) << '\n';

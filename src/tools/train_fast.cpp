@@ -3,6 +3,7 @@
 // (q_table.yaml, episodes.csv) as `roslaunch wallfollow_rl train.launch lockstep:=true`.
 
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <cmath>
@@ -31,7 +32,10 @@ namespace
 {
 const char* const kUsage =
     "usage: train_fast [options]\n"
-    "  --world NAME|PATH        world (default paper; a bare name means worlds/NAME.yaml)\n"
+    "  --world NAME|PATH[,...]  world (default paper; a bare name means worlds/NAME.yaml); a comma-separated\n"
+    "                           list trains on each in turn, episode e on world (e - 1) mod N\n"
+    "  --worlds-dir DIR         add every DIR/*.yaml (sorted) to the training worlds\n"
+    "  --eval-world LIST        worlds of --eval (comma-separated, or dir:DIR; default: the training worlds)\n"
     "  --algorithm NAME         q_learning | sarsa | sarsa_lambda | expected_sarsa | double_q (default sarsa_lambda)\n"
     "  --episodes N             episodes to train (default 1000)\n"
     "  --seed S                 learner seed; the simulator uses it too unless --sim-seed (default 1)\n"
@@ -60,6 +64,8 @@ const char* const kUsage =
 struct Options
 {
   std::string world = "paper";
+  std::string worlds_dir;
+  std::string eval_world;
   std::string algorithm = "sarsa_lambda";
   int episodes = 1000;
   long seed = 1;
@@ -98,6 +104,8 @@ Options parseOptions(int argc, char** argv)
       return argv[++i];
     };
     if (flag == "--world") o.world = value();
+    else if (flag == "--worlds-dir") o.worlds_dir = value();
+    else if (flag == "--eval-world") o.eval_world = value();
     else if (flag == "--algorithm") o.algorithm = value();
     else if (flag == "--episodes") o.episodes = static_cast<int>(parseLong(flag, value()));
     else if (flag == "--seed") o.seed = parseLong(flag, value());
@@ -157,11 +165,41 @@ std::shared_ptr<wf::Agent> greedyAgent(wf::AgentConfig config, double seconds)
   return std::make_shared<wf::Agent>(config, nullptr);
 }
 
+// The worlds of a comma-separated list of names or paths, and of "dir:DIR" items (every DIR/*.yaml,
+// sorted), with their paths.
+std::vector<std::pair<std::string, wf::World>> loadWorlds(const std::string& list, const std::string& pkg)
+{
+  std::vector<std::pair<std::string, wf::World>> worlds;
+  std::stringstream items(list);
+  std::string item;
+  while (std::getline(items, item, ','))
+  {
+    if (item.empty()) continue;
+    if (item.rfind("dir:", 0) == 0)
+    {
+      const std::string dir = item.substr(4);
+      if (!std::filesystem::is_directory(dir)) throw std::invalid_argument("no world directory '" + dir + "'");
+      std::vector<std::string> paths;
+      for (const auto& e : std::filesystem::directory_iterator(dir))
+        if (e.path().extension() == ".yaml") paths.push_back(e.path().string());
+      std::sort(paths.begin(), paths.end());
+      if (paths.empty()) throw std::invalid_argument("world directory '" + dir + "' holds no .yaml file");
+      for (const std::string& path : paths) worlds.emplace_back(path, wf::loadWorld(path));
+      continue;
+    }
+    const std::string path = wf::resolveWorldPath(item, pkg + "/worlds", "");
+    worlds.emplace_back(path, wf::loadWorld(path));
+  }
+  if (worlds.empty()) throw std::invalid_argument("no world given");
+  return worlds;
+}
+
 int run(const Options& o)
 {
   const std::string pkg = wf::tools::packageDir(WALLFOLLOW_RL_SOURCE_DIR);
-  const std::string world_path = wf::resolveWorldPath(o.world, pkg + "/worlds", "");
-  const wf::World world = wf::loadWorld(world_path);
+  const auto train_worlds = loadWorlds(o.world + (o.worlds_dir.empty() ? "" : ",dir:" + o.worlds_dir), pkg);
+  const std::string world_path = train_worlds.front().first;
+  const wf::World& world = train_worlds.front().second;
   const std::string preset_path = wf::tools::presetPath(o.preset, pkg);
   YAML::Node root = wf::loadYamlFile(preset_path);
   for (const std::string& s : o.sets) wf::applyYamlOverride(root, s);
@@ -186,6 +224,7 @@ int run(const Options& o)
   }
   else
   {
+    start.table = wf::QTable(wf::StateSpace(config.state).numStates());
     start.table.fill(o.initial_q);
   }
   auto agent = std::make_shared<wf::Agent>(config, strategy, wf::WatchedStates::load(watched_path));
@@ -193,16 +232,22 @@ int run(const Options& o)
 
   const long sim_seed = o.sim_seed < 0 ? o.seed : o.sim_seed;
   const wf::InProcessConfig ip = wf::inProcessConfig(static_cast<std::uint64_t>(sim_seed), o.noise, o.scan_rate);
-  wf::InProcessTrainer trainer(world, ip, agent);
+  // One simulator per training world, all driving the same agent.
+  std::vector<std::unique_ptr<wf::InProcessTrainer>> trainers;
+  for (const auto& w : train_worlds) trainers.push_back(std::make_unique<wf::InProcessTrainer>(w.second, ip, agent));
 
   wf::StartSelector::Mode mode;
   if (!wf::StartSelector::parseMode(o.start_selection, &mode))
   {
     throw std::invalid_argument("--start-selection must be cycle or random");
   }
-  std::vector<std::string> names;
-  for (const wf::Start& s : world.starts) names.push_back(s.name);
-  wf::StartSelector starts(names, mode, static_cast<std::uint64_t>(o.seed));
+  std::vector<wf::StartSelector> starts;
+  for (const auto& w : train_worlds)
+  {
+    std::vector<std::string> names;
+    for (const wf::Start& s : w.second.starts) names.push_back(s.name);
+    starts.emplace_back(names, mode, static_cast<std::uint64_t>(o.seed));
+  }
 
   std::unique_ptr<wf::EpisodeCsvWriter> csv;
   if (!o.out.empty())
@@ -249,7 +294,14 @@ int run(const Options& o)
   };
   const auto t0 = std::chrono::steady_clock::now();
   long steps = 0;
-  if (o.episodes > 0) steps = trainer.train(1, o.episodes, o.episodes, starts, [&](const wf::EpisodeSummary& s) {
+  const int n_worlds = static_cast<int>(trainers.size());
+  for (int episode = 1; episode <= o.episodes; ++episode)
+  {
+    // With one world this is what InProcessTrainer::train does: episode e from startFor(e).
+    const int w = (episode - 1) % n_worlds;
+    const wf::EpisodeSummary& s =
+        trainers[static_cast<std::size_t>(w)]->runEpisode(starts[static_cast<std::size_t>(w)].startFor((episode - 1) / n_worlds + 1), episode, o.episodes);
+    steps += s.steps;
     if (csv) csv->write(s);
     if (checker && (s.episode % o.lap_check_every == 0 || s.episode == o.episodes)) checkLap(s.episode);
     if (!o.quiet && (s.episode % 50 == 0 || s.episode == o.episodes))
@@ -257,11 +309,13 @@ int run(const Options& o)
       std::fprintf(stderr, "\r\033[K[train_fast] episode %d/%d  eps %.3f  steps %d  return %.1f  end %s", s.episode,
                    o.episodes, s.epsilon, s.steps, s.total_reward, wf::endReasonName(s.end));
     }
-  });
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!o.quiet && o.episodes > 0) std::fprintf(stderr, "\n");  // ends the progress line
+  std::string trained_on = world.name;
+  if (n_worlds > 1) trained_on = std::to_string(n_worlds) + " worlds (" + world.name + ", ...)";
   std::printf("trained %s on %s: %d episodes, %ld steps in %.2f s wall (%.0f steps/s)\n", o.algorithm.c_str(),
-              world.name.c_str(), o.episodes, steps, wall, steps / std::max(wall, 1e-9));
+              trained_on.c_str(), o.episodes, steps, wall, steps / std::max(wall, 1e-9));
   checks.reset();
   if (checker)
   {
@@ -279,6 +333,7 @@ int run(const Options& o)
     md.algorithm = o.algorithm;
     md.package_version = WALLFOLLOW_RL_VERSION;
     md.world = world_path;
+    for (std::size_t i = 1; i < train_worlds.size(); ++i) md.world += "," + train_worlds[i].first;
     md.episodes_done = o.episodes;
     md.episodes_total = o.episodes;
     md.seed = static_cast<std::uint64_t>(o.seed);
@@ -294,8 +349,9 @@ int run(const Options& o)
     wf::QTableFile file;
     file.table = agent->table();
     greedy->setTable(file);
-    wf::InProcessTrainer evaluator(world, ip, greedy);
-    int clean = 0;
+    const auto eval_worlds = o.eval_world.empty() ? train_worlds : loadWorlds(o.eval_world, pkg);
+    int clean = 0, all_starts = 0;
+    double band_sum = 0.0, error_sum = 0.0;
     std::FILE* traj = nullptr;
     if (!o.trajectory.empty())
     {
@@ -304,6 +360,11 @@ int run(const Options& o)
       std::fprintf(traj, "start,t,x,y,yaw,state,action,d_right,collision\n");
     }
     std::size_t total_laps = 0;
+    for (const auto& ew : eval_worlds)
+    {
+    const wf::World& world = ew.second;
+    wf::InProcessTrainer evaluator(world, ip, greedy);
+    if (eval_worlds.size() > 1) std::printf("world %s\n", world.name.c_str());
     for (const wf::Start& s : world.starts)
     {
       wf::Evaluation evaluation = wf::evaluationOf(world);
@@ -319,6 +380,9 @@ int run(const Options& o)
       const std::size_t laps = m.laps_before_collision;
       const bool crash = r.end == wf::EndReason::kCollision;
       clean += crash ? 0 : 1;
+      ++all_starts;
+      band_sum += r.good_band_share;
+      error_sum += r.mean_abs_error;
       total_laps += laps;
       if (m.has_task)
       {
@@ -328,9 +392,13 @@ int run(const Options& o)
                   s.name.c_str(), r.sim_time, wf::endReasonName(r.end), r.distance, laps, 100.0 * r.good_band_share,
                   r.mean_abs_error);
     }
+    }
     if (traj) std::fclose(traj);
-    std::printf("greedy: %d of %zu starts without a collision in %.0f s, %zu laps in all\n", clean, world.starts.size(),
+    std::printf("greedy: %d of %d starts without a collision in %.0f s, %zu laps in all\n", clean, all_starts,
                 o.eval_seconds, total_laps);
+    std::printf("greedy summary: worlds %zu  starts %d  crash-free %.1f %%  band %.1f %%  mean|d-dw| %.3f m  laps %zu\n",
+                eval_worlds.size(), all_starts, 100.0 * clean / std::max(all_starts, 1),
+                100.0 * band_sum / std::max(all_starts, 1), error_sum / std::max(all_starts, 1), total_laps);
   }
   return 0;
 }
