@@ -1,55 +1,27 @@
 // Geometry checks of the world files the package ships (worlds/*.yaml): they load, and every start
-// is collision-free, 0.5 m from a wall on the robot's right and heading along it.
+// is collision-free, 0.5 m from a wall on the robot's right and heading along it (world_checks.hpp,
+// which the generated worlds pass too).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 #include <vector>
 
-#include "wallfollow_rl/ray_caster.hpp"
 #include "wallfollow_rl/in_process_trainer.hpp"
 #include "wallfollow_rl/pd_wall_follower.hpp"
 #include "wallfollow_rl/sim_world.hpp"
 #include "wallfollow_rl/world.hpp"
 #include "wallfollow_rl/world_evaluation.hpp"
+#include "world_checks.hpp"
 
 namespace wallfollow_rl
 {
 namespace
 {
-constexpr double kWallDistance = 0.5;  // m, the paper's d_w
-constexpr double kDistanceTolerance = 1e-6;
-constexpr double kAlongCheck = 0.1;  // m ahead of and behind the start: same distance = parallel
+using world_checks::checkStarts;
+
 const std::string kWorlds = WORLDS_DIR;
 const std::vector<std::string> kBehaviours = {"straight", "inside_corner", "outside_corner", "i_turn", "u_turn"};
-
-double rightDistance(const World& w, const Pose2D& p)
-{
-  const RayCaster right(w, BeamLayout{1, -M_PI / 2, 1.0});
-  std::vector<double> r;
-  right.cast(p, 100.0, r);
-  return r[0];
-}
-
-void checkStarts(const World& w)
-{
-  SimConfig config;
-  config.lds.noise = false;
-  SimWorld sim(w, config);
-  for (const Start& s : w.starts)
-  {
-    SCOPED_TRACE(w.name + " start " + s.name);
-    EXPECT_TRUE(sim.poseIsFree(s.pose));
-    EXPECT_NEAR(rightDistance(w, s.pose), kWallDistance, kDistanceTolerance);
-    for (double d : {-kAlongCheck, kAlongCheck})
-    {
-      const Pose2D q{s.pose.x + d * std::cos(s.pose.yaw), s.pose.y + d * std::sin(s.pose.yaw), s.pose.yaw};
-      EXPECT_NEAR(rightDistance(w, q), kWallDistance, kDistanceTolerance);
-    }
-    sim.reset(s.pose);
-    EXPECT_FALSE(sim.inContact());
-  }
-}
 
 TEST(ShippedWorlds, PaperWorldHasALapAndSaneStarts)
 {

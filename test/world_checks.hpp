@@ -1,0 +1,52 @@
+// Geometry checks every world the package ships or generates passes (test_shipped_worlds,
+// test_world_generator): every start is collision-free, 0.5 m from a wall on the robot's right and
+// heading along it.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "wallfollow_rl/ray_caster.hpp"
+#include "wallfollow_rl/sim_world.hpp"
+#include "wallfollow_rl/world.hpp"
+
+namespace wallfollow_rl
+{
+namespace world_checks
+{
+constexpr double kWallDistance = 0.5;  // m, the paper's d_w
+constexpr double kDistanceTolerance = 1e-6;
+constexpr double kAlongCheck = 0.1;  // m ahead of and behind the start: same distance = parallel
+
+inline double rightDistance(const World& w, const Pose2D& p)
+{
+  const RayCaster right(w, BeamLayout{1, -M_PI / 2, 1.0});
+  std::vector<double> r;
+  right.cast(p, 100.0, r);
+  return r[0];
+}
+
+inline void checkStarts(const World& w)
+{
+  SimConfig config;
+  config.lds.noise = false;
+  SimWorld sim(w, config);
+  for (const Start& s : w.starts)
+  {
+    SCOPED_TRACE(w.name + " start " + s.name);
+    EXPECT_TRUE(sim.poseIsFree(s.pose));
+    EXPECT_NEAR(rightDistance(w, s.pose), kWallDistance, kDistanceTolerance);
+    for (double d : {-kAlongCheck, kAlongCheck})
+    {
+      const Pose2D q{s.pose.x + d * std::cos(s.pose.yaw), s.pose.y + d * std::sin(s.pose.yaw), s.pose.yaw};
+      EXPECT_NEAR(rightDistance(w, q), kWallDistance, kDistanceTolerance);
+    }
+    sim.reset(s.pose);
+    EXPECT_FALSE(sim.inContact());
+  }
+}
+
+}  // namespace world_checks
+}  // namespace wallfollow_rl
