@@ -221,6 +221,17 @@ install(FILES scripts/bag_data.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 
 
+# ---- world generator ----
+# Seeded generated worlds (core, ROS-free) and the tool that writes them as YAML; the core sources
+# join the existing library here, so the other sections stay untouched.
+target_sources(wallfollow_rl_core PRIVATE src/core/world_yaml_writer.cpp src/core/world_generator.cpp
+               src/core/world_generator_checks.cpp)
+add_executable(generate_world src/tools/generate_world.cpp)
+target_link_libraries(generate_world wallfollow_rl_core ${catkin_LIBRARIES})
+# ---- end world generator ----
+
+
+
 # =====================================================================================
 # Install
 # =====================================================================================
@@ -229,6 +240,7 @@ install(DIRECTORY launch worlds config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTIN
 install(FILES strategies_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # The nodes and tools, and the shared libraries they (and the strategy plugins) load.
 install(TARGETS simulator learner make_hand_table train_fast pd_state_actions bench_scan bench_lockstep_controller
+                generate_world
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS wallfollow_rl_core wallfollow_rl_simulator_ros wallfollow_rl_strategies wallfollow_rl_learner_ros
                 wallfollow_rl_in_process wallfollow_rl_bag
@@ -245,13 +257,14 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
 
   # ---- simulator tests ----
-  foreach(t test_world test_ray_caster test_lds_model test_sim_world test_shipped_worlds)
+  foreach(t test_world test_ray_caster test_lds_model test_sim_world test_shipped_worlds test_world_generator)
     catkin_add_gtest(${t} test/${t}.cpp)
     target_link_libraries(${t} wallfollow_rl_core gtest_main)
     target_compile_definitions(${t} PRIVATE TEST_WORLDS_DIR="${PROJECT_SOURCE_DIR}/test/worlds"
                                             WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
   endforeach()
   target_link_libraries(test_shipped_worlds wallfollow_rl_in_process)  # scanLayoutOf
+  target_link_libraries(test_world_generator wallfollow_rl_in_process)  # scanLayoutOf
 
   add_executable(test_simulator_contract EXCLUDE_FROM_ALL test/test_simulator_contract.cpp)
   add_dependencies(test_simulator_contract ${PROJECT_NAME}_generate_messages_cpp simulator)

@@ -75,6 +75,10 @@ struct World
 World loadWorld(const std::string& path);
 // Same validation on YAML text; `source` names the text in error messages.
 World parseWorld(const std::string& yaml_text, const std::string& source);
+// The world as YAML that parseWorld reads back to the same walls, starts, regions, lap and task
+// (numbers with 17 significant digits, so doubles survive exactly). Every wall is written as a
+// box with its yaw and every region as a polygon, the forms that carry any orientation.
+std::string worldToYaml(const World& world);
 
 // `world` is either a bare name ("paper" -> <worlds_dir>/paper.yaml) or a path; a relative path
 // is taken relative to `base_dir` (the directory the user launched from) when that is not empty.

@@ -1,0 +1,109 @@
+// Writes seeded generated worlds (world_generator.hpp, worlds/README.md "Generated worlds") as
+// world YAML files the simulator loads: `generate_world --seed 7` writes ./gen_7.yaml.
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+
+#include "wallfollow_rl/tool_args.hpp"
+#include "wallfollow_rl/world_generator.hpp"
+
+namespace wf = wallfollow_rl;
+namespace fs = std::filesystem;
+
+namespace
+{
+const char* const kUsage =
+    "usage: generate_world --seed N [--count K] [--out DIR|FILE]\n"
+    "  --seed N        seed of the first world (>= 0); the world is named gen_N\n"
+    "  --count K       K worlds, seeds N .. N+K-1 (default 1)\n"
+    "  --out DIR|FILE  a directory (created if missing) to write gen_<seed>.yaml into, or, for one\n"
+    "                  world, a file name ending in .yaml (default: the current directory)\n"
+    "Same seed, same world. The generator's defaults are documented in worlds/README.md.\n";
+
+struct Options
+{
+  long seed = -1;
+  long count = 1;
+  std::string out = ".";
+};
+
+// Usage errors: std::invalid_argument, reported with the usage and exit status 2.
+Options parseOptions(int argc, char** argv)
+{
+  Options o;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string flag = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
+      return argv[++i];
+    };
+    if (flag == "--seed") o.seed = wf::tools::parseLong(flag, value());
+    else if (flag == "--count") o.count = wf::tools::parseLong(flag, value());
+    else if (flag == "--out") o.out = value();
+    else if (flag == "--help" || flag == "-h")
+    {
+      std::cout << kUsage;
+      std::exit(0);
+    }
+    else throw std::invalid_argument("unknown option '" + flag + "'");
+  }
+  if (o.seed < 0) throw std::invalid_argument("--seed is required and must be >= 0");
+  if (o.count < 1) throw std::invalid_argument("--count must be >= 1");
+  if (o.out.empty()) throw std::invalid_argument("--out must not be empty");
+  if (fs::path(o.out).extension() == ".yaml" && o.count != 1)
+  {
+    throw std::invalid_argument("--out " + o.out + " is a file: with --count > 1 give a directory");
+  }
+  return o;
+}
+
+int run(const Options& o)
+{
+  const bool to_file = fs::path(o.out).extension() == ".yaml";
+  if (!to_file) fs::create_directories(o.out);
+  const wf::WorldGeneratorConfig config;
+  for (long k = 0; k < o.count; ++k)
+  {
+    const std::uint64_t seed = static_cast<std::uint64_t>(o.seed + k);
+    const wf::World world = wf::generateWorld(seed, config);
+    const fs::path path = to_file ? fs::path(o.out) : fs::path(o.out) / (world.name + ".yaml");
+    std::ofstream file(path);
+    file << wf::worldToYaml(world);
+    file.close();
+    if (!file)
+    {
+      std::cerr << "generate_world: cannot write " << path.string() << "\n";
+      return 1;
+    }
+    std::cout << path.string() << "\n";
+  }
+  return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  Options options;
+  try
+  {
+    options = parseOptions(argc, argv);
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "generate_world: " << e.what() << "\n" << kUsage;
+    return 2;
+  }
+  try
+  {
+    return run(options);
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << "generate_world: " << e.what() << "\n";
+    return 1;
+  }
+}
