@@ -91,4 +91,36 @@ TEST_F(TrainFast, BadLapCheckOptionsAreRejected)
   EXPECT_NE(readFile(dir_ / "out.txt").find("--lap-check-seconds must be > 0 s"), std::string::npos) << readFile(dir_ / "out.txt");
 }
 
+TEST_F(TrainFast, TrainsOnSeveralWorldsInTurnAndEvaluatesOnOthers)
+{
+  const std::string out = (dir_ / "multi").string();
+  ASSERT_EQ(run("--quiet --seed 2 --episodes 4 --world straight,u_turn --eval 5 --eval-world inside_corner,i_turn --out " +
+                out),
+            0)
+      << readFile(dir_ / "out.txt");
+  const std::string text = readFile(dir_ / "out.txt");
+  EXPECT_NE(text.find("on 2 worlds (straight, ...)"), std::string::npos) << text;
+  EXPECT_NE(text.find("world inside_corner"), std::string::npos) << text;
+  EXPECT_NE(text.find("world i_turn"), std::string::npos) << text;
+  EXPECT_NE(text.find("greedy summary: worlds 2"), std::string::npos) << text;
+  // The table records every training world.
+  const std::string table = readFile(dir_ / "multi" / "q_table.yaml");
+  EXPECT_NE(table.find("straight.yaml,"), std::string::npos);
+  EXPECT_NE(table.find("u_turn.yaml"), std::string::npos);
+  EXPECT_NE(run("--quiet --episodes 1 --world dir:" + dir_.string() + "/none"), 0);
+}
+
+TEST_F(TrainFast, AHeadingStateSpaceTrainsAndIsStoredInTheTable)
+{
+  const std::string out = (dir_ / "heading").string();
+  ASSERT_EQ(run("--quiet --seed 2 --episodes 3 --world straight --set 'state.heading_bounds=[-10,10]' --out " + out), 0)
+      << readFile(dir_ / "out.txt");
+  const std::string table = readFile(dir_ / "heading" / "q_table.yaml");
+  EXPECT_NE(table.find("heading=toward"), std::string::npos);
+  EXPECT_NE(table.find("index: 179"), std::string::npos);
+  // Driven again from the table alone, the stored state space rules.
+  EXPECT_EQ(run("--quiet --episodes 0 --world straight --eval 5 --table " + out + "/q_table.yaml"), 0)
+      << readFile(dir_ / "out.txt");
+}
+
 }  // namespace
