@@ -18,6 +18,7 @@ Exit status: 0 when everything is covered, 1 naming what is missing, 2 on bad us
 """
 import argparse
 import ast
+import functools
 import glob
 import importlib.util
 import os
@@ -59,6 +60,7 @@ def lib_sh_packages(repo):
     return {p for p in out.split() if p}
 
 
+@functools.lru_cache(maxsize=None)
 def owner(path):
     """The Debian package that owns path, or None."""
     real = os.path.realpath(path)
@@ -72,6 +74,7 @@ def owner(path):
     return None
 
 
+@functools.lru_cache(maxsize=None)
 def ros_package_of(deb):
     """The ROS package names whose package.xml this Debian package installs."""
     r = subprocess.run(["dpkg", "-L", deb], capture_output=True, text=True)
@@ -211,7 +214,10 @@ def main(argv=None):
     ros_packages = {}   # ROS package name -> why it is needed
     checked = 0
 
-    def need(what, where, path, ros_name=None, rosdep_key=None):
+    def need(what, where, path, ros_name=None, deb_is_rosdep_key=False):
+        """Checks that `path` comes from a listed package; records the ROS package it stands for
+        (ros_name, or the ROS packages its Debian package installs) for the package.xml check, or,
+        for a non-ROS Python module, that package.xml declares its Debian name."""
         nonlocal checked
         checked += 1
         if path is None:
@@ -227,9 +233,9 @@ def main(argv=None):
         names = {ros_name} if ros_name else ros_package_of(deb)
         for n in names:
             ros_packages.setdefault(n, "%s (%s)" % (what, where))
-        if rosdep_key and not names and rosdep_key not in declared:
+        if deb_is_rosdep_key and not names and deb not in declared:
             problems.append("%s (used in %s): package.xml declares no <exec_depend>%s</exec_depend>"
-                            % (what, where, rosdep_key))
+                            % (what, where, deb))
 
     for module, where in sorted(python_imports(repo).items()):
         spec = importlib.util.find_spec(module)
@@ -237,12 +243,8 @@ def main(argv=None):
         if spec is not None:
             path = spec.origin if spec.origin not in (None, "namespace") else \
                 next(iter(spec.submodule_search_locations or []), None)
-        ros_name = module if is_ros_package(module) else None
-        deb = owner(path) if path else None
-        need("Python module %s" % module, where, path, ros_name=ros_name or "",
-             rosdep_key=None if ros_name else deb)
-        if ros_name:
-            ros_packages.setdefault(ros_name, "Python module %s (%s)" % (module, where))
+        need("Python module %s" % module, where, path,
+             ros_name=module if is_ros_package(module) else None, deb_is_rosdep_key=True)
     for cmd, where in sorted(commands_used(repo).items()):
         need("command %s" % cmd, where, shutil.which(cmd))
     for (pkg, exe), where in sorted(launch_nodes(repo).items()):
@@ -250,7 +252,7 @@ def main(argv=None):
     for name, kind in sorted(cmake_dependencies(repo).items()):
         path = cmake_config_file(name, kind)
         need("%s %s" % (kind, name), "CMakeLists.txt", path,
-             ros_name=name if kind == "catkin component" or name == "rostest" else "")
+             ros_name=name if kind == "catkin component" or name == "rostest" else None)
 
     for name, why in sorted(ros_packages.items()):
         if name and name not in declared and name != "wallfollow_rl":

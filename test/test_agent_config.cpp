@@ -4,6 +4,7 @@
 #include <string>
 
 #include "wallfollow_rl/agent_config.hpp"
+#include "wallfollow_rl/state_space.hpp"
 
 namespace wallfollow_rl
 {
@@ -134,6 +135,24 @@ TEST(AgentConfig, StateConfigComesBackFromTableMetadata)
   {
     EXPECT_NE(std::string(e.what()).find("t.yaml"), std::string::npos) << e.what();
   }
+}
+
+TEST(AgentConfig, AStoredStateSpaceWithoutHeadingHasNoneWhateverTheFallback)
+{
+  // The heading keys are written only for tables with a heading, so a table trained without one
+  // stays without one when the preset that loads it has a heading.
+  StateConfig with_heading;
+  with_heading.heading_bounds = { -10.0, 10.0 };
+  const StateConfig got = stateConfigFromMetadata(describeAgentConfig(AgentConfig()), with_heading, "t.yaml");
+  EXPECT_TRUE(got.heading_bounds.empty());
+  // A table with a heading keeps it, bounds, sector and all.
+  AgentConfig trained;
+  trained.state.heading_bounds = { -20.0, -5.0, 5.0, 20.0 };
+  trained.state.heading_sector = Sector{ 240.0, 300.0 };
+  const StateConfig back = stateConfigFromMetadata(describeAgentConfig(trained), StateConfig(), "t.yaml");
+  EXPECT_EQ(back.heading_bounds, trained.state.heading_bounds);
+  EXPECT_DOUBLE_EQ(back.heading_sector.from_deg, 240.0);
+  EXPECT_EQ(StateSpace(back).numStates(), 300);
 }
 
 TEST(AgentConfig, MissingFileNamesIt)

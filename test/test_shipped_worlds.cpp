@@ -65,32 +65,10 @@ TEST(ShippedWorlds, BehaviourWorldsHaveATask)
 TEST(ShippedWorlds, PdFollowerLapsThePaperWorldInCheckpointOrder)
 {
   const World w = loadWorld(kWorlds + "/paper.yaml");
-  SimConfig config;
-  config.lds.noise = false;
-  SimWorld sim(w, config);
-  sim.reset(w.findStart("west")->pose);
-  const PdWallFollower pd;
-  std::vector<float> r;
-  std::size_t next = 0;
-  int laps = 0;
   constexpr int kMaxSteps = 3000;  // 300 s; a lap takes about 200 s at 0.2 m/s
-  for (int i = 0; i < kMaxSteps && laps == 0; ++i)
-  {
-    sim.scan(r);
-    ScanView view = scanLayoutOf(sim.config());
-    view.ranges = r.data();
-    view.size = r.size();
-    const PdCommand cmd = pd.compute(view);
-    sim.setCommand(cmd.v, cmd.w, sim.time());
-    sim.step(0.1);
-    ASSERT_TRUE(sim.takeCollisions().empty()) << "collision at t=" << sim.time();
-    const Pose2D p = sim.pose();
-    if (w.findRegion(w.lap[next])->contains(p.x, p.y) && ++next == w.lap.size())
-    {
-      ++laps;
-    }
-  }
-  EXPECT_EQ(laps, 1) << "stopped before checkpoint " << w.lap[next];
+  std::string why;
+  // One lap, no collision on the way (world_checks::pdLaps stops at the first collision).
+  EXPECT_TRUE(world_checks::pdLaps(w, w.findStart("west")->pose, kMaxSteps, why)) << why;
 }
 
 // The bridge from a world's regions to the evaluation (world_evaluation.hpp), which the ROS

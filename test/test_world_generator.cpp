@@ -119,41 +119,6 @@ std::vector<double> deadEndWidths(const World& w)
   return widths;
 }
 
-// The shipped PD lap test's loop (test_shipped_worlds.cpp) from start 0: true when the PD meets
-// every checkpoint in lap order before it collides or runs out of steps.
-bool pdLaps(const World& w, int max_steps, std::string& why)
-{
-  SimConfig config;
-  config.lds.noise = false;
-  SimWorld sim(w, config);
-  sim.reset(w.starts.front().pose);
-  const PdWallFollower pd;
-  std::vector<float> r;
-  std::size_t next = 0;
-  for (int i = 0; i < max_steps; ++i)
-  {
-    sim.scan(r);
-    ScanView view = scanLayoutOf(sim.config());
-    view.ranges = r.data();
-    view.size = r.size();
-    const PdCommand cmd = pd.compute(view);
-    sim.setCommand(cmd.v, cmd.w, sim.time());
-    sim.step(0.1);
-    const std::vector<CollisionEvent> collisions = sim.takeCollisions();
-    if (!collisions.empty())
-    {
-      const CollisionEvent& c = collisions.front();
-      why = "collision with " + c.wall + " at t=" + std::to_string(c.time) + " at (" + std::to_string(c.pose.x) + ", " +
-            std::to_string(c.pose.y) + ", " + std::to_string(c.pose.yaw) + ") before " + w.lap[next];
-      return false;
-    }
-    const Pose2D p = sim.pose();
-    if (w.findRegion(w.lap[next])->contains(p.x, p.y) && ++next == w.lap.size()) return true;
-  }
-  why = "stopped before checkpoint " + w.lap[next];
-  return false;
-}
-
 TEST(WorldGenerator, SameSeedSameWorld)
 {
   for (const std::uint64_t seed : {0ULL, 1ULL, 4242ULL})
@@ -247,7 +212,7 @@ TEST(WorldGenerator, PdFollowerLapsSampledWorlds)
   {
     const World w = generateWorld(seed);
     std::string why;
-    const bool ok = pdLaps(w, 6000, why);  // 600 s, 120 m at 0.2 m/s: more than a lap of any room
+    const bool ok = world_checks::pdLaps(w, w.starts.front().pose, 6000, why);  // 600 s, 120 m at 0.2 m/s: more than a lap of any room
     EXPECT_TRUE(ok) << w.name << ": " << why;
     laps += ok ? 1 : 0;
   }

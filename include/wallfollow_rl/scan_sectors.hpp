@@ -37,6 +37,10 @@ bool isReturn(float range, double range_min, double range_max);
 // increment or range_max.
 double sectorMin(const ScanView& scan, const Sector& sector);
 
+// True when a beam at `beam_deg` (degrees CCW from ahead) lies in `sector` (bounds inclusive, with
+// a small tolerance for the float angles of a real scan).
+bool inSector(double beam_deg, const Sector& sector);
+
 // Indices of the beams of `scan` that fall inside `sector` (useful to precompute once per scan
 // layout).
 std::vector<std::size_t> sectorBeams(const ScanView& scan, const Sector& sector);

@@ -1,4 +1,4 @@
-// Shared by the command-line tools (train_fast, learn_from_bag, pd_state_actions): option values
+// Shared by the command-line tools (train_fast, learn_from_bag, pd_state_actions, generate_world): option values
 // and where the package's files are. Not part of the ROS-free core: it asks rospack.
 #pragma once
 
@@ -26,6 +26,44 @@ inline std::string presetPath(const std::string& preset, const std::string& pack
 {
   return (preset == "default" || preset == "paper") ? package_dir + "/config/" + preset + ".yaml" : preset;
 }
+
+// Walks a command line flag by flag: `while (args.next())`, then flag() and, for a flag that takes
+// one, value().
+class ArgCursor
+{
+public:
+  ArgCursor(int argc, char** argv) : argc_(argc), argv_(argv)
+  {
+  }
+  bool next()
+  {
+    if (i_ + 1 >= argc_)
+    {
+      return false;
+    }
+    flag_ = argv_[++i_];
+    return true;
+  }
+  const std::string& flag() const
+  {
+    return flag_;
+  }
+  // The argument after the flag; std::invalid_argument naming the flag when there is none.
+  std::string value()
+  {
+    if (i_ + 1 >= argc_)
+    {
+      throw std::invalid_argument(flag_ + " needs a value");
+    }
+    return argv_[++i_];
+  }
+
+private:
+  int argc_;
+  char** argv_;
+  int i_ = 0;
+  std::string flag_;
+};
 
 // The value of option `flag`; std::invalid_argument naming the flag for anything else.
 inline long parseLong(const std::string& flag, const std::string& text)

@@ -9,11 +9,11 @@ namespace wallfollow_rl
 Agent::Agent(const AgentConfig& config, std::shared_ptr<UpdateStrategy> strategy, WatchedStates watched)
   : config_(config)
   , states_(config.state)
-  , table_(states_.numStates())
   , reward_(config.reward)
   , tracker_(config.episode, config.reward.desired_distance)
   , strategy_(std::move(strategy))
   , watched_(std::move(watched))
+  , table_(states_.numStates())
   , hold_(config.discount, strategy_ ? strategy_->gamma() : config.strategy.gamma)
 {
   const ExplorationConfig& e = config.exploration;

@@ -1,5 +1,6 @@
 #include "wallfollow_rl/agent_config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -416,6 +417,14 @@ StateConfig stateConfigFromMetadata(const std::map<std::string, std::string>& hy
 {
   AgentConfig base;
   base.state = fallback;
+  const bool stored = std::any_of(hyperparameters.begin(), hyperparameters.end(),
+                                  [](const auto& kv) { return kv.first.rfind("state.", 0) == 0; });
+  if (stored && hyperparameters.count("state.heading_bounds") == 0)
+  {
+    // Heading keys are written only for a table with a heading: their absence means none, not
+    // the fallback's.
+    base.state.heading_bounds.clear();
+  }
   std::map<std::string, std::string> merged = describeAgentConfig(base);
   for (const auto& kv : hyperparameters)
   {

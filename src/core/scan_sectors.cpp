@@ -17,18 +17,6 @@ double wrap360(double deg)
   return w < 0.0 ? w + 360.0 : w;
 }
 
-bool insideSector(double beam_deg, const Sector& sector)
-{
-  const double width = sector.to_deg - sector.from_deg;
-  if (width >= 360.0 - kAngleToleranceDeg)
-  {
-    return true;
-  }
-  // Offset of the beam CCW from the sector start, in [0, 360).
-  const double offset = wrap360(beam_deg - sector.from_deg + kAngleToleranceDeg) - kAngleToleranceDeg;
-  return offset <= wrap360(width) + kAngleToleranceDeg;
-}
-
 void checkScan(const ScanView& scan)
 {
   if (!(scan.angle_increment > 0.0) || !std::isfinite(scan.angle_increment))
@@ -51,6 +39,18 @@ bool isReturn(float range, double range_min, double range_max)
   return std::isfinite(range) && range > 0.0F && range >= range_min && range <= range_max;
 }
 
+bool inSector(double beam_deg, const Sector& sector)
+{
+  const double width = sector.to_deg - sector.from_deg;
+  if (width >= 360.0 - kAngleToleranceDeg)
+  {
+    return true;
+  }
+  // Offset of the beam CCW from the sector start, in [0, 360).
+  const double offset = wrap360(beam_deg - sector.from_deg + kAngleToleranceDeg) - kAngleToleranceDeg;
+  return offset <= wrap360(width) + kAngleToleranceDeg;
+}
+
 std::vector<std::size_t> sectorBeams(const ScanView& scan, const Sector& sector)
 {
   checkScan(scan);
@@ -59,7 +59,7 @@ std::vector<std::size_t> sectorBeams(const ScanView& scan, const Sector& sector)
   for (std::size_t i = 0; i < scan.size; ++i)
   {
     const double beam_deg = (scan.angle_min + static_cast<double>(i) * scan.angle_increment) * kRadToDeg;
-    if (insideSector(beam_deg, sector))
+    if (inSector(beam_deg, sector))
     {
       beams.push_back(i);
     }
@@ -81,7 +81,7 @@ double sectorMin(const ScanView& scan, const Sector& sector)
       continue;
     }
     const double beam_deg = (scan.angle_min + static_cast<double>(i) * scan.angle_increment) * kRadToDeg;
-    if (insideSector(beam_deg, sector))
+    if (inSector(beam_deg, sector))
     {
       best = r;
     }

@@ -185,14 +185,15 @@ double wallHeading(const ScanView& scan, const Sector& sector, double max_range,
   // Total least squares: the wall's direction is the principal axis of the returns' scatter.
   double sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
   int n = 0;
-  for (std::size_t i : sectorBeams(scan, sector))
+  // Beam by beam as sectorMin does: no index list is built on every scan.
+  for (std::size_t i = 0; i < scan.size; ++i)
   {
     const float r = scan.ranges[i];
-    if (!isReturn(r, scan.range_min, scan.range_max) || r > max_range)
+    const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    if (!isReturn(r, scan.range_min, scan.range_max) || r > max_range || !inSector(a * 180.0 / kPi, sector))
     {
       continue;
     }
-    const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
     const double x = r * std::cos(a);
     const double y = r * std::sin(a);
     sx += x;

@@ -34,13 +34,11 @@ struct Options
 Options parseOptions(int argc, char** argv)
 {
   Options o;
-  for (int i = 1; i < argc; ++i)
+  wallfollow_rl::tools::ArgCursor args(argc, argv);
+  while (args.next())
   {
-    const std::string flag = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
-      return argv[++i];
-    };
+    const std::string flag = args.flag();
+    auto value = [&args] { return args.value(); };
     if (flag == "--seed") o.seed = wf::tools::parseLong(flag, value());
     else if (flag == "--count") o.count = wf::tools::parseLong(flag, value());
     else if (flag == "--out") o.out = value();

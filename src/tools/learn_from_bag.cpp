@@ -65,13 +65,11 @@ using wf::tools::parseLong;
 Options parse(int argc, char** argv)
 {
   Options o;
-  for (int i = 1; i < argc; ++i)
+  wallfollow_rl::tools::ArgCursor args(argc, argv);
+  while (args.next())
   {
-    const std::string flag = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
-      return argv[++i];
-    };
+    const std::string flag = args.flag();
+    auto value = [&args] { return args.value(); };
     if (flag == "--out") o.out = value();
     else if (flag == "--algorithm") o.algorithm = value();
     else if (flag == "--sweeps") o.sweeps = static_cast<int>(parseLong(flag, value()));

@@ -93,16 +93,11 @@ using wf::tools::parseLong;
 Options parseOptions(int argc, char** argv)
 {
   Options o;
-  for (int i = 1; i < argc; ++i)
+  wallfollow_rl::tools::ArgCursor args(argc, argv);
+  while (args.next())
   {
-    const std::string flag = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc)
-      {
-        throw std::invalid_argument(flag + " needs a value");
-      }
-      return argv[++i];
-    };
+    const std::string flag = args.flag();
+    auto value = [&args] { return args.value(); };
     if (flag == "--world") o.world = value();
     else if (flag == "--worlds-dir") o.worlds_dir = value();
     else if (flag == "--eval-world") o.eval_world = value();
