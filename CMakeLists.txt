@@ -51,11 +51,11 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${ODE_INCLUDE_DIRS} ${YAML_CP
 
 # ---- simulator core (world, ray casting, robot, LDS-01 model) ----
 set(SIM_CORE_SOURCES
-  src/core/world.cpp
-  src/core/world_yaml.cpp
-  src/core/ray_caster.cpp
-  src/core/lds_model.cpp
-  src/core/sim_world.cpp
+  src/core/sim/world.cpp
+  src/core/sim/world_yaml.cpp
+  src/core/sim/ray_caster.cpp
+  src/core/sim/lds_model.cpp
+  src/core/sim/sim_world.cpp
 )
 
 # ---- end simulator core ----
@@ -64,32 +64,32 @@ set(SIM_CORE_SOURCES
 
 # ---- learner core (discretiser, reward, exploration, Q-table, episodes) ----
 set(LEARN_CORE_SOURCES
-  src/core/scan_sectors.cpp
-  src/core/actions.cpp
-  src/core/state_space.cpp
-  src/core/reward.cpp
-  src/core/exploration.cpp
-  src/core/q_table_io.cpp
-  src/core/atomic_write.cpp
-  src/core/update_strategy.cpp
-  src/core/episode_tracker.cpp
-  src/core/watched_states.cpp
-  src/core/agent.cpp
-  src/core/agent_config.cpp
-  src/core/hand_table.cpp
-  src/core/episode_log.cpp
-  src/core/start_selector.cpp
+  src/core/learning/scan_sectors.cpp
+  src/core/learning/actions.cpp
+  src/core/learning/state_space.cpp
+  src/core/learning/reward.cpp
+  src/core/learning/exploration.cpp
+  src/core/io/q_table_io.cpp
+  src/core/io/atomic_write.cpp
+  src/core/learning/update_strategy.cpp
+  src/core/learning/episode_tracker.cpp
+  src/core/learning/watched_states.cpp
+  src/core/learning/agent.cpp
+  src/core/learning/agent_config.cpp
+  src/core/learning/hand_table.cpp
+  src/core/learning/episode_log.cpp
+  src/core/learning/start_selector.cpp
 )
 
 # ---- end learner core ----
 
 # ---- evaluation core (metrics accumulator, PD baseline) ----
 set(EVAL_CORE_SOURCES
-  src/core/evaluation.cpp
-  src/core/pd_wall_follower.cpp
-  src/core/evaluation_report.cpp
-  src/core/command_alignment.cpp
-  src/core/world_evaluation.cpp
+  src/core/evaluation/evaluation.cpp
+  src/core/evaluation/pd_wall_follower.cpp
+  src/core/evaluation/evaluation_report.cpp
+  src/core/evaluation/command_alignment.cpp
+  src/core/evaluation/world_evaluation.cpp
 )
 # ---- end evaluation core ----
 
@@ -104,7 +104,7 @@ target_link_libraries(wallfollow_rl_core ${ODE_LIBRARIES} ${YAML_CPP_LIBRARIES})
 # Simulator: ROS adapter and node
 # =====================================================================================
 # ---- simulator targets ----
-add_library(wallfollow_rl_simulator_ros src/simulator_ros.cpp src/simulator_publish.cpp)
+add_library(wallfollow_rl_simulator_ros src/ros/simulator/simulator_ros.cpp src/ros/simulator/simulator_publish.cpp)
 add_dependencies(wallfollow_rl_simulator_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(wallfollow_rl_simulator_ros wallfollow_rl_core ${catkin_LIBRARIES})
 
@@ -129,19 +129,19 @@ target_compile_definitions(bench_scan PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/
 # ---- learner targets ----
 # The plugin library's name is fixed by strategies_plugins.xml.
 add_library(wallfollow_rl_strategies
-  src/plugins/q_learning.cpp
-  src/plugins/sarsa.cpp
-  src/plugins/sarsa_lambda.cpp
-  src/plugins/expected_sarsa.cpp
-  src/plugins/double_q.cpp
-  src/plugins/builtin_strategies.cpp
+  src/strategies/q_learning.cpp
+  src/strategies/sarsa.cpp
+  src/strategies/sarsa_lambda.cpp
+  src/strategies/expected_sarsa.cpp
+  src/strategies/double_q.cpp
+  src/strategies/builtin_strategies.cpp
 )
 target_link_libraries(wallfollow_rl_strategies wallfollow_rl_core ${catkin_LIBRARIES})
 
 add_executable(make_hand_table src/tools/make_hand_table.cpp)
 target_link_libraries(make_hand_table wallfollow_rl_core)
 
-add_library(wallfollow_rl_learner_ros src/learner_ros.cpp src/learner_ros_loop.cpp src/learner_params.cpp)
+add_library(wallfollow_rl_learner_ros src/ros/learner/learner_ros.cpp src/ros/learner/learner_ros_loop.cpp src/ros/learner/learner_params.cpp)
 target_compile_definitions(wallfollow_rl_learner_ros PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}")
 target_link_libraries(wallfollow_rl_learner_ros wallfollow_rl_core ${catkin_LIBRARIES})
 add_dependencies(wallfollow_rl_learner_ros ${PROJECT_NAME}_generate_messages_cpp)
@@ -158,11 +158,11 @@ target_link_libraries(learner wallfollow_rl_learner_ros)
 # Evaluation, baselines and tools
 # =====================================================================================
 # ---- evaluation targets ----
-add_executable(evaluator src/nodes/evaluator_node.cpp src/evaluator_ros.cpp src/evaluator_ros_samples.cpp)
+add_executable(evaluator src/nodes/evaluator_node.cpp src/ros/evaluator/evaluator_ros.cpp src/ros/evaluator/evaluator_ros_samples.cpp)
 target_link_libraries(evaluator wallfollow_rl_core ${catkin_LIBRARIES})
 add_dependencies(evaluator ${PROJECT_NAME}_generate_messages_cpp)
 
-add_executable(pd_follower src/nodes/pd_follower_node.cpp src/pd_follower_ros.cpp)
+add_executable(pd_follower src/nodes/pd_follower_node.cpp src/ros/pd_follower/pd_follower_ros.cpp)
 target_link_libraries(pd_follower wallfollow_rl_core ${catkin_LIBRARIES})
 
 install(TARGETS evaluator pd_follower RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -185,7 +185,7 @@ install(FILES scripts/eval_common.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATIO
 # In-process trainer (lead)
 # =====================================================================================
 # ---- lead tools ----
-add_library(wallfollow_rl_in_process src/core/in_process_trainer.cpp)
+add_library(wallfollow_rl_in_process src/training/in_process_trainer.cpp)
 target_link_libraries(wallfollow_rl_in_process wallfollow_rl_core)
 
 add_executable(train_fast src/tools/train_fast.cpp)
@@ -205,10 +205,10 @@ target_link_libraries(pd_state_actions wallfollow_rl_in_process ${catkin_LIBRARI
 # ---- rosbag tools ----
 # Offline learning (core, ROS-free) and the bag comparison of evaluate mode join the existing
 # libraries here, so the other sections stay untouched.
-target_sources(wallfollow_rl_core PRIVATE src/core/offline_learner.cpp src/core/recorded_actions.cpp)
-target_sources(wallfollow_rl_learner_ros PRIVATE src/learner_ros_bag.cpp)
+target_sources(wallfollow_rl_core PRIVATE src/core/offline/offline_learner.cpp src/core/offline/recorded_actions.cpp)
+target_sources(wallfollow_rl_learner_ros PRIVATE src/ros/learner/learner_ros_bag.cpp)
 
-add_library(wallfollow_rl_bag src/tools/bag_steps.cpp)
+add_library(wallfollow_rl_bag src/ros/bag/bag_steps.cpp)
 add_dependencies(wallfollow_rl_bag ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(wallfollow_rl_bag wallfollow_rl_core ${catkin_LIBRARIES})
 
@@ -225,8 +225,8 @@ install(FILES scripts/bag_data.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # ---- world generator ----
 # Seeded generated worlds (core, ROS-free) and the tool that writes them as YAML; the core sources
 # join the existing library here, so the other sections stay untouched.
-target_sources(wallfollow_rl_core PRIVATE src/core/world_yaml_writer.cpp src/core/world_generator.cpp
-               src/core/world_generator_checks.cpp)
+target_sources(wallfollow_rl_core PRIVATE src/core/sim/world_yaml_writer.cpp src/core/sim/world_generator.cpp
+               src/core/sim/world_generator_checks.cpp)
 add_executable(generate_world src/tools/generate_world.cpp)
 target_link_libraries(generate_world wallfollow_rl_core ${catkin_LIBRARIES})
 # ---- end world generator ----
@@ -256,50 +256,52 @@ install(TARGETS wallfollow_rl_core wallfollow_rl_simulator_ros wallfollow_rl_str
 # =====================================================================================
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
+  # Fixtures and helpers shared by the unit (test/unit) and integration (test/integration) tests.
+  include_directories(test/support)
 
   # ---- simulator tests ----
   foreach(t test_world test_ray_caster test_lds_model test_sim_world test_shipped_worlds test_world_generator)
-    catkin_add_gtest(${t} test/${t}.cpp)
+    catkin_add_gtest(${t} test/unit/${t}.cpp)
     target_link_libraries(${t} wallfollow_rl_core gtest_main)
-    target_compile_definitions(${t} PRIVATE TEST_WORLDS_DIR="${PROJECT_SOURCE_DIR}/test/worlds"
+    target_compile_definitions(${t} PRIVATE TEST_WORLDS_DIR="${PROJECT_SOURCE_DIR}/test/fixtures/worlds"
                                             WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
   endforeach()
   target_link_libraries(test_shipped_worlds wallfollow_rl_in_process)  # scanLayoutOf
   target_link_libraries(test_world_generator wallfollow_rl_in_process)  # scanLayoutOf
 
-  add_executable(test_simulator_contract EXCLUDE_FROM_ALL test/test_simulator_contract.cpp)
+  add_executable(test_simulator_contract EXCLUDE_FROM_ALL test/integration/test_simulator_contract.cpp)
   add_dependencies(test_simulator_contract ${PROJECT_NAME}_generate_messages_cpp simulator)
   add_dependencies(tests test_simulator_contract)
   target_link_libraries(test_simulator_contract wallfollow_rl_core ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
   target_compile_definitions(test_simulator_contract PRIVATE SIMULATOR_EXE="$<TARGET_FILE:simulator>")
-  add_rostest(test/simulator_contract.test DEPENDENCIES test_simulator_contract)
-  add_rostest(test/simulator_realtime.test DEPENDENCIES test_simulator_contract)
+  add_rostest(test/integration/simulator_contract.test DEPENDENCIES test_simulator_contract)
+  add_rostest(test/integration/simulator_realtime.test DEPENDENCIES test_simulator_contract)
 
   # ---- end simulator tests ----
 
 
 
   # ---- learner tests ----
-  catkin_add_gtest(test_scan_sectors test/test_scan_sectors.cpp)
+  catkin_add_gtest(test_scan_sectors test/unit/test_scan_sectors.cpp)
   target_link_libraries(test_scan_sectors wallfollow_rl_core gtest_main)
 
   # One gtest per core class; the ones reading config/ get the source directory.
   foreach(t state_space actions reward exploration q_table episode_tracker watched_states agent
             agent_config hand_table episode_log start_selector)
-    catkin_add_gtest(test_${t} test/test_${t}.cpp)
+    catkin_add_gtest(test_${t} test/unit/test_${t}.cpp)
     target_link_libraries(test_${t} wallfollow_rl_core gtest_main)
     target_compile_definitions(test_${t} PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endforeach()
-  catkin_add_gtest(test_strategies test/test_strategies.cpp)
+  catkin_add_gtest(test_strategies test/unit/test_strategies.cpp)
   target_link_libraries(test_strategies wallfollow_rl_strategies gtest_main)
   target_link_libraries(test_agent wallfollow_rl_strategies)
 
   # pluginlib needs the package path: a rostest.
-  add_rostest_gtest(test_plugin_loading test/plugin_loading.test test/test_plugin_loading.cpp)
+  add_rostest_gtest(test_plugin_loading test/integration/plugin_loading.test test/integration/test_plugin_loading.cpp)
   target_link_libraries(test_plugin_loading wallfollow_rl_strategies ${catkin_LIBRARIES} gtest)
 
   # Trains a few episodes against the simulator through train.launch.
-  add_rostest_gtest(test_train_end_to_end test/train_end_to_end.test test/test_train_end_to_end.cpp)
+  add_rostest_gtest(test_train_end_to_end test/integration/train_end_to_end.test test/integration/test_train_end_to_end.cpp)
   target_link_libraries(test_train_end_to_end wallfollow_rl_core ${catkin_LIBRARIES} gtest)
   add_dependencies(test_train_end_to_end ${PROJECT_NAME}_generate_messages_cpp learner simulator)
 
@@ -308,49 +310,49 @@ if(CATKIN_ENABLE_TESTING)
 
 
   # ---- evaluation tests ----
-  catkin_add_gtest(test_evaluation test/test_evaluation.cpp)
+  catkin_add_gtest(test_evaluation test/unit/test_evaluation.cpp)
   target_link_libraries(test_evaluation wallfollow_rl_core gtest_main)
-  catkin_add_gtest(test_pd_wall_follower test/test_pd_wall_follower.cpp)
+  catkin_add_gtest(test_pd_wall_follower test/unit/test_pd_wall_follower.cpp)
   target_link_libraries(test_pd_wall_follower wallfollow_rl_core gtest_main)
-  catkin_add_gtest(test_evaluation_report test/test_evaluation_report.cpp)
+  catkin_add_gtest(test_evaluation_report test/unit/test_evaluation_report.cpp)
   target_link_libraries(test_evaluation_report wallfollow_rl_core gtest_main)
-  catkin_add_gtest(test_command_alignment test/test_command_alignment.cpp)
+  catkin_add_gtest(test_command_alignment test/unit/test_command_alignment.cpp)
   target_link_libraries(test_command_alignment wallfollow_rl_core gtest_main)
-  catkin_add_gtest(test_plot_scripts test/test_plot_scripts.cpp)
+  catkin_add_gtest(test_plot_scripts test/integration/test_plot_scripts.cpp)
   target_link_libraries(test_plot_scripts gtest_main)
   target_compile_definitions(test_plot_scripts PRIVATE
     WALLFOLLOW_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
     WALLFOLLOW_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/fixtures"
-    WALLFOLLOW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test")
-  catkin_add_gtest(test_train_fast test/test_train_fast.cpp)
+    WALLFOLLOW_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}/test/integration")
+  catkin_add_gtest(test_train_fast test/integration/test_train_fast.cpp)
   target_link_libraries(test_train_fast gtest_main)
   add_dependencies(test_train_fast train_fast)
   target_compile_definitions(test_train_fast PRIVATE TRAIN_FAST_PATH="$<TARGET_FILE:train_fast>")
-  catkin_add_gtest(test_pd_state_actions test/test_pd_state_actions.cpp)
+  catkin_add_gtest(test_pd_state_actions test/integration/test_pd_state_actions.cpp)
   target_link_libraries(test_pd_state_actions gtest_main)
   add_dependencies(test_pd_state_actions pd_state_actions)
   target_compile_definitions(test_pd_state_actions PRIVATE PD_STATE_ACTIONS_PATH="$<TARGET_FILE:pd_state_actions>")
-  add_rostest(test/evaluator_pd.test)
-  add_rostest(test/evaluator_late_collision.test)
+  add_rostest(test/integration/evaluator_pd.test)
+  add_rostest(test/integration/evaluator_late_collision.test)
 
   # scripts/lib.sh and package.xml cover every module, command and package used (dpkg -S).
-  catkin_add_gtest(test_dependencies test/test_dependencies.cpp)
+  catkin_add_gtest(test_dependencies test/integration/test_dependencies.cpp)
   target_link_libraries(test_dependencies gtest_main)
   target_compile_definitions(test_dependencies PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   # launch_checked.py: the exit status and last line of setup.sh's training.
-  catkin_add_gtest(test_launch_checked test/test_launch_checked.cpp)
+  catkin_add_gtest(test_launch_checked test/integration/test_launch_checked.cpp)
   target_link_libraries(test_launch_checked gtest_main)
   add_dependencies(test_launch_checked learner simulator)
   target_compile_definitions(test_launch_checked PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   # ---- end evaluation tests ----
   # ---- rosbag tests ----
-  catkin_add_gtest(test_offline_learner test/test_offline_learner.cpp)
+  catkin_add_gtest(test_offline_learner test/unit/test_offline_learner.cpp)
   target_link_libraries(test_offline_learner wallfollow_rl_strategies gtest_main)
-  catkin_add_gtest(test_recorded_actions test/test_recorded_actions.cpp)
+  catkin_add_gtest(test_recorded_actions test/unit/test_recorded_actions.cpp)
   target_link_libraries(test_recorded_actions wallfollow_rl_core gtest_main)
   # Records a lockstep training run and a run-mode run, checks the bags, plays one back into evaluate.
-  add_rostest(test/bag_record_play.test DEPENDENCIES learner simulator learn_from_bag)
+  add_rostest(test/integration/bag_record_play.test DEPENDENCIES learner simulator learn_from_bag)
   # ---- end rosbag tests ----
 endif()

@@ -1,4 +1,4 @@
-# The PD wall-follower baseline (src/core/pd_wall_follower.cpp explains the control law).
+# The PD wall-follower baseline (src/core/evaluation/pd_wall_follower.cpp explains the control law).
 # Loaded into the pd_follower node's private namespace by evaluate.launch; every key is optional.
 linear_speed: 0.2            # m/s, the learner's constant speed
 wall_distance: 0.5           # m, d_w

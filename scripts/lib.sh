@@ -10,7 +10,7 @@ export PATH="/usr/bin:/bin:/usr/sbin:/sbin:$PATH"
 export PYTHONNOUSERSITE=1
 
 # Every package the code, the scripts and the tests use, each named directly (a package that only
-# comes along as another one's dependency today may not tomorrow). test/check_dependencies.py
+# comes along as another one's dependency today may not tomorrow). test/integration/check_dependencies.py
 # asks dpkg which package owns each module, command and CMake package used and fails naming any
 # owner missing here. The C++ message packages (lib*-msgs-dev) do not bring the Python ones.
 DEB_PACKAGES=(

@@ -1,5 +1,5 @@
 // scripts/lib.sh installs, and package.xml declares, everything the package uses: the check
-// (test/check_dependencies.py) passes on the shipped list and fails, naming the package, on a list
+// (test/integration/check_dependencies.py) passes on the shipped list and fails, naming the package, on a list
 // that lacks any one of the packages a fresh machine once missed.
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 namespace
 {
 const std::string kRepo = WALLFOLLOW_RL_SOURCE_DIR;
-const std::string kCheck = "/usr/bin/python3 " + kRepo + "/test/check_dependencies.py --repo " + kRepo;
+const std::string kCheck = "/usr/bin/python3 " + kRepo + "/test/integration/check_dependencies.py --repo " + kRepo;
 
 class Dependencies : public wallfollow_rl::test::ScratchDirTest
 {
@@ -56,7 +56,7 @@ TEST_F(Dependencies, APackageXmlWithoutAnUsedRosPackageFails)
                   "/CMakeLists.txt " + copy + "/ && grep -v '<exec_depend>rosbash</exec_depend>' " + kRepo +
                   "/package.xml > " + copy + "/package.xml"),
             0);
-  EXPECT_EQ(shell("/usr/bin/python3 " + copy + "/test/check_dependencies.py --repo " + copy + " > " +
+  EXPECT_EQ(shell("/usr/bin/python3 " + copy + "/test/integration/check_dependencies.py --repo " + copy + " > " +
                   (dir_ / "out.txt").string() + " 2>&1"),
             1);
   EXPECT_NE(output().find("ROS package rosbash is used by command rosrun"), std::string::npos) << output();

@@ -199,7 +199,7 @@ def declared_keys(repo):
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--repo", default=os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    ap.add_argument("--repo", default=os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..")))
     ap.add_argument("--packages", help="file with one Debian package per line (default: lib.sh's list)")
     args = ap.parse_args(argv)
     repo = args.repo
