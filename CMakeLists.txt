@@ -173,6 +173,7 @@ catkin_install_python(PROGRAMS
   scripts/plot_trajectory.py
   scripts/watched_counterfactual.py
   scripts/launch_checked.py
+  scripts/world_suite.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # The scripts import this module from their own directory.
 install(FILES scripts/eval_common.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -345,6 +346,13 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_launch_checked gtest_main)
   add_dependencies(test_launch_checked learner simulator)
   target_compile_definitions(test_launch_checked PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+  # world_suite.py: variants beside the baselines on paper.yaml and generated worlds.
+  catkin_add_gtest(test_world_suite test/integration/test_world_suite.cpp)
+  target_link_libraries(test_world_suite gtest_main)
+  add_dependencies(test_world_suite train_fast generate_world)
+  target_compile_definitions(test_world_suite PRIVATE WALLFOLLOW_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
+                             BIN_DIR="$<TARGET_FILE_DIR:train_fast>")
 
   # ---- end evaluation tests ----
   # ---- rosbag tests ----

@@ -10,6 +10,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "wallfollow_rl/agent.hpp"
@@ -61,6 +62,15 @@ public:
   // One episode from the named start with the agent as it is (greedy if it does not learn).
   const EpisodeSummary& runEpisode(const std::string& start, int episode, int total,
                                    const StepObserver& observer = StepObserver());
+
+  // A controller other than the agent (the PD baseline): scan -> (linear, angular) command.
+  using Controller = std::function<std::pair<double, double>(const ScanView& scan)>;
+  using ControlObserver = std::function<void(const SimWorld& sim, const ScanView& scan, bool collided)>;
+  // Drives `controller` from `start`, one command per scan as the agent is driven, until the first
+  // collision or `seconds` of simulated time; the observer sees every scan. Returns true when it
+  // ended on a collision.
+  bool runController(const std::string& start, double seconds, const Controller& controller,
+                     const ControlObserver& observer = ControlObserver());
 
   SimWorld& sim()
   {

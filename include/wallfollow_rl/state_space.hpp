@@ -48,6 +48,11 @@ struct StateConfig
   Sector heading_sector{ 230.0, 310.0 };
   double heading_max_range = 1.2;
   int heading_min_points = 6;
+  // false: with the front close the heading bin is always the middle one (the state says only
+  // "front close", as without a heading). Whatever the wall's angle the answer there is to turn
+  // away from the front; splitting those rare states three ways leaves each too few visits to
+  // learn it (the U-turn's end wall).
+  bool heading_when_front_close = true;
 };
 
 // The four sector minima of one scan (m), no-return readings counted as range_max.

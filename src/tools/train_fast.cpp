@@ -22,6 +22,8 @@
 #include "wallfollow_rl/builtin_strategies.hpp"
 #include "wallfollow_rl/episode_log.hpp"
 #include "wallfollow_rl/in_process_trainer.hpp"
+#include "wallfollow_rl/pd_wall_follower.hpp"
+#include "wallfollow_rl/hand_table.hpp"
 #include "wallfollow_rl/q_table.hpp"
 #include "wallfollow_rl/tool_args.hpp"
 #include "wallfollow_rl/world_evaluation.hpp"
@@ -59,6 +61,10 @@ const char* const kUsage =
     "                           out/lap_checks.csv and the first such episode (default 0: no checks)\n"
     "  --lap-check-start NAME   start of those runs (default: the world's first start)\n"
     "  --lap-check-seconds S    simulated seconds of each check run (default 300)\n"
+    "  --controller NAME        what --eval drives: table (the trained or --table table, default), pd (the\n"
+    "                           PD baseline) or hand (the hand-written 60-state table); with pd or hand,\n"
+    "                           --episodes 0 needs no --table\n"
+    "  --eval-start NAME        evaluate only from this start (of each --eval-world that has it)\n"
     "  --quiet                  no progress line\n";
 
 struct Options
@@ -85,6 +91,8 @@ struct Options
   int lap_check_every = 0;
   std::string lap_check_start;
   double lap_check_seconds = 300.0;
+  std::string controller = "table";
+  std::string eval_start;
 };
 
 using wf::tools::parseDouble;
@@ -101,6 +109,8 @@ Options parseOptions(int argc, char** argv)
     if (flag == "--world") o.world = value();
     else if (flag == "--worlds-dir") o.worlds_dir = value();
     else if (flag == "--eval-world") o.eval_world = value();
+    else if (flag == "--controller") o.controller = value();
+    else if (flag == "--eval-start") o.eval_start = value();
     else if (flag == "--algorithm") o.algorithm = value();
     else if (flag == "--episodes") o.episodes = static_cast<int>(parseLong(flag, value()));
     else if (flag == "--seed") o.seed = parseLong(flag, value());
@@ -127,7 +137,9 @@ Options parseOptions(int argc, char** argv)
     }
     else throw std::invalid_argument("unknown option '" + flag + "'");
   }
-  if (o.episodes < 0 || (o.episodes == 0 && o.table.empty()))
+  if (o.controller != "table" && o.controller != "pd" && o.controller != "hand")
+    throw std::invalid_argument("--controller must be table, pd or hand");
+  if (o.episodes < 0 || (o.episodes == 0 && o.table.empty() && o.controller == "table"))
     throw std::invalid_argument("--episodes must be >= 1 (0 only with --table)");
   if (o.seed < 0) throw std::invalid_argument("--seed must be >= 0");
   if (o.eval_seconds < 0.0) throw std::invalid_argument("--eval must be >= 0 s");
@@ -187,6 +199,116 @@ std::vector<std::pair<std::string, wf::World>> loadWorlds(const std::string& lis
   }
   if (worlds.empty()) throw std::invalid_argument("no world given");
   return worlds;
+}
+
+// Per-start figures of one evaluated start, from the evaluator's core whatever the controller.
+struct StartResult
+{
+  bool collision = false;
+  wf::EvaluationMetrics metrics;
+};
+
+// Drives the greedy `table` (or the PD, or the hand-written table: --controller) from every start
+// of every world for o.eval_seconds, each start in a fresh simulator as a fresh ROS evaluation
+// run (clock from 0, the noise stream from its seed), and prints a line per start and a summary.
+void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable& table,
+              const std::vector<std::pair<std::string, wf::World>>& worlds, const wf::InProcessConfig& ip)
+{
+  wf::AgentConfig greedy_config = config;
+  wf::QTableFile file;
+  file.table = table;
+  if (o.controller == "hand")
+  {
+    file = wf::handWrittenTable(WALLFOLLOW_RL_VERSION);
+    greedy_config.state = wf::StateConfig();  // the hand table is a table of the paper's 60 states
+  }
+  auto greedy = greedyAgent(greedy_config, o.eval_seconds);
+  greedy->setTable(file);
+  const wf::PdWallFollower pd;
+  const wf::Sector right = wf::StateConfig().right;
+
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> traj(nullptr, &std::fclose);
+  if (!o.trajectory.empty())
+  {
+    traj.reset(std::fopen(o.trajectory.c_str(), "w"));
+    if (!traj) throw std::runtime_error("cannot write '" + o.trajectory + "'");
+    std::fprintf(traj.get(), "start,t,x,y,yaw,state,action,d_right,collision\n");
+  }
+  int clean = 0, all_starts = 0;
+  double band_sum = 0.0, error_sum = 0.0;
+  std::size_t total_laps = 0;
+  for (const auto& w : worlds)
+  {
+    const wf::World& world = w.second;
+    if (worlds.size() > 1) std::printf("world %s\n", world.name.c_str());
+    for (const wf::Start& s : world.starts)
+    {
+      if (!o.eval_start.empty() && s.name != o.eval_start) continue;
+      wf::InProcessTrainer evaluator(world, ip, greedy);
+      wf::Evaluation evaluation = wf::evaluationOf(world);
+      StartResult result;
+      auto trajectory = [&](const wf::SimWorld& sim, int state, int action, double d_right, bool collision) {
+        if (!traj) return;
+        const wf::Pose2D p = sim.pose();
+        std::fprintf(traj.get(), "%s,%.2f,%.4f,%.4f,%.4f,%d,%d,%.4f,%d\n", s.name.c_str(), sim.time(), p.x, p.y, p.yaw,
+                     state, action, d_right, collision ? 1 : 0);
+      };
+      if (o.controller == "pd")
+      {
+        result.collision = evaluator.runController(
+            s.name, o.eval_seconds,
+            [&](const wf::ScanView& scan) {
+              const wf::PdCommand c = pd.compute(scan);
+              return std::make_pair(c.v, c.w);
+            },
+            [&](const wf::SimWorld& sim, const wf::ScanView& scan, bool collided) {
+              wf::EvaluationSample sample;
+              const wf::Pose2D p = sim.pose();
+              sample.t = sim.time();
+              sample.x = p.x;
+              sample.y = p.y;
+              sample.yaw = p.yaw;
+              sample.d_right = wf::sectorMin(scan, right);
+              evaluation.addSample(sample);
+              if (collided) evaluation.addCollision(sample.t, p.x, p.y, "");
+              trajectory(sim, -1, -1, sample.d_right, collided);
+            });
+      }
+      else
+      {
+        const wf::EpisodeSummary& r =
+            evaluator.runEpisode(s.name, 1, 1, [&](const wf::SimWorld& sim, const wf::StepResult& step) {
+              addStep(evaluation, sim, step);
+              trajectory(sim, step.has_record ? step.record.next_state : -1, step.action,
+                         step.has_record ? step.record.d_right : -1.0, step.end == wf::EndReason::kCollision);
+            });
+        result.collision = r.end == wf::EndReason::kCollision;
+      }
+      result.metrics = evaluation.metrics();
+      const wf::EvaluationMetrics& m = result.metrics;
+      clean += result.collision ? 0 : 1;
+      ++all_starts;
+      band_sum += m.band_share;
+      error_sum += m.mean_abs_error;
+      total_laps += m.laps_before_collision;
+      if (m.has_task)
+      {
+        std::printf("  task %s: %s\n", m.behaviour.c_str(), m.success ? "success" : "FAILED");
+      }
+      std::printf("  %s from %-12s %6.1f s  %-10s  %5.1f m  laps %zu  band %5.1f %%  mean|d-dw| %.3f m\n",
+                  o.controller == "table" ? "greedy" : o.controller.c_str(), s.name.c_str(), m.duration,
+                  result.collision ? "collision" : "time_limit", m.distance, m.laps_before_collision,
+                  100.0 * m.band_share, m.mean_abs_error);
+    }
+  }
+  if (all_starts == 0) throw std::invalid_argument("--eval-start: no evaluated world has a start '" + o.eval_start + "'");
+  std::printf("greedy summary: controller %s  worlds %zu  starts %d  crash-free %.1f %%  band %.1f %%  "
+              "mean|d-dw| %.3f m  laps %zu\n",
+              o.controller.c_str(), worlds.size(), all_starts, 100.0 * clean / std::max(all_starts, 1),
+              100.0 * band_sum / std::max(all_starts, 1), error_sum / std::max(all_starts, 1), total_laps);
+  // Last, as fast_experiment.sh and watched_counterfactual.py read it.
+  std::printf("greedy: %d of %d starts without a collision in %.0f s, %zu laps in all\n", clean, all_starts,
+              o.eval_seconds, total_laps);
 }
 
 int run(const Options& o)
@@ -340,60 +462,7 @@ int run(const Options& o)
 
   if (o.eval_seconds > 0.0)
   {
-    auto greedy = greedyAgent(config, o.eval_seconds);
-    wf::QTableFile file;
-    file.table = agent->table();
-    greedy->setTable(file);
-    const auto eval_worlds = o.eval_world.empty() ? train_worlds : loadWorlds(o.eval_world, pkg);
-    int clean = 0, all_starts = 0;
-    double band_sum = 0.0, error_sum = 0.0;
-    std::FILE* traj = nullptr;
-    if (!o.trajectory.empty())
-    {
-      traj = std::fopen(o.trajectory.c_str(), "w");
-      if (!traj) throw std::runtime_error("cannot write '" + o.trajectory + "'");
-      std::fprintf(traj, "start,t,x,y,yaw,state,action,d_right,collision\n");
-    }
-    std::size_t total_laps = 0;
-    for (const auto& ew : eval_worlds)
-    {
-    const wf::World& world = ew.second;
-    wf::InProcessTrainer evaluator(world, ip, greedy);
-    if (eval_worlds.size() > 1) std::printf("world %s\n", world.name.c_str());
-    for (const wf::Start& s : world.starts)
-    {
-      wf::Evaluation evaluation = wf::evaluationOf(world);
-      const wf::EpisodeSummary& r = evaluator.runEpisode(s.name, 1, 1, [&](const wf::SimWorld& sim, const wf::StepResult& step) {
-        addStep(evaluation, sim, step);
-        if (!traj) return;
-        const wf::Pose2D p = sim.pose();
-        std::fprintf(traj, "%s,%.2f,%.4f,%.4f,%.4f,%d,%d,%.4f,%d\n", s.name.c_str(), sim.time(), p.x, p.y, p.yaw,
-                     step.has_record ? step.record.next_state : -1, step.action,
-                     step.has_record ? step.record.d_right : -1.0, step.end == wf::EndReason::kCollision ? 1 : 0);
-      });
-      const wf::EvaluationMetrics m = evaluation.metrics();
-      const std::size_t laps = m.laps_before_collision;
-      const bool crash = r.end == wf::EndReason::kCollision;
-      clean += crash ? 0 : 1;
-      ++all_starts;
-      band_sum += r.good_band_share;
-      error_sum += r.mean_abs_error;
-      total_laps += laps;
-      if (m.has_task)
-      {
-        std::printf("  task %s: %s\n", m.behaviour.c_str(), m.success ? "success" : "FAILED");
-      }
-      std::printf("  greedy from %-12s %6.1f s  %-10s  %5.1f m  laps %zu  band %5.1f %%  mean|d-dw| %.3f m\n",
-                  s.name.c_str(), r.sim_time, wf::endReasonName(r.end), r.distance, laps, 100.0 * r.good_band_share,
-                  r.mean_abs_error);
-    }
-    }
-    if (traj) std::fclose(traj);
-    std::printf("greedy: %d of %d starts without a collision in %.0f s, %zu laps in all\n", clean, all_starts,
-                o.eval_seconds, total_laps);
-    std::printf("greedy summary: worlds %zu  starts %d  crash-free %.1f %%  band %.1f %%  mean|d-dw| %.3f m  laps %zu\n",
-                eval_worlds.size(), all_starts, 100.0 * clean / std::max(all_starts, 1),
-                100.0 * band_sum / std::max(all_starts, 1), error_sum / std::max(all_starts, 1), total_laps);
+    evaluate(o, config, agent->table(), o.eval_world.empty() ? train_worlds : loadWorlds(o.eval_world, pkg), ip);
   }
   return 0;
 }

@@ -88,6 +88,39 @@ const EpisodeSummary& InProcessTrainer::runEpisode(const std::string& start, int
   return agent_->summary();
 }
 
+bool InProcessTrainer::runController(const std::string& start, double seconds, const Controller& controller,
+                                     const ControlObserver& observer)
+{
+  const Start* s = sim_->world().findStart(start);
+  if (!s)
+  {
+    throw std::invalid_argument("world '" + sim_->world().name + "' has no start named '" + start + "'");
+  }
+  // The same sequence as runEpisode: reset, one period, then scan -> command -> step.
+  sim_->reset(s->pose);
+  sim_->advanceTime(period_);
+  sim_->takeCollisions();
+  const double t0 = sim_->time();
+  ScanView scan = takeScan();
+  bool collided = false;
+  for (;;)
+  {
+    if (observer)
+    {
+      observer(*sim_, scan, collided);
+    }
+    if (collided || sim_->time() - t0 >= seconds - 1e-9)
+    {
+      return collided;
+    }
+    const std::pair<double, double> cmd = controller(scan);
+    sim_->setCommand(cmd.first, cmd.second, sim_->time());
+    sim_->step(period_);
+    collided = !sim_->takeCollisions().empty();
+    scan = takeScan();
+  }
+}
+
 long InProcessTrainer::train(int first, int last, int total, const StartSelector& starts,
                              const std::function<void(const EpisodeSummary&)>& on_episode)
 {

@@ -102,7 +102,7 @@ TEST_F(TrainFast, TrainsOnSeveralWorldsInTurnAndEvaluatesOnOthers)
   EXPECT_NE(text.find("on 2 worlds (straight, ...)"), std::string::npos) << text;
   EXPECT_NE(text.find("world inside_corner"), std::string::npos) << text;
   EXPECT_NE(text.find("world i_turn"), std::string::npos) << text;
-  EXPECT_NE(text.find("greedy summary: worlds 2"), std::string::npos) << text;
+  EXPECT_NE(text.find("greedy summary: controller table  worlds 2"), std::string::npos) << text;
   // The table records every training world.
   const std::string table = readFile(dir_ / "multi" / "q_table.yaml");
   EXPECT_NE(table.find("straight.yaml,"), std::string::npos);
@@ -121,6 +121,41 @@ TEST_F(TrainFast, AHeadingStateSpaceTrainsAndIsStoredInTheTable)
   // Driven again from the table alone, the stored state space rules.
   EXPECT_EQ(run("--quiet --episodes 0 --world straight --eval 5 --table " + out + "/q_table.yaml"), 0)
       << readFile(dir_ / "out.txt");
+}
+
+TEST_F(TrainFast, EvaluatesThePdBaselineAndTheHandTableOnTheSameStarts)
+{
+  ASSERT_EQ(run("--quiet --episodes 0 --controller pd --world straight --eval 20"), 0) << readFile(dir_ / "out.txt");
+  std::string text = readFile(dir_ / "out.txt");
+  EXPECT_NE(text.find("  pd from "), std::string::npos) << text;
+  EXPECT_NE(text.find("greedy summary: controller pd  worlds 1"), std::string::npos) << text;
+  // The PD follows the straight wall without touching it.
+  EXPECT_NE(text.find("crash-free 100.0 %"), std::string::npos) << text;
+  ASSERT_EQ(run("--quiet --episodes 0 --controller hand --world straight --eval 20"), 0) << readFile(dir_ / "out.txt");
+  text = readFile(dir_ / "out.txt");
+  EXPECT_NE(text.find("greedy summary: controller hand"), std::string::npos) << text;
+  EXPECT_EQ(run("--quiet --episodes 0 --controller joystick --eval 20"), 2);
+  EXPECT_NE(readFile(dir_ / "out.txt").find("--controller must be table, pd or hand"), std::string::npos);
+  // A table controller still needs a table to evaluate without training.
+  EXPECT_EQ(run("--quiet --episodes 0 --eval 20"), 2);
+}
+
+TEST_F(TrainFast, EveryStartIsEvaluatedInAFreshSimulator)
+{
+  // The last start of paper.yaml evaluated alone and after the seven others gives the same line:
+  // each start begins from the simulator's seed and a clock at 0, as a fresh ROS evaluation run
+  // (the noise stream and the clock used to carry on from one start to the next).
+  ASSERT_EQ(run("--quiet --episodes 0 --controller pd --eval 30"), 0) << readFile(dir_ / "out.txt");
+  const std::string all = readFile(dir_ / "out.txt");
+  ASSERT_EQ(run("--quiet --episodes 0 --controller pd --eval 30 --eval-start thin_south"), 0) << readFile(dir_ / "out.txt");
+  const std::string alone = readFile(dir_ / "out.txt");
+  const auto line = [](const std::string& text) {
+    const auto at = text.find("pd from thin_south");
+    return at == std::string::npos ? std::string() : text.substr(at, text.find('\n', at) - at);
+  };
+  ASSERT_FALSE(line(alone).empty()) << alone;
+  EXPECT_EQ(line(all), line(alone));
+  EXPECT_EQ(run("--quiet --episodes 0 --controller pd --eval 30 --eval-start nowhere"), 2);
 }
 
 }  // namespace

@@ -204,6 +204,22 @@ TEST(StateSpace, HeadingIsAnOptionalLastDigit)
   EXPECT_THROW(space.components(180), std::out_of_range);
 }
 
+TEST(StateSpace, WithoutHeadingWhenFrontCloseTheFrontCloseStatesKeepTheMiddleBin)
+{
+  StateConfig c;
+  c.heading_bounds = { -10.0, 10.0 };
+  c.heading_when_front_close = false;
+  const StateSpace space(c);
+  SectorDistances d = dist(0.5, 0.4);  // front close
+  d.heading = 25.0;                     // toward
+  EXPECT_EQ(space.bin(d).heading, 1);   // parallel all the same
+  d.front = 0.6;                        // front medium: the heading counts again
+  EXPECT_EQ(space.bin(d).heading, 2);
+  c.heading_when_front_close = true;
+  d.front = 0.4;
+  EXPECT_EQ(StateSpace(c).bin(d).heading, 2);
+}
+
 TEST(StateSpace, FinerRightBinsAreNamedByTheirRange)
 {
   StateConfig c;

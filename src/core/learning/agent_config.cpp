@@ -268,6 +268,7 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
   state.readSector("heading_sector", c.state.heading_sector);
   state.read("heading_max_range", c.state.heading_max_range);
   state.readInt("heading_min_points", c.state.heading_min_points);
+  state.readBool("heading_when_front_close", c.state.heading_when_front_close);
   state.finish();
 
   Section reward(root, "reward", source);
@@ -374,6 +375,7 @@ std::map<std::string, std::string> describeAgentConfig(const AgentConfig& c)
     m["state.heading_sector"] = sector(c.state.heading_sector);
     m["state.heading_max_range"] = formatDouble(c.state.heading_max_range);
     m["state.heading_min_points"] = std::to_string(c.state.heading_min_points);
+    m["state.heading_when_front_close"] = c.state.heading_when_front_close ? "true" : "false";
   }
   const RewardConfig& r = c.reward;
   m["reward.desired_distance"] = formatDouble(r.desired_distance);

@@ -109,6 +109,10 @@ StateComponents StateSpace::bin(const SectorDistances& d) const
   c.diag = d.diag > config_.diag_bound ? 1 : 0;
   c.left = d.left > config_.left_bound ? 1 : 0;
   c.heading = hasHeading() ? binOf(d.heading, config_.heading_bounds) : 0;
+  if (hasHeading() && c.front == 0 && !config_.heading_when_front_close)
+  {
+    c.heading = headingBins() / 2;
+  }
   return c;
 }
 

@@ -1,0 +1,181 @@
+#!/usr/bin/env python3
+"""Trains and judges controllers in-process on paper.yaml and on generated worlds.
+
+For every variant and seed: trains with train_fast (on paper.yaml, plus the training worlds for a
+variant that asks for them), then drives the greedy table from every start of paper.yaml and of
+each evaluation world for --seconds with scan noise, and prints one markdown table of the means
+over seeds beside the PD baseline and the hand-written table (driven on the same starts).
+
+World seed ranges (never mixed): training 1000+, validation 2000+ (choose on these), held-out
+9000+ (--held-out: report once). Worlds are generated into OUT/worlds/ on first use.
+
+  world_suite.py --out /tmp/suite --seeds 1-3
+  world_suite.py --out /tmp/suite --seeds 1-10 --variants default,heading --held-out
+
+Exit status: 0, 1 when a run failed (its log is named), 2 on bad usage.
+"""
+import argparse
+import concurrent.futures
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+# name -> (train_fast options, trains on the generated training worlds too)
+HEADING = ["--set", "state.heading_bounds=[-10,10]", "--set", "state.heading_when_front_close=false",
+           "--set", "reward.graded=true"]
+NO_FRONT = ["--set", "reward.front_weight=0"]
+VARIANTS = {
+    "paper": (["--preset", "paper"], False),
+    "default": ([], False),
+    "heading": (HEADING, False),
+    "heading_nofront": (HEADING + NO_FRONT, False),
+    "default_multi": (["--episodes", "3000"], True),
+    "heading_multi": (HEADING + ["--episodes", "3000"], True),
+    "heading_nofront_multi": (HEADING + NO_FRONT + ["--episodes", "3000"], True),
+}
+SUMMARY = re.compile(r"greedy summary: controller \S+\s+worlds (\d+)\s+starts (\d+)\s+crash-free ([\d.]+) %\s+"
+                     r"band ([\d.]+) %\s+mean\|d-dw\| ([\d.]+) m\s+laps (\d+)")
+
+
+def seeds_of(text):
+    out = []
+    for part in text.split(","):
+        a, _, b = part.partition("-")
+        out.extend(range(int(a), int(b or a) + 1))
+    return out
+
+
+BIN_DIR = None  # --bin-dir
+
+
+def tool(name):
+    if BIN_DIR:
+        return [os.path.join(BIN_DIR, name)]
+    path = shutil.which(name)
+    if path:
+        return [path]
+    return ["rosrun", "wallfollow_rl", name]
+
+
+def ensure_worlds(out, first, count):
+    d = os.path.join(out, "worlds", "seeds_%d_%d" % (first, first + count - 1))
+    if not os.path.isdir(d) or len([f for f in os.listdir(d) if f.endswith(".yaml")]) != count:
+        os.makedirs(d, exist_ok=True)
+        subprocess.run(tool("generate_world") + ["--seed", str(first), "--count", str(count), "--out", d],
+                       check=True, stdout=subprocess.DEVNULL)
+    return d
+
+
+def summary(text):
+    m = SUMMARY.search(text)
+    if not m:
+        return None
+    return {"starts": int(m.group(2)), "crash_free": float(m.group(3)), "band": float(m.group(4)),
+            "error": float(m.group(5)), "laps": int(m.group(6))}
+
+
+def run(cmd, log):
+    with open(log, "w") as f:
+        r = subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT)
+    with open(log) as f:
+        text = f.read()
+    if r.returncode != 0:
+        raise RuntimeError("%s failed (exit %d); log: %s" % (" ".join(cmd[:3]), r.returncode, log))
+    return text
+
+
+def job(args, variant, seed, train_dir, eval_dir):
+    """Returns (variant, seed, {world set: summary})."""
+    d = os.path.join(args.out, variant, "seed_%d" % seed)
+    os.makedirs(d, exist_ok=True)
+    tf = tool("train_fast")
+    results = {}
+    if variant in ("pd", "hand"):
+        base = tf + ["--quiet", "--episodes", "0", "--controller", variant, "--seed", str(seed)]
+    else:
+        opts, multi = VARIANTS[variant]
+        table = os.path.join(d, "q_table.yaml")
+        if not os.path.isfile(table):
+            cmd = tf + ["--quiet", "--seed", str(seed), "--out", d] + opts
+            if args.episodes:
+                cmd += ["--episodes", str(args.episodes)]  # the last --episodes counts
+            if multi:
+                cmd += ["--worlds-dir", train_dir]
+            run(cmd, os.path.join(d, "train.txt"))
+        keep = [o for i, o in enumerate(opts) if o == "--preset" or (i > 0 and opts[i - 1] == "--preset")]
+        base = tf + ["--quiet", "--episodes", "0", "--table", table, "--seed", str(seed)] + keep
+    for label, worlds in (("paper", "paper"), ("eval", "dir:" + eval_dir)):
+        text = run(base + ["--eval", str(args.seconds), "--eval-world", worlds],
+                   os.path.join(d, "eval_%s.txt" % label))
+        results[label] = summary(text)
+    return variant, seed, results
+
+
+def mean(xs):
+    return sum(xs) / len(xs) if xs else float("nan")
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--seeds", default="1-3", help="learner (and simulator) seeds, e.g. 1-10 or 1,4")
+    ap.add_argument("--variants", default="paper,default,heading",
+                    help="comma-separated of: " + ", ".join(VARIANTS))
+    ap.add_argument("--held-out", action="store_true", help="judge on the held-out worlds 9000+ (report once)")
+    ap.add_argument("--eval-worlds", type=int, default=20, help="number of evaluation worlds (default 20)")
+    ap.add_argument("--train-worlds", type=int, default=40, help="number of training worlds (default 40)")
+    ap.add_argument("--seconds", type=float, default=300.0)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--episodes", type=int, default=0,
+                    help="training episodes of every variant (default: 1000, 3000 for the *_multi ones)")
+    ap.add_argument("--bin-dir", help="where train_fast and generate_world are (default: PATH, then rosrun)")
+    args = ap.parse_args(argv)
+    global BIN_DIR
+    BIN_DIR = args.bin_dir
+    try:
+        seeds = seeds_of(args.seeds)
+    except ValueError:
+        ap.error("--seeds: expected e.g. 1-10 or 1,4, got %r" % args.seeds)
+    variants = [v for v in args.variants.split(",") if v]
+    bad = [v for v in variants if v not in VARIANTS]
+    if bad:
+        ap.error("unknown variant(s) %s; known: %s" % (", ".join(bad), ", ".join(VARIANTS)))
+    os.makedirs(args.out, exist_ok=True)
+    train_dir = ensure_worlds(args.out, 1000, args.train_worlds)
+    eval_dir = ensure_worlds(args.out, 9000 if args.held_out else 2000, args.eval_worlds)
+    eval_name = "held-out" if args.held_out else "validation"
+
+    jobs = [("pd", 1), ("hand", 1)] + [(v, s) for v in variants for s in seeds]
+    rows = {}
+    failed = False
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        futures = [pool.submit(job, args, v, s, train_dir, eval_dir) for v, s in jobs]
+        for i, f in enumerate(concurrent.futures.as_completed(futures), 1):
+            try:
+                v, s, r = f.result()
+                rows.setdefault(v, []).append(r)
+                print("[%d/%d] %s seed %d: paper %s; %s %s" % (i, len(jobs), v, s, r["paper"], eval_name, r["eval"]),
+                      file=sys.stderr, flush=True)
+            except RuntimeError as e:
+                print("world_suite: %s" % e, file=sys.stderr)
+                failed = True
+    print("| controller | seeds | paper: crash-free | band | mean \\|d − d_w\\| | laps per seed | "
+          "%s (%d worlds): crash-free | band | mean \\|d − d_w\\| |" % (eval_name, args.eval_worlds))
+    print("|---|---|---|---|---|---|---|---|---|")
+    for v in ["pd", "hand"] + variants:
+        rs = [r for r in rows.get(v, []) if r["paper"] and r["eval"]]
+        if not rs:
+            continue
+        p = [r["paper"] for r in rs]
+        e = [r["eval"] for r in rs]
+        print("| %s | %d | %.1f %% | %.1f %% | %.3f m | %.1f | %.1f %% | %.1f %% | %.3f m |" % (
+            v, len(rs), mean([x["crash_free"] for x in p]), mean([x["band"] for x in p]),
+            mean([x["error"] for x in p]), mean([x["laps"] for x in p]), mean([x["crash_free"] for x in e]),
+            mean([x["band"] for x in e]), mean([x["error"] for x in e])))
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
