@@ -26,12 +26,16 @@ import sys
 HEADING = ["--set", "state.heading_bounds=[-10,10]", "--set", "state.heading_when_front_close=false",
            "--set", "reward.graded=true"]
 NO_FRONT = ["--set", "reward.front_weight=0"]
+# Tracking: no front term, too close costs like too far, hard left at the TurtleBot3's limit.
+TRACKING = HEADING + NO_FRONT + ["--set", "reward.mirror_close=true", "--set", "actions.hard_left=1.82"]
 VARIANTS = {
     "paper": (["--preset", "paper"], False),
     "default": ([], False),
     "heading": (HEADING, False),
     "heading_nofront": (HEADING + NO_FRONT, False),
+    "tracking": (TRACKING, False),
     "default_multi": (["--episodes", "3000"], True),
+    "tracking_multi": (TRACKING + ["--episodes", "3000"], True),
     "heading_multi": (HEADING + ["--episodes", "3000"], True),
     "heading_nofront_multi": (HEADING + NO_FRONT + ["--episodes", "3000"], True),
 }

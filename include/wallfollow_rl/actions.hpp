@@ -23,6 +23,10 @@ enum Action : int
 struct ActionConfig
 {
   double linear_speed = 0.2;  // m/s, the same for every action (paper eq. 10)
+  // rad/s of each action in index order, REP-103 (a preset's `actions` section may change them,
+  // e.g. hard turns at the TurtleBot3's 1.82 rad/s limit); the paper's by default.
+  std::array<double, kNumActions> angular{ 1.5707963267948966, 0.7853981633974483, 0.0, -0.7853981633974483,
+                                           -1.5707963267948966 };
 };
 
 // Name of action `a` (e.g. "hard_left"); throws std::out_of_range for an invalid index.

@@ -43,6 +43,11 @@ const char* discountModeName(DiscountMode mode);
 // on: a greedy run that used the preset's instead would silently map scans to other states.
 // Keys the metadata lacks (hand-written tables, older files) keep `fallback`'s values. Throws
 // std::runtime_error naming `source` for a value that does not parse.
+// The action speeds a table was trained with (its hyperparameters' actions.* keys; the paper's
+// where none is stored), over `fallback`'s linear speed.
+ActionConfig actionConfigFromMetadata(const std::map<std::string, std::string>& hyperparameters,
+                                      const ActionConfig& fallback, const std::string& source);
+
 StateConfig stateConfigFromMetadata(const std::map<std::string, std::string>& hyperparameters,
                                     const StateConfig& fallback, const std::string& source);
 

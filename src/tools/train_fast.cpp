@@ -338,6 +338,7 @@ int run(const Options& o)
     start = wf::loadQTable(o.table);
     // A table is driven with the discretiser it was trained with (see stateConfigFromMetadata).
     config.state = wf::stateConfigFromMetadata(start.metadata.hyperparameters, config.state, o.table);
+    config.action = wf::actionConfigFromMetadata(start.metadata.hyperparameters, config.action, o.table);
   }
   else
   {

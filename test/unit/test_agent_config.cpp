@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <stdexcept>
 #include <string>
 
@@ -135,6 +137,24 @@ TEST(AgentConfig, StateConfigComesBackFromTableMetadata)
   {
     EXPECT_NE(std::string(e.what()).find("t.yaml"), std::string::npos) << e.what();
   }
+}
+
+TEST(AgentConfig, ActionSpeedsArePresetOptionsStoredOnlyWhenChanged)
+{
+  const AgentConfig c = agentConfigFromYaml(YAML::Load("actions: {hard_left: 1.82}"), "p.yaml");
+  EXPECT_DOUBLE_EQ(c.action.angular[kHardLeft], 1.82);
+  EXPECT_DOUBLE_EQ(c.action.angular[kSlightLeft], M_PI / 4.0);
+  const auto hp = describeAgentConfig(c);
+  EXPECT_EQ(hp.at("actions.hard_left"), "1.82");
+  EXPECT_EQ(hp.count("actions.slight_left"), 0U);
+  EXPECT_EQ(describeAgentConfig(AgentConfig()).count("actions.hard_left"), 0U);
+  // A table's stored speeds rule; where none is stored, the paper's, whatever the fallback says.
+  ActionConfig fallback;
+  fallback.angular[kHardRight] = -1.0;
+  EXPECT_DOUBLE_EQ(actionConfigFromMetadata(hp, fallback, "t.yaml").angular[kHardLeft], 1.82);
+  EXPECT_DOUBLE_EQ(actionConfigFromMetadata(hp, fallback, "t.yaml").angular[kHardRight], -M_PI / 2.0);
+  EXPECT_THROW(actionConfigFromMetadata({ { "actions.hard_left", "fast" } }, fallback, "t.yaml"), std::runtime_error);
+  EXPECT_THROW(agentConfigFromYaml(YAML::Load("actions: {hard_up: 1.0}"), "p.yaml"), std::exception);
 }
 
 TEST(AgentConfig, AStoredStateSpaceWithoutHeadingHasNoneWhateverTheFallback)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -210,7 +211,7 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
     fail(source, "the top level must be a map");
   }
   const std::set<std::string> scalars = { "decision", "discount", "alpha", "gamma", "linear_speed", "seed" };
-  const std::set<std::string> sections = { "state", "reward", "exploration", "episode" };
+  const std::set<std::string> sections = { "state", "reward", "exploration", "episode", "actions" };
   for (const auto& kv : root)
   {
     const std::string key = kv.first.as<std::string>();
@@ -270,6 +271,13 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
   state.readInt("heading_min_points", c.state.heading_min_points);
   state.readBool("heading_when_front_close", c.state.heading_when_front_close);
   state.finish();
+
+  Section actions(root, "actions", source);
+  for (int a = 0; a < kNumActions; ++a)
+  {
+    actions.read(actionName(a), c.action.angular[static_cast<std::size_t>(a)]);
+  }
+  actions.finish();
 
   Section reward(root, "reward", source);
   RewardConfig& r = c.reward;
@@ -360,6 +368,14 @@ std::map<std::string, std::string> describeAgentConfig(const AgentConfig& c)
   m["alpha"] = formatDouble(c.strategy.alpha);
   m["gamma"] = formatDouble(c.strategy.gamma);
   m["linear_speed"] = formatDouble(c.action.linear_speed);
+  for (int a = 0; a < kNumActions; ++a)
+  {
+    // Only a changed speed, so that tables of the paper's actions keep their metadata.
+    if (c.action.angular[static_cast<std::size_t>(a)] != ActionConfig().angular[static_cast<std::size_t>(a)])
+    {
+      m["actions." + actionName(a)] = formatDouble(c.action.angular[static_cast<std::size_t>(a)]);
+    }
+  }
   m["state.right_sector"] = sector(c.state.right);
   m["state.front_sector"] = sector(c.state.front);
   m["state.diag_sector"] = sector(c.state.diag);
@@ -413,6 +429,30 @@ std::map<std::string, std::string> describeAgentConfig(const AgentConfig& c)
 
 namespace wallfollow_rl
 {
+
+ActionConfig actionConfigFromMetadata(const std::map<std::string, std::string>& hyperparameters,
+                                      const ActionConfig& fallback, const std::string& source)
+{
+  ActionConfig c = fallback;
+  c.angular = ActionConfig().angular;  // absent keys: the paper's speeds (only changed ones are stored)
+  for (int a = 0; a < kNumActions; ++a)
+  {
+    const auto it = hyperparameters.find("actions." + actionName(a));
+    if (it == hyperparameters.end())
+    {
+      continue;
+    }
+    char* end = nullptr;
+    const double v = std::strtod(it->second.c_str(), &end);
+    if (it->second.empty() || *end != '\0' || !std::isfinite(v))
+    {
+      throw std::runtime_error("Q-table file '" + source + "': metadata.hyperparameters.actions." + actionName(a) +
+                               ": not a number: '" + it->second + "'");
+    }
+    c.angular[static_cast<std::size_t>(a)] = v;
+  }
+  return c;
+}
 
 StateConfig stateConfigFromMetadata(const std::map<std::string, std::string>& hyperparameters,
                                     const StateConfig& fallback, const std::string& source)

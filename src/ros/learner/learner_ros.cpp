@@ -252,6 +252,7 @@ bool LearnerRos::setUpGreedy(const AgentConfig& config)
     // Drive the table with the discretiser it was trained with, whatever the preset says.
     AgentConfig greedy = config;
     greedy.state = stateConfigFromMetadata(table.metadata.hyperparameters, config.state, settings_.q_table);
+    greedy.action = actionConfigFromMetadata(table.metadata.hyperparameters, config.action, settings_.q_table);
     if (describeAgentConfig(greedy) != describeAgentConfig(config))
     {
       ROS_INFO_STREAM_NAMED(kLog, "using the state discretisation stored in " << settings_.q_table

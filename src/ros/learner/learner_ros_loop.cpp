@@ -314,7 +314,7 @@ void LearnerRos::publishCommand(int action)
   }
   geometry_msgs::Twist cmd;
   cmd.linear.x = agent_->config().action.linear_speed;
-  cmd.angular.z = actionAngular(action);
+  cmd.angular.z = agent_->config().action.angular[static_cast<std::size_t>(action)];
   cmd_pub_.publish(cmd);
   last_cmd_ = cmd;
   last_cmd_wall_ = ros::WallTime::now();
