@@ -1,5 +1,11 @@
-# The package default: the paper's state space, actions, reward and exploration, with these changes,
-# each backed by an experiment in the README ("Why these defaults"):
+# The package default. What it adds to the 60-state set-up (config/sixty_states.yaml, whose comments
+# below still apply) is chosen on paper.yaml and 20 generated validation worlds against the PD
+# baseline (docs/state_and_reward.md: scripts/world_suite.py): a heading feature, a reward whose
+# optimum is d_w itself, and a hard left at the robot's limit. On paper.yaml 3 of 3 seeds then drive
+# every start for 300 s without a collision, 82-87 % of the time in band (the 60 states: 21-28 %).
+# The watched-state ratios do not exist in this state space (180 states).
+#
+# From the 60-state set-up:
 # - decide only when the discrete state changes, with a semi-Markov update over the hold (SPEC §4):
 #   with an update every 0.1 s the state rarely changes between steps and Q(s, .) converges to
 #   nearly the same value for every action;
@@ -28,9 +34,27 @@ linear_speed: 0.2
 
 state:
   diag_bound: 0.5
+  # The right wall's angle from a line fitted to the right-side returns: away / parallel / toward
+  # at +-10 degrees (the bearing term a PD wall follower needs; without it no PD gain setting keeps
+  # 30 % in band). Not when the front is close: there the answer is to turn left whatever the angle,
+  # and splitting those rare states three ways left them unlearned (U-turn crashes).
+  heading_bounds: [-10.0, 10.0]
+  heading_when_front_close: false
+
+actions:
+  # The TurtleBot3's limit instead of the paper's pi/2: the 1-tile U-turn fits from d_w without the
+  # corridor offset the 60-state tables learn (with pi/2 and the reward below, every start crashed
+  # there).
+  hard_left: 1.82
 
 reward:
   collision_reward: -100.0
+  # Tracking d_w, not riding the band's edge: the in-band reward highest at d_w (graded), too close
+  # costing what as far too far costs (mirror_close), and no pay for open space ahead outside the
+  # band (front_weight 0: with it, 0.39 m next to a long free front paid about what 0.45 m pays).
+  graded: true
+  mirror_close: true
+  front_weight: 0.0
 
 exploration:
   epsilon_start: 0.9

@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
-# Regenerates the README's results: trains every algorithm over several seeds with the package
-# defaults (10 seeds for the default algorithm, 5 for the others), the paper's exact settings, and
+# Regenerates the README's results. First the package default against the PD baseline, the hand
+# table, the 60-state set-up and the paper preset, in-process on paper.yaml and on 20 generated
+# validation worlds, then once on the 20 held-out ones (scripts/world_suite.py, 10 seeds). Then
+# the 60-state set-up in depth: trains every algorithm over several seeds with config/sixty_states.yaml
+# (10 seeds for sarsa_lambda, 5 for the others), the paper's exact settings, and
 # evaluates each final table -- and the PD and hand-written baselines -- on the four behaviours
 # (five worlds) and on laps of paper.yaml through ROS (lockstep). Resumable: re-running skips
 # finished runs; then checks the watched states (PD in them, forced actions). Training uses the in-process trainer (identical tables to train.launch, faster);
@@ -17,9 +20,16 @@ failed=0
 # A failed run is reported and the others still run; re-running this script retries it.
 run() { rosrun wallfollow_rl run_experiments.py --episodes 1000 --jobs 2 "${backend[@]}" "$@" || failed=1; }
 start=$(date +%s)
-run --out "$OUT/default" --preset default --algorithms sarsa_lambda --seeds 1-10 --baselines "$@"
+suite() { rosrun wallfollow_rl world_suite.py --out "$OUT/worlds_suite" --jobs 2 "$@" || failed=1; }
+suite --seeds 1-3 --variants paper,sixty_states,default,default_no_heading,default_paper_actions,default_paper_reward,default_multi \
+  > "$OUT/worlds_suite_validation.md"
+suite --seeds 1-10 --variants paper,sixty_states,default --held-out > "$OUT/worlds_suite_held_out.md"
+log "world suites: $OUT/worlds_suite_validation.md, $OUT/worlds_suite_held_out.md ($(( $(date +%s) - start )) s)"
+start=$(date +%s)
+# The 60-state set-up (the watched-state diagnostic exists only there); results in OUT/default.
+run --out "$OUT/default" --preset sixty_states --algorithms sarsa_lambda --seeds 1-10 --baselines "$@"
 log "10-seed sarsa_lambda experiment (training + evaluation) took $(( $(date +%s) - start )) s"
-run --out "$OUT/default" --preset default --algorithms q_learning,sarsa,expected_sarsa,double_q --seeds 1-5 "$@"
+run --out "$OUT/default" --preset sixty_states --algorithms q_learning,sarsa,expected_sarsa,double_q --seeds 1-5 "$@"
 run --out "$OUT/paper" --preset paper --algorithms q_learning,sarsa --seeds 1-5 "$@"
 # The README's checks of the watched states (learner-independent): what the PD baseline does in
 # them, and the default tables with each watched state's action forced, one state at a time.

@@ -10,7 +10,7 @@ World seed ranges (never mixed): training 1000+, validation 2000+ (choose on the
 9000+ (--held-out: report once). Worlds are generated into OUT/worlds/ on first use.
 
   world_suite.py --out /tmp/suite --seeds 1-3
-  world_suite.py --out /tmp/suite --seeds 1-10 --variants default,heading --held-out
+  world_suite.py --out /tmp/suite --seeds 1-10 --variants sixty_states,default --held-out
 
 Exit status: 0, 1 when a run failed (its log is named), 2 on bad usage.
 """
@@ -22,22 +22,20 @@ import shutil
 import subprocess
 import sys
 
-# name -> (train_fast options, trains on the generated training worlds too)
-HEADING = ["--set", "state.heading_bounds=[-10,10]", "--set", "state.heading_when_front_close=false",
-           "--set", "reward.graded=true"]
-NO_FRONT = ["--set", "reward.front_weight=0"]
-# Tracking: no front term, too close costs like too far, hard left at the TurtleBot3's limit.
-TRACKING = HEADING + NO_FRONT + ["--set", "reward.mirror_close=true", "--set", "actions.hard_left=1.82"]
+# name -> (train_fast options, trains on the generated training worlds too). The default preset's
+# additions to the 60-state set-up, one left out per ablation row.
+PAPER_HARD_LEFT = "actions.hard_left=1.5707963267948966"
 VARIANTS = {
-    "paper": (["--preset", "paper"], False),
+    # The paper's and the 60-state set-up's 1000 episodes; the default preset's 2000 (train_fast's).
+    "paper": (["--preset", "paper", "--episodes", "1000"], False),
+    "sixty_states": (["--preset", "sixty_states", "--episodes", "1000"], False),
     "default": ([], False),
-    "heading": (HEADING, False),
-    "heading_nofront": (HEADING + NO_FRONT, False),
-    "tracking": (TRACKING, False),
+    "default_no_heading": (["--set", "state.heading_bounds=[]"], False),
+    "default_paper_actions": (["--set", PAPER_HARD_LEFT], False),
+    "default_paper_reward": (["--set", "reward.graded=false", "--set", "reward.mirror_close=false",
+                              "--set", "reward.front_weight=1"], False),
     "default_multi": (["--episodes", "3000"], True),
-    "tracking_multi": (TRACKING + ["--episodes", "3000"], True),
-    "heading_multi": (HEADING + ["--episodes", "3000"], True),
-    "heading_nofront_multi": (HEADING + NO_FRONT + ["--episodes", "3000"], True),
+    "sixty_states_multi": (["--preset", "sixty_states", "--episodes", "3000"], True),
 }
 SUMMARY = re.compile(r"greedy summary: controller \S+\s+worlds (\d+)\s+starts (\d+)\s+crash-free ([\d.]+) %\s+"
                      r"band ([\d.]+) %\s+mean\|d-dw\| ([\d.]+) m\s+laps (\d+)")
@@ -125,7 +123,7 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", required=True)
     ap.add_argument("--seeds", default="1-3", help="learner (and simulator) seeds, e.g. 1-10 or 1,4")
-    ap.add_argument("--variants", default="paper,default,heading",
+    ap.add_argument("--variants", default="paper,sixty_states,default",
                     help="comma-separated of: " + ", ".join(VARIANTS))
     ap.add_argument("--held-out", action="store_true", help="judge on the held-out worlds 9000+ (report once)")
     ap.add_argument("--eval-worlds", type=int, default=20, help="number of evaluation worlds (default 20)")
@@ -133,7 +131,7 @@ def main(argv=None):
     ap.add_argument("--seconds", type=float, default=300.0)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--episodes", type=int, default=0,
-                    help="training episodes of every variant (default: 1000, 3000 for the *_multi ones)")
+                    help="training episodes of every variant (default: each variant's: 1000 for paper and sixty_states, 3000 for *_multi, else train_fast's 2000)")
     ap.add_argument("--bin-dir", help="where train_fast and generate_world are (default: PATH, then rosrun)")
     args = ap.parse_args(argv)
     global BIN_DIR

@@ -38,6 +38,7 @@ struct OfflineConfig
   // policy is the epsilon-greedy/softmax policy of the table being learned.
   double epsilon = 0.1;
   double temperature = 10.0;
+  int num_states = kNumStates;  // rows of the table: the state space the steps were discretised with
 };
 
 struct SweepStats

@@ -21,10 +21,13 @@ inline std::string packageDir(const std::string& fallback = "")
   return dir.empty() ? fallback : dir;
 }
 
-// "default" and "paper" name the package's config/<preset>.yaml; anything else is a path.
+// A bare name ("default", "paper", "sixty_states") names the package's config/<preset>.yaml, as
+// train.launch's preset:= does; anything with a '/' or ending in .yaml is a path.
 inline std::string presetPath(const std::string& preset, const std::string& package_dir)
 {
-  return (preset == "default" || preset == "paper") ? package_dir + "/config/" + preset + ".yaml" : preset;
+  const bool path = preset.find('/') != std::string::npos ||
+                    (preset.size() > 5 && preset.compare(preset.size() - 5, 5, ".yaml") == 0);
+  return path ? preset : package_dir + "/config/" + preset + ".yaml";
 }
 
 // Walks a command line flag by flag: `while (args.next())`, then flag() and, for a flag that takes

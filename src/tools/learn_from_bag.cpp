@@ -132,6 +132,7 @@ int run(const Options& o)
   oc.discount = config.discount;
   oc.epsilon = o.epsilon >= 0.0 ? o.epsilon : config.exploration.epsilon_end;
   oc.temperature = config.exploration.temperature;
+  oc.num_states = wf::StateSpace(config.state).numStates();
   wf::OfflineLearner learner(strategy, oc);
   if (!o.table.empty())
   {
@@ -140,6 +141,7 @@ int run(const Options& o)
   else if (o.initial_q != 0.0)
   {
     wf::QTableFile initial;
+    initial.table = wf::QTable(oc.num_states);
     initial.table.fill(o.initial_q);
     learner.setTable(initial);
   }

@@ -34,7 +34,8 @@ const char* const kUsage =
     "usage: pd_state_actions [options]\n"
     "  --world NAME|PATH   world (default paper; a bare name means worlds/NAME.yaml)\n"
     "  --seconds S         simulated seconds from each start, or until a collision (default 300)\n"
-    "  --preset NAME|PATH  the state discretisation: default | paper | a YAML file (default: default)\n"
+    "  --preset NAME|PATH  the state discretisation: sixty_states | paper | a YAML file of the paper's 60 states\n"
+    "                      (default: sixty_states)\n"
     "  --watched PATH      watched states (default config/watched_states.yaml)\n"
     "  --seed S            simulator and scan-noise seed (default 1)\n"
     "  --no-noise          exact scans\n"
@@ -45,7 +46,7 @@ struct Options
 {
   std::string world = "paper";
   double seconds = 300.0;
-  std::string preset = "default";
+  std::string preset = "sixty_states";
   std::string watched;
   long seed = 1;
   bool noise = true;
@@ -96,6 +97,13 @@ int run(const Options& o)
   const wf::WatchedStates watched =
       wf::WatchedStates::load(o.watched.empty() ? pkg + "/config/watched_states.yaml" : o.watched);
   const wf::StateSpace space(config.state);
+  if (!space.isPaperLayout())
+  {
+    // The watched states, and this tool's table of them, are the paper's 60 states.
+    throw std::invalid_argument("preset '" + preset_path + "' has " + std::to_string(space.numStates()) +
+                                " states; the watched states exist only in the paper's 60 (use --preset sixty_states "
+                                "or paper)");
+  }
   const wf::PdWallFollower pd;
 
   const wf::InProcessConfig ip = wf::inProcessConfig(static_cast<std::uint64_t>(o.seed), o.noise);

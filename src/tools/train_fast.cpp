@@ -39,7 +39,7 @@ const char* const kUsage =
     "  --worlds-dir DIR         add every DIR/*.yaml (sorted) to the training worlds\n"
     "  --eval-world LIST        worlds of --eval (comma-separated, or dir:DIR; default: the training worlds)\n"
     "  --algorithm NAME         q_learning | sarsa | sarsa_lambda | expected_sarsa | double_q (default sarsa_lambda)\n"
-    "  --episodes N             episodes to train (default 1000)\n"
+    "  --episodes N             episodes to train (default 2000)\n"
     "  --seed S                 learner seed; the simulator uses it too unless --sim-seed (default 1)\n"
     "  --sim-seed S             simulator seed (scan noise uses S + 1)\n"
     "  --preset NAME|PATH       default | paper | a YAML file (default: default)\n"
@@ -73,7 +73,7 @@ struct Options
   std::string worlds_dir;
   std::string eval_world;
   std::string algorithm = "sarsa_lambda";
-  int episodes = 1000;
+  int episodes = 2000;
   long seed = 1;
   long sim_seed = -1;
   std::string preset = "default";
@@ -220,7 +220,9 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
   if (o.controller == "hand")
   {
     file = wf::handWrittenTable(WALLFOLLOW_RL_VERSION);
-    greedy_config.state = wf::StateConfig();  // the hand table is a table of the paper's 60 states
+    // The hand table is a table of the paper's 60 states and five actions, whatever the preset.
+    greedy_config.state = wf::StateConfig();
+    greedy_config.action.angular = wf::ActionConfig().angular;
   }
   auto greedy = greedyAgent(greedy_config, o.eval_seconds);
   greedy->setTable(file);

@@ -21,12 +21,12 @@ protected:
 
 TEST_F(WorldSuite, PrintsOneRowPerControllerOnPaperAndTheValidationWorlds)
 {
-  ASSERT_EQ(run("--out " + dir_.string() + " --seeds 1 --variants default,heading --episodes 2 --seconds 5 "
+  ASSERT_EQ(run("--out " + dir_.string() + " --seeds 1 --variants default,sixty_states --episodes 2 --seconds 5 "
                 "--train-worlds 2 --eval-worlds 2"),
             0)
       << readFile(dir_ / "err.txt");
   const std::string table = readFile(dir_ / "out.txt");
-  for (const char* row : { "| pd | 1 |", "| hand | 1 |", "| default | 1 |", "| heading | 1 |" })
+  for (const char* row : { "| pd | 1 |", "| hand | 1 |", "| default | 1 |", "| sixty_states | 1 |" })
   {
     EXPECT_NE(table.find(row), std::string::npos) << row << "\n" << table;
   }

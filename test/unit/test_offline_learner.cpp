@@ -178,4 +178,18 @@ TEST(OfflineLearner, RejectsBadInput)
   EXPECT_THROW(ok.sweep({ { 1, 0, 0, 5, 0.0, 0, false } }), std::invalid_argument);
 }
 
+TEST(OfflineLearner, TheTableHasTheStepsStateCount)
+{
+  // Steps discretised with a heading (180 states) learn into a 180-row table; a 60-row start
+  // table does not fit them.
+  OfflineConfig heading;
+  heading.num_states = 180;
+  OfflineLearner learner(makeStrategy("q_learning"), heading);
+  EXPECT_EQ(learner.table().numStates(), 180);
+  learner.sweep({ { 1, 0, 150, 0, 1.0, 0, false }, { 1, 1, 151, 0, 1.0, 0, true } });
+  EXPECT_THROW(learner.setTable(QTableFile()), std::invalid_argument);
+  heading.num_states = 0;
+  EXPECT_THROW(OfflineLearner(makeStrategy("q_learning"), heading), std::invalid_argument);
+}
+
 }  // namespace wallfollow_rl

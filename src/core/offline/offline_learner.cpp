@@ -26,6 +26,11 @@ OfflineLearner::OfflineLearner(std::shared_ptr<UpdateStrategy> strategy, const O
   {
     throw std::invalid_argument("epsilon must be in [0, 1] and temperature > 0");
   }
+  if (config_.num_states < 1)
+  {
+    throw std::invalid_argument("num_states must be >= 1");
+  }
+  table_ = QTable(config_.num_states);
   strategy_->restoreTables(table_, {});
 }
 
@@ -34,6 +39,11 @@ void OfflineLearner::setTable(const QTableFile& file)
   if (!file.table.allFinite())
   {
     throw std::invalid_argument("the starting Q-table holds non-finite values");
+  }
+  if (file.table.numStates() != config_.num_states)
+  {
+    throw std::invalid_argument("the starting Q-table has " + std::to_string(file.table.numStates()) +
+                                " states, the steps' state space " + std::to_string(config_.num_states));
   }
   table_ = file.table;
   strategy_->restoreTables(table_, file.extra_tables);
