@@ -54,8 +54,8 @@ const char* const kUsage =
     "                           simulated time and print what happened (default 0: no evaluation)\n"
     "  --table PATH             start from this Q-table (with --episodes 0: only evaluate it)\n"
     "  --initial-q V            start from a table filled with V instead of 0 (optimistic values)\n"
-    "  --trajectory PATH        with --eval: write every greedy step (start,t,x,y,yaw,state,action,\n"
-    "                           d_right,collision) to this CSV\n"
+    "  --trajectory PATH        with --eval: write every step (start,t,x,y,yaw,state,action,d_right,collision,\n"
+    "                           v,w) to this CSV, which plot_trajectory.py draws\n"
     "  --lap-check-every N      every N episodes (and after the last) run the greedy table from one start\n"
     "                           of the world and record whether it drives a lap before any collision:\n"
     "                           out/lap_checks.csv and the first such episode (default 0: no checks)\n"
@@ -234,7 +234,8 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
   {
     traj.reset(std::fopen(o.trajectory.c_str(), "w"));
     if (!traj) throw std::runtime_error("cannot write '" + o.trajectory + "'");
-    std::fprintf(traj.get(), "start,t,x,y,yaw,state,action,d_right,collision\n");
+    // v, w: the command sent after the step (plot_trajectory.py draws this file over the world).
+    std::fprintf(traj.get(), "start,t,x,y,yaw,state,action,d_right,collision,v,w\n");
   }
   int clean = 0, all_starts = 0;
   double band_sum = 0.0, error_sum = 0.0;
@@ -249,19 +250,22 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
       wf::InProcessTrainer evaluator(world, ip, greedy);
       wf::Evaluation evaluation = wf::evaluationOf(world);
       StartResult result;
-      auto trajectory = [&](const wf::SimWorld& sim, int state, int action, double d_right, bool collision) {
+      auto trajectory = [&](const wf::SimWorld& sim, int state, int action, double d_right, bool collision, double v,
+                            double w) {
         if (!traj) return;
         const wf::Pose2D p = sim.pose();
-        std::fprintf(traj.get(), "%s,%.2f,%.4f,%.4f,%.4f,%d,%d,%.4f,%d\n", s.name.c_str(), sim.time(), p.x, p.y, p.yaw,
-                     state, action, d_right, collision ? 1 : 0);
+        std::fprintf(traj.get(), "%s,%.2f,%.4f,%.4f,%.4f,%d,%d,%.4f,%d,%.4f,%.4f\n", s.name.c_str(), sim.time(), p.x,
+                     p.y, p.yaw, state, action, d_right, collision ? 1 : 0, v, w);
       };
+      std::pair<double, double> last_pd{ 0.0, 0.0 };
       if (o.controller == "pd")
       {
         result.collision = evaluator.runController(
             s.name, o.eval_seconds,
             [&](const wf::ScanView& scan) {
               const wf::PdCommand c = pd.compute(scan);
-              return std::make_pair(c.v, c.w);
+              last_pd = std::make_pair(c.v, c.w);
+              return last_pd;
             },
             [&](const wf::SimWorld& sim, const wf::ScanView& scan, bool collided) {
               wf::EvaluationSample sample;
@@ -273,7 +277,8 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
               sample.d_right = wf::sectorMin(scan, right);
               evaluation.addSample(sample);
               if (collided) evaluation.addCollision(sample.t, p.x, p.y, "");
-              trajectory(sim, -1, -1, sample.d_right, collided);
+              // The command of this scan is computed after the observer: the file shows the one before.
+              trajectory(sim, -1, -1, sample.d_right, collided, last_pd.first, last_pd.second);
             });
       }
       else
@@ -281,8 +286,11 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
         const wf::EpisodeSummary& r =
             evaluator.runEpisode(s.name, 1, 1, [&](const wf::SimWorld& sim, const wf::StepResult& step) {
               addStep(evaluation, sim, step);
+              const bool moving = step.action >= 0;
               trajectory(sim, step.has_record ? step.record.next_state : -1, step.action,
-                         step.has_record ? step.record.d_right : -1.0, step.end == wf::EndReason::kCollision);
+                         step.has_record ? step.record.d_right : -1.0, step.end == wf::EndReason::kCollision,
+                         moving ? greedy_config.action.linear_speed : 0.0,
+                         moving ? greedy_config.action.angular[static_cast<std::size_t>(step.action)] : 0.0);
             });
         result.collision = r.end == wf::EndReason::kCollision;
       }

@@ -3,6 +3,8 @@
 // and reject bad options with a clear message and exit status 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -156,6 +158,18 @@ TEST_F(TrainFast, EveryStartIsEvaluatedInAFreshSimulator)
   ASSERT_FALSE(line(alone).empty()) << alone;
   EXPECT_EQ(line(all), line(alone));
   EXPECT_EQ(run("--quiet --episodes 0 --controller pd --eval 30 --eval-start nowhere"), 2);
+}
+
+TEST_F(TrainFast, TheTrajectoryFileHasWhatPlotTrajectoryReads)
+{
+  const std::string csv = (dir_ / "trajectory.csv").string();
+  ASSERT_EQ(run("--quiet --episodes 0 --controller pd --world straight --eval 5 --trajectory " + csv), 0)
+      << readFile(dir_ / "out.txt");
+  const std::string text = readFile(csv);
+  EXPECT_EQ(text.substr(0, text.find('\n')), "start,t,x,y,yaw,state,action,d_right,collision,v,w");
+  // 5 s at 10 Hz: about 50 rows after the header; the PD drives at 0.2 m/s.
+  EXPECT_GT(std::count(text.begin(), text.end(), '\n'), 40);
+  EXPECT_NE(text.find(",0.2000,"), std::string::npos) << text.substr(0, 400);
 }
 
 }  // namespace
