@@ -165,6 +165,9 @@ TEST(AgentConfig, AStoredStateSpaceWithoutHeadingHasNoneWhateverTheFallback)
   with_heading.heading_bounds = { -10.0, 10.0 };
   const StateConfig got = stateConfigFromMetadata(describeAgentConfig(AgentConfig()), with_heading, "t.yaml");
   EXPECT_TRUE(got.heading_bounds.empty());
+  // Nor does a table that stores no state keys at all (the hand-written one: 60 states).
+  EXPECT_TRUE(stateConfigFromMetadata({ { "rule", "front close: hard_left" } }, with_heading, "t.yaml")
+                  .heading_bounds.empty());
   // A table with a heading keeps it, bounds, sector and all.
   AgentConfig trained;
   trained.state.heading_bounds = { -20.0, -5.0, 5.0, 20.0 };

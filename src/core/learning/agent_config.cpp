@@ -1,6 +1,5 @@
 #include "wallfollow_rl/agent_config.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <stdexcept>
@@ -459,12 +458,10 @@ StateConfig stateConfigFromMetadata(const std::map<std::string, std::string>& hy
 {
   AgentConfig base;
   base.state = fallback;
-  const bool stored = std::any_of(hyperparameters.begin(), hyperparameters.end(),
-                                  [](const auto& kv) { return kv.first.rfind("state.", 0) == 0; });
-  if (stored && hyperparameters.count("state.heading_bounds") == 0)
+  if (hyperparameters.count("state.heading_bounds") == 0)
   {
     // Heading keys are written only for a table with a heading: their absence means none, not
-    // the fallback's.
+    // the fallback's (a hand-written table stores no state keys at all and has the 60 states).
     base.state.heading_bounds.clear();
   }
   std::map<std::string, std::string> merged = describeAgentConfig(base);
