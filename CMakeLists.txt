@@ -354,6 +354,13 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_world_suite PRIVATE WALLFOLLOW_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
                              BIN_DIR="$<TARGET_FILE_DIR:train_fast>")
 
+  # train.launch (lockstep, over ROS) and train_fast give the same table for the same seed.
+  catkin_add_gtest(test_train_equivalence test/integration/test_train_equivalence.cpp)
+  target_link_libraries(test_train_equivalence gtest_main)
+  add_dependencies(test_train_equivalence learner simulator train_fast)
+  target_compile_definitions(test_train_equivalence PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             TRAIN_FAST_PATH="$<TARGET_FILE:train_fast>")
+
   # ---- end evaluation tests ----
   # ---- rosbag tests ----
   catkin_add_gtest(test_offline_learner test/unit/test_offline_learner.cpp)

@@ -1,0 +1,57 @@
+// train.launch (the simulator and learner nodes over ROS, lockstep) and train_fast (the same core in
+// one process) give the same table for the same seed and preset, bit for bit: the default preset
+// (heading feature, 180 states, hard left at 1.82 rad/s) and the paper preset. The states section
+// (labels and values) must be identical; the metadata differs only in what each tool adds.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "scratch_dir.hpp"
+
+namespace
+{
+const std::string kLaunch = std::string(WALLFOLLOW_RL_SOURCE_DIR) + "/scripts/launch_checked.py";
+
+class TrainEquivalence : public wallfollow_rl::test::ScratchDirTest
+{
+protected:
+  // The text from "states:" on (labels and Q-values) of a table file.
+  std::string statesOf(const std::string& path) const
+  {
+    const std::string text = readFile(path);
+    const auto at = text.find("\nstates:");
+    return at == std::string::npos ? std::string() : text.substr(at);
+  }
+
+  void expectSameTable(const std::string& preset, int port)
+  {
+    const std::string ros = (dir_ / ("ros_" + preset)).string();
+    const std::string fast = (dir_ / ("fast_" + preset)).string();
+    ASSERT_EQ(shell("ROS_MASTER_URI=http://localhost:" + std::to_string(port) + " /usr/bin/python3 " + kLaunch +
+                    " --expect " + ros + "/q_table.yaml train.launch episodes:=12 seed:=3 preset:=" + preset +
+                    " out:=" + ros + " > " + (dir_ / "ros.txt").string() + " 2>&1"),
+              0)
+        << readFile(dir_ / "ros.txt");
+    ASSERT_EQ(shell(std::string(TRAIN_FAST_PATH) + " --quiet --episodes 12 --seed 3 --preset " + preset + " --out " +
+                    fast + " > " + (dir_ / "fast.txt").string() + " 2>&1"),
+              0)
+        << readFile(dir_ / "fast.txt");
+    const std::string a = statesOf(ros + "/q_table.yaml");
+    ASSERT_FALSE(a.empty());
+    EXPECT_EQ(a, statesOf(fast + "/q_table.yaml")) << preset;
+  }
+};
+
+TEST_F(TrainEquivalence, TheDefaultPresetGivesTheSameTableOverRosAndInProcess)
+{
+  expectSameTable("default", 11751);
+  // The default's table has the heading feature.
+  EXPECT_NE(statesOf((dir_ / "ros_default" / "q_table.yaml").string()).find("heading=toward"), std::string::npos);
+}
+
+TEST_F(TrainEquivalence, ThePaperPresetGivesTheSameTableOverRosAndInProcess)
+{
+  expectSameTable("paper", 11752);
+}
+
+}  // namespace
