@@ -335,6 +335,8 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_pd_state_actions PRIVATE PD_STATE_ACTIONS_PATH="$<TARGET_FILE:pd_state_actions>")
   add_rostest(test/integration/evaluator_pd.test)
   add_rostest(test/integration/evaluator_late_collision.test)
+  # Malformed and empty scans into the training and run-mode learner and the PD follower.
+  add_rostest(test/integration/learner_bad_scans.test DEPENDENCIES learner pd_follower)
 
   # scripts/lib.sh and package.xml cover every module, command and package used (dpkg -S).
   catkin_add_gtest(test_dependencies test/integration/test_dependencies.cpp)

@@ -66,6 +66,9 @@ struct LearnerSettings
   // falls behind a lockstep run loses messages (its queues hold 100), so recording launches pace.
   double max_step_rate = 0.0;
   double bag_end_timeout = 3.0;
+  // A scan with fewer real returns than this (or bad metadata, or a state sector without a beam)
+  // is not driven on: the robot is stopped (zero cmd_vel) with a warning, in every mode.
+  int min_scan_returns = 10;
 };
 
 // Parameter tree (XmlRpc) as YAML, so the core parser reads the learner's private parameters.
@@ -99,6 +102,12 @@ private:
   bool setUpTraining(AgentConfig config);
   bool setUpGreedy(const AgentConfig& config);
   void scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg);
+  void handleScan(const sensor_msgs::LaserScan& msg);
+  // True (after a warning, with the episode set to start again) when the scan's stamp is older
+  // than the last one's: the simulator was restarted under this node.
+  bool simulatorRestarted(const ros::Time& stamp);
+  // Zero cmd_vel: the answer to a scan that cannot be driven on.
+  void publishStop();
   void collisionCallback(const Collision::ConstPtr& msg);
   bool collidedAt(const ros::Time& stamp, const ScanView& view);
   void timerCallback(const ros::WallTimerEvent& event);
@@ -178,6 +187,9 @@ private:
   ros::WallTime started_wall_;
   ros::WallTime last_progress_wall_;
   long total_steps_ = 0;
+  long unusable_scans_ = 0;
+  bool have_scan_stamp_ = false;
+  ros::Time last_scan_stamp_;
   int first_episode_ = 1;
   int exit_code_ = 0;
 

@@ -31,6 +31,8 @@ private:
   ResentScanFilter resent_;
   ros::Publisher cmd_pub_;
   std::unique_ptr<PdWallFollower> follower_;
+  // A scan with fewer real returns (or bad metadata) stops the robot, as in the learner.
+  int min_scan_returns_ = 10;
 };
 
 }  // namespace wallfollow_rl

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 namespace wallfollow_rl
@@ -40,6 +41,14 @@ double sectorMin(const ScanView& scan, const Sector& sector);
 // True when a beam at `beam_deg` (degrees CCW from ahead) lies in `sector` (bounds inclusive, with
 // a small tolerance for the float angles of a real scan).
 bool inSector(double beam_deg, const Sector& sector);
+
+// Why `scan` cannot be driven on, or an empty string when it can. A scan is usable when its
+// metadata is sane (angle_min and angle_increment finite, angle_increment > 0; range_max finite
+// and > 0; range_min finite, >= 0 and below range_max), every one of `sectors` holds at least one
+// beam, and the whole scan has at least `min_returns` real returns (isReturn). A sector with beams
+// but no return is free space (the wall is out of range), but a scan with (almost) no return at
+// all (all 0, NaN, inf or negative: a failing or covered sensor) is not evidence of open space.
+std::string scanProblem(const ScanView& scan, const std::vector<Sector>& sectors, int min_returns);
 
 // Indices of the beams of `scan` that fall inside `sector` (useful to precompute once per scan
 // layout).

@@ -19,6 +19,7 @@
 #include <geometry_msgs/Twist.h>
 #include <sensor_msgs/LaserScan.h>
 
+#include "wallfollow_rl/wall_log.hpp"
 #include "wallfollow_rl/Reset.h"
 #include "wallfollow_rl/sim_world.hpp"
 
@@ -48,19 +49,6 @@ struct SimulatorParams
   int trail_length = 2000;     // points
   double marker_rate = 10.0;   // Hz of wall time, for robot and trail markers
   double collision_lead = 0.002;  // s of wall time between a collision message and the next scan (lockstep)
-};
-
-// Limits a message to once per period of wall time (roscpp's throttle reads sim time, which a
-// waiting lockstep simulator does not advance).
-class WallThrottle
-{
-public:
-  explicit WallThrottle(double period) : period_(period) {}
-  bool ready();
-
-private:
-  double period_;
-  ros::WallTime last_;
 };
 
 class SimulatorRos

@@ -111,6 +111,10 @@ public:
     return num_states_ == kNumStates && !hasHeading();
   }
 
+  // The sectors a state is read from (right, front, diag, left and, with a heading, the heading
+  // sector): a scan must cover each of them to be driven on (scanProblem).
+  std::vector<Sector> sectors() const;
+
   SectorDistances distances(const ScanView& scan) const;
   StateComponents bin(const SectorDistances& d) const;
   int stateOf(const ScanView& scan) const

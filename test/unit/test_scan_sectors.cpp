@@ -99,5 +99,72 @@ TEST(ScanSectors, EmptyScanIsFreeAndBadScanThrows)
   EXPECT_THROW(sectorMin(viewOf(r, 0.0, 0.1, 0.1, std::nan("")), {0, 90}), std::invalid_argument);
 }
 
+const std::vector<Sector> kStateSectors = { { 245, 335 }, { -30, 30 }, { -90, 0 }, { 45, 135 } };
+
+TEST(ScanProblem, ARealScanIsUsableAlsoWithTheWallOutOfRange)
+{
+  std::vector<float> r(360, 0.0F);  // the LDS-01 driver's "no return"
+  for (int i = 250; i < 320; ++i)
+  {
+    r[static_cast<std::size_t>(i)] = 0.5F;  // only a right wall in range: left and front are free
+  }
+  EXPECT_EQ(scanProblem(viewOf(r, 0.0, 1.0 * kDeg), kStateSectors, 10), "");
+  // 230 beams of a shifted scan cover every sector too.
+  std::vector<float> r230(230, 1.0F);
+  EXPECT_EQ(scanProblem(viewOf(r230, -M_PI, 2 * M_PI / 230), kStateSectors, 10), "");
+}
+
+TEST(ScanProblem, ScansWithoutReturnsAreUnusable)
+{
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  for (float value : { 0.0F, nan, inf, -1.0F, 5.0F /* above range_max */, 0.05F /* below range_min */ })
+  {
+    std::vector<float> r(360, value);
+    EXPECT_NE(scanProblem(viewOf(r, 0.0, 1.0 * kDeg), kStateSectors, 10), "") << "all beams " << value;
+    r[100] = 1.0F;  // one return among 360 is not enough either
+    EXPECT_NE(scanProblem(viewOf(r, 0.0, 1.0 * kDeg), kStateSectors, 10), "") << "one return, rest " << value;
+  }
+  std::vector<float> r(360, 0.0F);
+  for (int i = 0; i < 10; ++i)
+  {
+    r[static_cast<std::size_t>(i * 30)] = 1.0F;
+  }
+  EXPECT_EQ(scanProblem(viewOf(r, 0.0, 1.0 * kDeg), kStateSectors, 10), "") << "exactly min_returns";
+  EXPECT_NE(scanProblem(viewOf(r, 0.0, 1.0 * kDeg), kStateSectors, 11), "");
+}
+
+TEST(ScanProblem, ScansTooShortToCoverTheSectorsAreUnusable)
+{
+  std::vector<float> none;
+  EXPECT_NE(scanProblem(viewOf(none, 0.0, 1.0 * kDeg), kStateSectors, 1), "");
+  std::vector<float> one(1, 1.0F);
+  EXPECT_NE(scanProblem(viewOf(one, 0.0, 1.0 * kDeg), kStateSectors, 1), "");
+  // 90 beams of 1 degree from straight ahead cover front-left only: no beam on the right.
+  std::vector<float> quarter(90, 1.0F);
+  const std::string problem = scanProblem(viewOf(quarter, 0.0, 1.0 * kDeg), kStateSectors, 10);
+  EXPECT_NE(problem.find("sector [245, 335]"), std::string::npos) << problem;
+}
+
+TEST(ScanProblem, BadMetadataIsUnusable)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<float> r(360, 1.0F);
+  EXPECT_NE(scanProblem(viewOf(r, nan, 1.0 * kDeg), kStateSectors, 10), "") << "NaN angle_min";
+  EXPECT_NE(scanProblem(viewOf(r, inf, 1.0 * kDeg), kStateSectors, 10), "") << "inf angle_min";
+  EXPECT_NE(scanProblem(viewOf(r, 0.0, 0.0), kStateSectors, 10), "") << "zero increment";
+  EXPECT_NE(scanProblem(viewOf(r, 0.0, -1.0 * kDeg), kStateSectors, 10), "") << "negative increment";
+  EXPECT_NE(scanProblem(viewOf(r, 0.0, nan), kStateSectors, 10), "") << "NaN increment";
+  EXPECT_NE(scanProblem(viewOf(r, 0.0, 1.0 * kDeg, 0.12, 0.0), kStateSectors, 10), "") << "range_max 0";
+  EXPECT_NE(scanProblem(viewOf(r, 0.0, 1.0 * kDeg, 0.12, nan), kStateSectors, 10), "") << "NaN range_max";
+  EXPECT_NE(scanProblem(viewOf(r, 0.0, 1.0 * kDeg, 4.0, 3.5), kStateSectors, 10), "") << "range_min > range_max";
+  EXPECT_NE(scanProblem(viewOf(r, 0.0, 1.0 * kDeg, -0.1, 3.5), kStateSectors, 10), "") << "negative range_min";
+  EXPECT_NE(scanProblem(viewOf(r, 0.0, 1.0 * kDeg, nan, 3.5), kStateSectors, 10), "") << "NaN range_min";
+  ScanView no_data = viewOf(r, 0.0, 1.0 * kDeg);
+  no_data.ranges = nullptr;
+  EXPECT_NE(scanProblem(no_data, kStateSectors, 10), "");
+}
+
 }  // namespace
 }  // namespace wallfollow_rl

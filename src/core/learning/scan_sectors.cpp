@@ -1,6 +1,7 @@
 #include "wallfollow_rl/scan_sectors.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace wallfollow_rl
@@ -15,6 +16,13 @@ double wrap360(double deg)
 {
   double w = std::fmod(deg, 360.0);
   return w < 0.0 ? w + 360.0 : w;
+}
+
+std::string num(double v)
+{
+  std::ostringstream out;
+  out << v;
+  return out.str();
 }
 
 void checkScan(const ScanView& scan)
@@ -49,6 +57,54 @@ bool inSector(double beam_deg, const Sector& sector)
   // Offset of the beam CCW from the sector start, in [0, 360).
   const double offset = wrap360(beam_deg - sector.from_deg + kAngleToleranceDeg) - kAngleToleranceDeg;
   return offset <= wrap360(width) + kAngleToleranceDeg;
+}
+
+std::string scanProblem(const ScanView& scan, const std::vector<Sector>& sectors, int min_returns)
+{
+  if (!std::isfinite(scan.angle_min) || !std::isfinite(scan.angle_increment) || !(scan.angle_increment > 0.0))
+  {
+    return "angle_min " + num(scan.angle_min) + " and angle_increment " +
+           num(scan.angle_increment) + " must be finite, the increment positive";
+  }
+  if (!std::isfinite(scan.range_max) || !(scan.range_max > 0.0) || !std::isfinite(scan.range_min) ||
+      !(scan.range_min >= 0.0) || !(scan.range_min < scan.range_max))
+  {
+    return "range_min " + num(scan.range_min) + " and range_max " + num(scan.range_max) +
+           " must be finite with 0 <= range_min < range_max";
+  }
+  if (scan.size > 0 && scan.ranges == nullptr)
+  {
+    return "the scan has beams but no range data";
+  }
+  constexpr double kRadToDeg = 180.0 / M_PI;
+  std::vector<bool> covered(sectors.size(), false);
+  int returns = 0;
+  for (std::size_t i = 0; i < scan.size; ++i)
+  {
+    if (isReturn(scan.ranges[i], scan.range_min, scan.range_max))
+    {
+      ++returns;
+    }
+    const double beam_deg = (scan.angle_min + static_cast<double>(i) * scan.angle_increment) * kRadToDeg;
+    for (std::size_t k = 0; k < sectors.size(); ++k)
+    {
+      covered[k] = covered[k] || inSector(beam_deg, sectors[k]);
+    }
+  }
+  for (std::size_t k = 0; k < sectors.size(); ++k)
+  {
+    if (!covered[k])
+    {
+      return "no beam of the " + std::to_string(scan.size) + " lies in the sector [" +
+             num(sectors[k].from_deg) + ", " + num(sectors[k].to_deg) + "] deg";
+    }
+  }
+  if (returns < min_returns)
+  {
+    return std::to_string(returns) + " of " + std::to_string(scan.size) + " beams are real returns (at least " +
+           std::to_string(min_returns) + " needed; 0, NaN, inf, negative and out-of-range readings are none)";
+  }
+  return std::string();
 }
 
 std::vector<std::size_t> sectorBeams(const ScanView& scan, const Sector& sector)

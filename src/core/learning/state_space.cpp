@@ -87,6 +87,16 @@ StateSpace::StateSpace(const StateConfig& config) : config_(config)
   }
 }
 
+std::vector<Sector> StateSpace::sectors() const
+{
+  std::vector<Sector> s = { config_.right, config_.front, config_.diag, config_.left };
+  if (hasHeading())
+  {
+    s.push_back(config_.heading_sector);
+  }
+  return s;
+}
+
 SectorDistances StateSpace::distances(const ScanView& scan) const
 {
   SectorDistances d;

@@ -10,6 +10,7 @@
 #include "wallfollow_rl/evaluator_ros.hpp"
 #include "wallfollow_rl/scan_view_ros.hpp"
 #include "wallfollow_rl/scan_sectors.hpp"
+#include "wallfollow_rl/wall_log.hpp"
 
 namespace wallfollow_rl
 {
@@ -54,7 +55,7 @@ void EvaluatorRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
   }
   else if (t - last_scan_stamp_ > 1.5 * scan_period_)
   {
-    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kName, "scan gap of " << t - last_scan_stamp_ << " s at t = " << t);
+    WF_WARN_WALL_THROTTLE(5.0, kName, "scan gap of " << t - last_scan_stamp_ << " s at t = " << t);
   }
   last_scan_stamp_ = t;
   const ScanView view = scanViewOf(*msg);
@@ -66,7 +67,7 @@ void EvaluatorRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
   }
   catch (const std::invalid_argument& e)
   {
-    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kName, "ignoring a malformed scan: " << e.what());
+    WF_WARN_WALL_THROTTLE(5.0, kName, "ignoring a malformed scan: " << e.what());
     return;
   }
   scans_.push_back(record);
@@ -117,7 +118,7 @@ void EvaluatorRos::collisionCallback(const wallfollow_rl::Collision::ConstPtr& m
   ROS_INFO_STREAM_NAMED(kName, "collision with '" << msg->wall << "' at t = " << t);
   if (t <= last_t + kStampTolerance)
   {
-    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kName, "collision stamped " << t << " arrived after the sample at " << last_t
+    WF_WARN_WALL_THROTTLE(5.0, kName, "collision stamped " << t << " arrived after the sample at " << last_t
                                                                      << "; scoring the run again");
     collision_log_.push_back(record);
     replay();
@@ -325,7 +326,7 @@ void EvaluatorRos::assemble(bool flush)
     if (!samples_.empty() && !(sample.t > samples_.back().sample.t))
     {
       // Cannot happen with one simulator per namespace; a second clock source would cause it.
-      ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kName, "dropping a scan stamped " << sample.t << " after the sample at "
+      WF_WARN_WALL_THROTTLE(5.0, kName, "dropping a scan stamped " << sample.t << " after the sample at "
                                                                            << samples_.back().sample.t);
       scans_.pop_front();
       continue;

@@ -58,6 +58,7 @@ bool LearnerRos::readSettings()
   pnh_.param("wait_for_recorder", s.wait_for_recorder, s.wait_for_recorder);
   pnh_.param("max_step_rate", s.max_step_rate, s.max_step_rate);
   pnh_.param("wait_for_episode_subscriber", s.wait_for_episode_subscriber, s.wait_for_episode_subscriber);
+  pnh_.param("min_scan_returns", s.min_scan_returns, s.min_scan_returns);
   s.out = resolvePath(s.out);
   s.q_table = resolvePath(s.q_table);
   s.watched_states = resolvePath(s.watched_states);
@@ -70,6 +71,11 @@ bool LearnerRos::readSettings()
   if (s.episodes < 1 || s.checkpoint_every < 0)
   {
     ROS_ERROR_STREAM_NAMED(kLog, ns << "/episodes must be >= 1 and " << ns << "/checkpoint_every >= 0");
+    return false;
+  }
+  if (s.min_scan_returns < 1)
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, ns << "/min_scan_returns must be >= 1, got " << s.min_scan_returns);
     return false;
   }
   if (s.mode == "train" && s.out.empty())
@@ -116,7 +122,7 @@ bool LearnerRos::init()
                                               "watched_states", "use_reset",   "progress_period",  "reset_retry",
                                               "scan_timeout",   "lockstep",    "contact_range",    "collision_wait",
                                               "preset",         "compare_recorded", "bag_end_timeout", "wait_for_recorder", "max_step_rate",
-                                              "wait_for_episode_subscriber" };
+                                              "wait_for_episode_subscriber", "min_scan_returns" };
     config = agentConfigFromYaml(root, source, node_keys);
     config.strategy.extra = strategyExtraFromYaml(root, settings_.algorithm, source);
   }

@@ -5,6 +5,7 @@
 
 #include "wallfollow_rl/learner_ros.hpp"
 #include "wallfollow_rl/q_table.hpp"
+#include "wallfollow_rl/wall_log.hpp"
 
 namespace wallfollow_rl
 {
@@ -82,7 +83,7 @@ void LearnerRos::compareScan(const ScanView& view, const ros::Time& stamp)
   }
   catch (const std::exception& e)
   {
-    ROS_ERROR_STREAM_THROTTLE_NAMED(5.0, kLog, "bad scan ignored: " << e.what());
+    WF_ERROR_WALL_THROTTLE(5.0, kLog, "bad scan ignored: " << e.what());
   }
 }
 
@@ -90,7 +91,7 @@ void LearnerRos::recordedTransitionCallback(const Transition::ConstPtr& msg)
 {
   if (msg->state >= agent_->stateSpace().numStates() || msg->action >= kNumActions)
   {
-    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kLog, "recorded transition with a state or action out of range ignored");
+    WF_WARN_WALL_THROTTLE(5.0, kLog, "recorded transition with a state or action out of range ignored");
     return;
   }
   for (const ActionComparison& c : recorded_->addTransition(msg->header.stamp.toSec(), msg->state, msg->action))
@@ -117,13 +118,13 @@ void LearnerRos::logComparison(const ActionComparison& c)
   const bool agree = c.greedy == c.recorded;
   if (!c.state_matches)
   {
-    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kLog, "a recorded state differs from this table's "
+    WF_WARN_WALL_THROTTLE(5.0, kLog, "a recorded state differs from this table's "
                                                   << agent_->stateSpace().label(c.state)
                                                   << ": was the bag recorded with another discretiser?");
   }
   ROS_DEBUG_STREAM_NAMED(kLog, "t " << c.stamp << " state " << agent_->stateSpace().label(c.state) << " greedy "
                                     << actionName(c.greedy) << " recorded " << actionName(c.recorded));
-  ROS_INFO_STREAM_THROTTLE_NAMED(2.0, kLog, "bag: " << recorded_->compared() << " steps compared, agreement "
+  WF_INFO_WALL_THROTTLE(2.0, kLog, "bag: " << recorded_->compared() << " steps compared, agreement "
                                                     << 100.0 * recorded_->agreement() << " %");
   if (comparison_csv_.is_open())
   {

@@ -9,7 +9,9 @@
 #include "wallfollow_rl/Reset.h"
 #include "wallfollow_rl/Transition.h"
 #include "wallfollow_rl/learner_ros.hpp"
+#include "wallfollow_rl/scan_sectors.hpp"
 #include "wallfollow_rl/scan_view_ros.hpp"
+#include "wallfollow_rl/wall_log.hpp"
 
 namespace wallfollow_rl
 {
@@ -82,7 +84,7 @@ void LearnerRos::timerCallback(const ros::WallTimerEvent& /*event*/)
     // before this node connected is waiting for a command; the stop command makes it step and scan.
     if ((now - scan_wall_).toSec() > settings_.scan_timeout && cmd_pub_.getNumSubscribers() > 0)
     {
-      ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kLog, "no scan for " << settings_.scan_timeout << " s: stopping the robot");
+      WF_WARN_WALL_THROTTLE(5.0, kLog, "no scan for " << settings_.scan_timeout << " s: stopping the robot");
       cmd_pub_.publish(geometry_msgs::Twist());
     }
     return;
@@ -104,12 +106,12 @@ void LearnerRos::timerCallback(const ros::WallTimerEvent& /*event*/)
     if (!reset_client_.exists() || scan_sub_.getNumPublishers() == 0 || collision_sub_.getNumPublishers() == 0 ||
         cmd_pub_.getNumSubscribers() == 0 || !recorderReady())
     {
-      ROS_INFO_STREAM_THROTTLE_NAMED(5.0, kLog, "waiting for the simulator (reset service, scan, collision, cmd_vel)");
+      WF_INFO_WALL_THROTTLE(5.0, kLog, "waiting for the simulator (reset service, scan, collision, cmd_vel)");
       return;
     }
     if (!episodeSubscriberReady())
     {
-      ROS_INFO_STREAM_THROTTLE_NAMED(5.0, kLog, "waiting for a subscriber of episode (~wait_for_episode_subscriber)");
+      WF_INFO_WALL_THROTTLE(5.0, kLog, "waiting for a subscriber of episode (~wait_for_episode_subscriber)");
       return;
     }
     startEpisode();
@@ -144,7 +146,7 @@ bool LearnerRos::requestReset()
   }
   if (!reset_client_.call(srv) || !srv.response.success)
   {
-    ROS_ERROR_STREAM_THROTTLE_NAMED(5.0, kLog, "reset of the simulator failed: "
+    WF_ERROR_WALL_THROTTLE(5.0, kLog, "reset of the simulator failed: "
                                                    << (srv.response.message.empty() ? std::string("no answer")
                                                                                     : srv.response.message));
     return false;
@@ -168,40 +170,66 @@ void LearnerRos::startEpisode()
 
 void LearnerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
 {
+  try
+  {
+    handleScan(*msg);
+  }
+  catch (const std::exception& e)
+  {
+    // No input may end the node; whatever the checks in handleScan miss stops the robot instead.
+    WF_ERROR_WALL_THROTTLE(5.0, kLog, "scan at t=" << msg->header.stamp << " not handled, stopping the robot: "
+                                                   << e.what());
+    publishStop();
+  }
+}
+
+void LearnerRos::handleScan(const sensor_msgs::LaserScan& msg)
+{
   if (phase_ == Phase::kDone || phase_ == Phase::kConnecting)
   {
     return;
   }
-  if (!resent_.isNew(msg->header.stamp))
+  const ros::Time stamp = msg.header.stamp;
+  if (!resent_.isNew(stamp))
   {
     return;
   }
   cmd_outstanding_ = false;
-  const ScanView view = scanViewOf(*msg);
-  if (settings_.mode == "run")
+  if (simulatorRestarted(stamp))
+  {
+    return;
+  }
+  const ScanView view = scanViewOf(msg);
+  const bool run = settings_.mode == "run";
+  if (run)
   {
     if (!recorderReady())
     {
       // A lockstep simulator waits meanwhile; the stop command of the timer restarts it.
-      ROS_INFO_STREAM_THROTTLE_NAMED(5.0, kLog, "waiting for the recorder to subscribe to transition");
+      WF_INFO_WALL_THROTTLE(5.0, kLog, "waiting for the recorder to subscribe to transition");
       return;
     }
     scan_wall_ = ros::WallTime::now();
-    try
-    {
-      const int action = greedyAction(agent_->table().row(agent_->stateSpace().stateOf(view)));
-      publishCommand(action);
-      publishRunTransition(view, msg->header.stamp, action);
-    }
-    catch (const std::exception& e)
-    {
-      ROS_ERROR_STREAM_THROTTLE_NAMED(5.0, kLog, "bad scan ignored: " << e.what());
-    }
+  }
+  else if (settings_.use_reset && stamp < ignore_before_)
+  {
     return;
   }
-  const ros::Time stamp = msg->header.stamp;
-  if (settings_.use_reset && stamp < ignore_before_)
+  const std::string problem = scanProblem(view, agent_->stateSpace().sectors(), settings_.min_scan_returns);
+  if (!problem.empty())
   {
+    ++unusable_scans_;
+    WF_WARN_WALL_THROTTLE(5.0, kLog, "unusable scan at t=" << stamp << " (" << problem
+                                                          << "): stopping the robot; " << unusable_scans_
+                                                          << " unusable scans so far");
+    publishStop();
+    return;
+  }
+  if (run)
+  {
+    const int action = greedyAction(agent_->table().row(agent_->stateSpace().stateOf(view)));
+    publishCommand(action);
+    publishRunTransition(view, stamp, action);
     return;
   }
   if (recorded_)
@@ -214,16 +242,7 @@ void LearnerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
   }
   phase_ = Phase::kRunning;
   const bool collided = collidedAt(stamp, view);
-  StepResult result;
-  try
-  {
-    result = agent_->step(view, stamp.toSec(), collided);
-  }
-  catch (const std::exception& e)
-  {
-    ROS_ERROR_STREAM_THROTTLE_NAMED(5.0, kLog, "bad scan ignored: " << e.what());
-    return;
-  }
+  const StepResult result = agent_->step(view, stamp.toSec(), collided);
   if (result.has_record)
   {
     ++total_steps_;
@@ -236,6 +255,35 @@ void LearnerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
   }
   publishEpisode(agent_->summary(), stamp);
   endEpisode();
+}
+
+bool LearnerRos::simulatorRestarted(const ros::Time& stamp)
+{
+  const bool went_back = have_scan_stamp_ && stamp < last_scan_stamp_;
+  const ros::Time before = last_scan_stamp_;
+  have_scan_stamp_ = true;
+  last_scan_stamp_ = stamp;
+  if (!went_back || !settings_.use_reset || settings_.mode == "run")
+  {
+    return false;
+  }
+  // A simulator started again under this node begins at t=0 with a fresh world: every scan of it
+  // would be older than the last reset and ignored, and both sides would wait for each other.
+  ROS_WARN_STREAM_NAMED(kLog, "the simulator's clock went back from t=" << before << " to t=" << stamp
+                                                                        << ": it was restarted; episode "
+                                                                        << next_episode_ << " starts again");
+  ignore_before_ = ros::Time();
+  phase_ = Phase::kConnecting;
+  return true;
+}
+
+void LearnerRos::publishStop()
+{
+  const geometry_msgs::Twist stop;
+  cmd_pub_.publish(stop);
+  last_cmd_ = stop;
+  last_cmd_wall_ = ros::WallTime::now();
+  cmd_outstanding_ = true;
 }
 
 void LearnerRos::endEpisode()

@@ -1,5 +1,7 @@
 #include "wallfollow_rl/pd_follower_ros.hpp"
 #include "wallfollow_rl/scan_view_ros.hpp"
+#include "wallfollow_rl/state_space.hpp"
+#include "wallfollow_rl/wall_log.hpp"
 
 #include <geometry_msgs/Twist.h>
 
@@ -32,6 +34,12 @@ bool PdFollowerRos::init()
   pnh_.param("fit_radius", c.fit_radius, c.fit_radius);
   pnh_.param("corridor_left", c.corridor_left, c.corridor_left);
   pnh_.param("corridor_wall_distance", c.corridor_wall_distance, c.corridor_wall_distance);
+  pnh_.param("min_scan_returns", min_scan_returns_, min_scan_returns_);
+  if (min_scan_returns_ < 1)
+  {
+    ROS_ERROR_STREAM_NAMED(kName, "bad parameters: min_scan_returns must be >= 1, got " << min_scan_returns_);
+    return false;
+  }
   try
   {
     follower_ = std::make_unique<PdWallFollower>(c);
@@ -60,6 +68,15 @@ void PdFollowerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
   }
   const ScanView view = scanViewOf(*msg);
   geometry_msgs::Twist cmd;
+  const std::string problem = scanProblem(view, paperStateSpace().sectors(), min_scan_returns_);
+  if (!problem.empty())
+  {
+    // Still answer the scan (lockstep waits for it), but stand still on data we cannot read.
+    WF_WARN_WALL_THROTTLE(5.0, kName, "unusable scan at t=" << msg->header.stamp << " (" << problem
+                                                           << "): stopping the robot");
+    cmd_pub_.publish(cmd);
+    return;
+  }
   try
   {
     const PdCommand pd = follower_->compute(view);
@@ -71,7 +88,7 @@ void PdFollowerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
   catch (const std::invalid_argument& e)
   {
     // Still answer the scan (lockstep waits for it), but stand still on data we cannot read.
-    ROS_WARN_STREAM_THROTTLE_NAMED(5.0, kName, "malformed scan, stopping: " << e.what());
+    WF_WARN_WALL_THROTTLE(5.0, kName, "malformed scan, stopping: " << e.what());
   }
   cmd_pub_.publish(cmd);
 }

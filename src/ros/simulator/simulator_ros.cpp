@@ -13,17 +13,6 @@ constexpr const char* kLog = "simulator";
 const ros::WallDuration kQueueWait(0.001);
 }  // namespace
 
-bool WallThrottle::ready()
-{
-  const ros::WallTime now = ros::WallTime::now();
-  if (last_.isZero() || (now - last_).toSec() >= period_)
-  {
-    last_ = now;
-    return true;
-  }
-  return false;
-}
-
 SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh)
 {
   nh_.setCallbackQueue(&queue_);

@@ -1,0 +1,49 @@
+// Throttled logging in wall time, for every node. roscpp's ROS_*_THROTTLE reads ros::Time, which
+// follows /clock: while a lockstep simulator waits or is paused the clock stands still, and every
+// throttled message would go quiet exactly when a waiting node must keep saying what it waits for.
+#pragma once
+
+#include <ros/console.h>
+#include <ros/time.h>
+
+namespace wallfollow_rl
+{
+
+// True at most once per `period` seconds of wall time (the first call is always true).
+class WallThrottle
+{
+public:
+  explicit WallThrottle(double period) : period_(period)
+  {
+  }
+  bool ready()
+  {
+    const ros::WallTime now = ros::WallTime::now();
+    if (last_.isZero() || (now - last_).toSec() >= period_)
+    {
+      last_ = now;
+      return true;
+    }
+    return false;
+  }
+
+private:
+  double period_;
+  ros::WallTime last_;
+};
+
+}  // namespace wallfollow_rl
+
+// One throttle per call site, like ROS_*_STREAM_THROTTLE_NAMED, but in wall time.
+#define WALLFOLLOW_LOG_WALL_THROTTLE(level, period, name, args)             \
+  do                                                                        \
+  {                                                                         \
+    static ::wallfollow_rl::WallThrottle wallfollow_throttle_(period);      \
+    if (wallfollow_throttle_.ready())                                       \
+    {                                                                       \
+      ROS_##level##_STREAM_NAMED(name, args);                               \
+    }                                                                       \
+  } while (false)
+#define WF_INFO_WALL_THROTTLE(period, name, args) WALLFOLLOW_LOG_WALL_THROTTLE(INFO, period, name, args)
+#define WF_WARN_WALL_THROTTLE(period, name, args) WALLFOLLOW_LOG_WALL_THROTTLE(WARN, period, name, args)
+#define WF_ERROR_WALL_THROTTLE(period, name, args) WALLFOLLOW_LOG_WALL_THROTTLE(ERROR, period, name, args)

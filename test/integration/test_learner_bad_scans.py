@@ -1,0 +1,127 @@
+#!/usr/bin/env python3
+"""rostest: every node that drives answers an unusable scan with a stop and stays alive.
+
+A fake simulator (the reset service, a collision publisher, scans) talks to a training learner, a
+run-mode learner and the PD follower, each in its own namespace. For each kind of bad scan it first
+sends a good scan (the answer must drive: 0.2 m/s), then the bad one: the answer must be a zero
+cmd_vel, and the node must answer the next good scan again (it did not die)."""
+import math
+import threading
+import unittest
+
+import rospy
+import rostest
+from geometry_msgs.msg import Twist
+from sensor_msgs.msg import LaserScan
+from wallfollow_rl.msg import Collision
+from wallfollow_rl.srv import Reset, ResetResponse
+
+NAMESPACES = ("train", "run", "pd")
+NAN = float("nan")
+INF = float("inf")
+
+
+def good_scan():
+    s = LaserScan()
+    s.header.frame_id = "base_scan"
+    s.angle_min, s.angle_increment = 0.0, math.radians(1.0)
+    s.angle_max = math.radians(359.0)
+    s.range_min, s.range_max = 0.12, 3.5
+    s.ranges = [1.5] * 360
+    for i in range(250, 321):
+        s.ranges[i] = 0.5  # a wall on the right at d_w
+    return s
+
+
+def bad(**fields):
+    s = good_scan()
+    for k, v in fields.items():
+        setattr(s, k, v)
+    return s
+
+
+BAD_SCANS = {
+    "angle_increment 0": bad(angle_increment=0.0),
+    "angle_increment negative": bad(angle_increment=-math.radians(1.0)),
+    "angle_increment NaN": bad(angle_increment=NAN),
+    "range_max 0": bad(range_max=0.0),
+    "range_max NaN": bad(range_max=NAN),
+    "no beams": bad(ranges=[]),
+    "one beam": bad(ranges=[0.5]),
+    "all NaN": bad(ranges=[NAN] * 360),
+    "all 0": bad(ranges=[0.0] * 360),
+    "all inf": bad(ranges=[INF] * 360),
+    "all negative": bad(ranges=[-1.0] * 360),
+    "angle_min NaN": bad(angle_min=NAN),
+    "range_min above range_max": bad(range_min=4.0),
+}
+
+
+class Node:
+    """One controller under test, seen through its namespace's topics."""
+
+    def __init__(self, ns):
+        self.ns = ns
+        self.cond = threading.Condition()
+        self.commands = []
+        self.resets = 0
+        self.scan_pub = rospy.Publisher("/%s/scan" % ns, LaserScan, queue_size=10)
+        self.collision_pub = rospy.Publisher("/%s/collision" % ns, Collision, queue_size=10)
+        rospy.Subscriber("/%s/cmd_vel" % ns, Twist, self.on_cmd, queue_size=100)
+        rospy.Service("/%s/reset" % ns, Reset, self.on_reset)
+
+    def on_cmd(self, msg):
+        with self.cond:
+            self.commands.append(msg)
+            self.cond.notify_all()
+
+    def on_reset(self, _req):
+        with self.cond:
+            self.resets += 1
+            self.cond.notify_all()
+        return ResetResponse(success=True, message="fake", start="", stamp=rospy.Time.now())
+
+    def answer(self, scan, timeout=10.0):
+        """Publishes `scan` (stamped now) and returns the next command, or None."""
+        with self.cond:
+            seen = len(self.commands)
+        scan.header.stamp = rospy.Time.now()
+        self.scan_pub.publish(scan)
+        deadline = rospy.get_time() + timeout
+        with self.cond:
+            while len(self.commands) == seen and rospy.get_time() < deadline:
+                self.cond.wait(0.05)
+            return self.commands[seen] if len(self.commands) > seen else None
+
+
+class BadScans(unittest.TestCase):
+    def test_every_driving_node_stops_on_unusable_scans(self):
+        nodes = [Node(ns) for ns in NAMESPACES]
+        deadline = rospy.get_time() + 60.0
+        for n in nodes:
+            while n.scan_pub.get_num_connections() == 0 and rospy.get_time() < deadline:
+                rospy.sleep(0.1)
+            self.assertGreater(n.scan_pub.get_num_connections(), 0, "%s does not subscribe to scan" % n.ns)
+        train = nodes[0]
+        with train.cond:
+            while train.resets == 0 and rospy.get_time() < deadline:
+                train.cond.wait(0.1)
+        self.assertGreater(train.resets, 0, "the training learner never asked for a reset")
+        rospy.sleep(0.2)
+        for n in nodes:
+            for name, scan in BAD_SCANS.items():
+                before = n.answer(good_scan())
+                self.assertIsNotNone(before, "%s: no answer to a good scan before '%s'" % (n.ns, name))
+                self.assertAlmostEqual(before.linear.x, 0.2, places=3, msg="%s: good scan before '%s'" % (n.ns, name))
+                answer = n.answer(scan)
+                self.assertIsNotNone(answer, "%s: no answer to the scan with %s" % (n.ns, name))
+                self.assertEqual((answer.linear.x, answer.angular.z), (0.0, 0.0),
+                                 "%s drives on a scan with %s" % (n.ns, name))
+            after = n.answer(good_scan())
+            self.assertIsNotNone(after, "%s: no answer to a good scan after the bad ones (did it die?)" % n.ns)
+            self.assertAlmostEqual(after.linear.x, 0.2, places=3)
+
+
+if __name__ == "__main__":
+    rospy.init_node("learner_bad_scans")
+    rostest.rosrun("wallfollow_rl", "learner_bad_scans", BadScans)
