@@ -226,6 +226,16 @@ bool LearnerRos::setUpTraining(AgentConfig config)
     }
     next_episode_ = episodes_done_ + 1;
     first_episode_ = next_episode_;
+    if (settings_.resume)
+    {
+      const int dropped = keepEpisodesThrough(outPath("episodes.csv"), episodes_done_);
+      if (dropped > 0)
+      {
+        ROS_INFO_STREAM_NAMED(kLog, outPath("episodes.csv") << ": dropped " << dropped
+                                                            << " rows of episodes after the checkpoint's "
+                                                            << episodes_done_ << " (they run again)");
+      }
+    }
     csv_ = std::make_unique<EpisodeCsvWriter>(outPath("episodes.csv"), settings_.resume);
   }
   catch (const std::exception& e)
