@@ -7,6 +7,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "wallfollow_rl/agent.hpp"
 
@@ -50,5 +51,27 @@ ActionConfig actionConfigFromMetadata(const std::map<std::string, std::string>& 
 
 StateConfig stateConfigFromMetadata(const std::map<std::string, std::string>& hyperparameters,
                                     const StateConfig& fallback, const std::string& source);
+
+// How a stored table is used by a run that learns on it.
+enum class TableUse
+{
+  kStart,   // the starting table of a new training run: its Q-values need its states and actions
+  kResume,  // a checkpoint the run continues: it must go on exactly as the run that wrote it
+};
+
+// Why a table whose metadata stores `stored` cannot be used as `use` by a run configured as
+// `requested` (with `strategy_described`: its strategy's describe()), one entry per setting:
+// "state.right_bounds: the table has [0.35, 0.45], this run asks for [0.3, 0.5]" ("none" for a
+// setting one side lacks). kStart compares the state space and the actions (the table's, with
+// absent keys read as stateConfigFromMetadata does); kResume every stored setting. Empty when the
+// table fits. Throws std::runtime_error naming `source` when the stored state space is invalid.
+std::vector<std::string> tableConflicts(const std::map<std::string, std::string>& stored, const AgentConfig& requested,
+                                        const std::map<std::string, std::string>& strategy_described, TableUse use,
+                                        const std::string& source);
+
+// Throws std::runtime_error naming `source` and every conflict of tableConflicts, with what to do.
+void checkTableFits(const std::map<std::string, std::string>& stored, const AgentConfig& requested,
+                    const std::map<std::string, std::string>& strategy_described, TableUse use,
+                    const std::string& source);
 
 }  // namespace wallfollow_rl

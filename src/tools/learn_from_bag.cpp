@@ -136,7 +136,9 @@ int run(const Options& o)
   wf::OfflineLearner learner(strategy, oc);
   if (!o.table.empty())
   {
-    learner.setTable(wf::loadQTable(o.table));
+    const wf::QTableFile start = wf::loadQTable(o.table);
+    wf::checkTableFits(start.metadata.hyperparameters, config, strategy->describe(), wf::TableUse::kStart, o.table);
+    learner.setTable(start);
   }
   else if (o.initial_q != 0.0)
   {

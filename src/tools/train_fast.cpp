@@ -346,6 +346,11 @@ int run(const Options& o)
   if (!o.table.empty())
   {
     start = wf::loadQTable(o.table);
+    if (o.episodes > 0)
+    {
+      // Training on from it: its Q-values need its state space and actions, so the preset must agree.
+      wf::checkTableFits(start.metadata.hyperparameters, config, strategy->describe(), wf::TableUse::kStart, o.table);
+    }
     // A table is driven with the discretiser it was trained with (see stateConfigFromMetadata).
     config.state = wf::stateConfigFromMetadata(start.metadata.hyperparameters, config.state, o.table);
     config.action = wf::actionConfigFromMetadata(start.metadata.hyperparameters, config.action, o.table);

@@ -191,5 +191,83 @@ TEST(AgentConfig, MissingFileNamesIt)
   }
 }
 
+AgentConfig presetConfig(const std::string& name)
+{
+  return agentConfigFromYaml(loadYamlFile(kConfigDir + name + ".yaml"), name);
+}
+
+TEST(TableConflicts, AResumedCheckpointMustContinueWithEveryStoredSetting)
+{
+  const AgentConfig run = presetConfig("default");
+  const std::map<std::string, std::string> strategy = { { "strategy.lambda", "0.9" } };
+  std::map<std::string, std::string> stored = describeAgentConfig(run);
+  stored["strategy.lambda"] = "0.9";
+  EXPECT_TRUE(tableConflicts(stored, run, strategy, TableUse::kResume, "c.yaml").empty());
+
+  AgentConfig other = run;
+  other.strategy.alpha = 0.2;
+  other.state.right_bounds = { 0.3, 0.4, 0.5, 0.6, 0.7 };
+  const std::vector<std::string> c = tableConflicts(stored, other, strategy, TableUse::kResume, "c.yaml");
+  ASSERT_EQ(c.size(), 2U);
+  EXPECT_EQ(c[0], "alpha: the table has 0.1, this run asks for 0.2");
+  EXPECT_EQ(c[1].rfind("state.right_bounds: the table has [0.35, 0.45, 0.55, 0.75], this run asks for [0.3, 0.4", 0),
+            0U)
+      << c[1];
+  try
+  {
+    checkTableFits(stored, other, strategy, TableUse::kResume, "c.yaml");
+    ADD_FAILURE() << "no error";
+  }
+  catch (const std::runtime_error& e)
+  {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("c.yaml"), std::string::npos) << what;
+    EXPECT_NE(what.find("alpha: the table has 0.1, this run asks for 0.2"), std::string::npos) << what;
+  }
+  // A setting the checkpoint lacks (the preset added a strategy parameter) conflicts too.
+  EXPECT_EQ(tableConflicts(stored, run, { { "strategy.lambda", "0.9" }, { "strategy.x", "1" } }, TableUse::kResume,
+                           "c.yaml"),
+            std::vector<std::string>{ "strategy.x: the table has none, this run asks for 1" });
+}
+
+TEST(TableConflicts, AnInvalidStoredStateSpaceIsAnError)
+{
+  const AgentConfig run = presetConfig("paper");
+  for (const std::string& bounds : { "[0.45, 0.35, 0.55, 0.75]", "[0.35, nan, 0.55, 0.75]", "[]" })
+  {
+    std::map<std::string, std::string> stored = describeAgentConfig(run);
+    stored["state.right_bounds"] = bounds;
+    EXPECT_THROW(tableConflicts(stored, run, {}, TableUse::kResume, "c.yaml"), std::runtime_error) << bounds;
+    EXPECT_THROW(tableConflicts(stored, run, {}, TableUse::kStart, "c.yaml"), std::runtime_error) << bounds;
+  }
+  std::map<std::string, std::string> stored = describeAgentConfig(run);
+  stored["state.front_bounds"] = "[0.5, 0.75, 0.9]";
+  EXPECT_THROW(tableConflicts(stored, run, {}, TableUse::kResume, "c.yaml"), std::runtime_error);
+}
+
+TEST(TableConflicts, AStartTableNeedsItsStatesAndActionsButNotItsLearningSettings)
+{
+  const AgentConfig paper = presetConfig("paper");
+  const AgentConfig heading = presetConfig("default");
+  const std::map<std::string, std::string> paper_table = describeAgentConfig(paper);
+  AgentConfig faster = paper;
+  faster.strategy.alpha = 0.5;
+  faster.reward.collision_reward = -100.0;
+  EXPECT_TRUE(tableConflicts(paper_table, faster, {}, TableUse::kStart, "t.yaml").empty());
+  // The default preset has a heading and a faster hard left: a paper table does not fit it.
+  const std::vector<std::string> c = tableConflicts(paper_table, heading, {}, TableUse::kStart, "t.yaml");
+  bool names_heading = false;
+  bool names_hard_left = false;
+  for (const std::string& line : c)
+  {
+    names_heading = names_heading || line.rfind("state.heading_bounds: the table has none, this run asks for", 0) == 0;
+    names_hard_left = names_hard_left || line.rfind("actions.hard_left: the table has none", 0) == 0;
+  }
+  EXPECT_TRUE(names_heading && names_hard_left) << testing::PrintToString(c);
+  // A hand-written table stores no settings: the 60 paper states and actions.
+  EXPECT_TRUE(tableConflicts({}, paper, {}, TableUse::kStart, "hand.yaml").empty());
+  EXPECT_FALSE(tableConflicts({}, heading, {}, TableUse::kStart, "hand.yaml").empty());
+}
+
 }  // namespace
 }  // namespace wallfollow_rl

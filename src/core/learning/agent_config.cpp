@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -517,6 +518,85 @@ void applyYamlOverride(YAML::Node root, const std::string& assignment)
     chain.push_back(chain.back()[keys[i]]);
   }
   chain.back()[keys.back()] = YAML::Load(assignment.substr(eq + 1));
+}
+
+std::vector<std::string> tableConflicts(const std::map<std::string, std::string>& stored, const AgentConfig& requested,
+                                        const std::map<std::string, std::string>& strategy_described, TableUse use,
+                                        const std::string& source)
+{
+  AgentConfig table = requested;
+  table.state = stateConfigFromMetadata(stored, requested.state, source);
+  table.action = actionConfigFromMetadata(stored, requested.action, source);
+  try
+  {
+    StateSpace check(table.state);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::runtime_error("Q-table file '" + source + "': the stored state space is invalid: " + e.what());
+  }
+  std::map<std::string, std::string> want = describeAgentConfig(requested);
+  for (const auto& kv : strategy_described)
+  {
+    want[kv.first] = kv.second;
+  }
+  std::map<std::string, std::string> have = use == TableUse::kResume ? stored : describeAgentConfig(table);
+  if (use == TableUse::kStart)
+  {
+    const auto defines_the_table = [](const std::string& key) {
+      return key.rfind("state.", 0) == 0 || key.rfind("actions.", 0) == 0 || key == "linear_speed";
+    };
+    for (auto* m : { &have, &want })
+    {
+      for (auto it = m->begin(); it != m->end();)
+      {
+        it = defines_the_table(it->first) ? std::next(it) : m->erase(it);
+      }
+    }
+  }
+  std::set<std::string> keys;
+  for (const auto* m : { &have, &want })
+  {
+    for (const auto& kv : *m)
+    {
+      keys.insert(kv.first);
+    }
+  }
+  const auto value = [](const std::map<std::string, std::string>& m, const std::string& key) {
+    const auto it = m.find(key);
+    return it == m.end() ? std::string("none") : it->second;
+  };
+  std::vector<std::string> conflicts;
+  for (const std::string& key : keys)
+  {
+    if (value(have, key) != value(want, key))
+    {
+      conflicts.push_back(key + ": the table has " + value(have, key) + ", this run asks for " + value(want, key));
+    }
+  }
+  return conflicts;
+}
+
+void checkTableFits(const std::map<std::string, std::string>& stored, const AgentConfig& requested,
+                    const std::map<std::string, std::string>& strategy_described, TableUse use,
+                    const std::string& source)
+{
+  const std::vector<std::string> conflicts = tableConflicts(stored, requested, strategy_described, use, source);
+  if (conflicts.empty())
+  {
+    return;
+  }
+  std::string what = "Q-table file '" + source + "': " +
+                     (use == TableUse::kResume ?
+                          std::string("the checkpoint was trained with other settings than this run's; resume "
+                                      "with the preset and parameters it was started with, or train afresh:") :
+                          std::string("the table was trained with another state space or other actions than this "
+                                      "run's; use the preset it was trained with:"));
+  for (const std::string& c : conflicts)
+  {
+    what += "\n  " + c;
+  }
+  throw std::runtime_error(what);
 }
 
 }  // namespace wallfollow_rl

@@ -215,13 +215,17 @@ bool LearnerRos::setUpTraining(AgentConfig config)
         throw std::runtime_error("Q-table file '" + checkpoint + "': metadata.algorithm is '" +
                                  file.metadata.algorithm + "', this run trains '" + settings_.algorithm + "'");
       }
+      // The checkpoint's settings rule: continuing it with others would change what its values mean.
+      checkTableFits(file.metadata.hyperparameters, config, strategy_->describe(), TableUse::kResume, checkpoint);
       agent_->setTable(file);
       episodes_done_ = file.metadata.episodes_done;
       ROS_INFO_STREAM_NAMED(kLog, "resuming from " << checkpoint << " after episode " << episodes_done_);
     }
     else if (!settings_.q_table.empty())
     {
-      agent_->setTable(loadQTable(settings_.q_table));
+      const QTableFile file = loadQTable(settings_.q_table);
+      checkTableFits(file.metadata.hyperparameters, config, strategy_->describe(), TableUse::kStart, settings_.q_table);
+      agent_->setTable(file);
       ROS_INFO_STREAM_NAMED(kLog, "training starts from the table " << settings_.q_table);
     }
     next_episode_ = episodes_done_ + 1;
