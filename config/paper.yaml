@@ -1,8 +1,8 @@
-# The paper's exact settings (§II-III; SPEC §3, §4 "paper's exact settings"). Loaded into the
+# The paper's exact settings (its sections II-III; docs/design.md "Presets"). Loaded into the
 # learner's private namespace by train.launch (preset:=paper). Every key is optional; a missing one
 # keeps the default of the struct it belongs to (include/wallfollow_rl/*.hpp).
 
-decision: every_step        # a decision and an update on every scan (§III.I)
+decision: every_step        # a decision and an update on every scan (paper, sec. III.I)
 alpha: 0.1                  # eq. 14
 gamma: 0.8                  # eq. 14
 linear_speed: 0.2           # m/s, eq. 10
@@ -27,14 +27,14 @@ reward:                     # eq. 16-18
   front_weight: 1.0
   mirror_close: false       # the sine as written: for d < 0.5 m it is a reward, not a cost
   hard_turn_weight: 0.5
-  collision_reward: -5.0    # the paper is silent; SPEC §4's "crash reward -5"
+  collision_reward: -5.0    # the paper is silent; -5 is the size of its other rewards
 
-exploration:                # §III.J
+exploration:                # paper, sec. III.J
   epsilon_start: 0.9
   epsilon_end: 0.1
   temperature: 10.0
 
-episode:                    # §III.H: the three end conditions
+episode:                    # paper, sec. III.H: the three end conditions
   end_on_collision: true
   stuck_time: 30.0          # s without a change of the discrete state
   time_limit: 120.0         # s of simulated time

@@ -1,8 +1,9 @@
-# The 60-state set-up (the package default before the heading preset options; README "Results"
-# measure it): the paper's state space, actions, reward and exploration, with these changes, each
-# backed by an experiment in the README ("Why these defaults"). The watched-state diagnostic
-# (the paper's Figures 3-4) exists only in this state space and the paper's.
-# - decide only when the discrete state changes, with a semi-Markov update over the hold (SPEC §4):
+# The 60-state set-up (the package default before the heading preset options; docs/results.md
+# measures it): the paper's state space, actions, reward and exploration, with these changes, each
+# backed by an experiment in docs/results.md ("Why the 60-state set-up has its defaults"). The
+# watched-state diagnostic (the paper's Figures 3-4) exists only in this state space and the
+# paper's.
+# - decide only when the discrete state changes, with one update over the hold (docs/design.md):
 #   with an update every 0.1 s the state rarely changes between steps and Q(s, .) converges to
 #   nearly the same value for every action;
 # - gamma 0.95 per decision instead of 0.8 per 0.1 s scan, a hold's rewards summed undiscounted
@@ -18,8 +19,8 @@
 #   at T = 100 (Q / T about 3, as the paper's 25 / 10) 20 of 20 did;
 # The right-diagonal close/far bound (the paper gives none) stays at 0.5 m = d_w: there it tells,
 # inside the "good" band, whether the wall ahead-right is closing in or falling away, a heading
-# cue the other sectors lack. 0.75 m did worse (README: 4 of 10 seeds passed all behaviours
-# against 6 of 10).
+# cue the other sectors lack. 0.75 m did worse (docs/results.md: 4 of 10 seeds passed all
+# behaviours against 6 of 10).
 # Keys as in paper.yaml.
 
 decision: on_state_change

@@ -1,4 +1,5 @@
-# Watched states (paper §IV-V, SPEC §3.10): three states per action whose correct action is known.
+# Watched states (paper, sec. IV-V; docs/design.md): three states per action whose correct action
+# is taken as known. A diagnostic, not a target: docs/results.md measures what each choice costs.
 # Each episode the learner reports, per action, the share of visits to these states in which the
 # table's greedy choice was the action named here (episodes.csv watched_*, EpisodeStats).
 # Labels: right ∈ {close, tilted_close, good, tilted_far, far}, front ∈ {close, medium, far},

@@ -1,4 +1,4 @@
-<!-- Evaluates one controller on one world (SPEC §4): the simulator, the controller and the
+<!-- Evaluates one controller on one world (docs/evaluation.md): the simulator, the controller and the
      evaluator, which writes <out>/evaluation.yaml and <out>/trajectory.csv and then exits, ending
      the launch. Relative names only: include it in a <group ns> with <remap from="/clock" to="clock"/>
      to run several evaluations on one master (scripts/run_experiments.py does).

@@ -1,4 +1,4 @@
-<!-- Play a recorded bag back on simulated time (issue 5, docs/rosbag.md).
+<!-- Play a recorded bag back on simulated time (docs/rosbag.md).
      In RViz (walls, robot, scan, trail):   roslaunch wallfollow_rl play.launch bag:=out/train_q_learning_paper_seed1_0.bag
      Evaluate a table on the recorded scans (greedy action vs recorded action, agreement, state visits):
        roslaunch wallfollow_rl play.launch bag:=run_hand_table_paper_2026-12-12-14-00-00_0.bag evaluate:=true \

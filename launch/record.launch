@@ -1,4 +1,4 @@
-<!-- Record a run into a bag (issue 5, docs/rosbag.md). Relative topic names: include it inside the
+<!-- Record a run into a bag (docs/rosbag.md). Relative topic names: include it inside the
      <group ns> of a run to record that run. train.launch and run.launch include it (record:=true);
      use it directly for any other run, e.g. next to evaluate.launch or a real robot:
      roslaunch wallfollow_rl record.launch name:=pd_paper out:=/tmp/bags

@@ -1,4 +1,4 @@
-<!-- Drive greedily from a saved Q-table in the simulator (SPEC §3.1, §7). On a real TurtleBot3 run
+<!-- Drive greedily from a saved Q-table in the simulator (docs/nodes.md). On a real TurtleBot3 run
      only the learner: rosrun wallfollow_rl learner _mode:=run _q_table:=FILE (scan in, cmd_vel out).
      roslaunch wallfollow_rl run.launch q_table:=$(rospack find wallfollow_rl)/config/hand_table.yaml -->
 <launch>

@@ -1,4 +1,4 @@
-<!-- The ODE simulator alone (SPEC §2, §7). Relative names only: include it inside a <group ns>
+<!-- The ODE simulator alone (docs/nodes.md). Relative names only: include it inside a <group ns>
      with <remap from="/clock" to="clock"/> to run several simulators on one master.
      roslaunch wallfollow_rl sim.launch world:=paper lockstep:=true rviz:=true -->
 <launch>

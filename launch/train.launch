@@ -1,4 +1,4 @@
-<!-- Train a Q-table: the simulator and the learner (SPEC §3, §7). Ends by itself when training ends,
+<!-- Train a Q-table: the simulator and the learner (docs/nodes.md). Ends by itself when training ends,
      with q_table.yaml, checkpoint.yaml and episodes.csv in `out`.
      roslaunch wallfollow_rl train.launch algorithm:=sarsa episodes:=15 world:=paper seed:=7 lockstep:=true out:=/tmp/run1
      Relative names only: include it inside a <group ns> (with /clock remapped) to run several. -->

@@ -1,4 +1,4 @@
-# Statistics of one finished learner episode (SPEC section 3.11).
+# Statistics of one finished learner episode (also one row of episodes.csv).
 # header.stamp: simulated time at which the episode ended.
 Header header
 uint32 episode                 # 1-based episode number (continues across resumes)

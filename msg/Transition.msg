@@ -3,7 +3,7 @@
 Header header
 uint32 episode
 uint32 step                    # 0-based step within the episode
-uint16 state                   # index of s in [0, 60)
+uint16 state                   # index of s in [0, number of states): 60 in the paper's space, 180 in the default
 string state_label
 uint8 action                   # index of a in [0, 5)
 string action_name

@@ -1,4 +1,4 @@
-"""Reads plot inputs from a rosbag (issue 5): the plot scripts accept a bag wherever they take a CSV.
+"""Reads plot inputs from a rosbag (docs/rosbag.md): the plot scripts accept a bag wherever they take a CSV.
 
 episodes_from_bag(): the `episode` messages as the columns of episodes.csv (plot_learning.py).
 trajectory_from_bag(): `ground_truth` poses as the rows of the evaluator's trajectory.csv
@@ -13,7 +13,7 @@ import math
 import eval_common as ec
 
 ACTIONS = ec.ACTIONS
-RIGHT_SECTOR_DEG = (245.0, 335.0)  # as the learner's default discretiser (SPEC 3.2)
+RIGHT_SECTOR_DEG = (245.0, 335.0)  # as the learner's default discretiser (docs/design.md, State)
 
 
 def _open(path):

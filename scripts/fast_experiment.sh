@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Trains with the in-process trainer (train_fast) for several seeds and checks each greedy table on
 # the four behaviour worlds and on a lap of paper.yaml; prints one line per seed, the watched-state
-# ratios and a total. This is how the package defaults were chosen (README "Why these defaults").
+# ratios and a total. This is how the package defaults were chosen (docs/results.md).
 #   usage: fast_experiment.sh "TRAIN_FAST ARGS" SEED...
 #   e.g.   fast_experiment.sh "--algorithm sarsa_lambda --episodes 1000" 1 2 3 4 5
 # Evaluation uses the same --preset/--set/--scan-rate options as training (the discretiser and the
@@ -33,7 +33,7 @@ for seed in "$@"; do
   laps=$(echo "$lap" | grep -oE '[0-9]+ laps' | grep -oE '[0-9]+' || echo 0)
   [ "${laps:-0}" -gt 0 ] && lapped=$((lapped + 1)) && [ "$ok" = 5 ] && both=$((both + 1))
 done
-# Watched-state ratios as the README and the experiment summary report them: per seed, correct
+# Watched-state ratios as docs/results.md and the experiment summary report them: per seed, correct
 # choices over all visits to an action's watched states in the last 10 % of the episodes
 # (run_experiments.py computes them); then the median over the seeds.
 watched=$(python3 - "$(dirname "${BASH_SOURCE[0]}")" "$out_root" "$@" <<'PY'

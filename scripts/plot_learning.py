@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Learning curves as PNG from one or many learner episodes.csv files (SPEC §5, paper Figs. 3-4).
+"""Learning curves as PNG from one or many learner episodes.csv files (like the paper's Figs. 3-4).
 
     plot_learning.py run/episodes.csv --out plots/
     plot_learning.py run/train_q_learning_paper_seed1_0.bag --out plots/   (a recorded training run)

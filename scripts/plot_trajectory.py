@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Top-down PNG of an evaluated run over its world map (SPEC §5): walls as rectangles, regions as
+"""Top-down PNG of an evaluated run over its world map: walls as rectangles, regions as
 dashed outlines, the path coloured by the right-wall distance, collisions as red crosses and the
 start as a green triangle.
 

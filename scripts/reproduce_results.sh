@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Regenerates the README's results. First the package default against the PD baseline, the hand
+# Regenerates docs/results.md. First the package default against the PD baseline, the hand
 # table, the 60-state set-up and the paper preset, in-process on paper.yaml and on 20 generated
 # validation worlds, then once on the 20 held-out ones (scripts/world_suite.py, 10 seeds). Then
 # the 60-state set-up in depth: trains every algorithm over several seeds with config/sixty_states.yaml
@@ -31,7 +31,7 @@ run --out "$OUT/default" --preset sixty_states --algorithms sarsa_lambda --seeds
 log "10-seed sarsa_lambda experiment (training + evaluation) took $(( $(date +%s) - start )) s"
 run --out "$OUT/default" --preset sixty_states --algorithms q_learning,sarsa,expected_sarsa,double_q --seeds 1-5 "$@"
 run --out "$OUT/paper" --preset paper --algorithms q_learning,sarsa --seeds 1-5 "$@"
-# The README's checks of the watched states (learner-independent): what the PD baseline does in
+# The checks of the watched states in docs/results.md (learner-independent): what the PD baseline does in
 # them, and the default tables with each watched state's action forced, one state at a time.
 checks="$OUT/default/watched_checks"
 mkdir -p "$checks"

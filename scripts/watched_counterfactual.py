@@ -9,7 +9,7 @@ row's maximum; nothing else changes), then checks the original and every copy in
 train_fast: the five behaviour worlds (60 s each) and the 8 starts of paper.yaml (300 s each).
 Prints one line per table and variant and a total per variant. If forcing the watched actions
 makes tables fail behaviours they passed, those actions are not the better choice there, and a
-low watched-state ratio says nothing against the table (README "Results").
+low watched-state ratio says nothing against the table (docs/results.md).
 With --per-state the variants are the watched states one at a time (each forced alone), to tell
 which of an action's states its low ratio comes from.
 The tables must use the shipped discretisation (train_fast is run without --preset/--set).

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Issue 5 integration test: record, check, play back, evaluate, learn offline (docs/rosbag.md)."""
+"""rosbag integration test: record, check, play back, evaluate, learn offline (docs/rosbag.md)."""
 import collections
 import glob
 import os
