@@ -19,6 +19,7 @@
 #include "wallfollow_rl/Collision.h"
 #include "wallfollow_rl/evaluation.hpp"
 #include "wallfollow_rl/evaluation_report.hpp"
+#include "wallfollow_rl/wall_log.hpp"
 
 namespace wallfollow_rl
 {
@@ -137,6 +138,9 @@ private:
   std::size_t cmds_received_ = 0;  // all, also before the evaluation
   geometry_msgs::Twist last_cmd_;
   double last_scan_stamp_ = -1.0;
+  double newest_scan_stamp_ = -1.0;  // of any scan, also before the evaluation
+  std::string clock_went_back_;      // set when a scan is older than the newest: the run ends
+  MasterWatch master_watch_{ "evaluator" };
   double last_sample_w_ = 0.0;
   ros::WallTime last_scan_wall_;
 };

@@ -22,6 +22,7 @@
 #include "wallfollow_rl/reward.hpp"
 #include "wallfollow_rl/start_selector.hpp"
 #include "wallfollow_rl/update_strategy.hpp"
+#include "wallfollow_rl/wall_log.hpp"
 
 namespace wallfollow_rl
 {
@@ -170,6 +171,7 @@ private:
   ros::Publisher episode_pub_;
   ros::ServiceClient reset_client_;
   ros::WallTimer timer_;
+  MasterWatch master_watch_{ "learner" };
 
   Phase phase_ = Phase::kConnecting;
   int next_episode_ = 1;       // 1-based number of the episode to run next

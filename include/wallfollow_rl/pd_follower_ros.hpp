@@ -10,6 +10,7 @@
 
 #include "wallfollow_rl/scan_view_ros.hpp"
 #include "wallfollow_rl/pd_wall_follower.hpp"
+#include "wallfollow_rl/wall_log.hpp"
 
 namespace wallfollow_rl
 {
@@ -33,6 +34,8 @@ private:
   std::unique_ptr<PdWallFollower> follower_;
   // A scan with fewer real returns (or bad metadata) stops the robot, as in the learner.
   int min_scan_returns_ = 10;
+  ros::WallTimer master_timer_;
+  MasterWatch master_watch_{ "pd_follower" };
 };
 
 }  // namespace wallfollow_rl

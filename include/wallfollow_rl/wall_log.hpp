@@ -4,6 +4,7 @@
 #pragma once
 
 #include <ros/console.h>
+#include <ros/master.h>
 #include <ros/time.h>
 
 namespace wallfollow_rl
@@ -30,6 +31,54 @@ public:
 private:
   double period_;
   ros::WallTime last_;
+};
+
+// Says every `period` s of wall time that the ROS master does not answer, and once when it is
+// back: roscpp reports a lost master once and then nothing, while new connections, services and
+// parameters wait for it silently. Call poll() from a wall timer; it asks the master at most once
+// per period.
+class MasterWatch
+{
+public:
+  explicit MasterWatch(const char* log_name, double period = 5.0) : log_name_(log_name), period_(period)
+  {
+  }
+  void poll()
+  {
+    const ros::WallTime now = ros::WallTime::now();
+    if (!last_check_.isZero() && (now - last_check_).toSec() < period_)
+    {
+      return;
+    }
+    last_check_ = now;
+    if (ros::master::check())
+    {
+      if (lost_)
+      {
+        ROS_WARN_STREAM_NAMED(log_name_, "the ROS master at " << ros::master::getURI() << " answers again after "
+                                                              << static_cast<long>((now - lost_since_).toSec())
+                                                              << " s");
+        lost_ = false;
+      }
+      return;
+    }
+    if (!lost_)
+    {
+      lost_ = true;
+      lost_since_ = now;
+    }
+    ROS_WARN_STREAM_NAMED(log_name_, "the ROS master at " << ros::master::getURI() << " has not answered for "
+                                                          << static_cast<long>((now - lost_since_).toSec())
+                                                          << " s (wall time): connected topics keep working; new "
+                                                             "connections, services and parameters wait for it");
+  }
+
+private:
+  const char* log_name_;
+  double period_;
+  ros::WallTime last_check_;
+  ros::WallTime lost_since_;
+  bool lost_ = false;
 };
 
 }  // namespace wallfollow_rl

@@ -161,6 +161,10 @@ bool EvaluatorRos::waitForTopics()
   while (ros::ok() && (scan_sub_.getNumPublishers() == 0 || ground_truth_sub_.getNumPublishers() == 0 ||
                        cmd_sub_.getNumPublishers() == 0))
   {
+    master_watch_.poll();
+    WF_INFO_WALL_THROTTLE(5.0, kName, "waiting for publishers of " << scan_sub_.getTopic() << ", "
+                                                                   << ground_truth_sub_.getTopic() << " and "
+                                                                   << cmd_sub_.getTopic());
     if (ros::WallTime::now() > deadline)
     {
       ROS_ERROR_STREAM_NAMED(kName, "no publisher of " << scan_sub_.getTopic() << ", "
@@ -298,6 +302,17 @@ bool EvaluatorRos::loadWorld(const std::string& name)
 
 int EvaluatorRos::finish(const std::string& why)
 {
+  if (reset_)
+  {
+    // The evaluated run is over: hold the simulator, which would otherwise step on under the
+    // controller until the launch has shut both down (about 100 s of simulated time in lockstep).
+    std_srvs::Empty empty;
+    ros::ServiceClient pause = nh_.serviceClient<std_srvs::Empty>("pause");
+    if (!pause.exists() || !pause.call(empty))
+    {
+      ROS_WARN_STREAM_NAMED(kName, "could not pause the simulator at the end of the run");
+    }
+  }
   assemble(true);
   // Collisions travel on their own connection and may trail the scans: wait a moment for those
   // stamped inside the evaluated span before the result is final.
@@ -399,6 +414,12 @@ int EvaluatorRos::run()
       last_scan_stamp_ = -1.0;
       started_ = true;
       last_reset_wall = ros::WallTime::now();
+    }
+    master_watch_.poll();
+    if (!clock_went_back_.empty())
+    {
+      ROS_ERROR_STREAM_NAMED(kName, clock_went_back_);
+      return finish(clock_went_back_);
     }
     if ((ros::WallTime::now() - last_scan_wall_).toSec() > stall_timeout_)
     {

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iterator>
 #include <limits>
+#include <sstream>
 
 #include "wallfollow_rl/command_alignment.hpp"
 #include "wallfollow_rl/evaluator_ros.hpp"
@@ -32,6 +33,16 @@ void EvaluatorRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
 {
   last_scan_wall_ = ros::WallTime::now();
   const double t = msg->header.stamp.toSec();
+  if (newest_scan_stamp_ >= 0.0 && t < newest_scan_stamp_ - kStampTolerance && clock_went_back_.empty())
+  {
+    // A simulator started again under the evaluation: its scans (from t=0) would all be taken for
+    // scans from before the evaluation, and the run would never end.
+    std::ostringstream why;
+    why << "the simulator's clock went back from t=" << newest_scan_stamp_ << " to t=" << t
+        << " (it was restarted): the evaluated run is over";
+    clock_went_back_ = why.str();
+  }
+  newest_scan_stamp_ = std::max(newest_scan_stamp_, t);
   if (!counting(t))
   {
     return;

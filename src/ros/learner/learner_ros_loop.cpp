@@ -78,6 +78,7 @@ bool LearnerRos::collidedAt(const ros::Time& stamp, const ScanView& view)
 void LearnerRos::timerCallback(const ros::WallTimerEvent& /*event*/)
 {
   const ros::WallTime now = ros::WallTime::now();
+  master_watch_.poll();
   if (settings_.mode == "run")
   {
     // No scan: stop rather than drive blind. A lockstep simulator that published its first scan

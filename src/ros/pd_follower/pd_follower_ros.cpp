@@ -57,6 +57,7 @@ bool PdFollowerRos::init()
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
   scan_sub_ = nh_.subscribe("scan", kScanQueue, &PdFollowerRos::scanCallback, this,
                             ros::TransportHints().tcpNoDelay());
+  master_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { master_watch_.poll(); });
   return true;
 }
 
