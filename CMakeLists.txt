@@ -19,6 +19,8 @@ find_package(catkin REQUIRED COMPONENTS
   visualization_msgs
   pluginlib
   rosbag
+  topic_tools
+  tf2_msgs
   message_generation
 )
 find_package(PkgConfig REQUIRED)
@@ -28,6 +30,8 @@ find_package(yaml-cpp REQUIRED)
 add_message_files(FILES
   Collision.msg
   EpisodeStats.msg
+  RecordCounts.msg
+  RecordStatus.msg
   Transition.msg
 )
 add_service_files(FILES
@@ -39,7 +43,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wallfollow_rl_core
   CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs nav_msgs std_srvs tf2_ros
-                 visualization_msgs pluginlib rosbag message_runtime
+                 visualization_msgs pluginlib rosbag topic_tools tf2_msgs message_runtime
   DEPENDS ODE
 )
 
@@ -219,6 +223,22 @@ target_link_libraries(learn_from_bag wallfollow_rl_bag wallfollow_rl_strategies 
 install(TARGETS learn_from_bag RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # Imported by plot_learning.py and plot_trajectory.py for bag inputs.
 install(FILES scripts/bag_data.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+# Lossless recording: the verdict (core), the producers' ledger (simulator and learner) and the
+# recorder node that replaces `rosbag record` in record.launch.
+target_sources(wallfollow_rl_core PRIVATE src/core/io/record_check.cpp)
+add_library(wallfollow_rl_record_ledger src/ros/bag/record_ledger.cpp)
+add_dependencies(wallfollow_rl_record_ledger ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(wallfollow_rl_record_ledger ${catkin_LIBRARIES})
+target_link_libraries(wallfollow_rl_simulator_ros wallfollow_rl_record_ledger)
+target_link_libraries(wallfollow_rl_learner_ros wallfollow_rl_record_ledger)
+add_executable(bag_recorder src/nodes/bag_recorder_node.cpp src/ros/bag/bag_recorder.cpp)
+add_dependencies(bag_recorder ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(bag_recorder wallfollow_rl_core ${catkin_LIBRARIES})
+install(TARGETS bag_recorder RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS wallfollow_rl_record_ledger
+        ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+        LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 # ---- end rosbag tools ----
 
 
@@ -368,6 +388,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_recorded_actions test/unit/test_recorded_actions.cpp)
   target_link_libraries(test_recorded_actions wallfollow_rl_core gtest_main)
   # Records a lockstep training run and a run-mode run, checks the bags, plays one back into evaluate.
-  add_rostest(test/integration/bag_record_play.test DEPENDENCIES learner simulator learn_from_bag)
+  add_rostest(test/integration/bag_record_play.test DEPENDENCIES learner simulator learn_from_bag bag_recorder)
+  # The verdict on a recording, and full-speed lockstep recordings checked message by message.
+  catkin_add_gtest(test_record_check test/unit/test_record_check.cpp)
+  target_link_libraries(test_record_check wallfollow_rl_core gtest_main)
+  add_rostest(test/integration/record_lossless.test DEPENDENCIES learner simulator bag_recorder evaluator)
   # ---- end rosbag tests ----
 endif()

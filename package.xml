@@ -27,6 +27,8 @@
   <depend>visualization_msgs</depend>
   <depend>pluginlib</depend>
   <depend>rosbag</depend>
+  <depend>topic_tools</depend>
+  <depend>tf2_msgs</depend>
   <depend>libode-dev</depend>
   <depend>yaml-cpp</depend>
 

@@ -19,6 +19,9 @@
   <arg name="scan_rate" default="10.0" doc="Hz: scans and decisions per second (the real LDS-01 spins at 5 Hz; docs/real_robot.md)"/>
   <arg name="rviz" default="false"/>
   <arg name="exit_when_done" default="true" doc="false keeps the evaluator (and the launch) up after it wrote its results"/>
+  <arg name="record" default="false" doc="true: record the evaluation into out/ (see record.launch, docs/rosbag.md)"/>
+  <arg name="record_profile" default="full" doc="full | learning"/>
+  <arg name="split_size" default="1024" doc="MB per bag part (0: one file)"/>
 
   <include file="$(find wallfollow_rl)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -28,6 +31,7 @@
     <arg name="noise" value="$(arg noise)"/>
     <arg name="scan_rate" value="$(arg scan_rate)"/>
     <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="record" value="$(arg record)"/>
   </include>
 
   <!-- Declared first so that it usually pauses the simulator before a controller drives it. -->
@@ -54,6 +58,16 @@
   <node if="$(eval controller == 'table')" pkg="wallfollow_rl" type="learner" name="learner" output="log">
     <param name="mode" value="run"/>
     <param name="q_table" value="$(arg q_table)"/>
+    <!-- Recording: no command before the recorder listens; the counts of what it published go to the recorder. -->
+    <param name="wait_for_recorder" value="$(arg record)"/>
   </node>
+
+  <!-- The bag says what run it is: out/eval_CONTROLLER_WORLD_0.bag (split parts _1, _2...). -->
+  <include if="$(arg record)" file="$(find wallfollow_rl)/launch/record.launch">
+    <arg name="name" value="$(eval 'eval_' + str(arg('controller')) + '_' + str(arg('world')).split('/')[-1].replace('.yaml', ''))"/>
+    <arg name="out" value="$(arg out)"/>
+    <arg name="profile" value="$(arg record_profile)"/>
+    <arg name="split_size" value="$(arg split_size)"/>
+  </include>
 
 </launch>

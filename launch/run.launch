@@ -6,11 +6,10 @@
   <arg name="world" default="paper" doc="a world name in worlds/ or a path to a world file"/>
   <arg name="start" default="" doc="start pose name; empty = the world's first"/>
   <arg name="lockstep" default="false" doc="false: real time (a demo); true: as fast as possible"/>
-  <arg name="record" default="false" doc="true: rosbag record of the run (see record.launch, docs/rosbag.md)"/>
+  <arg name="record" default="false" doc="true: record the run into a bag, losing nothing (see record.launch, docs/rosbag.md)"/>
   <arg name="bag" default="run" doc="bag name prefix, may hold a directory (relative: from the current directory)"/>
   <arg name="record_profile" default="full" doc="full | learning"/>
   <arg name="split_size" default="1024" doc="MB per bag part (0: one file)"/>
-  <arg name="record_rate" default="200" doc="recording: at most this many steps per wall second (0: no limit; a loaded machine then loses messages of a lockstep run)"/>
   <arg name="required" default="true" doc="the launch ends when the learner ends"/>
   <arg name="seed" default="1"/>
   <arg name="rviz" default="false"/>
@@ -21,6 +20,7 @@
     <arg name="start" value="$(arg start)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="record" value="$(arg record)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="scan_rate" value="$(arg scan_rate)"/>
   </include>
@@ -29,7 +29,6 @@
     <param name="mode" value="run"/>
     <!-- Recording: no command before the recorder listens, so the bag holds every step. -->
     <param name="wait_for_recorder" value="$(arg record)"/>
-    <param if="$(arg record)" name="max_step_rate" value="$(arg record_rate)"/>
     <param name="q_table" value="$(arg q_table)"/>
     <param name="launch_dir" value="$(optenv PWD)"/>
   </node>

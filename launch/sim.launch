@@ -14,6 +14,7 @@
   <arg name="use_sim_time" default="true" doc="sets /use_sim_time for every node on this master"/>
   <arg name="publish_tf" default="true" doc="odom -> base_footprint, map -> odom and the static base_scan mount on /tf"/>
   <arg name="frame_prefix" default="" doc="prepended to every frame id, e.g. robot1/ when several simulators share /tf"/>
+  <arg name="record" default="false" doc="true: a bag_recorder records the run (record.launch): nothing is published before it listens, nothing is dropped, and the simulator reports its message counts to it"/>
   <arg name="odom_noise" default="0.0" doc="relative std. dev. of odometry increments (translation and rotation)"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
@@ -34,6 +35,7 @@
     <param name="frame_prefix" value="$(arg frame_prefix)"/>
     <param name="odom_noise_linear" value="$(arg odom_noise)"/>
     <param name="odom_noise_angular" value="$(arg odom_noise)"/>
+    <param name="record" value="$(arg record)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find wallfollow_rl)/config/wallfollow.rviz"/>

@@ -9,10 +9,9 @@
   <arg name="seed" default="1" doc="seed of the learner and the simulator"/>
   <arg name="lockstep" default="true" doc="true: one period per command, as fast as the CPU allows (deterministic)"/>
   <arg name="out" default="out" doc="output directory (relative: from the current directory)"/>
-  <arg name="record" default="false" doc="true: rosbag record of the run into out/ (see record.launch, docs/rosbag.md)"/>
+  <arg name="record" default="false" doc="true: record the run into out/, losing nothing (see record.launch, docs/rosbag.md)"/>
   <arg name="record_profile" default="full" doc="full | learning (no scans, odom, tf: much smaller)"/>
   <arg name="split_size" default="1024" doc="MB per bag part (0: one file)"/>
-  <arg name="record_rate" default="200" doc="recording: at most this many steps per wall second (0: no limit; a loaded machine then loses messages of a lockstep run)"/>
   <arg name="preset" default="default" doc="default | paper (config/NAME.yaml) or a path to a preset YAML"/>
   <arg name="resume" default="false" doc="true: continue from out/checkpoint.yaml, epsilon schedule included"/>
   <arg name="checkpoint_every" default="50" doc="episodes between checkpoints (0: only at the end)"/>
@@ -38,6 +37,7 @@
     <arg name="world" value="$(arg world)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
+    <arg name="record" value="$(arg record)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="noise" value="$(arg noise)"/>
     <arg name="scan_rate" value="$(arg scan_rate)"/>
@@ -63,7 +63,6 @@
     <param name="watched_states" value="$(find wallfollow_rl)/config/watched_states.yaml"/>
     <!-- Recording: no step before the recorder listens, so the bag holds every transition. -->
     <param name="wait_for_recorder" value="$(arg record)"/>
-    <param if="$(arg record)" name="max_step_rate" value="$(arg record_rate)"/>
     <param name="wait_for_episode_subscriber" value="$(arg wait_for_episode_subscriber)"/>
     <param if="$(eval str(arg('decision')) != '')" name="decision" value="$(arg decision)"/>
     <param if="$(eval str(arg('discount')) != '')" name="discount" value="$(arg discount)"/>

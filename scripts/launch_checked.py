@@ -13,8 +13,9 @@ success). When another node ends first (the simulator, say), the run fails namin
 
 --main NODE    the node whose end ends the run (default: evaluator for evaluate.launch, else learner)
 --expect FILE  after a successful end, FILE must exist (else the run fails)
-Exit status: the main node's (1 when it was killed by a signal), 1 when another node ended first,
-2 on bad usage.
+Exit status: the main node's (1 when it was killed by a signal), 1 when another node ended first
+or when the recording of a record:=true run is incomplete (the recorder's line says what is
+missing), 2 on bad usage.
 """
 import argparse
 import os
@@ -30,6 +31,7 @@ import rospkg
 from roslaunch.core import RLException
 
 DEFAULT_MAIN = {"evaluate.launch": "evaluator"}
+RECORDER = "record"  # the node name of record.launch's bag_recorder
 
 
 def say(msg):
@@ -44,8 +46,11 @@ class Watch(roslaunch.pmon.ProcessListener):
         self.ended = threading.Event()
         self.name = None
         self.exit_code = None
+        self.recorder_exit_code = None  # the bag_recorder (record.launch) checks its bag at the end
 
     def process_died(self, process_name, exit_code):
+        if process_name.rsplit("-", 1)[0] == RECORDER:
+            self.recorder_exit_code = exit_code
         if self.ended.is_set():
             return
         # roslaunch names processes NODE-N.
@@ -128,6 +133,10 @@ def main(argv=None):
     if code != 0:
         say("FAILED: %s exited with status %d (its messages above say why)" % (main_node, code))
         return code
+    if watch.recorder_exit_code not in (None, 0):
+        say("FAILED: %s finished, but the recording is incomplete (the recorder's line above says what "
+            "is missing)" % main_node)
+        return 1
     if args.expect and not os.path.isfile(args.expect):
         say("FAILED: %s ended without writing %s" % (main_node, args.expect))
         return 1

@@ -18,6 +18,7 @@
 #include "wallfollow_rl/Transition.h"
 #include "wallfollow_rl/agent.hpp"
 #include "wallfollow_rl/episode_log.hpp"
+#include "wallfollow_rl/record_ledger.hpp"
 #include "wallfollow_rl/recorded_actions.hpp"
 #include "wallfollow_rl/reward.hpp"
 #include "wallfollow_rl/start_selector.hpp"
@@ -133,7 +134,8 @@ private:
   // recorder makes the bag begin late), so tests count progress on `scan`.
   bool recorderReady() const
   {
-    return !settings_.wait_for_recorder || (transition_pub_.getNumSubscribers() > 0 && cmd_pub_.getNumSubscribers() > 1);
+    return !settings_.wait_for_recorder || (transition_pub_.getNumSubscribers() > 0 && cmd_pub_.getNumSubscribers() > 1 &&
+                                            (!ledger_ || ledger_->listening()));
   }
   bool episodeSubscriberReady() const
   {
@@ -195,6 +197,8 @@ private:
   std::ofstream comparison_csv_;
   ros::WallTime last_scan_wall_;
   bool bag_report_written_ = false;
+  // Recording (wait_for_recorder): tells bag_recorder what was published (learner_ros_bag.cpp).
+  std::unique_ptr<RecordLedger> ledger_;
 };
 
 }  // namespace wallfollow_rl

@@ -8,8 +8,8 @@
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
 #include <tf2_ros/static_transform_broadcaster.h>
-#include <tf2_ros/transform_broadcaster.h>
 
+#include <csignal>
 #include <deque>
 #include <memory>
 #include <string>
@@ -20,6 +20,7 @@
 #include <sensor_msgs/LaserScan.h>
 
 #include "wallfollow_rl/Reset.h"
+#include "wallfollow_rl/record_ledger.hpp"
 #include "wallfollow_rl/sim_world.hpp"
 
 namespace wallfollow_rl
@@ -48,6 +49,9 @@ struct SimulatorParams
   int trail_length = 2000;     // points
   double marker_rate = 10.0;   // Hz of wall time, for robot and trail markers
   double collision_lead = 0.002;  // s of wall time between a collision message and the next scan (lockstep)
+  // A bag_recorder records the run: nothing is published before it listens, queues are unbounded,
+  // and the node leaves only once the bag holds everything it published (docs/rosbag.md).
+  bool record = false;
 };
 
 // Limits a message to once per period of wall time (roscpp's throttle reads sim time, which a
@@ -69,8 +73,8 @@ public:
   SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
   // Reads and checks the parameters and loads the world; false (after one ROS_FATAL) on error.
   bool init();
-  // Runs until shutdown.
-  void run();
+  // Runs until shutdown or `stop`; returns the exit code (1: recording incomplete).
+  int run(const volatile std::sig_atomic_t& stop);
 
 private:
   bool readParams();
@@ -111,9 +115,13 @@ private:
   ros::ServiceServer reset_srv_;
   ros::ServiceServer pause_srv_;
   ros::ServiceServer resume_srv_;
-  std::unique_ptr<tf2_ros::TransformBroadcaster> tf_;
+  ros::Publisher tf_pub_;  // /tf (own publisher: tf2_ros's broadcaster has a fixed queue of 100)
   std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_tf_;
 
+  std::unique_ptr<RecordLedger> ledger_;
+  const volatile std::sig_atomic_t* stop_ = nullptr;
+  bool running() const { return nh_.ok() && !(stop_ && *stop_); }
+  std::uint64_t steps_ = 0;  // control periods advanced (lockstep: one per command)
   bool paused_ = false;
   bool cmd_pending_ = false;  // lockstep: a cmd_vel arrived since the last scan
   geometry_msgs::Twist pending_cmd_;

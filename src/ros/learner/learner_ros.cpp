@@ -143,8 +143,10 @@ bool LearnerRos::init()
   }
   // A played bag does not wait for a busy evaluator: room for a few seconds of scans.
   scan_sub_ = nh_.subscribe("scan", settings_.compare_recorded ? 1000 : 10, &LearnerRos::scanCallback, this, hints);
-  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
-  transition_pub_ = nh_.advertise<wallfollow_rl::Transition>("transition", 100);
+  // Recording: unbounded queues (0), a recorder that falls behind delays, never loses (docs/rosbag.md).
+  const std::uint32_t queue = settings_.wait_for_recorder ? 0 : 10;
+  cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", queue);
+  transition_pub_ = nh_.advertise<wallfollow_rl::Transition>("transition", settings_.wait_for_recorder ? 0 : 100);
   setUpBag();
   if (settings_.mode == "run")
   {
@@ -154,7 +156,7 @@ bool LearnerRos::init()
     timer_ = nh_.createWallTimer(ros::WallDuration(0.25), &LearnerRos::timerCallback, this);
     return true;
   }
-  episode_pub_ = nh_.advertise<wallfollow_rl::EpisodeStats>("episode", 100);
+  episode_pub_ = nh_.advertise<wallfollow_rl::EpisodeStats>("episode", settings_.wait_for_recorder ? 0 : 100);
   if (settings_.use_reset)
   {
     reset_client_ = nh_.serviceClient<wallfollow_rl::Reset>("reset");
@@ -287,6 +289,13 @@ int LearnerRos::spin(const volatile std::sig_atomic_t& stop)
   if (phase_ != Phase::kDone)
   {
     stopOnSignal();
+  }
+  // Recording: leave only once the bag holds everything this node published.
+  constexpr double kRecordFinishTimeout = 8.0;  // wall s, below roslaunch's 15 s before SIGTERM
+  if (ledger_ && !ledger_->finish(static_cast<std::uint64_t>(settings_.mode == "run" ? run_step_ : total_steps_),
+                                  kRecordFinishTimeout))
+  {
+    exit_code_ = 1;
   }
   return exit_code_;
 }

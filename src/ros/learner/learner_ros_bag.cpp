@@ -15,6 +15,16 @@ const char* const kLog = "learner";
 
 void LearnerRos::setUpBag()
 {
+  if (settings_.wait_for_recorder)
+  {
+    // Recorded: the counts of what this node publishes go to bag_recorder (docs/rosbag.md).
+    std::vector<std::string> topics{ "cmd_vel", "transition" };
+    if (settings_.mode != "run")
+    {
+      topics.push_back("episode");
+    }
+    ledger_ = std::make_unique<RecordLedger>(nh_, topics);
+  }
   if (settings_.mode == "run")
   {
     run_reward_ = std::make_unique<Reward>(agent_->config().reward);

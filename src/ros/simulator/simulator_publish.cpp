@@ -3,6 +3,7 @@
 #include <nav_msgs/Odometry.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/LaserScan.h>
+#include <tf2_msgs/TFMessage.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <cmath>
@@ -67,16 +68,18 @@ void SimulatorRos::advertise()
 {
   // Latched, so that a controller connecting to a lockstep simulator that is already waiting gets
   // the scan it must answer (and the time and pose that go with it).
+  // Recording: unbounded queues (0), so a subscriber that falls behind delays, never loses.
+  const std::uint32_t queue = params_.record ? 0 : 10;
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10, true);
-  scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 10, true);
-  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 10, true);
-  truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth", 10, true);
-  collision_pub_ = nh_.advertise<wallfollow_rl::Collision>("collision", 10);
+  scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", queue, true);
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", queue, true);
+  truth_pub_ = nh_.advertise<nav_msgs::Odometry>("ground_truth", queue, true);
+  collision_pub_ = nh_.advertise<wallfollow_rl::Collision>("collision", queue);
   world_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("world_markers", 1, true);
   robot_markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("robot_markers", 1, true);
   if (params_.publish_tf)
   {
-    tf_ = std::make_unique<tf2_ros::TransformBroadcaster>();
+    tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", params_.record ? 0 : 100);
     static_tf_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
     const Pose2D& m = sim_->config().robot.scan_mount;
     geometry_msgs::TransformStamped t = transformOf(ros::Time(0), frame("base_footprint"), frame("base_scan"), m);
@@ -119,15 +122,15 @@ void SimulatorRos::publishState()
   const Pose2D odom = sim_->odomPose();
   odom_pub_.publish(odometryOf(stamp, frame("odom"), frame("base_footprint"), odom, sim_->odomVelocity()));
   truth_pub_.publish(odometryOf(stamp, frame("map"), frame("base_footprint"), truth, sim_->velocity()));
-  if (tf_)
+  if (tf_pub_)
   {
-    std::vector<geometry_msgs::TransformStamped> ts;
-    ts.push_back(transformOf(stamp, frame("odom"), frame("base_footprint"), odom));
+    tf2_msgs::TFMessage ts;
+    ts.transforms.push_back(transformOf(stamp, frame("odom"), frame("base_footprint"), odom));
     if (params_.publish_map_tf)
     {
-      ts.push_back(transformOf(stamp, frame("map"), frame("odom"), compose(truth, inverse(odom))));
+      ts.transforms.push_back(transformOf(stamp, frame("map"), frame("odom"), compose(truth, inverse(odom))));
     }
-    tf_->sendTransform(ts);
+    tf_pub_.publish(ts);
   }
 
   sim_->scan(readings_);

@@ -53,6 +53,7 @@ bool SimulatorRos::readParams()
   pnh_.param("trail_length", p.trail_length, p.trail_length);
   pnh_.param("marker_rate", p.marker_rate, p.marker_rate);
   pnh_.param("collision_lead", p.collision_lead, p.collision_lead);
+  pnh_.param("record", p.record, p.record);
 
   const auto bad = [this](const std::string& name, const std::string& why) {
     ROS_FATAL_STREAM_NAMED(kLog, "parameter " << pnh_.resolveName(name) << ": " << why);
@@ -117,6 +118,12 @@ bool SimulatorRos::init()
   wait_throttle_ = WallThrottle(p.lockstep_warn_after);
   marker_throttle_ = WallThrottle(1.0 / p.marker_rate);
   advertise();
+  if (p.record)
+  {
+    ledger_ = std::make_unique<RecordLedger>(
+        nh_, std::vector<std::string>{ "scan", "odom", "ground_truth", "/tf", "/tf_static", "collision", "world_markers",
+                                       "robot_markers" });
+  }
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &SimulatorRos::onCmdVel, this, ros::TransportHints().tcpNoDelay());
   reset_srv_ = nh_.advertiseService("reset", &SimulatorRos::onReset, this);
   pause_srv_ = nh_.advertiseService("pause", &SimulatorRos::onPause, this);
@@ -130,12 +137,18 @@ bool SimulatorRos::init()
                                        << (p.noise ? "on" : "off") << " (seed " << config.lds.seed << "), no_return "
                                        << p.no_return << ", cmd_timeout " << p.cmd_timeout << " s, odom noise "
                                        << p.odom_noise_linear << "/" << p.odom_noise_angular << ", publish_tf "
-                                       << p.publish_tf << ", trail_length " << p.trail_length);
+                                       << p.publish_tf << ", trail_length " << p.trail_length
+                                       << (p.record ? ", recorded (waits for bag_recorder)" : ""));
   return true;
 }
 
-void SimulatorRos::run()
+int SimulatorRos::run(const volatile std::sig_atomic_t& stop)
 {
+  stop_ = &stop;
+  if (ledger_ && !ledger_->waitUntilListening(stop))
+  {
+    return 0;
+  }
   publishWorldMarkers();
   publishClock();
   publishState();
@@ -147,11 +160,19 @@ void SimulatorRos::run()
   {
     runRealTime();
   }
+  // Recording: leave only once the bag holds everything published (unbounded queues may still
+  // hold some); the recorder's report says what is missing otherwise.
+  constexpr double kRecordFinishTimeout = 8.0;  // wall s, below roslaunch's 15 s before SIGTERM
+  if (ledger_ && !ledger_->finish(steps_, kRecordFinishTimeout))
+  {
+    return 1;
+  }
+  return 0;
 }
 
 void SimulatorRos::runLockstep()
 {
-  while (nh_.ok())
+  while (running())
   {
     queue_.callAvailable(kQueueWait);
     cmd_publishers_ = std::min(cmd_publishers_, cmd_sub_.getNumPublishers());
@@ -164,6 +185,7 @@ void SimulatorRos::runLockstep()
       cmd_pending_ = false;
       sim_->setCommand(pending_cmd_.linear.x, pending_cmd_.angular.z, sim_->time());
       advancePeriod();
+      ++steps_;
     }
     else if (cmd_sub_.getNumPublishers() > cmd_publishers_)
     {
@@ -201,13 +223,13 @@ void SimulatorRos::runRealTime()
 {
   const double tick = period_ / params_.physics_substeps;
   ros::WallTime next = ros::WallTime::now();
-  while (nh_.ok())
+  while (running())
   {
     if (params_.real_time_factor > 0.0)
     {
       next += ros::WallDuration(tick / params_.real_time_factor);
       ros::WallTime now = ros::WallTime::now();
-      while (now < next && nh_.ok())
+      while (now < next && running())
       {
         queue_.callAvailable(std::min(kQueueWait, next - now));
         now = ros::WallTime::now();
@@ -232,6 +254,7 @@ void SimulatorRos::runRealTime()
     if (++substep_count_ >= params_.physics_substeps)
     {
       substep_count_ = 0;
+      ++steps_;
       publishState();
     }
   }
