@@ -364,6 +364,14 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_dependencies PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   # launch_checked.py: the exit status and last line of setup.sh's training.
+  # Faults injected into a lockstep training: simulator restarted, learner killed and resumed,
+  # frozen clock, lost master.
+  catkin_add_gtest(test_fault_injection test/integration/test_fault_injection.cpp)
+  target_link_libraries(test_fault_injection gtest_main)
+  add_dependencies(test_fault_injection learner simulator)
+  target_include_directories(test_fault_injection PRIVATE test/support)
+  target_compile_definitions(test_fault_injection PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
   catkin_add_gtest(test_launch_checked test/integration/test_launch_checked.cpp)
   target_link_libraries(test_launch_checked gtest_main)
   add_dependencies(test_launch_checked learner simulator)

@@ -6,7 +6,7 @@ float64 epsilon                # exploration rate used during the episode
 uint32 steps                   # decisions taken (one per scan)
 float64 sim_time               # simulated duration of the episode (s)
 float64 total_reward           # undiscounted sum of rewards
-string end_reason              # "collision", "stuck", "time_limit" or "shutdown"
+string end_reason              # "collision", "stuck", "time_limit", "shutdown" or "unusable_scan"
 float64 distance               # distance travelled (m), integrated from commanded speed and time
 float64 good_band_share        # share of steps with the right distance in the good band [0.45, 0.55] m
 float64 mean_abs_error         # mean |d_right - d_w| over the steps (m)

@@ -150,8 +150,14 @@ public:
   // One scan with its stamp (s); `collision` when a contact ended the step that led to it.
   StepResult step(const ScanView& scan, double stamp, bool collision);
 
-  // Ends the running episode early (Ctrl-C): the summary gets `reason`, no update is made.
+  // Ends the running episode early (Ctrl-C, an unusable scan): the summary gets `reason`, no update
+  // is made.
   void abortEpisode(EndReason reason);
+  // True between beginEpisode and the episode's end.
+  bool episodeRunning() const
+  {
+    return running_;
+  }
 
   // Statistics of the episode that ended last.
   const EpisodeSummary& summary() const

@@ -14,9 +14,11 @@ enum class EndReason
   kStuck,
   kTimeLimit,
   kShutdown,
+  kUnusableScan,  // a scan that cannot be driven on (scanProblem): the robot is stopped
 };
 
-// "collision", "stuck", "time_limit", "shutdown" ("" for kNone), as in EpisodeStats.end_reason.
+// "collision", "stuck", "time_limit", "shutdown", "unusable_scan" ("" for kNone), as in
+// EpisodeStats.end_reason.
 const char* endReasonName(EndReason reason);
 
 struct EpisodeConfig

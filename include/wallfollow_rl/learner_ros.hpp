@@ -70,7 +70,7 @@ struct LearnerSettings
   double bag_end_timeout = 3.0;
   // A scan with fewer real returns than this (or bad metadata, or a state sector without a beam)
   // is not driven on: the robot is stopped (zero cmd_vel) with a warning, in every mode.
-  int min_scan_returns = 10;
+  int min_scan_returns = kDefaultMinScanReturns;
 };
 
 // Parameter tree (XmlRpc) as YAML, so the core parser reads the learner's private parameters.

@@ -33,7 +33,7 @@ private:
   ros::Publisher cmd_pub_;
   std::unique_ptr<PdWallFollower> follower_;
   // A scan with fewer real returns (or bad metadata) stops the robot, as in the learner.
-  int min_scan_returns_ = 10;
+  int min_scan_returns_ = kDefaultMinScanReturns;
   ros::WallTimer master_timer_;
   MasterWatch master_watch_{ "pd_follower" };
 };

@@ -50,6 +50,10 @@ bool inSector(double beam_deg, const Sector& sector);
 // all (all 0, NaN, inf or negative: a failing or covered sensor) is not evidence of open space.
 std::string scanProblem(const ScanView& scan, const std::vector<Sector>& sectors, int min_returns);
 
+// The default `min_returns` of every driver (the learner's and the PD follower's
+// ~min_scan_returns, the in-process trainer): far fewer than a scan beside any wall holds.
+constexpr int kDefaultMinScanReturns = 10;
+
 // Indices of the beams of `scan` that fall inside `sector` (useful to precompute once per scan
 // layout).
 std::vector<std::size_t> sectorBeams(const ScanView& scan, const Sector& sector);

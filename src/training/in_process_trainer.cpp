@@ -3,6 +3,8 @@
 #include <stdexcept>
 
 #include "wallfollow_rl/actions.hpp"
+#include "wallfollow_rl/scan_sectors.hpp"
+#include "wallfollow_rl/state_space.hpp"
 
 namespace wallfollow_rl
 {
@@ -71,6 +73,12 @@ const EpisodeSummary& InProcessTrainer::runEpisode(const std::string& start, int
   bool collided = false;
   for (;;)
   {
+    if (!scanProblem(scan, agent_->stateSpace().sectors(), kDefaultMinScanReturns).empty())
+    {
+      // As the learner node does: no state can be read, the robot is stopped, the episode ends.
+      agent_->abortEpisode(EndReason::kUnusableScan);
+      break;
+    }
     const StepResult result = agent_->step(scan, sim_->time(), collided);
     if (observer)
     {
@@ -113,7 +121,9 @@ bool InProcessTrainer::runController(const std::string& start, double seconds, c
     {
       return collided;
     }
-    const std::pair<double, double> cmd = controller(scan);
+    // An unusable scan stops the robot, as the learner and PD follower nodes do.
+    const bool usable = scanProblem(scan, paperStateSpace().sectors(), kDefaultMinScanReturns).empty();
+    const std::pair<double, double> cmd = usable ? controller(scan) : std::pair<double, double>(0.0, 0.0);
     sim_->setCommand(cmd.first, cmd.second, sim_->time());
     sim_->step(period_);
     collided = !sim_->takeCollisions().empty();

@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
-"""rostest: every node that drives answers an unusable scan with a stop and stays alive.
+"""rostest: every node that drives stops on an unusable scan and stays alive.
 
 A fake simulator (the reset service, a collision publisher, scans) talks to a training learner, a
 run-mode learner and the PD follower, each in its own namespace. For each kind of bad scan it first
-sends a good scan (the answer must drive: 0.2 m/s), then the bad one: the answer must be a zero
-cmd_vel, and the node must answer the next good scan again (it did not die)."""
+sends a good scan (the answer must drive: 0.2 m/s), then the bad one: the run-mode learner and the
+PD follower must answer it with a zero cmd_vel; the training learner must end its episode
+(end_reason unusable_scan) and reset the robot, which stops it, without a command. Each node must
+answer the next good scan again (it did not die)."""
 import math
 import threading
 import unittest
@@ -13,7 +15,7 @@ import rospy
 import rostest
 from geometry_msgs.msg import Twist
 from sensor_msgs.msg import LaserScan
-from wallfollow_rl.msg import Collision
+from wallfollow_rl.msg import Collision, EpisodeStats
 from wallfollow_rl.srv import Reset, ResetResponse
 
 NAMESPACES = ("train", "run", "pd")
@@ -64,11 +66,18 @@ class Node:
         self.ns = ns
         self.cond = threading.Condition()
         self.commands = []
+        self.episodes = []
         self.resets = 0
         self.scan_pub = rospy.Publisher("/%s/scan" % ns, LaserScan, queue_size=10)
         self.collision_pub = rospy.Publisher("/%s/collision" % ns, Collision, queue_size=10)
         rospy.Subscriber("/%s/cmd_vel" % ns, Twist, self.on_cmd, queue_size=100)
         rospy.Service("/%s/reset" % ns, Reset, self.on_reset)
+        rospy.Subscriber("/%s/episode" % ns, EpisodeStats, self.on_episode, queue_size=100)
+
+    def on_episode(self, msg):
+        with self.cond:
+            self.episodes.append(msg)
+            self.cond.notify_all()
 
     def on_cmd(self, msg):
         with self.cond:
@@ -80,6 +89,21 @@ class Node:
             self.resets += 1
             self.cond.notify_all()
         return ResetResponse(success=True, message="fake", start="", stamp=rospy.Time.now())
+
+    def episode_end(self, scan, timeout=10.0):
+        """Publishes `scan` (stamped now); returns (end reasons of the episodes it ended, whether a
+        reset followed, the commands sent meanwhile)."""
+        with self.cond:
+            seen = (len(self.commands), len(self.episodes), self.resets)
+        scan.header.stamp = rospy.Time.now()
+        self.scan_pub.publish(scan)
+        deadline = rospy.get_time() + timeout
+        with self.cond:
+            while (len(self.episodes) == seen[1] or self.resets == seen[2]) and rospy.get_time() < deadline:
+                self.cond.wait(0.05)
+            rospy.sleep(0.1)  # a command sent by mistake would arrive meanwhile
+            return ([e.end_reason for e in self.episodes[seen[1]:]], self.resets > seen[2],
+                    self.commands[seen[0]:])
 
     def answer(self, scan, timeout=10.0):
         """Publishes `scan` (stamped now) and returns the next command, or None."""
@@ -113,6 +137,12 @@ class BadScans(unittest.TestCase):
                 before = n.answer(good_scan())
                 self.assertIsNotNone(before, "%s: no answer to a good scan before '%s'" % (n.ns, name))
                 self.assertAlmostEqual(before.linear.x, 0.2, places=3, msg="%s: good scan before '%s'" % (n.ns, name))
+                if n.ns == "train":
+                    ends, reset, commands = n.episode_end(scan)
+                    self.assertEqual(ends, ["unusable_scan"], "train: the scan with %s" % name)
+                    self.assertTrue(reset, "train: no reset after the scan with %s" % name)
+                    self.assertEqual(commands, [], "train: a command answered the scan with %s" % name)
+                    continue
                 answer = n.answer(scan)
                 self.assertIsNotNone(answer, "%s: no answer to the scan with %s" % (n.ns, name))
                 self.assertEqual((answer.linear.x, answer.angular.z), (0.0, 0.0),

@@ -114,9 +114,10 @@ class RecordLossless(unittest.TestCase):
         line = [l for l in log.splitlines() if 'bag complete:' in l][0]
         sim_steps = int(line.split('/simulator ')[1].split(' steps')[0])
         self.assertGreater(sim_steps, 50)
-        # One command per lockstep period, and maybe the answer to the last scan, which reached the
-        # simulator after the evaluator had ended the run.
-        self.assertIn(counts['/cmd_vel'] - sim_steps, (0, 1))
+        # One command per lockstep period, plus the answer to the last scan, which the simulator
+        # (paused by the evaluator at the end of the run) does not step on, and maybe the answer to
+        # the scan before the evaluator's reset.
+        self.assertIn(counts['/cmd_vel'] - sim_steps, (1, 2))
         # One state at the start, one per step and one per reset (the evaluator resets once).
         self.assert_one_state_per_scan(counts, stamps, sim_steps + 2)
 

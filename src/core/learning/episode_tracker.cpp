@@ -22,6 +22,8 @@ const char* endReasonName(EndReason reason)
       return "time_limit";
     case EndReason::kShutdown:
       return "shutdown";
+    case EndReason::kUnusableScan:
+      return "unusable_scan";
     case EndReason::kNone:
       break;
   }

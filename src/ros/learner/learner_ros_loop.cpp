@@ -223,7 +223,20 @@ void LearnerRos::handleScan(const sensor_msgs::LaserScan& msg)
     WF_WARN_WALL_THROTTLE(5.0, kLog, "unusable scan at t=" << stamp << " (" << problem
                                                           << "): stopping the robot; " << unusable_scans_
                                                           << " unusable scans so far");
-    publishStop();
+    if (run || !agent_->episodeRunning())
+    {
+      publishStop();
+      return;
+    }
+    // No state can be read: the episode ends without an update (as in the in-process trainer),
+    // and the reset that follows stops the robot (without resets, the stop command does).
+    agent_->abortEpisode(EndReason::kUnusableScan);
+    if (!settings_.use_reset)
+    {
+      publishStop();
+    }
+    publishEpisode(agent_->summary(), stamp);
+    endEpisode();
     return;
   }
   if (run)
