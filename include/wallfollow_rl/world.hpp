@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -13,6 +14,14 @@
 
 namespace wallfollow_rl
 {
+
+// Every coordinate of a world (wall extents, starts, regions) lies within +-kMaxWorldCoordinate
+// (m) of the origin: far beyond any room, and small enough that lengths, corners and ray hits stay
+// exact to well under a millimetre. A reset pose is held to the same range.
+constexpr double kMaxWorldCoordinate = 1000.0;
+// A world file (or text given to parseWorld) may hold at most this many bytes: a hand-written or
+// generated world is a few kB; a megabyte of YAML (about 16,000 walls) parses in about 1.5 s.
+constexpr std::size_t kMaxWorldFileBytes = 1U << 20U;
 
 // The message reads "<file>: <field>: <problem>", e.g. "worlds/x.yaml: walls[3].thickness: must be > 0".
 class WorldError : public std::runtime_error
@@ -32,7 +41,13 @@ struct Wall
   // its right.
   std::array<Vec2, 4> corners() const;
   bool contains(double x, double y) const;
+  // True when the interiors overlap (separating-axis test); rectangles that only touch do not.
+  bool overlaps(const Wall& other) const;
 };
+
+// The robot's footprint at `pose` (base_footprint in the world frame) as a rectangle: x in
+// [x_min, x_max] and y in [-half_width, half_width] in the robot's frame.
+Wall footprintAt(const Pose2D& pose, double x_min, double x_max, double half_width);
 
 struct Start
 {
@@ -71,7 +86,10 @@ struct World
   const Region* findRegion(const std::string& name) const;
 };
 
-// Throws WorldError naming `path` when the file is missing, not YAML, or not a valid world.
+// Throws WorldError naming `path` when the file is missing, not a regular file, larger than
+// kMaxWorldFileBytes, binary (holds a NUL byte), not YAML, or not a valid world. A valid world has
+// every coordinate within +-kMaxWorldCoordinate and every start with the robot's whole default
+// footprint (RobotConfig) clear of every wall.
 World loadWorld(const std::string& path);
 // Same validation on YAML text; `source` names the text in error messages.
 World parseWorld(const std::string& yaml_text, const std::string& source);

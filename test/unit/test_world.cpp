@@ -1,8 +1,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <string>
 
+#include "scratch_dir.hpp"
 #include "wallfollow_rl/world.hpp"
 
 namespace wallfollow_rl
@@ -171,6 +173,97 @@ TEST(World, RejectsBadRegionsLapAndTask)
             "mem.yaml: task.time_limit: must be > 0");
   EXPECT_EQ(errorOf(base + "task: {behaviour: u_turn, start: s, goal: r}\n"), "mem.yaml: task.time_limit: missing");
   EXPECT_EQ(errorOf(base), "");
+}
+
+TEST(World, RejectsCoordinatesOutsideTheRange)
+{
+  // Near 1e308 a segment's length overflows to infinity and the wall vanished from the scan.
+  const std::string range = " is outside the world's coordinate range +-1000 m";
+  EXPECT_EQ(errorOf("name: t\nwalls:\n  - {name: w, segment: [-1e308, 0, 1e308, 0], thickness: 0.1}\n" +
+                    kMinimalStarts),
+            "mem.yaml: walls[0].segment[0]: -1e+308" + range);
+  EXPECT_EQ(errorOf("name: t\nwalls:\n  - {name: w, box: {center: [0, 1e308], size: [1, 1]}}\n" + kMinimalStarts),
+            "mem.yaml: walls[0].box.center[1]: 1e+308" + range);
+  EXPECT_EQ(errorOf("name: t\nwalls:\n  - {name: w, box: {center: [0, 0], size: [1, 5000]}}\n" + kMinimalStarts),
+            "mem.yaml: walls[0].box.size[1]: 5000 is longer than the world's coordinate range +-1000 m allows");
+  EXPECT_EQ(errorOf("name: t\nwalls:\n  - {name: w, segment: [0, 0, 1, 0], thickness: 1e300}\n" + kMinimalStarts),
+            "mem.yaml: walls[0].thickness: 1e+300 is longer than the world's coordinate range +-1000 m allows");
+  // End points in range, but half the thickness beyond the end reaches out of it.
+  EXPECT_EQ(errorOf("name: t\nwalls:\n  - {name: w, segment: [0, 0, 1000, 0], thickness: 0.1}\n" + kMinimalStarts),
+            "mem.yaml: walls[0]: reaches (1000.05, -0.05), outside the world's coordinate range +-1000 m");
+  EXPECT_EQ(errorOf(kMinimalHead + "starts:\n  - {name: s, pose: [1e300, 1e300, 0.0]}\n"),
+            "mem.yaml: starts[0].pose[0]: 1e+300" + range);
+  EXPECT_EQ(errorOf(kMinimalHead + kMinimalStarts + "regions:\n  - {name: r, box: {min: [-2000, 0], max: [1, 1]}}\n"),
+            "mem.yaml: regions[0].box.min[0]: -2000" + range);
+  EXPECT_EQ(errorOf(kMinimalHead + kMinimalStarts + "regions:\n  - {name: r, polygon: [[0, 0], [1, 0], [0, 1001]]}\n"),
+            "mem.yaml: regions[0].polygon[2][1]: 1001" + range);
+  // The edge of the range is still inside it, and a yaw is an angle, not a coordinate.
+  EXPECT_EQ(errorOf(std::string("name: t\nwalls:\n  - {name: w, box: {center: [999.5, -999.5], size: [1, 1]}}\n") +
+                    "starts:\n  - {name: s, pose: [0, 0, 2000.0]}\n"),
+            "");
+}
+
+TEST(World, RejectsAStartWhoseFootprintOverlapsAWall)
+{
+  // The wall covers y in [-0.05, 0.05] for x in [-0.05, 1.05]; the footprint reaches 0.155 m to
+  // either side of the pose, 0.077 m ahead and 0.205 m behind.
+  const std::string overlaps = "the robot's footprint there (x from -0.205 to 0.077 m, y within +-0.155 m of the pose) "
+                               "overlaps wall 'w'";
+  EXPECT_EQ(errorOf(kMinimalHead + "starts:\n  - {name: s, pose: [0.5, 0.2, 0.0]}\n"),
+            "mem.yaml: starts[0].pose: " + overlaps);
+  EXPECT_EQ(errorOf(kMinimalHead + "starts:\n  - {name: s, pose: [1.2, 0.0, 0.0]}\n"),  // the rear overhangs
+            "mem.yaml: starts[0].pose: " + overlaps);
+  EXPECT_EQ(errorOf(kMinimalHead + "starts:\n  - {name: s, pose: [0.5, 0.25, 1.5707963267948966]}\n"),
+            "mem.yaml: starts[0].pose: " + overlaps);  // facing north, the rear reaches down to y = 0.045
+  EXPECT_EQ(errorOf(kMinimalHead + "starts:\n  - {name: s, pose: [0.5, 0.21, 0.0]}\n"), "");
+  EXPECT_EQ(errorOf(kMinimalHead + "starts:\n  - {name: s, pose: [0.5, 0.26, 1.5707963267948966]}\n"), "");
+}
+
+class WorldFile : public test::ScratchDirTest
+{
+protected:
+  std::string write(const std::string& name, const std::string& content)
+  {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path, std::ios::binary) << content;
+    return path;
+  }
+
+  static std::string loadError(const std::string& path)
+  {
+    try
+    {
+      loadWorld(path);
+    }
+    catch (const WorldError& e)
+    {
+      return e.what();
+    }
+    return "";
+  }
+};
+
+TEST_F(WorldFile, ADirectoryOrBinaryFileIsNamedAsSuch)
+{
+  EXPECT_EQ(loadError(dir_.string()), dir_.string() + ": (file): is a directory, not a world file");
+  const std::string elf = write("elf.yaml", std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10));
+  EXPECT_EQ(loadError(elf), elf + ": (file): is binary (a NUL byte at offset 7), not a YAML world");
+  const std::string utf32 = write("utf32.yaml", std::string("\xff\xfe\0\0", 4));
+  EXPECT_EQ(loadError(utf32), utf32 + ": (file): is binary (a NUL byte at offset 2), not a YAML world");
+  EXPECT_EQ(errorOf(std::string("name: t\0", 8)), "mem.yaml: (document): is binary (a NUL byte at offset 7), not a YAML world");
+  EXPECT_EQ(loadError(write("empty.yaml", "")), dir_.string() + "/empty.yaml: (document): is empty");
+}
+
+TEST_F(WorldFile, AFileLargerThanTheLimitIsRejectedBeforeParsing)
+{
+  // Valid YAML of the limit plus one byte: a comment after a minimal world.
+  const std::string world = kMinimalHead + kMinimalStarts;
+  const std::string at_limit = world + "#" + std::string(kMaxWorldFileBytes - world.size() - 2, 'x') + "\n";
+  ASSERT_EQ(at_limit.size(), kMaxWorldFileBytes);
+  EXPECT_EQ(loadError(write("limit.yaml", at_limit)), "");
+  const std::string big = write("big.yaml", at_limit + "\n");
+  EXPECT_EQ(loadError(big), big + ": (file): is 1048577 bytes; a world file may hold at most 1048576 bytes");
+  EXPECT_EQ(errorOf(at_limit + "\n"), "mem.yaml: (document): is 1048577 bytes; a world may hold at most 1048576 bytes");
 }
 
 TEST(World, ResolvesNamesAndPaths)

@@ -1,5 +1,6 @@
 #include "wallfollow_rl/world.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace wallfollow_rl
@@ -27,6 +28,41 @@ bool Wall::contains(double x, double y) const
   const double c = std::cos(yaw);
   const double s = std::sin(yaw);
   return std::abs(c * dx + s * dy) < 0.5 * size.x && std::abs(-s * dx + c * dy) < 0.5 * size.y;
+}
+
+bool Wall::overlaps(const Wall& other) const
+{
+  const std::array<Vec2, 4> a = corners();
+  const std::array<Vec2, 4> b = other.corners();
+  // Two rectangles are disjoint exactly when one of their four edge normals separates them.
+  for (const double axis : {yaw, yaw + M_PI / 2, other.yaw, other.yaw + M_PI / 2})
+  {
+    const double cx = std::cos(axis);
+    const double cy = std::sin(axis);
+    double lo_a = 1e300, hi_a = -1e300, lo_b = 1e300, hi_b = -1e300;
+    for (std::size_t i = 0; i < 4; ++i)
+    {
+      const double pa = a[i].x * cx + a[i].y * cy;
+      const double pb = b[i].x * cx + b[i].y * cy;
+      lo_a = std::min(lo_a, pa);
+      hi_a = std::max(hi_a, pa);
+      lo_b = std::min(lo_b, pb);
+      hi_b = std::max(hi_b, pb);
+    }
+    if (hi_a <= lo_b || hi_b <= lo_a) return false;
+  }
+  return true;
+}
+
+Wall footprintAt(const Pose2D& pose, double x_min, double x_max, double half_width)
+{
+  Wall f;
+  f.name = "footprint";
+  const Pose2D centre = compose(pose, {0.5 * (x_min + x_max), 0.0, 0.0});
+  f.center = {centre.x, centre.y};
+  f.size = {x_max - x_min, 2.0 * half_width};
+  f.yaw = pose.yaw;
+  return f;
 }
 
 bool Region::contains(double x, double y) const

@@ -23,28 +23,6 @@ void range(double lo, double hi, const std::string& name)
   check(lo > 0.0 && lo <= hi, name + "_min must be > 0 and <= " + name + "_max");
 }
 
-// Separating-axis test of two rectangles: overlap unless some edge normal separates them.
-bool overlaps(const std::array<Vec2, 4>& a, double yaw_a, const std::array<Vec2, 4>& b, double yaw_b)
-{
-  for (const double yaw : {yaw_a, yaw_a + M_PI / 2, yaw_b, yaw_b + M_PI / 2})
-  {
-    const double cx = std::cos(yaw);
-    const double cy = std::sin(yaw);
-    double lo_a = 1e300, hi_a = -1e300, lo_b = 1e300, hi_b = -1e300;
-    for (std::size_t i = 0; i < 4; ++i)
-    {
-      const double pa = a[i].x * cx + a[i].y * cy;
-      const double pb = b[i].x * cx + b[i].y * cy;
-      lo_a = std::min(lo_a, pa);
-      hi_a = std::max(hi_a, pa);
-      lo_b = std::min(lo_b, pb);
-      hi_b = std::max(hi_b, pb);
-    }
-    if (hi_a <= lo_b || hi_b <= lo_a) return false;
-  }
-  return true;
-}
-
 double pointSegment(const Vec2& p, const Vec2& a, const Vec2& b)
 {
   const double dx = b.x - a.x;
@@ -82,17 +60,13 @@ void validateWorldGeneratorConfig(const WorldGeneratorConfig& c)
 double footprintClearance(const World& world, const Pose2D& pose)
 {
   const RobotConfig robot;
-  Wall footprint;
-  const Pose2D centre = compose(pose, {0.5 * (robot.footprint_x_min + robot.footprint_x_max), 0.0, 0.0});
-  footprint.center = {centre.x, centre.y};
-  footprint.size = {robot.footprint_x_max - robot.footprint_x_min, 2.0 * robot.footprint_half_width};
-  footprint.yaw = pose.yaw;
+  const Wall footprint = footprintAt(pose, robot.footprint_x_min, robot.footprint_x_max, robot.footprint_half_width);
   const std::array<Vec2, 4> f = footprint.corners();
   double nearest = std::numeric_limits<double>::infinity();
   for (const Wall& wall : world.walls)
   {
     const std::array<Vec2, 4> w = wall.corners();
-    if (overlaps(f, footprint.yaw, w, wall.yaw)) return 0.0;
+    if (footprint.overlaps(wall)) return 0.0;
     // Disjoint convex polygons: the nearest pair of points has a corner of one of them.
     for (std::size_t i = 0; i < 4; ++i)
     {

@@ -3,10 +3,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <set>
 #include <sstream>
 
+#include "wallfollow_rl/sim_world.hpp"  // RobotConfig: the footprint every start must leave clear
 #include "wallfollow_rl/world.hpp"
 
 namespace wallfollow_rl
@@ -14,6 +17,33 @@ namespace wallfollow_rl
 namespace
 {
 const std::set<std::string> kBehaviours = {"straight", "inside_corner", "outside_corner", "i_turn", "u_turn"};
+// A wall's size or thickness: at most the whole coordinate range.
+constexpr double kMaxExtent = 2.0 * kMaxWorldCoordinate;
+
+std::string show(double v)
+{
+  std::ostringstream out;
+  out << std::setprecision(10) << v;
+  return out.str();
+}
+
+const std::string kRange = "+-" + show(kMaxWorldCoordinate) + " m";
+
+// "" when `text` may be parsed as a world; otherwise why not (too large, or binary).
+std::string textProblem(const std::string& text)
+{
+  if (text.size() > kMaxWorldFileBytes)
+  {
+    return "is " + std::to_string(text.size()) + " bytes; a world may hold at most " +
+           std::to_string(kMaxWorldFileBytes) + " bytes";
+  }
+  const std::size_t nul = text.find('\0');
+  if (nul != std::string::npos)
+  {
+    return "is binary (a NUL byte at offset " + std::to_string(nul) + "), not a YAML world";
+  }
+  return "";
+}
 
 // Reads one YAML document, always knowing which field it is at, so every error names it.
 class Reader
@@ -74,6 +104,38 @@ public:
     return v;
   }
 
+  // A position (m): a number within +-kMaxWorldCoordinate.
+  double coordinate(const YAML::Node& n, const std::string& field) const
+  {
+    const double v = number(n, field);
+    if (std::abs(v) > kMaxWorldCoordinate)
+    {
+      fail(field, show(v) + " is outside the world's coordinate range " + kRange);
+    }
+    return v;
+  }
+
+  // A length (m): a number no larger than the whole coordinate range (its sign is checked by the caller).
+  double length(const YAML::Node& n, const std::string& field) const
+  {
+    const double v = number(n, field);
+    if (std::abs(v) > kMaxExtent)
+    {
+      fail(field, show(v) + " is longer than the world's coordinate range " + kRange + " allows");
+    }
+    return v;
+  }
+
+  std::vector<double> coordinates(const YAML::Node& n, const std::string& field, std::size_t count) const
+  {
+    return list(n, field, count, &Reader::coordinate);
+  }
+
+  std::vector<double> lengths(const YAML::Node& n, const std::string& field, std::size_t count) const
+  {
+    return list(n, field, count, &Reader::length);
+  }
+
   std::string text(const YAML::Node& n, const std::string& field) const
   {
     if (!n.IsScalar() || n.Scalar().empty())
@@ -85,16 +147,7 @@ public:
 
   std::vector<double> numbers(const YAML::Node& n, const std::string& field, std::size_t count) const
   {
-    if (!n.IsSequence() || n.size() != count)
-    {
-      fail(field, "must be a list of " + std::to_string(count) + " numbers");
-    }
-    std::vector<double> out;
-    for (std::size_t i = 0; i < count; ++i)
-    {
-      out.push_back(number(n[i], field + "[" + std::to_string(i) + "]"));
-    }
-    return out;
+    return list(n, field, count, &Reader::number);
   }
 
   static std::string join(const std::string& field, const std::string& key)
@@ -108,8 +161,37 @@ public:
   }
 
 private:
+  using Element = double (Reader::*)(const YAML::Node&, const std::string&) const;
+
+  std::vector<double> list(const YAML::Node& n, const std::string& field, std::size_t count, Element element) const
+  {
+    if (!n.IsSequence() || n.size() != count)
+    {
+      fail(field, "must be a list of " + std::to_string(count) + " numbers");
+    }
+    std::vector<double> out;
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      out.push_back((this->*element)(n[i], item(field, i)));
+    }
+    return out;
+  }
+
   std::string source_;
 };
+
+// The segment's end points are in range, but half the thickness beyond them, or a box's size and
+// yaw, can still reach outside.
+void checkExtent(const Reader& r, const Wall& w, const std::string& f)
+{
+  for (const Vec2& c : w.corners())
+  {
+    if (std::abs(c.x) > kMaxWorldCoordinate || std::abs(c.y) > kMaxWorldCoordinate)
+    {
+      r.fail(f, "reaches (" + show(c.x) + ", " + show(c.y) + "), outside the world's coordinate range " + kRange);
+    }
+  }
+}
 
 Wall readWall(const Reader& r, const YAML::Node& n, const std::string& f)
 {
@@ -124,8 +206,8 @@ Wall readWall(const Reader& r, const YAML::Node& n, const std::string& f)
   }
   if (has_segment)
   {
-    const auto s = r.numbers(n["segment"], f + ".segment", 4);
-    const double thickness = r.number(r.required(n, f, "thickness"), f + ".thickness");
+    const auto s = r.coordinates(n["segment"], f + ".segment", 4);
+    const double thickness = r.length(r.required(n, f, "thickness"), f + ".thickness");
     if (!(thickness > 0.0))
     {
       r.fail(f + ".thickness", "must be > 0");
@@ -139,6 +221,7 @@ Wall readWall(const Reader& r, const YAML::Node& n, const std::string& f)
     w.center = {0.5 * (s[0] + s[2]), 0.5 * (s[1] + s[3])};
     w.size = {length + thickness, thickness};
     w.yaw = std::atan2(s[3] - s[1], s[2] - s[0]);
+    checkExtent(r, w, f);
     return w;
   }
   if (n["thickness"])
@@ -148,8 +231,8 @@ Wall readWall(const Reader& r, const YAML::Node& n, const std::string& f)
   const YAML::Node b = n["box"];
   const std::string bf = f + ".box";
   r.onlyKeys(b, bf, {"center", "size", "yaw"});
-  const auto c = r.numbers(r.required(b, bf, "center"), bf + ".center", 2);
-  const auto s = r.numbers(r.required(b, bf, "size"), bf + ".size", 2);
+  const auto c = r.coordinates(r.required(b, bf, "center"), bf + ".center", 2);
+  const auto s = r.lengths(r.required(b, bf, "size"), bf + ".size", 2);
   if (!(s[0] > 0.0) || !(s[1] > 0.0))
   {
     r.fail(bf + ".size", "both sizes must be > 0");
@@ -157,6 +240,7 @@ Wall readWall(const Reader& r, const YAML::Node& n, const std::string& f)
   w.center = {c[0], c[1]};
   w.size = {s[0], s[1]};
   w.yaw = b["yaw"] ? r.number(b["yaw"], bf + ".yaw") : 0.0;
+  checkExtent(r, w, f);
   return w;
 }
 
@@ -174,8 +258,8 @@ Region readRegion(const Reader& r, const YAML::Node& n, const std::string& f)
   {
     const std::string bf = f + ".box";
     r.onlyKeys(n["box"], bf, {"min", "max"});
-    const auto lo = r.numbers(r.required(n["box"], bf, "min"), bf + ".min", 2);
-    const auto hi = r.numbers(r.required(n["box"], bf, "max"), bf + ".max", 2);
+    const auto lo = r.coordinates(r.required(n["box"], bf, "min"), bf + ".min", 2);
+    const auto hi = r.coordinates(r.required(n["box"], bf, "max"), bf + ".max", 2);
     if (!(hi[0] > lo[0]) || !(hi[1] > lo[1]))
     {
       r.fail(bf + ".max", "must be greater than min in x and y");
@@ -191,7 +275,7 @@ Region readRegion(const Reader& r, const YAML::Node& n, const std::string& f)
   }
   for (std::size_t i = 0; i < p.size(); ++i)
   {
-    const auto xy = r.numbers(p[i], Reader::item(pf, i), 2);
+    const auto xy = r.coordinates(p[i], Reader::item(pf, i), 2);
     g.polygon.push_back({xy[0], xy[1]});
   }
   double twice_area = 0.0;
@@ -261,13 +345,27 @@ World readWorld(const Reader& r, const YAML::Node& root)
     r.onlyKeys(starts[i], f, {"name", "pose"});
     Start s;
     s.name = r.text(r.required(starts[i], f, "name"), f + ".name");
-    const auto p = r.numbers(r.required(starts[i], f, "pose"), f + ".pose", 3);
-    s.pose = {p[0], p[1], p[2]};
+    const YAML::Node pose = r.required(starts[i], f, "pose");
+    const auto p = r.numbers(pose, f + ".pose", 3);
+    s.pose = {r.coordinate(pose[0], f + ".pose[0]"), r.coordinate(pose[1], f + ".pose[1]"), p[2]};
     for (const Wall& wall : w.walls)
     {
       if (wall.contains(s.pose.x, s.pose.y))
       {
         r.fail(f + ".pose", "lies inside wall '" + wall.name + "'");
+      }
+    }
+    // The centre being clear is not enough: a start the footprint already overlaps would begin in
+    // contact with the wall.
+    const RobotConfig robot;
+    const Wall footprint = footprintAt(s.pose, robot.footprint_x_min, robot.footprint_x_max, robot.footprint_half_width);
+    for (const Wall& wall : w.walls)
+    {
+      if (footprint.overlaps(wall))
+      {
+        r.fail(f + ".pose", "the robot's footprint there (x from " + show(robot.footprint_x_min) + " to " +
+                                show(robot.footprint_x_max) + " m, y within +-" + show(robot.footprint_half_width) +
+                                " m of the pose) overlaps wall '" + wall.name + "'");
       }
     }
     w.starts.push_back(s);
@@ -341,6 +439,11 @@ World readWorld(const Reader& r, const YAML::Node& root)
 World parseWorld(const std::string& yaml_text, const std::string& source)
 {
   const Reader reader(source);
+  const std::string problem = textProblem(yaml_text);
+  if (!problem.empty())
+  {
+    reader.fail("(document)", problem);
+  }
   YAML::Node root;
   try
   {
@@ -366,14 +469,39 @@ World parseWorld(const std::string& yaml_text, const std::string& source)
 
 World loadWorld(const std::string& path)
 {
-  std::ifstream in(path);
+  const auto fail = [&path](const std::string& problem) { throw WorldError(path + ": (file): " + problem); };
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (std::filesystem::is_directory(status))
+  {
+    fail("is a directory, not a world file");
+  }
+  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+  {
+    fail("is not a regular file");
+  }
+  std::ifstream in(path, std::ios::binary);
   if (!in)
   {
-    throw WorldError(path + ": (file): cannot be opened");
+    fail("cannot be opened");
   }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return parseWorld(buffer.str(), path);
+  // Checked before reading: YAML of tens of megabytes takes minutes and gigabytes to parse.
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (!ec && size > kMaxWorldFileBytes)
+  {
+    fail("is " + std::to_string(size) + " bytes; a world file may hold at most " + std::to_string(kMaxWorldFileBytes) +
+         " bytes");
+  }
+  // Read at most one byte past the limit, in case the file grew since its size was taken.
+  std::string text(kMaxWorldFileBytes + 1, '\0');
+  in.read(&text[0], static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  const std::string problem = textProblem(text);
+  if (!problem.empty())
+  {
+    fail(problem);
+  }
+  return parseWorld(text, path);
 }
 
 }  // namespace wallfollow_rl
