@@ -63,12 +63,19 @@ struct CollisionEvent
 class SimWorld
 {
 public:
+  // Throws WorldError naming the world's source and the field when a wall reaches outside
+  // +-kMaxWorldCoordinate or a start is not a valid reset pose (poseProblem), and
+  // std::invalid_argument for a bad config.
   SimWorld(const World& world, SimConfig config);
   ~SimWorld();
   SimWorld(const SimWorld&) = delete;
   SimWorld& operator=(const SimWorld&) = delete;
 
   // Places the robot at rest, drops the command, zeroes odometry there and forgets contacts.
+  // Throws std::invalid_argument, changing nothing, for a pose that is not finite or lies outside
+  // +-kMaxWorldCoordinate. A footprint placed overlapping a wall is in contact at once and is a
+  // collision of the first substep after the reset (the robot stops, as at any new contact), so a
+  // caller that drops the collisions found before its first step still sees it.
   void reset(const Pose2D& pose);
   // One of the world's starts, drawn with the seeded generator.
   const Start& randomStart();
@@ -96,6 +103,9 @@ public:
   std::vector<CollisionEvent> takeCollisions();
   // True when the footprint at `pose` would overlap no wall.
   bool poseIsFree(const Pose2D& pose) const;
+  // "" when the robot may be placed at `pose` (finite, x and y within +-kMaxWorldCoordinate, the
+  // whole footprint clear of every wall); otherwise why not, naming the value or the wall.
+  std::string poseProblem(const Pose2D& pose) const;
 
   const World& world() const { return world_; }
   const SimConfig& config() const { return config_; }
@@ -107,6 +117,10 @@ private:
   void detectContacts(std::int64_t now_ns);
   void keepPlanar();
   void integrateOdometry(const Pose2D& before, const Pose2D& after, double dt);
+  // Index of a wall the footprint at `pose` would overlap, or -1.
+  int firstOverlap(const Pose2D& pose) const;
+  // The world's file (or its name) for error messages.
+  std::string label() const;
 
   World world_;
   SimConfig config_;
@@ -122,6 +136,7 @@ private:
   Velocity2D odom_velocity_;
   std::vector<int> touching_;  // wall indices in contact after the last substep
   std::vector<CollisionEvent> collisions_;
+  std::vector<CollisionEvent> begun_inside_;  // contacts found by reset(), reported at the next substep
   std::vector<double> distances_;
 };
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <vector>
 
 #include "wallfollow_rl/sim_world.hpp"
@@ -227,6 +228,92 @@ TEST(SimWorld, PoseIsFreeAndRandomStartsAreSeeded)
   }
   EXPECT_EQ(a, b);
   EXPECT_NE(std::count(a.begin(), a.end(), a.front()), 20);
+}
+
+// The error message of building a simulator for `w`, or "" when it builds.
+std::string constructionError(const World& w)
+{
+  try
+  {
+    SimWorld sim(w, quiet());
+  }
+  catch (const WorldError& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SimWorld, AFootprintThatBeginsInsideAWallIsACollisionOnTheFirstStep)
+{
+  // A thin wall y in [1.975, 2.025] for x in [3, 7]; at (5, 2.1) the centre is clear of it but the
+  // footprint (y within 0.155 m of the pose) covers it.
+  World w = room();
+  w.walls.push_back(box("thin", 5.0, 2.0, 4.0, 0.05));
+  SimWorld sim(w, quiet());
+  sim.reset({5.0, 2.1, 0.0});
+  EXPECT_TRUE(sim.inContact());
+  // A trainer drops what the reset found before its first step.
+  sim.takeCollisions();
+  const std::int64_t reset_ns = sim.timeNs();
+  sim.setCommand(0.26, 0.0, sim.time());
+  sim.step(kPeriod);
+  const std::vector<CollisionEvent> events = sim.takeCollisions();
+  ASSERT_EQ(events.size(), 1U);
+  EXPECT_EQ(events[0].wall, "thin");
+  // Found at the end of the first 10 ms substep, where the contact stopped the robot.
+  EXPECT_EQ(events[0].time_ns, reset_ns + 10000000);
+  EXPECT_NEAR(events[0].pose.x, 5.0, kContactTravel);
+  EXPECT_NEAR(sim.pose().x, 5.0, kContactTravel);
+  EXPECT_DOUBLE_EQ(sim.command().linear, 0.0);
+  // Reported once, as any contact: driving on in the same contact is no new collision.
+  drive(sim, 0.26, 0.0, 1.0);
+  EXPECT_TRUE(sim.takeCollisions().empty());
+  // A free reset holds nothing back.
+  sim.reset({5.0, 5.0, 0.0});
+  EXPECT_FALSE(sim.inContact());
+  drive(sim, 0.26, 0.0, 1.0);
+  EXPECT_TRUE(sim.takeCollisions().empty());
+}
+
+TEST(SimWorld, ResetRefusesPosesOutsideTheWorldRange)
+{
+  SimWorld sim(room(), quiet());
+  sim.reset({2.0, 3.0, 0.5});
+  EXPECT_THROW(sim.reset({1e300, 1e300, 0.0}), std::invalid_argument);
+  EXPECT_THROW(sim.reset({1000.5, 0.0, 0.0}), std::invalid_argument);
+  EXPECT_THROW(sim.reset({0.0, std::nan(""), 0.0}), std::invalid_argument);
+  EXPECT_THROW(sim.reset({0.0, 0.0, INFINITY}), std::invalid_argument);
+  // Nothing changed.
+  EXPECT_DOUBLE_EQ(sim.pose().x, 2.0);
+  EXPECT_DOUBLE_EQ(sim.pose().y, 3.0);
+  EXPECT_EQ(sim.poseProblem({1e300, 1e300, 0.0}),
+            "pose (1e+300, 1e+300, 0) is outside the world's coordinate range +-1000 m");
+  EXPECT_EQ(sim.poseProblem({0.0, std::nan(""), 0.0}), "pose (0, nan, 0) is not finite");
+  EXPECT_EQ(sim.poseProblem({9.95, 5.0, 0.0}),
+            "the robot's footprint at (9.95, 5, 0) (x from -0.205 to 0.077 m, y within +-0.155 m of the pose) overlaps "
+            "wall 'east'");
+  EXPECT_EQ(sim.poseProblem({5.0, 5.0, 0.0}), "");
+  // Far from every wall but inside the range: a valid place for the robot.
+  EXPECT_EQ(sim.poseProblem({-999.0, 999.0, 0.0}), "");
+}
+
+TEST(SimWorld, RejectsAWorldWhoseStartOrWallIsNotPlaceable)
+{
+  World w = room();
+  w.starts.push_back({"nose_in_east", {9.95, 5.0, 0.0}});
+  EXPECT_EQ(constructionError(w),
+            "world 'room': starts[3].pose: the robot's footprint at (9.95, 5, 0) (x from -0.205 to 0.077 m, y within "
+            "+-0.155 m of the pose) overlaps wall 'east'");
+  w = room();
+  w.source = "far.yaml";
+  w.walls.push_back(box("far", 1e308, 0.0, 1.0, 1.0));
+  EXPECT_EQ(constructionError(w), "far.yaml: walls[4]: reaches (1e+308, -0.5), outside the world's coordinate range +-1000 m");
+  w = room();
+  w.starts[1].pose.x = 1e300;
+  EXPECT_EQ(constructionError(w),
+            "world 'room': starts[1].pose: pose (1e+300, 5, 3.14159) is outside the world's coordinate range +-1000 m");
+  EXPECT_EQ(constructionError(room()), "");
 }
 
 TEST(SimWorld, SameInputsGiveBitIdenticalRuns)

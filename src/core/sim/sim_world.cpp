@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <mutex>
+#include <sstream>
 #include <stdexcept>
 
 namespace wallfollow_rl
@@ -25,6 +26,29 @@ void initOdeOnce()
 double clampAbs(double v, double limit)
 {
   return std::max(-limit, std::min(limit, v));
+}
+
+std::string showPose(const Pose2D& p)
+{
+  std::ostringstream out;
+  out << "(" << p.x << ", " << p.y << ", " << p.yaw << ")";
+  return out.str();
+}
+
+// "" when `p` can be handed to ODE as a robot pose.
+std::string rangeProblem(const Pose2D& p)
+{
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw))
+  {
+    return "pose " + showPose(p) + " is not finite";
+  }
+  if (std::abs(p.x) > kMaxWorldCoordinate || std::abs(p.y) > kMaxWorldCoordinate)
+  {
+    std::ostringstream out;
+    out << "pose " << showPose(p) << " is outside the world's coordinate range +-" << kMaxWorldCoordinate << " m";
+    return out.str();
+  }
+  return "";
 }
 
 void setPlanarPose(dGeomID geom, const Pose2D& p, double z)
@@ -93,6 +117,24 @@ SimWorld::SimWorld(const World& world, SimConfig config)
   {
     throw std::invalid_argument("SimConfig: substep, mass, footprint and height must be > 0, limits >= 0");
   }
+  // The loader checks files; worlds built in code get the same geometry checks here.
+  for (std::size_t i = 0; i < world_.walls.size(); ++i)
+  {
+    for (const Vec2& c : world_.walls[i].corners())
+    {
+      if (!(std::abs(c.x) <= kMaxWorldCoordinate && std::abs(c.y) <= kMaxWorldCoordinate))
+      {
+        std::ostringstream out;
+        out << label() << ": walls[" << i << "]: reaches (" << c.x << ", " << c.y
+            << "), outside the world's coordinate range +-" << kMaxWorldCoordinate << " m";
+        throw WorldError(out.str());
+      }
+    }
+  }
+  if (world_.starts.empty())
+  {
+    throw WorldError(label() + ": starts: must be a non-empty list");
+  }
   initOdeOnce();
   Ode& o = *ode_;
   o.world = dWorldCreate();
@@ -122,13 +164,31 @@ SimWorld::SimWorld(const World& world, SimConfig config)
   dGeomSetBody(o.robot, o.body);
   dGeomSetOffsetPosition(o.robot, centre_x, 0, 0);
   o.probe = dCreateBox(nullptr, length, width, r.height);
+  for (std::size_t i = 0; i < world_.starts.size(); ++i)
+  {
+    const std::string problem = poseProblem(world_.starts[i].pose);
+    if (!problem.empty())
+    {
+      throw WorldError(label() + ": starts[" + std::to_string(i) + "].pose: " + problem);
+    }
+  }
   reset(world_.starts.front().pose);
 }
 
 SimWorld::~SimWorld() = default;
 
+std::string SimWorld::label() const
+{
+  return world_.source.empty() ? "world '" + world_.name + "'" : world_.source;
+}
+
 void SimWorld::reset(const Pose2D& pose)
 {
+  const std::string problem = rangeProblem(pose);
+  if (!problem.empty())
+  {
+    throw std::invalid_argument("SimWorld::reset: " + problem);
+  }
   Ode& o = *ode_;
   dMatrix3 rot;
   dRFromAxisAndAngle(rot, 0, 0, 1, pose.yaw);
@@ -142,7 +202,11 @@ void SimWorld::reset(const Pose2D& pose)
   odom_velocity_ = {};
   touching_.clear();
   collisions_.clear();
+  begun_inside_.clear();
   detectContacts(time_ns_);
+  // Held back: callers drop what a reset found before their first step, and the contact would
+  // then never be new again, however far the robot drove inside the wall.
+  begun_inside_.swap(collisions_);
 }
 
 const Start& SimWorld::randomStart()
@@ -234,7 +298,15 @@ void SimWorld::detectContacts(std::int64_t now_ns)
   Ode& o = *ode_;
   o.collide(o.robot);
   std::vector<int> touching;
-  bool began = false;
+  bool began = !begun_inside_.empty();
+  for (CollisionEvent& e : begun_inside_)
+  {
+    e.time = static_cast<double>(now_ns) * 1e-9;
+    e.time_ns = now_ns;
+    e.pose = pose();
+    collisions_.push_back(std::move(e));
+  }
+  begun_inside_.clear();
   for (const Ode::Hit& h : o.hits)
   {
     if (std::find(touching.begin(), touching.end(), h.wall) != touching.end())
@@ -318,16 +390,41 @@ std::vector<CollisionEvent> SimWorld::takeCollisions()
   return out;
 }
 
+std::string SimWorld::poseProblem(const Pose2D& pose) const
+{
+  const std::string problem = rangeProblem(pose);
+  if (!problem.empty())
+  {
+    return problem;
+  }
+  const int wall = firstOverlap(pose);
+  if (wall < 0)
+  {
+    return "";
+  }
+  const RobotConfig& r = config_.robot;
+  std::ostringstream why;
+  why << "the robot's footprint at " << showPose(pose) << " (x from " << r.footprint_x_min << " to " << r.footprint_x_max
+      << " m, y within +-" << r.footprint_half_width << " m of the pose) overlaps wall '"
+      << world_.walls[static_cast<std::size_t>(wall)].name << "'";
+  return why.str();
+}
+
 bool SimWorld::poseIsFree(const Pose2D& pose) const
+{
+  return firstOverlap(pose) < 0;
+}
+
+int SimWorld::firstOverlap(const Pose2D& pose) const
 {
   Ode& o = *ode_;
   const RobotConfig& r = config_.robot;
   setPlanarPose(o.probe, compose(pose, {0.5 * (r.footprint_x_max + r.footprint_x_min), 0.0, 0.0}), o.z);
   const std::vector<Ode::Hit> saved = o.hits;
   o.collide(o.probe);
-  const bool free = o.hits.empty();
+  const int wall = o.hits.empty() ? -1 : o.hits.front().wall;
   o.hits = saved;
-  return free;
+  return wall;
 }
 
 }  // namespace wallfollow_rl
