@@ -158,6 +158,37 @@ TEST(SimulatorContract, ResetVariants)
   EXPECT_FALSE(g_sim->reset("", false, 4.0, 0.5, 0.0).success);  // inside the block
 }
 
+TEST(SimulatorContract, ResetRefusesABadPoseNamingWhy)
+{
+  const auto far = g_sim->reset("", false, 1e300, 1e300, 0.0);
+  EXPECT_FALSE(far.success);
+  EXPECT_EQ(far.message, "pose (1e+300, 1e+300, 0) is outside the world's coordinate range +-1000 m");
+  const auto nan = g_sim->reset("", false, 1.0, std::numeric_limits<double>::quiet_NaN(), 0.0);
+  EXPECT_FALSE(nan.success);
+  EXPECT_NE(nan.message.find("is not finite"), std::string::npos) << nan.message;
+  // The simulator is unharmed: the next good reset works.
+  const auto good = g_sim->reset("south", false);
+  ASSERT_TRUE(good.success) << good.message;
+  EXPECT_TRUE(g_sim->scanAt(good.stamp));
+}
+
+TEST(SimulatorContract, ResetRefusesAPoseWhoseFootprintOverlapsAWall)
+{
+  // The centre is clear of every wall, but the footprint (0.077 m ahead, 0.155 m to each side)
+  // is not: the nose crosses the east wall's face at x = 8, or a side covers the thin wall
+  // (y in [2.975, 3.025]).
+  const std::string footprint = "(x from -0.205 to 0.077 m, y within +-0.155 m of the pose) overlaps wall ";
+  const auto nose = g_sim->reset("", false, 7.95, 3.0, 0.0);
+  EXPECT_FALSE(nose.success);
+  EXPECT_EQ(nose.message, "the robot's footprint at (7.95, 3, 0) " + footprint + "'east'");
+  const auto side = g_sim->reset("", false, 1.0, 3.1, 0.0);
+  EXPECT_FALSE(side.success);
+  EXPECT_EQ(side.message, "the robot's footprint at (1, 3.1, 0) " + footprint + "'thin_wall'");
+  // Just clear of the thin wall: accepted.
+  const auto clear = g_sim->reset("", false, 1.0, 3.185, 0.0);
+  EXPECT_TRUE(clear.success) << clear.message;
+}
+
 TEST(SimulatorContract, PauseHoldsLockstepUntilResume)
 {
   if (!g_lockstep) GTEST_SKIP() << "lockstep only";
@@ -221,6 +252,25 @@ TEST(SimulatorContract, BadWorldFileExitsNonZeroNamingFileAndField)
   ASSERT_TRUE(WIFEXITED(status)) << output;
   EXPECT_NE(WEXITSTATUS(status), 0) << output;
   EXPECT_NE(output.find(bad + ": walls[3].thickness: must be > 0"), std::string::npos) << output;
+}
+
+TEST(SimulatorContract, AStartWhoseFootprintOverlapsAWallExitsNonZeroNamingTheStart)
+{
+  std::string bad;
+  ros::param::get("~footprint_world", bad);
+  // A simulator that accepted the world would run until killed: the timeout turns that into a failure.
+  const std::string cmd = "timeout 60 " + std::string(SIMULATOR_EXE) +
+                          " __name:=footprint_world_sim __ns:=/footprint_world_test _world:=" + bad + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string output;
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, pipe)) output += buf;
+  const int status = pclose(pipe);
+  ASSERT_TRUE(WIFEXITED(status)) << output;
+  EXPECT_NE(WEXITSTATUS(status), 0) << output;
+  EXPECT_NE(output.find(bad + ": starts[1].pose: the robot's footprint there"), std::string::npos) << output;
+  EXPECT_NE(output.find("overlaps wall 'thin'"), std::string::npos) << output;
 }
 
 }  // namespace

@@ -102,7 +102,15 @@ bool SimulatorRos::init()
   config.lds.noise = p.noise;
   config.lds.seed = static_cast<std::uint64_t>(p.seed) + 1U;
   config.lds.no_return = p.no_return == "inf" ? NoReturn::kInfinity : NoReturn::kZero;
-  sim_ = std::make_unique<SimWorld>(world, config);
+  try
+  {
+    sim_ = std::make_unique<SimWorld>(world, config);
+  }
+  catch (const WorldError& e)
+  {
+    ROS_FATAL_STREAM_NAMED(kLog, "bad world file: " << e.what());
+    return false;
+  }
   if (!p.start.empty())
   {
     const Start* s = world.findStart(p.start);
@@ -286,10 +294,13 @@ bool SimulatorRos::onReset(Reset::Request& req, Reset::Response& res)
   else
   {
     pose = {req.x, req.y, req.yaw};
-    if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.yaw) || !sim_->poseIsFree(pose))
+    // The same rule as the world's starts: finite, within the coordinate range, the whole
+    // footprint clear of every wall.
+    const std::string problem = sim_->poseProblem(pose);
+    if (!problem.empty())
     {
       res.success = false;
-      res.message = "pose is not finite or the robot would overlap a wall there";
+      res.message = problem;
       return true;
     }
   }
