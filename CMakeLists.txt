@@ -277,6 +277,12 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_simulator_contract PRIVATE SIMULATOR_EXE="$<TARGET_FILE:simulator>")
   add_rostest(test/integration/simulator_contract.test DEPENDENCIES test_simulator_contract)
   add_rostest(test/integration/simulator_realtime.test DEPENDENCIES test_simulator_contract)
+  # bench_scan on a bad world or bad arguments: a named error and a non-zero exit, not an abort.
+  catkin_add_gtest(test_bench_scan test/integration/test_bench_scan.cpp)
+  target_link_libraries(test_bench_scan gtest_main)
+  add_dependencies(test_bench_scan bench_scan)
+  target_compile_definitions(test_bench_scan PRIVATE BENCH_SCAN_PATH="$<TARGET_FILE:bench_scan>"
+                                                     TEST_WORLDS_DIR="${PROJECT_SOURCE_DIR}/test/fixtures/worlds")
 
   # ---- end simulator tests ----
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -65,12 +66,10 @@ double castMicros(const wallfollow_rl::World& world, const std::vector<wallfollo
   }
   return microsSince(t0, iterations);
 }
-}  // namespace
 
-int main(int argc, char** argv)
+// The benchmark proper; throws on a bad world.
+int run(const std::string& path, int iterations)
 {
-  const std::string path = argc > 1 ? argv[1] : std::string(WORLDS_DIR) + "/paper.yaml";
-  const int iterations = argc > 2 ? std::atoi(argv[2]) : 20000;
   const wallfollow_rl::World world = wallfollow_rl::loadWorld(path);
   const std::vector<wallfollow_rl::Pose2D> poses = posesOf(world, 64);
   volatile double sink = 0.0;
@@ -118,4 +117,26 @@ int main(int argc, char** argv)
   std::printf("full step (0.1 s, %d ODE substeps, contacts, scan): %8.2f us  (%d collisions)\n",
               static_cast<int>(std::ceil(0.1 / config.max_substep - 1e-9)), step_us, collisions);
   return sink == 12345.678 ? 1 : 0;
+}
+}  // namespace
+
+int main(int argc, char** argv)
+{
+  const std::string path = argc > 1 ? argv[1] : std::string(WORLDS_DIR) + "/paper.yaml";
+  char* end = nullptr;
+  const long iterations = argc > 2 ? std::strtol(argv[2], &end, 10) : 20000;
+  if (argc > 3 || (argc > 2 && (*end != '\0' || iterations < 1 || iterations > 100000000)))
+  {
+    std::fprintf(stderr, "usage: bench_scan [world.yaml] [iterations (1..100000000, default 20000)]\n");
+    return 2;
+  }
+  try
+  {
+    return run(path, static_cast<int>(iterations));
+  }
+  catch (const std::exception& e)
+  {
+    std::fprintf(stderr, "bench_scan: %s\n", e.what());
+    return 1;
+  }
 }
