@@ -1,4 +1,4 @@
-// rostest node: checks the ROS contract of the real simulator node (SPEC §2, COMMON lockstep
+// rostest node: checks the ROS contract of the real simulator node (topics, services, the lockstep
 // protocol). Expects a lockstep simulator without noise in namespace ~exact_ns (default: global)
 // and, when ~twins is true, two lockstep simulators with noise and equal seeds in /twin_a, /twin_b.
 #include <gtest/gtest.h>
