@@ -257,7 +257,7 @@ TEST(SimulatorContract, BadWorldFileExitsNonZeroNamingFileAndField)
 TEST(SimulatorContract, AStartWhoseFootprintOverlapsAWallExitsNonZeroNamingTheStart)
 {
   std::string bad;
-  ros::param::get("~footprint_world", bad);
+  ASSERT_TRUE(ros::param::get("~footprint_world", bad)) << "the .test file sets no ~footprint_world";
   // A simulator that accepted the world would run until killed: the timeout turns that into a failure.
   const std::string cmd = "timeout 60 " + std::string(SIMULATOR_EXE) +
                           " __name:=footprint_world_sim __ns:=/footprint_world_test _world:=" + bad + " 2>&1";
