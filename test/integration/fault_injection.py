@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Fault injection into a lockstep training: the simulator killed and started again under a
 running learner, the learner killed (kill -9 and Ctrl-C) and resumed, a frozen clock, a lost
-master. Each case has its own roscore on its own port; the nodes run as separate processes so that
+master. Each case has its own master on its own port; the nodes run as separate processes so that
 they can be killed, and their output is read back.
 
   fault_injection.py PORT [FaultInjection.test_NAME]   (run by test_fault_injection)
@@ -63,21 +63,23 @@ class Node:
 
 
 class Master:
-    """A roscore of its own and the nodes started on it."""
+    """A master of its own and the nodes started on it."""
 
     def __init__(self, port, tmp):
         self.tmp = tmp
         self.env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port, ROSCONSOLE_STDOUT_LINE_BUFFERED="1",
                         ROS_LOG_DIR=os.path.join(tmp, "ros_log"), PYTHONUNBUFFERED="1")
         self.nodes = []
-        self.core = self.start("roscore", ["roscore", "-p", str(port)])
+        # rosmaster itself, not roscore: roscore starts it in a session of its own, out of reach of
+        # a kill of roscore's process group.
+        self.core = self.start("rosmaster", ["rosmaster", "--core", "-p", str(port), "-w", "3"])
         deadline = time.time() + 30
         while time.time() < deadline:
             if subprocess.call(["rosparam", "set", "/use_sim_time", "true"], env=self.env,
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL) == 0:
                 return
             time.sleep(0.3)
-        raise RuntimeError("roscore on port %d did not start:\n%s" % (port, self.core.text()))
+        raise RuntimeError("rosmaster on port %d did not start:\n%s" % (port, self.core.text()))
 
     def start(self, name, args):
         node = Node(self.env, os.path.join(self.tmp, "%s_%d.log" % (name, len(self.nodes))), args)
@@ -159,7 +161,9 @@ class FaultInjection(unittest.TestCase):
         learner.stop()
         # Resuming with another setting is refused before anything is touched.
         rows = episode_rows(out)
-        wrong = self.master.learner(out, 16, "_checkpoint_every:=3", "_resume:=true", "_alpha:=0.3")
+        # (under another name: private parameters stay on the master after a node ends)
+        wrong = self.master.learner(out, 16, "_checkpoint_every:=3", "_resume:=true", "_alpha:=0.3",
+                                    "__name:=learner_wrong")
         self.assertEqual(wrong.wait(60), 1, self.logs())
         self.assertIn("alpha: the table has 0.1, this run asks for 0.3", wrong.text())
         self.assertEqual(episode_rows(out), rows)
@@ -181,7 +185,7 @@ class FaultInjection(unittest.TestCase):
         self.assertTrue(learner.wait_for(r"(?s)(waiting for the simulator.*){3}", 20),
                         "the learner went quiet while waiting:\n" + learner.text())
 
-    def test_a_lost_master_is_reported_until_it_is_back(self):
+    def test_a_lost_master_is_reported_again_and_again(self):
         self.master = Master(PORT + 3, self.tmp)
         self.master.simulator()
         learner = self.master.learner(os.path.join(self.tmp, "master"), 1000, "_checkpoint_every:=0")

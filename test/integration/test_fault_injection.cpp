@@ -38,9 +38,9 @@ TEST_F(FaultInjection, WaitsAreReportedInWallTimeWhileTheClockStandsStill)
   EXPECT_EQ(run("test_waits_are_reported_in_wall_time_while_the_clock_stands_still", 11771), 0) << output();
 }
 
-TEST_F(FaultInjection, ALostMasterIsReportedUntilItIsBack)
+TEST_F(FaultInjection, ALostMasterIsReportedAgainAndAgain)
 {
-  EXPECT_EQ(run("test_a_lost_master_is_reported_until_it_is_back", 11776), 0) << output();
+  EXPECT_EQ(run("test_a_lost_master_is_reported_again_and_again", 11776), 0) << output();
 }
 
 }  // namespace
