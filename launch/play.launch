@@ -34,7 +34,6 @@
   </node>
 
   <node if="$(arg evaluate)" pkg="wallfollow_rl" type="learner" name="bag_evaluator" output="screen" required="true">
-    <rosparam command="load" file="$(arg preset_file)"/>
     <param name="preset" value="$(arg preset_file)"/>
     <param name="mode" value="evaluate"/>
     <param name="use_reset" value="false"/>

@@ -44,7 +44,6 @@
   </include>
 
   <node pkg="wallfollow_rl" type="learner" name="learner" output="screen" required="$(arg required)">
-    <rosparam command="load" file="$(arg preset_file)"/>
     <param name="preset" value="$(arg preset_file)"/>
     <param name="mode" value="train"/>
     <param name="algorithm" value="$(arg algorithm)"/>

@@ -1,6 +1,6 @@
-// The five actions of the paper (§II.B), defined by their names: the paper writes "left" as a
+// The five actions of the paper (the paper's section II.B), defined by their names: the paper writes "left" as a
 // negative angular speed, REP-103 turns left for positive angular.z, and the names are what the
-// paper means (SPEC §3.3).
+// paper means (docs/design.md, "Actions").
 #pragma once
 
 #include <array>

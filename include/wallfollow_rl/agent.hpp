@@ -22,10 +22,10 @@ namespace wallfollow_rl
 
 enum class DecisionMode
 {
-  // A decision and an update on every scan (paper §III.I).
+  // A decision and an update on every scan (the paper's section III.I).
   kEveryStep,
   // Keep the action while the discrete state does not change; one semi-Markov update when it
-  // changes or the episode ends, with the reward of the hold discounted per step (SPEC §4).
+  // changes or the episode ends, with the reward of the hold discounted per step (docs/design.md, "Updates and decisions").
   kOnStateChange,
 };
 

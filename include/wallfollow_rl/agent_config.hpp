@@ -30,8 +30,12 @@ std::map<std::string, double> strategyExtraFromYaml(const YAML::Node& root, cons
 // numbers, booleans and lists keep their type). Throws std::invalid_argument without a "=".
 void applyYamlOverride(YAML::Node root, const std::string& assignment);
 
-// Parses a YAML file; throws std::runtime_error naming it.
+// Parses a YAML file; throws std::runtime_error naming it, also for a tag such as `!radians`
+// (presets are data: nothing in them is evaluated).
 YAML::Node loadYamlFile(const std::string& path);
+
+// Copies every key of the map `overlay` into `base`, merging nested maps (an overlay key wins).
+void overlayYaml(YAML::Node base, const YAML::Node& overlay);
 
 // Every setting, flattened ("reward.collision_reward" -> "-100"), for the Q-table metadata.
 std::map<std::string, std::string> describeAgentConfig(const AgentConfig& config);

@@ -64,6 +64,10 @@ private:
   std::deque<std::string> parts_;
   std::string active_;
   std::uint64_t messages_ = 0;
+  // Where a topic's messages carry their stamp (see stampOf), found from the first message.
+  std::map<std::string, int> stamp_offset_;
+  ros::Time stampOf(const topic_tools::ShapeShifter& msg, const std::string& topic);
+  ros::Time newest_stamp_;  // the bag time of messages without a stamp of their own
   ReceivedCounts received_;
   std::map<std::string, ProducerCounts> producers_;
   std::map<std::string, int> connected_ticks_;  // node -> consecutive checks with all publishers connected

@@ -1,4 +1,4 @@
-// episodes.csv (SPEC §3.11; header fixed in COMMON.md): one row per finished episode.
+// episodes.csv (docs/design.md, "Episodes"; the header is part of the interface): one row per finished episode.
 #pragma once
 
 #include <fstream>

@@ -1,4 +1,4 @@
-// When an episode ends (paper §III.H, SPEC §3.8) and what it achieved (SPEC §3.11). Time comes in
+// When an episode ends (the paper's section III.H; docs/design.md, "Episodes") and what it achieved (the EpisodeStats fields). Time comes in
 // as scan stamps (s of simulated time); nothing here reads a clock.
 #pragma once
 

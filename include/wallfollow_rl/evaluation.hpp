@@ -1,4 +1,4 @@
-// Scores one greedy run of a controller from ground truth (SPEC §4): behaviour success, laps,
+// Scores one greedy run of a controller from ground truth (docs/evaluation.md): behaviour success, laps,
 // time in the distance band, distance error, speed along the wall, collisions and action switches.
 // ROS-free: the node feeds it samples and collision events in simulated-time order; regions come
 // in as predicates so that this file does not depend on the world loader.

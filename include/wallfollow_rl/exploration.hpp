@@ -1,4 +1,4 @@
-// epsilon-greedy exploration with a softmax random branch (paper §III.J, SPEC §3.5).
+// epsilon-greedy exploration with a softmax random branch (the paper's section III.J; docs/design.md, "Exploration").
 // Random numbers come from a caller-owned std::mt19937_64 and are turned into doubles here (not by
 // std::uniform_real_distribution, whose output differs between standard libraries), so a seed
 // gives the same actions everywhere.

@@ -1,4 +1,4 @@
-// The hand-written baseline policy of SPEC §4 as an ordinary Q-table: the chosen action of each
+// The hand-written baseline policy (docs/design.md, "Baselines") as an ordinary Q-table: the chosen action of each
 // state has 1.0, the others 0.0, so greedy driving from it needs nothing special.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Offline RL (issue 5): a Q-table learned from recorded steps instead of a live simulator.
+// Offline RL (docs/rosbag.md): a Q-table learned from recorded steps instead of a live simulator.
 // ROS-free; the tool learn_from_bag turns a bag's `transition` messages (or its scans and
 // commands) into RecordedSteps and hands them here.
 #pragma once

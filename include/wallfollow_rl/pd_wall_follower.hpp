@@ -1,4 +1,4 @@
-// The classical baseline (issue 4): a hand-tuned PD right-wall follower on the same scan and the
+// The classical baseline (docs/evaluation.md): a hand-tuned PD right-wall follower on the same scan and the
 // same constant 0.2 m/s as the learned policies. ROS-free and stateless: one scan in, (v, w) out.
 //
 // How it sees the wall: the nearest return among the right-side beams, then a straight line fitted

@@ -1,4 +1,4 @@
-// Compares a table's greedy actions with the actions recorded in a bag (issue 5, evaluate mode on
+// Compares a table's greedy actions with the actions recorded in a bag (docs/rosbag.md, evaluate mode on
 // a played bag). ROS-free: the learner feeds it the scans it evaluates and the recorded
 // `transition` messages (or, for bags without them, the recorded commands).
 #pragma once

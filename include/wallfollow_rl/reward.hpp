@@ -1,4 +1,4 @@
-// The paper's reward (§III.F, SPEC §3.4): r = r_ext(s') + r_int(a), every constant a parameter.
+// The paper's reward (the paper's section III.F; docs/design.md, "Reward"): r = r_ext(s') + r_int(a), every constant a parameter.
 #pragma once
 
 namespace wallfollow_rl
@@ -17,7 +17,7 @@ struct RewardConfig
   double front_weight = 1.0;  // per m of d_front
   // false (the paper): the sine term as written, which for d < sine_offset is a reward (up to
   // +1.3 at the wall). true: -sine_amplitude * sin(pi * |d - sine_offset| / sine_divisor), so being
-  // too close costs as much as being as far too far (an option; it did not help, README "Results").
+  // too close costs as much as being as far too far (an option; it did not help, docs/results.md).
   bool mirror_close = false;
   // false (the paper): in_band_reward anywhere in the band, so 0.41 m pays what 0.50 m pays.
   // true: in_band_reward * (1 - (|d - d_w| / band)^2) in the band, highest at d_w itself.
@@ -30,7 +30,7 @@ struct RewardConfig
   // r_int = -hard_turn_weight * |omega| for the hard turns (|omega| = pi/2), paper eq. 17.
   double hard_turn_weight = 0.5;
   // Added on the step that ends in a collision. The paper is silent; -5 mirrors the size of its
-  // other rewards and is what SPEC §4 calls the paper's setting (the default preset uses -100).
+  // other rewards and is the paper preset's value (the default preset uses -100).
   double collision_reward = -5.0;
 };
 

@@ -1,5 +1,5 @@
 // Minimum range over an angular sector of a laser scan, chosen by angle from the scan's own
-// metadata so that any beam count and any angle_min work (SPEC §3.2).
+// metadata so that any beam count and any angle_min work (docs/design.md, "State").
 #pragma once
 
 #include <cstddef>

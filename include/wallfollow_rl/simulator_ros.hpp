@@ -121,6 +121,7 @@ private:
   std::deque<geometry_msgs::Point> trail_;
   WallThrottle nan_throttle_{2.0};
   WallThrottle wait_throttle_{5.0};
+  MasterWatch master_watch_{ "simulator" };
   WallThrottle marker_throttle_{0.1};
 };
 

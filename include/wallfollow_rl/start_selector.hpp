@@ -1,4 +1,4 @@
-// Which start pose each episode resets to (SPEC §3.8): cycling through the world's start poses,
+// Which start pose each episode resets to (docs/design.md, "Episodes"): cycling through the world's start poses,
 // or drawing one per episode from a seeded stream that depends only on (seed, episode).
 #pragma once
 

@@ -1,4 +1,4 @@
-// The discrete states (paper §II.A): four scan sectors, each reduced to its minimum range and
+// The discrete states (the paper's section II.A): four scan sectors, each reduced to its minimum range and
 // binned, and optionally the heading of the right wall. With the paper's bins and no heading
 // these are the paper's 60 states, index = ((right*3 + front)*2 + diag)*2 + left; finer right bins
 // and a heading feature (the preset's state section) extend the same layout: the right bin count

@@ -1,4 +1,4 @@
-// Base class of the update-strategy plugins (SPEC §3.6). ROS-free: the learner node reads the
+// Base class of the update-strategy plugins (docs/custom_strategy.md). ROS-free: the learner node reads the
 // plugin's parameters from ~<algorithm>/ and passes them in StrategyParams, and an in-process
 // trainer can construct strategies without ROS (see builtin_strategies.hpp).
 #pragma once

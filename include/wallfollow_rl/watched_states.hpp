@@ -1,4 +1,4 @@
-// Watched states (paper §IV-V, SPEC §3.10): a few states per action whose correct action is known.
+// Watched states (the paper's sections IV-V; docs/design.md, "Watched states"): a few states per action whose correct action is known.
 // Per episode, per action, the share of visits to its watched states in which the table's greedy
 // choice was that action: the curves of the paper's Figures 3 and 4.
 #pragma once

@@ -1,4 +1,4 @@
-// The learner node: train, run or evaluate a Q-table policy (SPEC §3).
+// The learner node: train, run or evaluate a Q-table policy (docs/nodes.md).
 #include <csignal>
 
 #include "wallfollow_rl/learner_ros.hpp"

@@ -1,4 +1,4 @@
-// Writes the hand-written baseline table (SPEC §4) as a Q-table YAML:
+// Writes the hand-written baseline table (docs/design.md, "Baselines") as a Q-table YAML:
 //   make_hand_table OUTPUT.yaml [PACKAGE_VERSION]
 #include <iostream>
 

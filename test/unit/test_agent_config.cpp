@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <cstdio>
+#include <unistd.h>
 
 #include <stdexcept>
 #include <string>
@@ -267,6 +270,44 @@ TEST(TableConflicts, AStartTableNeedsItsStatesAndActionsButNotItsLearningSetting
   // A hand-written table stores no settings: the 60 paper states and actions.
   EXPECT_TRUE(tableConflicts({}, paper, {}, TableUse::kStart, "hand.yaml").empty());
   EXPECT_FALSE(tableConflicts({}, heading, {}, TableUse::kStart, "hand.yaml").empty());
+}
+
+TEST(AgentConfig, APresetIsDataTagsAreRejected)
+{
+  char tmpl[] = "/tmp/wallfollow_rl_preset_XXXXXX";
+  const int fd = ::mkstemp(tmpl);
+  ASSERT_GE(fd, 0);
+  ::close(fd);
+  {
+    std::ofstream out(tmpl);
+    out << "alpha: 0.1\nactions:\n  hard_left: !radians pi/2\n";
+  }
+  try
+  {
+    loadYamlFile(tmpl);
+    ADD_FAILURE() << "a tagged value was read";
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("line 3: the tag !radians is not supported"), std::string::npos) << e.what();
+  }
+  {
+    std::ofstream out(tmpl);
+    out << "alpha: 0.1\nname: !!str 12\n";  // a standard YAML tag is fine
+  }
+  EXPECT_EQ(loadYamlFile(tmpl)["name"].as<std::string>(), "12");
+  std::remove(tmpl);
+}
+
+TEST(AgentConfig, ParametersOverlayThePresetKeyByKey)
+{
+  YAML::Node preset = YAML::Load("alpha: 0.1\ngamma: 0.8\nreward: {band: 0.1, collision_reward: -5}\n");
+  overlayYaml(preset, YAML::Load("alpha: 0.2\nreward: {collision_reward: -100}\nmode: train\n"));
+  const AgentConfig c = agentConfigFromYaml(preset, "p", { "mode" });
+  EXPECT_DOUBLE_EQ(c.strategy.alpha, 0.2);
+  EXPECT_DOUBLE_EQ(c.strategy.gamma, 0.8);
+  EXPECT_DOUBLE_EQ(c.reward.band, 0.1);
+  EXPECT_DOUBLE_EQ(c.reward.collision_reward, -100.0);
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// Atomic replacement of a file (SPEC §3.9): a crash or Ctrl-C leaves the old or the new contents.
+// Atomic replacement of a file (docs/design.md, "Q-table files"): a crash or Ctrl-C leaves the old or the new contents.
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>

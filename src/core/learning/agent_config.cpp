@@ -332,11 +332,65 @@ std::map<std::string, double> strategyExtraFromYaml(const YAML::Node& root, cons
   return extra;
 }
 
+namespace
+{
+// A preset is data: a tag such as ROS's `!radians` / `!degrees` (which `rosparam load` evaluates as
+// Python) means nothing here, and yaml-cpp would silently read the bare number.
+void rejectTags(const YAML::Node& node, const std::string& path)
+{
+  const std::string& tag = node.Tag();
+  if (tag.size() > 1 && tag[0] == '!')
+  {
+    throw std::runtime_error("learner configuration '" + path + "': line " + std::to_string(node.Mark().line + 1) +
+                             ": the tag " + tag + " is not supported (write the plain value, angles in degrees " +
+                             "where the key says so)");
+  }
+  if (node.IsMap())
+  {
+    for (const auto& kv : node)
+    {
+      rejectTags(kv.first, path);
+      rejectTags(kv.second, path);
+    }
+  }
+  else if (node.IsSequence())
+  {
+    for (const auto& item : node)
+    {
+      rejectTags(item, path);
+    }
+  }
+}
+}  // namespace
+
+void overlayYaml(YAML::Node base, const YAML::Node& overlay)
+{
+  if (!overlay.IsMap())
+  {
+    return;
+  }
+  for (const auto& kv : overlay)
+  {
+    const std::string key = kv.first.as<std::string>();
+    YAML::Node target = base[key];
+    if (target.IsMap() && kv.second.IsMap())
+    {
+      overlayYaml(target, kv.second);
+    }
+    else
+    {
+      base[key] = kv.second;
+    }
+  }
+}
+
 YAML::Node loadYamlFile(const std::string& path)
 {
   try
   {
-    return YAML::LoadFile(path);
+    YAML::Node root = YAML::LoadFile(path);
+    rejectTags(root, path);
+    return root;
   }
   catch (const YAML::BadFile&)
   {

@@ -110,11 +110,13 @@ bool LearnerRos::init()
   AgentConfig config;
   try
   {
+    // The preset file is read here with yaml-cpp, not loaded by `rosparam load` (which evaluates
+    // `!radians` tags as Python); the private parameters override it.
+    YAML::Node root = preset.empty() ? YAML::Node(YAML::NodeType::Map) : loadYamlFile(resolvePath(preset));
     XmlRpc::XmlRpcValue tree;
-    YAML::Node root;
     if (ros::param::get(pnh_.getNamespace(), tree))
     {
-      root = xmlRpcToYaml(tree);
+      overlayYaml(root, xmlRpcToYaml(tree));
     }
     const std::set<std::string> node_keys = { "mode",           "algorithm",   "episodes",   "out",
                                               "q_table",        "resume",      "checkpoint_every", "sim_seed",

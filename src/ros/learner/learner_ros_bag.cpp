@@ -1,4 +1,4 @@
-// The learner and rosbag (issue 5): run mode publishes its steps as `transition` messages, so a
+// The learner and rosbag (docs/rosbag.md): run mode publishes its steps as `transition` messages, so a
 // recorded demo carries stamped actions; evaluate mode on a played bag compares the table's
 // greedy actions with the recorded ones and reports the agreement and the state visits.
 #include <cmath>

@@ -1,4 +1,4 @@
-// The learner's scan-driven loop: episodes, the lockstep protocol with the simulator (COMMON.md),
+// The learner's scan-driven loop: episodes, the lockstep protocol with the simulator (docs/design.md, "Lockstep protocol"),
 // and what it publishes.
 #include <unistd.h>
 

@@ -172,9 +172,11 @@ void SimulatorRos::runLockstep()
   while (running())
   {
     queue_.callAvailable(kQueueWait);
+    master_watch_.poll();
     cmd_publishers_ = std::min(cmd_publishers_, cmd_sub_.getNumPublishers());
     if (paused_)
     {
+      WF_INFO_WALL_THROTTLE(30.0, kLog, "paused at t=" << sim_->time() << ": waiting for " << nh_.resolveName("resume"));
       continue;
     }
     if (cmd_pending_)
@@ -222,6 +224,7 @@ void SimulatorRos::runRealTime()
   ros::WallTime next = ros::WallTime::now();
   while (running())
   {
+    master_watch_.poll();
     if (params_.real_time_factor > 0.0)
     {
       next += ros::WallDuration(tick / params_.real_time_factor);
