@@ -74,6 +74,7 @@ set(LEARN_CORE_SOURCES
   src/core/learning/reward.cpp
   src/core/learning/exploration.cpp
   src/core/io/q_table_io.cpp
+  src/core/io/text_file.cpp
   src/core/io/atomic_write.cpp
   src/core/learning/update_strategy.cpp
   src/core/learning/episode_tracker.cpp

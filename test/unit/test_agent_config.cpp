@@ -192,6 +192,15 @@ TEST(AgentConfig, MissingFileNamesIt)
   {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/preset.yaml"), std::string::npos);
   }
+  try
+  {
+    loadYamlFile("/tmp");
+    FAIL();
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_EQ(std::string(e.what()), "learner configuration '/tmp': is a directory, not a preset file");
+  }
 }
 
 AgentConfig presetConfig(const std::string& name)

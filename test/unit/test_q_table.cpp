@@ -208,6 +208,25 @@ TEST_F(QTableIo, MissingFileIsAClearError)
   }
 }
 
+TEST_F(QTableIo, ADirectoryOrABinaryFileIsNamedForWhatItIs)
+{
+  const auto error = [](const std::string& file) {
+    try
+    {
+      loadQTable(file);
+    }
+    catch (const QTableError& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error(dir_), "Q-table file '" + dir_ + "': is a directory, not a Q-table file");
+  const std::string binary = path("table.bin");
+  std::ofstream(binary, std::ios::binary) << std::string("\x7f" "ELF\x02\x01\x01\0\0", 9);
+  EXPECT_EQ(error(binary), "Q-table file '" + binary + "': is binary (a NUL byte at offset 7), not a YAML Q-table");
+}
+
 TEST(QTable, FormatDoubleRoundTrips)
 {
   for (double v : { 0.1, 1.0 / 3.0, -1e-300, 123456789.125, 0.0, -0.0, 5.0 })

@@ -11,6 +11,7 @@
 #include "wallfollow_rl/q_table.hpp"
 
 #include "wallfollow_rl/agent_config.hpp"
+#include "wallfollow_rl/text_file.hpp"
 
 namespace wallfollow_rl
 {
@@ -398,14 +399,15 @@ void saveQTable(const std::string& path, const QTableFile& file)
 
 QTableFile loadQTable(const std::string& path)
 {
-  std::ifstream in(path);
-  if (!in)
+  // A table of thousands of states is a few MB; far larger is not a table.
+  constexpr std::size_t kMaxQTableBytes = 64U << 20U;
+  std::string text;
+  const std::string problem = readTextFile(path, kMaxQTableBytes, "Q-table", &text);
+  if (!problem.empty())
   {
-    throw QTableError("Q-table file '" + path + "': cannot be opened");
+    throw QTableError("Q-table file '" + path + "': " + problem);
   }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return qTableFromYaml(buffer.str(), path);
+  return qTableFromYaml(text, path);
 }
 
 }  // namespace wallfollow_rl

@@ -1,4 +1,5 @@
 #include "wallfollow_rl/agent_config.hpp"
+#include "wallfollow_rl/text_file.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -386,15 +387,17 @@ void overlayYaml(YAML::Node base, const YAML::Node& overlay)
 
 YAML::Node loadYamlFile(const std::string& path)
 {
+  std::string text;
+  const std::string problem = readTextFile(path, 1U << 20U, "preset", &text);
+  if (!problem.empty())
+  {
+    throw std::runtime_error("learner configuration '" + path + "': " + problem);
+  }
   try
   {
-    YAML::Node root = YAML::LoadFile(path);
+    YAML::Node root = YAML::Load(text);
     rejectTags(root, path);
     return root;
-  }
-  catch (const YAML::BadFile&)
-  {
-    throw std::runtime_error("learner configuration '" + path + "': cannot be opened");
   }
   catch (const YAML::Exception& e)
   {

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "wallfollow_rl/text_file.hpp"
+
 namespace wallfollow_rl
 {
 namespace
@@ -67,14 +69,13 @@ WatchedStates WatchedStates::fromYaml(const std::string& text, const std::string
 
 WatchedStates WatchedStates::load(const std::string& path)
 {
-  std::ifstream in(path);
-  if (!in)
+  std::string text;
+  const std::string problem = readTextFile(path, 1U << 20U, "watched-states", &text);
+  if (!problem.empty())
   {
-    fail(path, "cannot be opened");
+    fail(path, problem);
   }
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return fromYaml(buffer.str(), path);
+  return fromYaml(text, path);
 }
 
 std::vector<int> WatchedStates::statesOf(int action) const

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "wallfollow_rl/sim_world.hpp"  // RobotConfig: the footprint every start must leave clear
+#include "wallfollow_rl/text_file.hpp"
 #include "wallfollow_rl/world.hpp"
 
 namespace wallfollow_rl
@@ -28,22 +29,6 @@ std::string show(double v)
 }
 
 const std::string kRange = "+-" + show(kMaxWorldCoordinate) + " m";
-
-// "" when `text` may be parsed as a world; otherwise why not (too large, or binary).
-std::string textProblem(const std::string& text)
-{
-  if (text.size() > kMaxWorldFileBytes)
-  {
-    return "is " + std::to_string(text.size()) + " bytes; a world may hold at most " +
-           std::to_string(kMaxWorldFileBytes) + " bytes";
-  }
-  const std::size_t nul = text.find('\0');
-  if (nul != std::string::npos)
-  {
-    return "is binary (a NUL byte at offset " + std::to_string(nul) + "), not a YAML world";
-  }
-  return "";
-}
 
 // Reads one YAML document, always knowing which field it is at, so every error names it.
 class Reader
@@ -439,7 +424,7 @@ World readWorld(const Reader& r, const YAML::Node& root)
 World parseWorld(const std::string& yaml_text, const std::string& source)
 {
   const Reader reader(source);
-  const std::string problem = textProblem(yaml_text);
+  const std::string problem = textProblem(yaml_text, kMaxWorldFileBytes, "world");
   if (!problem.empty())
   {
     reader.fail("(document)", problem);
@@ -469,37 +454,12 @@ World parseWorld(const std::string& yaml_text, const std::string& source)
 
 World loadWorld(const std::string& path)
 {
-  const auto fail = [&path](const std::string& problem) { throw WorldError(path + ": (file): " + problem); };
-  std::error_code ec;
-  const std::filesystem::file_status status = std::filesystem::status(path, ec);
-  if (std::filesystem::is_directory(status))
-  {
-    fail("is a directory, not a world file");
-  }
-  if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
-  {
-    fail("is not a regular file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-  {
-    fail("cannot be opened");
-  }
-  // Checked before reading: YAML of tens of megabytes takes minutes and gigabytes to parse.
-  const std::uintmax_t size = std::filesystem::file_size(path, ec);
-  if (!ec && size > kMaxWorldFileBytes)
-  {
-    fail("is " + std::to_string(size) + " bytes; a world file may hold at most " + std::to_string(kMaxWorldFileBytes) +
-         " bytes");
-  }
-  // Read at most one byte past the limit, in case the file grew since its size was taken.
-  std::string text(kMaxWorldFileBytes + 1, '\0');
-  in.read(&text[0], static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<std::size_t>(in.gcount()));
-  const std::string problem = textProblem(text);
+  // Checked before parsing: YAML of tens of megabytes takes minutes and gigabytes to parse.
+  std::string text;
+  const std::string problem = readTextFile(path, kMaxWorldFileBytes, "world", &text);
   if (!problem.empty())
   {
-    fail(problem);
+    throw WorldError(path + ": (file): " + problem);
   }
   return parseWorld(text, path);
 }
