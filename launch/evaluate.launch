@@ -23,6 +23,9 @@
   <arg name="record_profile" default="full" doc="full | learning"/>
   <arg name="split_size" default="1024" doc="MB per bag part (0: one file)"/>
 
+  <!-- Relative paths start at the directory roslaunch was started in (not ~/.ros). -->
+  <arg name="out_dir" value="$(eval arg('out') if str(arg('out')).startswith('/') else env('PWD') + '/' + str(arg('out')))"/>
+
   <include file="$(find wallfollow_rl)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
     <arg name="seed" value="$(arg seed)"/>
@@ -45,7 +48,9 @@
     <param name="duration" value="$(arg duration)"/>
     <param name="laps" value="$(arg laps)"/>
     <param name="stop_on_collision" value="$(arg stop_on_collision)"/>
-    <param name="out" value="$(arg out)"/>
+    <param name="out" value="$(arg out_dir)"/>
+    <!-- A scan gap is judged against the scan period. -->
+    <param name="scan_period" value="$(eval 1.0 / float(arg('scan_rate')))"/>
     <param name="controller" value="$(arg controller)"/>
     <param name="q_table" value="$(arg q_table)"/>
     <param name="seed" value="$(arg seed)"/>
@@ -58,6 +63,7 @@
   <node if="$(eval controller == 'table')" pkg="wallfollow_rl" type="learner" name="learner" output="log">
     <param name="mode" value="run"/>
     <param name="q_table" value="$(arg q_table)"/>
+    <param name="launch_dir" value="$(optenv PWD)"/>
     <!-- Recording: no command before the recorder listens; the counts of what it published go to the recorder. -->
     <param name="wait_for_recorder" value="$(arg record)"/>
   </node>
@@ -65,7 +71,7 @@
   <!-- The bag says what run it is: out/eval_CONTROLLER_WORLD_0.bag (split parts _1, _2...). -->
   <include if="$(arg record)" file="$(find wallfollow_rl)/launch/record.launch">
     <arg name="name" value="$(eval 'eval_' + str(arg('controller')) + '_' + str(arg('world')).split('/')[-1].replace('.yaml', ''))"/>
-    <arg name="out" value="$(arg out)"/>
+    <arg name="out" value="$(arg out_dir)"/>
     <arg name="profile" value="$(arg record_profile)"/>
     <arg name="split_size" value="$(arg split_size)"/>
   </include>
