@@ -19,6 +19,7 @@
 #include "wallfollow_rl/Collision.h"
 #include "wallfollow_rl/evaluation.hpp"
 #include "wallfollow_rl/evaluation_report.hpp"
+#include "wallfollow_rl/private_params.hpp"
 #include "wallfollow_rl/wall_log.hpp"
 
 namespace wallfollow_rl
@@ -141,6 +142,7 @@ private:
   double newest_scan_stamp_ = -1.0;  // of any scan, also before the evaluation
   std::string clock_went_back_;      // set when a scan is older than the newest: the run ends
   MasterWatch master_watch_{ "evaluator" };
+  PrivateParams private_params_{ pnh_ };
   double last_sample_w_ = 0.0;
   ros::WallTime last_scan_wall_;
 };

@@ -10,6 +10,7 @@
 
 #include "wallfollow_rl/scan_view_ros.hpp"
 #include "wallfollow_rl/pd_wall_follower.hpp"
+#include "wallfollow_rl/private_params.hpp"
 #include "wallfollow_rl/wall_log.hpp"
 
 namespace wallfollow_rl
@@ -36,6 +37,7 @@ private:
   int min_scan_returns_ = kDefaultMinScanReturns;
   ros::WallTimer master_timer_;
   MasterWatch master_watch_{ "pd_follower" };
+  PrivateParams private_params_{ pnh_ };
 };
 
 }  // namespace wallfollow_rl

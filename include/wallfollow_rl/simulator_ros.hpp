@@ -19,6 +19,7 @@
 #include <geometry_msgs/Twist.h>
 #include <sensor_msgs/LaserScan.h>
 
+#include "wallfollow_rl/private_params.hpp"
 #include "wallfollow_rl/wall_log.hpp"
 #include "wallfollow_rl/Reset.h"
 #include "wallfollow_rl/record_ledger.hpp"
@@ -122,6 +123,7 @@ private:
   WallThrottle nan_throttle_{2.0};
   WallThrottle wait_throttle_{5.0};
   MasterWatch master_watch_{ "simulator" };
+  PrivateParams private_params_{ pnh_ };
   WallThrottle marker_throttle_{0.1};
 };
 

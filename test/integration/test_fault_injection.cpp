@@ -43,4 +43,9 @@ TEST_F(FaultInjection, ALostMasterIsReportedAgainAndAgain)
   EXPECT_EQ(run("test_a_lost_master_is_reported_again_and_again", 11776), 0) << output();
 }
 
+TEST_F(FaultInjection, UnknownParametersAreWarnedAbout)
+{
+  EXPECT_EQ(run("test_unknown_parameters_are_warned_about", 11781), 0) << output();
+}
+
 }  // namespace

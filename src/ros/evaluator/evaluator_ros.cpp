@@ -59,23 +59,23 @@ EvaluatorRos::EvaluatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
 bool EvaluatorRos::readParameters()
 {
   StopConditions& stop = config_.stop;
-  pnh_.param("duration", stop.duration, 0.0);
-  pnh_.param("laps", stop.laps, 0);
-  pnh_.param("stop_on_goal", stop.on_goal, true);
-  pnh_.param("stop_on_time_limit", stop.on_time_limit, true);
-  pnh_.param("stop_on_collision", stop.on_collision, true);
-  pnh_.param("wall_distance", config_.wall_distance, config_.wall_distance);
-  pnh_.param("band_low", config_.band_low, config_.band_low);
-  pnh_.param("band_high", config_.band_high, config_.band_high);
-  pnh_.param("lockstep", lockstep_, true);
-  pnh_.param("reset", reset_, true);
-  pnh_.param("start", reset_start_, std::string());
-  pnh_.param("scan_period", scan_period_, 0.1);
-  pnh_.param("wait_timeout", wait_timeout_, 60.0);
-  pnh_.param("stall_timeout", stall_timeout_, 30.0);
-  pnh_.param("exit_when_done", exit_when_done_, true);
-  pnh_.param("late_collision_grace", late_collision_grace_, 0.5);
-  if (!pnh_.getParam("out", out_dir_) || out_dir_.empty())
+  private_params_.get("duration", stop.duration, 0.0);
+  private_params_.get("laps", stop.laps, 0);
+  private_params_.get("stop_on_goal", stop.on_goal, true);
+  private_params_.get("stop_on_time_limit", stop.on_time_limit, true);
+  private_params_.get("stop_on_collision", stop.on_collision, true);
+  private_params_.get("wall_distance", config_.wall_distance);
+  private_params_.get("band_low", config_.band_low);
+  private_params_.get("band_high", config_.band_high);
+  private_params_.get("lockstep", lockstep_, true);
+  private_params_.get("reset", reset_, true);
+  private_params_.get("start", reset_start_, std::string());
+  private_params_.get("scan_period", scan_period_, 0.1);
+  private_params_.get("wait_timeout", wait_timeout_, 60.0);
+  private_params_.get("stall_timeout", stall_timeout_, 30.0);
+  private_params_.get("exit_when_done", exit_when_done_, true);
+  private_params_.get("late_collision_grace", late_collision_grace_, 0.5);
+  if (!private_params_.getIfSet("out", out_dir_) || out_dir_.empty())
   {
     ROS_ERROR_STREAM_NAMED(kName, "parameter ~out (output directory) is required");
     return false;
@@ -99,7 +99,7 @@ bool EvaluatorRos::readParameters()
   for (const char* key : {"controller", "q_table", "seed"})
   {
     XmlRpc::XmlRpcValue value;
-    if (pnh_.getParam(key, value) && !paramText(value).empty())
+    if (private_params_.getIfSet(key, value) && !paramText(value).empty())
     {
       context_.emplace_back(key, paramText(value));
     }
@@ -116,11 +116,16 @@ bool EvaluatorRos::init()
     return false;
   }
   std::string world;
-  pnh_.param("world", world, std::string());
-  if (!world.empty() && !loadWorld(world))
+  std::string worlds_dir;
+  std::string launch_dir;
+  private_params_.get("world", world, std::string());
+  private_params_.get("worlds_dir", worlds_dir, std::string());
+  private_params_.get("launch_dir", launch_dir, std::string());
+  if (!world.empty() && !loadWorld(resolveWorldPath(world, worlds_dir, launch_dir)))
   {
     return false;
   }
+  private_params_.warnUnknown(kName);
   try
   {
     std::filesystem::create_directories(out_dir_);
@@ -254,13 +259,8 @@ std::unique_ptr<Evaluation> EvaluatorRos::makeEvaluation() const
   return evaluation;
 }
 
-bool EvaluatorRos::loadWorld(const std::string& name)
+bool EvaluatorRos::loadWorld(const std::string& path)
 {
-  std::string worlds_dir;
-  std::string launch_dir;
-  pnh_.param("worlds_dir", worlds_dir, std::string());
-  pnh_.param("launch_dir", launch_dir, std::string());
-  const std::string path = resolveWorldPath(name, worlds_dir, launch_dir);
   World world;
   try
   {

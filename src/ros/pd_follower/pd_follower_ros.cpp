@@ -23,18 +23,18 @@ PdFollowerRos::PdFollowerRos(const ros::NodeHandle& nh, const ros::NodeHandle& p
 bool PdFollowerRos::init()
 {
   PdWallFollowerConfig c;
-  pnh_.param("linear_speed", c.linear_speed, c.linear_speed);
-  pnh_.param("wall_distance", c.wall_distance, c.wall_distance);
-  pnh_.param("kp", c.kp, c.kp);
-  pnh_.param("kd", c.kd, c.kd);
-  pnh_.param("max_angular", c.max_angular, c.max_angular);
-  pnh_.param("front_turn_distance", c.front_turn_distance, c.front_turn_distance);
-  pnh_.param("lost_distance", c.lost_distance, c.lost_distance);
-  pnh_.param("search_radius", c.search_radius, c.search_radius);
-  pnh_.param("fit_radius", c.fit_radius, c.fit_radius);
-  pnh_.param("corridor_left", c.corridor_left, c.corridor_left);
-  pnh_.param("corridor_wall_distance", c.corridor_wall_distance, c.corridor_wall_distance);
-  pnh_.param("min_scan_returns", min_scan_returns_, min_scan_returns_);
+  private_params_.get("linear_speed", c.linear_speed);
+  private_params_.get("wall_distance", c.wall_distance);
+  private_params_.get("kp", c.kp);
+  private_params_.get("kd", c.kd);
+  private_params_.get("max_angular", c.max_angular);
+  private_params_.get("front_turn_distance", c.front_turn_distance);
+  private_params_.get("lost_distance", c.lost_distance);
+  private_params_.get("search_radius", c.search_radius);
+  private_params_.get("fit_radius", c.fit_radius);
+  private_params_.get("corridor_left", c.corridor_left);
+  private_params_.get("corridor_wall_distance", c.corridor_wall_distance);
+  private_params_.get("min_scan_returns", min_scan_returns_);
   if (min_scan_returns_ < 1)
   {
     ROS_ERROR_STREAM_NAMED(kName, "bad parameters: min_scan_returns must be >= 1, got " << min_scan_returns_);
@@ -58,6 +58,7 @@ bool PdFollowerRos::init()
   scan_sub_ = nh_.subscribe("scan", kScanQueue, &PdFollowerRos::scanCallback, this,
                             ros::TransportHints().tcpNoDelay());
   master_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { master_watch_.poll(); });
+  private_params_.warnUnknown(kName);
   return true;
 }
 

@@ -21,28 +21,28 @@ SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
 bool SimulatorRos::readParams()
 {
   SimulatorParams& p = params_;
-  pnh_.param("world", p.world, p.world);
-  pnh_.param("worlds_dir", p.worlds_dir, p.worlds_dir);
-  pnh_.param("launch_dir", p.launch_dir, p.launch_dir);
-  pnh_.param("start", p.start, p.start);
-  pnh_.param("lockstep", p.lockstep, p.lockstep);
-  pnh_.param("scan_rate", p.scan_rate, p.scan_rate);
-  pnh_.param("real_time_factor", p.real_time_factor, p.real_time_factor);
-  pnh_.param("physics_substeps", p.physics_substeps, p.physics_substeps);
-  pnh_.param("noise", p.noise, p.noise);
-  pnh_.param("seed", p.seed, p.seed);
-  pnh_.param("no_return", p.no_return, p.no_return);
-  pnh_.param("cmd_timeout", p.cmd_timeout, p.cmd_timeout);
-  pnh_.param("lockstep_warn_after", p.lockstep_warn_after, p.lockstep_warn_after);
-  pnh_.param("odom_noise_linear", p.odom_noise_linear, p.odom_noise_linear);
-  pnh_.param("odom_noise_angular", p.odom_noise_angular, p.odom_noise_angular);
-  pnh_.param("publish_tf", p.publish_tf, p.publish_tf);
-  pnh_.param("publish_map_tf", p.publish_map_tf, p.publish_map_tf);
-  pnh_.param("frame_prefix", p.frame_prefix, p.frame_prefix);
-  pnh_.param("trail_length", p.trail_length, p.trail_length);
-  pnh_.param("marker_rate", p.marker_rate, p.marker_rate);
-  pnh_.param("collision_lead", p.collision_lead, p.collision_lead);
-  pnh_.param("record", p.record, p.record);
+  private_params_.get("world", p.world);
+  private_params_.get("worlds_dir", p.worlds_dir);
+  private_params_.get("launch_dir", p.launch_dir);
+  private_params_.get("start", p.start);
+  private_params_.get("lockstep", p.lockstep);
+  private_params_.get("scan_rate", p.scan_rate);
+  private_params_.get("real_time_factor", p.real_time_factor);
+  private_params_.get("physics_substeps", p.physics_substeps);
+  private_params_.get("noise", p.noise);
+  private_params_.get("seed", p.seed);
+  private_params_.get("no_return", p.no_return);
+  private_params_.get("cmd_timeout", p.cmd_timeout);
+  private_params_.get("lockstep_warn_after", p.lockstep_warn_after);
+  private_params_.get("odom_noise_linear", p.odom_noise_linear);
+  private_params_.get("odom_noise_angular", p.odom_noise_angular);
+  private_params_.get("publish_tf", p.publish_tf);
+  private_params_.get("publish_map_tf", p.publish_map_tf);
+  private_params_.get("frame_prefix", p.frame_prefix);
+  private_params_.get("trail_length", p.trail_length);
+  private_params_.get("marker_rate", p.marker_rate);
+  private_params_.get("collision_lead", p.collision_lead);
+  private_params_.get("record", p.record);
 
   const auto bad = [this](const std::string& name, const std::string& why) {
     ROS_FATAL_STREAM_NAMED(kLog, "parameter " << pnh_.resolveName(name) << ": " << why);
@@ -136,6 +136,7 @@ bool SimulatorRos::init()
                                        << p.odom_noise_linear << "/" << p.odom_noise_angular << ", publish_tf "
                                        << p.publish_tf << ", trail_length " << p.trail_length
                                        << (p.record ? ", recorded (waits for bag_recorder)" : ""));
+  private_params_.warnUnknown(kLog);
   return true;
 }
 
