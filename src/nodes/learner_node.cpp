@@ -1,30 +1,17 @@
 // The learner node: train, run or evaluate a Q-table policy (docs/nodes.md).
-#include <csignal>
-
 #include "wallfollow_rl/learner_ros.hpp"
-
-namespace
-{
-// Set by SIGINT/SIGTERM; the node then saves its table before leaving (roscpp's own handler would
-// shut the node down before it could still publish a stop command).
-volatile std::sig_atomic_t g_stop = 0;
-void onSignal(int /*sig*/)
-{
-  g_stop = 1;
-}
-}  // namespace
+#include "wallfollow_rl/stop_signal.hpp"
 
 int main(int argc, char** argv)
 {
   ros::init(argc, argv, "learner", ros::init_options::NoSigintHandler);
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
+  const volatile std::sig_atomic_t& stop = wallfollow_rl::installStopSignals();
   wallfollow_rl::LearnerRos learner{ ros::NodeHandle(), ros::NodeHandle("~") };
   if (!learner.init())
   {
     return 1;
   }
-  const int code = learner.spin(g_stop);
+  const int code = learner.spin(stop);
   ros::shutdown();
   return code;
 }
