@@ -390,6 +390,13 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_world_suite PRIVATE WALLFOLLOW_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
                              BIN_DIR="$<TARGET_FILE_DIR:train_fast>")
 
+  # run_experiments.py --hosts: runs spread over this host and an sshd on a loopback port.
+  catkin_add_gtest(test_run_experiments_hosts test/integration/test_run_experiments_hosts.cpp)
+  target_link_libraries(test_run_experiments_hosts gtest_main)
+  add_dependencies(test_run_experiments_hosts learner simulator evaluator pd_follower)
+  target_include_directories(test_run_experiments_hosts PRIVATE test/support)
+  target_compile_definitions(test_run_experiments_hosts PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
   # train.launch (lockstep, over ROS) and train_fast give the same table for the same seed.
   catkin_add_gtest(test_train_equivalence test/integration/test_train_equivalence.cpp)
   target_link_libraries(test_train_equivalence gtest_main)

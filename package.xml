@@ -40,9 +40,15 @@
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
+  <!-- run_experiments.py --hosts: the master's host name, roslaunch's SSH to other machines -->
+  <exec_depend>rosgraph</exec_depend>
+  <exec_depend>python3-paramiko</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <!-- test_run_experiments_hosts: an sshd on a loopback port as a second machine -->
+  <test_depend>openssh-server</test_depend>
+  <test_depend>openssh-client</test_depend>
 
   <export>
     <wallfollow_rl plugin="${prefix}/strategies_plugins.xml"/>

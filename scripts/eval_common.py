@@ -109,14 +109,15 @@ class Master:
     """Uses $ROS_MASTER_URI when a master answers there, else starts `roscore -p <port>` and stops
     it on close(). Every roslaunch started through run_launch() talks to this master."""
 
-    def __init__(self, port=None, log_dir=None):
+    def __init__(self, port=None, log_dir=None, host="localhost"):
+        """host: the name in the URI; nodes on other machines need one that reaches this one."""
         self.proc = None
         env_uri = os.environ.get("ROS_MASTER_URI")
         if port is None and env_uri and master_is_up(env_uri):
             self.uri = env_uri
             return
         port = port or free_port()
-        self.uri = "http://localhost:%d" % port
+        self.uri = "http://%s:%d" % (host, port)
         if master_is_up(self.uri):
             return
         log = open(os.path.join(log_dir, "roscore.log"), "a") if log_dir else subprocess.DEVNULL
@@ -147,11 +148,12 @@ class Master:
         self.proc = None
 
 
-def namespaced_launch(path, ns, launch_file, args):
+def namespaced_launch(path, ns, launch_file, args, machine_tag=""):
     """Writes a launch file that runs `launch_file` with `args` inside namespace `ns`, with /clock
-    remapped into it so that simulators in other namespaces do not drive its clock."""
-    lines = ['<launch>', '  <group ns="%s">' % ns, '    <remap from="/clock" to="clock"/>',
-             '    <include file="%s">' % launch_file]
+    remapped into it so that simulators in other namespaces do not drive its clock. `machine_tag`,
+    a <machine default="true"/> line (experiment_hosts.machine_tag), sends every node to that host."""
+    lines = ['<launch>', '  <group ns="%s">' % ns] + ([machine_tag] if machine_tag else []) + [
+             '    <remap from="/clock" to="clock"/>', '    <include file="%s">' % launch_file]
     for key, value in args.items():
         lines.append('      <arg name="%s" value="%s"/>' % (key, xml_escape(str(value))))
     lines += ['    </include>', '  </group>', '</launch>', '']

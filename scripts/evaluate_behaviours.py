@@ -59,6 +59,8 @@ def parse_args(argv=None):
     p.add_argument("--retries", type=int, default=2,
                    help="re-runs of a world whose run lost messages (scan gaps, scans without a command or "
                         "a pose; a loaded machine); the last run is kept either way")
+    # run_experiments.py sends a run's evaluation to its host (experiment_hosts.machine_tag).
+    p.set_defaults(machine_tag="")
     args = p.parse_args(argv)
     if not args.scan_rate > 0.0:
         p.error("--scan-rate must be > 0 Hz")
@@ -149,7 +151,8 @@ def run_world(master, world, args, out_dir, ns):
         launch_args["duration"] = args.paper_duration
         launch_args["laps"] = args.paper_laps
     launch_path = os.path.join(out_dir, "evaluate_run.launch")
-    ec.namespaced_launch(launch_path, ns, os.path.join(ec.package_dir(), "launch", "evaluate.launch"), launch_args)
+    ec.namespaced_launch(launch_path, ns, os.path.join(ec.package_dir(), "launch", "evaluate.launch"), launch_args,
+                         args.machine_tag)
     if os.path.isfile(result):
         os.replace(result, result + ".previous")
     status = ec.run_launch(master, launch_path, os.path.join(out_dir, "launch.log"), args.timeout)

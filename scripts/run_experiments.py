@@ -25,6 +25,11 @@ workspace), called with the same arguments as train.launch: --algorithm A --epis
 table drives from the world's first start for 300 s, and the first episode whose table drives a
 lap without a crash is the "episodes to first clean lap" of the summary (lap_checks.csv in the run
 directory; not available with --backend ros). Every training's wall time goes to train_time.yaml.
+--hosts FILE spreads the runs over machines with roslaunch's <machine> tags (experiment_hosts.py
+has the format): the runs are dealt round-robin to the hosts' slots, each run's launch files
+(training and evaluation) send all its nodes to its host, and machine.yaml in the run directory
+names the host that trained and the one that evaluated it. Every host needs this workspace at the
+same path, --out on a filesystem they share, and SSH keys and known_hosts for roslaunch.
 """
 import argparse
 import concurrent.futures
@@ -38,6 +43,7 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 import eval_common as ec  # noqa: E402
 import evaluate_behaviours as eb  # noqa: E402
+import experiment_hosts as eh  # noqa: E402
 
 ALGORITHMS = ["q_learning", "sarsa", "sarsa_lambda", "expected_sarsa", "double_q"]
 BASELINES = ["pd", "hand_table"]
@@ -75,7 +81,8 @@ def parse_args(argv=None):
     p.add_argument("--episodes", type=int, default=1000)
     p.add_argument("--preset", default="default", help="learner preset (config/<preset>.yaml): default, paper")
     p.add_argument("--world", default="paper", help="training world")
-    p.add_argument("--jobs", type=int, default=2, help="runs in parallel")
+    p.add_argument("--jobs", type=int, default=None, help="runs in parallel on this host (default 2)")
+    p.add_argument("--hosts", default="", help="hosts file: spread the runs over these machines (slots instead of --jobs)")
     p.add_argument("--out", required=True)
     p.add_argument("--baselines", action="store_true", help="also evaluate pd and hand_table with each seed")
     p.add_argument("--eval-worlds", default=",".join(ec.BEHAVIOUR_WORLDS + [ec.LAP_WORLD]))
@@ -98,8 +105,17 @@ def parse_args(argv=None):
             raise ec.UsageError("--algorithms: unknown '%s' (known: %s)" % (a, ", ".join(ALGORITHMS)))
     if args.baselines:
         args.algorithm_list += [b for b in BASELINES if b not in args.algorithm_list]
-    if args.episodes < 1 or args.jobs < 1:
+    if args.episodes < 1 or (args.jobs is not None and args.jobs < 1):
         raise ec.UsageError("--episodes and --jobs must be >= 1")
+    if args.hosts:
+        if args.jobs is not None:
+            raise ec.UsageError("--hosts: give each host's runs in parallel as its 'slots', not --jobs")
+        if args.backend == "inprocess":
+            raise ec.UsageError("--hosts needs --backend ros: train_fast runs outside roslaunch, on this host")
+        args.host_list = eh.load_hosts(args.hosts)
+    else:
+        args.host_list = [eh.local_host(args.jobs or 2)]
+    args.jobs = sum(h.slots for h in args.host_list)
     if args.lap_check_every < 0:
         raise ec.UsageError("--lap-check-every must be >= 0")
     if not args.scan_rate > 0.0:
@@ -168,7 +184,7 @@ def find_train_fast(args):
     return path
 
 
-def train(master, args, algorithm, seed, run_dir, ns, resume=False):
+def train(master, args, algorithm, seed, run_dir, ns, host, resume=False):
     train_args = {"algorithm": algorithm, "episodes": args.episodes, "world": args.world, "seed": seed,
                   "preset": args.preset, "out": os.path.abspath(run_dir)}
     log = os.path.join(run_dir, "train.log")
@@ -184,7 +200,8 @@ def train(master, args, algorithm, seed, run_dir, ns, resume=False):
         train_args.update({"lockstep": "true", "record": "false", "resume": "true" if resume else "false",
                            "scan_rate": args.scan_rate})
         launch = os.path.join(run_dir, "train_run.launch")
-        ec.namespaced_launch(launch, ns, os.path.join(ec.package_dir(), "launch", "train.launch"), train_args)
+        ec.namespaced_launch(launch, ns, os.path.join(ec.package_dir(), "launch", "train.launch"), train_args,
+                             eh.machine_tag(host))
         start = time.monotonic()
         status = ec.run_launch(master, launch, log, args.train_timeout)
     wall = time.monotonic() - start
@@ -195,14 +212,15 @@ def train(master, args, algorithm, seed, run_dir, ns, resume=False):
     timing = os.path.join(run_dir, "train_time.yaml")
     earlier = ec.load_yaml(timing, "training time").get("wall_seconds", 0.0) if resume and os.path.isfile(timing) else 0.0
     ec.write_yaml(timing, {"wall_seconds": round(earlier + wall, 2), "backend": args.backend,
-                           "jobs_in_parallel": args.jobs})
+                           "jobs_in_parallel": args.jobs, "machine": host.name})
 
 
-def evaluate(master, args, algorithm, seed, run_dir, ns):
+def evaluate(master, args, algorithm, seed, run_dir, ns, host):
     eval_args = eb.parse_args(["--out", os.path.join(run_dir, "eval"), "--seed", str(seed),
                                "--worlds", args.eval_worlds, "--paper-duration", str(args.paper_duration),
                                "--paper-laps", str(args.paper_laps), "--ns", ns,
                                "--timeout", str(args.eval_timeout), "--scan-rate", str(args.scan_rate)])
+    eval_args.machine_tag = eh.machine_tag(host)
     if algorithm == "pd":
         eval_args.controller = "pd"
     else:
@@ -215,7 +233,15 @@ def evaluate(master, args, algorithm, seed, run_dir, ns):
     return summary
 
 
-def one_run(master, args, algorithm, seed):
+def record_machine(run_dir, phase, host):
+    """machine.yaml: the host that ran each phase of the run (a resumed run may change hosts)."""
+    path = os.path.join(run_dir, "machine.yaml")
+    data = ec.load_yaml(path, "machine record") if os.path.isfile(path) else {}
+    data[phase] = host.name
+    ec.write_yaml(path, data)
+
+
+def one_run(master, args, algorithm, seed, host):
     run_dir = os.path.join(args.out, algorithm, "seed_%d" % seed)
     ns = ec.safe_ns("exp_%s_s%d" % (algorithm, seed))
     state = prepare_dir(run_dir, run_settings(args, algorithm, seed))
@@ -223,11 +249,14 @@ def one_run(master, args, algorithm, seed):
         say("%-15s seed %-3d complete, skipped" % (algorithm, seed))
         return
     if state in ("train", "resume"):
-        say("%-15s seed %-3d %s (%d episodes, ns /%s)" % (
-            algorithm, seed, "training" if state == "train" else "resuming from checkpoint.yaml", args.episodes, ns))
-        train(master, args, algorithm, seed, run_dir, ns, resume=state == "resume")
-    say("%-15s seed %-3d evaluating" % (algorithm, seed))
-    s = evaluate(master, args, algorithm, seed, run_dir, ns)
+        say("%-15s seed %-3d %s (%d episodes, ns /%s%s)" % (
+            algorithm, seed, "training" if state == "train" else "resuming from checkpoint.yaml", args.episodes, ns,
+            ", on " + host.name if args.hosts else ""))
+        record_machine(run_dir, "training", host)
+        train(master, args, algorithm, seed, run_dir, ns, host, resume=state == "resume")
+    say("%-15s seed %-3d evaluating%s" % (algorithm, seed, " on " + host.name if args.hosts else ""))
+    record_machine(run_dir, "evaluation", host)
+    s = evaluate(master, args, algorithm, seed, run_dir, ns, host)
     for w in s["worlds"]:
         if w.get("lost_messages", "-") != "-":
             say("warning: %s seed %d, %s: the evaluation lost messages after its retries (%s)"
@@ -434,21 +463,32 @@ def main():
     except ec.UsageError as e:
         ec.fail(str(e))
     os.makedirs(args.out, exist_ok=True)
+    remote = [h.name for h in args.host_list if h.is_remote()]
     if args.master_uri:
         os.environ["ROS_MASTER_URI"] = args.master_uri
-    master = ec.Master(log_dir=args.out) if not args.master_uri else ec.Master()
+        master = ec.Master()
+        if remote and ("//localhost:" in master.uri or "//127." in master.uri):
+            say("warning: --master-uri %s names this host as localhost: the nodes on %s reach it only if "
+                "they run on this machine" % (master.uri, ", ".join(remote)))
+    else:
+        # Nodes on other machines reach our master by this host's name (ROS_HOSTNAME, ROS_IP or hostname).
+        import rosgraph.network
+        master = ec.Master(log_dir=args.out, host=rosgraph.network.get_host_name() if remote else "localhost")
     failures = []
+    pools = {h.name: concurrent.futures.ThreadPoolExecutor(max_workers=h.slots) for h in args.host_list}
     try:
-        with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-            futures = {pool.submit(one_run, master, args, a, s): (a, s)
-                       for s in args.seed_list for a in args.algorithm_list}
-            for f in concurrent.futures.as_completed(futures):
-                try:
-                    f.result()
-                except (RuntimeError, ec.UsageError, subprocess.TimeoutExpired) as e:
-                    failures.append(str(e))
-                    say("FAILED: %s" % e)
+        runs = [(a, s) for s in args.seed_list for a in args.algorithm_list]
+        futures = {pools[host.name].submit(one_run, master, args, a, s, host): (a, s)
+                   for (a, s), host in eh.round_robin(runs, args.host_list)}
+        for f in concurrent.futures.as_completed(futures):
+            try:
+                f.result()
+            except (RuntimeError, ec.UsageError, subprocess.TimeoutExpired) as e:
+                failures.append(str(e))
+                say("FAILED: %s" % e)
     finally:
+        for pool in pools.values():
+            pool.shutdown(wait=True)
         master.close()
     aggregate(args)
     plot(args)
