@@ -46,6 +46,8 @@
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+  <!-- fault_injection.py sets /use_sim_time with the rosparam command -->
+  <test_depend>rosparam</test_depend>
   <!-- test_run_experiments_hosts: an sshd on a loopback port as a second machine -->
   <test_depend>openssh-server</test_depend>
   <test_depend>openssh-client</test_depend>

@@ -23,7 +23,7 @@ DEB_PACKAGES=(
   rosbash rospack-tools rviz
   libode-dev libyaml-cpp-dev googletest libgtest-dev
   python3-matplotlib python3-numpy
-  python3-rosgraph python3-paramiko openssh-client openssh-server
+  python3-rosgraph python3-rosparam python3-paramiko openssh-client openssh-server
 )
 
 log() { printf '\033[1m[wallfollow_rl]\033[0m %s\n' "$*"; }
