@@ -179,8 +179,8 @@ catkin_install_python(PROGRAMS
   scripts/launch_checked.py
   scripts/world_suite.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-# The scripts import this module from their own directory.
-install(FILES scripts/eval_common.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# The scripts import these modules from their own directory.
+install(FILES scripts/eval_common.py scripts/experiment_hosts.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- end evaluation targets ----
 

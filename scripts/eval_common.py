@@ -1,6 +1,7 @@
 """Shared helpers of the evaluation scripts: package paths, a private ROS master, namespaced
 roslaunch runs, world files and result tables. Imported by evaluate_behaviours.py,
-run_experiments.py, plot_learning.py and plot_trajectory.py (which put this directory on sys.path).
+run_experiments.py (with experiment_hosts.py), plot_learning.py and plot_trajectory.py (which put
+this directory on sys.path).
 """
 import csv
 import math

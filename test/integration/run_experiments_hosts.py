@@ -142,7 +142,16 @@ class HostsSpread(unittest.TestCase):
         log = os.path.join(self.tmp, "bad.txt")
         self.assertEqual(run_experiments(RUN_ARGS + ["--hosts", bad, "--jobs", "2", "--out", out], self.env, log), 2)
         self.assertIn("slots", text(log))
+        self.assertEqual(run_experiments(RUN_ARGS + ["--hosts", bad, "--backend", "inprocess", "--out", out],
+                                         self.env, log), 2)
+        self.assertIn("--backend ros", text(log))
         self.assertFalse(os.path.isdir(os.path.join(out, "q_learning")))
+
+    def test_runs_are_dealt_in_turn_to_the_slots(self):
+        import experiment_hosts as eh
+        hosts = [eh.Host("a", 1), eh.Host("b", 2)]
+        dealt = [h.name for _, h in eh.round_robin(list(range(7)), hosts)]
+        self.assertEqual(dealt, ["a", "b", "b", "a", "b", "b", "a"])
 
 
 if __name__ == "__main__":
