@@ -45,7 +45,7 @@ TEST_F(FaultInjection, ALostMasterIsReportedAgainAndAgain)
 
 TEST_F(FaultInjection, UnknownParametersAreWarnedAbout)
 {
-  EXPECT_EQ(run("test_unknown_parameters_are_warned_about", 11781), 0) << output();
+  EXPECT_EQ(run("test_unknown_parameters_are_warned_about", 11786), 0) << output();
 }
 
 }  // namespace
