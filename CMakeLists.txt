@@ -94,6 +94,7 @@ set(EVAL_CORE_SOURCES
   src/core/evaluation/pd_wall_follower.cpp
   src/core/evaluation/evaluation_report.cpp
   src/core/evaluation/command_alignment.cpp
+  src/core/evaluation/sample_pairing.cpp
   src/core/evaluation/world_evaluation.cpp
 )
 # ---- end evaluation core ----
@@ -346,6 +347,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_evaluation_report wallfollow_rl_core gtest_main)
   catkin_add_gtest(test_command_alignment test/unit/test_command_alignment.cpp)
   target_link_libraries(test_command_alignment wallfollow_rl_core gtest_main)
+  catkin_add_gtest(test_sample_pairing test/unit/test_sample_pairing.cpp)
+  target_link_libraries(test_sample_pairing wallfollow_rl_core gtest_main)
   catkin_add_gtest(test_plot_scripts test/integration/test_plot_scripts.cpp)
   target_link_libraries(test_plot_scripts gtest_main)
   target_compile_definitions(test_plot_scripts PRIVATE

@@ -20,6 +20,7 @@
 #include "wallfollow_rl/evaluation.hpp"
 #include "wallfollow_rl/evaluation_report.hpp"
 #include "wallfollow_rl/private_params.hpp"
+#include "wallfollow_rl/sample_pairing.hpp"
 #include "wallfollow_rl/wall_log.hpp"
 
 namespace wallfollow_rl
@@ -37,37 +38,7 @@ public:
   int run();
 
 private:
-  // Messages are matched by stamp; the simulator stamps ground truth and scan of one step alike.
-  static constexpr double kStampTolerance = 1e-6;
-
-  struct ScanRecord
-  {
-    double t = 0.0;
-    double d_right = 0.0;
-    bool has_cmd = false;  // real-time mode: the command in force when the next scan arrived
-    geometry_msgs::Twist cmd;
-  };
-  struct PoseRecord
-  {
-    double t = 0.0;
-    double x = 0.0;
-    double y = 0.0;
-    double yaw = 0.0;
-  };
-  struct SampleRecord
-  {
-    EvaluationSample sample;
-    bool commanded = false;   // had a command of its own
-    bool exact_pose = false;  // ground truth of the scan's own stamp
-    long cmd_index = -1;      // position of its command in cmd_log_
-  };
-  struct CollisionRecord
-  {
-    double t = 0.0;
-    double x = 0.0;
-    double y = 0.0;
-    std::string wall;
-  };
+  static constexpr double kStampTolerance = SamplePairing::kStampTolerance;
 
   bool readParameters();
   bool loadWorld(const std::string& path);
@@ -82,15 +53,11 @@ private:
   void cmdCallback(const geometry_msgs::Twist::ConstPtr& msg);
   void collisionCallback(const wallfollow_rl::Collision::ConstPtr& msg);
 
-  // Turns buffered messages into samples while everything a sample needs has arrived; with
-  // `flush`, also the last scans (shutdown or stall).
+  // pairing_->assemble, with a warning when it dropped scans out of order.
   void assemble(bool flush);
   // True for messages stamped inside the evaluation (after its start, before it is done).
   bool counting(double stamp) const;
-  bool poseAt(double t, PoseRecord* pose) const;
-  void feedCollisionsUpTo(double t);
   std::unique_ptr<Evaluation> makeEvaluation() const;
-  void replay();
   // Lockstep: re-pairs samples and commands when the ground truth shows a shifted pairing.
   void checkCommandAlignment();
   void countMessages(double end_time);
@@ -108,9 +75,7 @@ private:
   EvaluationConfig config_;
   std::optional<EvaluationTask> task_;
   std::vector<EvaluationRegion> lap_;
-  std::unique_ptr<Evaluation> evaluation_;
-  std::vector<SampleRecord> samples_;        // fed to evaluation_, in time order
-  std::vector<CollisionRecord> collision_log_;  // fed to evaluation_
+  std::unique_ptr<SamplePairing> pairing_;
   ReportContext context_;
   MessageCounts counts_;
   std::string out_dir_;
@@ -128,22 +93,14 @@ private:
   double start_stamp_ = 0.0;   // messages stamped earlier belong to before the evaluation
   bool started_ = false;
   bool settled_ = false;       // the reset came with the simulator paused and the controller quiet
-  std::deque<ScanRecord> scans_;
-  std::deque<PoseRecord> poses_;
-  std::deque<geometry_msgs::Twist> cmds_;   // received, not yet paired (lockstep)
-  std::vector<geometry_msgs::Twist> cmd_log_;  // every command of the evaluation, in arrival order
-  std::deque<CollisionRecord> collisions_;
   std::vector<double> scan_stamps_;          // of every scan and ground truth inside the evaluation,
   std::vector<double> ground_truth_stamps_;  // to count them over the evaluated span at the end
-  bool have_cmd_ = false;
   std::size_t cmds_received_ = 0;  // all, also before the evaluation
-  geometry_msgs::Twist last_cmd_;
   double last_scan_stamp_ = -1.0;
   double newest_scan_stamp_ = -1.0;  // of any scan, also before the evaluation
   std::string clock_went_back_;      // set when a scan is older than the newest: the run ends
   MasterWatch master_watch_{ "evaluator" };
   PrivateParams private_params_{ pnh_ };
-  double last_sample_w_ = 0.0;
   ros::WallTime last_scan_wall_;
 };
 

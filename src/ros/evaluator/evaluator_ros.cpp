@@ -88,7 +88,7 @@ bool EvaluatorRos::readParameters()
   }
   try
   {
-    evaluation_ = makeEvaluation();
+    pairing_ = std::make_unique<SamplePairing>(lockstep_, config_.reset_speed, [this] { return makeEvaluation(); });
   }
   catch (const std::invalid_argument& e)
   {
@@ -277,7 +277,7 @@ bool EvaluatorRos::loadWorld(const std::string& path)
   task_ = evaluationTaskOf(world);
   if (task_)
   {
-    evaluation_->setTask(*task_);
+    pairing_->evaluation().setTask(*task_);
     context_.emplace_back("task", world.task->behaviour + ": reach '" + world.task->goal + "' from '" +
                                       world.task->start + "' within " +
                                       std::to_string(static_cast<int>(std::lround(world.task->time_limit))) + " s");
@@ -285,7 +285,7 @@ bool EvaluatorRos::loadWorld(const std::string& path)
   lap_ = lapCheckpointsOf(world);
   if (!lap_.empty())
   {
-    evaluation_->setLap(lap_);
+    pairing_->evaluation().setLap(lap_);
   }
   if (reset_ && reset_start_.empty())
   {
@@ -325,7 +325,7 @@ int EvaluatorRos::finish(const std::string& why)
   {
     checkCommandAlignment();
   }
-  const EvaluationMetrics metrics = evaluation_->metrics();
+  const EvaluationMetrics metrics = pairing_->evaluation().metrics();
   countMessages(metrics.end_time);
   writeTrajectory();
   int code = 0;
@@ -383,7 +383,7 @@ int EvaluatorRos::run()
   ros::WallTime last_reset_wall = last_scan_wall_;
   int kicks = 0;
   ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
-  while (ros::ok() && !evaluation_->done())
+  while (ros::ok() && !pairing_->done())
   {
     try
     {
@@ -396,8 +396,8 @@ int EvaluatorRos::run()
     }
     // A controller that connected to the simulator just after the reset missed its scan, and the
     // lockstep simulator waits for ever: place the robot again, which publishes a new scan.
-    if (reset_ && !reset_start_.empty() && samples_.empty() && cmds_.empty() && kicks < kMaxKicks &&
-        (ros::WallTime::now() - last_reset_wall).toSec() > kKickAfter)
+    if (reset_ && !reset_start_.empty() && pairing_->samples().empty() && pairing_->pendingCommands() == 0 &&
+        kicks < kMaxKicks && (ros::WallTime::now() - last_reset_wall).toSec() > kKickAfter)
     {
       ++kicks;
       ROS_WARN_STREAM_NAMED(kName, "no command after the reset; resetting again (" << kicks << ")");
@@ -406,9 +406,7 @@ int EvaluatorRos::run()
       {
         return 1;
       }
-      scans_.clear();
-      cmds_.clear();
-      cmd_log_.clear();
+      pairing_->clearPending();
       scan_stamps_.clear();
       ground_truth_stamps_.clear();
       last_scan_stamp_ = -1.0;
