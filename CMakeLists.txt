@@ -76,6 +76,8 @@ set(LEARN_CORE_SOURCES
   src/core/io/q_table_io.cpp
   src/core/io/atomic_write.cpp
   src/core/learning/update_strategy.cpp
+  src/core/learning/strategy_loader.cpp
+  src/core/learning/experiment_setup.cpp
   src/core/learning/episode_tracker.cpp
   src/core/learning/watched_states.cpp
   src/core/learning/agent.cpp
@@ -131,6 +133,24 @@ target_compile_definitions(bench_scan PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/
 # Learner: update-strategy plugins, ROS adapter and node
 # =====================================================================================
 # ---- learner targets ----
+# The strategies' names are listed once, in strategies_plugins.xml: pluginlib reads it, and the
+# built-in strategies (the fallback without ROS) are generated from it.
+file(READ strategies_plugins.xml STRATEGIES_XML)
+string(REGEX MATCHALL "<class [^>]*>" STRATEGY_CLASSES "${STRATEGIES_XML}")
+set(BUILTIN_STRATEGY_ENTRIES "")
+foreach(c ${STRATEGY_CLASSES})
+  if(NOT c MATCHES "[ \t\r\n]name=\"([A-Za-z0-9_]+)\"")
+    message(FATAL_ERROR "strategies_plugins.xml: a <class> without a name: ${c}")
+  endif()
+  set(strategy_name "${CMAKE_MATCH_1}")
+  if(NOT c MATCHES "[ \t\r\n]type=\"([A-Za-z0-9_:]+)\"")
+    message(FATAL_ERROR "strategies_plugins.xml: class ${strategy_name} has no type")
+  endif()
+  string(APPEND BUILTIN_STRATEGY_ENTRIES "  { \"${strategy_name}\", &make<${CMAKE_MATCH_1}> },\n")
+endforeach()
+configure_file(src/strategies/builtin_strategy_table.inc.in ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_strategy_table.inc)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS strategies_plugins.xml)
+
 # The plugin library's name is fixed by strategies_plugins.xml.
 add_library(wallfollow_rl_strategies
   src/strategies/q_learning.cpp
@@ -140,14 +160,19 @@ add_library(wallfollow_rl_strategies
   src/strategies/double_q.cpp
   src/strategies/builtin_strategies.cpp
 )
+target_include_directories(wallfollow_rl_strategies PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(wallfollow_rl_strategies wallfollow_rl_core ${catkin_LIBRARIES})
+
+# The loader every program picks strategies by name with: pluginlib, the built-ins as fallback.
+add_library(wallfollow_rl_strategy_loader src/strategies/plugin_strategy_loader.cpp)
+target_link_libraries(wallfollow_rl_strategy_loader wallfollow_rl_strategies ${catkin_LIBRARIES})
 
 add_executable(make_hand_table src/tools/make_hand_table.cpp)
 target_link_libraries(make_hand_table wallfollow_rl_core)
 
 add_library(wallfollow_rl_learner_ros src/ros/learner/learner_ros.cpp src/ros/learner/learner_ros_loop.cpp src/ros/learner/learner_params.cpp)
 target_compile_definitions(wallfollow_rl_learner_ros PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}")
-target_link_libraries(wallfollow_rl_learner_ros wallfollow_rl_core ${catkin_LIBRARIES})
+target_link_libraries(wallfollow_rl_learner_ros wallfollow_rl_core wallfollow_rl_strategy_loader ${catkin_LIBRARIES})
 add_dependencies(wallfollow_rl_learner_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(learner src/nodes/learner_node.cpp)
@@ -196,7 +221,7 @@ target_link_libraries(wallfollow_rl_in_process wallfollow_rl_core)
 add_executable(train_fast src/tools/train_fast.cpp)
 target_compile_definitions(train_fast PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}"
                            WALLFOLLOW_RL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(train_fast wallfollow_rl_in_process wallfollow_rl_strategies ${catkin_LIBRARIES})
+target_link_libraries(train_fast wallfollow_rl_in_process wallfollow_rl_strategy_loader ${catkin_LIBRARIES})
 
 # The PD baseline's nearest actions per discrete state (a learner-independent look at the watched
 # states).
@@ -219,7 +244,7 @@ target_link_libraries(wallfollow_rl_bag wallfollow_rl_core ${catkin_LIBRARIES})
 
 add_executable(learn_from_bag src/tools/learn_from_bag.cpp)
 target_compile_definitions(learn_from_bag PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}")
-target_link_libraries(learn_from_bag wallfollow_rl_bag wallfollow_rl_strategies ${catkin_LIBRARIES})
+target_link_libraries(learn_from_bag wallfollow_rl_bag wallfollow_rl_strategy_loader ${catkin_LIBRARIES})
 install(TARGETS learn_from_bag RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # Imported by plot_learning.py and plot_trajectory.py for bag inputs.
 install(FILES scripts/bag_data.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -264,7 +289,8 @@ install(FILES strategies_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINAT
 install(TARGETS simulator learner make_hand_table train_fast pd_state_actions bench_scan bench_lockstep_controller
                 generate_world
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS wallfollow_rl_core wallfollow_rl_simulator_ros wallfollow_rl_strategies wallfollow_rl_learner_ros
+install(TARGETS wallfollow_rl_core wallfollow_rl_simulator_ros wallfollow_rl_strategies wallfollow_rl_strategy_loader
+                wallfollow_rl_learner_ros
                 wallfollow_rl_in_process wallfollow_rl_bag
         ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -1,12 +1,13 @@
-// The five update strategies shipped with the package. The learner node loads them by name
-// through pluginlib (strategies_plugins.xml); a ROS-free program can create them directly with
-// createBuiltinStrategy(), linking wallfollow_rl_strategies.
+// The five update strategies shipped with the package. Programs load them by name through
+// pluginlib (strategies_plugins.xml, makeStrategyLoader()); without ROS, and in unit tests, they are
+// created directly (createBuiltinStrategy(), BuiltinStrategyLoader), linking wallfollow_rl_strategies.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "wallfollow_rl/strategy_loader.hpp"
 #include "wallfollow_rl/update_strategy.hpp"
 
 namespace wallfollow_rl
@@ -78,10 +79,25 @@ private:
   QTable q_b_;
 };
 
-// Names accepted by createBuiltinStrategy(), as in strategies_plugins.xml.
+// Names accepted by createBuiltinStrategy(), in the order of strategies_plugins.xml: the build
+// generates the list from that file, so the two cannot disagree.
 const std::vector<std::string>& builtinStrategyNames();
 
 // A new, uninitialised strategy, or nullptr for an unknown name.
 std::unique_ptr<UpdateStrategy> createBuiltinStrategy(const std::string& name);
+
+// The built-in strategies as a loader: the fallback of makeStrategyLoader() when pluginlib finds
+// no plugin description. `why` says why they are used (for origin()).
+class BuiltinStrategyLoader : public StrategyLoader
+{
+public:
+  explicit BuiltinStrategyLoader(std::string why = "");
+  std::vector<std::string> names() const override;
+  std::shared_ptr<UpdateStrategy> create(const std::string& name) override;
+  std::string origin() const override;
+
+private:
+  std::string why_;
+};
 
 }  // namespace wallfollow_rl

@@ -1,8 +1,7 @@
-// ROS adapter of the learner (SPEC §3.1): modes train, run and evaluate around wallfollow_rl::Agent.
+// ROS adapter of the learner: modes train, run and evaluate around wallfollow_rl::Agent.
 #pragma once
 
 #include <geometry_msgs/Twist.h>
-#include <pluginlib/class_loader.hpp>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
@@ -18,6 +17,7 @@
 #include "wallfollow_rl/Transition.h"
 #include "wallfollow_rl/agent.hpp"
 #include "wallfollow_rl/episode_log.hpp"
+#include "wallfollow_rl/experiment_setup.hpp"
 #include "wallfollow_rl/record_ledger.hpp"
 #include "wallfollow_rl/recorded_actions.hpp"
 #include "wallfollow_rl/reward.hpp"
@@ -101,8 +101,10 @@ private:
   };
 
   bool readSettings();
-  bool setUpTraining(AgentConfig config);
-  bool setUpGreedy(const AgentConfig& config);
+  // The parameters and the strategy, starting table and hyperparameters (setUpExperiment).
+  ExperimentRequest experimentRequest() const;
+  bool setUpTraining(const YAML::Node& root, ExperimentRequest request);
+  bool setUpGreedy(const YAML::Node& root, ExperimentRequest request);
   void scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg);
   void handleScan(const sensor_msgs::LaserScan& msg);
   // True (after a warning, with the episode set to start again) when the scan's stamp is older
@@ -159,7 +161,6 @@ private:
   std::uint64_t seed_ = 0;
   std::map<std::string, std::string> hyperparameters_;
 
-  std::unique_ptr<pluginlib::ClassLoader<UpdateStrategy>> loader_;
   std::shared_ptr<UpdateStrategy> strategy_;
   std::unique_ptr<Agent> agent_;
   std::unique_ptr<StartSelector> starts_;

@@ -1,13 +1,18 @@
-// Shared by the command-line tools (train_fast, learn_from_bag, pd_state_actions, generate_world): option values
-// and where the package's files are. Not part of the ROS-free core: it asks rospack.
+// Shared by the command-line tools (train_fast, learn_from_bag, pd_state_actions, generate_world): option values,
+// where the package's files are and the strategy loader. Not part of the ROS-free core: it asks rospack.
 #pragma once
 
 #include <ros/package.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <iostream>
+#include <memory>
 #include <stdexcept>
 #include <string>
+
+#include "wallfollow_rl/plugin_strategy_loader.hpp"
 
 namespace wallfollow_rl
 {
@@ -28,6 +33,27 @@ inline std::string presetPath(const std::string& preset, const std::string& pack
   const bool path = preset.find('/') != std::string::npos ||
                     (preset.size() > 5 && preset.compare(preset.size() - 5, 5, ".yaml") == 0);
   return path ? preset : package_dir + "/config/" + preset + ".yaml";
+}
+
+// The strategy loader (makeStrategyLoader), saying on stderr when it is not pluginlib's: a tool
+// run without ROS knows only the built-in strategies.
+inline std::unique_ptr<StrategyLoader> strategyLoader(const std::string& tool)
+{
+  std::unique_ptr<StrategyLoader> loader = makeStrategyLoader();
+  if (loader->origin() != "pluginlib")
+  {
+    std::fprintf(stderr, "%s: update strategies: %s\n", tool.c_str(), loader->origin().c_str());
+  }
+  return loader;
+}
+
+// --list-algorithms: the names the loader knows, one a line.
+inline void printAlgorithms(const std::string& tool)
+{
+  for (const std::string& name : strategyLoader(tool)->names())
+  {
+    std::cout << name << "\n";
+  }
 }
 
 // Walks a command line flag by flag: `while (args.next())`, then flag() and, for a flag that takes

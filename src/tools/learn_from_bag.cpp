@@ -11,7 +11,7 @@
 
 #include "wallfollow_rl/agent_config.hpp"
 #include "wallfollow_rl/bag_steps.hpp"
-#include "wallfollow_rl/builtin_strategies.hpp"
+#include "wallfollow_rl/experiment_setup.hpp"
 #include "wallfollow_rl/offline_learner.hpp"
 #include "wallfollow_rl/tool_args.hpp"
 
@@ -26,7 +26,9 @@ namespace
 const char* const kUsage =
     "usage: learn_from_bag --out FILE [options] BAG [BAG...]\n"
     "  --out FILE               the Q-table YAML to write (atomically)\n"
-    "  --algorithm NAME         q_learning | sarsa | sarsa_lambda | expected_sarsa | double_q (default q_learning)\n"
+    "  --algorithm NAME         update strategy: a plugin pluginlib finds, this package's or another's\n"
+    "                           (--list-algorithms; default q_learning)\n"
+    "  --list-algorithms        print the strategies --algorithm accepts, one a line, and exit\n"
     "  --sweeps N               passes over the data (default 20)\n"
     "  --seed N                 seed of the strategy's randomness (default 1)\n"
     "  --preset NAME|PATH       default | paper | a YAML file (default: default): alpha, gamma, decision, reward, state\n"
@@ -57,6 +59,7 @@ struct Options
   double epsilon = -1.0;
   double initial_q = 0.0;
   std::vector<std::string> bags;
+  bool list_algorithms = false;
 };
 
 using wf::tools::parseDouble;
@@ -82,6 +85,7 @@ Options parse(int argc, char** argv)
     else if (flag == "--table") o.table = value();
     else if (flag == "--epsilon") o.epsilon = parseDouble(flag, value());
     else if (flag == "--initial-q") o.initial_q = parseDouble(flag, value());
+    else if (flag == "--list-algorithms") o.list_algorithms = true;
     else if (flag == "--help" || flag == "-h")
     {
       std::cout << kUsage;
@@ -90,6 +94,7 @@ Options parse(int argc, char** argv)
     else if (!flag.empty() && flag[0] == '-') throw std::invalid_argument("unknown option " + flag);
     else o.bags.push_back(flag);
   }
+  if (o.list_algorithms) return o;
   if (o.out.empty()) throw std::invalid_argument("--out is required");
   if (o.bags.empty()) throw std::invalid_argument("no bag given");
   if (o.sweeps < 1) throw std::invalid_argument("--sweeps must be >= 1");
@@ -101,20 +106,23 @@ Options parse(int argc, char** argv)
 
 int run(const Options& o)
 {
-  const std::string preset_path = wf::tools::presetPath(o.preset, wf::tools::packageDir());
-  YAML::Node root = wf::loadYamlFile(preset_path);
-  for (const std::string& s : o.sets) wf::applyYamlOverride(root, s);
-  wf::AgentConfig config = wf::agentConfigFromYaml(root, preset_path, { "seed" });
-  config.seed = static_cast<std::uint64_t>(o.seed);
-  if (!o.state_from.empty())
+  if (o.list_algorithms)
   {
-    config.state = wf::stateConfigFromMetadata(wf::loadQTable(o.state_from).metadata.hyperparameters, config.state,
-                                               o.state_from);
+    wf::tools::printAlgorithms("learn_from_bag");
+    return 0;
   }
-  std::shared_ptr<wf::UpdateStrategy> strategy = wf::createBuiltinStrategy(o.algorithm);
-  if (!strategy) throw std::invalid_argument("unknown algorithm '" + o.algorithm + "'");
-  config.strategy.extra = wf::strategyExtraFromYaml(root, o.algorithm, preset_path);
-  strategy->initialize(o.algorithm, config.strategy);
+  const std::string preset_path = wf::tools::presetPath(o.preset, wf::tools::packageDir());
+  wf::ExperimentRequest request;
+  request.algorithm = o.algorithm;
+  request.source = preset_path;
+  request.also_allowed = { "seed" };
+  request.seed = static_cast<std::uint64_t>(o.seed);
+  request.state_from = o.state_from;
+  request.table = o.table;
+  request.initial_q = o.initial_q;
+  const std::unique_ptr<wf::StrategyLoader> loader = wf::tools::strategyLoader("learn_from_bag");
+  const wf::Experiment experiment = wf::setUpExperiment(wf::presetTree(preset_path, o.sets), request, loader.get());
+  const wf::AgentConfig& config = experiment.config;
 
   wf::BagStepsOptions bo;
   bo.ns = o.ns;
@@ -133,30 +141,13 @@ int run(const Options& o)
   oc.epsilon = o.epsilon >= 0.0 ? o.epsilon : config.exploration.epsilon_end;
   oc.temperature = config.exploration.temperature;
   oc.num_states = wf::StateSpace(config.state).numStates();
-  wf::OfflineLearner learner(strategy, oc);
-  if (!o.table.empty())
-  {
-    const wf::QTableFile start = wf::loadQTable(o.table);
-    wf::checkTableFits(start.metadata.hyperparameters, config, strategy->describe(), wf::TableUse::kStart, o.table);
-    learner.setTable(start);
-  }
-  else if (o.initial_q != 0.0)
-  {
-    wf::QTableFile initial;
-    initial.table = wf::QTable(oc.num_states);
-    initial.table.fill(o.initial_q);
-    learner.setTable(initial);
-  }
+  wf::OfflineLearner learner(experiment.strategy, oc);
+  if (experiment.start) learner.setTable(*experiment.start);
   const wf::SweepStats stats = learner.learn(data.steps);
 
-  wf::QTableMetadata md;
-  md.algorithm = o.algorithm;
-  md.package_version = WALLFOLLOW_RL_VERSION;
+  wf::QTableMetadata md = experiment.metadata(WALLFOLLOW_RL_VERSION);
   md.episodes_done = data.episodes;
   md.episodes_total = data.episodes;
-  md.seed = static_cast<std::uint64_t>(o.seed);
-  md.hyperparameters = wf::describeAgentConfig(config);
-  for (const auto& kv : strategy->describe()) md.hyperparameters[kv.first] = kv.second;
   std::string bags;
   for (const std::string& b : o.bags) bags += (bags.empty() ? "" : ",") + b;
   md.hyperparameters["offline.source_bags"] = bags;

@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "wallfollow_rl/agent_config.hpp"
-#include "wallfollow_rl/builtin_strategies.hpp"
+#include "wallfollow_rl/experiment_setup.hpp"
 #include "wallfollow_rl/episode_log.hpp"
 #include "wallfollow_rl/in_process_trainer.hpp"
 #include "wallfollow_rl/pd_wall_follower.hpp"
@@ -38,7 +38,9 @@ const char* const kUsage =
     "                           list trains on each in turn, episode e on world (e - 1) mod N\n"
     "  --worlds-dir DIR         add every DIR/*.yaml (sorted) to the training worlds\n"
     "  --eval-world LIST        worlds of --eval (comma-separated, or dir:DIR; default: the training worlds)\n"
-    "  --algorithm NAME         q_learning | sarsa | sarsa_lambda | expected_sarsa | double_q (default sarsa_lambda)\n"
+    "  --algorithm NAME         update strategy: a plugin pluginlib finds, this package's or another's\n"
+    "                           (--list-algorithms; default sarsa_lambda)\n"
+    "  --list-algorithms        print the strategies --algorithm accepts, one a line, and exit\n"
     "  --episodes N             episodes to train (default 2000)\n"
     "  --seed S                 learner seed; the simulator uses it too unless --sim-seed (default 1)\n"
     "  --sim-seed S             simulator seed (scan noise uses S + 1)\n"
@@ -93,6 +95,7 @@ struct Options
   double lap_check_seconds = 300.0;
   std::string controller = "table";
   std::string eval_start;
+  bool list_algorithms = false;
 };
 
 using wf::tools::parseDouble;
@@ -130,6 +133,7 @@ Options parseOptions(int argc, char** argv)
     else if (flag == "--lap-check-every") o.lap_check_every = static_cast<int>(parseLong(flag, value()));
     else if (flag == "--lap-check-start") o.lap_check_start = value();
     else if (flag == "--lap-check-seconds") o.lap_check_seconds = parseDouble(flag, value());
+    else if (flag == "--list-algorithms") o.list_algorithms = true;
     else if (flag == "--help" || flag == "-h")
     {
       std::cout << kUsage;
@@ -137,6 +141,7 @@ Options parseOptions(int argc, char** argv)
     }
     else throw std::invalid_argument("unknown option '" + flag + "'");
   }
+  if (o.list_algorithms) return o;
   if (o.controller != "table" && o.controller != "pd" && o.controller != "hand")
     throw std::invalid_argument("--controller must be table, pd or hand");
   if (o.episodes < 0 || (o.episodes == 0 && o.table.empty() && o.controller == "table"))
@@ -321,122 +326,135 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
               o.eval_seconds, total_laps);
 }
 
-int run(const Options& o)
+// The run's set-up (setUpExperiment): the preset with --set, the strategy, the starting table.
+// With --episodes 0 a --table is only driven, with the discretiser and actions it was trained with.
+wf::Experiment setUp(const Options& o, const std::string& pkg)
 {
-  const std::string pkg = wf::tools::packageDir(WALLFOLLOW_RL_SOURCE_DIR);
-  const auto train_worlds = loadWorlds(o.world + (o.worlds_dir.empty() ? "" : ",dir:" + o.worlds_dir), pkg);
-  const std::string world_path = train_worlds.front().first;
-  const wf::World& world = train_worlds.front().second;
   const std::string preset_path = wf::tools::presetPath(o.preset, pkg);
-  YAML::Node root = wf::loadYamlFile(preset_path);
-  for (const std::string& s : o.sets) wf::applyYamlOverride(root, s);
+  YAML::Node root = wf::presetTree(preset_path, o.sets);
   root["seed"] = o.seed;
-  wf::AgentConfig config = wf::agentConfigFromYaml(root, preset_path, {"seed"});
-  config.seed = static_cast<std::uint64_t>(o.seed);
+  wf::ExperimentRequest request;
+  request.algorithm = o.algorithm;
+  request.source = preset_path;
+  request.also_allowed = { "seed" };
+  request.seed = static_cast<std::uint64_t>(o.seed);
+  request.table = o.table;
+  request.learns = o.episodes > 0;
+  request.initial_q = o.initial_q;
+  const std::unique_ptr<wf::StrategyLoader> loader = wf::tools::strategyLoader("train_fast");
+  return wf::setUpExperiment(root, request, loader.get());
+}
 
-  std::shared_ptr<wf::UpdateStrategy> strategy = wf::createBuiltinStrategy(o.algorithm);
-  if (!strategy)
+// Every --lap-check-every episodes (and after the last), the greedy table drives from one start
+// of the first training world in its own simulator, so training sees exactly what it would
+// without the checks; out/lap_checks.csv gets a row per check.
+class LapChecker
+{
+public:
+  LapChecker(const Options& o, const wf::World& world, const wf::AgentConfig& config, const wf::InProcessConfig& ip)
+    : o_(o), world_(world), start_(o.lap_check_start)
   {
-    throw std::invalid_argument("unknown algorithm '" + o.algorithm + "'");
-  }
-  config.strategy.extra = wf::strategyExtraFromYaml(root, o.algorithm, preset_path);
-  strategy->initialize(o.algorithm, config.strategy);
-  const std::string watched_path = o.watched.empty() ? pkg + "/config/watched_states.yaml" : o.watched;
-  wf::QTableFile start;
-  if (!o.table.empty())
-  {
-    start = wf::loadQTable(o.table);
-    if (o.episodes > 0)
+    if (world.lap.empty()) throw std::invalid_argument("--lap-check-every: world '" + world.name + "' has no lap");
+    if (start_.empty()) start_ = world.starts.front().name;
+    if (!world.findStart(start_))
+      throw std::invalid_argument("--lap-check-start: world '" + world.name + "' has no start '" + start_ + "'");
+    checker_ = std::make_unique<wf::InProcessTrainer>(world, ip, greedyAgent(config, o.lap_check_seconds));
+    if (!o.out.empty())
     {
-      // Training on from it: its Q-values need its state space and actions, so the preset must agree.
-      wf::checkTableFits(start.metadata.hyperparameters, config, strategy->describe(), wf::TableUse::kStart, o.table);
+      csv_.reset(std::fopen((o.out + "/lap_checks.csv").c_str(), "w"));
+      if (!csv_) throw std::runtime_error("cannot write '" + o.out + "/lap_checks.csv'");
+      std::fprintf(csv_.get(), "episode,start,laps,end_reason,sim_time\n");
     }
-    // A table is driven with the discretiser it was trained with (see stateConfigFromMetadata).
-    config.state = wf::stateConfigFromMetadata(start.metadata.hyperparameters, config.state, o.table);
-    config.action = wf::actionConfigFromMetadata(start.metadata.hyperparameters, config.action, o.table);
   }
-  else
+
+  // After training episode `episode` with the agent's `table`.
+  void after(int episode, const wf::QTable& table)
   {
-    start.table = wf::QTable(wf::StateSpace(config.state).numStates());
-    start.table.fill(o.initial_q);
+    if (episode % o_.lap_check_every != 0 && episode != o_.episodes) return;
+    wf::QTableFile file;
+    file.table = table;
+    checker_->agent().setTable(file);
+    wf::Evaluation evaluation = wf::evaluationOf(world_);
+    const wf::EpisodeSummary& r = checker_->runEpisode(start_, 1, 1, [&](const wf::SimWorld& sim, const wf::StepResult& step) {
+      addStep(evaluation, sim, step);
+    });
+    const std::size_t laps = evaluation.metrics().laps_before_collision;
+    if (laps > 0 && first_clean_lap_ < 0) first_clean_lap_ = episode;
+    if (csv_)
+    {
+      std::fprintf(csv_.get(), "%d,%s,%zu,%s,%.1f\n", episode, start_.c_str(), laps, wf::endReasonName(r.end),
+                   r.sim_time);
+      std::fflush(csv_.get());
+    }
   }
-  auto agent = std::make_shared<wf::Agent>(config, strategy, wf::WatchedStates::load(watched_path));
-  agent->setTable(start);
 
-  const long sim_seed = o.sim_seed < 0 ? o.seed : o.sim_seed;
-  const wf::InProcessConfig ip = wf::inProcessConfig(static_cast<std::uint64_t>(sim_seed), o.noise, o.scan_rate);
-  // One simulator per training world, all driving the same agent.
+  void report()
+  {
+    csv_.reset();
+    if (first_clean_lap_ > 0)
+      std::printf("first clean lap: episode %d (greedy from %s for %.0f s, checked every %d episodes)\n",
+                  first_clean_lap_, start_.c_str(), o_.lap_check_seconds, o_.lap_check_every);
+    else
+      std::printf("first clean lap: none (greedy from %s for %.0f s, checked every %d episodes)\n", start_.c_str(),
+                  o_.lap_check_seconds, o_.lap_check_every);
+  }
+
+private:
+  const Options& o_;
+  const wf::World& world_;
+  std::string start_;
+  std::unique_ptr<wf::InProcessTrainer> checker_;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> csv_{ nullptr, &std::fclose };
+  int first_clean_lap_ = -1;
+};
+
+// One simulator per training world, all driving the same agent, each with its start selector.
+struct Training
+{
   std::vector<std::unique_ptr<wf::InProcessTrainer>> trainers;
-  for (const auto& w : train_worlds) trainers.push_back(std::make_unique<wf::InProcessTrainer>(w.second, ip, agent));
+  std::vector<wf::StartSelector> starts;
+  std::unique_ptr<wf::EpisodeCsvWriter> csv;  // out/episodes.csv
+};
 
+Training setUpTraining(const Options& o, const std::vector<std::pair<std::string, wf::World>>& worlds,
+                       const std::shared_ptr<wf::Agent>& agent, const wf::InProcessConfig& ip)
+{
+  Training t;
+  for (const auto& w : worlds) t.trainers.push_back(std::make_unique<wf::InProcessTrainer>(w.second, ip, agent));
   wf::StartSelector::Mode mode;
   if (!wf::StartSelector::parseMode(o.start_selection, &mode))
   {
     throw std::invalid_argument("--start-selection must be cycle or random");
   }
-  std::vector<wf::StartSelector> starts;
-  for (const auto& w : train_worlds)
+  for (const auto& w : worlds)
   {
     std::vector<std::string> names;
     for (const wf::Start& s : w.second.starts) names.push_back(s.name);
-    starts.emplace_back(names, mode, static_cast<std::uint64_t>(o.seed));
+    t.starts.emplace_back(names, mode, static_cast<std::uint64_t>(o.seed));
   }
-
-  std::unique_ptr<wf::EpisodeCsvWriter> csv;
   if (!o.out.empty())
   {
     std::filesystem::create_directories(o.out);
-    csv = std::make_unique<wf::EpisodeCsvWriter>(o.out + "/episodes.csv", false);
+    t.csv = std::make_unique<wf::EpisodeCsvWriter>(o.out + "/episodes.csv", false);
   }
+  return t;
+}
 
-  // Lap checks run in their own simulator, so training sees exactly what it would without them.
-  std::unique_ptr<wf::InProcessTrainer> checker;
-  std::string check_start = o.lap_check_start;
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> checks(nullptr, &std::fclose);
-  int first_clean_lap = -1;
-  if (o.lap_check_every > 0 && o.episodes > 0)
-  {
-    if (world.lap.empty()) throw std::invalid_argument("--lap-check-every: world '" + world.name + "' has no lap");
-    if (check_start.empty()) check_start = world.starts.front().name;
-    if (!world.findStart(check_start))
-      throw std::invalid_argument("--lap-check-start: world '" + world.name + "' has no start '" + check_start + "'");
-    checker = std::make_unique<wf::InProcessTrainer>(world, ip, greedyAgent(config, o.lap_check_seconds));
-    if (!o.out.empty())
-    {
-      checks.reset(std::fopen((o.out + "/lap_checks.csv").c_str(), "w"));
-      if (!checks) throw std::runtime_error("cannot write '" + o.out + "/lap_checks.csv'");
-      std::fprintf(checks.get(), "episode,start,laps,end_reason,sim_time\n");
-    }
-  }
-  auto checkLap = [&](int episode) {
-    wf::QTableFile file;
-    file.table = agent->table();
-    checker->agent().setTable(file);
-    wf::Evaluation evaluation = wf::evaluationOf(world);
-    const wf::EpisodeSummary& r = checker->runEpisode(check_start, 1, 1, [&](const wf::SimWorld& sim, const wf::StepResult& step) {
-      addStep(evaluation, sim, step);
-    });
-    const std::size_t laps = evaluation.metrics().laps_before_collision;
-    if (laps > 0 && first_clean_lap < 0) first_clean_lap = episode;
-    if (checks)
-    {
-      std::fprintf(checks.get(), "%d,%s,%zu,%s,%.1f\n", episode, check_start.c_str(), laps, wf::endReasonName(r.end),
-                   r.sim_time);
-      std::fflush(checks.get());
-    }
-  };
+// Trains `agent` for o.episodes, episode e on world (e - 1) mod N; prints the timing line.
+void train(const Options& o, Training& t, const wf::Agent& agent, const wf::World& world, LapChecker* checker)
+{
   const auto t0 = std::chrono::steady_clock::now();
   long steps = 0;
-  const int n_worlds = static_cast<int>(trainers.size());
+  const int n_worlds = static_cast<int>(t.trainers.size());
   for (int episode = 1; episode <= o.episodes; ++episode)
   {
     // With one world this is what InProcessTrainer::train does: episode e from startFor(e).
-    const int w = (episode - 1) % n_worlds;
+    const auto w = static_cast<std::size_t>((episode - 1) % n_worlds);
     const wf::EpisodeSummary& s =
-        trainers[static_cast<std::size_t>(w)]->runEpisode(starts[static_cast<std::size_t>(w)].startFor((episode - 1) / n_worlds + 1), episode, o.episodes);
+        t.trainers[w]->runEpisode(t.starts[w].startFor((episode - 1) / n_worlds + 1), episode, o.episodes);
     steps += s.steps;
-    if (csv) csv->write(s);
-    if (checker && (s.episode % o.lap_check_every == 0 || s.episode == o.episodes)) checkLap(s.episode);
+    if (t.csv) t.csv->write(s);
+    if (checker) checker->after(s.episode, agent.table());
     if (!o.quiet && (s.episode % 50 == 0 || s.episode == o.episodes))
     {
       std::fprintf(stderr, "\r\033[K[train_fast] episode %d/%d  eps %.3f  steps %d  return %.1f  end %s", s.episode,
@@ -449,29 +467,42 @@ int run(const Options& o)
   if (n_worlds > 1) trained_on = std::to_string(n_worlds) + " worlds (" + world.name + ", ...)";
   std::printf("trained %s on %s: %d episodes, %ld steps in %.2f s wall (%.0f steps/s)\n", o.algorithm.c_str(),
               trained_on.c_str(), o.episodes, steps, wall, steps / std::max(wall, 1e-9));
-  checks.reset();
-  if (checker)
+}
+
+int run(const Options& o)
+{
+  const std::string pkg = wf::tools::packageDir(WALLFOLLOW_RL_SOURCE_DIR);
+  if (o.list_algorithms)
   {
-    if (first_clean_lap > 0)
-      std::printf("first clean lap: episode %d (greedy from %s for %.0f s, checked every %d episodes)\n",
-                  first_clean_lap, check_start.c_str(), o.lap_check_seconds, o.lap_check_every);
-    else
-      std::printf("first clean lap: none (greedy from %s for %.0f s, checked every %d episodes)\n", check_start.c_str(),
-                  o.lap_check_seconds, o.lap_check_every);
+    wf::tools::printAlgorithms("train_fast");
+    return 0;
   }
+  const auto train_worlds = loadWorlds(o.world + (o.worlds_dir.empty() ? "" : ",dir:" + o.worlds_dir), pkg);
+  const wf::Experiment experiment = setUp(o, pkg);
+  const wf::AgentConfig& config = experiment.config;
+  const std::string watched_path = o.watched.empty() ? pkg + "/config/watched_states.yaml" : o.watched;
+  auto agent = std::make_shared<wf::Agent>(config, experiment.strategy, wf::WatchedStates::load(watched_path));
+  if (experiment.start) agent->setTable(*experiment.start);
+
+  const long sim_seed = o.sim_seed < 0 ? o.seed : o.sim_seed;
+  const wf::InProcessConfig ip = wf::inProcessConfig(static_cast<std::uint64_t>(sim_seed), o.noise, o.scan_rate);
+  Training training = setUpTraining(o, train_worlds, agent, ip);
+  std::unique_ptr<LapChecker> checker;
+  if (o.lap_check_every > 0 && o.episodes > 0)
+  {
+    checker = std::make_unique<LapChecker>(o, train_worlds.front().second, config, ip);
+  }
+  train(o, training, *agent, train_worlds.front().second, checker.get());
+  if (checker) checker->report();
 
   if (!o.out.empty())
   {
-    wf::QTableMetadata md;
-    md.algorithm = o.algorithm;
-    md.package_version = WALLFOLLOW_RL_VERSION;
-    md.world = world_path;
+    wf::QTableMetadata md = experiment.metadata(WALLFOLLOW_RL_VERSION);
+    md.world = train_worlds.front().first;
     for (std::size_t i = 1; i < train_worlds.size(); ++i) md.world += "," + train_worlds[i].first;
     md.episodes_done = o.episodes;
     md.episodes_total = o.episodes;
-    md.seed = static_cast<std::uint64_t>(o.seed);
     md.sim_seed = static_cast<std::uint64_t>(sim_seed);
-    md.hyperparameters = wf::describeAgentConfig(config);
     wf::saveQTable(o.out + "/q_table.yaml", agent->tableFile(md));
     std::printf("table: %s/q_table.yaml\n", o.out.c_str());
   }

@@ -11,6 +11,7 @@
 #include "wallfollow_rl/Reset.h"
 #include "wallfollow_rl/Transition.h"
 #include "wallfollow_rl/agent_config.hpp"
+#include "wallfollow_rl/plugin_strategy_loader.hpp"
 #include "wallfollow_rl/world.hpp"
 
 #ifndef WALLFOLLOW_RL_VERSION
@@ -103,37 +104,22 @@ bool LearnerRos::init()
   {
     return false;
   }
-  std::string preset;
-  pnh_.param("preset", preset, preset);
-  const std::string source =
-      "parameters under " + pnh_.getNamespace() + (preset.empty() ? std::string() : " (preset " + preset + ")");
-  AgentConfig config;
+  YAML::Node root;
   try
   {
     XmlRpc::XmlRpcValue tree;
-    YAML::Node root;
     if (ros::param::get(pnh_.getNamespace(), tree))
     {
       root = xmlRpcToYaml(tree);
     }
-    const std::set<std::string> node_keys = { "mode",           "algorithm",   "episodes",   "out",
-                                              "q_table",        "resume",      "checkpoint_every", "sim_seed",
-                                              "world",          "worlds_dir",  "launch_dir",       "start_selection",
-                                              "watched_states", "use_reset",   "progress_period",  "reset_retry",
-                                              "scan_timeout",   "lockstep",    "contact_range",    "collision_wait",
-                                              "preset",         "compare_recorded", "bag_end_timeout", "wait_for_recorder", "max_step_rate",
-                                              "wait_for_episode_subscriber", "min_scan_returns" };
-    config = agentConfigFromYaml(root, source, node_keys);
-    config.strategy.extra = strategyExtraFromYaml(root, settings_.algorithm, source);
   }
   catch (const std::exception& e)
   {
     ROS_ERROR_STREAM_NAMED(kLog, e.what());
     return false;
   }
-  seed_ = config.seed;
-
-  const bool ok = settings_.mode == "train" ? setUpTraining(config) : setUpGreedy(config);
+  const bool ok = settings_.mode == "train" ? setUpTraining(root, experimentRequest()) :
+                                              setUpGreedy(root, experimentRequest());
   if (!ok)
   {
     return false;
@@ -178,56 +164,57 @@ bool LearnerRos::init()
   return true;
 }
 
-bool LearnerRos::setUpTraining(AgentConfig config)
+ExperimentRequest LearnerRos::experimentRequest() const
 {
+  std::string preset;
+  pnh_.param("preset", preset, preset);
+  ExperimentRequest request;
+  request.algorithm = settings_.algorithm;
+  request.source =
+      "parameters under " + pnh_.getNamespace() + (preset.empty() ? std::string() : " (preset " + preset + ")");
+  request.also_allowed = { "mode",           "algorithm",   "episodes",   "out",
+                           "q_table",        "resume",      "checkpoint_every", "sim_seed",
+                           "world",          "worlds_dir",  "launch_dir",       "start_selection",
+                           "watched_states", "use_reset",   "progress_period",  "reset_retry",
+                           "scan_timeout",   "lockstep",    "contact_range",    "collision_wait",
+                           "preset",         "compare_recorded", "bag_end_timeout", "wait_for_recorder", "max_step_rate",
+                           "wait_for_episode_subscriber", "min_scan_returns" };
+  return request;
+}
+
+bool LearnerRos::setUpTraining(const YAML::Node& root, ExperimentRequest request)
+{
+  const std::string checkpoint = outPath("checkpoint.yaml");
+  request.table = settings_.resume ? checkpoint : settings_.q_table;
+  request.table_use = settings_.resume ? TableUse::kResume : TableUse::kStart;
+  AgentConfig config;
   try
   {
-    loader_ = std::make_unique<pluginlib::ClassLoader<UpdateStrategy>>("wallfollow_rl", "wallfollow_rl::UpdateStrategy");
-    strategy_ = loader_->createSharedInstance(settings_.algorithm);
-  }
-  catch (const pluginlib::PluginlibException& e)
-  {
-    std::string known;
-    for (const std::string& c : loader_ ? loader_->getDeclaredClasses() : std::vector<std::string>())
+    const std::unique_ptr<StrategyLoader> loader = makeStrategyLoader();
+    if (loader->origin() != "pluginlib")
     {
-      known += " " + c;
+      ROS_WARN_STREAM_NAMED(kLog, "update strategies: " << loader->origin());
     }
-    ROS_ERROR_STREAM_NAMED(kLog, "cannot load update strategy '" << settings_.algorithm << "' (known:" << known
-                                                                 << "): " << e.what());
-    return false;
-  }
-  try
-  {
-    strategy_->initialize(settings_.algorithm, config.strategy);
+    const Experiment experiment = setUpExperiment(root, request, loader.get());
+    config = experiment.config;
+    seed_ = config.seed;
+    strategy_ = experiment.strategy;
     WatchedStates watched =
         settings_.watched_states.empty() ? WatchedStates() : WatchedStates::load(settings_.watched_states);
     agent_ = std::make_unique<Agent>(config, strategy_, watched);
-    hyperparameters_ = describeAgentConfig(config);
-    for (const auto& kv : strategy_->describe())
-    {
-      hyperparameters_[kv.first] = kv.second;
-    }
+    hyperparameters_ = experiment.hyperparameters;
     std::filesystem::create_directories(settings_.out);
-    const std::string checkpoint = outPath("checkpoint.yaml");
+    if (experiment.start)
+    {
+      agent_->setTable(*experiment.start);
+    }
     if (settings_.resume)
     {
-      const QTableFile file = loadQTable(checkpoint);
-      if (file.metadata.algorithm != settings_.algorithm)
-      {
-        throw std::runtime_error("Q-table file '" + checkpoint + "': metadata.algorithm is '" +
-                                 file.metadata.algorithm + "', this run trains '" + settings_.algorithm + "'");
-      }
-      // The checkpoint's settings rule: continuing it with others would change what its values mean.
-      checkTableFits(file.metadata.hyperparameters, config, strategy_->describe(), TableUse::kResume, checkpoint);
-      agent_->setTable(file);
-      episodes_done_ = file.metadata.episodes_done;
+      episodes_done_ = experiment.start->metadata.episodes_done;
       ROS_INFO_STREAM_NAMED(kLog, "resuming from " << checkpoint << " after episode " << episodes_done_);
     }
     else if (!settings_.q_table.empty())
     {
-      const QTableFile file = loadQTable(settings_.q_table);
-      checkTableFits(file.metadata.hyperparameters, config, strategy_->describe(), TableUse::kStart, settings_.q_table);
-      agent_->setTable(file);
       ROS_INFO_STREAM_NAMED(kLog, "training starts from the table " << settings_.q_table);
     }
     next_episode_ = episodes_done_ + 1;
@@ -261,8 +248,10 @@ bool LearnerRos::setUpTraining(AgentConfig config)
   return true;
 }
 
-bool LearnerRos::setUpGreedy(const AgentConfig& config)
+bool LearnerRos::setUpGreedy(const YAML::Node& root, ExperimentRequest request)
 {
+  request.table = settings_.q_table;
+  request.learns = false;
   try
   {
     WatchedStates watched;
@@ -270,18 +259,16 @@ bool LearnerRos::setUpGreedy(const AgentConfig& config)
     {
       watched = WatchedStates::load(settings_.watched_states);
     }
-    const QTableFile table = loadQTable(settings_.q_table);
     // Drive the table with the discretiser it was trained with, whatever the preset says.
-    AgentConfig greedy = config;
-    greedy.state = stateConfigFromMetadata(table.metadata.hyperparameters, config.state, settings_.q_table);
-    greedy.action = actionConfigFromMetadata(table.metadata.hyperparameters, config.action, settings_.q_table);
-    if (describeAgentConfig(greedy) != describeAgentConfig(config))
+    const Experiment experiment = setUpExperiment(root, request, nullptr);
+    seed_ = experiment.config.seed;
+    if (experiment.settings_from_table)
     {
       ROS_INFO_STREAM_NAMED(kLog, "using the state discretisation stored in " << settings_.q_table
                                                                              << " (it differs from the preset's)");
     }
-    agent_ = std::make_unique<Agent>(greedy, nullptr, watched);
-    agent_->setTable(table);
+    agent_ = std::make_unique<Agent>(experiment.config, nullptr, watched);
+    agent_->setTable(*experiment.start);
     if (settings_.mode == "evaluate")
     {
       if (!settings_.out.empty())
