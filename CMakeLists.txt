@@ -348,6 +348,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_strategies test/unit/test_strategies.cpp)
   target_link_libraries(test_strategies wallfollow_rl_strategies gtest_main)
   target_link_libraries(test_agent wallfollow_rl_strategies)
+  # The set-up the learner node, train_fast and learn_from_bag share, with the built-in strategies.
+  catkin_add_gtest(test_experiment_setup test/unit/test_experiment_setup.cpp)
+  target_link_libraries(test_experiment_setup wallfollow_rl_strategies gtest_main)
+  target_compile_definitions(test_experiment_setup PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   # pluginlib needs the package path: a rostest.
   add_rostest_gtest(test_plugin_loading test/integration/plugin_loading.test test/integration/test_plugin_loading.cpp)
