@@ -439,5 +439,17 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_record_check test/unit/test_record_check.cpp)
   target_link_libraries(test_record_check wallfollow_rl_core gtest_main)
   add_rostest(test/integration/record_lossless.test DEPENDENCIES learner simulator bag_recorder evaluator)
+  # A user's own strategy plugin (test/fixtures/user_strategy, a package exporting to wallfollow_rl)
+  # trains with train_fast and learn_from_bag; without ROS both fall back to the built-ins.
+  add_library(wallfollow_rl_test_user_strategy EXCLUDE_FROM_ALL test/fixtures/user_strategy/src/counting_q.cpp)
+  target_link_libraries(wallfollow_rl_test_user_strategy wallfollow_rl_core ${catkin_LIBRARIES})
+  catkin_add_gtest(test_user_strategy test/integration/test_user_strategy.cpp)
+  add_dependencies(test_user_strategy ${PROJECT_NAME}_generate_messages_cpp wallfollow_rl_test_user_strategy
+                   train_fast learn_from_bag)
+  target_link_libraries(test_user_strategy wallfollow_rl_core ${catkin_LIBRARIES} gtest_main)
+  target_compile_definitions(test_user_strategy PRIVATE TRAIN_FAST_PATH="$<TARGET_FILE:train_fast>"
+                             LEARN_FROM_BAG_PATH="$<TARGET_FILE:learn_from_bag>"
+                             WALLFOLLOW_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/test/fixtures"
+                             WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # ---- end rosbag tests ----
 endif()
