@@ -3,7 +3,7 @@
      roslaunch wallfollow_rl train.launch algorithm:=sarsa episodes:=15 world:=paper seed:=7 lockstep:=true out:=/tmp/run1
      Relative names only: include it inside a <group ns> (with /clock remapped) to run several. -->
 <launch>
-  <arg name="algorithm" default="sarsa_lambda" doc="q_learning | sarsa | sarsa_lambda | expected_sarsa | double_q, or a plugin of another package"/>
+  <arg name="algorithm" default="sarsa_lambda" doc="an update-strategy plugin, this package's or another's: rosrun wallfollow_rl train_fast --list-algorithms lists them"/>
   <arg name="episodes" default="2000" doc="2000: the default preset's 180 states need them (at 1000, 3 of 10 seeds missed the U-turn); the paper used 1000"/>
   <arg name="world" default="paper" doc="a world name in worlds/ or a path to a world file"/>
   <arg name="seed" default="1" doc="seed of the learner and the simulator"/>

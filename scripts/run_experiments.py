@@ -39,7 +39,6 @@ sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
 import eval_common as ec  # noqa: E402
 import evaluate_behaviours as eb  # noqa: E402
 
-ALGORITHMS = ["q_learning", "sarsa", "sarsa_lambda", "expected_sarsa", "double_q"]
 BASELINES = ["pd", "hand_table"]
 PRINT_LOCK = threading.Lock()
 
@@ -68,10 +67,21 @@ def parse_seeds(text):
     return sorted(set(seeds))
 
 
+def algorithms(train_fast=""):
+    """The update strategies train.launch and train_fast load (pluginlib's: this package's and
+    other packages' plugins), as `train_fast --list-algorithms` lists them."""
+    try:
+        out = subprocess.run([train_fast or "rosrun", *([] if train_fast else [ec.PACKAGE, "train_fast"]),
+                              "--list-algorithms"], check=True, capture_output=True, text=True).stdout
+    except (OSError, subprocess.CalledProcessError) as e:
+        raise ec.UsageError("cannot list the update strategies (train_fast --list-algorithms): %s" % e)
+    return out.split()
+
+
 def parse_args(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--seeds", default="1-5", help="e.g. 1-5 or 1,2,7 (default 1-5)")
-    p.add_argument("--algorithms", default="q_learning,sarsa", help="comma-separated: " + ", ".join(ALGORITHMS))
+    p.add_argument("--algorithms", default="q_learning,sarsa", help="comma-separated update strategies (train_fast --list-algorithms)")
     p.add_argument("--episodes", type=int, default=1000)
     p.add_argument("--preset", default="default", help="learner preset (config/<preset>.yaml): default, paper")
     p.add_argument("--world", default="paper", help="training world")
@@ -93,9 +103,10 @@ def parse_args(argv=None):
     args = p.parse_args(argv)
     args.seed_list = parse_seeds(args.seeds)
     args.algorithm_list = [a for a in args.algorithms.split(",") if a]
+    known = algorithms(args.train_fast)
     for a in args.algorithm_list:
-        if a not in ALGORITHMS:
-            raise ec.UsageError("--algorithms: unknown '%s' (known: %s)" % (a, ", ".join(ALGORITHMS)))
+        if a not in known:
+            raise ec.UsageError("--algorithms: unknown '%s' (known: %s)" % (a, ", ".join(known)))
     if args.baselines:
         args.algorithm_list += [b for b in BASELINES if b not in args.algorithm_list]
     if args.episodes < 1 or args.jobs < 1:
@@ -312,8 +323,9 @@ def completed_runs(out):
         for name in os.listdir(base):
             if name.startswith("seed_") and name[5:].isdigit() and os.path.isfile(os.path.join(base, name, "COMPLETE")):
                 runs.setdefault(algorithm, []).append(int(name[5:]))
-    order = {a: i for i, a in enumerate(ALGORITHMS + BASELINES)}
-    return {a: sorted(runs[a]) for a in sorted(runs, key=lambda a: (order.get(a, len(order)), a))}
+    # The strategies by name (as train_fast --list-algorithms lists them), then the baselines.
+    order = {b: i + 1 for i, b in enumerate(BASELINES)}
+    return {a: sorted(runs[a]) for a in sorted(runs, key=lambda a: (order.get(a, 0), a))}
 
 
 def aggregate(args):
