@@ -355,7 +355,7 @@ if(CATKIN_ENABLE_TESTING)
 
   # pluginlib needs the package path: a rostest.
   add_rostest_gtest(test_plugin_loading test/integration/plugin_loading.test test/integration/test_plugin_loading.cpp)
-  target_link_libraries(test_plugin_loading wallfollow_rl_strategies ${catkin_LIBRARIES} gtest)
+  target_link_libraries(test_plugin_loading wallfollow_rl_strategy_loader ${catkin_LIBRARIES} gtest)
 
   # Trains a few episodes against the simulator through train.launch.
   add_rostest_gtest(test_train_end_to_end test/integration/train_end_to_end.test test/integration/test_train_end_to_end.cpp)

@@ -4,9 +4,11 @@
 #include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
 
+#include <algorithm>
 #include <memory>
 
 #include "wallfollow_rl/builtin_strategies.hpp"
+#include "wallfollow_rl/plugin_strategy_loader.hpp"
 #include "wallfollow_rl/update_strategy.hpp"
 
 namespace wallfollow_rl
@@ -42,6 +44,35 @@ TEST(PluginLoading, UnknownNameThrows)
 {
   pluginlib::ClassLoader<UpdateStrategy> loader("wallfollow_rl", "wallfollow_rl::UpdateStrategy");
   EXPECT_THROW(loader.createSharedInstance("td_zero"), pluginlib::PluginlibException);
+}
+
+TEST(PluginLoading, ThePackagesLoaderIsPluginlibsAndKnowsTheNamesOfThePluginDescription)
+{
+  const std::unique_ptr<StrategyLoader> loader = makeStrategyLoader();
+  EXPECT_EQ(loader->origin(), "pluginlib");
+  // The built-ins are generated from the same strategies_plugins.xml.
+  std::vector<std::string> builtins = builtinStrategyNames();
+  std::sort(builtins.begin(), builtins.end());
+  EXPECT_EQ(loader->names(), builtins);
+  for (const std::string& name : loader->names())
+  {
+    SCOPED_TRACE(name);
+    std::shared_ptr<UpdateStrategy> s = loader->create(name);
+    ASSERT_TRUE(s);
+    s->initialize(name, StrategyParams());
+    EXPECT_EQ(s->name(), name);
+  }
+  EXPECT_THROW(loader->create("td_zero"), std::invalid_argument);
+}
+
+TEST(PluginLoading, AStrategyOutlivesTheLoaderThatMadeIt)
+{
+  std::shared_ptr<UpdateStrategy> s = makeStrategyLoader()->create("q_learning");
+  s->initialize("q_learning", StrategyParams());
+  QTable q;
+  Rng rng(1);
+  s->update(q, Experience{ 0, kStraight, 3.0, 1, true, 1 }, NextStep(), rng);
+  EXPECT_NEAR(q.at(0, kStraight), 0.3, kTol);
 }
 
 }  // namespace
