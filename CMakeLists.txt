@@ -77,6 +77,8 @@ set(LEARN_CORE_SOURCES
   src/core/io/text_file.cpp
   src/core/io/atomic_write.cpp
   src/core/learning/update_strategy.cpp
+  src/core/learning/strategy_loader.cpp
+  src/core/learning/experiment_setup.cpp
   src/core/learning/episode_tracker.cpp
   src/core/learning/watched_states.cpp
   src/core/learning/agent.cpp
@@ -133,6 +135,24 @@ target_compile_definitions(bench_scan PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/
 # Learner: update-strategy plugins, ROS adapter and node
 # =====================================================================================
 # ---- learner targets ----
+# The strategies' names are listed once, in strategies_plugins.xml: pluginlib reads it, and the
+# built-in strategies (the fallback without ROS) are generated from it.
+file(READ strategies_plugins.xml STRATEGIES_XML)
+string(REGEX MATCHALL "<class [^>]*>" STRATEGY_CLASSES "${STRATEGIES_XML}")
+set(BUILTIN_STRATEGY_ENTRIES "")
+foreach(c ${STRATEGY_CLASSES})
+  if(NOT c MATCHES "[ \t\r\n]name=\"([A-Za-z0-9_]+)\"")
+    message(FATAL_ERROR "strategies_plugins.xml: a <class> without a name: ${c}")
+  endif()
+  set(strategy_name "${CMAKE_MATCH_1}")
+  if(NOT c MATCHES "[ \t\r\n]type=\"([A-Za-z0-9_:]+)\"")
+    message(FATAL_ERROR "strategies_plugins.xml: class ${strategy_name} has no type")
+  endif()
+  string(APPEND BUILTIN_STRATEGY_ENTRIES "  { \"${strategy_name}\", &make<${CMAKE_MATCH_1}> },\n")
+endforeach()
+configure_file(src/strategies/builtin_strategy_table.inc.in ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_strategy_table.inc)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS strategies_plugins.xml)
+
 # The plugin library's name is fixed by strategies_plugins.xml.
 add_library(wallfollow_rl_strategies
   src/strategies/q_learning.cpp
@@ -142,14 +162,19 @@ add_library(wallfollow_rl_strategies
   src/strategies/double_q.cpp
   src/strategies/builtin_strategies.cpp
 )
+target_include_directories(wallfollow_rl_strategies PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(wallfollow_rl_strategies wallfollow_rl_core ${catkin_LIBRARIES})
+
+# The loader every program picks strategies by name with: pluginlib, the built-ins as fallback.
+add_library(wallfollow_rl_strategy_loader src/strategies/plugin_strategy_loader.cpp)
+target_link_libraries(wallfollow_rl_strategy_loader wallfollow_rl_strategies ${catkin_LIBRARIES})
 
 add_executable(make_hand_table src/tools/make_hand_table.cpp)
 target_link_libraries(make_hand_table wallfollow_rl_core)
 
 add_library(wallfollow_rl_learner_ros src/ros/learner/learner_ros.cpp src/ros/learner/learner_ros_loop.cpp src/ros/learner/learner_params.cpp)
 target_compile_definitions(wallfollow_rl_learner_ros PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}")
-target_link_libraries(wallfollow_rl_learner_ros wallfollow_rl_core ${catkin_LIBRARIES})
+target_link_libraries(wallfollow_rl_learner_ros wallfollow_rl_core wallfollow_rl_strategy_loader ${catkin_LIBRARIES})
 add_dependencies(wallfollow_rl_learner_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(learner src/nodes/learner_node.cpp)
@@ -198,7 +223,7 @@ target_link_libraries(wallfollow_rl_in_process wallfollow_rl_core)
 add_executable(train_fast src/tools/train_fast.cpp)
 target_compile_definitions(train_fast PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}"
                            WALLFOLLOW_RL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(train_fast wallfollow_rl_in_process wallfollow_rl_strategies ${catkin_LIBRARIES})
+target_link_libraries(train_fast wallfollow_rl_in_process wallfollow_rl_strategy_loader ${catkin_LIBRARIES})
 
 # The PD baseline's nearest actions per discrete state (a learner-independent look at the watched
 # states).
@@ -221,7 +246,7 @@ target_link_libraries(wallfollow_rl_bag wallfollow_rl_core ${catkin_LIBRARIES})
 
 add_executable(learn_from_bag src/tools/learn_from_bag.cpp)
 target_compile_definitions(learn_from_bag PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}")
-target_link_libraries(learn_from_bag wallfollow_rl_bag wallfollow_rl_strategies ${catkin_LIBRARIES})
+target_link_libraries(learn_from_bag wallfollow_rl_bag wallfollow_rl_strategy_loader ${catkin_LIBRARIES})
 install(TARGETS learn_from_bag RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # Imported by plot_learning.py and plot_trajectory.py for bag inputs.
 install(FILES scripts/bag_data.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -266,7 +291,8 @@ install(FILES strategies_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINAT
 install(TARGETS simulator learner make_hand_table train_fast pd_state_actions bench_scan bench_lockstep_controller
                 generate_world
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS wallfollow_rl_core wallfollow_rl_simulator_ros wallfollow_rl_strategies wallfollow_rl_learner_ros
+install(TARGETS wallfollow_rl_core wallfollow_rl_simulator_ros wallfollow_rl_strategies wallfollow_rl_strategy_loader
+                wallfollow_rl_learner_ros
                 wallfollow_rl_in_process wallfollow_rl_bag
         ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -324,10 +350,14 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_strategies test/unit/test_strategies.cpp)
   target_link_libraries(test_strategies wallfollow_rl_strategies gtest_main)
   target_link_libraries(test_agent wallfollow_rl_strategies)
+  # The set-up the learner node, train_fast and learn_from_bag share, with the built-in strategies.
+  catkin_add_gtest(test_experiment_setup test/unit/test_experiment_setup.cpp)
+  target_link_libraries(test_experiment_setup wallfollow_rl_strategies gtest_main)
+  target_compile_definitions(test_experiment_setup PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   # pluginlib needs the package path: a rostest.
   add_rostest_gtest(test_plugin_loading test/integration/plugin_loading.test test/integration/test_plugin_loading.cpp)
-  target_link_libraries(test_plugin_loading wallfollow_rl_strategies ${catkin_LIBRARIES} gtest)
+  target_link_libraries(test_plugin_loading wallfollow_rl_strategy_loader ${catkin_LIBRARIES} gtest)
 
   # Trains a few episodes against the simulator through train.launch.
   add_rostest_gtest(test_train_end_to_end test/integration/train_end_to_end.test test/integration/test_train_end_to_end.cpp)
@@ -420,5 +450,17 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_record_check test/unit/test_record_check.cpp)
   target_link_libraries(test_record_check wallfollow_rl_core gtest_main)
   add_rostest(test/integration/record_lossless.test DEPENDENCIES learner simulator bag_recorder evaluator)
+  # A user's own strategy plugin (test/fixtures/user_strategy, a package exporting to wallfollow_rl)
+  # trains with train_fast and learn_from_bag; without ROS both fall back to the built-ins.
+  add_library(wallfollow_rl_test_user_strategy EXCLUDE_FROM_ALL test/fixtures/user_strategy/src/counting_q.cpp)
+  target_link_libraries(wallfollow_rl_test_user_strategy wallfollow_rl_core ${catkin_LIBRARIES})
+  catkin_add_gtest(test_user_strategy test/integration/test_user_strategy.cpp)
+  add_dependencies(test_user_strategy ${PROJECT_NAME}_generate_messages_cpp wallfollow_rl_test_user_strategy
+                   train_fast learn_from_bag)
+  target_link_libraries(test_user_strategy wallfollow_rl_core ${catkin_LIBRARIES} gtest_main)
+  target_compile_definitions(test_user_strategy PRIVATE TRAIN_FAST_PATH="$<TARGET_FILE:train_fast>"
+                             LEARN_FROM_BAG_PATH="$<TARGET_FILE:learn_from_bag>"
+                             WALLFOLLOW_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/test/fixtures"
+                             WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # ---- end rosbag tests ----
 endif()
