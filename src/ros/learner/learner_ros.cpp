@@ -104,12 +104,14 @@ bool LearnerRos::init()
   {
     return false;
   }
+  std::string preset;
+  pnh_.param("preset", preset, preset);
   YAML::Node root;
   try
   {
     // The preset file is read here with yaml-cpp, not loaded by `rosparam load` (which evaluates
     // `!radians` tags as Python); the private parameters override it.
-    YAML::Node root = preset.empty() ? YAML::Node(YAML::NodeType::Map) : loadYamlFile(resolvePath(preset));
+    root = preset.empty() ? YAML::Node(YAML::NodeType::Map) : loadYamlFile(resolvePath(preset));
     XmlRpc::XmlRpcValue tree;
     if (ros::param::get(pnh_.getNamespace(), tree))
     {
