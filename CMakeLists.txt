@@ -417,6 +417,13 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_launch_checked learner simulator)
   target_compile_definitions(test_launch_checked PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
+  # train_fast --eval scores each start as evaluate.launch does.
+  catkin_add_gtest(test_eval_equivalence test/integration/test_eval_equivalence.cpp)
+  target_link_libraries(test_eval_equivalence gtest_main)
+  add_dependencies(test_eval_equivalence learner simulator evaluator pd_follower train_fast)
+  target_compile_definitions(test_eval_equivalence PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             TRAIN_FAST_PATH="$<TARGET_FILE:train_fast>")
+
   # world_suite.py: variants beside the baselines on paper.yaml and generated worlds.
   catkin_add_gtest(test_world_suite test/integration/test_world_suite.cpp)
   target_link_libraries(test_world_suite gtest_main)

@@ -262,43 +262,38 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
         std::fprintf(traj.get(), "%s,%.2f,%.4f,%.4f,%.4f,%d,%d,%.4f,%d,%.4f,%.4f\n", s.name.c_str(), sim.time(), p.x,
                      p.y, p.yaw, state, action, d_right, collision ? 1 : 0, v, w);
       };
-      std::pair<double, double> last_pd{ 0.0, 0.0 };
-      if (o.controller == "pd")
-      {
-        result.collision = evaluator.runController(
-            s.name, o.eval_seconds,
-            [&](const wf::ScanView& scan) {
-              const wf::PdCommand c = pd.compute(scan);
-              last_pd = std::make_pair(c.v, c.w);
-              return last_pd;
-            },
-            [&](const wf::SimWorld& sim, const wf::ScanView& scan, bool collided) {
-              wf::EvaluationSample sample;
-              const wf::Pose2D p = sim.pose();
-              sample.t = sim.time();
-              sample.x = p.x;
-              sample.y = p.y;
-              sample.yaw = p.yaw;
-              sample.d_right = wf::sectorMin(scan, right);
-              evaluation.addSample(sample);
-              if (collided) evaluation.addCollision(sample.t, p.x, p.y, "");
-              // The command of this scan is computed after the observer: the file shows the one before.
-              trajectory(sim, -1, -1, sample.d_right, collided, last_pd.first, last_pd.second);
-            });
-      }
-      else
-      {
-        const wf::EpisodeSummary& r =
-            evaluator.runEpisode(s.name, 1, 1, [&](const wf::SimWorld& sim, const wf::StepResult& step) {
-              addStep(evaluation, sim, step);
-              const bool moving = step.action >= 0;
-              trajectory(sim, step.has_record ? step.record.next_state : -1, step.action,
-                         step.has_record ? step.record.d_right : -1.0, step.end == wf::EndReason::kCollision,
-                         moving ? greedy_config.action.linear_speed : 0.0,
-                         moving ? greedy_config.action.angular[static_cast<std::size_t>(step.action)] : 0.0);
-            });
-        result.collision = r.end == wf::EndReason::kCollision;
-      }
+      // The controller as the ROS nodes run it (the learner in run mode, the PD follower): one command
+      // per scan. The samples are the ROS evaluator's, one per scan from its pose, before its command.
+      std::pair<double, double> last_cmd{ 0.0, 0.0 };
+      int last_state = -1;
+      int last_action = -1;
+      const auto command = [&](const wf::ScanView& scan) {
+        if (o.controller == "pd")
+        {
+          const wf::PdCommand c = pd.compute(scan);
+          last_cmd = std::make_pair(c.v, c.w);
+          return last_cmd;
+        }
+        last_state = greedy->stateSpace().stateOf(scan);
+        last_action = wf::greedyAction(greedy->table().row(last_state));
+        last_cmd = std::make_pair(greedy_config.action.linear_speed,
+                                  greedy_config.action.angular[static_cast<std::size_t>(last_action)]);
+        return last_cmd;
+      };
+      result.collision = evaluator.runController(
+          s.name, o.eval_seconds, command, [&](const wf::SimWorld& sim, const wf::ScanView& scan, bool collided) {
+            wf::EvaluationSample sample;
+            const wf::Pose2D p = sim.pose();
+            sample.t = sim.time();
+            sample.x = p.x;
+            sample.y = p.y;
+            sample.yaw = p.yaw;
+            sample.d_right = wf::sectorMin(scan, right);
+            evaluation.addSample(sample);
+            if (collided) evaluation.addCollision(sample.t, p.x, p.y, "");
+            // The command of this scan is computed after the observer: the file shows the one before.
+            trajectory(sim, last_state, last_action, sample.d_right, collided, last_cmd.first, last_cmd.second);
+          });
       result.metrics = evaluation.metrics();
       const wf::EvaluationMetrics& m = result.metrics;
       clean += result.collision ? 0 : 1;
