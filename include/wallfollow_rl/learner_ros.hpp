@@ -22,6 +22,7 @@
 #include "wallfollow_rl/recorded_actions.hpp"
 #include "wallfollow_rl/reward.hpp"
 #include "wallfollow_rl/start_selector.hpp"
+#include "wallfollow_rl/private_params.hpp"
 #include "wallfollow_rl/update_strategy.hpp"
 #include "wallfollow_rl/wall_log.hpp"
 
@@ -32,6 +33,7 @@ namespace wallfollow_rl
 struct LearnerSettings
 {
   std::string mode = "train";          // train | run | evaluate
+  std::string preset;                  // preset YAML (read here; the other parameters override it)
   std::string algorithm = "sarsa_lambda";
   int episodes = 100;                  // train / evaluate (with resets)
   std::string out;                     // output directory (train, evaluate)
@@ -157,6 +159,7 @@ private:
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
+  PrivateParams private_params_{ pnh_ };
   LearnerSettings settings_;
   std::uint64_t seed_ = 0;
   std::map<std::string, std::string> hyperparameters_;

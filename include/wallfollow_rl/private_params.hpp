@@ -40,6 +40,12 @@ public:
     return pnh_.getParam(name, value);
   }
 
+  // The names read so far.
+  const std::set<std::string>& known() const
+  {
+    return known_;
+  }
+
   // Warns once, naming each, about parameters under the node's namespace that were never read.
   void warnUnknown(const char* log_name) const
   {

@@ -34,32 +34,33 @@ LearnerRos::~LearnerRos() = default;
 bool LearnerRos::readSettings()
 {
   LearnerSettings& s = settings_;
-  pnh_.param("mode", s.mode, s.mode);
-  pnh_.param("algorithm", s.algorithm, s.algorithm);
-  pnh_.param("episodes", s.episodes, s.episodes);
-  pnh_.param("out", s.out, s.out);
-  pnh_.param("q_table", s.q_table, s.q_table);
-  pnh_.param("resume", s.resume, s.resume);
-  pnh_.param("checkpoint_every", s.checkpoint_every, s.checkpoint_every);
-  pnh_.param("sim_seed", s.sim_seed, s.sim_seed);
-  pnh_.param("world", s.world, s.world);
-  pnh_.param("worlds_dir", s.worlds_dir, s.worlds_dir);
-  pnh_.param("launch_dir", s.launch_dir, s.launch_dir);
-  pnh_.param("scan_timeout", s.scan_timeout, s.scan_timeout);
-  pnh_.param("lockstep", s.lockstep, s.lockstep);
-  pnh_.param("contact_range", s.contact_range, s.contact_range);
-  pnh_.param("collision_wait", s.collision_wait, s.collision_wait);
-  pnh_.param("start_selection", s.start_selection, s.start_selection);
-  pnh_.param("watched_states", s.watched_states, s.watched_states);
-  pnh_.param("use_reset", s.use_reset, s.use_reset);
-  pnh_.param("progress_period", s.progress_period, s.progress_period);
-  pnh_.param("reset_retry", s.reset_retry, s.reset_retry);
-  pnh_.param("compare_recorded", s.compare_recorded, s.compare_recorded);
-  pnh_.param("bag_end_timeout", s.bag_end_timeout, s.bag_end_timeout);
-  pnh_.param("wait_for_recorder", s.wait_for_recorder, s.wait_for_recorder);
-  pnh_.param("max_step_rate", s.max_step_rate, s.max_step_rate);
-  pnh_.param("wait_for_episode_subscriber", s.wait_for_episode_subscriber, s.wait_for_episode_subscriber);
-  pnh_.param("min_scan_returns", s.min_scan_returns, s.min_scan_returns);
+  private_params_.get("mode", s.mode);
+  private_params_.get("preset", s.preset);
+  private_params_.get("algorithm", s.algorithm);
+  private_params_.get("episodes", s.episodes);
+  private_params_.get("out", s.out);
+  private_params_.get("q_table", s.q_table);
+  private_params_.get("resume", s.resume);
+  private_params_.get("checkpoint_every", s.checkpoint_every);
+  private_params_.get("sim_seed", s.sim_seed);
+  private_params_.get("world", s.world);
+  private_params_.get("worlds_dir", s.worlds_dir);
+  private_params_.get("launch_dir", s.launch_dir);
+  private_params_.get("scan_timeout", s.scan_timeout);
+  private_params_.get("lockstep", s.lockstep);
+  private_params_.get("contact_range", s.contact_range);
+  private_params_.get("collision_wait", s.collision_wait);
+  private_params_.get("start_selection", s.start_selection);
+  private_params_.get("watched_states", s.watched_states);
+  private_params_.get("use_reset", s.use_reset);
+  private_params_.get("progress_period", s.progress_period);
+  private_params_.get("reset_retry", s.reset_retry);
+  private_params_.get("compare_recorded", s.compare_recorded);
+  private_params_.get("bag_end_timeout", s.bag_end_timeout);
+  private_params_.get("wait_for_recorder", s.wait_for_recorder);
+  private_params_.get("max_step_rate", s.max_step_rate);
+  private_params_.get("wait_for_episode_subscriber", s.wait_for_episode_subscriber);
+  private_params_.get("min_scan_returns", s.min_scan_returns);
   s.out = resolvePath(s.out);
   s.q_table = resolvePath(s.q_table);
   s.watched_states = resolvePath(s.watched_states);
@@ -104,8 +105,7 @@ bool LearnerRos::init()
   {
     return false;
   }
-  std::string preset;
-  pnh_.param("preset", preset, preset);
+  const std::string& preset = settings_.preset;
   YAML::Node root;
   try
   {
@@ -171,19 +171,13 @@ bool LearnerRos::init()
 
 ExperimentRequest LearnerRos::experimentRequest() const
 {
-  std::string preset;
-  pnh_.param("preset", preset, preset);
+  const std::string& preset = settings_.preset;
   ExperimentRequest request;
   request.algorithm = settings_.algorithm;
   request.source =
       "parameters under " + pnh_.getNamespace() + (preset.empty() ? std::string() : " (preset " + preset + ")");
-  request.also_allowed = { "mode",           "algorithm",   "episodes",   "out",
-                           "q_table",        "resume",      "checkpoint_every", "sim_seed",
-                           "world",          "worlds_dir",  "launch_dir",       "start_selection",
-                           "watched_states", "use_reset",   "progress_period",  "reset_retry",
-                           "scan_timeout",   "lockstep",    "contact_range",    "collision_wait",
-                           "preset",         "compare_recorded", "bag_end_timeout", "wait_for_recorder", "max_step_rate",
-                           "wait_for_episode_subscriber", "min_scan_returns" };
+  // The node's own parameters (every one readSettings reads) besides the learning settings.
+  request.also_allowed = private_params_.known();
   return request;
 }
 
