@@ -119,6 +119,8 @@ target_link_libraries(simulator wallfollow_rl_simulator_ros)
 add_executable(bench_lockstep_controller bench/lockstep_controller.cpp)
 add_dependencies(bench_lockstep_controller ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(bench_lockstep_controller ${catkin_LIBRARIES})
+add_executable(bench_transport_probe bench/transport_probe.cpp)
+target_link_libraries(bench_transport_probe ${catkin_LIBRARIES})
 add_executable(bench_scan bench/bench_scan.cpp)
 target_link_libraries(bench_scan wallfollow_rl_core)
 target_compile_definitions(bench_scan PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
@@ -261,7 +263,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(DIRECTORY launch worlds config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES strategies_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # The nodes and tools, and the shared libraries they (and the strategy plugins) load.
-install(TARGETS simulator learner make_hand_table train_fast pd_state_actions bench_scan bench_lockstep_controller
+install(TARGETS simulator learner make_hand_table train_fast pd_state_actions bench_scan bench_lockstep_controller bench_transport_probe
                 generate_world
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS wallfollow_rl_core wallfollow_rl_simulator_ros wallfollow_rl_strategies wallfollow_rl_learner_ros

@@ -189,6 +189,7 @@ private:
   ros::WallTime reset_wall_;   // when the last reset was answered (watchdog)
   ros::WallTime scan_wall_;    // when the last scan arrived (run-mode watchdog)
   ros::WallTime started_wall_;
+  ros::WallTime first_reset_wall_;  // the first episode's reset: the start of the steps/s figure
   ros::WallTime last_progress_wall_;
   long total_steps_ = 0;
   long unusable_scans_ = 0;

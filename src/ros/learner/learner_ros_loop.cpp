@@ -166,6 +166,10 @@ void LearnerRos::startEpisode()
     return;
   }
   reset_wall_ = ros::WallTime::now();
+  if (first_reset_wall_.isZero())
+  {
+    first_reset_wall_ = reset_wall_;
+  }
   phase_ = Phase::kAwaitingScan;
 }
 
@@ -359,8 +363,13 @@ void LearnerRos::finish()
     exit_code_ = 1;
     return;
   }
-  ROS_INFO_STREAM_NAMED(kLog, "training finished after " << episodes_done_ << " episodes; table saved to "
-                                                         << outPath("q_table.yaml"));
+  // From the first reset to the last step: the figure bench/lockstep_table.py reads.
+  const double wall = std::max(1e-9, (ros::WallTime::now() - first_reset_wall_).toSec());
+  char rate[96];
+  std::snprintf(rate, sizeof(rate), "%ld steps in %.3f s wall = %.0f steps/s", total_steps_, wall,
+                total_steps_ / wall);
+  ROS_INFO_STREAM_NAMED(kLog, "training finished after " << episodes_done_ << " episodes (" << rate
+                                                         << "); table saved to " << outPath("q_table.yaml"));
 }
 
 void LearnerRos::publishCommand(int action)

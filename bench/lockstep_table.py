@@ -1,0 +1,172 @@
+#!/usr/bin/env python3
+"""Lockstep steps per second, side by side in one run: the transport limit (transport_probe.launch),
+the simulator against the minimal controller (lockstep_bench.launch) and train.launch for each
+algorithm, as steps/s and as a ratio to the limit measured in the same round, with each node's
+peak RSS. Every launch gets a master of its own. Figures are printed, never asserted.
+
+    rosrun wallfollow_rl lockstep_table.py [--rounds 3] [--steps 20000] [--episodes 300]
+"""
+import argparse
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+
+ALGORITHMS = ["q_learning", "sarsa", "sarsa_lambda", "expected_sarsa", "double_q"]
+HIDDEN_NODES = {"rosout"}
+POLL_PERIOD = 0.05  # s between peak-RSS samples (VmHWM only grows, so the last sample is the peak)
+
+
+def node_name(pid):
+    try:
+        with open("/proc/%d/cmdline" % pid, "rb") as f:
+            args = f.read().split(b"\0")
+    except OSError:
+        return None
+    for a in args:
+        if a.startswith(b"__name:="):
+            return a[len(b"__name:="):].decode()
+    return None
+
+
+def peak_rss_kb(pid):
+    try:
+        with open("/proc/%d/status" % pid) as f:
+            for line in f:
+                if line.startswith("VmHWM:"):
+                    return int(line.split()[1])
+    except OSError:
+        pass
+    return None
+
+
+def children(ppid):
+    out = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open("/proc/%s/stat" % entry) as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[1]) == ppid:
+            out.append(int(entry))
+    return out
+
+
+class RssWatch(threading.Thread):
+    """Peak RSS (MB) of each node roslaunch `pid` starts, sampled until stop()."""
+
+    def __init__(self, pid):
+        super().__init__(daemon=True)
+        self.pid = pid
+        self.peaks = {}
+        self.names = {}
+        self.done = threading.Event()
+
+    def run(self):
+        while not self.done.is_set():
+            for child in children(self.pid):
+                # A child seen between fork and exec has no __name yet: look again next time.
+                if self.names.get(child) is None:
+                    self.names[child] = node_name(child)
+                name = self.names[child]
+                kb = peak_rss_kb(child)
+                if name and name not in HIDDEN_NODES and kb is not None:
+                    self.peaks[name] = max(self.peaks.get(name, 0), kb)
+            time.sleep(POLL_PERIOD)
+
+    def stop(self):
+        self.done.set()
+        self.join()
+        return {k: v / 1024.0 for k, v in self.peaks.items()}
+
+
+def launch(port, args, pattern, timeout, cwd):
+    env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port)
+    proc = subprocess.Popen(["roslaunch", "-p", str(port), "wallfollow_rl"] + args, env=env, cwd=cwd,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
+    watch = RssWatch(proc.pid)
+    watch.start()
+    try:
+        out, _ = proc.communicate(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        proc.terminate()
+        out, _ = proc.communicate()
+        out += "\n(timed out after %d s)" % timeout
+    rss = watch.stop()
+    found = re.findall(pattern, out)
+    if not found:
+        sys.stderr.write("roslaunch %s: no figure; its output ends:\n%s\n" % (" ".join(args), out[-3000:]))
+        return None, rss
+    return float(found[-1]), rss
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--rounds", type=int, default=3, help="each round measures everything once")
+    parser.add_argument("--steps", type=int, default=20000, help="round trips / steps of probe and bench controller")
+    parser.add_argument("--episodes", type=int, default=60, help="train.launch episodes (seed 1, paper world)")
+    parser.add_argument("--algorithms", default=",".join(ALGORITHMS))
+    parser.add_argument("--port", type=int, default=11600, help="first master port (one per launch)")
+    parser.add_argument("--timeout", type=int, default=300, help="wall s per launch")
+    a = parser.parse_args()
+    algorithms = [x for x in a.algorithms.split(",") if x]
+
+    rows = [("transport limit", ["transport_probe.launch", "steps:=%d" % a.steps],
+             r"transport_round_trips_per_second (\d+)"),
+            ("bench controller", ["lockstep_bench.launch", "steps:=%d" % a.steps], r"lockstep_steps_per_second (\d+)")]
+    out_root = tempfile.mkdtemp(prefix="lockstep_table_")
+    for alg in algorithms:
+        rows.append(("train " + alg, ["train.launch", "algorithm:=" + alg, "episodes:=%d" % a.episodes, "seed:=1",
+                                      "lockstep:=true", "out:=%s/%s" % (out_root, alg)],
+                     r"training finished after \d+ episodes \(\d+ steps in [\d.]+ s wall = ([\d.]+) steps/s\)"))
+
+    rates = {name: [] for name, _, _ in rows}
+    ratios = {name: [] for name, _, _ in rows}
+    rss = {name: {} for name, _, _ in rows}
+    port = a.port
+    try:
+        for r in range(a.rounds):
+            limit = None
+            for name, args, pattern in rows:
+                value, peaks = launch(port, args, pattern, a.timeout, out_root)
+                port += 1
+                for node, mb in peaks.items():
+                    rss[name][node] = max(rss[name].get(node, 0.0), mb)
+                if value is None:
+                    continue
+                if limit is None and name == "transport limit":
+                    limit = value
+                rates[name].append(value)
+                if limit:
+                    ratios[name].append(value / limit)
+                print("round %d  %-24s %8.0f steps/s  %5s  %s" % (
+                    r + 1, name, value, "%.2fx" % (value / limit) if limit else "-",
+                    "  ".join("%s %.1f MB" % kv for kv in sorted(peaks.items()))), flush=True)
+    finally:
+        shutil.rmtree(out_root, ignore_errors=True)
+
+    def span(v, fmt):
+        if not v:
+            return "-"
+        return fmt % min(v) if len(v) == 1 or fmt % min(v) == fmt % max(v) else (fmt + "-" + fmt) % (min(v), max(v))
+
+    print("\n%d rounds; ratio = steps/s / transport limit of the same round; peak RSS per node (max over rounds)"
+          % a.rounds)
+    print("| %-24s | %-13s | %-11s | %s |" % ("benchmark", "steps/s", "x limit", "peak RSS (MB)"))
+    print("|%s|%s|%s|%s|" % ("-" * 26, "-" * 15, "-" * 13, "-" * 30))
+    for name, _, _ in rows:
+        print("| %-24s | %-13s | %-11s | %s |" % (
+            name, span(rates[name], "%.0f"), span(ratios[name], "%.2f"),
+            ", ".join("%s %.1f" % kv for kv in sorted(rss[name].items()))))
+    return 0 if all(rates[name] for name, _, _ in rows) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
