@@ -50,6 +50,10 @@ struct SimulatorParams
   int trail_length = 2000;     // points
   double marker_rate = 10.0;   // Hz of wall time, for robot and trail markers
   double collision_lead = 0.002;  // s of wall time between a collision message and the next scan (lockstep)
+  // Lockstep: Hz of wall time of /clock (0: every step). Every node on the master receives /clock,
+  // and none of this package's reads it (they take time from the stamps), so one per step cost each
+  // a message per step. Recording (record) publishes it every step: the bag's times come from it.
+  double lockstep_clock_rate = 100.0;
   // A bag_recorder records the run: nothing is published before it listens, queues are unbounded,
   // and the node leaves only once the bag holds everything it published (docs/rosbag.md).
   bool record = false;
@@ -122,6 +126,8 @@ private:
   WallThrottle nan_throttle_{2.0};
   WallThrottle wait_throttle_{5.0};
   WallThrottle marker_throttle_{0.1};
+  WallThrottle clock_throttle_{0.01};
+  std::int64_t clock_ns_ = -1;  // the time /clock last said
 };
 
 }  // namespace wallfollow_rl

@@ -91,7 +91,8 @@ void SimulatorRos::advertise()
 void SimulatorRos::publishClock()
 {
   rosgraph_msgs::Clock c;
-  c.clock = stampOf(sim_->timeNs());
+  clock_ns_ = sim_->timeNs();
+  c.clock = stampOf(clock_ns_);
   clock_pub_.publish(c);
 }
 

@@ -43,6 +43,7 @@ bool SimulatorRos::readParams()
   pnh_.param("marker_rate", p.marker_rate, p.marker_rate);
   pnh_.param("collision_lead", p.collision_lead, p.collision_lead);
   pnh_.param("record", p.record, p.record);
+  pnh_.param("lockstep_clock_rate", p.lockstep_clock_rate, p.lockstep_clock_rate);
 
   const auto bad = [this](const std::string& name, const std::string& why) {
     ROS_FATAL_STREAM_NAMED(kLog, "parameter " << pnh_.resolveName(name) << ": " << why);
@@ -60,6 +61,8 @@ bool SimulatorRos::readParams()
   if (p.trail_length < 0) return bad("trail_length", "must be >= 0");
   if (!(p.marker_rate > 0.0)) return bad("marker_rate", "must be > 0 Hz");
   if (!(p.collision_lead >= 0.0 && p.collision_lead <= 1.0)) return bad("collision_lead", "must be in [0, 1] s");
+  if (!(p.lockstep_clock_rate >= 0.0) || !std::isfinite(p.lockstep_clock_rate))
+    return bad("lockstep_clock_rate", "must be >= 0 Hz (0 = every step)");
   if (p.world.empty()) return bad("world", "must name a world (e.g. paper) or a world file");
   return true;
 }
@@ -114,6 +117,7 @@ bool SimulatorRos::init()
   }
   wait_throttle_ = WallThrottle(p.lockstep_warn_after);
   marker_throttle_ = WallThrottle(1.0 / p.marker_rate);
+  clock_throttle_ = WallThrottle(p.lockstep_clock_rate > 0.0 ? 1.0 / p.lockstep_clock_rate : 0.0);
   advertise();
   if (p.record)
   {
@@ -184,6 +188,11 @@ void SimulatorRos::runLockstep()
       advancePeriod();
       ++steps_;
     }
+    else if (clock_ns_ != sim_->timeNs())
+    {
+      // Stepping paused (no command yet): /clock catches up with the last scan.
+      publishClock();
+    }
     else if (cmd_sub_.getNumPublishers() > cmd_publishers_)
     {
       // A controller that just connected may have answered the latched scan before its cmd_vel
@@ -205,7 +214,10 @@ void SimulatorRos::runLockstep()
 void SimulatorRos::advancePeriod()
 {
   sim_->step(period_);
-  publishClock();
+  if (params_.record || clock_throttle_.ready())
+  {
+    publishClock();
+  }
   if (publishCollisions() && params_.collision_lead > 0.0)
   {
     // Collision and scan travel on different connections; a head start makes the controller
