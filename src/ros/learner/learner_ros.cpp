@@ -165,7 +165,9 @@ bool LearnerRos::init()
   episode_pub_ = nh_.advertise<wallfollow_rl::EpisodeStats>("episode", settings_.wait_for_recorder ? 0 : 100);
   if (settings_.use_reset)
   {
-    reset_client_ = nh_.serviceClient<wallfollow_rl::Reset>("reset");
+    // Persistent: one connection for every episode's reset instead of a master look-up and a
+    // connection each (requestReset makes a new one if the simulator went away).
+    reset_client_ = nh_.serviceClient<wallfollow_rl::Reset>("reset", true);
     phase_ = Phase::kConnecting;
   }
   else

@@ -145,8 +145,16 @@ bool LearnerRos::requestReset()
   {
     srv.request.random = true;
   }
+  if (!reset_client_.isValid())
+  {
+    reset_client_ = nh_.serviceClient<wallfollow_rl::Reset>("reset", true);
+  }
   if (!reset_client_.call(srv) || !srv.response.success)
   {
+    if (!reset_client_.isValid())
+    {
+      reset_client_ = nh_.serviceClient<wallfollow_rl::Reset>("reset", true);
+    }
     WF_ERROR_WALL_THROTTLE(5.0, kLog, "reset of the simulator failed: "
                                                    << (srv.response.message.empty() ? std::string("no answer")
                                                                                     : srv.response.message));
@@ -394,6 +402,11 @@ void LearnerRos::publishCommand(int action)
 
 void LearnerRos::publishTransition(const StepRecord& r, const ros::Time& stamp)
 {
+  // Its labels are two strings per step; a recorder subscribes before the first step.
+  if (transition_pub_.getNumSubscribers() == 0)
+  {
+    return;
+  }
   wallfollow_rl::Transition msg;
   msg.header.stamp = stamp;
   msg.episode = static_cast<std::uint32_t>(r.episode);
