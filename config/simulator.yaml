@@ -16,6 +16,7 @@ physics_substeps: 10       # ODE steps per period, [1, 1000]
 cmd_timeout: 0.5           # s (simulated) after which a command stops the robot; <= 0 disables
 lockstep_warn_after: 5.0   # s (wall) without cmd_vel before the lockstep "no cmd_vel" warning
 collision_lead: 0.002      # s (wall) between a collision message and the next scan, in lockstep
+lockstep_clock_rate: 100.0 # Hz (wall) of /clock in lockstep, >= 0 (0 = every step); every step when recording
 
 # LDS-01: sigma = accuracy / 3 (15 mm under 0.5 m, 5 % beyond; see lds_model.hpp).
 noise: true
