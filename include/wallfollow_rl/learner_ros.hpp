@@ -1,4 +1,4 @@
-// ROS adapter of the learner (SPEC §3.1): modes train, run and evaluate around wallfollow_rl::Agent.
+// ROS adapter of the learner: modes train, run and evaluate around wallfollow_rl::Agent.
 #pragma once
 
 #include <geometry_msgs/Twist.h>
