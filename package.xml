@@ -42,6 +42,7 @@
   <exec_depend>python3-yaml</exec_depend>
 
   <test_depend>rostest</test_depend>
+  <test_depend>rosparam</test_depend>
   <test_depend>gtest</test_depend>
 
   <export>
