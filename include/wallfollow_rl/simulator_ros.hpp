@@ -51,6 +51,10 @@ struct SimulatorParams
   int trail_length = 2000;     // points
   double marker_rate = 10.0;   // Hz of wall time, for robot and trail markers
   double collision_lead = 0.002;  // s of wall time between a collision message and the next scan (lockstep)
+  // Lockstep: Hz of wall time of /clock (0: every step). Every node on the master receives /clock,
+  // and none of this package's reads it (they take time from the stamps), so one per step cost each
+  // a message per step. Recording (record) publishes it every step: the bag's times come from it.
+  double lockstep_clock_rate = 100.0;
   // A bag_recorder records the run: nothing is published before it listens, queues are unbounded,
   // and the node leaves only once the bag holds everything it published (docs/rosbag.md).
   bool record = false;
@@ -125,6 +129,8 @@ private:
   MasterWatch master_watch_{ "simulator" };
   PrivateParams private_params_{ pnh_ };
   WallThrottle marker_throttle_{0.1};
+  WallThrottle clock_throttle_{0.01};
+  std::int64_t clock_ns_ = -1;  // the time /clock last said
 };
 
 }  // namespace wallfollow_rl

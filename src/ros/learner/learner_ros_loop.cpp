@@ -145,8 +145,16 @@ bool LearnerRos::requestReset()
   {
     srv.request.random = true;
   }
+  if (!reset_client_.isValid())
+  {
+    reset_client_ = nh_.serviceClient<wallfollow_rl::Reset>("reset", true);
+  }
   if (!reset_client_.call(srv) || !srv.response.success)
   {
+    if (!reset_client_.isValid())
+    {
+      reset_client_ = nh_.serviceClient<wallfollow_rl::Reset>("reset", true);
+    }
     WF_ERROR_WALL_THROTTLE(5.0, kLog, "reset of the simulator failed: "
                                                    << (srv.response.message.empty() ? std::string("no answer")
                                                                                     : srv.response.message));
@@ -166,6 +174,10 @@ void LearnerRos::startEpisode()
     return;
   }
   reset_wall_ = ros::WallTime::now();
+  if (first_reset_wall_.isZero())
+  {
+    first_reset_wall_ = reset_wall_;
+  }
   phase_ = Phase::kAwaitingScan;
 }
 
@@ -359,8 +371,13 @@ void LearnerRos::finish()
     exit_code_ = 1;
     return;
   }
-  ROS_INFO_STREAM_NAMED(kLog, "training finished after " << episodes_done_ << " episodes; table saved to "
-                                                         << outPath("q_table.yaml"));
+  // From the first reset to the last step: the figure bench/lockstep_table.py reads.
+  const double wall = std::max(1e-9, (ros::WallTime::now() - first_reset_wall_).toSec());
+  char rate[96];
+  std::snprintf(rate, sizeof(rate), "%ld steps in %.3f s wall = %.0f steps/s", total_steps_, wall,
+                total_steps_ / wall);
+  ROS_INFO_STREAM_NAMED(kLog, "training finished after " << episodes_done_ << " episodes (" << rate
+                                                         << "); table saved to " << outPath("q_table.yaml"));
 }
 
 void LearnerRos::publishCommand(int action)
@@ -385,6 +402,11 @@ void LearnerRos::publishCommand(int action)
 
 void LearnerRos::publishTransition(const StepRecord& r, const ros::Time& stamp)
 {
+  // Its labels are two strings per step; a recorder subscribes before the first step.
+  if (transition_pub_.getNumSubscribers() == 0)
+  {
+    return;
+  }
   wallfollow_rl::Transition msg;
   msg.header.stamp = stamp;
   msg.episode = static_cast<std::uint32_t>(r.episode);
