@@ -29,10 +29,21 @@
 namespace wallfollow_rl
 {
 
+enum class LearnerMode
+{
+  kTrain,     // learn, checkpoint, save
+  kRun,       // greedy from a table, scan in and cmd_vel out only (a real robot)
+  kEvaluate,  // greedy with episodes and statistics (simulator resets, or a played bag)
+};
+
+// "train", "run", "evaluate"; false for any other name.
+bool parseLearnerMode(const std::string& name, LearnerMode* mode);
+
 // The node's own parameters (the learning ones go to AgentConfig).
 struct LearnerSettings
 {
-  std::string mode = "train";          // train | run | evaluate
+  std::string mode = "train";          // train | run | evaluate, as given (for messages)
+  LearnerMode mode_id = LearnerMode::kTrain;
   std::string preset;                  // preset YAML (read here; the other parameters override it)
   std::string algorithm = "sarsa_lambda";
   int episodes = 100;                  // train / evaluate (with resets)
@@ -124,7 +135,7 @@ private:
   void stopOnSignal();
   bool learningMode() const
   {
-    return settings_.mode == "train";
+    return settings_.mode_id == LearnerMode::kTrain;
   }
   void publishCommand(int action);
   void publishTransition(const StepRecord& r, const ros::Time& stamp);

@@ -31,6 +31,27 @@ LearnerRos::LearnerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(
 
 LearnerRos::~LearnerRos() = default;
 
+bool parseLearnerMode(const std::string& name, LearnerMode* mode)
+{
+  if (name == "train")
+  {
+    *mode = LearnerMode::kTrain;
+  }
+  else if (name == "run")
+  {
+    *mode = LearnerMode::kRun;
+  }
+  else if (name == "evaluate")
+  {
+    *mode = LearnerMode::kEvaluate;
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
 bool LearnerRos::readSettings()
 {
   LearnerSettings& s = settings_;
@@ -65,7 +86,7 @@ bool LearnerRos::readSettings()
   s.q_table = resolvePath(s.q_table);
   s.watched_states = resolvePath(s.watched_states);
   const std::string ns = pnh_.getNamespace();
-  if (s.mode != "train" && s.mode != "run" && s.mode != "evaluate")
+  if (!parseLearnerMode(s.mode, &s.mode_id))
   {
     ROS_ERROR_STREAM_NAMED(kLog, ns << "/mode must be train, run or evaluate, got '" << s.mode << "'");
     return false;
@@ -80,12 +101,12 @@ bool LearnerRos::readSettings()
     ROS_ERROR_STREAM_NAMED(kLog, ns << "/min_scan_returns must be >= 1, got " << s.min_scan_returns);
     return false;
   }
-  if (s.mode == "train" && s.out.empty())
+  if (s.mode_id == LearnerMode::kTrain && s.out.empty())
   {
     ROS_ERROR_STREAM_NAMED(kLog, ns << "/out (the output directory) is required in train mode");
     return false;
   }
-  if (s.mode != "train" && s.q_table.empty())
+  if (s.mode_id != LearnerMode::kTrain && s.q_table.empty())
   {
     ROS_ERROR_STREAM_NAMED(kLog, ns << "/q_table is required in " << s.mode << " mode");
     return false;
@@ -123,7 +144,7 @@ bool LearnerRos::init()
     ROS_ERROR_STREAM_NAMED(kLog, e.what());
     return false;
   }
-  const bool ok = settings_.mode == "train" ? setUpTraining(root, experimentRequest()) :
+  const bool ok = settings_.mode_id == LearnerMode::kTrain ? setUpTraining(root, experimentRequest()) :
                                               setUpGreedy(root, experimentRequest());
   if (!ok)
   {
@@ -131,7 +152,7 @@ bool LearnerRos::init()
   }
 
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
-  if (settings_.mode != "run")
+  if (settings_.mode_id != LearnerMode::kRun)
   {
     ros::SubscribeOptions options = ros::SubscribeOptions::create<Collision>(
         "collision", 100, boost::bind(&LearnerRos::collisionCallback, this, boost::placeholders::_1), ros::VoidPtr(), &collision_queue_);
@@ -145,7 +166,7 @@ bool LearnerRos::init()
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", queue);
   transition_pub_ = nh_.advertise<wallfollow_rl::Transition>("transition", settings_.wait_for_recorder ? 0 : 100);
   setUpBag();
-  if (settings_.mode == "run")
+  if (settings_.mode_id == LearnerMode::kRun)
   {
     ROS_INFO_STREAM_NAMED(kLog, "run: driving greedily from " << settings_.q_table);
     phase_ = Phase::kRunning;
@@ -256,7 +277,7 @@ bool LearnerRos::setUpGreedy(const YAML::Node& root, ExperimentRequest request)
   try
   {
     WatchedStates watched;
-    if (settings_.mode == "evaluate" && !settings_.watched_states.empty())
+    if (settings_.mode_id == LearnerMode::kEvaluate && !settings_.watched_states.empty())
     {
       watched = WatchedStates::load(settings_.watched_states);
     }
@@ -270,7 +291,7 @@ bool LearnerRos::setUpGreedy(const YAML::Node& root, ExperimentRequest request)
     }
     agent_ = std::make_unique<Agent>(experiment.config, nullptr, watched);
     agent_->setTable(*experiment.start);
-    if (settings_.mode == "evaluate")
+    if (settings_.mode_id == LearnerMode::kEvaluate)
     {
       if (!settings_.out.empty())
       {
@@ -300,7 +321,7 @@ int LearnerRos::spin(const volatile std::sig_atomic_t& stop)
   }
   // Recording: leave only once the bag holds everything this node published.
   constexpr double kRecordFinishTimeout = 8.0;  // wall s, below roslaunch's 15 s before SIGTERM
-  if (ledger_ && !ledger_->finish(static_cast<std::uint64_t>(settings_.mode == "run" ? run_step_ : total_steps_),
+  if (ledger_ && !ledger_->finish(static_cast<std::uint64_t>(settings_.mode_id == LearnerMode::kRun ? run_step_ : total_steps_),
                                   kRecordFinishTimeout))
   {
     exit_code_ = 1;
@@ -310,7 +331,7 @@ int LearnerRos::spin(const volatile std::sig_atomic_t& stop)
 
 void LearnerRos::stopOnSignal()
 {
-  if (settings_.mode == "run")
+  if (settings_.mode_id == LearnerMode::kRun)
   {
     // A real robot must not keep the last command after the node is gone.
     cmd_pub_.publish(geometry_msgs::Twist());

@@ -20,18 +20,18 @@ void LearnerRos::setUpBag()
   {
     // Recorded: the counts of what this node publishes go to bag_recorder (docs/rosbag.md).
     std::vector<std::string> topics{ "cmd_vel", "transition" };
-    if (settings_.mode != "run")
+    if (settings_.mode_id != LearnerMode::kRun)
     {
       topics.push_back("episode");
     }
     ledger_ = std::make_unique<RecordLedger>(nh_, topics);
   }
-  if (settings_.mode == "run")
+  if (settings_.mode_id == LearnerMode::kRun)
   {
     run_reward_ = std::make_unique<Reward>(agent_->config().reward);
     return;
   }
-  if (settings_.mode != "evaluate" || !settings_.compare_recorded)
+  if (settings_.mode_id != LearnerMode::kEvaluate || !settings_.compare_recorded)
   {
     return;
   }

@@ -79,7 +79,7 @@ void LearnerRos::timerCallback(const ros::WallTimerEvent& /*event*/)
 {
   const ros::WallTime now = ros::WallTime::now();
   master_watch_.poll();
-  if (settings_.mode == "run")
+  if (settings_.mode_id == LearnerMode::kRun)
   {
     // No scan: stop rather than drive blind. A lockstep simulator that published its first scan
     // before this node connected is waiting for a command; the stop command makes it step and scan.
@@ -213,7 +213,7 @@ void LearnerRos::handleScan(const sensor_msgs::LaserScan& msg)
     return;
   }
   const ScanView view = scanViewOf(msg);
-  const bool run = settings_.mode == "run";
+  const bool run = settings_.mode_id == LearnerMode::kRun;
   if (run)
   {
     if (!recorderReady())
@@ -289,7 +289,7 @@ bool LearnerRos::simulatorRestarted(const ros::Time& stamp)
   const ros::Time before = last_scan_stamp_;
   have_scan_stamp_ = true;
   last_scan_stamp_ = stamp;
-  if (!went_back || !settings_.use_reset || settings_.mode == "run")
+  if (!went_back || !settings_.use_reset || settings_.mode_id == LearnerMode::kRun)
   {
     return false;
   }
