@@ -30,7 +30,7 @@ std::vector<wallfollow_rl::Pose2D> posesOf(const wallfollow_rl::World& w, int n)
   {
     const auto& s = w.starts[static_cast<std::size_t>(i) % w.starts.size()].pose;
     const double k = 0.01 * (i / static_cast<int>(w.starts.size()) % 10);
-    out.push_back({s.x + k * std::cos(s.yaw), s.y + k * std::sin(s.yaw), s.yaw + 3.0 * k});
+    out.push_back({ s.x + k * std::cos(s.yaw), s.y + k * std::sin(s.yaw), s.yaw + 3.0 * k });
   }
   return out;
 }
@@ -44,8 +44,8 @@ wallfollow_rl::World withPillars(wallfollow_rl::World w)
     {
       wallfollow_rl::Wall p;
       p.name = "pillar_" + std::to_string(i) + "_" + std::to_string(j);
-      p.center = {0.5 + static_cast<double>(i), 0.75 + 1.5 * static_cast<double>(j)};
-      p.size = {0.1, 0.1};
+      p.center = { 0.5 + static_cast<double>(i), 0.75 + 1.5 * static_cast<double>(j) };
+      p.size = { 0.1, 0.1 };
       p.yaw = 0.1 * i;
       w.walls.push_back(p);
     }

@@ -29,7 +29,8 @@ public:
     {
       ros::WallDuration(0.01).sleep();
     }
-    collision_sub_ = nh.subscribe("collision", 10, &BenchController::onCollision, this, ros::TransportHints().tcpNoDelay());
+    collision_sub_ =
+        nh.subscribe("collision", 10, &BenchController::onCollision, this, ros::TransportHints().tcpNoDelay());
     scan_sub_ = nh.subscribe("scan", 1, &BenchController::onScan, this, ros::TransportHints().tcpNoDelay());
   }
 
@@ -40,7 +41,8 @@ private:
     for (int d = from_deg; d <= to_deg; ++d)
     {
       const float r = s.ranges[static_cast<std::size_t>((d + 360) % 360)];
-      if (r > s.range_min && std::isfinite(r)) best = std::min(best, static_cast<double>(r));
+      if (r > s.range_min && std::isfinite(r))
+        best = std::min(best, static_cast<double>(r));
     }
     return best;
   }
@@ -56,16 +58,19 @@ private:
   void onScan(const sensor_msgs::LaserScan::ConstPtr& scan)
   {
     // Scans before a reset's fresh scan are stale; a repeated stamp is a copy already answered.
-    if (scan->header.stamp < ignore_before_ || scan->header.stamp == last_answered_) return;
+    if (scan->header.stamp < ignore_before_ || scan->header.stamp == last_answered_)
+      return;
     last_answered_ = scan->header.stamp;
     ++received_;
-    if (received_ == warmup_) start_ = ros::WallTime::now();
+    if (received_ == warmup_)
+      start_ = ros::WallTime::now();
     if (received_ >= warmup_ + steps_)
     {
       const double secs = (ros::WallTime::now() - start_).toSec();
-      ROS_INFO("lockstep: %d steps in %.3f s wall = %.0f steps/s (%.0fx real time at 0.1 s per step); "
-               "%d collisions, %d resets",
-               steps_, secs, steps_ / secs, steps_ * 0.1 / secs, collisions_, resets_);
+      ROS_INFO(
+          "lockstep: %d steps in %.3f s wall = %.0f steps/s (%.0fx real time at 0.1 s per step); "
+          "%d collisions, %d resets",
+          steps_, secs, steps_ / secs, steps_ * 0.1 / secs, collisions_, resets_);
       std::printf("lockstep_steps_per_second %.0f\n", steps_ / secs);
       std::fflush(stdout);
       ros::shutdown();
@@ -104,7 +109,7 @@ private:
   bool collided_ = false;
   ros::Time collision_stamp_;
   ros::Time ignore_before_;
-  ros::Time last_answered_{0, 1};
+  ros::Time last_answered_{ 0, 1 };
   ros::WallTime start_;
   ros::Publisher cmd_pub_;
   ros::ServiceClient reset_;

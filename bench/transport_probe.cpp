@@ -17,7 +17,7 @@
 namespace
 {
 constexpr int kBeams = 360;
-constexpr double kPeriod = 0.1;  // s of simulated time per step, as the simulator at 10 Hz
+constexpr double kPeriod = 0.1;       // s of simulated time per step, as the simulator at 10 Hz
 constexpr double kResendAfter = 0.5;  // wall s without an answer
 
 class ProbeSim

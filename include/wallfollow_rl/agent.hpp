@@ -47,9 +47,7 @@ enum class DiscountMode
 class HeldReturn
 {
 public:
-  HeldReturn(DiscountMode mode, double gamma) : mode_(mode), gamma_(gamma)
-  {
-  }
+  HeldReturn(DiscountMode mode, double gamma) : mode_(mode), gamma_(gamma) {}
   void reset()
   {
     steps_ = 0;
@@ -109,8 +107,8 @@ struct StepRecord
 
 struct StepResult
 {
-  int action = -1;             // the action to command; -1 when the episode is over
-  bool has_record = false;     // false on the first scan of an episode
+  int action = -1;          // the action to command; -1 when the episode is over
+  bool has_record = false;  // false on the first scan of an episode
   StepRecord record;
   EndReason end = EndReason::kNone;
   bool episodeOver() const
@@ -138,8 +136,7 @@ class Agent
 public:
   // `strategy` must be initialised; nullptr makes a greedy agent that never learns (run and
   // evaluate modes). Throws std::invalid_argument for a bad configuration.
-  Agent(const AgentConfig& config, std::shared_ptr<UpdateStrategy> strategy,
-        WatchedStates watched = WatchedStates());
+  Agent(const AgentConfig& config, std::shared_ptr<UpdateStrategy> strategy, WatchedStates watched = WatchedStates());
 
   // Starts from a saved table (run, evaluate, resume); the strategy restores its extra tables.
   void setTable(const QTableFile& file);
@@ -210,8 +207,8 @@ private:
   double epsilon_ = 0.0;
   bool started_ = false;  // the episode's first scan was seen
   bool running_ = false;
-  int state_ = 0;          // state of the last scan
-  int action_ = 0;         // action commanded since the last scan
+  int state_ = 0;   // state of the last scan
+  int action_ = 0;  // action commanded since the last scan
   bool action_greedy_ = false;
   // The hold of on_state_change: where it began and its reward so far.
   int hold_state_ = 0;

@@ -30,7 +30,7 @@ struct BagRecorderParams
   double split_size = 1024.0;       // MB per part (name_0.bag, name_1.bag, ...); 0: one file
   int max_splits = 0;               // keep the newest N parts; 0: all
   bool lz4 = true;
-  double finish_timeout = 10.0;     // wall s to wait, at the end, for the producers' final counts
+  double finish_timeout = 10.0;  // wall s to wait, at the end, for the producers' final counts
 };
 
 class BagRecorder

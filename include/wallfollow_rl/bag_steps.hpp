@@ -14,11 +14,11 @@ namespace wallfollow_rl
 
 struct BagStepsOptions
 {
-  std::string ns;                 // topic namespace ("" or e.g. "/robot1")
-  std::string source = "auto";    // auto | transition | scan
-  StateConfig state;              // scan source: discretiser
-  RewardConfig reward;            // scan source: reward
-  bool end_on_collision = true;   // scan source: a contact ends the chain (terminal)
+  std::string ns;                // topic namespace ("" or e.g. "/robot1")
+  std::string source = "auto";   // auto | transition | scan
+  StateConfig state;             // scan source: discretiser
+  RewardConfig reward;           // scan source: reward
+  bool end_on_collision = true;  // scan source: a contact ends the chain (terminal)
 };
 
 struct BagSteps

@@ -13,10 +13,10 @@ namespace wallfollow_rl
 
 struct CommandAlignment
 {
-  int shift = 0;               // sample i had command index_i + shift
-  double error_before = 0.0;   // mean |w_command - w_ground_truth| with the arrival-order pairing (rad/s)
-  double error_after = 0.0;    // the same with `shift`
-  std::size_t intervals = 0;   // intervals compared
+  int shift = 0;              // sample i had command index_i + shift
+  double error_before = 0.0;  // mean |w_command - w_ground_truth| with the arrival-order pairing (rad/s)
+  double error_after = 0.0;   // the same with `shift`
+  std::size_t intervals = 0;  // intervals compared
 };
 
 // `t`, `yaw`: sample times (s) and ground-truth yaw (rad); `index`: the command each sample was

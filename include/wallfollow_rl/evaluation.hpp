@@ -58,13 +58,13 @@ struct StopConditions
 
 struct EvaluationConfig
 {
-  double wall_distance = 0.5;   // d_w (m)
-  double band_low = 0.45;       // good band (m), inclusive
+  double wall_distance = 0.5;  // d_w (m)
+  double band_low = 0.45;      // good band (m), inclusive
   double band_high = 0.55;
-  double along_wall_max = 1.0;  // right distance below which the robot follows a wall (m)
+  double along_wall_max = 1.0;     // right distance below which the robot follows a wall (m)
   double switch_threshold = 1e-6;  // change of commanded w that counts as a switch (rad/s)
   // Far above the robot's 0.26 m/s limit: only a reset moves the robot this fast.
-  double reset_speed = 1.0;     // m/s
+  double reset_speed = 1.0;  // m/s
   StopConditions stop;
 };
 
@@ -112,9 +112,9 @@ struct EvaluationMetrics
   bool has_task = false;
   std::string behaviour;
   bool success = false;
-  double goal_time = 0.0;          // s after the start; NaN when not reached or no task
-  std::string outcome;             // success | collision | time_limit | not_reached ("" without task)
-  std::string stop_reason;         // goal | collision | time_limit | duration | laps ("" if running)
+  double goal_time = 0.0;   // s after the start; NaN when not reached or no task
+  std::string outcome;      // success | collision | time_limit | not_reached ("" without task)
+  std::string stop_reason;  // goal | collision | time_limit | duration | laps ("" if running)
 };
 
 class Evaluation
@@ -134,10 +134,16 @@ public:
   void addCollision(double t, double x, double y, const std::string& wall);
 
   // True once a stop condition holds; reason in metrics().stop_reason.
-  bool done() const { return !stop_reason_.empty(); }
+  bool done() const
+  {
+    return !stop_reason_.empty();
+  }
   // Folds in what is known so far; callable at any time.
   EvaluationMetrics metrics() const;
-  const EvaluationConfig& config() const { return config_; }
+  const EvaluationConfig& config() const
+  {
+    return config_;
+  }
 
 private:
   void advanceLap(const EvaluationSample& sample);
@@ -167,9 +173,9 @@ private:
   std::size_t collisions_ = 0;
   double first_collision_time_ = 0.0;
 
-  int lap_anchor_ = -1;      // checkpoint index that starts a lap, -1 before the first entry
-  int lap_next_ = -1;        // checkpoint expected next
-  int lap_inside_ = -1;      // checkpoint containing the last sample, -1 for none
+  int lap_anchor_ = -1;  // checkpoint index that starts a lap, -1 before the first entry
+  int lap_next_ = -1;    // checkpoint expected next
+  int lap_inside_ = -1;  // checkpoint containing the last sample, -1 for none
   double lap_start_time_ = 0.0;
   std::vector<double> lap_times_;
   std::size_t laps_before_collision_ = 0;

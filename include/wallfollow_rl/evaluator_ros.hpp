@@ -82,20 +82,20 @@ private:
   std::ofstream trajectory_;
 
   bool lockstep_ = true;
-  bool reset_ = true;          // place the robot at reset_start_ before evaluating
-  std::string reset_start_;   // "" with a world: its task's start, else its first start
-  double scan_period_ = 0.1;   // s, for counting gaps
-  double wait_timeout_ = 60.0; // wall s for the topics to appear
-  double stall_timeout_ = 30.0; // wall s without a scan before giving up
-  bool exit_when_done_ = true;  // false: stay up (for tests) until shutdown
+  bool reset_ = true;                  // place the robot at reset_start_ before evaluating
+  std::string reset_start_;            // "" with a world: its task's start, else its first start
+  double scan_period_ = 0.1;           // s, for counting gaps
+  double wait_timeout_ = 60.0;         // wall s for the topics to appear
+  double stall_timeout_ = 30.0;        // wall s without a scan before giving up
+  bool exit_when_done_ = true;         // false: stay up (for tests) until shutdown
   double late_collision_grace_ = 0.5;  // wall s to wait for trailing collision messages
 
-  double start_stamp_ = 0.0;   // messages stamped earlier belong to before the evaluation
+  double start_stamp_ = 0.0;  // messages stamped earlier belong to before the evaluation
   bool started_ = false;
-  bool settled_ = false;       // the reset came with the simulator paused and the controller quiet
+  bool settled_ = false;                     // the reset came with the simulator paused and the controller quiet
   std::vector<double> scan_stamps_;          // of every scan and ground truth inside the evaluation,
   std::vector<double> ground_truth_stamps_;  // to count them over the evaluated span at the end
-  std::size_t cmds_received_ = 0;  // all, also before the evaluation
+  std::size_t cmds_received_ = 0;            // all, also before the evaluation
   double last_scan_stamp_ = -1.0;
   double newest_scan_stamp_ = -1.0;  // of any scan, also before the evaluation
   std::string clock_went_back_;      // set when a scan is older than the newest: the run ends

@@ -23,18 +23,18 @@ namespace wallfollow_rl
 
 struct ExperimentRequest
 {
-  std::string algorithm;                 // the strategy's name; its parameters are root[algorithm]
-  std::string source;                    // names the parameters in errors (a preset path, a namespace)
-  std::set<std::string> also_allowed;    // top-level keys besides AgentConfig's (agentConfigFromYaml)
-  std::optional<std::uint64_t> seed;     // replaces the parameters' seed
-  std::string state_from;                // take the discretiser from this table's metadata
-  std::string table;                     // the starting table (a path); empty: a fresh one
+  std::string algorithm;                  // the strategy's name; its parameters are root[algorithm]
+  std::string source;                     // names the parameters in errors (a preset path, a namespace)
+  std::set<std::string> also_allowed;     // top-level keys besides AgentConfig's (agentConfigFromYaml)
+  std::optional<std::uint64_t> seed;      // replaces the parameters' seed
+  std::string state_from;                 // take the discretiser from this table's metadata
+  std::string table;                      // the starting table (a path); empty: a fresh one
   TableUse table_use = TableUse::kStart;  // kResume: `table` is a checkpoint this run continues
   // False: the run only drives `table` greedily, with the discretiser and actions it was trained
   // with (stateConfigFromMetadata); nothing is checked. True: the table's stored settings rule
   // (checkTableFits), and a conflict is an error.
   bool learns = true;
-  double initial_q = 0.0;                // every value of a fresh table
+  double initial_q = 0.0;  // every value of a fresh table
 };
 
 struct Experiment

@@ -12,7 +12,10 @@ namespace wallfollow_rl
 class Gaussian
 {
 public:
-  explicit Gaussian(std::uint64_t seed = 1) { reseed(seed); }
+  explicit Gaussian(std::uint64_t seed = 1)
+  {
+    reseed(seed);
+  }
 
   void reseed(std::uint64_t seed)
   {
@@ -42,7 +45,10 @@ public:
   }
 
   // Uniform in [0, 1).
-  double uniform() { return static_cast<double>(bits() >> 11U) * 0x1.0p-53; }
+  double uniform()
+  {
+    return static_cast<double>(bits() >> 11U) * 0x1.0p-53;
+  }
 
   double normal()
   {
@@ -67,9 +73,12 @@ public:
   }
 
 private:
-  static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  static std::uint64_t rotl(std::uint64_t x, int k)
+  {
+    return (x << k) | (x >> (64 - k));
+  }
 
-  std::uint64_t state_[4] = {0, 0, 0, 0};
+  std::uint64_t state_[4] = { 0, 0, 0, 0 };
   double spare_ = 0.0;
   bool has_spare_ = false;
 };

@@ -26,10 +26,10 @@ struct LdsConfig
   double range_max = 3.5;   // m
   bool noise = true;
   std::uint64_t seed = 1;
-  double near_limit = 0.5;          // m: below it the accuracy is absolute, above it relative
-  double near_accuracy = 0.015;     // m
+  double near_limit = 0.5;       // m: below it the accuracy is absolute, above it relative
+  double near_accuracy = 0.015;  // m
   double far_accuracy_ratio = 0.05;
-  double accuracy_sigmas = 3.0;     // how many sigmas the quoted accuracy spans
+  double accuracy_sigmas = 3.0;  // how many sigmas the quoted accuracy spans
   NoReturn no_return = NoReturn::kZero;
 };
 
@@ -44,8 +44,14 @@ public:
   // [range_min, range_max] becomes the no-return value.
   void measure(const std::vector<double>& distances, std::vector<float>& readings);
   float noReturnValue() const;
-  void reseed(std::uint64_t seed) { gauss_.reseed(seed); }
-  const LdsConfig& config() const { return config_; }
+  void reseed(std::uint64_t seed)
+  {
+    gauss_.reseed(seed);
+  }
+  const LdsConfig& config() const
+  {
+    return config_;
+  }
 
 private:
   LdsConfig config_;

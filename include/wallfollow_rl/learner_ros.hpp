@@ -42,26 +42,26 @@ bool parseLearnerMode(const std::string& name, LearnerMode* mode);
 // The node's own parameters (the learning ones go to AgentConfig).
 struct LearnerSettings
 {
-  std::string mode = "train";          // train | run | evaluate, as given (for messages)
+  std::string mode = "train";  // train | run | evaluate, as given (for messages)
   LearnerMode mode_id = LearnerMode::kTrain;
-  std::string preset;                  // preset YAML (read here; the other parameters override it)
+  std::string preset;  // preset YAML (read here; the other parameters override it)
   std::string algorithm = "sarsa_lambda";
-  int episodes = 100;                  // train / evaluate (with resets)
-  std::string out;                     // output directory (train, evaluate)
-  std::string q_table;                 // run / evaluate: the table; train: optional starting table
-  std::string launch_dir;              // relative out / q_table / world paths start here (user's cwd)
-  bool resume = false;                 // train: continue from <out>/checkpoint.yaml
-  int checkpoint_every = 50;           // episodes; 0: only at the end
-  int sim_seed = -1;                   // metadata only; -1: same as seed
-  std::string world;                   // bare name (worlds_dir/<name>.yaml) or path: start names, metadata
+  int episodes = 100;         // train / evaluate (with resets)
+  std::string out;            // output directory (train, evaluate)
+  std::string q_table;        // run / evaluate: the table; train: optional starting table
+  std::string launch_dir;     // relative out / q_table / world paths start here (user's cwd)
+  bool resume = false;        // train: continue from <out>/checkpoint.yaml
+  int checkpoint_every = 50;  // episodes; 0: only at the end
+  int sim_seed = -1;          // metadata only; -1: same as seed
+  std::string world;          // bare name (worlds_dir/<name>.yaml) or path: start names, metadata
   std::string worlds_dir;
   std::string start_selection = "cycle";
-  std::string watched_states;          // YAML file; empty: none
-  bool use_reset = true;               // false: evaluate a played bag, no simulator services
-  double progress_period = 1.0;        // wall s between progress lines
-  double reset_retry = 5.0;            // wall s without a scan after a reset before it is repeated
-  double scan_timeout = 1.0;           // run: wall s without a scan before the robot is stopped
-  bool lockstep = false;               // the simulator waits for every command
+  std::string watched_states;    // YAML file; empty: none
+  bool use_reset = true;         // false: evaluate a played bag, no simulator services
+  double progress_period = 1.0;  // wall s between progress lines
+  double reset_retry = 5.0;      // wall s without a scan after a reset before it is repeated
+  double scan_timeout = 1.0;     // run: wall s without a scan before the robot is stopped
+  bool lockstep = false;         // the simulator waits for every command
   // Lockstep: a scan with a return closer than contact_range (m) may follow a contact whose message
   // is still in flight (it travels on its own connection, and roscpp writes both asynchronously);
   // wait up to collision_wait (wall s) for it. The body reaches at most 0.21 m from the LDS-01
@@ -107,9 +107,9 @@ public:
 private:
   enum class Phase
   {
-    kConnecting,      // waiting for the simulator's topics and services
-    kAwaitingScan,    // reset done, waiting for the first scan stamped >= reset stamp
-    kRunning,         // inside an episode
+    kConnecting,    // waiting for the simulator's topics and services
+    kAwaitingScan,  // reset done, waiting for the first scan stamped >= reset stamp
+    kRunning,       // inside an episode
     kDone,
   };
 
@@ -159,8 +159,8 @@ private:
   // recorder makes the bag begin late), so tests count progress on `scan`.
   bool recorderReady() const
   {
-    return !settings_.wait_for_recorder || (transition_pub_.getNumSubscribers() > 0 && cmd_pub_.getNumSubscribers() > 1 &&
-                                            (!ledger_ || ledger_->listening()));
+    return !settings_.wait_for_recorder || (transition_pub_.getNumSubscribers() > 0 &&
+                                            cmd_pub_.getNumSubscribers() > 1 && (!ledger_ || ledger_->listening()));
   }
   bool episodeSubscriberReady() const
   {
@@ -191,9 +191,9 @@ private:
   MasterWatch master_watch_{ "learner" };
 
   Phase phase_ = Phase::kConnecting;
-  int next_episode_ = 1;       // 1-based number of the episode to run next
+  int next_episode_ = 1;  // 1-based number of the episode to run next
   int episodes_done_ = 0;
-  ros::Time ignore_before_;    // scans stamped earlier belong to the previous episode
+  ros::Time ignore_before_;  // scans stamped earlier belong to the previous episode
   ResentScanFilter resent_;
   // The command answering the last scan, until the next scan arrives (lockstep watchdog).
   geometry_msgs::Twist last_cmd_;
@@ -201,8 +201,8 @@ private:
   bool cmd_outstanding_ = false;
   bool collision_pending_ = false;
   ros::Time collision_stamp_;
-  ros::WallTime reset_wall_;   // when the last reset was answered (watchdog)
-  ros::WallTime scan_wall_;    // when the last scan arrived (run-mode watchdog)
+  ros::WallTime reset_wall_;  // when the last reset was answered (watchdog)
+  ros::WallTime scan_wall_;   // when the last scan arrived (run-mode watchdog)
   ros::WallTime started_wall_;
   ros::WallTime first_reset_wall_;  // the first episode's reset: the start of the steps/s figure
   ros::WallTime last_progress_wall_;

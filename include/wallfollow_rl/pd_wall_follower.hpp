@@ -32,23 +32,23 @@ namespace wallfollow_rl
 
 struct PdWallFollowerConfig
 {
-  double linear_speed = 0.2;      // m/s, the learner's constant speed
-  double wall_distance = 0.5;     // d_w (m)
+  double linear_speed = 0.2;   // m/s, the learner's constant speed
+  double wall_distance = 0.5;  // d_w (m)
   // omega = 1.2 rad/s, zeta = 1: kp = omega^2 / v, kd = 2 omega (tuned on the behaviour worlds).
-  double kp = 7.2;                // rad/s per m of distance error
-  double kd = 2.4;                // rad/s per rad of bearing
-  double max_angular = 1.82;      // rad/s, the TurtleBot3 limit
-  double front_turn_distance = 0.62;  // m: hard left below this front range
-  double lost_distance = 1.0;     // m: no right return nearer -> the wall is lost
-  double search_radius = 0.5;     // m: radius of the right arc that looks for a lost wall
-  double fit_radius = 0.3;        // m: returns this close to the nearest one form the wall segment
-  double corridor_left = 0.65;    // m: left range below this means a corridor
+  double kp = 7.2;                       // rad/s per m of distance error
+  double kd = 2.4;                       // rad/s per rad of bearing
+  double max_angular = 1.82;             // rad/s, the TurtleBot3 limit
+  double front_turn_distance = 0.62;     // m: hard left below this front range
+  double lost_distance = 1.0;            // m: no right return nearer -> the wall is lost
+  double search_radius = 0.5;            // m: radius of the right arc that looks for a lost wall
+  double fit_radius = 0.3;               // m: returns this close to the nearest one form the wall segment
+  double corridor_left = 0.65;           // m: left range below this means a corridor
   double corridor_wall_distance = 0.47;  // m: target distance inside a corridor
   // Narrower than the learner's [-30, 30]: at -30° a parallel wall 0.3 m away reads 0.6 m and
   // would look like a blocked front.
-  Sector front{-20.0, 20.0};      // deg
-  Sector left{45.0, 135.0};       // deg, as the learner's left sector
-  Sector right{200.0, 330.0};     // deg: right side, wide enough to see a wall end behind
+  Sector front{ -20.0, 20.0 };   // deg
+  Sector left{ 45.0, 135.0 };    // deg, as the learner's left sector
+  Sector right{ 200.0, 330.0 };  // deg: right side, wide enough to see a wall end behind
 };
 
 enum class PdMode
@@ -63,8 +63,8 @@ std::string toString(PdMode mode);
 
 struct PdCommand
 {
-  double v = 0.0;        // m/s
-  double w = 0.0;        // rad/s
+  double v = 0.0;  // m/s
+  double w = 0.0;  // rad/s
   PdMode mode = PdMode::wall_lost;
   double distance = 0.0;  // d of the controlled wall point (m); range_max when lost
   double bearing = 0.0;   // rad, see above
@@ -80,7 +80,10 @@ public:
   // Throws std::invalid_argument for a malformed scan (see sectorMin).
   PdCommand compute(const ScanView& scan) const;
 
-  const PdWallFollowerConfig& config() const { return config_; }
+  const PdWallFollowerConfig& config() const
+  {
+    return config_;
+  }
 
 private:
   PdWallFollowerConfig config_;

@@ -29,7 +29,7 @@ inline Pose2D compose(const Pose2D& a, const Pose2D& b)
 {
   const double c = std::cos(a.yaw);
   const double s = std::sin(a.yaw);
-  return {a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y, normalizeAngle(a.yaw + b.yaw)};
+  return { a.x + c * b.x - s * b.y, a.y + s * b.x + c * b.y, normalizeAngle(a.yaw + b.yaw) };
 }
 
 // The pose whose composition with p is the identity.
@@ -37,7 +37,7 @@ inline Pose2D inverse(const Pose2D& p)
 {
   const double c = std::cos(p.yaw);
   const double s = std::sin(p.yaw);
-  return {-(c * p.x + s * p.y), s * p.x - c * p.y, -p.yaw};
+  return { -(c * p.x + s * p.y), s * p.x - c * p.y, -p.yaw };
 }
 
 }  // namespace wallfollow_rl

@@ -15,9 +15,7 @@ namespace wallfollow_rl
 class PrivateParams
 {
 public:
-  explicit PrivateParams(const ros::NodeHandle& pnh) : pnh_(pnh)
-  {
-  }
+  explicit PrivateParams(const ros::NodeHandle& pnh) : pnh_(pnh) {}
 
   // `value` keeps its current value (the default) when the parameter is not set.
   template <class T>

@@ -66,8 +66,8 @@ struct QTableMetadata
   std::string algorithm;  // plugin name, or "hand_written"
   std::string package_version;
   std::string world;
-  int episodes_done = 0;   // finished episodes (a resume continues at episodes_done + 1)
-  int episodes_total = 0;  // length of the epsilon schedule
+  int episodes_done = 0;       // finished episodes (a resume continues at episodes_done + 1)
+  int episodes_total = 0;      // length of the epsilon schedule
   std::uint64_t seed = 0;      // learner seed
   std::uint64_t sim_seed = 0;  // simulator seed of the run
   // Every hyperparameter of the run, flattened ("reward.collision_reward": "-100").

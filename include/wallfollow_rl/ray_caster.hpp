@@ -16,7 +16,7 @@ namespace wallfollow_rl
 struct BeamLayout
 {
   std::size_t count = 360;
-  double angle_min = 0.0;                     // rad, relative to the sensor's heading
+  double angle_min = 0.0;                                   // rad, relative to the sensor's heading
   double angle_increment = 3.14159265358979323846 / 180.0;  // rad, > 0; count * increment <= 2 pi
 };
 
@@ -30,7 +30,10 @@ public:
   // gives 0 for every beam. `ranges` is resized to the beam count.
   void cast(const Pose2D& origin, double max_range, std::vector<double>& ranges) const;
 
-  const BeamLayout& layout() const { return layout_; }
+  const BeamLayout& layout() const
+  {
+    return layout_;
+  }
 
 private:
   struct Edge

@@ -40,7 +40,7 @@ private:
   bool listed(const std::vector<std::string>& names) const;
 
   ros::NodeHandle nh_;
-  ros::CallbackQueue queue_;  // status only, polled here: independent of the node's own loop
+  ros::CallbackQueue queue_;         // status only, polled here: independent of the node's own loop
   std::vector<std::string> topics_;  // resolved
   std::map<std::string, std::uint64_t> baseline_;
   bool listening_ = false;

@@ -17,10 +17,10 @@ namespace wallfollow_rl
 
 struct ActionComparison
 {
-  double stamp = 0.0;  // of the scan the action was taken on (s)
-  int state = 0;       // as the evaluated table's discretiser sees the scan
-  int greedy = 0;      // the table's greedy action
-  int recorded = 0;    // the action in the recording
+  double stamp = 0.0;         // of the scan the action was taken on (s)
+  int state = 0;              // as the evaluated table's discretiser sees the scan
+  int greedy = 0;             // the table's greedy action
+  int recorded = 0;           // the action in the recording
   bool state_matches = true;  // the recorded state equals `state` (transition source only)
 };
 

@@ -130,8 +130,8 @@ private:
   std::unique_ptr<Evaluation> evaluation_;
   std::deque<ScanRecord> scans_;
   std::deque<PoseRecord> poses_;
-  std::deque<Command> cmds_;         // queued, not yet paired (lockstep)
-  std::vector<Command> cmd_log_;     // every queued command, in arrival order
+  std::deque<Command> cmds_;               // queued, not yet paired (lockstep)
+  std::vector<Command> cmd_log_;           // every queued command, in arrival order
   std::deque<TimedCollision> collisions_;  // not yet fed
   std::vector<TimedCollision> collision_log_;
   std::vector<PairedSample> samples_;

@@ -24,13 +24,13 @@ struct RobotConfig
   double footprint_x_min = -0.205;
   double footprint_x_max = 0.077;
   double footprint_half_width = 0.155;
-  double height = 0.141;  // m
-  double mass = 1.8;      // kg
-  double wheel_separation = 0.287;  // m
-  double wheel_radius = 0.033;      // m
-  double max_linear = 0.26;   // m/s
-  double max_angular = 1.82;  // rad/s
-  Pose2D scan_mount{-0.064, 0.0, 0.0};  // base_scan in base_footprint (its z, 0.132 m, is the adapter's)
+  double height = 0.141;                  // m
+  double mass = 1.8;                      // kg
+  double wheel_separation = 0.287;        // m
+  double wheel_radius = 0.033;            // m
+  double max_linear = 0.26;               // m/s
+  double max_angular = 1.82;              // rad/s
+  Pose2D scan_mount{ -0.064, 0.0, 0.0 };  // base_scan in base_footprint (its z, 0.132 m, is the adapter's)
 };
 
 struct SimConfig
@@ -38,8 +38,8 @@ struct SimConfig
   RobotConfig robot;
   LdsConfig lds;
   BeamLayout beams;
-  double max_substep = 0.01;  // s: step() is split into substeps no longer than this
-  double cmd_timeout = 0.5;   // s: an older command stops the robot; <= 0 disables
+  double max_substep = 0.01;        // s: step() is split into substeps no longer than this
+  double cmd_timeout = 0.5;         // s: an older command stops the robot; <= 0 disables
   double odom_noise_linear = 0.0;   // relative std. dev. of each odometry translation increment
   double odom_noise_angular = 0.0;  // relative std. dev. of each odometry rotation increment
   std::uint64_t seed = 1;           // random starts and odometry noise (the scan has lds.seed)
@@ -53,10 +53,10 @@ struct Velocity2D
 
 struct CollisionEvent
 {
-  double time = 0.0;  // s of simulated time when the contact began
+  double time = 0.0;         // s of simulated time when the contact began
   std::int64_t time_ns = 0;  // the same in ns (exact)
-  Pose2D pose;        // base_footprint in the world frame
-  Vec2 contact;       // a contact point in the world frame
+  Pose2D pose;               // base_footprint in the world frame
+  Vec2 contact;              // a contact point in the world frame
   std::string wall;
 };
 
@@ -86,14 +86,32 @@ public:
   // Moves the clock without physics (used by a reset in lockstep).
   void advanceTime(double dt);
 
-  double time() const { return static_cast<double>(time_ns_) * 1e-9; }
-  std::int64_t timeNs() const { return time_ns_; }
+  double time() const
+  {
+    return static_cast<double>(time_ns_) * 1e-9;
+  }
+  std::int64_t timeNs() const
+  {
+    return time_ns_;
+  }
   Pose2D pose() const;
   Velocity2D velocity() const;
-  Pose2D odomPose() const { return odom_pose_; }
-  Velocity2D odomVelocity() const { return odom_velocity_; }
-  Velocity2D command() const { return command_; }
-  bool inContact() const { return !touching_.empty(); }
+  Pose2D odomPose() const
+  {
+    return odom_pose_;
+  }
+  Velocity2D odomVelocity() const
+  {
+    return odom_velocity_;
+  }
+  Velocity2D command() const
+  {
+    return command_;
+  }
+  bool inContact() const
+  {
+    return !touching_.empty();
+  }
   // Pose of base_scan in the world frame.
   Pose2D scanPose() const;
   // Exact distances along every beam (m, +inf for no hit), and the LDS-01 readings of them.
@@ -107,8 +125,14 @@ public:
   // whole footprint clear of every wall); otherwise why not, naming the value or the wall.
   std::string poseProblem(const Pose2D& pose) const;
 
-  const World& world() const { return world_; }
-  const SimConfig& config() const { return config_; }
+  const World& world() const
+  {
+    return world_;
+  }
+  const SimConfig& config() const
+  {
+    return config_;
+  }
 
 private:
   struct Ode;

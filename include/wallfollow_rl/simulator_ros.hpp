@@ -39,17 +39,17 @@ struct SimulatorParams
   double real_time_factor = 1.0;  // real-time mode only; 0 = as fast as possible
   int physics_substeps = 10;      // ODE steps per control period
   bool noise = true;
-  int seed = 1;                   // random starts, odometry noise; the scan noise uses seed + 1
-  std::string no_return = "zero";  // "zero" (the real driver) | "inf" (REP-117)
-  double cmd_timeout = 0.5;         // s of simulated time
+  int seed = 1;                      // random starts, odometry noise; the scan noise uses seed + 1
+  std::string no_return = "zero";    // "zero" (the real driver) | "inf" (REP-117)
+  double cmd_timeout = 0.5;          // s of simulated time
   double lockstep_warn_after = 5.0;  // s of wall time without cmd_vel before a warning
   double odom_noise_linear = 0.0;
   double odom_noise_angular = 0.0;
   bool publish_tf = true;
-  bool publish_map_tf = true;  // map -> odom, so RViz can show the walls with the robot
-  std::string frame_prefix;    // prepended to every frame id (several robots on one master)
-  int trail_length = 2000;     // points
-  double marker_rate = 10.0;   // Hz of wall time, for robot and trail markers
+  bool publish_map_tf = true;     // map -> odom, so RViz can show the walls with the robot
+  std::string frame_prefix;       // prepended to every frame id (several robots on one master)
+  int trail_length = 2000;        // points
+  double marker_rate = 10.0;      // Hz of wall time, for robot and trail markers
   double collision_lead = 0.002;  // s of wall time between a collision message and the next scan (lockstep)
   // Lockstep: Hz of wall time of /clock (0: every step). Every node on the master receives /clock,
   // and none of this package's reads it (they take time from the stamps), so one per step cost each
@@ -84,10 +84,13 @@ private:
   void advertise();
   void publishClock();
   bool publishCollisions();  // true when there was one
-  void publishState();  // odom, ground truth, tf, then the scan
+  void publishState();       // odom, ground truth, tf, then the scan
   void publishWorldMarkers();
   void publishRobotMarkers(bool force);
-  std::string frame(const std::string& name) const { return params_.frame_prefix + name; }
+  std::string frame(const std::string& name) const
+  {
+    return params_.frame_prefix + name;
+  }
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
@@ -113,23 +116,26 @@ private:
 
   std::unique_ptr<RecordLedger> ledger_;
   const volatile std::sig_atomic_t* stop_ = nullptr;
-  bool running() const { return nh_.ok() && !(stop_ && *stop_); }
+  bool running() const
+  {
+    return nh_.ok() && !(stop_ && *stop_);
+  }
   std::uint64_t steps_ = 0;  // control periods advanced (lockstep: one per command)
   bool paused_ = false;
   bool cmd_pending_ = false;  // lockstep: a cmd_vel arrived since the last scan
   geometry_msgs::Twist pending_cmd_;
-  int substep_count_ = 0;     // real time: substeps since the last scan
+  int substep_count_ = 0;  // real time: substeps since the last scan
   ros::WallTime last_scan_wall_;
   sensor_msgs::LaserScan last_scan_;
   std::uint32_t cmd_publishers_ = 0;  // connected cmd_vel publishers seen by the lockstep loop
   std::vector<float> readings_;
   std::deque<geometry_msgs::Point> trail_;
-  WallThrottle nan_throttle_{2.0};
-  WallThrottle wait_throttle_{5.0};
+  WallThrottle nan_throttle_{ 2.0 };
+  WallThrottle wait_throttle_{ 5.0 };
   MasterWatch master_watch_{ "simulator" };
   PrivateParams private_params_{ pnh_ };
-  WallThrottle marker_throttle_{0.1};
-  WallThrottle clock_throttle_{0.01};
+  WallThrottle marker_throttle_{ 0.1 };
+  WallThrottle clock_throttle_{ 0.01 };
   std::int64_t clock_ns_ = -1;  // the time /clock last said
 };
 

@@ -61,9 +61,7 @@ inline void printAlgorithms(const std::string& tool)
 class ArgCursor
 {
 public:
-  ArgCursor(int argc, char** argv) : argc_(argc), argv_(argv)
-  {
-  }
+  ArgCursor(int argc, char** argv) : argc_(argc), argv_(argv) {}
   bool next()
   {
     if (i_ + 1 >= argc_)

@@ -72,9 +72,7 @@ public:
   }
 
   // Called at the start of every episode (clears eligibility traces).
-  virtual void beginEpisode()
-  {
-  }
+  virtual void beginEpisode() {}
 
   // Updates `q`, the table the agent acts on.
   virtual void update(QTable& q, const Experience& t, const NextStep& next, Rng& rng) = 0;
@@ -98,9 +96,7 @@ public:
 protected:
   UpdateStrategy() = default;
 
-  virtual void onInitialize()
-  {
-  }
+  virtual void onInitialize() {}
 
   // Reads an extra parameter (marking it used); `fallback` when absent. Call from onInitialize().
   double param(const std::string& key, double fallback);

@@ -14,9 +14,7 @@ namespace wallfollow_rl
 class WallThrottle
 {
 public:
-  explicit WallThrottle(double period) : period_(period)
-  {
-  }
+  explicit WallThrottle(double period) : period_(period) {}
   bool ready()
   {
     const ros::WallTime now = ros::WallTime::now();
@@ -40,9 +38,7 @@ private:
 class MasterWatch
 {
 public:
-  explicit MasterWatch(const char* log_name, double period = 5.0) : log_name_(log_name), period_(period)
-  {
-  }
+  explicit MasterWatch(const char* log_name, double period = 5.0) : log_name_(log_name), period_(period) {}
   void poll()
   {
     const ros::WallTime now = ros::WallTime::now();
@@ -84,14 +80,14 @@ private:
 }  // namespace wallfollow_rl
 
 // One throttle per call site, like ROS_*_STREAM_THROTTLE_NAMED, but in wall time.
-#define WALLFOLLOW_LOG_WALL_THROTTLE(level, period, name, args)             \
-  do                                                                        \
-  {                                                                         \
-    static ::wallfollow_rl::WallThrottle wallfollow_throttle_(period);      \
-    if (wallfollow_throttle_.ready())                                       \
-    {                                                                       \
-      ROS_##level##_STREAM_NAMED(name, args);                               \
-    }                                                                       \
+#define WALLFOLLOW_LOG_WALL_THROTTLE(level, period, name, args)        \
+  do                                                                   \
+  {                                                                    \
+    static ::wallfollow_rl::WallThrottle wallfollow_throttle_(period); \
+    if (wallfollow_throttle_.ready())                                  \
+    {                                                                  \
+      ROS_##level##_STREAM_NAMED(name, args);                          \
+    }                                                                  \
   } while (false)
 #define WF_INFO_WALL_THROTTLE(period, name, args) WALLFOLLOW_LOG_WALL_THROTTLE(INFO, period, name, args)
 #define WF_WARN_WALL_THROTTLE(period, name, args) WALLFOLLOW_LOG_WALL_THROTTLE(WARN, period, name, args)

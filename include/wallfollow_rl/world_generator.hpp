@@ -42,7 +42,7 @@ struct WorldGeneratorConfig
   double thick_wall_thickness_max = 0.3;
   double block_length_min = 1.0;  // along the wall
   double block_length_max = 2.5;
-  double block_depth_min = 0.6;   // out of the wall
+  double block_depth_min = 0.6;  // out of the wall
   double block_depth_max = 1.2;
 
   // Dead ends: a thin wall parallel to a side wall, hanging from the wall at the corner the

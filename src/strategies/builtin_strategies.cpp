@@ -49,9 +49,7 @@ std::unique_ptr<UpdateStrategy> createBuiltinStrategy(const std::string& name)
   return nullptr;
 }
 
-BuiltinStrategyLoader::BuiltinStrategyLoader(std::string why) : why_(std::move(why))
-{
-}
+BuiltinStrategyLoader::BuiltinStrategyLoader(std::string why) : why_(std::move(why)) {}
 
 std::vector<std::string> BuiltinStrategyLoader::names() const
 {

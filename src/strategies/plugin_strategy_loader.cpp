@@ -22,8 +22,7 @@ struct LoadedStrategy
 
 PluginStrategyLoader::PluginStrategyLoader()
   : loader_(std::make_shared<Loader>("wallfollow_rl", "wallfollow_rl::UpdateStrategy"))
-{
-}
+{}
 
 std::vector<std::string> PluginStrategyLoader::names() const
 {

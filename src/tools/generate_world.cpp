@@ -39,19 +39,26 @@ Options parseOptions(int argc, char** argv)
   {
     const std::string flag = args.flag();
     auto value = [&args] { return args.value(); };
-    if (flag == "--seed") o.seed = wf::tools::parseLong(flag, value());
-    else if (flag == "--count") o.count = wf::tools::parseLong(flag, value());
-    else if (flag == "--out") o.out = value();
+    if (flag == "--seed")
+      o.seed = wf::tools::parseLong(flag, value());
+    else if (flag == "--count")
+      o.count = wf::tools::parseLong(flag, value());
+    else if (flag == "--out")
+      o.out = value();
     else if (flag == "--help" || flag == "-h")
     {
       std::cout << kUsage;
       std::exit(0);
     }
-    else throw std::invalid_argument("unknown option '" + flag + "'");
+    else
+      throw std::invalid_argument("unknown option '" + flag + "'");
   }
-  if (o.seed < 0) throw std::invalid_argument("--seed is required and must be >= 0");
-  if (o.count < 1) throw std::invalid_argument("--count must be >= 1");
-  if (o.out.empty()) throw std::invalid_argument("--out must not be empty");
+  if (o.seed < 0)
+    throw std::invalid_argument("--seed is required and must be >= 0");
+  if (o.count < 1)
+    throw std::invalid_argument("--count must be >= 1");
+  if (o.out.empty())
+    throw std::invalid_argument("--out must not be empty");
   if (fs::path(o.out).extension() == ".yaml" && o.count != 1)
   {
     throw std::invalid_argument("--out " + o.out + " is a file: with --count > 1 give a directory");
@@ -62,7 +69,8 @@ Options parseOptions(int argc, char** argv)
 int run(const Options& o)
 {
   const bool to_file = fs::path(o.out).extension() == ".yaml";
-  if (!to_file) fs::create_directories(o.out);
+  if (!to_file)
+    fs::create_directories(o.out);
   const wf::WorldGeneratorConfig config;
   for (long k = 0; k < o.count; ++k)
   {

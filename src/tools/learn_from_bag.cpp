@@ -31,7 +31,8 @@ const char* const kUsage =
     "  --list-algorithms        print the strategies --algorithm accepts, one a line, and exit\n"
     "  --sweeps N               passes over the data (default 20)\n"
     "  --seed N                 seed of the strategy's randomness (default 1)\n"
-    "  --preset NAME|PATH       default | paper | a YAML file (default: default): alpha, gamma, decision, reward, state\n"
+    "  --preset NAME|PATH       default | paper | a YAML file (default: default): alpha, gamma, decision, reward, "
+    "state\n"
     "  --set KEY=VALUE          override a preset value, e.g. gamma=0.9 or decision=every_step\n"
     "  --source auto|transition|scan  transition messages, or steps rebuilt from scan + cmd_vel + collision\n"
     "                           (auto: transitions when the bags have them; default auto)\n"
@@ -73,32 +74,52 @@ Options parse(int argc, char** argv)
   {
     const std::string flag = args.flag();
     auto value = [&args] { return args.value(); };
-    if (flag == "--out") o.out = value();
-    else if (flag == "--algorithm") o.algorithm = value();
-    else if (flag == "--sweeps") o.sweeps = static_cast<int>(parseLong(flag, value()));
-    else if (flag == "--seed") o.seed = parseLong(flag, value());
-    else if (flag == "--preset") o.preset = value();
-    else if (flag == "--set") o.sets.push_back(value());
-    else if (flag == "--source") o.source = value();
-    else if (flag == "--ns") o.ns = value();
-    else if (flag == "--state-from") o.state_from = value();
-    else if (flag == "--table") o.table = value();
-    else if (flag == "--epsilon") o.epsilon = parseDouble(flag, value());
-    else if (flag == "--initial-q") o.initial_q = parseDouble(flag, value());
-    else if (flag == "--list-algorithms") o.list_algorithms = true;
+    if (flag == "--out")
+      o.out = value();
+    else if (flag == "--algorithm")
+      o.algorithm = value();
+    else if (flag == "--sweeps")
+      o.sweeps = static_cast<int>(parseLong(flag, value()));
+    else if (flag == "--seed")
+      o.seed = parseLong(flag, value());
+    else if (flag == "--preset")
+      o.preset = value();
+    else if (flag == "--set")
+      o.sets.push_back(value());
+    else if (flag == "--source")
+      o.source = value();
+    else if (flag == "--ns")
+      o.ns = value();
+    else if (flag == "--state-from")
+      o.state_from = value();
+    else if (flag == "--table")
+      o.table = value();
+    else if (flag == "--epsilon")
+      o.epsilon = parseDouble(flag, value());
+    else if (flag == "--initial-q")
+      o.initial_q = parseDouble(flag, value());
+    else if (flag == "--list-algorithms")
+      o.list_algorithms = true;
     else if (flag == "--help" || flag == "-h")
     {
       std::cout << kUsage;
       std::exit(0);
     }
-    else if (!flag.empty() && flag[0] == '-') throw std::invalid_argument("unknown option " + flag);
-    else o.bags.push_back(flag);
+    else if (!flag.empty() && flag[0] == '-')
+      throw std::invalid_argument("unknown option " + flag);
+    else
+      o.bags.push_back(flag);
   }
-  if (o.list_algorithms) return o;
-  if (o.out.empty()) throw std::invalid_argument("--out is required");
-  if (o.bags.empty()) throw std::invalid_argument("no bag given");
-  if (o.sweeps < 1) throw std::invalid_argument("--sweeps must be >= 1");
-  if (o.seed < 0) throw std::invalid_argument("--seed must be >= 0");
+  if (o.list_algorithms)
+    return o;
+  if (o.out.empty())
+    throw std::invalid_argument("--out is required");
+  if (o.bags.empty())
+    throw std::invalid_argument("no bag given");
+  if (o.sweeps < 1)
+    throw std::invalid_argument("--sweeps must be >= 1");
+  if (o.seed < 0)
+    throw std::invalid_argument("--seed must be >= 0");
   if (o.source != "auto" && o.source != "transition" && o.source != "scan")
     throw std::invalid_argument("--source must be auto, transition or scan, got '" + o.source + "'");
   return o;
@@ -131,7 +152,8 @@ int run(const Options& o)
   bo.reward = config.reward;
   bo.end_on_collision = config.episode.end_on_collision;
   const wf::BagSteps data = wf::readBagSteps(o.bags, bo);
-  if (data.steps.empty()) throw std::runtime_error("the bags hold no usable steps (" + data.source + ")");
+  if (data.steps.empty())
+    throw std::runtime_error("the bags hold no usable steps (" + data.source + ")");
 
   wf::OfflineConfig oc;
   oc.sweeps = o.sweeps;
@@ -142,14 +164,16 @@ int run(const Options& o)
   oc.temperature = config.exploration.temperature;
   oc.num_states = wf::StateSpace(config.state).numStates();
   wf::OfflineLearner learner(experiment.strategy, oc);
-  if (experiment.start) learner.setTable(*experiment.start);
+  if (experiment.start)
+    learner.setTable(*experiment.start);
   const wf::SweepStats stats = learner.learn(data.steps);
 
   wf::QTableMetadata md = experiment.metadata(WALLFOLLOW_RL_VERSION);
   md.episodes_done = data.episodes;
   md.episodes_total = data.episodes;
   std::string bags;
-  for (const std::string& b : o.bags) bags += (bags.empty() ? "" : ",") + b;
+  for (const std::string& b : o.bags)
+    bags += (bags.empty() ? "" : ",") + b;
   md.hyperparameters["offline.source_bags"] = bags;
   md.hyperparameters["offline.source"] = data.source;
   md.hyperparameters["offline.sweeps"] = std::to_string(o.sweeps);
@@ -159,10 +183,11 @@ int run(const Options& o)
   md.hyperparameters["offline.initial_q"] = o.table.empty() ? wf::formatDouble(o.initial_q) : o.table;
   wf::saveQTable(o.out, learner.tableFile(md));
 
-  std::printf("learn_from_bag: %zu steps in %d episodes from %zu bag(s) (%s), %s, %d sweeps: %ld updates/sweep, "
-              "%ld skipped; table: %s\n",
-              data.steps.size(), data.episodes, o.bags.size(), data.source.c_str(), o.algorithm.c_str(), o.sweeps,
-              stats.updates, stats.skipped, o.out.c_str());
+  std::printf(
+      "learn_from_bag: %zu steps in %d episodes from %zu bag(s) (%s), %s, %d sweeps: %ld updates/sweep, "
+      "%ld skipped; table: %s\n",
+      data.steps.size(), data.episodes, o.bags.size(), data.source.c_str(), o.algorithm.c_str(), o.sweeps,
+      stats.updates, stats.skipped, o.out.c_str());
   return 0;
 }
 }  // namespace

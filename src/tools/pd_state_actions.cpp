@@ -61,22 +61,32 @@ Options parseOptions(int argc, char** argv)
   {
     const std::string flag = args.flag();
     auto value = [&args] { return args.value(); };
-    if (flag == "--world") o.world = value();
-    else if (flag == "--seconds") o.seconds = wf::tools::parseDouble(flag, value());
-    else if (flag == "--preset") o.preset = value();
-    else if (flag == "--watched") o.watched = value();
-    else if (flag == "--seed") o.seed = wf::tools::parseLong(flag, value());
-    else if (flag == "--no-noise") o.noise = false;
-    else if (flag == "--out") o.out = value();
+    if (flag == "--world")
+      o.world = value();
+    else if (flag == "--seconds")
+      o.seconds = wf::tools::parseDouble(flag, value());
+    else if (flag == "--preset")
+      o.preset = value();
+    else if (flag == "--watched")
+      o.watched = value();
+    else if (flag == "--seed")
+      o.seed = wf::tools::parseLong(flag, value());
+    else if (flag == "--no-noise")
+      o.noise = false;
+    else if (flag == "--out")
+      o.out = value();
     else if (flag == "--help" || flag == "-h")
     {
       std::cout << kUsage;
       std::exit(0);
     }
-    else throw std::invalid_argument("unknown option '" + flag + "'");
+    else
+      throw std::invalid_argument("unknown option '" + flag + "'");
   }
-  if (!(o.seconds > 0.0)) throw std::invalid_argument("--seconds must be > 0");
-  if (o.seed < 0) throw std::invalid_argument("--seed must be >= 0");
+  if (!(o.seconds > 0.0))
+    throw std::invalid_argument("--seconds must be > 0");
+  if (o.seed < 0)
+    throw std::invalid_argument("--seed must be >= 0");
   return o;
 }
 
@@ -151,7 +161,8 @@ int run(const Options& o)
       for (int b = 0; b < wf::kNumActions; ++b)
       {
         if (n > 0 && row[static_cast<std::size_t>(b)] > 0)
-          std::printf("  %s %.2f", wf::actionName(b).c_str(), static_cast<double>(row[static_cast<std::size_t>(b)]) / n);
+          std::printf("  %s %.2f", wf::actionName(b).c_str(),
+                      static_cast<double>(row[static_cast<std::size_t>(b)]) / n);
       }
       std::printf("\n");
     }
@@ -165,20 +176,24 @@ int run(const Options& o)
   if (!o.out.empty())
   {
     std::ofstream f(o.out);
-    if (!f) throw std::runtime_error("cannot write " + o.out);
+    if (!f)
+      throw std::runtime_error("cannot write " + o.out);
     f << "state,label,scans";
-    for (const std::string& name : wf::actionNames()) f << ',' << name;
+    for (const std::string& name : wf::actionNames())
+      f << ',' << name;
     f << ",watched\n";
     for (int s = 0; s < wf::kNumStates; ++s)
     {
       const Row& row = counts[static_cast<std::size_t>(s)];
       const long n = scansOf(row);
       f << s << ",\"" << wf::paperStateSpace().label(s) << "\"," << n;
-      for (long c : row) f << ',' << c;
+      for (long c : row)
+        f << ',' << c;
       const int correct = watched.correctAction(s);
       f << ',' << (correct < 0 ? std::string() : wf::actionName(correct)) << '\n';
     }
-    if (!f) throw std::runtime_error("error writing " + o.out);
+    if (!f)
+      throw std::runtime_error("error writing " + o.out);
   }
   return 0;
 }

@@ -2,7 +2,6 @@
 // agent in one process, no ROS master. Same configuration files, same seeds and same outputs
 // (q_table.yaml, episodes.csv) as `roslaunch wallfollow_rl train.launch lockstep:=true`.
 
-
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -109,48 +108,80 @@ Options parseOptions(int argc, char** argv)
   {
     const std::string flag = args.flag();
     auto value = [&args] { return args.value(); };
-    if (flag == "--world") o.world = value();
-    else if (flag == "--worlds-dir") o.worlds_dir = value();
-    else if (flag == "--eval-world") o.eval_world = value();
-    else if (flag == "--controller") o.controller = value();
-    else if (flag == "--eval-start") o.eval_start = value();
-    else if (flag == "--algorithm") o.algorithm = value();
-    else if (flag == "--episodes") o.episodes = static_cast<int>(parseLong(flag, value()));
-    else if (flag == "--seed") o.seed = parseLong(flag, value());
-    else if (flag == "--sim-seed") o.sim_seed = parseLong(flag, value());
-    else if (flag == "--preset") o.preset = value();
-    else if (flag == "--set") o.sets.push_back(value());
-    else if (flag == "--watched") o.watched = value();
-    else if (flag == "--start-selection") o.start_selection = value();
-    else if (flag == "--no-noise") o.noise = false;
-    else if (flag == "--scan-rate") o.scan_rate = parseDouble(flag, value());
-    else if (flag == "--out") o.out = value();
-    else if (flag == "--eval") o.eval_seconds = parseDouble(flag, value());
-    else if (flag == "--quiet") o.quiet = true;
-    else if (flag == "--table") o.table = value();
-    else if (flag == "--trajectory") o.trajectory = value();
-    else if (flag == "--initial-q") o.initial_q = parseDouble(flag, value());
-    else if (flag == "--lap-check-every") o.lap_check_every = static_cast<int>(parseLong(flag, value()));
-    else if (flag == "--lap-check-start") o.lap_check_start = value();
-    else if (flag == "--lap-check-seconds") o.lap_check_seconds = parseDouble(flag, value());
-    else if (flag == "--list-algorithms") o.list_algorithms = true;
+    if (flag == "--world")
+      o.world = value();
+    else if (flag == "--worlds-dir")
+      o.worlds_dir = value();
+    else if (flag == "--eval-world")
+      o.eval_world = value();
+    else if (flag == "--controller")
+      o.controller = value();
+    else if (flag == "--eval-start")
+      o.eval_start = value();
+    else if (flag == "--algorithm")
+      o.algorithm = value();
+    else if (flag == "--episodes")
+      o.episodes = static_cast<int>(parseLong(flag, value()));
+    else if (flag == "--seed")
+      o.seed = parseLong(flag, value());
+    else if (flag == "--sim-seed")
+      o.sim_seed = parseLong(flag, value());
+    else if (flag == "--preset")
+      o.preset = value();
+    else if (flag == "--set")
+      o.sets.push_back(value());
+    else if (flag == "--watched")
+      o.watched = value();
+    else if (flag == "--start-selection")
+      o.start_selection = value();
+    else if (flag == "--no-noise")
+      o.noise = false;
+    else if (flag == "--scan-rate")
+      o.scan_rate = parseDouble(flag, value());
+    else if (flag == "--out")
+      o.out = value();
+    else if (flag == "--eval")
+      o.eval_seconds = parseDouble(flag, value());
+    else if (flag == "--quiet")
+      o.quiet = true;
+    else if (flag == "--table")
+      o.table = value();
+    else if (flag == "--trajectory")
+      o.trajectory = value();
+    else if (flag == "--initial-q")
+      o.initial_q = parseDouble(flag, value());
+    else if (flag == "--lap-check-every")
+      o.lap_check_every = static_cast<int>(parseLong(flag, value()));
+    else if (flag == "--lap-check-start")
+      o.lap_check_start = value();
+    else if (flag == "--lap-check-seconds")
+      o.lap_check_seconds = parseDouble(flag, value());
+    else if (flag == "--list-algorithms")
+      o.list_algorithms = true;
     else if (flag == "--help" || flag == "-h")
     {
       std::cout << kUsage;
       std::exit(0);
     }
-    else throw std::invalid_argument("unknown option '" + flag + "'");
+    else
+      throw std::invalid_argument("unknown option '" + flag + "'");
   }
-  if (o.list_algorithms) return o;
+  if (o.list_algorithms)
+    return o;
   if (o.controller != "table" && o.controller != "pd" && o.controller != "hand")
     throw std::invalid_argument("--controller must be table, pd or hand");
   if (o.episodes < 0 || (o.episodes == 0 && o.table.empty() && o.controller == "table"))
     throw std::invalid_argument("--episodes must be >= 1 (0 only with --table)");
-  if (o.seed < 0) throw std::invalid_argument("--seed must be >= 0");
-  if (o.eval_seconds < 0.0) throw std::invalid_argument("--eval must be >= 0 s");
-  if (!(o.scan_rate > 0.0)) throw std::invalid_argument("--scan-rate must be > 0 Hz");
-  if (o.lap_check_every < 0) throw std::invalid_argument("--lap-check-every must be >= 0");
-  if (!(o.lap_check_seconds > 0.0)) throw std::invalid_argument("--lap-check-seconds must be > 0 s");
+  if (o.seed < 0)
+    throw std::invalid_argument("--seed must be >= 0");
+  if (o.eval_seconds < 0.0)
+    throw std::invalid_argument("--eval must be >= 0 s");
+  if (!(o.scan_rate > 0.0))
+    throw std::invalid_argument("--scan-rate must be > 0 Hz");
+  if (o.lap_check_every < 0)
+    throw std::invalid_argument("--lap-check-every must be >= 0");
+  if (!(o.lap_check_seconds > 0.0))
+    throw std::invalid_argument("--lap-check-seconds must be > 0 s");
   return o;
 }
 
@@ -166,7 +197,8 @@ void addStep(wf::Evaluation& evaluation, const wf::SimWorld& sim, const wf::Step
   sample.yaw = p.yaw;
   sample.d_right = step.has_record ? step.record.d_right : 0.0;
   evaluation.addSample(sample);
-  if (step.end == wf::EndReason::kCollision) evaluation.addCollision(sample.t, p.x, p.y, "");
+  if (step.end == wf::EndReason::kCollision)
+    evaluation.addCollision(sample.t, p.x, p.y, "");
 }
 
 // A greedy agent with `config`, episodes ending only on a collision or after `seconds`.
@@ -186,23 +218,29 @@ std::vector<std::pair<std::string, wf::World>> loadWorlds(const std::string& lis
   std::string item;
   while (std::getline(items, item, ','))
   {
-    if (item.empty()) continue;
+    if (item.empty())
+      continue;
     if (item.rfind("dir:", 0) == 0)
     {
       const std::string dir = item.substr(4);
-      if (!std::filesystem::is_directory(dir)) throw std::invalid_argument("no world directory '" + dir + "'");
+      if (!std::filesystem::is_directory(dir))
+        throw std::invalid_argument("no world directory '" + dir + "'");
       std::vector<std::string> paths;
       for (const auto& e : std::filesystem::directory_iterator(dir))
-        if (e.path().extension() == ".yaml") paths.push_back(e.path().string());
+        if (e.path().extension() == ".yaml")
+          paths.push_back(e.path().string());
       std::sort(paths.begin(), paths.end());
-      if (paths.empty()) throw std::invalid_argument("world directory '" + dir + "' holds no .yaml file");
-      for (const std::string& path : paths) worlds.emplace_back(path, wf::loadWorld(path));
+      if (paths.empty())
+        throw std::invalid_argument("world directory '" + dir + "' holds no .yaml file");
+      for (const std::string& path : paths)
+        worlds.emplace_back(path, wf::loadWorld(path));
       continue;
     }
     const std::string path = wf::resolveWorldPath(item, pkg + "/worlds", "");
     worlds.emplace_back(path, wf::loadWorld(path));
   }
-  if (worlds.empty()) throw std::invalid_argument("no world given");
+  if (worlds.empty())
+    throw std::invalid_argument("no world given");
   return worlds;
 }
 
@@ -238,7 +276,8 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
   if (!o.trajectory.empty())
   {
     traj.reset(std::fopen(o.trajectory.c_str(), "w"));
-    if (!traj) throw std::runtime_error("cannot write '" + o.trajectory + "'");
+    if (!traj)
+      throw std::runtime_error("cannot write '" + o.trajectory + "'");
     // v, w: the command sent after the step (plot_trajectory.py draws this file over the world).
     std::fprintf(traj.get(), "start,t,x,y,yaw,state,action,d_right,collision,v,w\n");
   }
@@ -248,16 +287,19 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
   for (const auto& w : worlds)
   {
     const wf::World& world = w.second;
-    if (worlds.size() > 1) std::printf("world %s\n", world.name.c_str());
+    if (worlds.size() > 1)
+      std::printf("world %s\n", world.name.c_str());
     for (const wf::Start& s : world.starts)
     {
-      if (!o.eval_start.empty() && s.name != o.eval_start) continue;
+      if (!o.eval_start.empty() && s.name != o.eval_start)
+        continue;
       wf::InProcessTrainer evaluator(world, ip, greedy);
       wf::Evaluation evaluation = wf::evaluationOf(world);
       StartResult result;
       auto trajectory = [&](const wf::SimWorld& sim, int state, int action, double d_right, bool collision, double v,
                             double w) {
-        if (!traj) return;
+        if (!traj)
+          return;
         const wf::Pose2D p = sim.pose();
         std::fprintf(traj.get(), "%s,%.2f,%.4f,%.4f,%.4f,%d,%d,%.4f,%d,%.4f,%.4f\n", s.name.c_str(), sim.time(), p.x,
                      p.y, p.yaw, state, action, d_right, collision ? 1 : 0, v, w);
@@ -290,7 +332,8 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
             sample.yaw = p.yaw;
             sample.d_right = wf::sectorMin(scan, right);
             evaluation.addSample(sample);
-            if (collided) evaluation.addCollision(sample.t, p.x, p.y, "");
+            if (collided)
+              evaluation.addCollision(sample.t, p.x, p.y, "");
             // The command of this scan is computed after the observer: the file shows the one before.
             trajectory(sim, last_state, last_action, sample.d_right, collided, last_cmd.first, last_cmd.second);
           });
@@ -311,11 +354,13 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
                   100.0 * m.band_share, m.mean_abs_error);
     }
   }
-  if (all_starts == 0) throw std::invalid_argument("--eval-start: no evaluated world has a start '" + o.eval_start + "'");
-  std::printf("greedy summary: controller %s  worlds %zu  starts %d  crash-free %.1f %%  band %.1f %%  "
-              "mean|d-dw| %.3f m  laps %zu\n",
-              o.controller.c_str(), worlds.size(), all_starts, 100.0 * clean / std::max(all_starts, 1),
-              100.0 * band_sum / std::max(all_starts, 1), error_sum / std::max(all_starts, 1), total_laps);
+  if (all_starts == 0)
+    throw std::invalid_argument("--eval-start: no evaluated world has a start '" + o.eval_start + "'");
+  std::printf(
+      "greedy summary: controller %s  worlds %zu  starts %d  crash-free %.1f %%  band %.1f %%  "
+      "mean|d-dw| %.3f m  laps %zu\n",
+      o.controller.c_str(), worlds.size(), all_starts, 100.0 * clean / std::max(all_starts, 1),
+      100.0 * band_sum / std::max(all_starts, 1), error_sum / std::max(all_starts, 1), total_laps);
   // Last, as fast_experiment.sh and watched_counterfactual.py read it.
   std::printf("greedy: %d of %d starts without a collision in %.0f s, %zu laps in all\n", clean, all_starts,
               o.eval_seconds, total_laps);
@@ -349,15 +394,18 @@ public:
   LapChecker(const Options& o, const wf::World& world, const wf::AgentConfig& config, const wf::InProcessConfig& ip)
     : o_(o), world_(world), start_(o.lap_check_start)
   {
-    if (world.lap.empty()) throw std::invalid_argument("--lap-check-every: world '" + world.name + "' has no lap");
-    if (start_.empty()) start_ = world.starts.front().name;
+    if (world.lap.empty())
+      throw std::invalid_argument("--lap-check-every: world '" + world.name + "' has no lap");
+    if (start_.empty())
+      start_ = world.starts.front().name;
     if (!world.findStart(start_))
       throw std::invalid_argument("--lap-check-start: world '" + world.name + "' has no start '" + start_ + "'");
     checker_ = std::make_unique<wf::InProcessTrainer>(world, ip, greedyAgent(config, o.lap_check_seconds));
     if (!o.out.empty())
     {
       csv_.reset(std::fopen((o.out + "/lap_checks.csv").c_str(), "w"));
-      if (!csv_) throw std::runtime_error("cannot write '" + o.out + "/lap_checks.csv'");
+      if (!csv_)
+        throw std::runtime_error("cannot write '" + o.out + "/lap_checks.csv'");
       std::fprintf(csv_.get(), "episode,start,laps,end_reason,sim_time\n");
     }
   }
@@ -365,16 +413,17 @@ public:
   // After training episode `episode` with the agent's `table`.
   void after(int episode, const wf::QTable& table)
   {
-    if (episode % o_.lap_check_every != 0 && episode != o_.episodes) return;
+    if (episode % o_.lap_check_every != 0 && episode != o_.episodes)
+      return;
     wf::QTableFile file;
     file.table = table;
     checker_->agent().setTable(file);
     wf::Evaluation evaluation = wf::evaluationOf(world_);
-    const wf::EpisodeSummary& r = checker_->runEpisode(start_, 1, 1, [&](const wf::SimWorld& sim, const wf::StepResult& step) {
-      addStep(evaluation, sim, step);
-    });
+    const wf::EpisodeSummary& r = checker_->runEpisode(
+        start_, 1, 1, [&](const wf::SimWorld& sim, const wf::StepResult& step) { addStep(evaluation, sim, step); });
     const std::size_t laps = evaluation.metrics().laps_before_collision;
-    if (laps > 0 && first_clean_lap_ < 0) first_clean_lap_ = episode;
+    if (laps > 0 && first_clean_lap_ < 0)
+      first_clean_lap_ = episode;
     if (csv_)
     {
       std::fprintf(csv_.get(), "%d,%s,%zu,%s,%.1f\n", episode, start_.c_str(), laps, wf::endReasonName(r.end),
@@ -415,7 +464,8 @@ Training setUpTraining(const Options& o, const std::vector<std::pair<std::string
                        const std::shared_ptr<wf::Agent>& agent, const wf::InProcessConfig& ip)
 {
   Training t;
-  for (const auto& w : worlds) t.trainers.push_back(std::make_unique<wf::InProcessTrainer>(w.second, ip, agent));
+  for (const auto& w : worlds)
+    t.trainers.push_back(std::make_unique<wf::InProcessTrainer>(w.second, ip, agent));
   wf::StartSelector::Mode mode;
   if (!wf::StartSelector::parseMode(o.start_selection, &mode))
   {
@@ -424,7 +474,8 @@ Training setUpTraining(const Options& o, const std::vector<std::pair<std::string
   for (const auto& w : worlds)
   {
     std::vector<std::string> names;
-    for (const wf::Start& s : w.second.starts) names.push_back(s.name);
+    for (const wf::Start& s : w.second.starts)
+      names.push_back(s.name);
     t.starts.emplace_back(names, mode, static_cast<std::uint64_t>(o.seed));
   }
   if (!o.out.empty())
@@ -448,8 +499,10 @@ void train(const Options& o, Training& t, const wf::Agent& agent, const wf::Worl
     const wf::EpisodeSummary& s =
         t.trainers[w]->runEpisode(t.starts[w].startFor((episode - 1) / n_worlds + 1), episode, o.episodes);
     steps += s.steps;
-    if (t.csv) t.csv->write(s);
-    if (checker) checker->after(s.episode, agent.table());
+    if (t.csv)
+      t.csv->write(s);
+    if (checker)
+      checker->after(s.episode, agent.table());
     if (!o.quiet && (s.episode % 50 == 0 || s.episode == o.episodes))
     {
       std::fprintf(stderr, "\r\033[K[train_fast] episode %d/%d  eps %.3f  steps %d  return %.1f  end %s", s.episode,
@@ -457,9 +510,11 @@ void train(const Options& o, Training& t, const wf::Agent& agent, const wf::Worl
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (!o.quiet && o.episodes > 0) std::fprintf(stderr, "\n");  // ends the progress line
+  if (!o.quiet && o.episodes > 0)
+    std::fprintf(stderr, "\n");  // ends the progress line
   std::string trained_on = world.name;
-  if (n_worlds > 1) trained_on = std::to_string(n_worlds) + " worlds (" + world.name + ", ...)";
+  if (n_worlds > 1)
+    trained_on = std::to_string(n_worlds) + " worlds (" + world.name + ", ...)";
   std::printf("trained %s on %s: %d episodes, %ld steps in %.2f s wall (%.0f steps/s)\n", o.algorithm.c_str(),
               trained_on.c_str(), o.episodes, steps, wall, steps / std::max(wall, 1e-9));
 }
@@ -477,7 +532,8 @@ int run(const Options& o)
   const wf::AgentConfig& config = experiment.config;
   const std::string watched_path = o.watched.empty() ? pkg + "/config/watched_states.yaml" : o.watched;
   auto agent = std::make_shared<wf::Agent>(config, experiment.strategy, wf::WatchedStates::load(watched_path));
-  if (experiment.start) agent->setTable(*experiment.start);
+  if (experiment.start)
+    agent->setTable(*experiment.start);
 
   const long sim_seed = o.sim_seed < 0 ? o.seed : o.sim_seed;
   const wf::InProcessConfig ip = wf::inProcessConfig(static_cast<std::uint64_t>(sim_seed), o.noise, o.scan_rate);
@@ -488,13 +544,15 @@ int run(const Options& o)
     checker = std::make_unique<LapChecker>(o, train_worlds.front().second, config, ip);
   }
   train(o, training, *agent, train_worlds.front().second, checker.get());
-  if (checker) checker->report();
+  if (checker)
+    checker->report();
 
   if (!o.out.empty())
   {
     wf::QTableMetadata md = experiment.metadata(WALLFOLLOW_RL_VERSION);
     md.world = train_worlds.front().first;
-    for (std::size_t i = 1; i < train_worlds.size(); ++i) md.world += "," + train_worlds[i].first;
+    for (std::size_t i = 1; i < train_worlds.size(); ++i)
+      md.world += "," + train_worlds[i].first;
     md.episodes_done = o.episodes;
     md.episodes_total = o.episodes;
     md.sim_seed = static_cast<std::uint64_t>(sim_seed);

@@ -88,7 +88,8 @@ const EpisodeSummary& InProcessTrainer::runEpisode(const std::string& start, int
     {
       break;
     }
-    sim_->setCommand(agent_->config().action.linear_speed, agent_->config().action.angular[static_cast<std::size_t>(result.action)], sim_->time());
+    sim_->setCommand(agent_->config().action.linear_speed,
+                     agent_->config().action.angular[static_cast<std::size_t>(result.action)], sim_->time());
     sim_->step(period_);
     collided = !sim_->takeCollisions().empty();
     scan = takeScan();

@@ -13,7 +13,7 @@ const std::string kFixtures = TEST_WORLDS_DIR;
 
 struct Outcome
 {
-  int status = -1;  // exit status, -1 when killed by a signal (an abort)
+  int status = -1;     // exit status, -1 when killed by a signal (an abort)
   std::string output;  // stdout and stderr
 };
 
@@ -21,9 +21,11 @@ Outcome benchScan(const std::string& args)
 {
   Outcome r;
   FILE* pipe = popen((std::string(BENCH_SCAN_PATH) + " " + args + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
+  if (!pipe)
+    return r;
   char buf[512];
-  while (std::fgets(buf, sizeof buf, pipe)) r.output += buf;
+  while (std::fgets(buf, sizeof buf, pipe))
+    r.output += buf;
   const int status = pclose(pipe);
   r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
@@ -42,7 +44,7 @@ TEST(BenchScan, ABadWorldIsANamedErrorAndExitOne)
 
 TEST(BenchScan, BadIterationsPrintTheUsageAndExitTwo)
 {
-  for (const std::string args : {"x.yaml abc", "x.yaml 0", "x.yaml -5", "x.yaml 10 extra"})
+  for (const std::string args : { "x.yaml abc", "x.yaml 0", "x.yaml -5", "x.yaml 10 extra" })
   {
     const Outcome r = benchScan(args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.output;

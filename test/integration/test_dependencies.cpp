@@ -20,15 +20,19 @@ protected:
   {
     return shell(kCheck + " " + args + " > " + (dir_ / "out.txt").string() + " 2>&1");
   }
-  std::string output() const { return readFile(dir_ / "out.txt"); }
+  std::string output() const
+  {
+    return readFile(dir_ / "out.txt");
+  }
 
   // lib.sh's list without `drop`, written to a file for --packages.
   std::string listWithout(const std::string& drop)
   {
     const std::string file = (dir_ / ("without_" + drop + ".txt")).string();
-    EXPECT_EQ(shell("bash -c 'source " + kRepo + "/scripts/lib.sh >/dev/null; printf \"%s\\n\" \"${DEB_PACKAGES[@]}\"' | grep -vx " +
-                    drop + " > " + file),
-              0);
+    EXPECT_EQ(
+        shell("bash -c 'source " + kRepo +
+              "/scripts/lib.sh >/dev/null; printf \"%s\\n\" \"${DEB_PACKAGES[@]}\"' | grep -vx " + drop + " > " + file),
+        0);
     return file;
   }
 };
@@ -52,8 +56,8 @@ TEST_F(Dependencies, APackageXmlWithoutAnUsedRosPackageFails)
 {
   // A copy of the repository's files the check reads, with rosbash's <exec_depend> removed.
   const std::string copy = (dir_ / "repo").string();
-  ASSERT_EQ(shell("mkdir -p " + copy + " && cp -r " + kRepo + "/scripts " + kRepo + "/test " + kRepo + "/launch " + kRepo +
-                  "/CMakeLists.txt " + copy + "/ && grep -v '<exec_depend>rosbash</exec_depend>' " + kRepo +
+  ASSERT_EQ(shell("mkdir -p " + copy + " && cp -r " + kRepo + "/scripts " + kRepo + "/test " + kRepo + "/launch " +
+                  kRepo + "/CMakeLists.txt " + copy + "/ && grep -v '<exec_depend>rosbash</exec_depend>' " + kRepo +
                   "/package.xml > " + copy + "/package.xml"),
             0);
   EXPECT_EQ(shell("/usr/bin/python3 " + copy + "/test/integration/check_dependencies.py --repo " + copy + " > " +

@@ -16,8 +16,8 @@ const std::string kPackage = WALLFOLLOW_RL_SOURCE_DIR;
 
 struct Figures
 {
-  std::string band;    // percent, one decimal
-  std::string error;   // m, three decimals
+  std::string band;   // percent, one decimal
+  std::string error;  // m, three decimals
   bool collided = false;
 };
 

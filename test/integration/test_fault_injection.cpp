@@ -17,10 +17,13 @@ protected:
   // Runs one case of the script; its output is in output().
   int run(const std::string& name, int port)
   {
-    return shell("PATH=/usr/bin:$PATH /usr/bin/python3 " + kScript + " " + std::to_string(port) +
-                 " FaultInjection." + name + " > " + (dir_ / "out.txt").string() + " 2>&1");
+    return shell("PATH=/usr/bin:$PATH /usr/bin/python3 " + kScript + " " + std::to_string(port) + " FaultInjection." +
+                 name + " > " + (dir_ / "out.txt").string() + " 2>&1");
   }
-  std::string output() const { return readFile(dir_ / "out.txt"); }
+  std::string output() const
+  {
+    return readFile(dir_ / "out.txt");
+  }
 };
 
 TEST_F(FaultInjection, ARestartedSimulatorIsRecoveredFrom)

@@ -17,10 +17,13 @@ class LaunchChecked : public wallfollow_rl::test::ScratchDirTest
 protected:
   int run(const std::string& args, int port)
   {
-    return shell("ROS_MASTER_URI=http://localhost:" + std::to_string(port) + " /usr/bin/python3 " + kScript + " " + args +
-                 " > " + (dir_ / "out.txt").string() + " 2>&1");
+    return shell("ROS_MASTER_URI=http://localhost:" + std::to_string(port) + " /usr/bin/python3 " + kScript + " " +
+                 args + " > " + (dir_ / "out.txt").string() + " 2>&1");
   }
-  std::string output() const { return readFile(dir_ / "out.txt"); }
+  std::string output() const
+  {
+    return readFile(dir_ / "out.txt");
+  }
 };
 
 TEST_F(LaunchChecked, ASuccessfulTrainingEndsWithOneSuccessLineAndStatusZero)
@@ -35,9 +38,9 @@ TEST_F(LaunchChecked, ASuccessfulTrainingEndsWithOneSuccessLineAndStatusZero)
 TEST_F(LaunchChecked, AFailedTrainingExitsNonZeroSayingSo)
 {
   const std::string table = (dir_ / "q_table.yaml").string();
-  EXPECT_EQ(run("--expect " + table + " train.launch episodes:=2 algorithm:=no_such_algorithm out:=" + dir_.string(),
-                11742),
-            1)
+  EXPECT_EQ(
+      run("--expect " + table + " train.launch episodes:=2 algorithm:=no_such_algorithm out:=" + dir_.string(), 11742),
+      1)
       << output();
   EXPECT_NE(output().find("FAILED: learner exited with status 1"), std::string::npos) << output();
 }

@@ -27,13 +27,15 @@ std::vector<std::string> splitCsv(const std::string& line)
   bool quoted = false;
   for (char c : line)
   {
-    if (c == '"') quoted = !quoted;
+    if (c == '"')
+      quoted = !quoted;
     else if (c == ',' && !quoted)
     {
       fields.push_back(field);
       field.clear();
     }
-    else field += c;
+    else
+      field += c;
   }
   fields.push_back(field);
   return fields;
@@ -47,7 +49,8 @@ TEST_F(PdStateActions, CountsEveryScanOnceAndMapsTheReferenceStateToStraight)
   const std::string out = readFile(dir_ / "out.txt");
   // One line per start; the PD drives the straight wall without a collision.
   int starts = 0;
-  for (std::size_t at = out.find("PD from"); at != std::string::npos; at = out.find("PD from", at + 1)) ++starts;
+  for (std::size_t at = out.find("PD from"); at != std::string::npos; at = out.find("PD from", at + 1))
+    ++starts;
   ASSERT_GT(starts, 0) << out;
   EXPECT_EQ(out.find("collision"), std::string::npos) << out;
   EXPECT_NE(out.find("straight: "), std::string::npos) << out;
@@ -66,7 +69,8 @@ TEST_F(PdStateActions, CountsEveryScanOnceAndMapsTheReferenceStateToStraight)
     ASSERT_EQ(f.size(), 9U) << line;
     const long scans = std::stol(f[2]);
     long per_action = 0;
-    for (int a = 3; a < 8; ++a) per_action += std::stol(f[static_cast<std::size_t>(a)]);
+    for (int a = 3; a < 8; ++a)
+      per_action += std::stol(f[static_cast<std::size_t>(a)]);
     EXPECT_EQ(per_action, scans) << line;
     total += scans;
     ++rows;

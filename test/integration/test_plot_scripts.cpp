@@ -25,7 +25,10 @@ protected:
                  " 2> " + (dir_ / "stderr.txt").string());
   }
 
-  std::string stderrText() const { return readFile(dir_ / "stderr.txt"); }
+  std::string stderrText() const
+  {
+    return readFile(dir_ / "stderr.txt");
+  }
 
   static bool isPng(const fs::path& p)
   {
@@ -34,7 +37,6 @@ protected:
     in.read(sig, 8);
     return in && std::string(sig + 1, 3) == "PNG" && fs::file_size(p) > 1000;
   }
-
 };
 
 TEST_F(PlotScripts, LearningCurvesFromTwoSeeds)
@@ -44,7 +46,7 @@ TEST_F(PlotScripts, LearningCurvesFromTwoSeeds)
                                         "/episodes_seed2.csv --window 5 --out " + out),
             0)
       << stderrText();
-  for (const char* png : {"watched_demo.png", "return.png", "length.png", "good_band.png"})
+  for (const char* png : { "watched_demo.png", "return.png", "length.png", "good_band.png" })
   {
     EXPECT_TRUE(isPng(fs::path(out) / png)) << png;
   }
@@ -116,8 +118,8 @@ TEST_F(PlotScripts, MalformedInputIsAClearError)
 
   const fs::path world = dir_ / "world.yaml";
   std::ofstream(world) << "name: broken\nwalls:\n  - {name: w, segment: [0, 0, 1]}\n";
-  EXPECT_EQ(run("plot_trajectory.py", kFixtures + "/trajectory.csv --world " + world.string() + " --out " +
-                                          (dir_ / "t.png").string()),
+  EXPECT_EQ(run("plot_trajectory.py",
+                kFixtures + "/trajectory.csv --world " + world.string() + " --out " + (dir_ / "t.png").string()),
             2);
   EXPECT_NE(stderrText().find("walls[0].segment"), std::string::npos) << stderrText();
   EXPECT_FALSE(fs::exists(dir_ / "t.png"));

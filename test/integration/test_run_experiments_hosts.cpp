@@ -20,7 +20,10 @@ protected:
     return shell("PATH=/usr/bin:$PATH /usr/bin/python3 " + kScript + " " + std::to_string(port) + " > " +
                  (dir_ / "out.txt").string() + " 2>&1");
   }
-  std::string output() const { return readFile(dir_ / "out.txt"); }
+  std::string output() const
+  {
+    return readFile(dir_ / "out.txt");
+  }
 };
 
 TEST_F(RunExperimentsHosts, RunsSpreadOverSshGiveTheResultsOfALocalRun)

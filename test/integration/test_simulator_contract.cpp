@@ -20,10 +20,10 @@ namespace wallfollow_rl
 {
 namespace
 {
-constexpr double kMount = 0.064;        // m: base_scan behind base_footprint
-constexpr double kFloatRange = 1e-5;    // m: a float reading of an exact distance below 3.5 m
+constexpr double kMount = 0.064;          // m: base_scan behind base_footprint
+constexpr double kFloatRange = 1e-5;      // m: a float reading of an exact distance below 3.5 m
 constexpr double kContactTravel = 0.005;  // m: a contact is found within one substep of travel
-constexpr double kNoScanWait = 0.3;     // s: how long a paused simulator must stay silent
+constexpr double kNoScanWait = 0.3;       // s: how long a paused simulator must stay silent
 
 bool g_lockstep = true;
 bool g_twins = false;
@@ -62,7 +62,8 @@ TEST(SimulatorContract, OdomTfAndClock)
   // /tf is not latched: a waiting lockstep simulator must be stepped to publish it again.
   ASSERT_TRUE(waitUntil([&] {
     const bool can = buffer.canTransform("odom", "base_scan", ros::Time(0));
-    if (!can && g_lockstep) g_sim->step(0.0, 0.0);
+    if (!can && g_lockstep)
+      g_sim->step(0.0, 0.0);
     return can;
   }));
   const auto mount = buffer.lookupTransform("base_footprint", "base_scan", ros::Time(0));
@@ -73,7 +74,8 @@ TEST(SimulatorContract, OdomTfAndClock)
 
 TEST(SimulatorContract, RangesMatchTheGeometryAfterAReset)
 {
-  if (!g_lockstep) GTEST_SKIP() << "needs the noiseless lockstep simulator";
+  if (!g_lockstep)
+    GTEST_SKIP() << "needs the noiseless lockstep simulator";
   const World world = paperWorld();
   struct Case
   {
@@ -81,8 +83,8 @@ TEST(SimulatorContract, RangesMatchTheGeometryAfterAReset)
     std::vector<std::pair<int, double>> hand;  // beam, hand-computed distance
   };
   const std::vector<Case> cases = {
-      {1.0, 0.5, 0.0, {{0, 3.0 - (1.0 - kMount)}, {90, 2.975 - 0.5}, {180, 1.0 - kMount}, {270, 0.5}}},
-      {7.5, 4.6, M_PI / 2, {{0, 6.0 - (4.6 - kMount)}, {90, 0.5}, {270, 0.5}}},
+    { 1.0, 0.5, 0.0, { { 0, 3.0 - (1.0 - kMount) }, { 90, 2.975 - 0.5 }, { 180, 1.0 - kMount }, { 270, 0.5 } } },
+    { 7.5, 4.6, M_PI / 2, { { 0, 6.0 - (4.6 - kMount) }, { 90, 0.5 }, { 270, 0.5 } } },
   };
   for (const Case& c : cases)
   {
@@ -90,7 +92,8 @@ TEST(SimulatorContract, RangesMatchTheGeometryAfterAReset)
     ASSERT_TRUE(res.success) << res.message;
     const auto scan = g_sim->scanAt(res.stamp);
     ASSERT_TRUE(scan) << "no scan stamped " << res.stamp;
-    for (const auto& h : c.hand) EXPECT_NEAR(scan->ranges[h.first], h.second, kFloatRange) << "beam " << h.first;
+    for (const auto& h : c.hand)
+      EXPECT_NEAR(scan->ranges[h.first], h.second, kFloatRange) << "beam " << h.first;
     const double ox = c.x - kMount * std::cos(c.yaw);
     const double oy = c.y - kMount * std::sin(c.yaw);
     for (std::size_t i = 0; i < 360; ++i)
@@ -116,7 +119,8 @@ TEST(SimulatorContract, DrivingIntoAWallReportsACollision)
   g_sim->collisions_.clear();
   if (g_lockstep)
   {
-    for (int i = 0; i < 60 && g_sim->collisions_.empty(); ++i) ASSERT_TRUE(g_sim->step(0.26, 0.0));
+    for (int i = 0; i < 60 && g_sim->collisions_.empty(); ++i)
+      ASSERT_TRUE(g_sim->step(0.26, 0.0));
   }
   else
   {
@@ -191,7 +195,8 @@ TEST(SimulatorContract, ResetRefusesAPoseWhoseFootprintOverlapsAWall)
 
 TEST(SimulatorContract, PauseHoldsLockstepUntilResume)
 {
-  if (!g_lockstep) GTEST_SKIP() << "lockstep only";
+  if (!g_lockstep)
+    GTEST_SKIP() << "lockstep only";
   const auto res = g_sim->reset("south", false);
   ASSERT_TRUE(g_sim->scanAt(res.stamp));
   ASSERT_TRUE(g_sim->pause());
@@ -204,13 +209,14 @@ TEST(SimulatorContract, PauseHoldsLockstepUntilResume)
 
 TEST(SimulatorContract, LockstepTwinsAreBitIdentical)
 {
-  if (!g_twins) GTEST_SKIP() << "no twins launched";
+  if (!g_twins)
+    GTEST_SKIP() << "no twins launched";
   SimClient a("/twin_a");
   SimClient b("/twin_b");
   ASSERT_TRUE(a.ready() && b.ready());
   std::vector<float> ranges[2];
   std::vector<double> poses[2];
-  SimClient* sims[2] = {&a, &b};
+  SimClient* sims[2] = { &a, &b };
   for (int k = 0; k < 2; ++k)
   {
     SimClient& s = *sims[k];
@@ -224,8 +230,8 @@ TEST(SimulatorContract, LockstepTwinsAreBitIdentical)
       const auto truth = s.truthAt(scan->header.stamp);
       ASSERT_TRUE(truth);
       ranges[k].insert(ranges[k].end(), scan->ranges.begin(), scan->ranges.end());
-      poses[k].insert(poses[k].end(), {truth->pose.pose.position.x, truth->pose.pose.position.y,
-                                       truth->pose.pose.orientation.z, scan->header.stamp.toSec()});
+      poses[k].insert(poses[k].end(), { truth->pose.pose.position.x, truth->pose.pose.position.y,
+                                        truth->pose.pose.orientation.z, scan->header.stamp.toSec() });
     }
   }
   // Each twin's /clock is remapped into its namespace.
@@ -241,13 +247,14 @@ TEST(SimulatorContract, BadWorldFileExitsNonZeroNamingFileAndField)
 {
   std::string bad;
   ros::param::get("~bad_world", bad);
-  const std::string cmd = std::string(SIMULATOR_EXE) + " __name:=bad_world_sim __ns:=/bad_world_test _world:=" + bad +
-                          " 2>&1";
+  const std::string cmd =
+      std::string(SIMULATOR_EXE) + " __name:=bad_world_sim __ns:=/bad_world_test _world:=" + bad + " 2>&1";
   FILE* pipe = popen(cmd.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string output;
   char buf[512];
-  while (std::fgets(buf, sizeof buf, pipe)) output += buf;
+  while (std::fgets(buf, sizeof buf, pipe))
+    output += buf;
   const int status = pclose(pipe);
   ASSERT_TRUE(WIFEXITED(status)) << output;
   EXPECT_NE(WEXITSTATUS(status), 0) << output;
@@ -265,7 +272,8 @@ TEST(SimulatorContract, AStartWhoseFootprintOverlapsAWallExitsNonZeroNamingTheSt
   ASSERT_NE(pipe, nullptr);
   std::string output;
   char buf[512];
-  while (std::fgets(buf, sizeof buf, pipe)) output += buf;
+  while (std::fgets(buf, sizeof buf, pipe))
+    output += buf;
   const int status = pclose(pipe);
   ASSERT_TRUE(WIFEXITED(status)) << output;
   EXPECT_NE(WEXITSTATUS(status), 0) << output;

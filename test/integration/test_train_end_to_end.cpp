@@ -41,9 +41,8 @@ TEST(TrainEndToEnd, TableAndStatistics)
   ASSERT_TRUE(pnh.getParam("out", out));
   ASSERT_TRUE(pnh.getParam("episodes", episodes));
   std::vector<EpisodeStats> stats;
-  ros::Subscriber sub = nh.subscribe<EpisodeStats>("episode", 100, [&](const EpisodeStats::ConstPtr& m) {
-    stats.push_back(*m);
-  });
+  ros::Subscriber sub =
+      nh.subscribe<EpisodeStats>("episode", 100, [&](const EpisodeStats::ConstPtr& m) { stats.push_back(*m); });
   const std::string table_path = out + "/q_table.yaml";
   ASSERT_TRUE(spinUntil([&] { return static_cast<int>(stats.size()) >= episodes; }, kTimeoutSeconds))
       << "received " << stats.size() << " of " << episodes << " EpisodeStats";
@@ -56,8 +55,7 @@ TEST(TrainEndToEnd, TableAndStatistics)
     EXPECT_EQ(s.episode, static_cast<unsigned>(i + 1));
     EXPECT_GT(s.steps, 0U);
     EXPECT_NEAR(s.sim_time, 0.1 * s.steps, 1e-6);
-    EXPECT_TRUE(s.end_reason == "collision" || s.end_reason == "stuck" || s.end_reason == "time_limit")
-        << s.end_reason;
+    EXPECT_TRUE(s.end_reason == "collision" || s.end_reason == "stuck" || s.end_reason == "time_limit") << s.end_reason;
     EXPECT_EQ(s.watched_actions.size(), 5U);
     EXPECT_EQ(s.watched_ratio.size(), 5U);
     EXPECT_TRUE(std::isfinite(s.total_reward));

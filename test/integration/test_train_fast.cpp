@@ -31,7 +31,8 @@ TEST_F(TrainFast, LapChecksAreRecordedAndLeaveTrainingUntouched)
   const fs::path plain = dir_ / "plain";
   const fs::path checked = dir_ / "checked";
   ASSERT_EQ(run("--quiet --seed 3 --episodes 30 --out " + plain.string()), 0) << readFile(dir_ / "out.txt");
-  ASSERT_EQ(run("--quiet --seed 3 --episodes 30 --lap-check-every 20 --lap-check-seconds 30 --out " + checked.string()), 0)
+  ASSERT_EQ(run("--quiet --seed 3 --episodes 30 --lap-check-every 20 --lap-check-seconds 30 --out " + checked.string()),
+            0)
       << readFile(dir_ / "out.txt");
   EXPECT_NE(readFile(dir_ / "out.txt").find("first clean lap: "), std::string::npos) << readFile(dir_ / "out.txt");
   EXPECT_FALSE(fs::exists(plain / "lap_checks.csv"));
@@ -42,7 +43,8 @@ TEST_F(TrainFast, LapChecksAreRecordedAndLeaveTrainingUntouched)
   std::istringstream csv(readFile(checked / "lap_checks.csv"));
   std::string line;
   std::vector<std::string> rows;
-  while (std::getline(csv, line)) rows.push_back(line);
+  while (std::getline(csv, line))
+    rows.push_back(line);
   ASSERT_EQ(rows.size(), 3U) << readFile(checked / "lap_checks.csv");
   EXPECT_EQ(rows[0], "episode,start,laps,end_reason,sim_time");
   EXPECT_EQ(rows[1].rfind("20,south,", 0), 0U) << rows[1];
@@ -50,7 +52,8 @@ TEST_F(TrainFast, LapChecksAreRecordedAndLeaveTrainingUntouched)
   for (std::size_t i = 1; i < rows.size(); ++i)
   {
     // Each run ends on a collision or after the 30 s of --lap-check-seconds.
-    const bool ok = rows[i].find(",collision,") != std::string::npos || rows[i].find(",time_limit,30.0") != std::string::npos;
+    const bool ok =
+        rows[i].find(",collision,") != std::string::npos || rows[i].find(",time_limit,30.0") != std::string::npos;
     EXPECT_TRUE(ok) << rows[i];
   }
 }
@@ -78,27 +81,31 @@ TEST_F(TrainFast, ScanRateSetsTheControlPeriod)
   }
   EXPECT_EQ(rows, 4);
   EXPECT_EQ(run("--episodes 5 --scan-rate 0"), 2);
-  EXPECT_NE(readFile(dir_ / "out.txt").find("--scan-rate must be > 0 Hz"), std::string::npos) << readFile(dir_ / "out.txt");
+  EXPECT_NE(readFile(dir_ / "out.txt").find("--scan-rate must be > 0 Hz"), std::string::npos)
+      << readFile(dir_ / "out.txt");
 }
 
 TEST_F(TrainFast, BadLapCheckOptionsAreRejected)
 {
   EXPECT_EQ(run("--episodes 5 --lap-check-every -1"), 2);
-  EXPECT_NE(readFile(dir_ / "out.txt").find("--lap-check-every must be >= 0"), std::string::npos) << readFile(dir_ / "out.txt");
+  EXPECT_NE(readFile(dir_ / "out.txt").find("--lap-check-every must be >= 0"), std::string::npos)
+      << readFile(dir_ / "out.txt");
   EXPECT_EQ(run("--episodes 5 --lap-check-every 2 --lap-check-start nowhere"), 2);
   EXPECT_NE(readFile(dir_ / "out.txt").find("has no start 'nowhere'"), std::string::npos) << readFile(dir_ / "out.txt");
   EXPECT_EQ(run("--world u_turn --episodes 5 --lap-check-every 2"), 2);
   EXPECT_NE(readFile(dir_ / "out.txt").find("has no lap"), std::string::npos) << readFile(dir_ / "out.txt");
   EXPECT_EQ(run("--episodes 5 --lap-check-seconds 0"), 2);
-  EXPECT_NE(readFile(dir_ / "out.txt").find("--lap-check-seconds must be > 0 s"), std::string::npos) << readFile(dir_ / "out.txt");
+  EXPECT_NE(readFile(dir_ / "out.txt").find("--lap-check-seconds must be > 0 s"), std::string::npos)
+      << readFile(dir_ / "out.txt");
 }
 
 TEST_F(TrainFast, TrainsOnSeveralWorldsInTurnAndEvaluatesOnOthers)
 {
   const std::string out = (dir_ / "multi").string();
-  ASSERT_EQ(run("--quiet --seed 2 --episodes 4 --world straight,u_turn --eval 5 --eval-world inside_corner,i_turn --out " +
-                out),
-            0)
+  ASSERT_EQ(
+      run("--quiet --seed 2 --episodes 4 --world straight,u_turn --eval 5 --eval-world inside_corner,i_turn --out " +
+          out),
+      0)
       << readFile(dir_ / "out.txt");
   const std::string text = readFile(dir_ / "out.txt");
   EXPECT_NE(text.find("on 2 worlds (straight, ...)"), std::string::npos) << text;
@@ -149,7 +156,8 @@ TEST_F(TrainFast, EveryStartIsEvaluatedInAFreshSimulator)
   // (the noise stream and the clock used to carry on from one start to the next).
   ASSERT_EQ(run("--quiet --episodes 0 --controller pd --eval 30"), 0) << readFile(dir_ / "out.txt");
   const std::string all = readFile(dir_ / "out.txt");
-  ASSERT_EQ(run("--quiet --episodes 0 --controller pd --eval 30 --eval-start thin_south"), 0) << readFile(dir_ / "out.txt");
+  ASSERT_EQ(run("--quiet --episodes 0 --controller pd --eval 30 --eval-start thin_south"), 0)
+      << readFile(dir_ / "out.txt");
   const std::string alone = readFile(dir_ / "out.txt");
   const auto line = [](const std::string& text) {
     const auto at = text.find("pd from thin_south");

@@ -152,7 +152,8 @@ TEST_F(UserStrategy, WithoutARosPackagePathTheToolsUseTheBuiltinStrategiesAndGiv
   ASSERT_EQ(run(kWithoutRos + TRAIN_FAST_PATH + " --list-algorithms"), 0) << output();
   EXPECT_NE(output().find("train_fast: update strategies: the built-in strategies (pluginlib:"), std::string::npos)
       << output();
-  EXPECT_NE(output().find("double_q\nexpected_sarsa\nq_learning\nsarsa\nsarsa_lambda\n"), std::string::npos) << output();
+  EXPECT_NE(output().find("double_q\nexpected_sarsa\nq_learning\nsarsa\nsarsa_lambda\n"), std::string::npos)
+      << output();
 
   const std::string args = " --quiet --episodes 4 --seed 3 --algorithm double_q --out ";
   ASSERT_EQ(run(std::string(TRAIN_FAST_PATH) + args + (dir_ / "plugins").string()), 0) << output();
@@ -163,8 +164,8 @@ TEST_F(UserStrategy, WithoutARosPackagePathTheToolsUseTheBuiltinStrategiesAndGiv
   EXPECT_EQ(a, statesOf((dir_ / "builtin" / "q_table.yaml").string()));
 
   const std::string bag = writeBag();
-  const std::string offline = " --preset " + kSourceDir + "/config/paper.yaml --algorithm sarsa_lambda --sweeps 2 " + bag +
-                              " --out ";
+  const std::string offline =
+      " --preset " + kSourceDir + "/config/paper.yaml --algorithm sarsa_lambda --sweeps 2 " + bag + " --out ";
   ASSERT_EQ(run(std::string(LEARN_FROM_BAG_PATH) + offline + (dir_ / "plugins.yaml").string()), 0) << output();
   ASSERT_EQ(run(kWithoutRos + LEARN_FROM_BAG_PATH + offline + (dir_ / "builtin.yaml").string()), 0) << output();
   EXPECT_NE(output().find("learn_from_bag: update strategies: the built-in strategies"), std::string::npos) << output();

@@ -21,7 +21,8 @@ protected:
 
 TEST_F(WorldSuite, PrintsOneRowPerControllerOnPaperAndTheValidationWorlds)
 {
-  ASSERT_EQ(run("--out " + dir_.string() + " --seeds 1 --variants default,sixty_states --episodes 2 --seconds 5 "
+  ASSERT_EQ(run("--out " + dir_.string() +
+                " --seeds 1 --variants default,sixty_states --episodes 2 --seconds 5 "
                 "--train-worlds 2 --eval-worlds 2"),
             0)
       << readFile(dir_ / "err.txt");

@@ -19,7 +19,8 @@ inline double bruteForceRange(const World& world, double ox, double oy, double a
   double best = std::numeric_limits<double>::infinity();
   for (const Wall& w : world.walls)
   {
-    if (w.contains(ox, oy)) return 0.0;
+    if (w.contains(ox, oy))
+      return 0.0;
     const auto c = w.corners();
     for (std::size_t i = 0; i < 4; ++i)
     {
@@ -28,10 +29,12 @@ inline double bruteForceRange(const World& world, double ox, double oy, double a
       const double ex = b.x - a.x;
       const double ey = b.y - a.y;
       const double den = dx * ey - dy * ex;
-      if (std::abs(den) < 1e-15) continue;
+      if (std::abs(den) < 1e-15)
+        continue;
       const double t = ((a.x - ox) * ey - (a.y - oy) * ex) / den;
       const double s = ((a.x - ox) * dy - (a.y - oy) * dx) / den;
-      if (t > 0.0 && s >= 0.0 && s <= 1.0) best = std::min(best, t);
+      if (t > 0.0 && s >= 0.0 && s <= 1.0)
+        best = std::min(best, t);
     }
   }
   return best;

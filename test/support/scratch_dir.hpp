@@ -29,7 +29,10 @@ protected:
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
+  void TearDown() override
+  {
+    std::filesystem::remove_all(dir_);
+  }
 
   // Exit status of `command` run by the shell (-1 if it did not exit normally).
   static int shell(const std::string& command)

@@ -26,7 +26,8 @@ inline bool waitUntil(const std::function<bool()>& done, double timeout = kWait)
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(timeout);
   while (!done())
   {
-    if (!ros::ok() || ros::WallTime::now() > deadline) return false;
+    if (!ros::ok() || ros::WallTime::now() > deadline)
+      return false;
     ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.01));
   }
   return true;
@@ -38,20 +39,19 @@ public:
   explicit SimClient(const std::string& ns) : nh_(ns)
   {
     const auto hints = ros::TransportHints().tcpNoDelay();
-    scan_sub_ = nh_.subscribe<sensor_msgs::LaserScan>("scan", 100, [this](const sensor_msgs::LaserScan::ConstPtr& m) {
-      scans_.push_back(m);
-    }, ros::VoidConstPtr(), hints);
-    truth_sub_ = nh_.subscribe<nav_msgs::Odometry>("ground_truth", 100, [this](const nav_msgs::Odometry::ConstPtr& m) {
-      truths_.push_back(m);
-    }, ros::VoidConstPtr(), hints);
-    odom_sub_ = nh_.subscribe<nav_msgs::Odometry>("odom", 100, [this](const nav_msgs::Odometry::ConstPtr& m) {
-      odom_ = m;
-    }, ros::VoidConstPtr(), hints);
-    collision_sub_ = nh_.subscribe<wallfollow_rl::Collision>("collision", 100,
-        [this](const wallfollow_rl::Collision::ConstPtr& m) { collisions_.push_back(m); }, ros::VoidConstPtr(), hints);
-    clock_sub_ = nh_.subscribe<rosgraph_msgs::Clock>("clock", 100, [this](const rosgraph_msgs::Clock::ConstPtr& m) {
-      clock_ = m;
-    }, ros::VoidConstPtr(), hints);
+    scan_sub_ = nh_.subscribe<sensor_msgs::LaserScan>(
+        "scan", 100, [this](const sensor_msgs::LaserScan::ConstPtr& m) { scans_.push_back(m); }, ros::VoidConstPtr(),
+        hints);
+    truth_sub_ = nh_.subscribe<nav_msgs::Odometry>(
+        "ground_truth", 100, [this](const nav_msgs::Odometry::ConstPtr& m) { truths_.push_back(m); },
+        ros::VoidConstPtr(), hints);
+    odom_sub_ = nh_.subscribe<nav_msgs::Odometry>(
+        "odom", 100, [this](const nav_msgs::Odometry::ConstPtr& m) { odom_ = m; }, ros::VoidConstPtr(), hints);
+    collision_sub_ = nh_.subscribe<wallfollow_rl::Collision>(
+        "collision", 100, [this](const wallfollow_rl::Collision::ConstPtr& m) { collisions_.push_back(m); },
+        ros::VoidConstPtr(), hints);
+    clock_sub_ = nh_.subscribe<rosgraph_msgs::Clock>(
+        "clock", 100, [this](const rosgraph_msgs::Clock::ConstPtr& m) { clock_ = m; }, ros::VoidConstPtr(), hints);
     cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
     reset_ = nh_.serviceClient<wallfollow_rl::Reset>("reset");
     pause_ = nh_.serviceClient<std_srvs::Empty>("pause");
@@ -65,16 +65,22 @@ public:
            waitUntil([this] { return cmd_pub_.getNumSubscribers() > 0 && !scans_.empty(); });
   }
 
-  sensor_msgs::LaserScan::ConstPtr lastScan() const { return scans_.empty() ? nullptr : scans_.back(); }
+  sensor_msgs::LaserScan::ConstPtr lastScan() const
+  {
+    return scans_.empty() ? nullptr : scans_.back();
+  }
 
   sensor_msgs::LaserScan::ConstPtr scanAt(const ros::Time& stamp, double timeout = kWait)
   {
     sensor_msgs::LaserScan::ConstPtr found;
-    waitUntil([&] {
-      for (auto it = scans_.rbegin(); it != scans_.rend(); ++it)
-        if ((*it)->header.stamp == stamp) return static_cast<bool>(found = *it);
-      return false;
-    }, timeout);
+    waitUntil(
+        [&] {
+          for (auto it = scans_.rbegin(); it != scans_.rend(); ++it)
+            if ((*it)->header.stamp == stamp)
+              return static_cast<bool>(found = *it);
+          return false;
+        },
+        timeout);
     return found;
   }
 
@@ -83,7 +89,8 @@ public:
     nav_msgs::Odometry::ConstPtr found;
     waitUntil([&] {
       for (auto it = truths_.rbegin(); it != truths_.rend(); ++it)
-        if ((*it)->header.stamp == stamp) return static_cast<bool>(found = *it);
+        if ((*it)->header.stamp == stamp)
+          return static_cast<bool>(found = *it);
       return false;
     });
     return found;
@@ -98,10 +105,13 @@ public:
     cmd.angular.z = w;
     cmd_pub_.publish(cmd);
     sensor_msgs::LaserScan::ConstPtr next;
-    waitUntil([&] {
-      if (scans_.back()->header.stamp > last) next = scans_.back();
-      return static_cast<bool>(next);
-    }, timeout);
+    waitUntil(
+        [&] {
+          if (scans_.back()->header.stamp > last)
+            next = scans_.back();
+          return static_cast<bool>(next);
+        },
+        timeout);
     return next;
   }
 
@@ -113,7 +123,8 @@ public:
     cmd_pub_.publish(cmd);
   }
 
-  wallfollow_rl::Reset::Response reset(const std::string& start, bool random, double x = 0, double y = 0, double yaw = 0)
+  wallfollow_rl::Reset::Response reset(const std::string& start, bool random, double x = 0, double y = 0,
+                                       double yaw = 0)
   {
     wallfollow_rl::Reset srv;
     srv.request.start = start;
@@ -121,7 +132,8 @@ public:
     srv.request.x = x;
     srv.request.y = y;
     srv.request.yaw = yaw;
-    if (!reset_.call(srv)) srv.response.message = "call failed";
+    if (!reset_.call(srv))
+      srv.response.message = "call failed";
     return srv.response;
   }
 

@@ -26,7 +26,7 @@ constexpr double kAlongCheck = 0.1;  // m ahead of and behind the start: same di
 
 inline double rightDistance(const World& w, const Pose2D& p)
 {
-  const RayCaster right(w, BeamLayout{1, -M_PI / 2, 1.0});
+  const RayCaster right(w, BeamLayout{ 1, -M_PI / 2, 1.0 });
   std::vector<double> r;
   right.cast(p, 100.0, r);
   return r[0];
@@ -42,9 +42,9 @@ inline void checkStarts(const World& w)
     SCOPED_TRACE(w.name + " start " + s.name);
     EXPECT_TRUE(sim.poseIsFree(s.pose));
     EXPECT_NEAR(rightDistance(w, s.pose), kWallDistance, kDistanceTolerance);
-    for (double d : {-kAlongCheck, kAlongCheck})
+    for (double d : { -kAlongCheck, kAlongCheck })
     {
-      const Pose2D q{s.pose.x + d * std::cos(s.pose.yaw), s.pose.y + d * std::sin(s.pose.yaw), s.pose.yaw};
+      const Pose2D q{ s.pose.x + d * std::cos(s.pose.yaw), s.pose.y + d * std::sin(s.pose.yaw), s.pose.yaw };
       EXPECT_NEAR(rightDistance(w, q), kWallDistance, kDistanceTolerance);
     }
     sim.reset(s.pose);

@@ -169,8 +169,8 @@ TEST(AgentConfig, AStoredStateSpaceWithoutHeadingHasNoneWhateverTheFallback)
   const StateConfig got = stateConfigFromMetadata(describeAgentConfig(AgentConfig()), with_heading, "t.yaml");
   EXPECT_TRUE(got.heading_bounds.empty());
   // Nor does a table that stores no state keys at all (the hand-written one: 60 states).
-  EXPECT_TRUE(stateConfigFromMetadata({ { "rule", "front close: hard_left" } }, with_heading, "t.yaml")
-                  .heading_bounds.empty());
+  EXPECT_TRUE(
+      stateConfigFromMetadata({ { "rule", "front close: hard_left" } }, with_heading, "t.yaml").heading_bounds.empty());
   // A table with a heading keeps it, bounds, sector and all.
   AgentConfig trained;
   trained.state.heading_bounds = { -20.0, -5.0, 5.0, 20.0 };
@@ -237,9 +237,9 @@ TEST(TableConflicts, AResumedCheckpointMustContinueWithEveryStoredSetting)
     EXPECT_NE(what.find("alpha: the table has 0.1, this run asks for 0.2"), std::string::npos) << what;
   }
   // A setting the checkpoint lacks (the preset added a strategy parameter) conflicts too.
-  EXPECT_EQ(tableConflicts(stored, run, { { "strategy.lambda", "0.9" }, { "strategy.x", "1" } }, TableUse::kResume,
-                           "c.yaml"),
-            std::vector<std::string>{ "strategy.x: the table has none, this run asks for 1" });
+  EXPECT_EQ(
+      tableConflicts(stored, run, { { "strategy.lambda", "0.9" }, { "strategy.x", "1" } }, TableUse::kResume, "c.yaml"),
+      std::vector<std::string>{ "strategy.x: the table has none, this run asks for 1" });
 }
 
 TEST(TableConflicts, AnInvalidStoredStateSpaceIsAnError)

@@ -16,7 +16,7 @@ constexpr double kSpeed = 0.2;
 
 EvaluationRegion box(const std::string& name, double x0, double y0, double x1, double y1)
 {
-  return EvaluationRegion{name, [=](double x, double y) { return x >= x0 && x <= x1 && y >= y0 && y <= y1; }};
+  return EvaluationRegion{ name, [=](double x, double y) { return x >= x0 && x <= x1 && y >= y0 && y <= y1; } };
 }
 
 EvaluationSample sampleAt(double t, double x, double y, double d, double w = 0.0)
@@ -64,7 +64,7 @@ TEST(Evaluation, ErrorsAreTimeWeightedAndBandIsInclusive)
 {
   Evaluation eval;
   // Three intervals: d = 0.45 (in band, |e| 0.05), 0.6 (out, 0.1), 0.3 (out, 0.2); last opens none.
-  const std::vector<double> d = {0.45, 0.6, 0.3, 2.0};
+  const std::vector<double> d = { 0.45, 0.6, 0.3, 2.0 };
   for (std::size_t i = 0; i < d.size(); ++i)
   {
     eval.addSample(sampleAt(i * kDt, kSpeed * i * kDt, 0.0, d[i]));
@@ -78,7 +78,7 @@ TEST(Evaluation, ErrorsAreTimeWeightedAndBandIsInclusive)
 TEST(Evaluation, HittingAWallFailsTheBehaviourAndStops)
 {
   Evaluation eval;
-  eval.setTask(EvaluationTask{"straight", box("goal", 5.0, -1.0, 6.0, 1.0), 60.0});
+  eval.setTask(EvaluationTask{ "straight", box("goal", 5.0, -1.0, 6.0, 1.0), 60.0 });
   // Drives towards a wall at x = 1 m; the contact begins at t = 5 s, before the goal.
   for (int i = 0; i <= 50; ++i)
   {
@@ -105,7 +105,7 @@ TEST(Evaluation, HittingAWallFailsTheBehaviourAndStops)
 TEST(Evaluation, ReachingTheGoalInTimeSucceedsAndLateDoesNot)
 {
   Evaluation eval;
-  eval.setTask(EvaluationTask{"straight", box("goal", 1.0, -1.0, 2.0, 1.0), 60.0});
+  eval.setTask(EvaluationTask{ "straight", box("goal", 1.0, -1.0, 2.0, 1.0), 60.0 });
   driveStraight(&eval, 60, 0.5);
   EXPECT_TRUE(eval.done());
   EvaluationMetrics m = eval.metrics();
@@ -115,7 +115,7 @@ TEST(Evaluation, ReachingTheGoalInTimeSucceedsAndLateDoesNot)
   EXPECT_NEAR(m.goal_time, 5.0, 1e-6);  // x = 1.0 m at 0.2 m/s
 
   Evaluation late;
-  late.setTask(EvaluationTask{"straight", box("goal", 1.0, -1.0, 2.0, 1.0), 4.0});
+  late.setTask(EvaluationTask{ "straight", box("goal", 1.0, -1.0, 2.0, 1.0), 4.0 });
   for (int i = 0; i <= 60 && !late.done(); ++i)
   {
     late.addSample(sampleAt(i * kDt, kSpeed * i * kDt, 0.0, 0.5));
@@ -132,7 +132,7 @@ TEST(Evaluation, RunEndingEarlyIsNotReached)
   EvaluationConfig config;
   config.stop.duration = 2.0;
   Evaluation eval(config);
-  eval.setTask(EvaluationTask{"u_turn", box("goal", 10.0, 10.0, 11.0, 11.0), 60.0});
+  eval.setTask(EvaluationTask{ "u_turn", box("goal", 10.0, 10.0, 11.0, 11.0), 60.0 });
   driveStraight(&eval, 100, 0.5);
   const EvaluationMetrics m = eval.metrics();
   EXPECT_EQ(m.stop_reason, "duration");
@@ -143,8 +143,8 @@ TEST(Evaluation, RunEndingEarlyIsNotReached)
 // teleport-free steps of at most 0.02 m along the square's edges.
 std::vector<EvaluationRegion> squareLap()
 {
-  return {box("cp1", 0.85, -1.15, 1.15, -0.85), box("cp2", 0.85, 0.85, 1.15, 1.15),
-          box("cp3", -1.15, 0.85, -0.85, 1.15), box("cp4", -1.15, -1.15, -0.85, -0.85)};
+  return { box("cp1", 0.85, -1.15, 1.15, -0.85), box("cp2", 0.85, 0.85, 1.15, 1.15),
+           box("cp3", -1.15, 0.85, -0.85, 1.15), box("cp4", -1.15, -1.15, -0.85, -0.85) };
 }
 
 struct Walker
@@ -177,14 +177,14 @@ TEST(Evaluation, LapsCountCheckpointsInOrderOnly)
   config.stop.on_collision = false;
   Evaluation eval(config);
   eval.setLap(squareLap());
-  Walker walk{&eval};
+  Walker walk{ &eval };
   walk.x = 0.0;
   walk.y = -1.0;
   eval.addSample(sampleAt(0.0, walk.x, walk.y, 0.5));
-  walk.to(1.0, -1.0);  // enters cp1: anchor
-  walk.to(1.0, 1.0);   // cp2
-  walk.to(-1.0, 1.0);  // cp3
-  walk.to(-1.0, -1.0); // cp4
+  walk.to(1.0, -1.0);   // enters cp1: anchor
+  walk.to(1.0, 1.0);    // cp2
+  walk.to(-1.0, 1.0);   // cp3
+  walk.to(-1.0, -1.0);  // cp4
   EXPECT_EQ(eval.metrics().laps, 0U);
   walk.to(1.0, -1.0);  // back at cp1: one lap
   EXPECT_EQ(eval.metrics().laps, 1U);
@@ -220,11 +220,11 @@ TEST(Evaluation, LapStartsAtTheFirstCheckpointEnteredAndStopsAfterN)
   config.stop.laps = 1;
   Evaluation eval(config);
   eval.setLap(squareLap());
-  Walker walk{&eval};
+  Walker walk{ &eval };
   walk.x = 1.0;
   walk.y = 0.0;
   eval.addSample(sampleAt(0.0, walk.x, walk.y, 0.5));
-  walk.to(1.0, 1.0);   // cp2 anchors
+  walk.to(1.0, 1.0);  // cp2 anchors
   walk.to(-1.0, 1.0);
   walk.to(-1.0, -1.0);
   walk.to(1.0, -1.0);
@@ -240,7 +240,7 @@ TEST(Evaluation, ResetJumpAddsNoDistanceAndRestartsTheLap)
   config.stop.on_collision = false;
   Evaluation eval(config);
   eval.setLap(squareLap());
-  Walker walk{&eval};
+  Walker walk{ &eval };
   walk.x = 0.0;
   walk.y = -1.0;
   eval.addSample(sampleAt(0.0, walk.x, walk.y, 0.5));
@@ -265,7 +265,7 @@ TEST(Evaluation, SwitchesPerMetreOnAHandWorkedSequence)
   Evaluation eval;
   // w: 0, 0, 0.785, 0.785, 0, -1.571, -1.571, 1e-7 -> switches at 2, 4, 5, 7 = 4
   // (the last: |1e-7 - (-1.571)| > 1e-6). The tiny change 1e-7 -> 6e-7 is not a switch.
-  const std::vector<double> w = {0.0, 0.0, 0.785, 0.785, 0.0, -1.571, -1.571, 1e-7, 6e-7};
+  const std::vector<double> w = { 0.0, 0.0, 0.785, 0.785, 0.0, -1.571, -1.571, 1e-7, 6e-7 };
   for (std::size_t i = 0; i < w.size(); ++i)
   {
     eval.addSample(sampleAt(i * kDt, 0.05 * i, 0.0, 0.5, w[i]));
@@ -320,12 +320,13 @@ TEST(Evaluation, RejectsBadInput)
 {
   EvaluationConfig bad;
   bad.band_low = 0.6;
-  EXPECT_THROW(Evaluation{bad}, std::invalid_argument);
+  EXPECT_THROW(Evaluation{ bad }, std::invalid_argument);
   EvaluationConfig negative;
   negative.stop.duration = -1.0;
-  EXPECT_THROW(Evaluation{negative}, std::invalid_argument);
+  EXPECT_THROW(Evaluation{ negative }, std::invalid_argument);
   Evaluation eval;
-  EXPECT_THROW(eval.setTask(EvaluationTask{"straight", EvaluationRegion{"goal", nullptr}, 10.0}), std::invalid_argument);
+  EXPECT_THROW(eval.setTask(EvaluationTask{ "straight", EvaluationRegion{ "goal", nullptr }, 10.0 }),
+               std::invalid_argument);
   EXPECT_THROW(eval.setLap({}), std::invalid_argument);
   eval.addSample(sampleAt(1.0, 0.0, 0.0, 0.5));
   EXPECT_THROW(eval.addSample(sampleAt(1.0, 0.0, 0.0, 0.5)), std::invalid_argument);

@@ -25,19 +25,19 @@ TEST(EvaluationReport, BoxAndPolygonRegions)
   EXPECT_FALSE(b.contains(0.9, 3.0));
   EXPECT_FALSE(b.contains(2.0, 4.1));
   // An L-shaped (concave) polygon.
-  const EvaluationRegion l = polygonRegion("cp", {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
+  const EvaluationRegion l = polygonRegion("cp", { { 0, 0 }, { 2, 0 }, { 2, 1 }, { 1, 1 }, { 1, 2 }, { 0, 2 } });
   EXPECT_TRUE(l.contains(0.5, 1.5));
   EXPECT_TRUE(l.contains(1.5, 0.5));
   EXPECT_FALSE(l.contains(1.5, 1.5));
   EXPECT_FALSE(l.contains(-0.1, 0.5));
   EXPECT_THROW(boxRegion("bad", 1.0, 0.0, 0.0, 1.0), std::invalid_argument);
-  EXPECT_THROW(polygonRegion("bad", {{0, 0}, {1, 1}}), std::invalid_argument);
+  EXPECT_THROW(polygonRegion("bad", { { 0, 0 }, { 1, 1 } }), std::invalid_argument);
 }
 
 TEST(EvaluationReport, YamlHasEveryMetricAndReadsBack)
 {
   Evaluation eval;
-  eval.setTask(EvaluationTask{"straight", boxRegion("goal", 0.5, -1.0, 1.0, 1.0), 60.0});
+  eval.setTask(EvaluationTask{ "straight", boxRegion("goal", 0.5, -1.0, 1.0, 1.0), 60.0 });
   for (int i = 0; i <= 40 && !eval.done(); ++i)
   {
     EvaluationSample s;
@@ -53,7 +53,8 @@ TEST(EvaluationReport, YamlHasEveryMetricAndReadsBack)
   const std::string path =
       (std::filesystem::temp_directory_path() / ("test_evaluation_report_" + std::to_string(::getpid()) + ".yaml"))
           .string();
-  writeEvaluationYaml(path, {{"world", "worlds/straight.yaml"}, {"controller", "pd"}}, StopConditions(), m, counts);
+  writeEvaluationYaml(path, { { "world", "worlds/straight.yaml" }, { "controller", "pd" } }, StopConditions(), m,
+                      counts);
   const YAML::Node y = YAML::LoadFile(path);
   std::remove(path.c_str());
   EXPECT_EQ(y["evaluated"]["world"].as<std::string>(), "worlds/straight.yaml");
@@ -65,12 +66,12 @@ TEST(EvaluationReport, YamlHasEveryMetricAndReadsBack)
   EXPECT_EQ(y["metrics"]["collisions"].as<int>(), 0);
   EXPECT_TRUE(std::isnan(y["metrics"]["first_collision_time"].as<double>()));
   EXPECT_EQ(y["messages"]["scans"].as<int>(), 26);
-  for (const char* key : {"distance", "mean_abs_error", "rms_error", "along_wall_speed", "collisions_per_100m",
-                          "switches_per_metre", "laps", "laps_before_collision", "lap_times"})
+  for (const char* key : { "distance", "mean_abs_error", "rms_error", "along_wall_speed", "collisions_per_100m",
+                           "switches_per_metre", "laps", "laps_before_collision", "lap_times" })
   {
     EXPECT_TRUE(y["metrics"][key]) << key;
   }
-  const std::string summary = formatSummary({{"world", "straight"}}, m, counts);
+  const std::string summary = formatSummary({ { "world", "straight" } }, m, counts);
   EXPECT_NE(summary.find("SUCCESS"), std::string::npos);
   EXPECT_NE(summary.find("100.0 %"), std::string::npos);
 }
@@ -79,8 +80,7 @@ TEST(EvaluationReport, UnwritablePathThrowsNamingIt)
 {
   try
   {
-    writeEvaluationYaml("/nonexistent_dir/evaluation.yaml", {}, StopConditions(), EvaluationMetrics(),
-                        MessageCounts());
+    writeEvaluationYaml("/nonexistent_dir/evaluation.yaml", {}, StopConditions(), EvaluationMetrics(), MessageCounts());
     FAIL() << "no exception";
   }
   catch (const std::runtime_error& e)

@@ -93,7 +93,8 @@ TEST_F(ExperimentSetup, AnUnknownAlgorithmIsAnErrorNamingTheKnownOnes)
   catch (const std::invalid_argument& e)
   {
     EXPECT_NE(std::string(e.what()).find("unknown algorithm 'td_zero'"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("double_q, expected_sarsa, q_learning, sarsa, sarsa_lambda"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("double_q, expected_sarsa, q_learning, sarsa, sarsa_lambda"),
+              std::string::npos)
         << e.what();
   }
 }

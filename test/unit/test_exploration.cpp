@@ -119,7 +119,8 @@ TEST(Exploration, SameSeedSameChoices)
   Rng b(123);
   for (int i = 0; i < 100; ++i)
   {
-    EXPECT_EQ(chooseAction({ 1, 2, 3, 4, 5 }, 0.5, 10.0, a).action, chooseAction({ 1, 2, 3, 4, 5 }, 0.5, 10.0, b).action);
+    EXPECT_EQ(chooseAction({ 1, 2, 3, 4, 5 }, 0.5, 10.0, a).action,
+              chooseAction({ 1, 2, 3, 4, 5 }, 0.5, 10.0, b).action);
   }
 }
 

@@ -28,7 +28,7 @@ LdsConfig noiseless()
 TEST(LdsModel, SigmaFollowsTheDatasheetAt3Sigma)
 {
   const LdsModel lds(LdsConfig{});
-  EXPECT_NEAR(lds.sigma(0.3), 0.005, kSigmaTolerance);        // 15 mm / 3
+  EXPECT_NEAR(lds.sigma(0.3), 0.005, kSigmaTolerance);             // 15 mm / 3
   EXPECT_NEAR(lds.sigma(2.0), 0.05 * 2.0 / 3.0, kSigmaTolerance);  // 5 % / 3
   LdsConfig one_sigma;
   one_sigma.accuracy_sigmas = 1.0;
@@ -39,7 +39,7 @@ TEST(LdsModel, ClipsToRangeAndReportsNoReturnAsZero)
 {
   LdsModel lds(noiseless());
   std::vector<float> out;
-  lds.measure({1.25, 0.05, 3.6, kInf, 0.12, 3.5}, out);
+  lds.measure({ 1.25, 0.05, 3.6, kInf, 0.12, 3.5 }, out);
   ASSERT_EQ(out.size(), 6U);
   EXPECT_EQ(out[0], 1.25F);
   EXPECT_EQ(out[1], 0.0F);  // closer than range_min
@@ -55,7 +55,7 @@ TEST(LdsModel, NoReturnAsInfinityByOption)
   c.no_return = NoReturn::kInfinity;
   LdsModel lds(c);
   std::vector<float> out;
-  lds.measure({kInf, 0.01, 2.0}, out);
+  lds.measure({ kInf, 0.01, 2.0 }, out);
   EXPECT_TRUE(std::isinf(out[0]));
   EXPECT_TRUE(std::isinf(out[1]));
   EXPECT_EQ(out[2], 2.0F);
@@ -114,10 +114,10 @@ TEST(LdsModel, RejectsBadConfig)
 {
   LdsConfig c;
   c.range_max = 0.1;
-  EXPECT_THROW(LdsModel{c}, std::invalid_argument);
+  EXPECT_THROW(LdsModel{ c }, std::invalid_argument);
   c = LdsConfig{};
   c.accuracy_sigmas = 0.0;
-  EXPECT_THROW(LdsModel{c}, std::invalid_argument);
+  EXPECT_THROW(LdsModel{ c }, std::invalid_argument);
 }
 
 TEST(Gaussian, StandardNormalAndUniform)

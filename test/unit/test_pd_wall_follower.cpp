@@ -45,8 +45,8 @@ public:
         {
           continue;
         }
-        const double t = (s.x1 * ey - s.y1 * ex) / den;   // along the beam
-        const double u = (s.x1 * dy - s.y1 * dx) / den;   // along the segment
+        const double t = (s.x1 * ey - s.y1 * ex) / den;  // along the beam
+        const double u = (s.x1 * dy - s.y1 * dx) / den;  // along the segment
         if (t > 0.0 && u >= 0.0 && u <= 1.0)
         {
           best = std::min(best, t);
@@ -83,13 +83,13 @@ Segment rightWall(double d, double yaw = 0.0)
   const double c = std::cos(-yaw);
   const double s = std::sin(-yaw);
   const double l = 5.0;
-  return Segment{c * -l - s * -d, s * -l + c * -d, c * l - s * -d, s * l + c * -d};
+  return Segment{ c * -l - s * -d, s * -l + c * -d, c * l - s * -d, s * l + c * -d };
 }
 
 TEST(PdWallFollower, ParallelWallAtSetDistanceGoesStraight)
 {
   PdWallFollower pd;
-  const PdCommand cmd = pd.compute(FakeScan({rightWall(0.5)}).view());
+  const PdCommand cmd = pd.compute(FakeScan({ rightWall(0.5) }).view());
   EXPECT_EQ(cmd.mode, PdMode::follow_wall);
   EXPECT_DOUBLE_EQ(cmd.v, 0.2);
   EXPECT_NEAR(cmd.distance, 0.5, 1e-3);
@@ -103,7 +103,7 @@ TEST(PdWallFollower, NoisyParallelWallStaysNearlyStraight)
   // LDS-01: about 15 mm under 0.5 m; a few seeds, each must stay well below a slight turn.
   for (unsigned seed = 1; seed <= 5; ++seed)
   {
-    const PdCommand cmd = pd.compute(FakeScan({rightWall(0.5)}, 0.015, seed).view());
+    const PdCommand cmd = pd.compute(FakeScan({ rightWall(0.5) }, 0.015, seed).view());
     EXPECT_EQ(cmd.mode, PdMode::follow_wall);
     EXPECT_LT(std::fabs(cmd.w), M_PI / 8.0) << "seed " << seed;
   }
@@ -112,10 +112,10 @@ TEST(PdWallFollower, NoisyParallelWallStaysNearlyStraight)
 TEST(PdWallFollower, TooCloseTurnsLeftAndTooFarTurnsRight)
 {
   PdWallFollower pd;
-  const PdCommand close = pd.compute(FakeScan({rightWall(0.3)}).view());
+  const PdCommand close = pd.compute(FakeScan({ rightWall(0.3) }).view());
   EXPECT_EQ(close.mode, PdMode::follow_wall);
   EXPECT_GT(close.w, 0.5);
-  const PdCommand far = pd.compute(FakeScan({rightWall(0.7)}).view());
+  const PdCommand far = pd.compute(FakeScan({ rightWall(0.7) }).view());
   EXPECT_LT(far.w, -0.5);
   EXPECT_EQ(far.mode, PdMode::follow_wall);
 }
@@ -123,18 +123,18 @@ TEST(PdWallFollower, TooCloseTurnsLeftAndTooFarTurnsRight)
 TEST(PdWallFollower, HeadingIntoTheWallTurnsLeftAwayTurnsRight)
 {
   PdWallFollower pd;
-  const PdCommand into = pd.compute(FakeScan({rightWall(0.5, -20.0 * kDeg)}).view());
+  const PdCommand into = pd.compute(FakeScan({ rightWall(0.5, -20.0 * kDeg) }).view());
   EXPECT_NEAR(into.bearing, 20.0 * kDeg, 1e-3);
   EXPECT_GT(into.w, 0.3);
-  const PdCommand away = pd.compute(FakeScan({rightWall(0.5, 20.0 * kDeg)}).view());
+  const PdCommand away = pd.compute(FakeScan({ rightWall(0.5, 20.0 * kDeg) }).view());
   EXPECT_LT(away.w, -0.3);
 }
 
 TEST(PdWallFollower, FrontBlockedTurnsHardLeft)
 {
   PdWallFollower pd;
-  const Segment front{0.4, -3.0, 0.4, 3.0};
-  const PdCommand cmd = pd.compute(FakeScan({rightWall(0.5), front}).view());
+  const Segment front{ 0.4, -3.0, 0.4, 3.0 };
+  const PdCommand cmd = pd.compute(FakeScan({ rightWall(0.5), front }).view());
   EXPECT_EQ(cmd.mode, PdMode::front_blocked);
   EXPECT_DOUBLE_EQ(cmd.w, kMaxW);
   EXPECT_DOUBLE_EQ(cmd.v, 0.2);
@@ -148,7 +148,7 @@ TEST(PdWallFollower, NoWallTurnsRight)
   EXPECT_LT(empty.w, 0.0);
   EXPECT_NEAR(empty.w, -0.2 / 0.5, 1e-9);
   // A wall on the left only does not count as the right wall.
-  const PdCommand left_only = pd.compute(FakeScan({{-3.0, 0.5, 3.0, 0.5}}).view());
+  const PdCommand left_only = pd.compute(FakeScan({ { -3.0, 0.5, 3.0, 0.5 } }).view());
   EXPECT_EQ(left_only.mode, PdMode::wall_lost);
   EXPECT_LT(left_only.w, 0.0);
 }
@@ -157,7 +157,7 @@ TEST(PdWallFollower, WallEndBehindIsCircledToTheRight)
 {
   PdWallFollower pd;
   // The right wall ended 0.1 m behind the scanner: circle its end.
-  const PdCommand cmd = pd.compute(FakeScan({{-5.0, -0.5, -0.1, -0.5}}).view());
+  const PdCommand cmd = pd.compute(FakeScan({ { -5.0, -0.5, -0.1, -0.5 } }).view());
   EXPECT_EQ(cmd.mode, PdMode::circle_end);
   EXPECT_NEAR(cmd.distance, std::hypot(0.1, 0.5), 0.02);
   EXPECT_LT(cmd.w, -0.2);
@@ -166,8 +166,8 @@ TEST(PdWallFollower, WallEndBehindIsCircledToTheRight)
 TEST(PdWallFollower, CorridorMovesTheTargetRight)
 {
   PdWallFollower pd;
-  const Segment left{-5.0, 0.45, 5.0, 0.45};
-  const PdCommand cmd = pd.compute(FakeScan({rightWall(0.5), left}).view());
+  const Segment left{ -5.0, 0.45, 5.0, 0.45 };
+  const PdCommand cmd = pd.compute(FakeScan({ rightWall(0.5), left }).view());
   EXPECT_DOUBLE_EQ(cmd.target, pd.config().corridor_wall_distance);
   EXPECT_LT(cmd.target, pd.config().wall_distance);
   // Right of the target: turn right, by kp times the shift.
@@ -177,14 +177,14 @@ TEST(PdWallFollower, CorridorMovesTheTargetRight)
 TEST(PdWallFollower, OutputIsClampedAndBadConfigRejected)
 {
   PdWallFollower pd;
-  const PdCommand cmd = pd.compute(FakeScan({rightWall(0.15, -60.0 * kDeg)}).view());
+  const PdCommand cmd = pd.compute(FakeScan({ rightWall(0.15, -60.0 * kDeg) }).view());
   EXPECT_LE(std::fabs(cmd.w), kMaxW);
   PdWallFollowerConfig bad;
   bad.kp = -1.0;
-  EXPECT_THROW(PdWallFollower{bad}, std::invalid_argument);
+  EXPECT_THROW(PdWallFollower{ bad }, std::invalid_argument);
   PdWallFollowerConfig lost;
   lost.lost_distance = 0.4;
-  EXPECT_THROW(PdWallFollower{lost}, std::invalid_argument);
+  EXPECT_THROW(PdWallFollower{ lost }, std::invalid_argument);
   std::vector<float> r(10, 1.0F);
   ScanView broken;
   broken.ranges = r.data();

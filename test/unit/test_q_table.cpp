@@ -223,7 +223,10 @@ TEST_F(QTableIo, ADirectoryOrABinaryFileIsNamedForWhatItIs)
   };
   EXPECT_EQ(error(dir_), "Q-table file '" + dir_ + "': is a directory, not a Q-table file");
   const std::string binary = path("table.bin");
-  std::ofstream(binary, std::ios::binary) << std::string("\x7f" "ELF\x02\x01\x01\0\0", 9);
+  std::ofstream(binary, std::ios::binary) << std::string(
+      "\x7f"
+      "ELF\x02\x01\x01\0\0",
+      9);
   EXPECT_EQ(error(binary), "Q-table file '" + binary + "': is binary (a NUL byte at offset 7), not a YAML Q-table");
 }
 

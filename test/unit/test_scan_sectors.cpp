@@ -29,15 +29,15 @@ TEST(ScanSectors, PicksBeamsByAngle360)
 {
   std::vector<float> r(360, 3.0F);
   ScanView v = viewOf(r, 0.0, 1.0 * kDeg);
-  EXPECT_EQ(sectorBeams(v, {245, 335}).size(), 91U);  // 245..335 inclusive
-  EXPECT_EQ(sectorBeams(v, {-30, 30}).size(), 61U);   // 330..359 and 0..30
-  EXPECT_EQ(sectorBeams(v, {-90, 0}).size(), 91U);
-  EXPECT_EQ(sectorBeams(v, {45, 135}).size(), 91U);
+  EXPECT_EQ(sectorBeams(v, { 245, 335 }).size(), 91U);  // 245..335 inclusive
+  EXPECT_EQ(sectorBeams(v, { -30, 30 }).size(), 61U);   // 330..359 and 0..30
+  EXPECT_EQ(sectorBeams(v, { -90, 0 }).size(), 91U);
+  EXPECT_EQ(sectorBeams(v, { 45, 135 }).size(), 91U);
   r[300] = 0.4F;
   r[10] = 0.9F;
-  EXPECT_FLOAT_EQ(sectorMin(v, {245, 335}), 0.4F);
-  EXPECT_FLOAT_EQ(sectorMin(v, {-30, 30}), 0.9F);
-  EXPECT_FLOAT_EQ(sectorMin(v, {45, 135}), 3.0F);
+  EXPECT_FLOAT_EQ(sectorMin(v, { 245, 335 }), 0.4F);
+  EXPECT_FLOAT_EQ(sectorMin(v, { -30, 30 }), 0.9F);
+  EXPECT_FLOAT_EQ(sectorMin(v, { 45, 135 }), 3.0F);
 }
 
 TEST(ScanSectors, BeamOnBoundIsInsideAndNeighbourOutside)
@@ -45,20 +45,20 @@ TEST(ScanSectors, BeamOnBoundIsInsideAndNeighbourOutside)
   std::vector<float> r(360, 3.0F);
   ScanView v = viewOf(r, 0.0, 1.0 * kDeg);
   r[335] = 0.5F;
-  EXPECT_FLOAT_EQ(sectorMin(v, {245, 335}), 0.5F);
+  EXPECT_FLOAT_EQ(sectorMin(v, { 245, 335 }), 0.5F);
   r[335] = 3.0F;
   r[336] = 0.5F;
   r[244] = 0.5F;
-  EXPECT_FLOAT_EQ(sectorMin(v, {245, 335}), 3.0F);
+  EXPECT_FLOAT_EQ(sectorMin(v, { 245, 335 }), 3.0F);
 }
 
 TEST(ScanSectors, Works720And230BeamsAndShiftedAngleMin)
 {
   std::vector<float> r720(720, 2.0F);
   ScanView v720 = viewOf(r720, 0.0, 0.5 * kDeg);
-  EXPECT_EQ(sectorBeams(v720, {245, 335}).size(), 181U);
+  EXPECT_EQ(sectorBeams(v720, { 245, 335 }).size(), 181U);
   r720[2 * 250 + 1] = 0.3F;  // 250.5 degrees
-  EXPECT_FLOAT_EQ(sectorMin(v720, {245, 335}), 0.3F);
+  EXPECT_FLOAT_EQ(sectorMin(v720, { 245, 335 }), 0.3F);
 
   // 230 beams over the full circle starting at -180 degrees (angle_min != 0).
   const double inc = 2.0 * M_PI / 230.0;
@@ -67,13 +67,13 @@ TEST(ScanSectors, Works720And230BeamsAndShiftedAngleMin)
   // The beam nearest to -20 degrees (= 340) belongs to the front sector.
   const auto idx = static_cast<std::size_t>(std::lround((-20.0 * kDeg + M_PI) / inc));
   r230[idx] = 0.7F;
-  EXPECT_FLOAT_EQ(sectorMin(v230, {-30, 30}), 0.7F);
-  EXPECT_FLOAT_EQ(sectorMin(v230, {245, 335}), 2.0F);
+  EXPECT_FLOAT_EQ(sectorMin(v230, { -30, 30 }), 0.7F);
+  EXPECT_FLOAT_EQ(sectorMin(v230, { 245, 335 }), 2.0F);
   // Beam 0 is at -180 degrees = 180: in none of the sectors above.
   r230[idx] = 2.0F;
   r230[0] = 0.2F;
-  EXPECT_FLOAT_EQ(sectorMin(v230, {-30, 30}), 2.0F);
-  EXPECT_FLOAT_EQ(sectorMin(v230, {135, 225}), 0.2F);
+  EXPECT_FLOAT_EQ(sectorMin(v230, { -30, 30 }), 2.0F);
+  EXPECT_FLOAT_EQ(sectorMin(v230, { 135, 225 }), 0.2F);
 }
 
 TEST(ScanSectors, NoReturnMeansFreeSpace)
@@ -85,18 +85,18 @@ TEST(ScanSectors, NoReturnMeansFreeSpace)
   r[2] = std::numeric_limits<float>::infinity();
   r[3] = 0.05F;  // below range_min
   r[4] = 9.0F;   // above range_max
-  EXPECT_FLOAT_EQ(sectorMin(v, {0, 10}), 3.0F);
+  EXPECT_FLOAT_EQ(sectorMin(v, { 0, 10 }), 3.0F);
   std::vector<float> none(360, 0.0F);
-  EXPECT_DOUBLE_EQ(sectorMin(viewOf(none, 0.0, 1.0 * kDeg), {-30, 30}), 3.5);
+  EXPECT_DOUBLE_EQ(sectorMin(viewOf(none, 0.0, 1.0 * kDeg), { -30, 30 }), 3.5);
 }
 
 TEST(ScanSectors, EmptyScanIsFreeAndBadScanThrows)
 {
   std::vector<float> none;
-  EXPECT_DOUBLE_EQ(sectorMin(viewOf(none, 0.0, 1.0 * kDeg), {0, 90}), 3.5);
+  EXPECT_DOUBLE_EQ(sectorMin(viewOf(none, 0.0, 1.0 * kDeg), { 0, 90 }), 3.5);
   std::vector<float> r(10, 1.0F);
-  EXPECT_THROW(sectorMin(viewOf(r, 0.0, 0.0), {0, 90}), std::invalid_argument);
-  EXPECT_THROW(sectorMin(viewOf(r, 0.0, 0.1, 0.1, std::nan("")), {0, 90}), std::invalid_argument);
+  EXPECT_THROW(sectorMin(viewOf(r, 0.0, 0.0), { 0, 90 }), std::invalid_argument);
+  EXPECT_THROW(sectorMin(viewOf(r, 0.0, 0.1, 0.1, std::nan("")), { 0, 90 }), std::invalid_argument);
 }
 
 const std::vector<Sector> kStateSectors = { { 245, 335 }, { -30, 30 }, { -90, 0 }, { 45, 135 } };

@@ -21,7 +21,7 @@ namespace
 using world_checks::checkStarts;
 
 const std::string kWorlds = WORLDS_DIR;
-const std::vector<std::string> kBehaviours = {"straight", "inside_corner", "outside_corner", "i_turn", "u_turn"};
+const std::vector<std::string> kBehaviours = { "straight", "inside_corner", "outside_corner", "i_turn", "u_turn" };
 
 TEST(ShippedWorlds, PaperWorldHasALapAndSaneStarts)
 {
@@ -35,8 +35,10 @@ TEST(ShippedWorlds, PaperWorldHasALapAndSaneStarts)
   const Wall* east = nullptr;
   for (const Wall& wall : w.walls)
   {
-    if (wall.name == "corridor_wall") cw = &wall;
-    if (wall.name == "east") east = &wall;
+    if (wall.name == "corridor_wall")
+      cw = &wall;
+    if (wall.name == "east")
+      east = &wall;
   }
   ASSERT_TRUE(cw && east);
   EXPECT_NEAR((east->center.x - 0.05) - (cw->center.x + 0.5 * cw->size.x), 1.0, 1e-12);

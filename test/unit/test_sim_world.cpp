@@ -23,8 +23,8 @@ Wall box(const std::string& name, double cx, double cy, double sx, double sy)
 {
   Wall w;
   w.name = name;
-  w.center = {cx, cy};
-  w.size = {sx, sy};
+  w.center = { cx, cy };
+  w.size = { sx, sy };
   return w;
 }
 
@@ -33,9 +33,9 @@ World room()
 {
   World w;
   w.name = "room";
-  w.walls = {box("south", 5.0, -0.05, 10.2, 0.1), box("north", 5.0, 10.05, 10.2, 0.1), box("west", -0.05, 5.0, 0.1, 10.2),
-             box("east", 10.05, 5.0, 0.1, 10.2)};
-  w.starts = {{"centre", {5.0, 5.0, 0.0}}, {"left", {2.0, 5.0, M_PI}}, {"up", {5.0, 8.0, M_PI / 2}}};
+  w.walls = { box("south", 5.0, -0.05, 10.2, 0.1), box("north", 5.0, 10.05, 10.2, 0.1),
+              box("west", -0.05, 5.0, 0.1, 10.2), box("east", 10.05, 5.0, 0.1, 10.2) };
+  w.starts = { { "centre", { 5.0, 5.0, 0.0 } }, { "left", { 2.0, 5.0, M_PI } }, { "up", { 5.0, 8.0, M_PI / 2 } } };
   return w;
 }
 
@@ -121,7 +121,7 @@ TEST(SimWorld, StaleCommandStops)
 TEST(SimWorld, DrivingIntoAWallReportsOneCollisionAndStops)
 {
   World w = room();
-  w.starts = {{"near_east", {9.0, 5.0, 0.0}}};
+  w.starts = { { "near_east", { 9.0, 5.0, 0.0 } } };
   SimWorld sim(w, quiet());
   drive(sim, 0.26, 0.0, 5.0);
   const std::vector<CollisionEvent> events = sim.takeCollisions();
@@ -154,7 +154,7 @@ TEST(SimWorld, DrivingIntoAWallReportsOneCollisionAndStops)
 TEST(SimWorld, DrivingAlongAWallIsNoCollision)
 {
   World w = room();
-  w.starts = {{"along_south", {1.0, 0.3, 0.0}}};
+  w.starts = { { "along_south", { 1.0, 0.3, 0.0 } } };
   SimWorld sim(w, quiet());
   drive(sim, 0.26, 0.0, 20.0);
   EXPECT_TRUE(sim.takeCollisions().empty());
@@ -164,7 +164,7 @@ TEST(SimWorld, DrivingAlongAWallIsNoCollision)
 TEST(SimWorld, ScanSeesTheRoomFromTheMount)
 {
   SimWorld sim(room(), quiet());
-  sim.reset({2.0, 5.0, 0.0});
+  sim.reset({ 2.0, 5.0, 0.0 });
   const Pose2D scan = sim.scanPose();
   EXPECT_NEAR(scan.x, 2.0 - 0.064, kExact);
   std::vector<double> exact;
@@ -176,7 +176,7 @@ TEST(SimWorld, ScanSeesTheRoomFromTheMount)
   ASSERT_EQ(readings.size(), 360U);
   EXPECT_EQ(readings[180], static_cast<float>(exact[180]));
   EXPECT_EQ(readings[0], 0.0F);  // 8.064 m ahead: beyond 3.5 m, no return
-  sim.reset({2.0, 5.0, M_PI / 2});
+  sim.reset({ 2.0, 5.0, M_PI / 2 });
   sim.exactRanges(exact);
   EXPECT_NEAR(exact[0], 5.064, kExact);  // the mount sits 0.064 m behind, i.e. south
   EXPECT_NEAR(exact[90], 2.0, kExact);   // left of a robot facing north is west
@@ -187,7 +187,7 @@ TEST(SimWorld, ResetClearsMotionOdometryAndContacts)
   SimWorld sim(room(), quiet());
   drive(sim, 0.2, 0.3, 2.0);
   EXPECT_GT(std::hypot(sim.odomPose().x, sim.odomPose().y), 0.3);
-  sim.reset({3.0, 3.0, 1.0});
+  sim.reset({ 3.0, 3.0, 1.0 });
   EXPECT_DOUBLE_EQ(sim.odomPose().x, 0.0);
   EXPECT_DOUBLE_EQ(sim.command().linear, 0.0);
   sim.step(1.0);
@@ -201,7 +201,7 @@ TEST(SimWorld, ResetClearsMotionOdometryAndContacts)
 TEST(SimWorld, NoiselessOdometryIsTheTruthSinceReset)
 {
   SimWorld sim(room(), quiet());
-  sim.reset({5.0, 5.0, 0.0});
+  sim.reset({ 5.0, 5.0, 0.0 });
   drive(sim, 0.2, 0.4, 3.0);
   EXPECT_NEAR(sim.odomPose().x, sim.pose().x - 5.0, kExact);
   EXPECT_NEAR(sim.odomPose().y, sim.pose().y - 5.0, kExact);
@@ -216,9 +216,9 @@ TEST(SimWorld, NoiselessOdometryIsTheTruthSinceReset)
 TEST(SimWorld, PoseIsFreeAndRandomStartsAreSeeded)
 {
   SimWorld sim(room(), quiet());
-  EXPECT_TRUE(sim.poseIsFree({5.0, 5.0, 0.0}));
-  EXPECT_FALSE(sim.poseIsFree({9.95, 5.0, 0.0}));
-  EXPECT_FALSE(sim.poseIsFree({0.1, 5.0, 0.0}));  // the rear overhangs 0.205 m
+  EXPECT_TRUE(sim.poseIsFree({ 5.0, 5.0, 0.0 }));
+  EXPECT_FALSE(sim.poseIsFree({ 9.95, 5.0, 0.0 }));
+  EXPECT_FALSE(sim.poseIsFree({ 0.1, 5.0, 0.0 }));  // the rear overhangs 0.205 m
   SimWorld again(room(), quiet());
   std::vector<std::string> a, b;
   for (int i = 0; i < 20; ++i)
@@ -251,7 +251,7 @@ TEST(SimWorld, AFootprintThatBeginsInsideAWallIsACollisionOnTheFirstStep)
   World w = room();
   w.walls.push_back(box("thin", 5.0, 2.0, 4.0, 0.05));
   SimWorld sim(w, quiet());
-  sim.reset({5.0, 2.1, 0.0});
+  sim.reset({ 5.0, 2.1, 0.0 });
   EXPECT_TRUE(sim.inContact());
   // A trainer drops what the reset found before its first step.
   sim.takeCollisions();
@@ -270,7 +270,7 @@ TEST(SimWorld, AFootprintThatBeginsInsideAWallIsACollisionOnTheFirstStep)
   drive(sim, 0.26, 0.0, 1.0);
   EXPECT_TRUE(sim.takeCollisions().empty());
   // A free reset holds nothing back.
-  sim.reset({5.0, 5.0, 0.0});
+  sim.reset({ 5.0, 5.0, 0.0 });
   EXPECT_FALSE(sim.inContact());
   drive(sim, 0.26, 0.0, 1.0);
   EXPECT_TRUE(sim.takeCollisions().empty());
@@ -279,36 +279,37 @@ TEST(SimWorld, AFootprintThatBeginsInsideAWallIsACollisionOnTheFirstStep)
 TEST(SimWorld, ResetRefusesPosesOutsideTheWorldRange)
 {
   SimWorld sim(room(), quiet());
-  sim.reset({2.0, 3.0, 0.5});
-  EXPECT_THROW(sim.reset({1e300, 1e300, 0.0}), std::invalid_argument);
-  EXPECT_THROW(sim.reset({1000.5, 0.0, 0.0}), std::invalid_argument);
-  EXPECT_THROW(sim.reset({0.0, std::nan(""), 0.0}), std::invalid_argument);
-  EXPECT_THROW(sim.reset({0.0, 0.0, INFINITY}), std::invalid_argument);
+  sim.reset({ 2.0, 3.0, 0.5 });
+  EXPECT_THROW(sim.reset({ 1e300, 1e300, 0.0 }), std::invalid_argument);
+  EXPECT_THROW(sim.reset({ 1000.5, 0.0, 0.0 }), std::invalid_argument);
+  EXPECT_THROW(sim.reset({ 0.0, std::nan(""), 0.0 }), std::invalid_argument);
+  EXPECT_THROW(sim.reset({ 0.0, 0.0, INFINITY }), std::invalid_argument);
   // Nothing changed.
   EXPECT_DOUBLE_EQ(sim.pose().x, 2.0);
   EXPECT_DOUBLE_EQ(sim.pose().y, 3.0);
-  EXPECT_EQ(sim.poseProblem({1e300, 1e300, 0.0}),
+  EXPECT_EQ(sim.poseProblem({ 1e300, 1e300, 0.0 }),
             "pose (1e+300, 1e+300, 0) is outside the world's coordinate range +-1000 m");
-  EXPECT_EQ(sim.poseProblem({0.0, std::nan(""), 0.0}), "pose (0, nan, 0) is not finite");
-  EXPECT_EQ(sim.poseProblem({9.95, 5.0, 0.0}),
+  EXPECT_EQ(sim.poseProblem({ 0.0, std::nan(""), 0.0 }), "pose (0, nan, 0) is not finite");
+  EXPECT_EQ(sim.poseProblem({ 9.95, 5.0, 0.0 }),
             "the robot's footprint at (9.95, 5, 0) (x from -0.205 to 0.077 m, y within +-0.155 m of the pose) overlaps "
             "wall 'east'");
-  EXPECT_EQ(sim.poseProblem({5.0, 5.0, 0.0}), "");
+  EXPECT_EQ(sim.poseProblem({ 5.0, 5.0, 0.0 }), "");
   // Far from every wall but inside the range: a valid place for the robot.
-  EXPECT_EQ(sim.poseProblem({-999.0, 999.0, 0.0}), "");
+  EXPECT_EQ(sim.poseProblem({ -999.0, 999.0, 0.0 }), "");
 }
 
 TEST(SimWorld, RejectsAWorldWhoseStartOrWallIsNotPlaceable)
 {
   World w = room();
-  w.starts.push_back({"nose_in_east", {9.95, 5.0, 0.0}});
+  w.starts.push_back({ "nose_in_east", { 9.95, 5.0, 0.0 } });
   EXPECT_EQ(constructionError(w),
             "world 'room': starts[3].pose: the robot's footprint at (9.95, 5, 0) (x from -0.205 to 0.077 m, y within "
             "+-0.155 m of the pose) overlaps wall 'east'");
   w = room();
   w.source = "far.yaml";
   w.walls.push_back(box("far", 1e308, 0.0, 1.0, 1.0));
-  EXPECT_EQ(constructionError(w), "far.yaml: walls[4]: reaches (1e+308, -0.5), outside the world's coordinate range +-1000 m");
+  EXPECT_EQ(constructionError(w),
+            "far.yaml: walls[4]: reaches (1e+308, -0.5), outside the world's coordinate range +-1000 m");
   w = room();
   w.starts[1].pose.x = 1e300;
   EXPECT_EQ(constructionError(w),
@@ -323,7 +324,7 @@ TEST(SimWorld, SameInputsGiveBitIdenticalRuns)
     c.lds.seed = 5;
     c.odom_noise_linear = 0.02;
     World w = room();
-    w.starts = {{"s", {8.0, 2.0, 0.3}}};
+    w.starts = { { "s", { 8.0, 2.0, 0.3 } } };
     SimWorld sim(w, c);
     std::vector<float> r;
     for (int i = 0; i < 300; ++i)
@@ -332,8 +333,9 @@ TEST(SimWorld, SameInputsGiveBitIdenticalRuns)
       sim.step(kPeriod);
       sim.scan(r);
       scans.insert(scans.end(), r.begin(), r.end());
-      poses.insert(poses.end(), {sim.pose().x, sim.pose().y, sim.pose().yaw, sim.odomPose().x});
-      if (!sim.takeCollisions().empty()) sim.reset(sim.randomStart().pose);
+      poses.insert(poses.end(), { sim.pose().x, sim.pose().y, sim.pose().yaw, sim.odomPose().x });
+      if (!sim.takeCollisions().empty())
+        sim.reset(sim.randomStart().pose);
     }
   };
   std::vector<float> s1, s2;

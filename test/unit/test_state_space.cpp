@@ -165,7 +165,8 @@ test::TestScan wallOnTheRight(double d, double deg)
     if (along > 1e-6)
     {
       const double r = d / along;
-      if (r < 3.5) s.ranges[static_cast<std::size_t>(i)] = static_cast<float>(r);
+      if (r < 3.5)
+        s.ranges[static_cast<std::size_t>(i)] = static_cast<float>(r);
     }
   }
   return s;
@@ -211,9 +212,9 @@ TEST(StateSpace, WithoutHeadingWhenFrontCloseTheFrontCloseStatesKeepTheMiddleBin
   c.heading_when_front_close = false;
   const StateSpace space(c);
   SectorDistances d = dist(0.5, 0.4);  // front close
-  d.heading = 25.0;                     // toward
-  EXPECT_EQ(space.bin(d).heading, 1);   // parallel all the same
-  d.front = 0.6;                        // front medium: the heading counts again
+  d.heading = 25.0;                    // toward
+  EXPECT_EQ(space.bin(d).heading, 1);  // parallel all the same
+  d.front = 0.6;                       // front medium: the heading counts again
   EXPECT_EQ(space.bin(d).heading, 2);
   c.heading_when_front_close = true;
   d.front = 0.4;

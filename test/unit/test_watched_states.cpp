@@ -99,8 +99,9 @@ TEST(WatchedStates, EveryShippedStateCanOccur)
 
 TEST(WatchedStates, RejectsBadFiles)
 {
-  EXPECT_NE(errorOf("turn_around: [\"right=good front=far diag=close left=far\"]").find("'turn_around' is not an action"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf("turn_around: [\"right=good front=far diag=close left=far\"]").find("'turn_around' is not an action"),
+      std::string::npos);
   EXPECT_NE(errorOf("straight: [\"right=ok\"]").find("'straight[0]' is not a state label"), std::string::npos);
   EXPECT_NE(errorOf("straight: [\"right=good front=far diag=close left=far\"]\n"
                     "hard_left: [\"right=good front=far diag=close left=far\"]")
@@ -112,17 +113,18 @@ TEST(WatchedStates, RejectsBadFiles)
 
 TEST(WatchedTally, CountsOnlyAUniqueCorrectMaximum)
 {
-  const WatchedStates w = WatchedStates::fromYaml("straight: [\"right=good front=far diag=close left=far\"]\n"
-                                                  "hard_right: [\"right=far front=far diag=far left=far\"]",
-                                                  "w.yaml");
+  const WatchedStates w = WatchedStates::fromYaml(
+      "straight: [\"right=good front=far diag=close left=far\"]\n"
+      "hard_right: [\"right=far front=far diag=far left=far\"]",
+      "w.yaml");
   const int good = paperStateSpace().fromLabel("right=good front=far diag=close left=far");
   WatchedTally t;
   t.reset();
-  t.observe(w, good, { 0, 0, 1, 0, 0 });   // correct
-  t.observe(w, good, { 0, 0, 0, 0, 0 });   // tie: not learned
-  t.observe(w, good, { 2, 0, 1, 0, 0 });   // wrong
-  t.observe(w, good, { 0, 0, 1, 1, 0 });   // tie with the correct one
-  t.observe(w, 0, { 0, 0, 1, 0, 0 });      // not watched
+  t.observe(w, good, { 0, 0, 1, 0, 0 });  // correct
+  t.observe(w, good, { 0, 0, 0, 0, 0 });  // tie: not learned
+  t.observe(w, good, { 2, 0, 1, 0, 0 });  // wrong
+  t.observe(w, good, { 0, 0, 1, 1, 0 });  // tie with the correct one
+  t.observe(w, 0, { 0, 0, 1, 0, 0 });     // not watched
   EXPECT_EQ(t.visits(kStraight), 4U);
   EXPECT_DOUBLE_EQ(t.ratio(kStraight), 0.25);
   EXPECT_EQ(t.visits(kHardRight), 0U);

@@ -58,8 +58,8 @@ TEST(World, LoadsEveryField)
 TEST(World, WallCornersAndContains)
 {
   Wall w;
-  w.center = {1.0, 2.0};
-  w.size = {2.0, 0.5};
+  w.center = { 1.0, 2.0 };
+  w.size = { 2.0, 0.5 };
   w.yaw = M_PI / 2;
   const auto c = w.corners();
   EXPECT_NEAR(c[0].x, 1.25, kExact);
@@ -136,9 +136,9 @@ TEST(World, RejectsBadStructure)
             "mem.yaml: walls[0]: needs exactly one of 'segment' or 'box'");
   EXPECT_EQ(errorOf("name: t\nwalls:\n  - {name: w, box: {center: [0, 0], size: [1, -1]}}\n" + kMinimalStarts),
             "mem.yaml: walls[0].box.size: both sizes must be > 0");
-  EXPECT_EQ(errorOf("name: t\nwalls:\n  - {name: w, box: {center: [0, 0], size: [1, 1]}, thickness: 1}\n" +
-                    kMinimalStarts),
-            "mem.yaml: walls[0].thickness: only allowed with 'segment'");
+  EXPECT_EQ(
+      errorOf("name: t\nwalls:\n  - {name: w, box: {center: [0, 0], size: [1, 1]}, thickness: 1}\n" + kMinimalStarts),
+      "mem.yaml: walls[0].thickness: only allowed with 'segment'");
   EXPECT_EQ(errorOf(kMinimalHead + "starts:\n  - {name: s, pose: [0.5, 1.0]}\n"),
             "mem.yaml: starts[0].pose: must be a list of 3 numbers");
 }
@@ -179,9 +179,9 @@ TEST(World, RejectsCoordinatesOutsideTheRange)
 {
   // Near 1e308 a segment's length overflows to infinity and the wall vanished from the scan.
   const std::string range = " is outside the world's coordinate range +-1000 m";
-  EXPECT_EQ(errorOf("name: t\nwalls:\n  - {name: w, segment: [-1e308, 0, 1e308, 0], thickness: 0.1}\n" +
-                    kMinimalStarts),
-            "mem.yaml: walls[0].segment[0]: -1e+308" + range);
+  EXPECT_EQ(
+      errorOf("name: t\nwalls:\n  - {name: w, segment: [-1e308, 0, 1e308, 0], thickness: 0.1}\n" + kMinimalStarts),
+      "mem.yaml: walls[0].segment[0]: -1e+308" + range);
   EXPECT_EQ(errorOf("name: t\nwalls:\n  - {name: w, box: {center: [0, 1e308], size: [1, 1]}}\n" + kMinimalStarts),
             "mem.yaml: walls[0].box.center[1]: 1e+308" + range);
   EXPECT_EQ(errorOf("name: t\nwalls:\n  - {name: w, box: {center: [0, 0], size: [1, 5000]}}\n" + kMinimalStarts),
@@ -207,8 +207,9 @@ TEST(World, RejectsAStartWhoseFootprintOverlapsAWall)
 {
   // The wall covers y in [-0.05, 0.05] for x in [-0.05, 1.05]; the footprint reaches 0.155 m to
   // either side of the pose, 0.077 m ahead and 0.205 m behind.
-  const std::string overlaps = "the robot's footprint there (x from -0.205 to 0.077 m, y within +-0.155 m of the pose) "
-                               "overlaps wall 'w'";
+  const std::string overlaps =
+      "the robot's footprint there (x from -0.205 to 0.077 m, y within +-0.155 m of the pose) "
+      "overlaps wall 'w'";
   EXPECT_EQ(errorOf(kMinimalHead + "starts:\n  - {name: s, pose: [0.5, 0.2, 0.0]}\n"),
             "mem.yaml: starts[0].pose: " + overlaps);
   EXPECT_EQ(errorOf(kMinimalHead + "starts:\n  - {name: s, pose: [1.2, 0.0, 0.0]}\n"),  // the rear overhangs
@@ -246,11 +247,14 @@ protected:
 TEST_F(WorldFile, ADirectoryOrBinaryFileIsNamedAsSuch)
 {
   EXPECT_EQ(loadError(dir_.string()), dir_.string() + ": (file): is a directory, not a world file");
-  const std::string elf = write("elf.yaml", std::string("\x7f" "ELF\x02\x01\x01\0\0\0", 10));
+  const std::string elf = write("elf.yaml", std::string("\x7f"
+                                                        "ELF\x02\x01\x01\0\0\0",
+                                                        10));
   EXPECT_EQ(loadError(elf), elf + ": (file): is binary (a NUL byte at offset 7), not a YAML world");
   const std::string utf32 = write("utf32.yaml", std::string("\xff\xfe\0\0", 4));
   EXPECT_EQ(loadError(utf32), utf32 + ": (file): is binary (a NUL byte at offset 2), not a YAML world");
-  EXPECT_EQ(errorOf(std::string("name: t\0", 8)), "mem.yaml: (document): is binary (a NUL byte at offset 7), not a YAML world");
+  EXPECT_EQ(errorOf(std::string("name: t\0", 8)),
+            "mem.yaml: (document): is binary (a NUL byte at offset 7), not a YAML world");
   EXPECT_EQ(loadError(write("empty.yaml", "")), dir_.string() + "/empty.yaml: (document): is empty");
 }
 

@@ -72,7 +72,7 @@ void expectSameWorld(const World& a, const World& b)
 double castFrom(const RayCaster& ray, const Vec2& p, const Vec2& dir)
 {
   std::vector<double> r;
-  ray.cast({p.x, p.y, std::atan2(dir.y, dir.x)}, 100.0, r);
+  ray.cast({ p.x, p.y, std::atan2(dir.y, dir.x) }, 100.0, r);
   return r[0];
 }
 
@@ -81,47 +81,51 @@ double castFrom(const RayCaster& ray, const Vec2& p, const Vec2& dir)
 // is closed at one end (the wall it hangs from) and open at the other (the mouth).
 std::vector<double> deadEndWidths(const World& w)
 {
-  const RayCaster ray(w, BeamLayout{1, 0.0, 1.0});
+  const RayCaster ray(w, BeamLayout{ 1, 0.0, 1.0 });
   std::vector<double> widths;
   for (const Wall& wall : w.walls)
   {
-    if (wall.name.rfind("corridor", 0) != 0) continue;
+    if (wall.name.rfind("corridor", 0) != 0)
+      continue;
     const bool along_x = wall.size.x > wall.size.y;
     const double yaw = along_x ? wall.yaw : wall.yaw + M_PI / 2;
     const double half_length = 0.5 * std::max(wall.size.x, wall.size.y);
     const double half_thickness = 0.5 * std::min(wall.size.x, wall.size.y);
-    const Vec2 a{std::cos(yaw), std::sin(yaw)};
+    const Vec2 a{ std::cos(yaw), std::sin(yaw) };
     double narrowest = INFINITY;
-    for (const double side : {-1.0, 1.0})
+    for (const double side : { -1.0, 1.0 })
     {
-      const Vec2 n{-side * a.y, side * a.x};
+      const Vec2 n{ -side * a.y, side * a.x };
       auto faceAt = [&](double t) {
-        return Vec2{wall.center.x + n.x * (half_thickness + 1e-9) + a.x * t,
-                    wall.center.y + n.y * (half_thickness + 1e-9) + a.y * t};
+        return Vec2{ wall.center.x + n.x * (half_thickness + 1e-9) + a.x * t,
+                     wall.center.y + n.y * (half_thickness + 1e-9) + a.y * t };
       };
       const double width = castFrom(ray, faceAt(0.0), n);
-      const Vec2 mid{faceAt(0.0).x + n.x * 0.5 * width, faceAt(0.0).y + n.y * 0.5 * width};
+      const Vec2 mid{ faceAt(0.0).x + n.x * 0.5 * width, faceAt(0.0).y + n.y * 0.5 * width };
       const double forward = castFrom(ray, mid, a);
-      const double backward = castFrom(ray, mid, {-a.x, -a.y});
-      if (!(std::min(forward, backward) < half_length && std::max(forward, backward) > half_length)) continue;
+      const double backward = castFrom(ray, mid, { -a.x, -a.y });
+      if (!(std::min(forward, backward) < half_length && std::max(forward, backward) > half_length))
+        continue;
       // Across at 80 % of the free length towards either end: the same parallel wall.
       const double closed = forward < backward ? forward : -backward;
       const double open = forward < backward ? -half_length : half_length;
       bool parallel = true;
-      for (const double t : {0.8 * closed, 0.8 * open})
+      for (const double t : { 0.8 * closed, 0.8 * open })
       {
         parallel = parallel && std::abs(castFrom(ray, faceAt(t), n) - width) < 1e-6;
       }
-      if (parallel) narrowest = std::min(narrowest, width);
+      if (parallel)
+        narrowest = std::min(narrowest, width);
     }
-    if (std::isfinite(narrowest)) widths.push_back(narrowest);
+    if (std::isfinite(narrowest))
+      widths.push_back(narrowest);
   }
   return widths;
 }
 
 TEST(WorldGenerator, SameSeedSameWorld)
 {
-  for (const std::uint64_t seed : {0ULL, 1ULL, 4242ULL})
+  for (const std::uint64_t seed : { 0ULL, 1ULL, 4242ULL })
   {
     EXPECT_EQ(worldToYaml(generateWorld(seed)), worldToYaml(generateWorld(seed)));
   }
@@ -143,7 +147,7 @@ TEST(WorldGenerator, DifferentSeedsDiffer)
 
 TEST(WorldYamlWriter, ShippedWorldsRoundTrip)
 {
-  for (const std::string name : {"paper", "straight", "inside_corner", "outside_corner", "i_turn", "u_turn"})
+  for (const std::string name : { "paper", "straight", "inside_corner", "outside_corner", "i_turn", "u_turn" })
   {
     SCOPED_TRACE(name);
     const World w = loadWorld(kWorlds + "/" + name + ".yaml");
@@ -212,7 +216,8 @@ TEST(WorldGenerator, PdFollowerLapsSampledWorlds)
   {
     const World w = generateWorld(seed);
     std::string why;
-    const bool ok = world_checks::pdLaps(w, w.starts.front().pose, 6000, why);  // 600 s, 120 m at 0.2 m/s: more than a lap of any room
+    const bool ok = world_checks::pdLaps(w, w.starts.front().pose, 6000,
+                                         why);  // 600 s, 120 m at 0.2 m/s: more than a lap of any room
     EXPECT_TRUE(ok) << w.name << ": " << why;
     laps += ok ? 1 : 0;
   }
@@ -256,13 +261,13 @@ TEST(WorldGenerator, FootprintClearance)
   World w;
   Wall wall;
   wall.name = "box";
-  wall.center = {1.5, 0.0};
-  wall.size = {1.0, 1.0};
+  wall.center = { 1.5, 0.0 };
+  wall.size = { 1.0, 1.0 };
   w.walls.push_back(wall);
-  EXPECT_NEAR(footprintClearance(w, {0.0, 0.0, 0.0}), 1.0 - 0.077, 1e-12);          // front edge
-  EXPECT_NEAR(footprintClearance(w, {0.0, 0.0, M_PI}), 1.0 - 0.205, 1e-12);         // back edge
-  EXPECT_NEAR(footprintClearance(w, {0.0, 0.0, M_PI / 2}), 1.0 - 0.155, 1e-12);     // right side
-  EXPECT_EQ(footprintClearance(w, {1.0, 0.0, 0.0}), 0.0);                            // overlapping
+  EXPECT_NEAR(footprintClearance(w, { 0.0, 0.0, 0.0 }), 1.0 - 0.077, 1e-12);       // front edge
+  EXPECT_NEAR(footprintClearance(w, { 0.0, 0.0, M_PI }), 1.0 - 0.205, 1e-12);      // back edge
+  EXPECT_NEAR(footprintClearance(w, { 0.0, 0.0, M_PI / 2 }), 1.0 - 0.155, 1e-12);  // right side
+  EXPECT_EQ(footprintClearance(w, { 1.0, 0.0, 0.0 }), 0.0);                        // overlapping
 }
 
 }  // namespace

@@ -40,7 +40,8 @@ EvaluationRegion boxRegion(const std::string& name, double min_x, double min_y, 
   {
     throw std::invalid_argument("region '" + name + "': box min must not exceed max");
   }
-  return EvaluationRegion{name, [=](double x, double y) { return x >= min_x && x <= max_x && y >= min_y && y <= max_y; }};
+  return EvaluationRegion{ name,
+                           [=](double x, double y) { return x >= min_x && x <= max_x && y >= min_y && y <= max_y; } };
 }
 
 EvaluationRegion polygonRegion(const std::string& name, const std::vector<std::pair<double, double>>& vertices)
@@ -56,7 +57,7 @@ EvaluationRegion polygonRegion(const std::string& name, const std::vector<std::p
   {
     region.polygon.push_back(Vec2{ v.first, v.second });
   }
-  return EvaluationRegion{name, [region](double x, double y) { return region.contains(x, y); }};
+  return EvaluationRegion{ name, [region](double x, double y) { return region.contains(x, y); } };
 }
 
 void writeEvaluationYaml(const std::string& path, const ReportContext& context, const StopConditions& stop,
@@ -152,8 +153,8 @@ const char* trajectoryCsvHeader()
 
 void writeTrajectoryRow(std::ostream& out, const EvaluationSample& s, bool collision)
 {
-  out << std::fixed << std::setprecision(4) << s.t << ',' << std::setprecision(5) << s.x << ',' << s.y << ','
-      << s.yaw << ',' << s.d_right << ',' << s.v << ',' << s.w << ',' << (collision ? 1 : 0) << '\n';
+  out << std::fixed << std::setprecision(4) << s.t << ',' << std::setprecision(5) << s.x << ',' << s.y << ',' << s.yaw
+      << ',' << s.d_right << ',' << s.v << ',' << s.w << ',' << (collision ? 1 : 0) << '\n';
 }
 
 std::string formatSummary(const ReportContext& context, const EvaluationMetrics& m, const MessageCounts& counts)
@@ -181,11 +182,11 @@ std::string formatSummary(const ReportContext& context, const EvaluationMetrics&
   line("speed along the wall", fixed(m.along_wall_speed, 3) + " m/s");
   line("collisions", std::to_string(m.collisions) + " (" + fixed(m.collisions_per_100m, 2) + " per 100 m)");
   line("action switches", std::to_string(m.switches) + " (" + fixed(m.switches_per_metre, 2) + " per m)");
-  line("messages", std::to_string(counts.scans) + " scans, " + std::to_string(counts.ground_truth) +
-                       " ground truth, " + std::to_string(counts.cmd_vel) + " cmd_vel, " +
-                       std::to_string(counts.collisions) + " collisions; " + std::to_string(counts.scan_gaps) +
-                       " scan gaps, " + std::to_string(counts.uncommanded) + " uncommanded, " +
-                       std::to_string(counts.pose_mismatch) + " pose mismatches");
+  line("messages", std::to_string(counts.scans) + " scans, " + std::to_string(counts.ground_truth) + " ground truth, " +
+                       std::to_string(counts.cmd_vel) + " cmd_vel, " + std::to_string(counts.collisions) +
+                       " collisions; " + std::to_string(counts.scan_gaps) + " scan gaps, " +
+                       std::to_string(counts.uncommanded) + " uncommanded, " + std::to_string(counts.pose_mismatch) +
+                       " pose mismatches");
   return s.str();
 }
 

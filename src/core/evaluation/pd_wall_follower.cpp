@@ -54,7 +54,7 @@ Point nearestOnSegment(const std::vector<Point>& pts, bool* is_end)
   const double t_foot = -(cx * ux + cy * uy);
   const double t = std::clamp(t_foot, t_min, t_max);
   *is_end = t != t_foot;
-  return Point{cx + t * ux, cy + t * uy};
+  return Point{ cx + t * ux, cy + t * uy };
 }
 }  // namespace
 
@@ -89,8 +89,7 @@ PdWallFollower::PdWallFollower(const PdWallFollowerConfig& config) : config_(con
       !(c.search_radius > 0.0) || !(c.fit_radius > 0.0) || !(c.corridor_left >= 0.0) ||
       !(c.corridor_wall_distance > 0.0))
   {
-    throw std::invalid_argument(
-        "pd_wall_follower distances must be positive and lost_distance above wall_distance");
+    throw std::invalid_argument("pd_wall_follower distances must be positive and lost_distance above wall_distance");
   }
 }
 
@@ -125,7 +124,7 @@ PdCommand PdWallFollower::compute(const ScanView& scan) const
       nearest_range = r;
       nearest = right.size();
     }
-    right.push_back(Point{r * std::cos(a), r * std::sin(a)});
+    right.push_back(Point{ r * std::cos(a), r * std::sin(a) });
   }
   if (nearest_range >= c.lost_distance)
   {

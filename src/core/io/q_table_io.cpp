@@ -117,8 +117,8 @@ QTableMetadata readMetadata(const YAML::Node& m, const std::string& source)
               "hyperparameters" },
             "metadata", source);
   QTableMetadata md;
-  md.algorithm = scalarAs<std::string>(require(m, "algorithm", "metadata", source), "metadata.algorithm", source,
-                                       "string");
+  md.algorithm =
+      scalarAs<std::string>(require(m, "algorithm", "metadata", source), "metadata.algorithm", source, "string");
   if (md.algorithm.empty())
   {
     fail(source, "'metadata.algorithm' is empty");
@@ -158,8 +158,7 @@ QTableMetadata readMetadata(const YAML::Node& m, const std::string& source)
     for (const auto& kv : h)
     {
       const std::string key = kv.first.as<std::string>();
-      md.hyperparameters[key] =
-          scalarAs<std::string>(kv.second, "metadata.hyperparameters." + key, source, "scalar");
+      md.hyperparameters[key] = scalarAs<std::string>(kv.second, "metadata.hyperparameters." + key, source, "scalar");
     }
   }
   return md;
@@ -189,8 +188,8 @@ void readStates(const YAML::Node& states, const StateSpace& space, QTable& table
     {
       fail(source, "'" + where + ".index' is " + std::to_string(index) + ", expected " + std::to_string(s));
     }
-    const std::string label = scalarAs<std::string>(require(e, "label", where, source), where + ".label", source,
-                                                    "string");
+    const std::string label =
+        scalarAs<std::string>(require(e, "label", where, source), where + ".label", source, "string");
     if (label != space.label(s))
     {
       fail(source, "'" + where + ".label' is '" + label + "', expected '" + space.label(s) + "'");
@@ -374,8 +373,8 @@ QTableFile qTableFromYaml(const std::string& text, const std::string& source)
       QTable t(n);
       for (int s = 0; s < n; ++s)
       {
-        t.row(s) = readRow(rows[static_cast<std::size_t>(s)],
-                           "extra_tables." + name + "[" + std::to_string(s) + "]", source);
+        t.row(s) =
+            readRow(rows[static_cast<std::size_t>(s)], "extra_tables." + name + "[" + std::to_string(s) + "]", source);
       }
       file.extra_tables[name] = t;
     }

@@ -83,7 +83,8 @@ RecordingVerdict checkRecording(const std::vector<ProducerCounts>& producers, co
     const auto t = received.find(topic);
     if (t != received.end())
     {
-      for (const auto& [node, count] : t->second) n += count;
+      for (const auto& [node, count] : t->second)
+        n += count;
     }
     others << " " << topic << " " << n;
   }

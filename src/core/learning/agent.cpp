@@ -7,14 +7,14 @@ namespace wallfollow_rl
 {
 
 Agent::Agent(const AgentConfig& config, std::shared_ptr<UpdateStrategy> strategy, WatchedStates watched)
-  : config_(config)
-  , states_(config.state)
-  , reward_(config.reward)
-  , tracker_(config.episode, config.reward.desired_distance)
-  , strategy_(std::move(strategy))
-  , watched_(std::move(watched))
-  , table_(states_.numStates())
-  , hold_(config.discount, strategy_ ? strategy_->gamma() : config.strategy.gamma)
+  : config_(config),
+    states_(config.state),
+    reward_(config.reward),
+    tracker_(config.episode, config.reward.desired_distance),
+    strategy_(std::move(strategy)),
+    watched_(std::move(watched)),
+    table_(states_.numStates()),
+    hold_(config.discount, strategy_ ? strategy_->gamma() : config.strategy.gamma)
 {
   const ExplorationConfig& e = config.exploration;
   if (!(e.epsilon_start >= 0.0 && e.epsilon_start <= 1.0 && e.epsilon_end >= 0.0 && e.epsilon_end <= 1.0))
@@ -146,8 +146,8 @@ StepResult Agent::step(const ScanView& scan, double stamp, bool collision)
   const EndReason end = tracker_.step(stamp, s, collision, r, config_.action.linear_speed, d.right);
   const bool terminal = end != EndReason::kNone;
   result.has_record = true;
-  result.record = StepRecord{ episode_, tracker_.steps() - 1, state_, action_, r, s, terminal, action_greedy_,
-                              d.right, d.front };
+  result.record =
+      StepRecord{ episode_, tracker_.steps() - 1, state_, action_, r, s, terminal, action_greedy_, d.right, d.front };
   state_ = s;
 
   Experience t;

@@ -223,17 +223,15 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
   }
   if (root["decision"])
   {
-    c.decision = choice<DecisionMode>(root["decision"], "decision",
-                                      { { "every_step", DecisionMode::kEveryStep },
-                                        { "on_state_change", DecisionMode::kOnStateChange } },
-                                      source);
+    c.decision = choice<DecisionMode>(
+        root["decision"], "decision",
+        { { "every_step", DecisionMode::kEveryStep }, { "on_state_change", DecisionMode::kOnStateChange } }, source);
   }
   if (root["discount"])
   {
-    c.discount = choice<DiscountMode>(root["discount"], "discount",
-                                      { { "per_scan", DiscountMode::kPerScan },
-                                        { "per_decision", DiscountMode::kPerDecision } },
-                                      source);
+    c.discount = choice<DiscountMode>(
+        root["discount"], "discount",
+        { { "per_scan", DiscountMode::kPerScan }, { "per_decision", DiscountMode::kPerDecision } }, source);
   }
   if (root["alpha"])
   {
@@ -543,8 +541,8 @@ StateConfig stateConfigFromMetadata(const std::map<std::string, std::string>& hy
     }
     catch (const YAML::Exception& e)
     {
-      throw std::runtime_error("Q-table file '" + source + "': metadata.hyperparameters." + kv.first +
-                               ": not YAML: '" + kv.second + "'");
+      throw std::runtime_error("Q-table file '" + source + "': metadata.hyperparameters." + kv.first + ": not YAML: '" +
+                               kv.second + "'");
     }
   }
   return agentConfigFromYaml(root, source + " (metadata.hyperparameters)").state;
@@ -644,11 +642,11 @@ void checkTableFits(const std::map<std::string, std::string>& stored, const Agen
     return;
   }
   std::string what = "Q-table file '" + source + "': " +
-                     (use == TableUse::kResume ?
-                          std::string("the checkpoint was trained with other settings than this run's; resume "
-                                      "with the preset and parameters it was started with, or train afresh:") :
-                          std::string("the table was trained with another state space or other actions than this "
-                                      "run's; use the preset it was trained with:"));
+                     (use == TableUse::kResume
+                          ? std::string("the checkpoint was trained with other settings than this run's; resume "
+                                        "with the preset and parameters it was started with, or train afresh:")
+                          : std::string("the table was trained with another state space or other actions than this "
+                                        "run's; use the preset it was trained with:"));
   for (const std::string& c : conflicts)
   {
     what += "\n  " + c;

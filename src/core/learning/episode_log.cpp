@@ -27,8 +27,8 @@ std::string episodeCsvRow(const EpisodeSummary& s)
 {
   const auto num = [](double v) { return std::isnan(v) ? std::string("nan") : formatDouble(v); };
   std::string row = std::to_string(s.episode) + "," + num(s.epsilon) + "," + std::to_string(s.steps) + "," +
-                    num(s.sim_time) + "," + num(s.total_reward) + "," + endReasonName(s.end) + "," +
-                    num(s.distance) + "," + num(s.good_band_share) + "," + num(s.mean_abs_error);
+                    num(s.sim_time) + "," + num(s.total_reward) + "," + endReasonName(s.end) + "," + num(s.distance) +
+                    "," + num(s.good_band_share) + "," + num(s.mean_abs_error);
   for (int a = 0; a < kNumActions; ++a)
   {
     row += "," + num(s.watched.ratio(a));

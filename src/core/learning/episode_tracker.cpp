@@ -32,8 +32,7 @@ const char* endReasonName(EndReason reason)
 
 EpisodeTracker::EpisodeTracker(const EpisodeConfig& config, double desired_distance)
   : config_(config), desired_distance_(desired_distance)
-{
-}
+{}
 
 void EpisodeTracker::begin(double stamp, int state)
 {

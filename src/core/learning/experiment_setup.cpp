@@ -26,8 +26,8 @@ void setUpStartTable(const ExperimentRequest& request, Experiment& ex)
   const std::map<std::string, std::string>& stored = file.metadata.hyperparameters;
   if (request.table_use == TableUse::kResume && file.metadata.algorithm != request.algorithm)
   {
-    throw std::runtime_error("Q-table file '" + request.table + "': metadata.algorithm is '" +
-                             file.metadata.algorithm + "', this run trains '" + request.algorithm + "'");
+    throw std::runtime_error("Q-table file '" + request.table + "': metadata.algorithm is '" + file.metadata.algorithm +
+                             "', this run trains '" + request.algorithm + "'");
   }
   if (request.learns)
   {
@@ -80,8 +80,8 @@ Experiment setUpExperiment(const YAML::Node& root, const ExperimentRequest& requ
   }
   if (!request.state_from.empty())
   {
-    ex.config.state = stateConfigFromMetadata(loadQTable(request.state_from).metadata.hyperparameters,
-                                              ex.config.state, request.state_from);
+    ex.config.state = stateConfigFromMetadata(loadQTable(request.state_from).metadata.hyperparameters, ex.config.state,
+                                              request.state_from);
   }
   if (loader)
   {

@@ -12,9 +12,9 @@ namespace wallfollow_rl
 
 Reward::Reward(const RewardConfig& config) : config_(config)
 {
-  const double all[] = { config.desired_distance, config.band,        config.in_band_reward,   config.sine_amplitude,
-                         config.sine_offset,      config.sine_divisor, config.front_weight,     config.hard_turn_weight,
-                         config.collision_reward, config.clearance, config.clearance_weight };
+  const double all[] = { config.desired_distance, config.band,         config.in_band_reward,  config.sine_amplitude,
+                         config.sine_offset,      config.sine_divisor, config.front_weight,    config.hard_turn_weight,
+                         config.collision_reward, config.clearance,    config.clearance_weight };
   for (double v : all)
   {
     if (!std::isfinite(v))

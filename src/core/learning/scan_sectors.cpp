@@ -63,8 +63,8 @@ std::string scanProblem(const ScanView& scan, const std::vector<Sector>& sectors
 {
   if (!std::isfinite(scan.angle_min) || !std::isfinite(scan.angle_increment) || !(scan.angle_increment > 0.0))
   {
-    return "angle_min " + num(scan.angle_min) + " and angle_increment " +
-           num(scan.angle_increment) + " must be finite, the increment positive";
+    return "angle_min " + num(scan.angle_min) + " and angle_increment " + num(scan.angle_increment) +
+           " must be finite, the increment positive";
   }
   if (!std::isfinite(scan.range_max) || !(scan.range_max > 0.0) || !std::isfinite(scan.range_min) ||
       !(scan.range_min >= 0.0) || !(scan.range_min < scan.range_max))
@@ -95,8 +95,8 @@ std::string scanProblem(const ScanView& scan, const std::vector<Sector>& sectors
   {
     if (!covered[k])
     {
-      return "no beam of the " + std::to_string(scan.size) + " lies in the sector [" +
-             num(sectors[k].from_deg) + ", " + num(sectors[k].to_deg) + "] deg";
+      return "no beam of the " + std::to_string(scan.size) + " lies in the sector [" + num(sectors[k].from_deg) + ", " +
+             num(sectors[k].to_deg) + "] deg";
     }
   }
   if (returns < min_returns)

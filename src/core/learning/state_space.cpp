@@ -154,15 +154,16 @@ std::string StateSpace::makeLabel(int index) const
 {
   const StateComponents c = components(index);
   std::string label = "right=";
-  label += rightBins() == kRightBins ? kRightNames[static_cast<std::size_t>(c.right)] :
-                                       rangeName(config_.right_bounds, c.right);
-  label += std::string(" front=") + kFrontNames[static_cast<std::size_t>(c.front)] + " diag=" +
-           kCloseFar[static_cast<std::size_t>(c.diag)] + " left=" + kCloseFar[static_cast<std::size_t>(c.left)];
+  label += rightBins() == kRightBins ? kRightNames[static_cast<std::size_t>(c.right)]
+                                     : rangeName(config_.right_bounds, c.right);
+  label += std::string(" front=") + kFrontNames[static_cast<std::size_t>(c.front)] +
+           " diag=" + kCloseFar[static_cast<std::size_t>(c.diag)] +
+           " left=" + kCloseFar[static_cast<std::size_t>(c.left)];
   if (hasHeading())
   {
     label += " heading=";
-    label += headingBins() == 3 ? std::string(kHeadingNames[static_cast<std::size_t>(c.heading)]) :
-                                  "h" + std::to_string(c.heading);
+    label += headingBins() == 3 ? std::string(kHeadingNames[static_cast<std::size_t>(c.heading)])
+                                : "h" + std::to_string(c.heading);
   }
   return label;
 }

@@ -73,8 +73,8 @@ SweepStats OfflineLearner::sweep(const std::vector<RecordedStep>& steps)
 {
   for (const RecordedStep& r : steps)
   {
-    if (r.state < 0 || r.state >= table_.numStates() || r.next_state < 0 || r.next_state >= table_.numStates() || r.action < 0 ||
-        r.action >= kNumActions)
+    if (r.state < 0 || r.state >= table_.numStates() || r.next_state < 0 || r.next_state >= table_.numStates() ||
+        r.action < 0 || r.action >= kNumActions)
     {
       throw std::invalid_argument("recorded step " + std::to_string(r.step) + " of episode " +
                                   std::to_string(r.episode) + " has a state or action out of range");

@@ -82,8 +82,7 @@ void RecordedActions::match(const Waiting& w, std::vector<ActionComparison>* out
   }
 }
 
-std::vector<ActionComparison> RecordedActions::addTransition(double next_stamp, int recorded_state,
-                                                             int recorded_action)
+std::vector<ActionComparison> RecordedActions::addTransition(double next_stamp, int recorded_state, int recorded_action)
 {
   seen_transitions_ = true;
   std::vector<ActionComparison> out;
@@ -130,8 +129,8 @@ std::string RecordedActions::reportYaml(const std::string& q_table) const
   for (int a = 0; a < kNumActions; ++a)
   {
     const int n = recorded_per_action_[static_cast<std::size_t>(a)];
-    y << "  " << actionName(a) << ": {recorded: " << n << ", agreed: " << agreed_per_action_[static_cast<std::size_t>(a)]
-      << "}\n";
+    y << "  " << actionName(a) << ": {recorded: " << n
+      << ", agreed: " << agreed_per_action_[static_cast<std::size_t>(a)] << "}\n";
   }
   y << "state_visits:  # scans per state, visited states only\n";
   for (int s = 0; s < kNumStates; ++s)

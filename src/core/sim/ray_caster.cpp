@@ -39,7 +39,7 @@ RayCaster::RayCaster(const World& world, BeamLayout layout) : layout_(layout), w
       const Vec2 b = c[(i + 1) % 4];
       const double len = std::hypot(b.x - a.x, b.y - a.y);
       // Corners run CCW, so the outward normal is the edge direction turned clockwise.
-      edges_.push_back({a, b, {(b.y - a.y) / len, -(b.x - a.x) / len}});
+      edges_.push_back({ a, b, { (b.y - a.y) / len, -(b.x - a.x) / len } });
     }
   }
   for (std::size_t i = 0; i < layout_.count; ++i)
@@ -85,7 +85,7 @@ void RayCaster::sweepEdge(const Edge& e, double ox, double oy, double heading, d
   // Edge normal expressed in the sensor frame, reversed: the hit distance is dist / cos(beam, -normal).
   const double ch = std::cos(heading);
   const double sh = std::sin(heading);
-  const Vec2 facing_dir{-(ch * e.normal.x + sh * e.normal.y), -(-sh * e.normal.x + ch * e.normal.y)};
+  const Vec2 facing_dir{ -(ch * e.normal.x + sh * e.normal.y), -(-sh * e.normal.x + ch * e.normal.y) };
   sweepWindow(start, start + span, facing_dir, -dist, ranges);
   sweepWindow(start - kTwoPi, start + span - kTwoPi, facing_dir, -dist, ranges);
 }

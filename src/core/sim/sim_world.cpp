@@ -86,7 +86,7 @@ struct SimWorld::Ode
     const dGeomID wall = a == self->querying ? b : a;
     for (int i = 0; i < n; ++i)
     {
-      self->hits.push_back({static_cast<int>(reinterpret_cast<std::intptr_t>(dGeomGetData(wall))), contacts[i]});
+      self->hits.push_back({ static_cast<int>(reinterpret_cast<std::intptr_t>(dGeomGetData(wall))), contacts[i] });
     }
   }
 
@@ -99,16 +99,25 @@ struct SimWorld::Ode
 
   ~Ode()
   {
-    if (probe) dGeomDestroy(probe);
-    if (robot) dGeomDestroy(robot);
-    if (contact_group) dJointGroupDestroy(contact_group);
-    if (walls) dSpaceDestroy(walls);  // also destroys the wall geoms it holds
-    if (world) dWorldDestroy(world);
+    if (probe)
+      dGeomDestroy(probe);
+    if (robot)
+      dGeomDestroy(robot);
+    if (contact_group)
+      dJointGroupDestroy(contact_group);
+    if (walls)
+      dSpaceDestroy(walls);  // also destroys the wall geoms it holds
+    if (world)
+      dWorldDestroy(world);
   }
 };
 
 SimWorld::SimWorld(const World& world, SimConfig config)
-  : world_(world), config_(config), caster_(world, config.beams), lds_(config.lds), rng_(config.seed),
+  : world_(world),
+    config_(config),
+    caster_(world, config.beams),
+    lds_(config.lds),
+    rng_(config.seed),
     ode_(std::make_unique<Ode>())
 {
   const RobotConfig& r = config_.robot;
@@ -147,7 +156,7 @@ SimWorld::SimWorld(const World& world, SimConfig config)
   {
     const Wall& w = world_.walls[i];
     const dGeomID g = dCreateBox(o.walls, w.size.x, w.size.y, kWallHeight);
-    setPlanarPose(g, {w.center.x, w.center.y, w.yaw}, 0.5 * kWallHeight);
+    setPlanarPose(g, { w.center.x, w.center.y, w.yaw }, 0.5 * kWallHeight);
     dGeomSetData(g, reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
   }
   const double length = r.footprint_x_max - r.footprint_x_min;
@@ -221,7 +230,7 @@ bool SimWorld::setCommand(double linear, double angular, double stamp)
   {
     return false;
   }
-  command_ = {clampAbs(linear, config_.robot.max_linear), clampAbs(angular, config_.robot.max_angular)};
+  command_ = { clampAbs(linear, config_.robot.max_linear), clampAbs(angular, config_.robot.max_angular) };
   command_active_ = true;
   command_stamp_ = stamp;
   return true;
@@ -317,8 +326,11 @@ void SimWorld::detectContacts(std::int64_t now_ns)
     if (std::find(touching_.begin(), touching_.end(), h.wall) == touching_.end())
     {
       began = true;
-      collisions_.push_back({static_cast<double>(now_ns) * 1e-9, now_ns, pose(), {h.geom.pos[0], h.geom.pos[1]},
-                             world_.walls[static_cast<std::size_t>(h.wall)].name});
+      collisions_.push_back({ static_cast<double>(now_ns) * 1e-9,
+                              now_ns,
+                              pose(),
+                              { h.geom.pos[0], h.geom.pos[1] },
+                              world_.walls[static_cast<std::size_t>(h.wall)].name });
     }
   }
   if (began)
@@ -336,8 +348,8 @@ void SimWorld::integrateOdometry(const Pose2D& before, const Pose2D& after, doub
 {
   const double c = std::cos(before.yaw);
   const double s = std::sin(before.yaw);
-  Pose2D delta{c * (after.x - before.x) + s * (after.y - before.y), -s * (after.x - before.x) + c * (after.y - before.y),
-               normalizeAngle(after.yaw - before.yaw)};
+  Pose2D delta{ c * (after.x - before.x) + s * (after.y - before.y),
+                -s * (after.x - before.x) + c * (after.y - before.y), normalizeAngle(after.yaw - before.yaw) };
   if (config_.odom_noise_linear > 0.0)
   {
     const double k = 1.0 + config_.odom_noise_linear * rng_.normal();
@@ -349,14 +361,14 @@ void SimWorld::integrateOdometry(const Pose2D& before, const Pose2D& after, doub
     delta.yaw *= 1.0 + config_.odom_noise_angular * rng_.normal();
   }
   odom_pose_ = compose(odom_pose_, delta);
-  odom_velocity_ = {std::hypot(delta.x, delta.y) * (delta.x < 0.0 ? -1.0 : 1.0) / dt, delta.yaw / dt};
+  odom_velocity_ = { std::hypot(delta.x, delta.y) * (delta.x < 0.0 ? -1.0 : 1.0) / dt, delta.yaw / dt };
 }
 
 Pose2D SimWorld::pose() const
 {
   const dReal* p = dBodyGetPosition(ode_->body);
   const dReal* r = dBodyGetRotation(ode_->body);
-  return {p[0], p[1], std::atan2(r[4], r[0])};
+  return { p[0], p[1], std::atan2(r[4], r[0]) };
 }
 
 Velocity2D SimWorld::velocity() const
@@ -364,7 +376,7 @@ Velocity2D SimWorld::velocity() const
   const dReal* v = dBodyGetLinearVel(ode_->body);
   const dReal* w = dBodyGetAngularVel(ode_->body);
   const double yaw = pose().yaw;
-  return {v[0] * std::cos(yaw) + v[1] * std::sin(yaw), w[2]};
+  return { v[0] * std::cos(yaw) + v[1] * std::sin(yaw), w[2] };
 }
 
 Pose2D SimWorld::scanPose() const
@@ -404,8 +416,8 @@ std::string SimWorld::poseProblem(const Pose2D& pose) const
   }
   const RobotConfig& r = config_.robot;
   std::ostringstream why;
-  why << "the robot's footprint at " << showPose(pose) << " (x from " << r.footprint_x_min << " to " << r.footprint_x_max
-      << " m, y within +-" << r.footprint_half_width << " m of the pose) overlaps wall '"
+  why << "the robot's footprint at " << showPose(pose) << " (x from " << r.footprint_x_min << " to "
+      << r.footprint_x_max << " m, y within +-" << r.footprint_half_width << " m of the pose) overlaps wall '"
       << world_.walls[static_cast<std::size_t>(wall)].name << "'";
   return why.str();
 }
@@ -419,7 +431,7 @@ int SimWorld::firstOverlap(const Pose2D& pose) const
 {
   Ode& o = *ode_;
   const RobotConfig& r = config_.robot;
-  setPlanarPose(o.probe, compose(pose, {0.5 * (r.footprint_x_max + r.footprint_x_min), 0.0, 0.0}), o.z);
+  setPlanarPose(o.probe, compose(pose, { 0.5 * (r.footprint_x_max + r.footprint_x_min), 0.0, 0.0 }), o.z);
   const std::vector<Ode::Hit> saved = o.hits;
   o.collide(o.probe);
   const int wall = o.hits.empty() ? -1 : o.hits.front().wall;

@@ -12,11 +12,11 @@ std::array<Vec2, 4> Wall::corners() const
   const double s = std::sin(yaw);
   const double hx = 0.5 * size.x;
   const double hy = 0.5 * size.y;
-  const std::array<Vec2, 4> local = {{{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}}};
+  const std::array<Vec2, 4> local = { { { -hx, -hy }, { hx, -hy }, { hx, hy }, { -hx, hy } } };
   std::array<Vec2, 4> out;
   for (std::size_t i = 0; i < 4; ++i)
   {
-    out[i] = {center.x + c * local[i].x - s * local[i].y, center.y + s * local[i].x + c * local[i].y};
+    out[i] = { center.x + c * local[i].x - s * local[i].y, center.y + s * local[i].x + c * local[i].y };
   }
   return out;
 }
@@ -35,7 +35,7 @@ bool Wall::overlaps(const Wall& other) const
   const std::array<Vec2, 4> a = corners();
   const std::array<Vec2, 4> b = other.corners();
   // Two rectangles are disjoint exactly when one of their four edge normals separates them.
-  for (const double axis : {yaw, yaw + M_PI / 2, other.yaw, other.yaw + M_PI / 2})
+  for (const double axis : { yaw, yaw + M_PI / 2, other.yaw, other.yaw + M_PI / 2 })
   {
     const double cx = std::cos(axis);
     const double cy = std::sin(axis);
@@ -49,7 +49,8 @@ bool Wall::overlaps(const Wall& other) const
       lo_b = std::min(lo_b, pb);
       hi_b = std::max(hi_b, pb);
     }
-    if (hi_a <= lo_b || hi_b <= lo_a) return false;
+    if (hi_a <= lo_b || hi_b <= lo_a)
+      return false;
   }
   return true;
 }
@@ -58,9 +59,9 @@ Wall footprintAt(const Pose2D& pose, double x_min, double x_max, double half_wid
 {
   Wall f;
   f.name = "footprint";
-  const Pose2D centre = compose(pose, {0.5 * (x_min + x_max), 0.0, 0.0});
-  f.center = {centre.x, centre.y};
-  f.size = {x_max - x_min, 2.0 * half_width};
+  const Pose2D centre = compose(pose, { 0.5 * (x_min + x_max), 0.0, 0.0 });
+  f.center = { centre.x, centre.y };
+  f.size = { x_max - x_min, 2.0 * half_width };
   f.yaw = pose.yaw;
   return f;
 }

@@ -39,33 +39,40 @@ public:
     std::fill(std::begin(count_), std::end(count_), 0);
     length_ = round2(uniform(c_.room_length_min, c_.room_length_max));
     width_ = round2(uniform(c_.room_width_min, c_.room_width_max));
-    sides_[0] = {"south", "south-east", {0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}, length_};
-    sides_[1] = {"east", "north-east", {length_, 0.0}, {0.0, 1.0}, {-1.0, 0.0}, width_};
-    sides_[2] = {"north", "north-west", {length_, width_}, {-1.0, 0.0}, {0.0, -1.0}, length_};
-    sides_[3] = {"west", "south-west", {0.0, width_}, {0.0, -1.0}, {1.0, 0.0}, width_};
+    sides_[0] = { "south", "south-east", { 0.0, 0.0 }, { 1.0, 0.0 }, { 0.0, 1.0 }, length_ };
+    sides_[1] = { "east", "north-east", { length_, 0.0 }, { 0.0, 1.0 }, { -1.0, 0.0 }, width_ };
+    sides_[2] = { "north", "north-west", { length_, width_ }, { -1.0, 0.0 }, { 0.0, -1.0 }, length_ };
+    sides_[3] = { "west", "south-west", { 0.0, width_ }, { 0.0, -1.0 }, { 1.0, 0.0 }, width_ };
 
     const int corridors = integer(c_.corridors_min, c_.corridors_max);
     for (int i = 0; i < corridors; ++i)
     {
-      if (!placeSome([this] { return drawCorner(Kind::corridor); }) && i < c_.corridors_min) return false;
+      if (!placeSome([this] { return drawCorner(Kind::corridor); }) && i < c_.corridors_min)
+        return false;
     }
-    if (uniform(0.0, 1.0) < c_.notch_probability) placeSome([this] { return drawCorner(Kind::notch); });
+    if (uniform(0.0, 1.0) < c_.notch_probability)
+      placeSome([this] { return drawCorner(Kind::notch); });
     const int side_features = integer(c_.side_features_min, c_.side_features_max);
     int placed = 0;
     for (int i = 0; i < side_features; ++i)
     {
       placed += placeSome([this] { return drawSideFeature(); }) ? 1 : 0;
     }
-    if (placed < c_.side_features_min) return false;
+    if (placed < c_.side_features_min)
+      return false;
 
-    for (int s = 0; s < 4; ++s) traverseSide(s);
+    for (int s = 0; s < 4; ++s)
+      traverseSide(s);
     out = World();
     transform(out);
     return placeStarts(out);
   }
 
 private:
-  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform01(rng_); }
+  double uniform(double lo, double hi)
+  {
+    return lo + (hi - lo) * uniform01(rng_);
+  }
   int integer(int lo, int hi)
   {
     return std::min(hi, lo + static_cast<int>(std::floor(uniform01(rng_) * (hi - lo + 1))));
@@ -90,11 +97,12 @@ private:
   bool fits(const Feature& f) const
   {
     const int next = (f.side + 1) % 4;
-    const double face[4] = {f.rect.y0, length_ - f.rect.x1, width_ - f.rect.y1, f.rect.x0};
+    const double face[4] = { f.rect.y0, length_ - f.rect.x1, width_ - f.rect.y1, f.rect.x0 };
     for (int s = 0; s < 4; ++s)
     {
       const bool host = s == f.side || (isCorner(f.kind) && s == next);
-      if (!host && face[s] < c_.min_gap) return false;
+      if (!host && face[s] < c_.min_gap)
+        return false;
     }
     for (const Feature& g : features_)
     {
@@ -158,17 +166,17 @@ private:
 
   void addRun(const std::string& name, const Vec2& p, const Vec2& dir, double length)
   {
-    runs_.push_back({name, p, dir, length});
+    runs_.push_back({ name, p, dir, length });
   }
 
   void addCheckpoint(const std::string& name, const Side& s, double u0, double u1, double v0, double v1)
   {
-    checkpoints_.push_back({"cp_" + name, rectOf(s, u0, u1, v0, v1)});
+    checkpoints_.push_back({ "cp_" + name, rectOf(s, u0, u1, v0, v1) });
   }
 
   void addWall(const std::string& name, const Rect& r)
   {
-    room_walls_.push_back({name, r});
+    room_walls_.push_back({ name, r });
   }
 
   // Runs, checkpoints and walls of side `s` and of the corner at its end, in traversal order.
@@ -179,8 +187,10 @@ private:
     double cursor = 0.0;
     for (const Feature& f : features_)
     {
-      if (f.side == s) on.push_back(&f);
-      if (isCorner(f.kind) && (f.side + 1) % 4 == s) cursor = f.depth;  // the previous corner's
+      if (f.side == s)
+        on.push_back(&f);
+      if (isCorner(f.kind) && (f.side + 1) % 4 == s)
+        cursor = f.depth;  // the previous corner's
     }
     std::sort(on.begin(), on.end(), [](const Feature* a, const Feature* b) { return a->u0 < b->u0; });
     // The side's own checkpoint goes on its longest free stretch.
@@ -190,25 +200,28 @@ private:
     {
       const double a = i == 0 ? cursor : on[i - 1]->u1;
       const double b = i == on.size() ? side.length : on[i]->u0;
-      if (b - a > best) best = b - a, best_u = 0.5 * (a + b);
+      if (b - a > best)
+        best = b - a, best_u = 0.5 * (a + b);
     }
     const bool side_checkpoint = best >= 1.0;
     for (std::size_t i = 0; i <= on.size(); ++i)
     {
       const double a = i == 0 ? cursor : on[i - 1]->u1;
       const double b = i == on.size() ? side.length : on[i]->u0;
-      if (b > a) addRun(side.name, at(side, a, 0.0), side.u, b - a);
+      if (b > a)
+        addRun(side.name, at(side, a, 0.0), side.u, b - a);
       if (side_checkpoint && best_u > a && best_u < b)
         addCheckpoint(side.name, side, best_u - 0.5, best_u + 0.5, 0.0, 1.0);
-      if (i < on.size()) addFeature(*on[i]);
+      if (i < on.size())
+        addFeature(*on[i]);
     }
   }
 
   void addFeature(const Feature& f)
   {
     const Side& s = sides_[f.side];
-    const Vec2 back{-s.u.x, -s.u.y};
-    const Vec2 down{-s.v.x, -s.v.y};
+    const Vec2 back{ -s.u.x, -s.u.y };
+    const Vec2 down{ -s.v.x, -s.v.y };
     const double t = 0.5 * c_.outer_wall_thickness;  // features reach into the walls they stand on
     std::string name;
     if (f.kind == Kind::corridor)
@@ -231,12 +244,12 @@ private:
       addRun(name + "_top", at(s, f.u0, f.depth), s.u, f.u1 - f.u0);
       addCheckpoint(name, s, f.u0, f.u1, f.depth, f.depth + 0.9);
       addWall(name, rectOf(s, f.u0, f.u1 + t, -t, f.depth));
-      described_.push_back("notch " + name + " (" + fmt(f.u1 - f.u0) + " x " + fmt(f.depth) + " m, L-shaped room) in the " +
-                           s.end_corner + " corner");
+      described_.push_back("notch " + name + " (" + fmt(f.u1 - f.u0) + " x " + fmt(f.depth) +
+                           " m, L-shaped room) in the " + s.end_corner + " corner");
       return;
     }
     const int k = f.kind == Kind::stub ? 0 : (f.kind == Kind::thick_wall ? 1 : 2);
-    static const char* const kNames[3] = {"stub", "thick_wall", "block"};
+    static const char* const kNames[3] = { "stub", "thick_wall", "block" };
     name = kNames[k] + std::to_string(++count_[k]);
     addRun(name + "_up", at(s, f.u0, 0.0), s.v, f.depth);
     addRun(name + "_top", at(s, f.u0, f.depth), s.u, f.u1 - f.u0);
@@ -245,33 +258,38 @@ private:
     addCheckpoint(name, s, std::min(f.u0, mid - 0.7), std::max(f.u1, mid + 0.7), f.depth, f.depth + 0.9);
     addWall(name, rectOf(s, f.u0, f.u1, -t, f.depth));
     if (f.kind == Kind::block)
-      described_.push_back("block " + name + " (" + fmt(f.u1 - f.u0) + " x " + fmt(f.depth) + " m) on the " + s.name + " wall");
+      described_.push_back("block " + name + " (" + fmt(f.u1 - f.u0) + " x " + fmt(f.depth) + " m) on the " + s.name +
+                           " wall");
     else
-      described_.push_back(std::string(f.kind == Kind::stub ? "thin" : "thick") + " wall " + name + " (" + fmt(f.depth) +
-                           " m long, " + fmt(f.thickness) + " m thick) standing out from the " + s.name + " wall");
+      described_.push_back(std::string(f.kind == Kind::stub ? "thin" : "thick") + " wall " + name + " (" +
+                           fmt(f.depth) + " m long, " + fmt(f.thickness) + " m thick) standing out from the " + s.name +
+                           " wall");
   }
 
   Vec2 place(const Vec2& p) const
   {
     const double x = p.x - 0.5 * length_;
     const double y = p.y - 0.5 * width_;
-    return {shift_.x + cos_ * x - sin_ * y, shift_.y + sin_ * x + cos_ * y};
+    return { shift_.x + cos_ * x - sin_ * y, shift_.y + sin_ * x + cos_ * y };
   }
-  Vec2 turn(const Vec2& d) const { return {cos_ * d.x - sin_ * d.y, sin_ * d.x + cos_ * d.y}; }
+  Vec2 turn(const Vec2& d) const
+  {
+    return { cos_ * d.x - sin_ * d.y, sin_ * d.x + cos_ * d.y };
+  }
 
   void transform(World& w)
   {
     yaw_ = c_.rotate ? uniform(-M_PI, M_PI) : 0.0;
     cos_ = std::cos(yaw_);
     sin_ = std::sin(yaw_);
-    shift_ = {round2(uniform(-c_.max_translation, c_.max_translation)),
-              round2(uniform(-c_.max_translation, c_.max_translation))};
+    shift_ = { round2(uniform(-c_.max_translation, c_.max_translation)),
+               round2(uniform(-c_.max_translation, c_.max_translation)) };
     const double t = c_.outer_wall_thickness;
     std::vector<std::pair<std::string, Rect>> walls = {
-        {"south", {-t, -t, length_ + t, 0.0}},
-        {"east", {length_, -t, length_ + t, width_ + t}},
-        {"north", {-t, width_, length_ + t, width_ + t}},
-        {"west", {-t, -t, 0.0, width_ + t}},
+      { "south", { -t, -t, length_ + t, 0.0 } },
+      { "east", { length_, -t, length_ + t, width_ + t } },
+      { "north", { -t, width_, length_ + t, width_ + t } },
+      { "west", { -t, -t, 0.0, width_ + t } },
     };
     walls.insert(walls.end(), room_walls_.begin(), room_walls_.end());
     room_walls_.clear();
@@ -279,16 +297,17 @@ private:
     {
       Wall wall;
       wall.name = name;
-      wall.center = place({0.5 * (r.x0 + r.x1), 0.5 * (r.y0 + r.y1)});
+      wall.center = place({ 0.5 * (r.x0 + r.x1), 0.5 * (r.y0 + r.y1) });
       // The sizes are differences of cm values: rounded so 5.84 is not written as 5.8399999999999990.
-      wall.size = {std::round((r.x1 - r.x0) * 1e6) / 1e6, std::round((r.y1 - r.y0) * 1e6) / 1e6};
+      wall.size = { std::round((r.x1 - r.x0) * 1e6) / 1e6, std::round((r.y1 - r.y0) * 1e6) / 1e6 };
       wall.yaw = yaw_;
       w.walls.push_back(wall);
     }
     for (const Checkpoint& cp : checkpoints_)
     {
       const Rect& b = cp.box;
-      w.regions.push_back({cp.name, {place({b.x0, b.y0}), place({b.x1, b.y0}), place({b.x1, b.y1}), place({b.x0, b.y1})}});
+      w.regions.push_back(
+          { cp.name, { place({ b.x0, b.y0 }), place({ b.x1, b.y0 }), place({ b.x1, b.y1 }), place({ b.x0, b.y1 }) } });
       w.lap.push_back(cp.name);
     }
     w.name = "gen_" + std::to_string(seed_);
@@ -296,12 +315,14 @@ private:
 
   bool startIsGood(const RayCaster& right, const World& w, const Pose2D& p) const
   {
-    if (footprintClearance(w, p) < c_.start_clearance) return false;
+    if (footprintClearance(w, p) < c_.start_clearance)
+      return false;
     std::vector<double> r;
-    for (const double d : {0.0, -0.1, 0.1})
+    for (const double d : { 0.0, -0.1, 0.1 })
     {
-      right.cast({p.x + d * std::cos(p.yaw), p.y + d * std::sin(p.yaw), p.yaw}, 100.0, r);
-      if (std::abs(r[0] - c_.wall_distance) > 1e-9) return false;
+      right.cast({ p.x + d * std::cos(p.yaw), p.y + d * std::sin(p.yaw), p.yaw }, 100.0, r);
+      if (std::abs(r[0] - c_.wall_distance) > 1e-9)
+        return false;
     }
     return true;
   }
@@ -310,13 +331,15 @@ private:
   // stretches drawn at random, each used once while there are unused ones.
   bool placeStarts(World& w)
   {
-    const RayCaster right(w, BeamLayout{1, -M_PI / 2, 1.0});
+    const RayCaster right(w, BeamLayout{ 1, -M_PI / 2, 1.0 });
     std::vector<std::size_t> usable;
     for (std::size_t i = 0; i < runs_.size(); ++i)
     {
-      if (runs_[i].length >= 2.0 * c_.start_end_margin + 0.1) usable.push_back(i);
+      if (runs_[i].length >= 2.0 * c_.start_end_margin + 0.1)
+        usable.push_back(i);
     }
-    if (usable.empty()) return false;
+    if (usable.empty())
+      return false;
     for (std::size_t i = usable.size() - 1; i > 1; --i)  // shuffle all but the first
     {
       std::swap(usable[i], usable[1 + static_cast<std::size_t>(integer(0, static_cast<int>(i) - 1))]);
@@ -328,14 +351,17 @@ private:
       const double x = uniform(c_.start_end_margin, run.length - c_.start_end_margin);
       const Vec2 pos = place(add(add(run.p, run.dir, x), left(run.dir), c_.wall_distance));
       const Vec2 dir = turn(run.dir);
-      const Pose2D pose{pos.x, pos.y, std::atan2(dir.y, dir.x)};
-      if (!startIsGood(right, w, pose)) continue;
+      const Pose2D pose{ pos.x, pos.y, std::atan2(dir.y, dir.x) };
+      if (!startIsGood(right, w, pose))
+        continue;
       std::string name = run.name;
-      for (int n = 2; w.findStart(name); ++n) name = run.name + "_" + std::to_string(n);
-      w.starts.push_back({name, pose});
+      for (int n = 2; w.findStart(name); ++n)
+        name = run.name + "_" + std::to_string(n);
+      w.starts.push_back({ name, pose });
       ++k;
     }
-    if (static_cast<int>(w.starts.size()) < c_.starts_min) return false;
+    if (static_cast<int>(w.starts.size()) < c_.starts_min)
+      return false;
     char head[200];
     std::snprintf(head, sizeof(head),
                   "Generated (seed %llu): a %.2f x %.2f m room (room frame: south wall along x), rotated by %.1f deg "
@@ -344,7 +370,8 @@ private:
                   static_cast<unsigned long long>(seed_), length_, width_, yaw_ * 180.0 / M_PI, shift_.x, shift_.y,
                   w.starts.size(), w.lap.size());
     w.description = head;
-    for (std::size_t i = 0; i < described_.size(); ++i) w.description += (i ? "; " : "") + described_[i];
+    for (std::size_t i = 0; i < described_.size(); ++i)
+      w.description += (i ? "; " : "") + described_[i];
     w.description += ".";
     return w.lap.size() >= 2;
   }
@@ -359,7 +386,7 @@ private:
   std::vector<Checkpoint> checkpoints_;
   std::vector<std::pair<std::string, Rect>> room_walls_;
   std::vector<std::string> described_;
-  int count_[5] = {0, 0, 0, 0, 0};
+  int count_[5] = { 0, 0, 0, 0, 0 };
   double yaw_ = 0.0, cos_ = 1.0, sin_ = 0.0;
   Vec2 shift_;
 };

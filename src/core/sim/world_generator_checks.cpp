@@ -15,7 +15,8 @@ namespace
 {
 void check(bool ok, const std::string& what)
 {
-  if (!ok) throw std::invalid_argument("WorldGeneratorConfig: " + what);
+  if (!ok)
+    throw std::invalid_argument("WorldGeneratorConfig: " + what);
 }
 
 void range(double lo, double hi, const std::string& name)
@@ -66,13 +67,15 @@ double footprintClearance(const World& world, const Pose2D& pose)
   for (const Wall& wall : world.walls)
   {
     const std::array<Vec2, 4> w = wall.corners();
-    if (footprint.overlaps(wall)) return 0.0;
+    if (footprint.overlaps(wall))
+      return 0.0;
     // Disjoint convex polygons: the nearest pair of points has a corner of one of them.
     for (std::size_t i = 0; i < 4; ++i)
     {
       for (std::size_t j = 0; j < 4; ++j)
       {
-        nearest = std::min({nearest, pointSegment(f[i], w[j], w[(j + 1) % 4]), pointSegment(w[j], f[i], f[(i + 1) % 4])});
+        nearest =
+            std::min({ nearest, pointSegment(f[i], w[j], w[(j + 1) % 4]), pointSegment(w[j], f[i], f[(i + 1) % 4]) });
       }
     }
   }

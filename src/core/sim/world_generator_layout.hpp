@@ -12,7 +12,14 @@ namespace wallfollow_rl
 {
 namespace layout
 {
-enum class Kind { stub, thick_wall, block, corridor, notch };
+enum class Kind
+{
+  stub,
+  thick_wall,
+  block,
+  corridor,
+  notch
+};
 
 struct Rect
 {
@@ -57,24 +64,39 @@ struct Checkpoint
   Rect box;
 };
 
-inline bool isCorner(Kind k) { return k == Kind::corridor || k == Kind::notch; }
-inline double round2(double x) { return std::round(x * 100.0) / 100.0; }
-inline Vec2 add(const Vec2& a, const Vec2& b, double k) { return {a.x + k * b.x, a.y + k * b.y}; }
-inline Vec2 left(const Vec2& d) { return {-d.y, d.x}; }
+inline bool isCorner(Kind k)
+{
+  return k == Kind::corridor || k == Kind::notch;
+}
+inline double round2(double x)
+{
+  return std::round(x * 100.0) / 100.0;
+}
+inline Vec2 add(const Vec2& a, const Vec2& b, double k)
+{
+  return { a.x + k * b.x, a.y + k * b.y };
+}
+inline Vec2 left(const Vec2& d)
+{
+  return { -d.y, d.x };
+}
 
-inline Vec2 at(const Side& s, double u, double v) { return add(add(s.origin, s.u, u), s.v, v); }
+inline Vec2 at(const Side& s, double u, double v)
+{
+  return add(add(s.origin, s.u, u), s.v, v);
+}
 
 inline Rect rectOf(const Side& s, double u0, double u1, double v0, double v1)
 {
   const Vec2 a = at(s, u0, v0);
   const Vec2 b = at(s, u1, v1);
-  return {std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};
+  return { std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y) };
 }
 
 inline double distance(const Rect& a, const Rect& b)
 {
-  const double dx = std::max({0.0, a.x0 - b.x1, b.x0 - a.x1});
-  const double dy = std::max({0.0, a.y0 - b.y1, b.y0 - a.y1});
+  const double dx = std::max({ 0.0, a.x0 - b.x1, b.x0 - a.x1 });
+  const double dy = std::max({ 0.0, a.y0 - b.y1, b.y0 - a.y1 });
   return std::hypot(dx, dy);
 }
 

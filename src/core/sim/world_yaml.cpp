@@ -17,7 +17,7 @@ namespace wallfollow_rl
 {
 namespace
 {
-const std::set<std::string> kBehaviours = {"straight", "inside_corner", "outside_corner", "i_turn", "u_turn"};
+const std::set<std::string> kBehaviours = { "straight", "inside_corner", "outside_corner", "i_turn", "u_turn" };
 // A wall's size or thickness: at most the whole coordinate range.
 constexpr double kMaxExtent = 2.0 * kMaxWorldCoordinate;
 
@@ -180,7 +180,7 @@ void checkExtent(const Reader& r, const Wall& w, const std::string& f)
 
 Wall readWall(const Reader& r, const YAML::Node& n, const std::string& f)
 {
-  r.onlyKeys(n, f, {"name", "segment", "thickness", "box"});
+  r.onlyKeys(n, f, { "name", "segment", "thickness", "box" });
   Wall w;
   w.name = r.text(r.required(n, f, "name"), f + ".name");
   const bool has_segment = static_cast<bool>(n["segment"]);
@@ -203,8 +203,8 @@ Wall readWall(const Reader& r, const YAML::Node& n, const std::string& f)
       r.fail(f + ".segment", "end points must differ");
     }
     // Half the thickness beyond each end, so walls whose centre lines meet close their corner.
-    w.center = {0.5 * (s[0] + s[2]), 0.5 * (s[1] + s[3])};
-    w.size = {length + thickness, thickness};
+    w.center = { 0.5 * (s[0] + s[2]), 0.5 * (s[1] + s[3]) };
+    w.size = { length + thickness, thickness };
     w.yaw = std::atan2(s[3] - s[1], s[2] - s[0]);
     checkExtent(r, w, f);
     return w;
@@ -215,15 +215,15 @@ Wall readWall(const Reader& r, const YAML::Node& n, const std::string& f)
   }
   const YAML::Node b = n["box"];
   const std::string bf = f + ".box";
-  r.onlyKeys(b, bf, {"center", "size", "yaw"});
+  r.onlyKeys(b, bf, { "center", "size", "yaw" });
   const auto c = r.coordinates(r.required(b, bf, "center"), bf + ".center", 2);
   const auto s = r.lengths(r.required(b, bf, "size"), bf + ".size", 2);
   if (!(s[0] > 0.0) || !(s[1] > 0.0))
   {
     r.fail(bf + ".size", "both sizes must be > 0");
   }
-  w.center = {c[0], c[1]};
-  w.size = {s[0], s[1]};
+  w.center = { c[0], c[1] };
+  w.size = { s[0], s[1] };
   w.yaw = b["yaw"] ? r.number(b["yaw"], bf + ".yaw") : 0.0;
   checkExtent(r, w, f);
   return w;
@@ -231,7 +231,7 @@ Wall readWall(const Reader& r, const YAML::Node& n, const std::string& f)
 
 Region readRegion(const Reader& r, const YAML::Node& n, const std::string& f)
 {
-  r.onlyKeys(n, f, {"name", "box", "polygon"});
+  r.onlyKeys(n, f, { "name", "box", "polygon" });
   Region g;
   g.name = r.text(r.required(n, f, "name"), f + ".name");
   const bool has_box = static_cast<bool>(n["box"]);
@@ -242,14 +242,14 @@ Region readRegion(const Reader& r, const YAML::Node& n, const std::string& f)
   if (has_box)
   {
     const std::string bf = f + ".box";
-    r.onlyKeys(n["box"], bf, {"min", "max"});
+    r.onlyKeys(n["box"], bf, { "min", "max" });
     const auto lo = r.coordinates(r.required(n["box"], bf, "min"), bf + ".min", 2);
     const auto hi = r.coordinates(r.required(n["box"], bf, "max"), bf + ".max", 2);
     if (!(hi[0] > lo[0]) || !(hi[1] > lo[1]))
     {
       r.fail(bf + ".max", "must be greater than min in x and y");
     }
-    g.polygon = {{lo[0], lo[1]}, {hi[0], lo[1]}, {hi[0], hi[1]}, {lo[0], hi[1]}};
+    g.polygon = { { lo[0], lo[1] }, { hi[0], lo[1] }, { hi[0], hi[1] }, { lo[0], hi[1] } };
     return g;
   }
   const YAML::Node p = n["polygon"];
@@ -261,7 +261,7 @@ Region readRegion(const Reader& r, const YAML::Node& n, const std::string& f)
   for (std::size_t i = 0; i < p.size(); ++i)
   {
     const auto xy = r.coordinates(p[i], Reader::item(pf, i), 2);
-    g.polygon.push_back({xy[0], xy[1]});
+    g.polygon.push_back({ xy[0], xy[1] });
   }
   double twice_area = 0.0;
   for (std::size_t i = 0; i < g.polygon.size(); ++i)
@@ -296,7 +296,7 @@ World readWorld(const Reader& r, const YAML::Node& root)
   {
     r.fail("(document)", "is empty");
   }
-  r.onlyKeys(root, "", {"name", "description", "walls", "starts", "regions", "lap", "task"});
+  r.onlyKeys(root, "", { "name", "description", "walls", "starts", "regions", "lap", "task" });
   World w;
   w.name = r.text(r.required(root, "", "name"), "name");
   if (root["description"])
@@ -327,12 +327,12 @@ World readWorld(const Reader& r, const YAML::Node& root)
   for (std::size_t i = 0; i < starts.size(); ++i)
   {
     const std::string f = Reader::item("starts", i);
-    r.onlyKeys(starts[i], f, {"name", "pose"});
+    r.onlyKeys(starts[i], f, { "name", "pose" });
     Start s;
     s.name = r.text(r.required(starts[i], f, "name"), f + ".name");
     const YAML::Node pose = r.required(starts[i], f, "pose");
     const auto p = r.numbers(pose, f + ".pose", 3);
-    s.pose = {r.coordinate(pose[0], f + ".pose[0]"), r.coordinate(pose[1], f + ".pose[1]"), p[2]};
+    s.pose = { r.coordinate(pose[0], f + ".pose[0]"), r.coordinate(pose[1], f + ".pose[1]"), p[2] };
     for (const Wall& wall : w.walls)
     {
       if (wall.contains(s.pose.x, s.pose.y))
@@ -343,7 +343,8 @@ World readWorld(const Reader& r, const YAML::Node& root)
     // The centre being clear is not enough: a start the footprint already overlaps would begin in
     // contact with the wall.
     const RobotConfig robot;
-    const Wall footprint = footprintAt(s.pose, robot.footprint_x_min, robot.footprint_x_max, robot.footprint_half_width);
+    const Wall footprint =
+        footprintAt(s.pose, robot.footprint_x_min, robot.footprint_x_max, robot.footprint_half_width);
     for (const Wall& wall : w.walls)
     {
       if (footprint.overlaps(wall))
@@ -392,7 +393,7 @@ World readWorld(const Reader& r, const YAML::Node& root)
   if (root["task"])
   {
     const YAML::Node t = root["task"];
-    r.onlyKeys(t, "task", {"behaviour", "start", "goal", "time_limit"});
+    r.onlyKeys(t, "task", { "behaviour", "start", "goal", "time_limit" });
     Task task;
     task.behaviour = r.text(r.required(t, "task", "behaviour"), "task.behaviour");
     if (kBehaviours.count(task.behaviour) == 0)

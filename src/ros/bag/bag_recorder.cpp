@@ -29,7 +29,8 @@ std::vector<std::string> splitWords(const std::string& s)
 {
   std::istringstream in(s);
   std::vector<std::string> words;
-  for (std::string w; in >> w;) words.push_back(w);
+  for (std::string w; in >> w;)
+    words.push_back(w);
   return words;
 }
 }  // namespace
@@ -52,15 +53,22 @@ bool BagRecorder::init()
     ROS_FATAL_STREAM_NAMED(kLog, "parameter " << pnh_.resolveName(name) << ": " << why);
     return false;
   };
-  if (p.topics.empty()) return bad("topics", "must name at least one topic (space separated)");
-  if (p.name.empty()) return bad("name", "must name the bag");
-  if (!(p.split_size >= 0.0)) return bad("split_size", "must be >= 0 MB (0: one file)");
-  if (p.max_splits < 0) return bad("max_splits", "must be >= 0 (0: keep all parts)");
-  if (!(p.finish_timeout > 0.0)) return bad("finish_timeout", "must be > 0 s");
+  if (p.topics.empty())
+    return bad("topics", "must name at least one topic (space separated)");
+  if (p.name.empty())
+    return bad("name", "must name the bag");
+  if (!(p.split_size >= 0.0))
+    return bad("split_size", "must be >= 0 MB (0: one file)");
+  if (p.max_splits < 0)
+    return bad("max_splits", "must be >= 0 (0: keep all parts)");
+  if (!(p.finish_timeout > 0.0))
+    return bad("finish_timeout", "must be > 0 s");
 
   base_ = p.name;
-  if (base_.size() > 4 && base_.compare(base_.size() - 4, 4, ".bag") == 0) base_.resize(base_.size() - 4);
-  if (p.stamp) base_ += dateSuffix();
+  if (base_.size() > 4 && base_.compare(base_.size() - 4, 4, ".bag") == 0)
+    base_.resize(base_.size() - 4);
+  if (p.stamp)
+    base_ += dateSuffix();
   try
   {
     openPart();
@@ -73,25 +81,27 @@ bool BagRecorder::init()
   for (const std::string& topic : p.topics)
   {
     const std::string resolved = nh_.resolveName(topic);
-    if (std::find(resolved_.begin(), resolved_.end(), resolved) != resolved_.end()) continue;
+    if (std::find(resolved_.begin(), resolved_.end(), resolved) != resolved_.end())
+      continue;
     resolved_.push_back(resolved);
     ros::SubscribeOptions ops;
     ops.topic = topic;
     ops.queue_size = 0;  // unbounded: a busy recorder delays, never drops
     ops.md5sum = ros::message_traits::md5sum<topic_tools::ShapeShifter>();
     ops.datatype = ros::message_traits::datatype<topic_tools::ShapeShifter>();
-    ops.helper = boost::make_shared<
-        ros::SubscriptionCallbackHelperT<const ros::MessageEvent<const topic_tools::ShapeShifter>&>>(
-        [this, topic](const ros::MessageEvent<const topic_tools::ShapeShifter>& e) { onMessage(e, topic); });
+    ops.helper =
+        boost::make_shared<ros::SubscriptionCallbackHelperT<const ros::MessageEvent<const topic_tools::ShapeShifter>&>>(
+            [this, topic](const ros::MessageEvent<const topic_tools::ShapeShifter>& e) { onMessage(e, topic); });
     ops.transport_hints = ros::TransportHints().tcpNoDelay();
     sub_of_[resolved] = nh_.subscribe(ops);
   }
   counts_sub_ = nh_.subscribe("record_counts", 0, &BagRecorder::onCounts, this);
   status_pub_ = nh_.advertise<RecordStatus>("record_status", 1, true);
   status_pub_.publish(status_);
-  ROS_INFO_STREAM_NAMED(kLog, "recording " << resolved_.size() << " topics into " << active_
-                                           << (p.split_size > 0.0 ? " (split every " + std::to_string(p.split_size) + " MB)" : "")
-                                           << (p.lz4 ? ", LZ4" : ""));
+  ROS_INFO_STREAM_NAMED(
+      kLog, "recording " << resolved_.size() << " topics into " << active_
+                         << (p.split_size > 0.0 ? " (split every " + std::to_string(p.split_size) + " MB)" : "")
+                         << (p.lz4 ? ", LZ4" : ""));
   return true;
 }
 
@@ -139,8 +149,8 @@ int stampOffset(const topic_tools::ShapeShifter& msg)
     {
       continue;
     }
-    const std::string field = line.substr(first, line.find('#') == std::string::npos ? std::string::npos :
-                                                                                        line.find('#') - first);
+    const std::string field =
+        line.substr(first, line.find('#') == std::string::npos ? std::string::npos : line.find('#') - first);
     return field.rfind("Header header", 0) == 0 || field.rfind("std_msgs/Header header", 0) == 0 ? 4 : kNoStamp;
   }
   return kNoStamp;
@@ -231,15 +241,18 @@ void BagRecorder::update()
     for (const auto& [topic, count] : p.published)
     {
       const auto s = sub_of_.find(topic);
-      if (s != sub_of_.end() && s->second.getNumPublishers() == 0) connected = false;
+      if (s != sub_of_.end() && s->second.getNumPublishers() == 0)
+        connected = false;
     }
     int& ticks = connected_ticks_[node];
     if (connected)
       ++ticks;
     else if (ticks < kConnectedTicks)
       ticks = 0;  // once listened to, a producer stays so
-    if (ticks >= kConnectedTicks) next.listening.push_back(node);
-    if (p.final && producerSettled(p, received_, resolved_)) next.settled.push_back(node);
+    if (ticks >= kConnectedTicks)
+      next.listening.push_back(node);
+    if (p.final && producerSettled(p, received_, resolved_))
+      next.settled.push_back(node);
   }
   if (next.listening != status_.listening || next.settled != status_.settled)
   {
@@ -258,17 +271,22 @@ int BagRecorder::run(const volatile std::sig_atomic_t& stop)
   {
     queue->callAvailable(ros::WallDuration(0.01));
     const ros::WallTime now = ros::WallTime::now();
-    if (now < next_update) continue;
+    if (now < next_update)
+      continue;
     next_update = now + ros::WallDuration(0.1);
     update();
-    if (failed_ || allSettled()) break;
-    if (stop && stopped.isZero()) stopped = now;
-    if (!stopped.isZero() && (producers_.empty() || (now - stopped).toSec() > params_.finish_timeout)) break;
+    if (failed_ || allSettled())
+      break;
+    if (stop && stopped.isZero())
+      stopped = now;
+    if (!stopped.isZero() && (producers_.empty() || (now - stopped).toSec() > params_.finish_timeout))
+      break;
   }
   // Whatever is still queued belongs in the bag.
   queue->callAvailable(ros::WallDuration(0));
   std::vector<ProducerCounts> producers;
-  for (const auto& [node, p] : producers_) producers.push_back(p);
+  for (const auto& [node, p] : producers_)
+    producers.push_back(p);
   const RecordingVerdict v = checkRecording(producers, received_, resolved_);
   const bool complete = v.complete && !failed_;
   try
@@ -280,12 +298,13 @@ int BagRecorder::run(const volatile std::sig_atomic_t& stop)
     ROS_ERROR_STREAM_NAMED(kLog, "cannot close " << active_ << ": " << e.what());
   }
   std::ostringstream files;
-  for (const std::string& f : parts_) files << (files.tellp() > 0 ? " " : "") << f;
+  for (const std::string& f : parts_)
+    files << (files.tellp() > 0 ? " " : "") << f;
   std::ostringstream line;
   if (producers.empty())
   {
-    line << "bag " << files.str() << ": " << messages_ << " messages, not checked (no node reported its counts): "
-         << v.report;
+    line << "bag " << files.str() << ": " << messages_
+         << " messages, not checked (no node reported its counts): " << v.report;
   }
   else
   {
@@ -295,7 +314,8 @@ int BagRecorder::run(const volatile std::sig_atomic_t& stop)
   status_.settled.clear();
   for (const ProducerCounts& p : producers)
   {
-    if (p.final && producerSettled(p, received_, resolved_)) status_.settled.push_back(p.node);
+    if (p.final && producerSettled(p, received_, resolved_))
+      status_.settled.push_back(p.node);
   }
   status_.closed = true;
   status_.complete = complete;
@@ -311,7 +331,8 @@ int BagRecorder::run(const volatile std::sig_atomic_t& stop)
   }
   // Leave the status up a moment for producers still waiting on it.
   const ros::WallTime linger = ros::WallTime::now() + ros::WallDuration(0.5);
-  while (ros::ok() && ros::WallTime::now() < linger) queue->callAvailable(ros::WallDuration(0.01));
+  while (ros::ok() && ros::WallTime::now() < linger)
+    queue->callAvailable(ros::WallDuration(0.01));
   return complete ? 0 : 1;
 }
 

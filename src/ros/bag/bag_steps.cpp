@@ -24,8 +24,10 @@ namespace
 std::vector<std::string> topics(const std::string& ns, const std::string& name)
 {
   std::string prefix = ns;
-  while (!prefix.empty() && prefix.front() == '/') prefix.erase(0, 1);
-  while (!prefix.empty() && prefix.back() == '/') prefix.pop_back();
+  while (!prefix.empty() && prefix.front() == '/')
+    prefix.erase(0, 1);
+  while (!prefix.empty() && prefix.back() == '/')
+    prefix.pop_back();
   const std::string relative = prefix.empty() ? name : prefix + "/" + name;
   return { relative, "/" + relative };
 }
@@ -35,7 +37,8 @@ std::vector<std::string> topics(const std::string& ns, const std::vector<std::st
   std::vector<std::string> all;
   for (const std::string& n : names)
   {
-    for (const std::string& t : topics(ns, n)) all.push_back(t);
+    for (const std::string& t : topics(ns, n))
+      all.push_back(t);
   }
   return all;
 }
@@ -58,7 +61,8 @@ void forEach(const std::string& path, const std::vector<std::string>& topics, Fn
   {
     bag.open(path, rosbag::bagmode::Read);
     rosbag::View view(bag, rosbag::TopicQuery(topics));
-    for (const rosbag::MessageInstance& m : view) fn(m);
+    for (const rosbag::MessageInstance& m : view)
+      fn(m);
   }
   catch (const rosbag::BagException& e)
   {
@@ -73,7 +77,8 @@ void fromTransitions(const std::vector<std::string>& bags, const std::vector<std
   {
     forEach(path, names, [&](const rosbag::MessageInstance& m) {
       const Transition::ConstPtr t = m.instantiate<Transition>();
-      if (!t) return;
+      if (!t)
+        return;
       out->steps.push_back(RecordedStep{ static_cast<int>(t->episode), static_cast<int>(t->step), t->state, t->action,
                                          t->reward, t->next_state, t->done != 0 });
       if (static_cast<int>(t->episode) != last_episode)
@@ -100,13 +105,14 @@ void fromScans(const std::vector<std::string>& bags, const BagStepsOptions& o, B
       {
         const ScanView v = scanViewOf(*s);
         const SectorDistances d = states.distances(v);
-        scans.push_back(ScanEvent{ bag_time, s->header.stamp.toSec(), states.index(states.bin(d)), d.right,
-                                   d.front, -1 });
+        scans.push_back(
+            ScanEvent{ bag_time, s->header.stamp.toSec(), states.index(states.bin(d)), d.right, d.front, -1 });
       }
       else if (const geometry_msgs::Twist::ConstPtr c = m.instantiate<geometry_msgs::Twist>())
       {
         // A stop (no forward speed) is not one of the five actions.
-        if (std::abs(c->linear.x) > 1e-6) commands.push_back({ bag_time, nearestAction(c->angular.z) });
+        if (std::abs(c->linear.x) > 1e-6)
+          commands.push_back({ bag_time, nearestAction(c->angular.z) });
       }
       else if (const Collision::ConstPtr c = m.instantiate<Collision>())
       {
@@ -122,17 +128,22 @@ void fromScans(const std::vector<std::string>& bags, const BagStepsOptions& o, B
   std::stable_sort(scans.begin(), scans.end(),
                    [](const ScanEvent& a, const ScanEvent& b) { return a.stamp < b.stamp; });
   std::vector<double> stamps;
-  for (const ScanEvent& e : scans) stamps.push_back(e.stamp);
+  for (const ScanEvent& e : scans)
+    stamps.push_back(e.stamp);
   for (const auto& c : commands)
   {
     const auto it = std::upper_bound(stamps.begin(), stamps.end(), c.first + 1e-6);
-    if (it == stamps.begin()) continue;
+    if (it == stamps.begin())
+      continue;
     std::size_t i = static_cast<std::size_t>(it - stamps.begin()) - 1;
-    if (scans[i].action >= 0 && i + 1 < scans.size() && scans[i + 1].action < 0) ++i;
-    if (scans[i].action < 0) scans[i].action = c.second;
+    if (scans[i].action >= 0 && i + 1 < scans.size() && scans[i + 1].action < 0)
+      ++i;
+    if (scans[i].action < 0)
+      scans[i].action = c.second;
   }
   std::vector<double> gaps;
-  for (std::size_t i = 1; i < scans.size(); ++i) gaps.push_back(scans[i].stamp - scans[i - 1].stamp);
+  for (std::size_t i = 1; i < scans.size(); ++i)
+    gaps.push_back(scans[i].stamp - scans[i - 1].stamp);
   double period = 0.1;
   if (!gaps.empty())
   {
@@ -148,15 +159,16 @@ void fromScans(const std::vector<std::string>& bags, const BagStepsOptions& o, B
     const bool chained = a.action >= 0 && b.stamp > a.stamp && b.stamp - a.stamp <= 1.5 * period;
     if (!chained)
     {
-      if (step > 0) ++episode;
+      if (step > 0)
+        ++episode;
       step = 0;
       continue;
     }
     const auto hit = std::upper_bound(collisions.begin(), collisions.end(), a.stamp);
     const bool collision = hit != collisions.end() && *hit <= b.stamp;
     const bool done = collision && o.end_on_collision;
-    out->steps.push_back(
-        RecordedStep{ episode, step, a.state, a.action, reward(a.action, b.d_right, b.d_front, collision), b.state, done });
+    out->steps.push_back(RecordedStep{ episode, step, a.state, a.action,
+                                       reward(a.action, b.d_right, b.d_front, collision), b.state, done });
     ++step;
     if (done)
     {
@@ -179,7 +191,8 @@ BagSteps readBagSteps(const std::vector<std::string>& bags, const BagStepsOption
   {
     fromTransitions(bags, topics(options.ns, "transition"), &out);
     out.source = "transition";
-    if (!out.steps.empty() || options.source == "transition") return out;
+    if (!out.steps.empty() || options.source == "transition")
+      return out;
   }
   out = BagSteps();
   fromScans(bags, options, &out);

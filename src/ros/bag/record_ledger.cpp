@@ -49,7 +49,8 @@ bool RecordLedger::listening()
   if (!listening_ && listed(status_.listening))
   {
     listening_ = true;
-    for (const std::string& t : topics_) baseline_[t] = sequence(t);
+    for (const std::string& t : topics_)
+      baseline_[t] = sequence(t);
     ROS_INFO_STREAM_NAMED(kLog, "the recorder listens; counting " << topics_.size() << " recorded topics");
   }
   return listening_;

@@ -52,9 +52,7 @@ std::string paramText(XmlRpc::XmlRpcValue& v)
 
 }  // namespace
 
-EvaluatorRos::EvaluatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh)
-{
-}
+EvaluatorRos::EvaluatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {}
 
 bool EvaluatorRos::readParameters()
 {
@@ -82,8 +80,9 @@ bool EvaluatorRos::readParameters()
   }
   if (!(scan_period_ > 0.0) || !(wait_timeout_ > 0.0) || !(stall_timeout_ > 0.0) || !(late_collision_grace_ >= 0.0))
   {
-    ROS_ERROR_STREAM_NAMED(kName, "~scan_period, ~wait_timeout and ~stall_timeout must be positive, "
-                                  "~late_collision_grace not negative");
+    ROS_ERROR_STREAM_NAMED(kName,
+                           "~scan_period, ~wait_timeout and ~stall_timeout must be positive, "
+                           "~late_collision_grace not negative");
     return false;
   }
   try
@@ -96,7 +95,7 @@ bool EvaluatorRos::readParameters()
     return false;
   }
   // Labels of what is evaluated, recorded as given (the launch file passes them through).
-  for (const char* key : {"controller", "q_table", "seed"})
+  for (const char* key : { "controller", "q_table", "seed" })
   {
     XmlRpc::XmlRpcValue value;
     if (private_params_.getIfSet(key, value) && !paramText(value).empty())
@@ -167,14 +166,13 @@ bool EvaluatorRos::waitForTopics()
                        cmd_sub_.getNumPublishers() == 0))
   {
     master_watch_.poll();
-    WF_INFO_WALL_THROTTLE(5.0, kName, "waiting for publishers of " << scan_sub_.getTopic() << ", "
-                                                                   << ground_truth_sub_.getTopic() << " and "
-                                                                   << cmd_sub_.getTopic());
+    WF_INFO_WALL_THROTTLE(5.0, kName,
+                          "waiting for publishers of " << scan_sub_.getTopic() << ", " << ground_truth_sub_.getTopic()
+                                                       << " and " << cmd_sub_.getTopic());
     if (ros::WallTime::now() > deadline)
     {
-      ROS_ERROR_STREAM_NAMED(kName, "no publisher of " << scan_sub_.getTopic() << ", "
-                                                       << ground_truth_sub_.getTopic() << " or " << cmd_sub_.getTopic()
-                                                       << " after " << wait_timeout_
+      ROS_ERROR_STREAM_NAMED(kName, "no publisher of " << scan_sub_.getTopic() << ", " << ground_truth_sub_.getTopic()
+                                                       << " or " << cmd_sub_.getTopic() << " after " << wait_timeout_
                                                        << " s (are the simulator and a controller running?)");
       return false;
     }
@@ -197,8 +195,7 @@ bool EvaluatorRos::pauseAndSettle(ros::ServiceClient* resume)
   const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(kSettleMax);
   std::size_t seen = cmds_received_;
   ros::WallTime quiet_since = ros::WallTime::now();
-  while (ros::ok() && ros::WallTime::now() < deadline &&
-         (ros::WallTime::now() - quiet_since).toSec() < kSettleQuiet)
+  while (ros::ok() && ros::WallTime::now() < deadline && (ros::WallTime::now() - quiet_since).toSec() < kSettleQuiet)
   {
     ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.01));
     if (cmds_received_ != seen)
@@ -271,8 +268,8 @@ bool EvaluatorRos::loadWorld(const std::string& path)
     ROS_ERROR_STREAM_NAMED(kName, "bad world file: " << e.what());
     return false;
   }
-  context_.insert(context_.begin(), {"world_name", world.name});
-  context_.insert(context_.begin(), {"world", path});
+  context_.insert(context_.begin(), { "world_name", world.name });
+  context_.insert(context_.begin(), { "world", path });
   // The world was validated on load: task.goal and every lap entry name a region.
   task_ = evaluationTaskOf(world);
   if (task_)
@@ -341,7 +338,8 @@ int EvaluatorRos::finish(const std::string& why)
   if (counts_.scan_gaps > 0 || counts_.uncommanded > 0 || counts_.pose_mismatch > 0)
   {
     ROS_WARN_STREAM_NAMED(kName, counts_.scan_gaps << " scan gaps, " << counts_.uncommanded << " samples without a "
-                                                   << "command, " << counts_.pose_mismatch << " without a pose of their own");
+                                                   << "command, " << counts_.pose_mismatch
+                                                   << " without a pose of their own");
   }
   std_msgs::String done;
   done.data = out_dir_ + "/evaluation.yaml";

@@ -104,8 +104,9 @@ void EvaluatorRos::collisionCallback(const wallfollow_rl::Collision::ConstPtr& m
   ROS_INFO_STREAM_NAMED(kName, "collision with '" << msg->wall << "' at t = " << t);
   if (pairing_->addCollision(TimedCollision{ t, msg->pose.x, msg->pose.y, msg->wall }))
   {
-    WF_WARN_WALL_THROTTLE(5.0, kName, "collision stamped " << t << " arrived after the sample at " << last_t
-                                                          << "; the run was scored again");
+    WF_WARN_WALL_THROTTLE(
+        5.0, kName,
+        "collision stamped " << t << " arrived after the sample at " << last_t << "; the run was scored again");
   }
   assemble(false);
 }
@@ -122,8 +123,8 @@ void EvaluatorRos::assemble(bool flush)
   if (pairing_->outOfOrderScans() != dropped)
   {
     // Cannot happen with one simulator per namespace; a second clock source would cause it.
-    WF_WARN_WALL_THROTTLE(5.0, kName, pairing_->outOfOrderScans()
-                                          << " scans dropped: stamped no later than the sample before them");
+    WF_WARN_WALL_THROTTLE(
+        5.0, kName, pairing_->outOfOrderScans() << " scans dropped: stamped no later than the sample before them");
   }
 }
 
@@ -153,9 +154,9 @@ void EvaluatorRos::countMessages(double end_time)
   {
     counts_.scan_gaps += scans[i] - scans[i - 1] > 1.5 * scan_period_ ? 1 : 0;
   }
-  counts_.ground_truth = static_cast<std::size_t>(
-      std::count_if(ground_truth_stamps_.begin(), ground_truth_stamps_.end(),
-                    [end_time](double t) { return t <= end_time + kStampTolerance; }));
+  counts_.ground_truth =
+      static_cast<std::size_t>(std::count_if(ground_truth_stamps_.begin(), ground_truth_stamps_.end(),
+                                             [end_time](double t) { return t <= end_time + kStampTolerance; }));
   const auto& samples = pairing_->samples();
   counts_.samples = samples.size();
   counts_.cmd_vel = static_cast<std::size_t>(
@@ -164,9 +165,10 @@ void EvaluatorRos::countMessages(double end_time)
   counts_.pose_mismatch = static_cast<std::size_t>(
       std::count_if(samples.begin(), samples.end(), [](const PairedSample& r) { return !r.exact_pose; }));
   const auto& collisions = pairing_->collisions();
-  counts_.collisions = static_cast<std::size_t>(
-      std::count_if(collisions.begin(), collisions.end(),
-                    [end_time](const TimedCollision& c) { return c.t <= end_time + kStampTolerance; }));
+  counts_.collisions =
+      static_cast<std::size_t>(std::count_if(collisions.begin(), collisions.end(), [end_time](const TimedCollision& c) {
+        return c.t <= end_time + kStampTolerance;
+      }));
 }
 
 void EvaluatorRos::writeTrajectory()

@@ -23,8 +23,7 @@ YAML::Node xmlRpcToYaml(const XmlRpc::XmlRpcValue& value)
       return YAML::Node(formatDouble(static_cast<double>(v)));
     case XmlRpc::XmlRpcValue::TypeString:
       return YAML::Node(static_cast<std::string>(v));
-    case XmlRpc::XmlRpcValue::TypeArray:
-    {
+    case XmlRpc::XmlRpcValue::TypeArray: {
       YAML::Node list(YAML::NodeType::Sequence);
       for (int i = 0; i < v.size(); ++i)
       {
@@ -32,8 +31,7 @@ YAML::Node xmlRpcToYaml(const XmlRpc::XmlRpcValue& value)
       }
       return list;
     }
-    case XmlRpc::XmlRpcValue::TypeStruct:
-    {
+    case XmlRpc::XmlRpcValue::TypeStruct: {
       YAML::Node map(YAML::NodeType::Map);
       for (auto it = v.begin(); it != v.end(); ++it)
       {

@@ -25,9 +25,7 @@ namespace
 const char* const kLog = "learner";
 }  // namespace
 
-LearnerRos::LearnerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
-{
-}
+LearnerRos::LearnerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {}
 
 LearnerRos::~LearnerRos() = default;
 
@@ -144,8 +142,8 @@ bool LearnerRos::init()
     ROS_ERROR_STREAM_NAMED(kLog, e.what());
     return false;
   }
-  const bool ok = settings_.mode_id == LearnerMode::kTrain ? setUpTraining(root, experimentRequest()) :
-                                              setUpGreedy(root, experimentRequest());
+  const bool ok = settings_.mode_id == LearnerMode::kTrain ? setUpTraining(root, experimentRequest())
+                                                           : setUpGreedy(root, experimentRequest());
   if (!ok)
   {
     return false;
@@ -155,7 +153,8 @@ bool LearnerRos::init()
   if (settings_.mode_id != LearnerMode::kRun)
   {
     ros::SubscribeOptions options = ros::SubscribeOptions::create<Collision>(
-        "collision", 100, boost::bind(&LearnerRos::collisionCallback, this, boost::placeholders::_1), ros::VoidPtr(), &collision_queue_);
+        "collision", 100, boost::bind(&LearnerRos::collisionCallback, this, boost::placeholders::_1), ros::VoidPtr(),
+        &collision_queue_);
     options.transport_hints = hints;
     collision_sub_ = nh_.subscribe(options);
   }
@@ -246,9 +245,9 @@ bool LearnerRos::setUpTraining(const YAML::Node& root, ExperimentRequest request
       const int dropped = keepEpisodesThrough(outPath("episodes.csv"), episodes_done_);
       if (dropped > 0)
       {
-        ROS_INFO_STREAM_NAMED(kLog, outPath("episodes.csv") << ": dropped " << dropped
-                                                            << " rows of episodes after the checkpoint's "
-                                                            << episodes_done_ << " (they run again)");
+        ROS_INFO_STREAM_NAMED(kLog, outPath("episodes.csv")
+                                        << ": dropped " << dropped << " rows of episodes after the checkpoint's "
+                                        << episodes_done_ << " (they run again)");
       }
     }
     csv_ = std::make_unique<EpisodeCsvWriter>(outPath("episodes.csv"), settings_.resume);
@@ -286,8 +285,8 @@ bool LearnerRos::setUpGreedy(const YAML::Node& root, ExperimentRequest request)
     seed_ = experiment.config.seed;
     if (experiment.settings_from_table)
     {
-      ROS_INFO_STREAM_NAMED(kLog, "using the state discretisation stored in " << settings_.q_table
-                                                                             << " (it differs from the preset's)");
+      ROS_INFO_STREAM_NAMED(
+          kLog, "using the state discretisation stored in " << settings_.q_table << " (it differs from the preset's)");
     }
     agent_ = std::make_unique<Agent>(experiment.config, nullptr, watched);
     agent_->setTable(*experiment.start);
@@ -321,8 +320,9 @@ int LearnerRos::spin(const volatile std::sig_atomic_t& stop)
   }
   // Recording: leave only once the bag holds everything this node published.
   constexpr double kRecordFinishTimeout = 8.0;  // wall s, below roslaunch's 15 s before SIGTERM
-  if (ledger_ && !ledger_->finish(static_cast<std::uint64_t>(settings_.mode_id == LearnerMode::kRun ? run_step_ : total_steps_),
-                                  kRecordFinishTimeout))
+  if (ledger_ &&
+      !ledger_->finish(static_cast<std::uint64_t>(settings_.mode_id == LearnerMode::kRun ? run_step_ : total_steps_),
+                       kRecordFinishTimeout))
   {
     exit_code_ = 1;
   }

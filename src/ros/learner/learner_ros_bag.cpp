@@ -128,14 +128,16 @@ void LearnerRos::logComparison(const ActionComparison& c)
   const bool agree = c.greedy == c.recorded;
   if (!c.state_matches)
   {
-    WF_WARN_WALL_THROTTLE(5.0, kLog, "a recorded state differs from this table's "
-                                                  << agent_->stateSpace().label(c.state)
-                                                  << ": was the bag recorded with another discretiser?");
+    WF_WARN_WALL_THROTTLE(5.0, kLog,
+                          "a recorded state differs from this table's "
+                              << agent_->stateSpace().label(c.state)
+                              << ": was the bag recorded with another discretiser?");
   }
   ROS_DEBUG_STREAM_NAMED(kLog, "t " << c.stamp << " state " << agent_->stateSpace().label(c.state) << " greedy "
                                     << actionName(c.greedy) << " recorded " << actionName(c.recorded));
-  WF_INFO_WALL_THROTTLE(2.0, kLog, "bag: " << recorded_->compared() << " steps compared, agreement "
-                                                    << 100.0 * recorded_->agreement() << " %");
+  WF_INFO_WALL_THROTTLE(
+      2.0, kLog,
+      "bag: " << recorded_->compared() << " steps compared, agreement " << 100.0 * recorded_->agreement() << " %");
   if (comparison_csv_.is_open())
   {
     comparison_csv_ << formatDouble(c.stamp) << ',' << c.state << ",\"" << agent_->stateSpace().label(c.state) << "\","
@@ -170,8 +172,8 @@ void LearnerRos::writeBagReport()
   try
   {
     writeFileAtomically(outPath("bag_evaluation.yaml"), report);
-    ROS_INFO_STREAM_NAMED(kLog, "report: " << outPath("bag_evaluation.yaml") << ", per step: "
-                                           << outPath("bag_steps.csv"));
+    ROS_INFO_STREAM_NAMED(kLog,
+                          "report: " << outPath("bag_evaluation.yaml") << ", per step: " << outPath("bag_steps.csv"));
   }
   catch (const std::exception& e)
   {

@@ -19,7 +19,6 @@ namespace
 {
 const char* const kLog = "learner";
 
-
 std::string formatDuration(double seconds)
 {
   const long s = static_cast<long>(seconds + 0.5);
@@ -127,8 +126,8 @@ void LearnerRos::timerCallback(const ros::WallTimerEvent& /*event*/)
   {
     // A lockstep simulator waits for the command forever; if it was lost (a connection that broke
     // and came back), sending it again is the only way on. Seen once in many runs under load.
-    ROS_WARN_STREAM_NAMED(kLog, "no scan within " << settings_.reset_retry
-                                                  << " s of the last command; sending it again");
+    ROS_WARN_STREAM_NAMED(kLog,
+                          "no scan within " << settings_.reset_retry << " s of the last command; sending it again");
     cmd_pub_.publish(last_cmd_);
     last_cmd_wall_ = now;
   }
@@ -155,9 +154,9 @@ bool LearnerRos::requestReset()
     {
       reset_client_ = nh_.serviceClient<wallfollow_rl::Reset>("reset", true);
     }
-    WF_ERROR_WALL_THROTTLE(5.0, kLog, "reset of the simulator failed: "
-                                                   << (srv.response.message.empty() ? std::string("no answer")
-                                                                                    : srv.response.message));
+    WF_ERROR_WALL_THROTTLE(5.0, kLog,
+                           "reset of the simulator failed: " << (srv.response.message.empty() ? std::string("no answer")
+                                                                                              : srv.response.message));
     return false;
   }
   ignore_before_ = srv.response.stamp;
@@ -190,8 +189,8 @@ void LearnerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
   catch (const std::exception& e)
   {
     // No input may end the node; whatever the checks in handleScan miss stops the robot instead.
-    WF_ERROR_WALL_THROTTLE(5.0, kLog, "scan at t=" << msg->header.stamp << " not handled, stopping the robot: "
-                                                   << e.what());
+    WF_ERROR_WALL_THROTTLE(5.0, kLog,
+                           "scan at t=" << msg->header.stamp << " not handled, stopping the robot: " << e.what());
     publishStop();
   }
 }
@@ -232,9 +231,9 @@ void LearnerRos::handleScan(const sensor_msgs::LaserScan& msg)
   if (!problem.empty())
   {
     ++unusable_scans_;
-    WF_WARN_WALL_THROTTLE(5.0, kLog, "unusable scan at t=" << stamp << " (" << problem
-                                                          << "): stopping the robot; " << unusable_scans_
-                                                          << " unusable scans so far");
+    WF_WARN_WALL_THROTTLE(5.0, kLog,
+                          "unusable scan at t=" << stamp << " (" << problem << "): stopping the robot; "
+                                                << unusable_scans_ << " unusable scans so far");
     if (run || !agent_->episodeRunning())
     {
       publishStop();
@@ -374,8 +373,7 @@ void LearnerRos::finish()
   // From the first reset to the last step: the figure bench/lockstep_table.py reads.
   const double wall = std::max(1e-9, (ros::WallTime::now() - first_reset_wall_).toSec());
   char rate[96];
-  std::snprintf(rate, sizeof(rate), "%ld steps in %.3f s wall = %.0f steps/s", total_steps_, wall,
-                total_steps_ / wall);
+  std::snprintf(rate, sizeof(rate), "%ld steps in %.3f s wall = %.0f steps/s", total_steps_, wall, total_steps_ / wall);
   ROS_INFO_STREAM_NAMED(kLog, "training finished after " << episodes_done_ << " episodes (" << rate
                                                          << "); table saved to " << outPath("q_table.yaml"));
 }
@@ -460,8 +458,7 @@ void LearnerRos::reportProgress(bool force)
   const int done_here = episodes_done_ - first_episode_ + 1;
   const double eta = elapsed / std::max(1, done_here) * (settings_.episodes - episodes_done_);
   char line[256];
-  std::snprintf(line, sizeof(line),
-                "[%s] episode %d/%d  eps %.3f  steps %d  return %.1f  end %s  %.0f steps/s  ETA %s",
+  std::snprintf(line, sizeof(line), "[%s] episode %d/%d  eps %.3f  steps %d  return %.1f  end %s  %.0f steps/s  ETA %s",
                 settings_.mode.c_str(), s.episode, settings_.episodes, s.epsilon, s.steps, s.total_reward,
                 endReasonName(s.end), total_steps_ / elapsed, formatDuration(eta).c_str());
   if (isatty(fileno(stdout)))

@@ -16,9 +16,7 @@ constexpr char kName[] = "pd_follower";
 constexpr uint32_t kScanQueue = 100;
 }  // namespace
 
-PdFollowerRos::PdFollowerRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh)
-{
-}
+PdFollowerRos::PdFollowerRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {}
 
 bool PdFollowerRos::init()
 {
@@ -49,15 +47,14 @@ bool PdFollowerRos::init()
     ROS_ERROR_STREAM_NAMED(kName, "bad parameters: " << e.what());
     return false;
   }
-  ROS_INFO_STREAM_NAMED(kName, "PD wall follower: v " << c.linear_speed << " m/s, d_w " << c.wall_distance
-                                                      << " m, kp " << c.kp << ", kd " << c.kd << ", front turn "
+  ROS_INFO_STREAM_NAMED(kName, "PD wall follower: v " << c.linear_speed << " m/s, d_w " << c.wall_distance << " m, kp "
+                                                      << c.kp << ", kd " << c.kd << ", front turn "
                                                       << c.front_turn_distance << " m, lost " << c.lost_distance
-                                                      << " m, corridor target " << c.corridor_wall_distance
-                                                      << " m");
+                                                      << " m, corridor target " << c.corridor_wall_distance << " m");
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
-  scan_sub_ = nh_.subscribe("scan", kScanQueue, &PdFollowerRos::scanCallback, this,
-                            ros::TransportHints().tcpNoDelay());
-  master_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { master_watch_.poll(); });
+  scan_sub_ = nh_.subscribe("scan", kScanQueue, &PdFollowerRos::scanCallback, this, ros::TransportHints().tcpNoDelay());
+  master_timer_ =
+      nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { master_watch_.poll(); });
   private_params_.warnUnknown(kName);
   return true;
 }
@@ -74,8 +71,8 @@ void PdFollowerRos::scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg)
   if (!problem.empty())
   {
     // Still answer the scan (lockstep waits for it), but stand still on data we cannot read.
-    WF_WARN_WALL_THROTTLE(5.0, kName, "unusable scan at t=" << msg->header.stamp << " (" << problem
-                                                           << "): stopping the robot");
+    WF_WARN_WALL_THROTTLE(5.0, kName,
+                          "unusable scan at t=" << msg->header.stamp << " (" << problem << "): stopping the robot");
     cmd_pub_.publish(cmd);
     return;
   }

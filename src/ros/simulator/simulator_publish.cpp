@@ -15,8 +15,8 @@ namespace wallfollow_rl
 {
 namespace
 {
-constexpr double kScanHeight = 0.132;  // m: base_scan above base_footprint
-constexpr double kTrailSpacing = 0.01;  // m between trail points
+constexpr double kScanHeight = 0.132;      // m: base_scan above base_footprint
+constexpr double kTrailSpacing = 0.01;     // m between trail points
 constexpr double kWallMarkerHeight = 0.3;  // m
 
 geometry_msgs::Quaternion yawToQuaternion(double yaw)
@@ -160,7 +160,8 @@ void SimulatorRos::publishState()
       pt.x = truth.x;
       pt.y = truth.y;
       trail_.push_back(pt);
-      while (trail_.size() > static_cast<std::size_t>(params_.trail_length)) trail_.pop_front();
+      while (trail_.size() > static_cast<std::size_t>(params_.trail_length))
+        trail_.pop_front();
     }
   }
   publishRobotMarkers(false);
@@ -212,12 +213,13 @@ void SimulatorRos::publishRobotMarkers(bool force)
   body.color.g = 0.8F;
   body.color.b = 0.2F;
   body.color.a = 1.0F;
-  const double xs[5] = {r.footprint_x_min, r.footprint_x_min, r.footprint_x_max, r.footprint_x_max, r.footprint_x_min};
-  const double ys[5] = {-r.footprint_half_width, r.footprint_half_width, r.footprint_half_width, -r.footprint_half_width,
-                        -r.footprint_half_width};
+  const double xs[5] = { r.footprint_x_min, r.footprint_x_min, r.footprint_x_max, r.footprint_x_max,
+                         r.footprint_x_min };
+  const double ys[5] = { -r.footprint_half_width, r.footprint_half_width, r.footprint_half_width,
+                         -r.footprint_half_width, -r.footprint_half_width };
   for (int i = 0; i < 5; ++i)
   {
-    const Pose2D c = compose(p, {xs[i], ys[i], 0.0});
+    const Pose2D c = compose(p, { xs[i], ys[i], 0.0 });
     geometry_msgs::Point pt;
     pt.x = c.x;
     pt.y = c.y;

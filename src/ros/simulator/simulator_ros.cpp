@@ -49,21 +49,30 @@ bool SimulatorRos::readParams()
     ROS_FATAL_STREAM_NAMED(kLog, "parameter " << pnh_.resolveName(name) << ": " << why);
     return false;
   };
-  if (!(p.scan_rate > 0.0 && p.scan_rate <= 1000.0)) return bad("scan_rate", "must be in (0, 1000] Hz");
+  if (!(p.scan_rate > 0.0 && p.scan_rate <= 1000.0))
+    return bad("scan_rate", "must be in (0, 1000] Hz");
   if (!(p.real_time_factor >= 0.0) || !std::isfinite(p.real_time_factor))
     return bad("real_time_factor", "must be >= 0 (0 = as fast as possible)");
-  if (p.physics_substeps < 1 || p.physics_substeps > 1000) return bad("physics_substeps", "must be in [1, 1000]");
-  if (p.no_return != "zero" && p.no_return != "inf") return bad("no_return", "must be \"zero\" or \"inf\"");
-  if (!std::isfinite(p.cmd_timeout)) return bad("cmd_timeout", "must be finite (<= 0 disables it)");
-  if (!(p.lockstep_warn_after > 0.0)) return bad("lockstep_warn_after", "must be > 0 s");
+  if (p.physics_substeps < 1 || p.physics_substeps > 1000)
+    return bad("physics_substeps", "must be in [1, 1000]");
+  if (p.no_return != "zero" && p.no_return != "inf")
+    return bad("no_return", "must be \"zero\" or \"inf\"");
+  if (!std::isfinite(p.cmd_timeout))
+    return bad("cmd_timeout", "must be finite (<= 0 disables it)");
+  if (!(p.lockstep_warn_after > 0.0))
+    return bad("lockstep_warn_after", "must be > 0 s");
   if (!(p.odom_noise_linear >= 0.0) || !(p.odom_noise_angular >= 0.0))
     return bad("odom_noise_linear/odom_noise_angular", "must be >= 0");
-  if (p.trail_length < 0) return bad("trail_length", "must be >= 0");
-  if (!(p.marker_rate > 0.0)) return bad("marker_rate", "must be > 0 Hz");
-  if (!(p.collision_lead >= 0.0 && p.collision_lead <= 1.0)) return bad("collision_lead", "must be in [0, 1] s");
+  if (p.trail_length < 0)
+    return bad("trail_length", "must be >= 0");
+  if (!(p.marker_rate > 0.0))
+    return bad("marker_rate", "must be > 0 Hz");
+  if (!(p.collision_lead >= 0.0 && p.collision_lead <= 1.0))
+    return bad("collision_lead", "must be in [0, 1] s");
   if (!(p.lockstep_clock_rate >= 0.0) || !std::isfinite(p.lockstep_clock_rate))
     return bad("lockstep_clock_rate", "must be >= 0 Hz (0 = every step)");
-  if (p.world.empty()) return bad("world", "must name a world (e.g. paper) or a world file");
+  if (p.world.empty())
+    return bad("world", "must name a world (e.g. paper) or a world file");
   return true;
 }
 
@@ -122,24 +131,23 @@ bool SimulatorRos::init()
   if (p.record)
   {
     ledger_ = std::make_unique<RecordLedger>(
-        nh_, std::vector<std::string>{ "scan", "odom", "ground_truth", "/tf", "/tf_static", "collision", "world_markers",
-                                       "robot_markers" });
+        nh_, std::vector<std::string>{ "scan", "odom", "ground_truth", "/tf", "/tf_static", "collision",
+                                       "world_markers", "robot_markers" });
   }
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &SimulatorRos::onCmdVel, this, ros::TransportHints().tcpNoDelay());
   reset_srv_ = nh_.advertiseService("reset", &SimulatorRos::onReset, this);
   pause_srv_ = nh_.advertiseService("pause", &SimulatorRos::onPause, this);
   resume_srv_ = nh_.advertiseService("resume", &SimulatorRos::onResume, this);
 
-  ROS_INFO_STREAM_NAMED(kLog, "world " << world_path_ << " ('" << world.name << "', " << world.walls.size()
-                                       << " walls, " << world.starts.size() << " starts); "
-                                       << (p.lockstep ? "lockstep" : "real time") << ", scan_rate " << p.scan_rate
-                                       << " Hz, real_time_factor " << p.real_time_factor << ", physics_substeps "
-                                       << p.physics_substeps << ", seed " << p.seed << ", scan noise "
-                                       << (p.noise ? "on" : "off") << " (seed " << config.lds.seed << "), no_return "
-                                       << p.no_return << ", cmd_timeout " << p.cmd_timeout << " s, odom noise "
-                                       << p.odom_noise_linear << "/" << p.odom_noise_angular << ", publish_tf "
-                                       << p.publish_tf << ", trail_length " << p.trail_length
-                                       << (p.record ? ", recorded (waits for bag_recorder)" : ""));
+  ROS_INFO_STREAM_NAMED(
+      kLog, "world " << world_path_ << " ('" << world.name << "', " << world.walls.size() << " walls, "
+                     << world.starts.size() << " starts); " << (p.lockstep ? "lockstep" : "real time") << ", scan_rate "
+                     << p.scan_rate << " Hz, real_time_factor " << p.real_time_factor << ", physics_substeps "
+                     << p.physics_substeps << ", seed " << p.seed << ", scan noise " << (p.noise ? "on" : "off")
+                     << " (seed " << config.lds.seed << "), no_return " << p.no_return << ", cmd_timeout "
+                     << p.cmd_timeout << " s, odom noise " << p.odom_noise_linear << "/" << p.odom_noise_angular
+                     << ", publish_tf " << p.publish_tf << ", trail_length " << p.trail_length
+                     << (p.record ? ", recorded (waits for bag_recorder)" : ""));
   private_params_.warnUnknown(kLog);
   return true;
 }
@@ -181,7 +189,8 @@ void SimulatorRos::runLockstep()
     cmd_publishers_ = std::min(cmd_publishers_, cmd_sub_.getNumPublishers());
     if (paused_)
     {
-      WF_INFO_WALL_THROTTLE(30.0, kLog, "paused at t=" << sim_->time() << ": waiting for " << nh_.resolveName("resume"));
+      WF_INFO_WALL_THROTTLE(30.0, kLog,
+                            "paused at t=" << sim_->time() << ": waiting for " << nh_.resolveName("resume"));
       continue;
     }
     if (cmd_pending_)
@@ -206,10 +215,10 @@ void SimulatorRos::runLockstep()
     }
     else if ((ros::WallTime::now() - last_scan_wall_).toSec() >= params_.lockstep_warn_after && wait_throttle_.ready())
     {
-      ROS_WARN_STREAM_NAMED(kLog, "lockstep: no cmd_vel for " << std::lround((ros::WallTime::now() - last_scan_wall_).toSec())
-                                                              << " s since the scan at t=" << sim_->time()
-                                                              << " s; is a controller running on "
-                                                              << nh_.resolveName("cmd_vel") << "?");
+      ROS_WARN_STREAM_NAMED(kLog, "lockstep: no cmd_vel for "
+                                      << std::lround((ros::WallTime::now() - last_scan_wall_).toSec())
+                                      << " s since the scan at t=" << sim_->time() << " s; is a controller running on "
+                                      << nh_.resolveName("cmd_vel") << "?");
     }
   }
 }
@@ -279,8 +288,8 @@ void SimulatorRos::onCmdVel(const geometry_msgs::Twist::ConstPtr& msg)
   {
     if (nan_throttle_.ready())
     {
-      ROS_WARN_STREAM_NAMED(kLog, "ignoring cmd_vel with a non-finite value (linear.x " << msg->linear.x
-                                                                                       << ", angular.z " << msg->angular.z << ")");
+      ROS_WARN_STREAM_NAMED(kLog, "ignoring cmd_vel with a non-finite value (linear.x "
+                                      << msg->linear.x << ", angular.z " << msg->angular.z << ")");
     }
     return;
   }
@@ -305,7 +314,8 @@ bool SimulatorRos::onReset(Reset::Request& req, Reset::Response& res)
     if (!s)
     {
       std::ostringstream known;
-      for (const Start& k : world.starts) known << (known.tellp() > 0 ? ", " : "") << k.name;
+      for (const Start& k : world.starts)
+        known << (known.tellp() > 0 ? ", " : "") << k.name;
       res.success = false;
       res.message = "no start named '" + req.start + "' (known: " + known.str() + ")";
       return true;
@@ -321,7 +331,7 @@ bool SimulatorRos::onReset(Reset::Request& req, Reset::Response& res)
   }
   else
   {
-    pose = {req.x, req.y, req.yaw};
+    pose = { req.x, req.y, req.yaw };
     // The same rule as the world's starts: finite, within the coordinate range, the whole
     // footprint clear of every wall.
     const std::string problem = sim_->poseProblem(pose);
