@@ -14,6 +14,7 @@ import csv
 import os
 import re
 import signal
+import socket
 import subprocess
 import sys
 import tempfile
@@ -62,10 +63,24 @@ class Node:
         self.log.close()
 
 
+def free_port(start):
+    """The first port from `start` on that nothing listens on: a master left over by a killed run
+    would otherwise be taken for this case's own, with its parameters."""
+    for port in range(start, start + 100):
+        with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+            try:
+                s.bind(("127.0.0.1", port))
+            except OSError:
+                continue
+            return port
+    raise RuntimeError("no free port in %d..%d" % (start, start + 99))
+
+
 class Master:
     """A master of its own and the nodes started on it."""
 
     def __init__(self, port, tmp):
+        port = free_port(port)
         self.tmp = tmp
         self.env = dict(os.environ, ROS_MASTER_URI="http://localhost:%d" % port, ROSCONSOLE_STDOUT_LINE_BUFFERED="1",
                         ROS_LOG_DIR=os.path.join(tmp, "ros_log"), PYTHONUNBUFFERED="1")
@@ -75,6 +90,8 @@ class Master:
         self.core = self.start("rosmaster", ["rosmaster", "--core", "-p", str(port), "-w", "3"])
         deadline = time.time() + 30
         while time.time() < deadline:
+            if self.core.proc.poll() is not None:
+                break
             if subprocess.call(["rosparam", "set", "/use_sim_time", "true"], env=self.env,
                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL) == 0:
                 return
