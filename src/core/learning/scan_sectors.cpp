@@ -77,18 +77,33 @@ std::string scanProblem(const ScanView& scan, const std::vector<Sector>& sectors
     return "the scan has beams but no range data";
   }
   constexpr double kRadToDeg = 180.0 / M_PI;
+  // Runs on every scan of every driver, so it stops as soon as the scan is known to be usable. A scan
+  // of a full turn puts a beam in every sector at least one increment wide; other sectors (and
+  // scans) are checked beam by beam.
+  const double increment_deg = scan.angle_increment * kRadToDeg;
+  const bool full_turn = static_cast<double>(scan.size) * increment_deg >= 360.0 - kAngleToleranceDeg;
   std::vector<bool> covered(sectors.size(), false);
+  std::size_t uncovered = 0;
+  for (std::size_t k = 0; k < sectors.size(); ++k)
+  {
+    covered[k] = full_turn && sectors[k].to_deg - sectors[k].from_deg >= increment_deg;
+    uncovered += covered[k] ? 0 : 1;
+  }
   int returns = 0;
-  for (std::size_t i = 0; i < scan.size; ++i)
+  for (std::size_t i = 0; i < scan.size && (returns < min_returns || uncovered > 0); ++i)
   {
     if (isReturn(scan.ranges[i], scan.range_min, scan.range_max))
     {
       ++returns;
     }
     const double beam_deg = (scan.angle_min + static_cast<double>(i) * scan.angle_increment) * kRadToDeg;
-    for (std::size_t k = 0; k < sectors.size(); ++k)
+    for (std::size_t k = 0; k < sectors.size() && uncovered > 0; ++k)
     {
-      covered[k] = covered[k] || inSector(beam_deg, sectors[k]);
+      if (!covered[k] && inSector(beam_deg, sectors[k]))
+      {
+        covered[k] = true;
+        --uncovered;
+      }
     }
   }
   for (std::size_t k = 0; k < sectors.size(); ++k)
