@@ -219,7 +219,8 @@ install(FILES scripts/eval_common.py scripts/experiment_hosts.py DESTINATION ${C
 # In-process trainer (lead)
 # =====================================================================================
 # ---- lead tools ----
-add_library(wallfollow_rl_in_process src/training/in_process_trainer.cpp)
+add_library(wallfollow_rl_in_process src/training/in_process_trainer.cpp src/training/greedy_runs.cpp
+            src/training/checkpoint_selection.cpp)
 target_link_libraries(wallfollow_rl_in_process wallfollow_rl_core)
 
 add_executable(train_fast src/tools/train_fast.cpp)
@@ -319,6 +320,9 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   target_link_libraries(test_shipped_worlds wallfollow_rl_in_process)  # scanLayoutOf
   target_link_libraries(test_world_generator wallfollow_rl_in_process)  # scanLayoutOf
+  catkin_add_gtest(test_checkpoint_selection test/unit/test_checkpoint_selection.cpp)
+  target_link_libraries(test_checkpoint_selection wallfollow_rl_in_process gtest_main)
+  target_compile_definitions(test_checkpoint_selection PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 
   add_executable(test_simulator_contract EXCLUDE_FROM_ALL test/integration/test_simulator_contract.cpp)
   add_dependencies(test_simulator_contract ${PROJECT_NAME}_generate_messages_cpp simulator)
@@ -390,7 +394,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_train_fast test/integration/test_train_fast.cpp)
   target_link_libraries(test_train_fast gtest_main)
   add_dependencies(test_train_fast train_fast)
-  target_compile_definitions(test_train_fast PRIVATE TRAIN_FAST_PATH="$<TARGET_FILE:train_fast>")
+  add_dependencies(test_train_fast generate_world)
+  target_compile_definitions(test_train_fast PRIVATE TRAIN_FAST_PATH="$<TARGET_FILE:train_fast>"
+                             GENERATE_WORLD_PATH="$<TARGET_FILE:generate_world>")
   catkin_add_gtest(test_pd_state_actions test/integration/test_pd_state_actions.cpp)
   target_link_libraries(test_pd_state_actions gtest_main)
   add_dependencies(test_pd_state_actions pd_state_actions)

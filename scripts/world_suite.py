@@ -34,6 +34,8 @@ VARIANTS = {
     "default_paper_actions": (["--set", PAPER_HARD_LEFT], False),
     "default_paper_reward": (["--set", "reward.graded=false", "--set", "reward.mirror_close=false",
                               "--set", "reward.front_weight=1"], False),
+    # The default with checkpoint selection on the selection worlds (gen:3000-3019, a range of its own).
+    "default_selected": (["--select-every", "100"], False),
     "default_multi": (["--episodes", "3000"], True),
     "sixty_states_multi": (["--preset", "sixty_states", "--episodes", "3000"], True),
 }

@@ -70,6 +70,8 @@ struct QTableMetadata
   int episodes_total = 0;      // length of the epsilon schedule
   std::uint64_t seed = 0;      // learner seed
   std::uint64_t sim_seed = 0;  // simulator seed of the run
+  // How the table was chosen among the run's checkpoints ("" for the run's last table).
+  std::string selection;
   // Every hyperparameter of the run, flattened ("reward.collision_reward": "-100").
   std::map<std::string, std::string> hyperparameters;
 };

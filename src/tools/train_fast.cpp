@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -25,7 +26,10 @@
 #include "wallfollow_rl/hand_table.hpp"
 #include "wallfollow_rl/q_table.hpp"
 #include "wallfollow_rl/tool_args.hpp"
+#include "wallfollow_rl/checkpoint_selection.hpp"
+#include "wallfollow_rl/greedy_runs.hpp"
 #include "wallfollow_rl/world_evaluation.hpp"
+#include "wallfollow_rl/world_generator.hpp"
 
 namespace wf = wallfollow_rl;
 
@@ -36,7 +40,8 @@ const char* const kUsage =
     "  --world NAME|PATH[,...]  world (default paper; a bare name means worlds/NAME.yaml); a comma-separated\n"
     "                           list trains on each in turn, episode e on world (e - 1) mod N\n"
     "  --worlds-dir DIR         add every DIR/*.yaml (sorted) to the training worlds\n"
-    "  --eval-world LIST        worlds of --eval (comma-separated, or dir:DIR; default: the training worlds)\n"
+    "  --eval-world LIST        worlds of --eval (comma-separated names or paths, dir:DIR for every DIR/*.yaml,\n"
+    "                           gen:A-B for the generated worlds of seeds A..B; default: the training worlds)\n"
     "  --algorithm NAME         update strategy: a plugin pluginlib finds, this package's or another's\n"
     "                           (--list-algorithms; default sarsa_lambda)\n"
     "  --list-algorithms        print the strategies --algorithm accepts, one a line, and exit\n"
@@ -62,6 +67,15 @@ const char* const kUsage =
     "                           out/lap_checks.csv and the first such episode (default 0: no checks)\n"
     "  --lap-check-start NAME   start of those runs (default: the world's first start)\n"
     "  --lap-check-seconds S    simulated seconds of each check run (default 300)\n"
+    "  --select-every N         every N episodes from --select-from on (and after the last), drive the greedy\n"
+    "                           table from every start of the --select-worlds and keep the best checkpoint\n"
+    "                           (most starts without a collision, then most time in band) as q_table.yaml;\n"
+    "                           the last table goes to q_table_last.yaml, the scores to selection.csv\n"
+    "                           (default 0: no selection, q_table.yaml is the last table)\n"
+    "  --select-from E          first episode a checkpoint may be chosen from (default: half the episodes)\n"
+    "  --select-worlds LIST     worlds of the selection, as --eval-world (default gen:3000-3019, a seed range\n"
+    "                           that neither the training nor the validation or held-out worlds use)\n"
+    "  --select-seconds S       simulated seconds of each selection run (default 150)\n"
     "  --controller NAME        what --eval drives: table (the trained or --table table, default), pd (the\n"
     "                           PD baseline) or hand (the hand-written 60-state table); with pd or hand,\n"
     "                           --episodes 0 needs no --table\n"
@@ -95,6 +109,10 @@ struct Options
   std::string controller = "table";
   std::string eval_start;
   bool list_algorithms = false;
+  int select_every = 0;
+  int select_from = -1;
+  std::string select_worlds = "gen:3000-3019";
+  double select_seconds = 150.0;
 };
 
 using wf::tools::parseDouble;
@@ -156,6 +174,14 @@ Options parseOptions(int argc, char** argv)
       o.lap_check_start = value();
     else if (flag == "--lap-check-seconds")
       o.lap_check_seconds = parseDouble(flag, value());
+    else if (flag == "--select-every")
+      o.select_every = static_cast<int>(parseLong(flag, value()));
+    else if (flag == "--select-from")
+      o.select_from = static_cast<int>(parseLong(flag, value()));
+    else if (flag == "--select-worlds")
+      o.select_worlds = value();
+    else if (flag == "--select-seconds")
+      o.select_seconds = parseDouble(flag, value());
     else if (flag == "--list-algorithms")
       o.list_algorithms = true;
     else if (flag == "--help" || flag == "-h")
@@ -176,6 +202,14 @@ Options parseOptions(int argc, char** argv)
     throw std::invalid_argument("--seed must be >= 0");
   if (o.eval_seconds < 0.0)
     throw std::invalid_argument("--eval must be >= 0 s");
+  if (o.select_every < 0)
+    throw std::invalid_argument("--select-every must be >= 0");
+  if (o.select_from < -1 || o.select_from > o.episodes)
+    throw std::invalid_argument("--select-from must be between 0 and --episodes");
+  if (!(o.select_seconds > 0.0))
+    throw std::invalid_argument("--select-seconds must be > 0 s");
+  if (o.select_every > 0 && o.out.empty())
+    throw std::invalid_argument("--select-every needs --out (where the chosen table goes)");
   if (!(o.scan_rate > 0.0))
     throw std::invalid_argument("--scan-rate must be > 0 Hz");
   if (o.lap_check_every < 0)
@@ -220,6 +254,22 @@ std::vector<std::pair<std::string, wf::World>> loadWorlds(const std::string& lis
   {
     if (item.empty())
       continue;
+    if (item.rfind("gen:", 0) == 0)
+    {
+      // The worlds generate_world writes for these seeds, read back as the file would be.
+      const std::string range = item.substr(4);
+      const std::size_t dash = range.find('-');
+      const long first = parseLong("gen:", range.substr(0, dash));
+      const long last = dash == std::string::npos ? first : parseLong("gen:", range.substr(dash + 1));
+      if (first < 0 || last < first)
+        throw std::invalid_argument("gen:A-B needs 0 <= A <= B, got 'gen:" + range + "'");
+      for (long seed = first; seed <= last; ++seed)
+      {
+        const wf::World world = wf::generateWorld(static_cast<std::uint64_t>(seed));
+        worlds.emplace_back("gen:" + std::to_string(seed), wf::parseWorld(wf::worldToYaml(world), world.name));
+      }
+      continue;
+    }
     if (item.rfind("dir:", 0) == 0)
     {
       const std::string dir = item.substr(4);
@@ -243,13 +293,6 @@ std::vector<std::pair<std::string, wf::World>> loadWorlds(const std::string& lis
     throw std::invalid_argument("no world given");
   return worlds;
 }
-
-// Per-start figures of one evaluated start, from the evaluator's core whatever the controller.
-struct StartResult
-{
-  bool collision = false;
-  wf::EvaluationMetrics metrics;
-};
 
 // Drives the greedy `table` (or the PD, or the hand-written table: --controller) from every start
 // of every world for o.eval_seconds, each start in a fresh simulator as a fresh ROS evaluation
@@ -293,22 +336,12 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
     {
       if (!o.eval_start.empty() && s.name != o.eval_start)
         continue;
-      wf::InProcessTrainer evaluator(world, ip, greedy);
-      wf::Evaluation evaluation = wf::evaluationOf(world);
-      StartResult result;
-      auto trajectory = [&](const wf::SimWorld& sim, int state, int action, double d_right, bool collision, double v,
-                            double w) {
-        if (!traj)
-          return;
-        const wf::Pose2D p = sim.pose();
-        std::fprintf(traj.get(), "%s,%.2f,%.4f,%.4f,%.4f,%d,%d,%.4f,%d,%.4f,%.4f\n", s.name.c_str(), sim.time(), p.x,
-                     p.y, p.yaw, state, action, d_right, collision ? 1 : 0, v, w);
-      };
       // The controller as the ROS nodes run it (the learner in run mode, the PD follower): one command
       // per scan. The samples are the ROS evaluator's, one per scan from its pose, before its command.
       std::pair<double, double> last_cmd{ 0.0, 0.0 };
       int last_state = -1;
       int last_action = -1;
+      const wf::InProcessTrainer::Controller table_command = wf::greedyTableController(*greedy);
       const auto command = [&](const wf::ScanView& scan) {
         if (o.controller == "pd")
         {
@@ -316,28 +349,25 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
           last_cmd = std::make_pair(c.v, c.w);
           return last_cmd;
         }
-        last_state = greedy->stateSpace().stateOf(scan);
-        last_action = wf::greedyAction(greedy->table().row(last_state));
-        last_cmd = std::make_pair(greedy_config.action.linear_speed,
-                                  greedy_config.action.angular[static_cast<std::size_t>(last_action)]);
+        if (traj)
+        {
+          last_state = greedy->stateSpace().stateOf(scan);
+          last_action = wf::greedyAction(greedy->table().row(last_state));
+        }
+        last_cmd = table_command(scan);
         return last_cmd;
       };
-      result.collision = evaluator.runController(
-          s.name, o.eval_seconds, command, [&](const wf::SimWorld& sim, const wf::ScanView& scan, bool collided) {
-            wf::EvaluationSample sample;
-            const wf::Pose2D p = sim.pose();
-            sample.t = sim.time();
-            sample.x = p.x;
-            sample.y = p.y;
-            sample.yaw = p.yaw;
-            sample.d_right = wf::sectorMin(scan, right);
-            evaluation.addSample(sample);
-            if (collided)
-              evaluation.addCollision(sample.t, p.x, p.y, "");
+      const wf::StartOutcome result = wf::driveFromStart(
+          world, s.name, ip, greedy, o.eval_seconds, command,
+          [&](const wf::SimWorld& sim, const wf::ScanView& scan, bool collided) {
+            if (!traj)
+              return;
             // The command of this scan is computed after the observer: the file shows the one before.
-            trajectory(sim, last_state, last_action, sample.d_right, collided, last_cmd.first, last_cmd.second);
+            const wf::Pose2D p = sim.pose();
+            std::fprintf(traj.get(), "%s,%.2f,%.4f,%.4f,%.4f,%d,%d,%.4f,%d,%.4f,%.4f\n", s.name.c_str(), sim.time(),
+                         p.x, p.y, p.yaw, last_state, last_action, wf::sectorMin(scan, right), collided ? 1 : 0,
+                         last_cmd.first, last_cmd.second);
           });
-      result.metrics = evaluation.metrics();
       const wf::EvaluationMetrics& m = result.metrics;
       clean += result.collision ? 0 : 1;
       ++all_starts;
@@ -452,6 +482,72 @@ private:
   int first_clean_lap_ = -1;
 };
 
+// --select-every: scores the table every N episodes from --select-from on (and after the last) on
+// the selection worlds and keeps the best; out/selection.csv gets a row per check.
+class Selection
+{
+public:
+  Selection(const Options& o, const std::vector<std::pair<std::string, wf::World>>& worlds,
+            const wf::AgentConfig& config, const wf::InProcessConfig& ip)
+    : o_(o),
+      from_(o.select_from < 0 ? o.episodes / 2 : o.select_from),
+      selector_(worldsOf(worlds), ip, config, o.select_seconds)
+  {
+    csv_.reset(std::fopen((o.out + "/selection.csv").c_str(), "w"));
+    if (!csv_)
+      throw std::runtime_error("cannot write '" + o.out + "/selection.csv'");
+    std::fprintf(csv_.get(), "episode,starts,crash_free,band,mean_abs_error,laps\n");
+    names_ = o.select_worlds;
+  }
+
+  // After training episode `episode`; `md` is the metadata of the table after it.
+  void after(int episode, const wf::Agent& agent, const wf::QTableMetadata& md)
+  {
+    if (episode < from_ || (episode % o_.select_every != 0 && episode != o_.episodes))
+      return;
+    const wf::CheckpointScore& s = selector_.score(episode, agent.tableFile(md));
+    const wf::SuiteFigures& f = s.figures;
+    std::fprintf(csv_.get(), "%d,%d,%d,%.4f,%.4f,%zu\n", episode, f.starts, f.crash_free, f.band, f.error, f.laps);
+    std::fflush(csv_.get());
+    if (!o_.quiet)
+    {
+      std::fprintf(stderr,
+                   "\r\033[K[train_fast] selection after episode %d: %d of %d starts crash-free, band %.1f %%\n",
+                   episode, f.crash_free, f.starts, 100.0 * f.band);
+    }
+  }
+
+  // The best checkpoint, its metadata saying how it was chosen.
+  wf::QTableFile chosen() const
+  {
+    wf::QTableFile file = selector_.bestTable();
+    const wf::CheckpointScore& b = selector_.bestScore();
+    char text[512];
+    std::snprintf(text, sizeof(text),
+                  "episode %d, best of %zu checkpoints (every %d episodes from %d) driven greedily for %.0f s from "
+                  "the %d starts of %s: %d crash-free, %.1f %% in band",
+                  b.episode, selector_.scores().size(), o_.select_every, from_, o_.select_seconds, b.figures.starts,
+                  names_.c_str(), b.figures.crash_free, 100.0 * b.figures.band);
+    file.metadata.selection = text;
+    return file;
+  }
+
+private:
+  static std::vector<wf::World> worldsOf(const std::vector<std::pair<std::string, wf::World>>& worlds)
+  {
+    std::vector<wf::World> out;
+    for (const auto& w : worlds)
+      out.push_back(w.second);
+    return out;
+  }
+
+  const Options& o_;
+  int from_;
+  wf::CheckpointSelector selector_;
+  std::string names_;
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> csv_{ nullptr, &std::fclose };
+};
+
 // One simulator per training world, all driving the same agent, each with its start selector.
 struct Training
 {
@@ -487,7 +583,9 @@ Training setUpTraining(const Options& o, const std::vector<std::pair<std::string
 }
 
 // Trains `agent` for o.episodes, episode e on world (e - 1) mod N; prints the timing line.
-void train(const Options& o, Training& t, const wf::Agent& agent, const wf::World& world, LapChecker* checker)
+// `after_episode` (may be empty) sees every finished episode's number, after the CSV row.
+void train(const Options& o, Training& t, const wf::Agent& agent, const wf::World& world, LapChecker* checker,
+           const std::function<void(int)>& after_episode)
 {
   const auto t0 = std::chrono::steady_clock::now();
   long steps = 0;
@@ -503,6 +601,8 @@ void train(const Options& o, Training& t, const wf::Agent& agent, const wf::Worl
       t.csv->write(s);
     if (checker)
       checker->after(s.episode, agent.table());
+    if (after_episode)
+      after_episode(s.episode);
     if (!o.quiet && (s.episode % 50 == 0 || s.episode == o.episodes))
     {
       std::fprintf(stderr, "\r\033[K[train_fast] episode %d/%d  eps %.3f  steps %d  return %.1f  end %s", s.episode,
@@ -543,26 +643,46 @@ int run(const Options& o)
   {
     checker = std::make_unique<LapChecker>(o, train_worlds.front().second, config, ip);
   }
-  train(o, training, *agent, train_worlds.front().second, checker.get());
+  wf::QTableMetadata md = experiment.metadata(WALLFOLLOW_RL_VERSION);
+  md.world = train_worlds.front().first;
+  for (std::size_t i = 1; i < train_worlds.size(); ++i)
+    md.world += "," + train_worlds[i].first;
+  md.episodes_done = o.episodes;
+  md.episodes_total = o.episodes;
+  md.sim_seed = static_cast<std::uint64_t>(sim_seed);
+
+  std::unique_ptr<Selection> selection;
+  if (o.select_every > 0 && o.episodes > 0)
+    selection = std::make_unique<Selection>(o, loadWorlds(o.select_worlds, pkg), config, ip);
+  std::function<void(int)> after_episode;
+  if (selection)
+  {
+    after_episode = [&](int episode) {
+      wf::QTableMetadata at = md;
+      at.episodes_done = episode;
+      selection->after(episode, *agent, at);
+    };
+  }
+  train(o, training, *agent, train_worlds.front().second, checker.get(), after_episode);
   if (checker)
     checker->report();
 
+  wf::QTableFile result = agent->tableFile(md);
+  if (selection)
+  {
+    wf::saveQTable(o.out + "/q_table_last.yaml", result);
+    result = selection->chosen();
+    std::printf("selected: %s\n", result.metadata.selection.c_str());
+  }
   if (!o.out.empty())
   {
-    wf::QTableMetadata md = experiment.metadata(WALLFOLLOW_RL_VERSION);
-    md.world = train_worlds.front().first;
-    for (std::size_t i = 1; i < train_worlds.size(); ++i)
-      md.world += "," + train_worlds[i].first;
-    md.episodes_done = o.episodes;
-    md.episodes_total = o.episodes;
-    md.sim_seed = static_cast<std::uint64_t>(sim_seed);
-    wf::saveQTable(o.out + "/q_table.yaml", agent->tableFile(md));
+    wf::saveQTable(o.out + "/q_table.yaml", result);
     std::printf("table: %s/q_table.yaml\n", o.out.c_str());
   }
 
   if (o.eval_seconds > 0.0)
   {
-    evaluate(o, config, agent->table(), o.eval_world.empty() ? train_worlds : loadWorlds(o.eval_world, pkg), ip);
+    evaluate(o, config, result.table, o.eval_world.empty() ? train_worlds : loadWorlds(o.eval_world, pkg), ip);
   }
   return 0;
 }

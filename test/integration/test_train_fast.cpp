@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 
 #include <filesystem>
 #include <sstream>
@@ -181,3 +182,97 @@ TEST_F(TrainFast, TheTrajectoryFileHasWhatPlotTrajectoryReads)
 }
 
 }  // namespace
+
+namespace
+{
+// The rows of a CSV file, header first.
+std::vector<std::string> csvRows(const std::string& text)
+{
+  std::istringstream in(text);
+  std::vector<std::string> rows;
+  std::string line;
+  while (std::getline(in, line))
+    rows.push_back(line);
+  return rows;
+}
+}  // namespace
+
+TEST_F(TrainFast, CheckpointSelectionKeepsTheBestCheckAndLeavesTrainingUntouched)
+{
+  const fs::path plain = dir_ / "plain";
+  const fs::path selected = dir_ / "selected";
+  ASSERT_EQ(run("--quiet --seed 3 --episodes 40 --out " + plain.string()), 0) << readFile(dir_ / "out.txt");
+  ASSERT_EQ(run("--quiet --seed 3 --episodes 40 --select-every 10 --select-from 10 --select-seconds 20 "
+                "--select-worlds gen:3000,straight --out " +
+                selected.string()),
+            0)
+      << readFile(dir_ / "out.txt");
+  const std::string out = readFile(dir_ / "out.txt");
+  // The training is the same: the last table and every episode row.
+  EXPECT_EQ(readFile(plain / "q_table.yaml"), readFile(selected / "q_table_last.yaml"));
+  EXPECT_EQ(readFile(plain / "episodes.csv"), readFile(selected / "episodes.csv"));
+  EXPECT_FALSE(fs::exists(plain / "selection.csv"));
+  EXPECT_FALSE(fs::exists(plain / "q_table_last.yaml"));
+
+  // Checks after episodes 10, 20, 30 and 40, each over every start of both worlds.
+  const std::vector<std::string> rows = csvRows(readFile(selected / "selection.csv"));
+  ASSERT_EQ(rows.size(), 5U) << readFile(selected / "selection.csv");
+  EXPECT_EQ(rows[0], "episode,starts,crash_free,band,mean_abs_error,laps");
+  int best_episode = -1, best_clean = -1;
+  double best_band = -1.0;
+  int starts = -1;
+  for (std::size_t i = 1; i < rows.size(); ++i)
+  {
+    int episode = 0, n = 0, clean = 0;
+    double band = 0.0;
+    ASSERT_EQ(std::sscanf(rows[i].c_str(), "%d,%d,%d,%lf", &episode, &n, &clean, &band), 4) << rows[i];
+    EXPECT_EQ(episode, static_cast<int>(10 * i));
+    if (starts < 0)
+      starts = n;
+    EXPECT_EQ(n, starts);
+    EXPECT_LE(clean, n);
+    if (clean > best_clean || (clean == best_clean && band > best_band))
+    {
+      best_episode = episode;
+      best_clean = clean;
+      best_band = band;
+    }
+  }
+  EXPECT_GT(starts, 1);
+  // q_table.yaml is the best check's table, and says so.
+  const std::string chosen = readFile(selected / "q_table.yaml");
+  EXPECT_NE(chosen.find("episodes_done: " + std::to_string(best_episode) + "\n"), std::string::npos) << chosen;
+  EXPECT_NE(chosen.find("selection: \"episode " + std::to_string(best_episode) + ", best of 4 checkpoints"),
+            std::string::npos)
+      << chosen;
+  EXPECT_NE(out.find("selected: episode " + std::to_string(best_episode)), std::string::npos) << out;
+  EXPECT_EQ(readFile(selected / "q_table_last.yaml").find("selection:"), std::string::npos);
+}
+
+TEST_F(TrainFast, GeneratedWorldsAreTheFilesGenerateWorldWrites)
+{
+  // gen:N evaluates on the world generate_world --seed N writes, figure for figure.
+  ASSERT_EQ(shell(std::string(GENERATE_WORLD_PATH) + " --seed 3001 --out " + (dir_ / "gen_3001.yaml").string() +
+                  " > /dev/null"),
+            0);
+  ASSERT_EQ(run("--quiet --episodes 0 --controller pd --eval 20 --eval-world " + (dir_ / "gen_3001.yaml").string()), 0)
+      << readFile(dir_ / "out.txt");
+  const std::string from_file = readFile(dir_ / "out.txt");
+  ASSERT_EQ(run("--quiet --episodes 0 --controller pd --eval 20 --eval-world gen:3001"), 0)
+      << readFile(dir_ / "out.txt");
+  EXPECT_EQ(readFile(dir_ / "out.txt"), from_file);
+  EXPECT_NE(from_file.find("greedy summary: controller pd"), std::string::npos) << from_file;
+}
+
+TEST_F(TrainFast, BadSelectionOptionsAreRejected)
+{
+  EXPECT_EQ(run("--episodes 10 --select-every 5"), 2);  // nowhere to put the chosen table
+  EXPECT_NE(readFile(dir_ / "out.txt").find("--select-every needs --out"), std::string::npos)
+      << readFile(dir_ / "out.txt");
+  EXPECT_EQ(run("--episodes 10 --select-every -1 --out " + (dir_ / "o").string()), 2);
+  EXPECT_EQ(run("--episodes 10 --select-every 5 --select-from 11 --out " + (dir_ / "o").string()), 2);
+  EXPECT_EQ(run("--episodes 10 --select-every 5 --select-seconds 0 --out " + (dir_ / "o").string()), 2);
+  EXPECT_EQ(run("--episodes 10 --select-every 5 --select-worlds gen:9-3 --out " + (dir_ / "o").string()), 2);
+  EXPECT_NE(readFile(dir_ / "out.txt").find("gen:A-B needs 0 <= A <= B"), std::string::npos)
+      << readFile(dir_ / "out.txt");
+}

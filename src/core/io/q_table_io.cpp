@@ -114,7 +114,7 @@ QTableMetadata readMetadata(const YAML::Node& m, const std::string& source)
   }
   checkKeys(m,
             { "algorithm", "package_version", "world", "episodes_done", "episodes_total", "seed", "sim_seed",
-              "hyperparameters" },
+              "hyperparameters", "selection" },
             "metadata", source);
   QTableMetadata md;
   md.algorithm =
@@ -148,6 +148,10 @@ QTableMetadata readMetadata(const YAML::Node& m, const std::string& source)
   if (m["sim_seed"])
   {
     md.sim_seed = scalarAs<std::uint64_t>(m["sim_seed"], "metadata.sim_seed", source, "unsigned integer");
+  }
+  if (m["selection"])
+  {
+    md.selection = scalarAs<std::string>(m["selection"], "metadata.selection", source, "string");
   }
   if (const YAML::Node h = m["hyperparameters"])
   {
@@ -267,6 +271,10 @@ std::string qTableToYaml(const QTableFile& file)
   out << YAML::Key << "episodes_total" << YAML::Value << md.episodes_total;
   out << YAML::Key << "seed" << YAML::Value << md.seed;
   out << YAML::Key << "sim_seed" << YAML::Value << md.sim_seed;
+  if (!md.selection.empty())
+  {
+    out << YAML::Key << "selection" << YAML::Value << md.selection;
+  }
   out << YAML::Key << "hyperparameters" << YAML::Value << YAML::BeginMap;
   for (const auto& kv : md.hyperparameters)
   {

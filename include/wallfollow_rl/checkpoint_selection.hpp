@@ -1,0 +1,79 @@
+// Checkpoint selection: while a table trains, its greedy policy is driven from every start of a
+// set of selection worlds every so many episodes, and the best of these checkpoints is kept. A
+// table's greedy behaviour swings from one checkpoint to the next (a seed that has learned the
+// U-turn at episode 1400 may have lost it at 2000); selection on worlds that neither training nor
+// the final evaluation uses turns that spread into a choice, as early stopping does on a
+// validation set. The checks run in their own simulators: the training is exactly what it is
+// without them.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "wallfollow_rl/agent.hpp"
+#include "wallfollow_rl/greedy_runs.hpp"
+#include "wallfollow_rl/q_table.hpp"
+#include "wallfollow_rl/world.hpp"
+
+namespace wallfollow_rl
+{
+
+// The order of checkpoints: more starts driven without a collision; then more time in the band;
+// then (a tie) the earlier one is kept.
+bool betterCheckpoint(const SuiteFigures& a, const SuiteFigures& b);
+
+// One scored checkpoint.
+struct CheckpointScore
+{
+  int episode = 0;
+  SuiteFigures figures;
+};
+
+class CheckpointSelector
+{
+public:
+  // Greedy runs of `seconds` from every start of `worlds`, in simulators with `config`, with the
+  // state space and actions of `agent_config`. Throws std::invalid_argument without a world or a
+  // start, or for seconds <= 0.
+  CheckpointSelector(std::vector<World> worlds, const InProcessConfig& config, const AgentConfig& agent_config,
+                     double seconds);
+
+  // Scores `file` (the table after `episode`) and keeps it when it beats the best so far.
+  const CheckpointScore& score(int episode, const QTableFile& file);
+
+  bool hasBest() const
+  {
+    return best_.has_value();
+  }
+  // The best table so far and its score; only with hasBest().
+  const QTableFile& bestTable() const
+  {
+    return *best_;
+  }
+  const CheckpointScore& bestScore() const
+  {
+    return best_score_;
+  }
+  const std::vector<CheckpointScore>& scores() const
+  {
+    return scores_;
+  }
+  int startCount() const;
+  const std::vector<World>& worlds() const
+  {
+    return worlds_;
+  }
+
+private:
+  std::vector<World> worlds_;
+  InProcessConfig config_;
+  double seconds_;
+  std::shared_ptr<Agent> greedy_;
+  std::vector<CheckpointScore> scores_;
+  std::optional<QTableFile> best_;
+  CheckpointScore best_score_;
+};
+
+}  // namespace wallfollow_rl

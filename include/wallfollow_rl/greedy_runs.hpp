@@ -1,0 +1,60 @@
+// Greedy runs in the in-process simulator, judged by the ROS evaluator's core: one start at a time
+// in a fresh simulator (clock from 0, noise stream from its seed), as a fresh ROS evaluation run.
+// train_fast --eval reports them; checkpoint selection (checkpoint_selection.hpp) scores with them.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "wallfollow_rl/agent.hpp"
+#include "wallfollow_rl/evaluation.hpp"
+#include "wallfollow_rl/in_process_trainer.hpp"
+#include "wallfollow_rl/world.hpp"
+
+namespace wallfollow_rl
+{
+
+// What one start achieved.
+struct StartOutcome
+{
+  std::string world;
+  std::string start;
+  bool collision = false;
+  EvaluationMetrics metrics;
+};
+
+// Drives `controller` from `start` of `world` for `seconds` of simulated time or up to the first
+// collision, in a fresh simulator with `config`. The samples are the ROS evaluator's: one per scan,
+// from the pose before the scan's command, d_right the minimum of the paper's right sector.
+// `observer` (may be empty) sees every scan after the sample was taken. `agent` only has to exist
+// (the trainer holds one); the controller decides. Throws std::invalid_argument for an unknown start.
+StartOutcome driveFromStart(const World& world, const std::string& start, const InProcessConfig& config,
+                            const std::shared_ptr<Agent>& agent, double seconds,
+                            const InProcessTrainer::Controller& controller,
+                            const InProcessTrainer::ControlObserver& observer = InProcessTrainer::ControlObserver());
+
+// The greedy policy of `agent`'s current table: the state of the scan, its best action, the
+// agent's speed and turn rate for it. The agent must outlive the controller.
+InProcessTrainer::Controller greedyTableController(const Agent& agent);
+
+// Figures over many starts: shares and means over starts, as world_suite.py reports them.
+struct SuiteFigures
+{
+  int starts = 0;
+  int crash_free = 0;  // starts driven for the whole time without a collision
+  double band = 0.0;   // mean over starts of the share of time in the band
+  double error = 0.0;  // mean over starts of the mean |d - d_w|
+  std::size_t laps = 0;
+
+  double crashFreeShare() const
+  {
+    return starts > 0 ? static_cast<double>(crash_free) / starts : 0.0;
+  }
+};
+
+SuiteFigures summarize(const std::vector<StartOutcome>& outcomes);
+
+}  // namespace wallfollow_rl

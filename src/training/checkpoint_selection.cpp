@@ -1,0 +1,60 @@
+#include "wallfollow_rl/checkpoint_selection.hpp"
+
+#include <stdexcept>
+#include <utility>
+
+namespace wallfollow_rl
+{
+
+bool betterCheckpoint(const SuiteFigures& a, const SuiteFigures& b)
+{
+  if (a.crash_free != b.crash_free)
+    return a.crash_free > b.crash_free;
+  return a.band > b.band;
+}
+
+CheckpointSelector::CheckpointSelector(std::vector<World> worlds, const InProcessConfig& config,
+                                       const AgentConfig& agent_config, double seconds)
+  : worlds_(std::move(worlds)), config_(config), seconds_(seconds)
+{
+  if (worlds_.empty())
+    throw std::invalid_argument("checkpoint selection needs at least one world");
+  if (!(seconds_ > 0.0))
+    throw std::invalid_argument("checkpoint selection needs runs of more than 0 s");
+  if (startCount() == 0)
+    throw std::invalid_argument("the checkpoint selection worlds have no start");
+  AgentConfig greedy = agent_config;
+  greedy.episode.time_limit = seconds_;
+  greedy.episode.stuck_time = seconds_;
+  greedy_ = std::make_shared<Agent>(greedy, nullptr);
+}
+
+int CheckpointSelector::startCount() const
+{
+  int n = 0;
+  for (const World& w : worlds_)
+    n += static_cast<int>(w.starts.size());
+  return n;
+}
+
+const CheckpointScore& CheckpointSelector::score(int episode, const QTableFile& file)
+{
+  greedy_->setTable(file);
+  const InProcessTrainer::Controller controller = greedyTableController(*greedy_);
+  std::vector<StartOutcome> outcomes;
+  for (const World& w : worlds_)
+    for (const Start& s : w.starts)
+      outcomes.push_back(driveFromStart(w, s.name, config_, greedy_, seconds_, controller));
+  CheckpointScore score;
+  score.episode = episode;
+  score.figures = summarize(outcomes);
+  scores_.push_back(score);
+  if (!best_ || betterCheckpoint(score.figures, best_score_.figures))
+  {
+    best_ = file;
+    best_score_ = score;
+  }
+  return scores_.back();
+}
+
+}  // namespace wallfollow_rl

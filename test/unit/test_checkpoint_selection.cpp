@@ -1,0 +1,100 @@
+// Checkpoint selection: the order of checkpoints, and a selector that keeps the table that drives
+// best, whatever order the checkpoints come in.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "wallfollow_rl/checkpoint_selection.hpp"
+#include "wallfollow_rl/hand_table.hpp"
+
+namespace wf = wallfollow_rl;
+
+namespace
+{
+wf::SuiteFigures figures(int crash_free, double band)
+{
+  wf::SuiteFigures f;
+  f.starts = 10;
+  f.crash_free = crash_free;
+  f.band = band;
+  return f;
+}
+
+// A table of the paper's 60 states that drives straight on whatever it sees: into the next wall.
+wf::QTableFile alwaysStraight()
+{
+  wf::QTableFile file;
+  for (int s = 0; s < file.table.numStates(); ++s)
+    file.table.at(s, wf::kStraight) = 1.0;
+  return file;
+}
+
+class Selection : public ::testing::Test
+{
+protected:
+  // paper.yaml: 8 starts, each with a wall ahead within 60 s of driving straight.
+  Selection() : world_(wf::loadWorld(std::string(WORLDS_DIR) + "/paper.yaml")) {}
+
+  wf::CheckpointSelector selector()
+  {
+    return wf::CheckpointSelector({ world_ }, wf::inProcessConfig(5, true), wf::AgentConfig(), 60.0);
+  }
+
+  wf::World world_;
+};
+}  // namespace
+
+TEST(CheckpointOrder, FewerCollisionsFirstThenTimeInBand)
+{
+  EXPECT_TRUE(wf::betterCheckpoint(figures(9, 0.1), figures(8, 0.9)));
+  EXPECT_FALSE(wf::betterCheckpoint(figures(8, 0.9), figures(9, 0.1)));
+  EXPECT_TRUE(wf::betterCheckpoint(figures(9, 0.6), figures(9, 0.5)));
+  // A tie is not better: the earlier checkpoint stays.
+  EXPECT_FALSE(wf::betterCheckpoint(figures(9, 0.5), figures(9, 0.5)));
+}
+
+TEST_F(Selection, KeepsTheTableThatDrivesWithoutACollision)
+{
+  wf::CheckpointSelector s = selector();
+  EXPECT_EQ(s.startCount(), 8);
+  EXPECT_FALSE(s.hasBest());
+  const wf::QTableFile hand = wf::handWrittenTable("test");
+
+  const wf::CheckpointScore bad = s.score(100, alwaysStraight());
+  EXPECT_EQ(bad.figures.starts, 8);
+  EXPECT_EQ(bad.figures.crash_free, 0);
+  ASSERT_TRUE(s.hasBest());
+  EXPECT_EQ(s.bestScore().episode, 100);
+
+  const wf::CheckpointScore good = s.score(200, hand);
+  EXPECT_EQ(good.figures.crash_free, 8);
+  EXPECT_GT(good.figures.band, 0.0);
+  EXPECT_EQ(s.bestScore().episode, 200);
+
+  s.score(300, alwaysStraight());
+  EXPECT_EQ(s.bestScore().episode, 200);
+  EXPECT_EQ(s.bestTable().table.row(0), hand.table.row(0));
+  ASSERT_EQ(s.scores().size(), 3U);
+  EXPECT_EQ(s.scores()[2].episode, 300);
+  EXPECT_EQ(s.scores()[2].figures.crash_free, 0);
+
+  // The same table scores the same each time: every check starts fresh simulators.
+  const wf::CheckpointScore again = s.score(400, hand);
+  EXPECT_EQ(again.figures.crash_free, good.figures.crash_free);
+  EXPECT_DOUBLE_EQ(again.figures.band, good.figures.band);
+  EXPECT_DOUBLE_EQ(again.figures.error, good.figures.error);
+  EXPECT_EQ(s.bestScore().episode, 200);  // a tie keeps the earlier one
+}
+
+TEST_F(Selection, RejectsWhatCannotBeScored)
+{
+  EXPECT_THROW(wf::CheckpointSelector({}, wf::inProcessConfig(1, true), wf::AgentConfig(), 30.0),
+               std::invalid_argument);
+  EXPECT_THROW(wf::CheckpointSelector({ world_ }, wf::inProcessConfig(1, true), wf::AgentConfig(), 0.0),
+               std::invalid_argument);
+  wf::World empty = world_;
+  empty.starts.clear();
+  EXPECT_THROW(wf::CheckpointSelector({ empty }, wf::inProcessConfig(1, true), wf::AgentConfig(), 30.0),
+               std::invalid_argument);
+}
