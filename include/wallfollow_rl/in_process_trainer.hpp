@@ -90,6 +90,8 @@ private:
   std::shared_ptr<Agent> agent_;
   std::vector<float> readings_;
   ScanView view_;
+  std::vector<Sector> agent_sectors_;  // the agent's state sectors
+  std::vector<Sector> paper_sectors_;  // what runController checks, as the PD follower node does
 };
 
 }  // namespace wallfollow_rl

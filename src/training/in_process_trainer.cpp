@@ -42,6 +42,9 @@ InProcessTrainer::InProcessTrainer(const World& world, const InProcessConfig& co
     throw std::invalid_argument("the in-process trainer needs an agent");
   }
   period_ = 1.0 / config_.scan_rate;
+  // The sectors every scan is checked for (computed once: the check runs on every step).
+  agent_sectors_ = agent_->stateSpace().sectors();
+  paper_sectors_ = paperStateSpace().sectors();
   sim_ = std::make_unique<SimWorld>(world, config_.sim);
   view_ = scanLayoutOf(sim_->config());
   // The simulator node publishes a scan as soon as it starts, before any controller is connected;
@@ -73,7 +76,7 @@ const EpisodeSummary& InProcessTrainer::runEpisode(const std::string& start, int
   bool collided = false;
   for (;;)
   {
-    if (!scanProblem(scan, agent_->stateSpace().sectors(), kDefaultMinScanReturns).empty())
+    if (!scanProblem(scan, agent_sectors_, kDefaultMinScanReturns).empty())
     {
       // As the learner node does: no state can be read, the robot is stopped, the episode ends.
       agent_->abortEpisode(EndReason::kUnusableScan);
@@ -123,7 +126,7 @@ bool InProcessTrainer::runController(const std::string& start, double seconds, c
       return collided;
     }
     // An unusable scan stops the robot, as the learner and PD follower nodes do.
-    const bool usable = scanProblem(scan, paperStateSpace().sectors(), kDefaultMinScanReturns).empty();
+    const bool usable = scanProblem(scan, paper_sectors_, kDefaultMinScanReturns).empty();
     const std::pair<double, double> cmd = usable ? controller(scan) : std::pair<double, double>(0.0, 0.0);
     sim_->setCommand(cmd.first, cmd.second, sim_->time());
     sim_->step(period_);
