@@ -21,6 +21,7 @@ find_package(catkin REQUIRED COMPONENTS
   rosbag
   topic_tools
   tf2_msgs
+  nodelet
   message_generation
 )
 find_package(PkgConfig REQUIRED)
@@ -43,7 +44,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wallfollow_rl_core
   CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs nav_msgs std_srvs tf2_ros
-                 visualization_msgs pluginlib rosbag topic_tools tf2_msgs message_runtime
+                 visualization_msgs pluginlib rosbag topic_tools tf2_msgs nodelet message_runtime
   DEPENDS ODE
 )
 
@@ -283,6 +284,21 @@ target_link_libraries(generate_world wallfollow_rl_core ${catkin_LIBRARIES})
 
 
 
+# ---- nodelets ----
+# The simulator, the learner and the PD follower as nodelets (nodelet_plugins.xml fixes the
+# library's name), for lockstep within one process (train.launch nodelet:=true).
+add_library(wallfollow_rl_nodelets src/nodelets/loop_nodelet.cpp src/nodelets/nodelets.cpp
+            src/ros/pd_follower/pd_follower_ros.cpp)
+add_dependencies(wallfollow_rl_nodelets ${PROJECT_NAME}_generate_messages_cpp)
+target_link_libraries(wallfollow_rl_nodelets wallfollow_rl_simulator_ros wallfollow_rl_learner_ros ${catkin_LIBRARIES})
+install(TARGETS wallfollow_rl_nodelets
+        ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+        LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# ---- end nodelets ----
+
+
+
 # =====================================================================================
 # Install
 # =====================================================================================
@@ -445,6 +461,13 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_train_equivalence gtest_main)
   add_dependencies(test_train_equivalence learner simulator train_fast)
   target_compile_definitions(test_train_equivalence PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             TRAIN_FAST_PATH="$<TARGET_FILE:train_fast>")
+
+  # train.launch nodelet:=true: the same table as separate nodes and train_fast; its end and failures.
+  catkin_add_gtest(test_train_nodelet test/integration/test_train_nodelet.cpp)
+  target_link_libraries(test_train_nodelet gtest_main)
+  add_dependencies(test_train_nodelet learner simulator train_fast wallfollow_rl_nodelets)
+  target_compile_definitions(test_train_nodelet PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              TRAIN_FAST_PATH="$<TARGET_FILE:train_fast>")
 
   # ---- end evaluation tests ----

@@ -29,6 +29,7 @@
   <depend>rosbag</depend>
   <depend>topic_tools</depend>
   <depend>tf2_msgs</depend>
+  <depend>nodelet</depend>
   <depend>libode-dev</depend>
   <depend>yaml-cpp</depend>
 
@@ -54,5 +55,6 @@
 
   <export>
     <wallfollow_rl plugin="${prefix}/strategies_plugins.xml"/>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>
 </package>

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Lockstep steps per second, side by side in one run: the transport limit (transport_probe.launch),
 the simulator against the minimal controller (lockstep_bench.launch) and train.launch for each
-algorithm, as steps/s and as a ratio to the limit measured in the same round, with each node's
-peak RSS. Every launch gets a master of its own. Figures are printed, never asserted.
+algorithm, as nodes and as nodelets in one manager (nodelet:=true), as steps/s and as a ratio to
+the limit measured in the same round, with each node's (and the manager's) peak RSS. Every launch gets a master of its own. Figures are printed, never asserted.
 
     rosrun wallfollow_rl lockstep_table.py [--rounds 3] [--steps 20000] [--episodes 300]
 """
@@ -122,10 +122,15 @@ def main():
              r"transport_round_trips_per_second (\d+)"),
             ("bench controller", ["lockstep_bench.launch", "steps:=%d" % a.steps], r"lockstep_steps_per_second (\d+)")]
     out_root = tempfile.mkdtemp(prefix="lockstep_table_")
+    trained = r"training finished after \d+ episodes \(\d+ steps in [\d.]+ s wall = ([\d.]+) steps/s\)"
     for alg in algorithms:
         rows.append(("train " + alg, ["train.launch", "algorithm:=" + alg, "episodes:=%d" % a.episodes, "seed:=1",
-                                      "lockstep:=true", "out:=%s/%s" % (out_root, alg)],
-                     r"training finished after \d+ episodes \(\d+ steps in [\d.]+ s wall = ([\d.]+) steps/s\)"))
+                                      "lockstep:=true", "out:=%s/%s" % (out_root, alg)], trained))
+    # The same trainings with simulator and learner as nodelets in one manager (train_manager).
+    for alg in algorithms:
+        rows.append(("nodelet " + alg, ["train.launch", "nodelet:=true", "algorithm:=" + alg,
+                                        "episodes:=%d" % a.episodes, "seed:=1", "lockstep:=true",
+                                        "out:=%s/nodelet_%s" % (out_root, alg)], trained))
 
     rates = {name: [] for name, _, _ in rows}
     ratios = {name: [] for name, _, _ in rows}

@@ -16,10 +16,20 @@
   <arg name="frame_prefix" default="" doc="prepended to every frame id, e.g. robot1/ when several simulators share /tf"/>
   <arg name="record" default="false" doc="true: a bag_recorder records the run (record.launch): nothing is published before it listens, nothing is dropped, and the simulator reports its message counts to it"/>
   <arg name="odom_noise" default="0.0" doc="relative std. dev. of odometry increments (translation and rotation)"/>
+  <arg name="nodelet" default="false" doc="true: the simulator as a nodelet (wallfollow_rl/Simulator) in the manager `manager`"/>
+  <arg name="manager" default="" doc="nodelet mode: the nodelet manager to load into (empty: one of its own, simulator_manager)"/>
+  <arg name="collision_lead" default="" doc="wall s between a collision message and the next scan (empty: config/simulator.yaml's); 0 only with the controller in the same manager, where messages arrive in publishing order"/>
+  <arg name="manager_name" value="$(eval arg('manager') if arg('manager') else 'simulator_manager')"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 
-  <node pkg="wallfollow_rl" type="simulator" name="simulator" output="screen" required="true">
+  <node if="$(eval arg('nodelet') and not arg('manager'))" pkg="nodelet" type="nodelet" name="simulator_manager" args="manager" output="screen" required="true">
+    <param name="num_worker_threads" value="1"/>
+  </node>
+  <!-- The same node name and parameters either way; a nodelet is loaded by a `nodelet load` process. -->
+  <node pkg="$(eval 'nodelet' if arg('nodelet') else 'wallfollow_rl')" type="$(eval 'nodelet' if arg('nodelet') else 'simulator')"
+        args="$(eval ('load wallfollow_rl/Simulator ' + arg('manager_name')) if arg('nodelet') else '')"
+        name="simulator" output="screen" required="true">
     <rosparam command="load" file="$(find wallfollow_rl)/config/simulator.yaml"/>
     <param name="world" value="$(arg world)"/>
     <param name="worlds_dir" value="$(find wallfollow_rl)/worlds"/>
@@ -36,6 +46,7 @@
     <param name="odom_noise_linear" value="$(arg odom_noise)"/>
     <param name="odom_noise_angular" value="$(arg odom_noise)"/>
     <param name="record" value="$(arg record)"/>
+    <param if="$(eval str(arg('collision_lead')) != '')" name="collision_lead" value="$(arg collision_lead)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find wallfollow_rl)/config/wallfollow.rviz"/>

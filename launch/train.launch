@@ -28,12 +28,22 @@
   <arg name="collision_reward" default=""/>
   <arg name="wait_for_episode_subscriber" default="false" doc="true: training starts only once something subscribes to episode (a monitor that must see every episode)"/>
   <arg name="required" default="true" doc="the launch ends when the learner ends (false: for rostest)"/>
+  <arg name="nodelet" default="false" doc="true: simulator and learner as nodelets in one manager (train_manager): messages in-process, without serialization; the same table as lockstep:=true"/>
 
   <arg name="preset_file" value="$(eval arg('preset') if ('/' in str(arg('preset')) or str(arg('preset')).endswith('.yaml')) else find('wallfollow_rl') + '/config/' + str(arg('preset')) + '.yaml')"/>
 
   <arg name="out_dir" value="$(eval arg('out') if str(arg('out')).startswith('/') else env('PWD') + '/' + str(arg('out')))"/>
 
+  <!-- In one manager a contact message is queued for the learner before its scan is published, so
+       neither side waits for it (collision_lead, collision_wait 0): the same steps, less wall time. -->
+  <node if="$(arg nodelet)" pkg="nodelet" type="nodelet" name="train_manager" args="manager" output="screen" required="true">
+    <param name="num_worker_threads" value="1"/>
+  </node>
+
   <include file="$(find wallfollow_rl)/launch/sim.launch">
+    <arg name="nodelet" value="$(arg nodelet)"/>
+    <arg name="manager" value="train_manager"/>
+    <arg if="$(arg nodelet)" name="collision_lead" value="0"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
@@ -43,7 +53,11 @@
     <arg name="scan_rate" value="$(arg scan_rate)"/>
   </include>
 
-  <node pkg="wallfollow_rl" type="learner" name="learner" output="screen" required="$(arg required)">
+  <!-- Nodelet mode: the learner's `nodelet load` process ends when training does; its status is
+       ~exit_status (launch_checked.py reads it). -->
+  <node pkg="$(eval 'nodelet' if arg('nodelet') else 'wallfollow_rl')" type="$(eval 'nodelet' if arg('nodelet') else 'learner')"
+        args="$(eval 'load wallfollow_rl/Learner train_manager' if arg('nodelet') else '')"
+        name="learner" output="screen" required="$(arg required)">
     <param name="preset" value="$(arg preset_file)"/>
     <param name="mode" value="train"/>
     <param name="algorithm" value="$(arg algorithm)"/>
@@ -68,6 +82,7 @@
     <param if="$(eval str(arg('alpha')) != '')" name="alpha" value="$(arg alpha)"/>
     <param if="$(eval str(arg('gamma')) != '')" name="gamma" value="$(arg gamma)"/>
     <param if="$(eval str(arg('collision_reward')) != '')" name="reward/collision_reward" value="$(arg collision_reward)"/>
+    <param if="$(arg nodelet)" name="collision_wait" value="0"/>
   </node>
 
   <!-- The bag says what run it is: out/train_ALGORITHM_WORLD_seedSEED_0.bag (split parts _1, _2...). -->

@@ -13,6 +13,9 @@ success). When another node ends first (the simulator, say), the run fails namin
 
 --main NODE    the node whose end ends the run (default: evaluator for evaluate.launch, else learner)
 --expect FILE  after a successful end, FILE must exist (else the run fails)
+A main node run as a nodelet (train.launch nodelet:=true: a `nodelet load` process, which exits 0
+whatever the nodelet did) is judged by the status the nodelet leaves in its parameter ~exit_status
+when it ends (wallfollow_rl's LoopNodelet); a missing ~exit_status is a failure.
 Exit status: the main node's (1 when it was killed by a signal), 1 when another node ended first
 or when the recording of a record:=true run is incomplete (the recorder's line says what is
 missing), 2 on bad usage.
@@ -23,6 +26,7 @@ import sys
 import threading
 import time
 
+import rosgraph
 import roslaunch
 import roslaunch.parent
 import roslaunch.pmon
@@ -64,6 +68,7 @@ class Parent(roslaunch.parent.ROSLaunchParent):
 
     def __init__(self, main, *args, **kwargs):
         self._main = main
+        self.status_param = None  # ~exit_status of a main node that is a nodelet
         super().__init__(*args, **kwargs)
 
     def _load_config(self):
@@ -74,6 +79,9 @@ class Parent(roslaunch.parent.ROSLaunchParent):
                 "the launch has no node named '%s' (--main)" % self._main)
         for node in found:
             node.required = False
+            if node.package == "nodelet" and node.args.split()[:1] == ["load"]:
+                self.status_param = rosgraph.names.ns_join(
+                    rosgraph.names.ns_join(node.namespace or "/", node.name), "exit_status")
 
 
 def resolve(launch):
@@ -117,6 +125,18 @@ def main(argv=None):
         say("interrupted; shutting the launch down")
         parent.shutdown()
         return 130
+    nodelet_status = None
+    if watch.ended.is_set() and watch.name == main_node and watch.exit_code == 0 and parent.status_param:
+        # A nodelet's loader exits 0 whatever the nodelet did: read its status before the master goes.
+        try:
+            nodelet_status = rosgraph.Master("/launch_checked").getParam(parent.status_param)
+        except (rosgraph.MasterException, OSError):
+            nodelet_status = None
+        if not isinstance(nodelet_status, int):
+            say("FAILED: the %s nodelet left no %s" % (main_node, parent.status_param))
+            parent.shutdown()
+            return 1
+        watch.exit_code = nodelet_status
     parent.shutdown()
 
     if not watch.ended.is_set():

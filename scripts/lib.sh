@@ -18,6 +18,7 @@ DEB_PACKAGES=(
   ros-core-dev libroscpp-dev ros-message-generation ros-message-runtime
   libsensor-msgs-dev libgeometry-msgs-dev libnav-msgs-dev libstd-srvs-dev libstd-msgs-dev
   libtf2-ros-dev libtf2-msgs-dev libvisualization-msgs-dev pluginlib-dev librosbag-dev libtopic-tools-dev
+  libnodelet-dev libnodeletlib-dev libnodeletlib-tools
   python3-rosbag python3-rostest librostest-dev python3-rospy python3-roslaunch python3-rospkg python3-yaml
   python3-std-msgs python3-geometry-msgs python3-nav-msgs python3-sensor-msgs
   rosbash rospack-tools rviz

@@ -140,7 +140,16 @@ def launch_nodes(repo):
             raise SystemExit("%s: not XML: %s" % (path, e))
         for el in root.iter():
             if el.tag in ("node", "test") and el.get("pkg") not in (None, "wallfollow_rl"):
-                found.setdefault((el.get("pkg"), el.get("type")), os.path.relpath(path, repo))
+                pkg, exe = el.get("pkg"), el.get("type")
+                if "$(" in pkg:
+                    # Chosen by an argument, e.g. $(eval 'nodelet' if arg('nodelet') else 'wallfollow_rl'):
+                    # every quoted alternative, paired in order with the type's.
+                    pairs = zip(re.findall(r"'([\w.-]+)'", pkg), re.findall(r"'([\w.-]+)'", exe or ""))
+                else:
+                    pairs = [(pkg, exe)]
+                for p, t in pairs:
+                    if p != "wallfollow_rl":
+                        found.setdefault((p, t), os.path.relpath(path, repo))
     return found
 
 

@@ -309,7 +309,12 @@ bool LearnerRos::setUpGreedy(const YAML::Node& root, ExperimentRequest request)
 
 int LearnerRos::spin(const volatile std::sig_atomic_t& stop)
 {
-  ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
+  // The global queue in a node; the nodelet's own queue in a nodelet manager (LoopNodelet).
+  ros::CallbackQueue* queue = dynamic_cast<ros::CallbackQueue*>(nh_.getCallbackQueue());
+  if (!queue)
+  {
+    queue = ros::getGlobalCallbackQueue();
+  }
   while (ros::ok() && !stop && phase_ != Phase::kDone)
   {
     queue->callAvailable(ros::WallDuration(0.05));

@@ -2,6 +2,8 @@
 // and what it publishes.
 #include <unistd.h>
 
+#include <boost/make_shared.hpp>
+
 #include <algorithm>
 #include <cstdio>
 
@@ -389,11 +391,12 @@ void LearnerRos::publishCommand(int action)
       (next - now).sleep();
     }
   }
-  geometry_msgs::Twist cmd;
-  cmd.linear.x = agent_->config().action.linear_speed;
-  cmd.angular.z = agent_->config().action.angular[static_cast<std::size_t>(action)];
+  // A shared pointer: a simulator in the same nodelet manager gets it without serialization.
+  const geometry_msgs::TwistPtr cmd = boost::make_shared<geometry_msgs::Twist>();
+  cmd->linear.x = agent_->config().action.linear_speed;
+  cmd->angular.z = agent_->config().action.angular[static_cast<std::size_t>(action)];
   cmd_pub_.publish(cmd);
-  last_cmd_ = cmd;
+  last_cmd_ = *cmd;
   last_cmd_wall_ = ros::WallTime::now();
   cmd_outstanding_ = true;
 }

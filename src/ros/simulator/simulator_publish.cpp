@@ -6,6 +6,8 @@
 #include <tf2_msgs/TFMessage.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <boost/make_shared.hpp>
+
 #include <cmath>
 
 #include "wallfollow_rl/Collision.h"
@@ -135,7 +137,9 @@ void SimulatorRos::publishState()
   }
 
   sim_->scan(readings_);
-  sensor_msgs::LaserScan scan;
+  // A shared pointer: a controller in the same nodelet manager gets it without serialization.
+  const sensor_msgs::LaserScanPtr msg = boost::make_shared<sensor_msgs::LaserScan>();
+  sensor_msgs::LaserScan& scan = *msg;
   const BeamLayout& beams = sim_->config().beams;
   const LdsConfig& lds = sim_->config().lds;
   scan.header.stamp = stamp;
@@ -148,8 +152,8 @@ void SimulatorRos::publishState()
   scan.range_min = static_cast<float>(lds.range_min);
   scan.range_max = static_cast<float>(lds.range_max);
   scan.ranges = readings_;
-  scan_pub_.publish(scan);
-  last_scan_ = std::move(scan);
+  scan_pub_.publish(msg);
+  last_scan_ = msg;
   last_scan_wall_ = ros::WallTime::now();
 
   if (params_.trail_length > 0)
