@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <utility>
 
 #include "wallfollow_rl/builtin_strategies.hpp"
 
@@ -45,6 +46,14 @@ std::shared_ptr<UpdateStrategy> PluginStrategyLoader::create(const std::string& 
   }
   catch (const pluginlib::PluginlibException& e)
   {
+    // In a process that class_loader loaded this code into (the learner nodelet), the strategies'
+    // library came along as a dependency and its factories were registered to that loader, so
+    // pluginlib finds none of its own; a built-in strategy is the same class.
+    std::unique_ptr<UpdateStrategy> builtin = createBuiltinStrategy(name);
+    if (builtin)
+    {
+      return std::shared_ptr<UpdateStrategy>(std::move(builtin));
+    }
     throw std::runtime_error("cannot load update strategy '" + name + "': " + e.what());
   }
   return std::shared_ptr<UpdateStrategy>(held, held->strategy.get());

@@ -103,7 +103,11 @@ bool SimulatorRos::publishCollisions()
   const std::vector<CollisionEvent> events = sim_->takeCollisions();
   for (const CollisionEvent& e : events)
   {
-    wallfollow_rl::Collision msg;
+    // A shared pointer, like the scan: roscpp hands a shared pointer to a subscriber in the same
+    // process inside publish(), but queues a message published by value for its network thread, so
+    // a contact published by value could reach a learner nodelet after its scan.
+    const wallfollow_rl::CollisionPtr ptr = boost::make_shared<wallfollow_rl::Collision>();
+    wallfollow_rl::Collision& msg = *ptr;
     msg.header.stamp = stampOf(e.time_ns);
     msg.header.frame_id = frame("map");
     msg.pose.x = e.pose.x;
@@ -112,7 +116,7 @@ bool SimulatorRos::publishCollisions()
     msg.contact.x = e.contact.x;
     msg.contact.y = e.contact.y;
     msg.wall = e.wall;
-    collision_pub_.publish(msg);
+    collision_pub_.publish(ptr);
     ROS_DEBUG_STREAM_NAMED("simulator", "collision with wall '" << e.wall << "' at t=" << e.time);
   }
   return !events.empty();
