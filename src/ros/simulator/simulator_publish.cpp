@@ -127,8 +127,13 @@ void SimulatorRos::publishState()
   const ros::Time stamp = stampOf(sim_->timeNs());
   const Pose2D truth = sim_->pose();
   const Pose2D odom = sim_->odomPose();
-  odom_pub_.publish(odometryOf(stamp, frame("odom"), frame("base_footprint"), odom, sim_->odomVelocity()));
-  truth_pub_.publish(odometryOf(stamp, frame("map"), frame("base_footprint"), truth, sim_->velocity()));
+  // Shared pointers: roscpp wakes its network thread for every message published by value, even
+  // when nobody subscribes (latched topics are kept serialized) - in one nodelet manager that was
+  // two thread wake-ups per step.
+  odom_pub_.publish(boost::make_shared<nav_msgs::Odometry>(
+      odometryOf(stamp, frame("odom"), frame("base_footprint"), odom, sim_->odomVelocity())));
+  truth_pub_.publish(boost::make_shared<nav_msgs::Odometry>(
+      odometryOf(stamp, frame("map"), frame("base_footprint"), truth, sim_->velocity())));
   if (tf_pub_)
   {
     tf2_msgs::TFMessage ts;
@@ -204,7 +209,9 @@ void SimulatorRos::publishWorldMarkers()
 
 void SimulatorRos::publishRobotMarkers(bool force)
 {
-  if (robot_markers_pub_.getNumSubscribers() == 0 || (!force && !marker_throttle_.ready()))
+  // The throttle first: getNumSubscribers takes roscpp's publication lock, which every publish of
+  // a controller in the same process takes too.
+  if ((!force && !marker_throttle_.ready()) || robot_markers_pub_.getNumSubscribers() == 0)
   {
     return;
   }
