@@ -5,9 +5,9 @@
 //
 // Exit status: a nodelet has no process exit code, so the loop's code is set as the private
 // parameter ~exit_status when it ends (deleted when the nodelet starts, so a stale one never
-// counts). A loop that ended by itself unloads its nodelet from the manager; its `nodelet load`
-// process then exits, which ends the launch as a required node's end does, and
-// scripts/launch_checked.py reads ~exit_status for the verdict.
+// counts). A loop that ended by itself asks its `nodelet load` process to shut down (or, without
+// one, the manager to unload it); the loader unloads the nodelet and exits, which ends the launch
+// as a required node's end does, and scripts/launch_checked.py reads ~exit_status for the verdict.
 #pragma once
 
 #include <nodelet/nodelet.h>

@@ -1,7 +1,11 @@
 #include "wallfollow_rl/loop_nodelet.hpp"
 
 #include <nodelet/NodeletUnload.h>
+#include <ros/master.h>
+#include <ros/network.h>
+#include <xmlrpcpp/XmlRpcClient.h>
 
+#include <cstdint>
 #include <exception>
 #include <string>
 
@@ -58,16 +62,38 @@ void LoopNodelet::threadMain()
 
 void LoopNodelet::unloadSelf() const
 {
-  // The manager's unload destroys this nodelet, and its destructor joins this thread: the call
-  // runs on a thread of its own that touches nothing of this object.
-  const std::string service = ros::this_node::getName() + "/unload_nodelet";
+  // The unload destroys this nodelet, and its destructor joins this thread: the requests run on a
+  // thread of their own that touches nothing of this object.
+  const std::string manager = ros::this_node::getName();
   const std::string name = getName();
-  std::thread([service, name] {
+  std::thread([manager, name] {
+    // A nodelet loaded by `nodelet load` has the loader's node name. Its XML-RPC `shutdown` (what
+    // roslaunch stops nodes with) makes it unload the nodelet and exit at once; an unload by the
+    // manager alone made a loader whose bond had not formed yet (a run shorter than a second)
+    // wait 10 s for it before exiting.
+    XmlRpc::XmlRpcValue args, result, payload;
+    args[0] = manager;
+    args[1] = name;
+    std::string host;
+    std::uint32_t port = 0;
+    if (ros::master::execute("lookupNode", args, result, payload, false) &&
+        ros::network::splitURI(static_cast<std::string>(payload), host, port))
+    {
+      XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
+      XmlRpc::XmlRpcValue request, response;
+      request[0] = manager;
+      request[1] = name + " is done";
+      if (client.execute("shutdown", request, response))
+      {
+        return;
+      }
+    }
+    // No loader (loaded through the manager's service directly): unload it there.
     nodelet::NodeletUnload srv;
     srv.request.name = name;
-    if (!ros::service::call(service, srv) || !srv.response.success)
+    if (!ros::service::call(manager + "/unload_nodelet", srv) || !srv.response.success)
     {
-      ROS_WARN_STREAM_NAMED(name, "could not unload itself through " << service);
+      ROS_WARN_STREAM_NAMED(name, "could not unload itself through " << manager << "/unload_nodelet");
     }
   }).detach();
 }
