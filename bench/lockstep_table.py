@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Lockstep steps per second, side by side in one run: the transport limit (transport_probe.launch),
 the simulator against the minimal controller (lockstep_bench.launch) and train.launch for each
-algorithm, as nodes and as nodelets in one manager (nodelet:=true), as steps/s and as a ratio to
-the limit measured in the same round, with each node's (and the manager's) peak RSS. Every launch gets a master of its own. Figures are printed, never asserted.
+algorithm, as nodes, as nodelets in one manager (nodelet:=true) and in one process without ROS
+(train_fast), as steps/s and as a ratio to the limit measured in the same round, with each node's
+(and the nodelet manager's) peak RSS. Every launch gets a master of its own. Figures are printed, never asserted.
 
     rosrun wallfollow_rl lockstep_table.py [--rounds 3] [--steps 20000] [--episodes 300]
 """
@@ -107,6 +108,17 @@ def launch(port, args, pattern, timeout, cwd):
     return float(found[-1]), rss
 
 
+def in_process(args, pattern, timeout, cwd):
+    """train_fast: the same training in one process without ROS, the ceiling of the nodelet rows."""
+    proc = subprocess.run(["rosrun", "wallfollow_rl", "train_fast"] + args, cwd=cwd, stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, universal_newlines=True, timeout=timeout)
+    found = re.findall(pattern, proc.stdout)
+    if not found:
+        sys.stderr.write("train_fast %s: no figure; its output ends:\n%s\n" % (" ".join(args), proc.stdout[-3000:]))
+        return None, {}
+    return float(found[-1]), {}
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--rounds", type=int, default=3, help="each round measures everything once")
@@ -132,6 +144,12 @@ def main():
                                         "episodes:=%d" % a.episodes, "seed:=1", "lockstep:=true",
                                         "out:=%s/nodelet_%s" % (out_root, alg)], trained))
 
+    # The same trainings in one process (no ROS): what is left once transport and threads are gone.
+    for alg in algorithms:
+        rows.append(("in-process " + alg, ["@train_fast", "--algorithm", alg, "--episodes", str(a.episodes),
+                                           "--seed", "1", "--out", "%s/fast_%s" % (out_root, alg)],
+                     r"steps in [\d.]+ s wall \((\d+) steps/s\)"))
+
     rates = {name: [] for name, _, _ in rows}
     ratios = {name: [] for name, _, _ in rows}
     rss = {name: {} for name, _, _ in rows}
@@ -140,8 +158,11 @@ def main():
         for r in range(a.rounds):
             limit = None
             for name, args, pattern in rows:
-                value, peaks = launch(port, args, pattern, a.timeout, out_root)
-                port += 1
+                if args[0] == "@train_fast":
+                    value, peaks = in_process(args[1:], pattern, a.timeout, out_root)
+                else:
+                    value, peaks = launch(port, args, pattern, a.timeout, out_root)
+                    port += 1
                 for node, mb in peaks.items():
                     rss[name][node] = max(rss[name].get(node, 0.0), mb)
                 if value is None:
