@@ -463,7 +463,9 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_train_equivalence PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              TRAIN_FAST_PATH="$<TARGET_FILE:train_fast>")
 
-  # train.launch nodelet:=true: the same table as separate nodes and train_fast; its end and failures.
+  # train.launch nodelet:=true: the end-to-end checks of train_end_to_end.test on the nodelets; the
+  # same table as separate nodes and train_fast; the launch's end and a failing learner nodelet.
+  add_rostest(test/integration/train_nodelet.test DEPENDENCIES test_train_end_to_end wallfollow_rl_nodelets)
   catkin_add_gtest(test_train_nodelet test/integration/test_train_nodelet.cpp)
   target_link_libraries(test_train_nodelet gtest_main)
   add_dependencies(test_train_nodelet learner simulator train_fast wallfollow_rl_nodelets)
