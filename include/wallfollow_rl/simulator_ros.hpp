@@ -126,7 +126,8 @@ private:
   geometry_msgs::Twist pending_cmd_;
   int substep_count_ = 0;  // real time: substeps since the last scan
   ros::WallTime last_scan_wall_;
-  sensor_msgs::LaserScanConstPtr last_scan_;  // sent again to a controller that connects late
+  // Sent again to a controller that connects late.
+  sensor_msgs::LaserScanConstPtr last_scan_;
   std::uint32_t cmd_publishers_ = 0;  // connected cmd_vel publishers seen by the lockstep loop
   std::vector<float> readings_;
   std::deque<geometry_msgs::Point> trail_;
