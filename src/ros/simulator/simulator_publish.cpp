@@ -6,6 +6,8 @@
 #include <tf2_msgs/TFMessage.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <boost/make_shared.hpp>
+
 #include <cmath>
 
 #include "wallfollow_rl/Collision.h"
@@ -101,7 +103,11 @@ bool SimulatorRos::publishCollisions()
   const std::vector<CollisionEvent> events = sim_->takeCollisions();
   for (const CollisionEvent& e : events)
   {
-    wallfollow_rl::Collision msg;
+    // A shared pointer, like the scan: roscpp hands a shared pointer to a subscriber in the same
+    // process inside publish(), but queues a message published by value for its network thread, so
+    // a contact published by value could reach a learner nodelet after its scan.
+    const wallfollow_rl::CollisionPtr ptr = boost::make_shared<wallfollow_rl::Collision>();
+    wallfollow_rl::Collision& msg = *ptr;
     msg.header.stamp = stampOf(e.time_ns);
     msg.header.frame_id = frame("map");
     msg.pose.x = e.pose.x;
@@ -110,7 +116,7 @@ bool SimulatorRos::publishCollisions()
     msg.contact.x = e.contact.x;
     msg.contact.y = e.contact.y;
     msg.wall = e.wall;
-    collision_pub_.publish(msg);
+    collision_pub_.publish(ptr);
     ROS_DEBUG_STREAM_NAMED("simulator", "collision with wall '" << e.wall << "' at t=" << e.time);
   }
   return !events.empty();
@@ -121,8 +127,13 @@ void SimulatorRos::publishState()
   const ros::Time stamp = stampOf(sim_->timeNs());
   const Pose2D truth = sim_->pose();
   const Pose2D odom = sim_->odomPose();
-  odom_pub_.publish(odometryOf(stamp, frame("odom"), frame("base_footprint"), odom, sim_->odomVelocity()));
-  truth_pub_.publish(odometryOf(stamp, frame("map"), frame("base_footprint"), truth, sim_->velocity()));
+  // Shared pointers: roscpp wakes its network thread for every message published by value, even
+  // when nobody subscribes (latched topics are kept serialized) - in one nodelet manager that was
+  // two thread wake-ups per step.
+  odom_pub_.publish(boost::make_shared<nav_msgs::Odometry>(
+      odometryOf(stamp, frame("odom"), frame("base_footprint"), odom, sim_->odomVelocity())));
+  truth_pub_.publish(boost::make_shared<nav_msgs::Odometry>(
+      odometryOf(stamp, frame("map"), frame("base_footprint"), truth, sim_->velocity())));
   if (tf_pub_)
   {
     tf2_msgs::TFMessage ts;
@@ -135,7 +146,9 @@ void SimulatorRos::publishState()
   }
 
   sim_->scan(readings_);
-  sensor_msgs::LaserScan scan;
+  // A shared pointer: a controller in the same nodelet manager gets it without serialization.
+  const sensor_msgs::LaserScanPtr msg = boost::make_shared<sensor_msgs::LaserScan>();
+  sensor_msgs::LaserScan& scan = *msg;
   const BeamLayout& beams = sim_->config().beams;
   const LdsConfig& lds = sim_->config().lds;
   scan.header.stamp = stamp;
@@ -148,8 +161,8 @@ void SimulatorRos::publishState()
   scan.range_min = static_cast<float>(lds.range_min);
   scan.range_max = static_cast<float>(lds.range_max);
   scan.ranges = readings_;
-  scan_pub_.publish(scan);
-  last_scan_ = std::move(scan);
+  scan_pub_.publish(msg);
+  last_scan_ = msg;
   last_scan_wall_ = ros::WallTime::now();
 
   if (params_.trail_length > 0)
@@ -196,7 +209,9 @@ void SimulatorRos::publishWorldMarkers()
 
 void SimulatorRos::publishRobotMarkers(bool force)
 {
-  if (robot_markers_pub_.getNumSubscribers() == 0 || (!force && !marker_throttle_.ready()))
+  // The throttle first: getNumSubscribers takes roscpp's publication lock, which every publish of
+  // a controller in the same process takes too.
+  if ((!force && !marker_throttle_.ready()) || robot_markers_pub_.getNumSubscribers() == 0)
   {
     return;
   }
