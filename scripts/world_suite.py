@@ -36,6 +36,7 @@ VARIANTS = {
                               "--set", "reward.front_weight=1"], False),
     # The default with checkpoint selection on the selection worlds (gen:3000-3019, a range of its own).
     "default_selected": (["--select-every", "100"], False),
+    "default_selected_3000": (["--episodes", "3000", "--select-every", "100"], False),
     "default_multi": (["--episodes", "3000"], True),
     "sixty_states_multi": (["--preset", "sixty_states", "--episodes", "3000"], True),
 }
@@ -129,6 +130,8 @@ def main(argv=None):
                     help="comma-separated of: " + ", ".join(VARIANTS))
     ap.add_argument("--held-out", action="store_true", help="judge on the held-out worlds 9000+ (report once)")
     ap.add_argument("--eval-worlds", type=int, default=20, help="number of evaluation worlds (default 20)")
+    ap.add_argument("--eval-seed", type=int,
+                    help="first seed of the evaluation worlds (default 2000, with --held-out 9000)")
     ap.add_argument("--train-worlds", type=int, default=40, help="number of training worlds (default 40)")
     ap.add_argument("--seconds", type=float, default=300.0)
     ap.add_argument("--jobs", type=int, default=2)
@@ -148,7 +151,8 @@ def main(argv=None):
         ap.error("unknown variant(s) %s; known: %s" % (", ".join(bad), ", ".join(VARIANTS)))
     os.makedirs(args.out, exist_ok=True)
     train_dir = ensure_worlds(args.out, 1000, args.train_worlds)
-    eval_dir = ensure_worlds(args.out, 9000 if args.held_out else 2000, args.eval_worlds)
+    eval_seed = args.eval_seed if args.eval_seed is not None else (9000 if args.held_out else 2000)
+    eval_dir = ensure_worlds(args.out, eval_seed, args.eval_worlds)
     eval_name = "held-out" if args.held_out else "validation"
 
     jobs = [("pd", 1), ("hand", 1)] + [(v, s) for v in variants for s in seeds]
