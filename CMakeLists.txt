@@ -174,7 +174,16 @@ target_link_libraries(wallfollow_rl_strategy_loader wallfollow_rl_strategies ${c
 add_executable(make_hand_table src/tools/make_hand_table.cpp)
 target_link_libraries(make_hand_table wallfollow_rl_core)
 
-add_library(wallfollow_rl_learner_ros src/ros/learner/learner_ros.cpp src/ros/learner/learner_ros_loop.cpp src/ros/learner/learner_params.cpp)
+add_library(wallfollow_rl_learner_ros
+  src/ros/learner/learner_ros.cpp
+  src/ros/learner/learner_params.cpp
+  src/ros/learner/learner_setup.cpp
+  src/ros/learner/learner_output.cpp
+  src/ros/learner/learner_progress.cpp
+  src/ros/learner/collision_tracker.cpp
+  src/ros/learner/episode_loop.cpp
+  src/ros/learner/run_controller.cpp
+)
 target_compile_definitions(wallfollow_rl_learner_ros PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}")
 target_link_libraries(wallfollow_rl_learner_ros wallfollow_rl_core wallfollow_rl_strategy_loader ${catkin_LIBRARIES})
 add_dependencies(wallfollow_rl_learner_ros ${PROJECT_NAME}_generate_messages_cpp)
@@ -240,7 +249,7 @@ target_link_libraries(pd_state_actions wallfollow_rl_in_process ${catkin_LIBRARI
 # Offline learning (core, ROS-free) and the bag comparison of evaluate mode join the existing
 # libraries here, so the other sections stay untouched.
 target_sources(wallfollow_rl_core PRIVATE src/core/offline/offline_learner.cpp src/core/offline/recorded_actions.cpp)
-target_sources(wallfollow_rl_learner_ros PRIVATE src/ros/learner/learner_ros_bag.cpp)
+target_sources(wallfollow_rl_learner_ros PRIVATE src/ros/learner/bag_comparison.cpp)
 
 add_library(wallfollow_rl_bag src/ros/bag/bag_steps.cpp)
 add_dependencies(wallfollow_rl_bag ${PROJECT_NAME}_generate_messages_cpp)

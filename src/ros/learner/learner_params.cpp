@@ -1,13 +1,118 @@
-// Parameter plumbing of the learner node: the private parameter tree as YAML for the core parser.
+// Parameter plumbing of the learner node: its own parameters read and checked, and the private
+// parameter tree as YAML for the core parser.
 #include <yaml-cpp/yaml.h>
 
 #include <xmlrpcpp/XmlRpcValue.h>
 
+#include <filesystem>
+
+#include "learner_setup.hpp"
 #include "wallfollow_rl/learner_ros.hpp"
 #include "wallfollow_rl/q_table.hpp"
 
 namespace wallfollow_rl
 {
+namespace
+{
+const char* const kLog = "learner";
+}  // namespace
+
+bool parseLearnerMode(const std::string& name, LearnerMode* mode)
+{
+  if (name == "train")
+  {
+    *mode = LearnerMode::kTrain;
+  }
+  else if (name == "run")
+  {
+    *mode = LearnerMode::kRun;
+  }
+  else if (name == "evaluate")
+  {
+    *mode = LearnerMode::kEvaluate;
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
+bool readLearnerSettings(PrivateParams& params, const std::string& ns, LearnerSettings* settings)
+{
+  LearnerSettings& s = *settings;
+  params.get("mode", s.mode);
+  params.get("preset", s.preset);
+  params.get("algorithm", s.algorithm);
+  params.get("episodes", s.episodes);
+  params.get("out", s.out);
+  params.get("q_table", s.q_table);
+  params.get("resume", s.resume);
+  params.get("checkpoint_every", s.checkpoint_every);
+  params.get("sim_seed", s.sim_seed);
+  params.get("world", s.world);
+  params.get("worlds_dir", s.worlds_dir);
+  params.get("launch_dir", s.launch_dir);
+  params.get("scan_timeout", s.scan_timeout);
+  params.get("lockstep", s.lockstep);
+  params.get("contact_range", s.contact_range);
+  params.get("collision_wait", s.collision_wait);
+  params.get("start_selection", s.start_selection);
+  params.get("watched_states", s.watched_states);
+  params.get("use_reset", s.use_reset);
+  params.get("progress_period", s.progress_period);
+  params.get("reset_retry", s.reset_retry);
+  params.get("compare_recorded", s.compare_recorded);
+  params.get("bag_end_timeout", s.bag_end_timeout);
+  params.get("wait_for_recorder", s.wait_for_recorder);
+  params.get("max_step_rate", s.max_step_rate);
+  params.get("wait_for_episode_subscriber", s.wait_for_episode_subscriber);
+  params.get("min_scan_returns", s.min_scan_returns);
+  s.out = resolveLaunchPath(s.launch_dir, s.out);
+  s.q_table = resolveLaunchPath(s.launch_dir, s.q_table);
+  s.watched_states = resolveLaunchPath(s.launch_dir, s.watched_states);
+  if (!parseLearnerMode(s.mode, &s.mode_id))
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, ns << "/mode must be train, run or evaluate, got '" << s.mode << "'");
+    return false;
+  }
+  if (s.episodes < 1 || s.checkpoint_every < 0)
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, ns << "/episodes must be >= 1 and " << ns << "/checkpoint_every >= 0");
+    return false;
+  }
+  if (s.min_scan_returns < 1)
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, ns << "/min_scan_returns must be >= 1, got " << s.min_scan_returns);
+    return false;
+  }
+  if (s.mode_id == LearnerMode::kTrain && s.out.empty())
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, ns << "/out (the output directory) is required in train mode");
+    return false;
+  }
+  if (s.mode_id != LearnerMode::kTrain && s.q_table.empty())
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, ns << "/q_table is required in " << s.mode << " mode");
+    return false;
+  }
+  StartSelector::Mode start_mode;
+  if (!StartSelector::parseMode(s.start_selection, &start_mode))
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, ns << "/start_selection must be cycle or random, got '" << s.start_selection << "'");
+    return false;
+  }
+  return true;
+}
+
+std::string resolveLaunchPath(const std::string& launch_dir, const std::string& path)
+{
+  if (path.empty() || path[0] == '/' || launch_dir.empty())
+  {
+    return path;
+  }
+  return (std::filesystem::path(launch_dir) / path).string();
+}
 
 YAML::Node xmlRpcToYaml(const XmlRpc::XmlRpcValue& value)
 {

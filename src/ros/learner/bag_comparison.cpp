@@ -1,0 +1,142 @@
+// Evaluate mode on a played bag (bag_comparison.hpp).
+#include "bag_comparison.hpp"
+
+#include <cmath>
+
+#include "wallfollow_rl/q_table.hpp"
+#include "wallfollow_rl/wall_log.hpp"
+
+namespace wallfollow_rl
+{
+namespace
+{
+const char* const kLog = "learner";
+}  // namespace
+
+void BagComparison::start()
+{
+  const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
+  recorded_transition_sub_ =
+      nh_.subscribe("recorded/transition", 100, &BagComparison::recordedTransitionCallback, this, hints);
+  recorded_cmd_sub_ = nh_.subscribe("recorded/cmd_vel", 100, &BagComparison::recordedCommandCallback, this, hints);
+  if (!setup_.settings().out.empty())
+  {
+    const std::string path = setup_.outPath("bag_steps.csv");
+    comparison_csv_.open(path);
+    if (!comparison_csv_)
+    {
+      ROS_ERROR_STREAM_NAMED(kLog, "cannot write " << path << "; the per-step comparison goes to the log only");
+    }
+    comparison_csv_ << "stamp,state,state_label,greedy,recorded,agree,state_matches\n";
+  }
+  last_scan_wall_ = ros::WallTime::now();
+  ROS_INFO_STREAM_NAMED(kLog, "evaluate: comparing " << setup_.settings().q_table
+                                                     << " with the recorded actions (recorded/transition, "
+                                                        "recorded/cmd_vel)");
+}
+
+void BagComparison::compareScan(const ScanView& view, const ros::Time& stamp)
+{
+  last_scan_wall_ = ros::WallTime::now();
+  try
+  {
+    const int state = setup_.agent().stateSpace().stateOf(view);
+    for (const ActionComparison& c :
+         recorded_.addScan(stamp.toSec(), state, greedyAction(setup_.agent().table().row(state))))
+    {
+      logComparison(c);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    WF_ERROR_WALL_THROTTLE(5.0, kLog, "bad scan ignored: " << e.what());
+  }
+}
+
+void BagComparison::recordedTransitionCallback(const Transition::ConstPtr& msg)
+{
+  if (msg->state >= setup_.agent().stateSpace().numStates() || msg->action >= kNumActions)
+  {
+    WF_WARN_WALL_THROTTLE(5.0, kLog, "recorded transition with a state or action out of range ignored");
+    return;
+  }
+  for (const ActionComparison& c : recorded_.addTransition(msg->header.stamp.toSec(), msg->state, msg->action))
+  {
+    logComparison(c);
+  }
+}
+
+void BagComparison::recordedCommandCallback(const geometry_msgs::Twist::ConstPtr& msg)
+{
+  // A stop command (no forward speed) is not one of the five actions.
+  if (std::abs(msg->linear.x) < 1e-6)
+  {
+    return;
+  }
+  if (const auto c = recorded_.addCommand(nearestAction(msg->angular.z)))
+  {
+    logComparison(*c);
+  }
+}
+
+void BagComparison::logComparison(const ActionComparison& c)
+{
+  const bool agree = c.greedy == c.recorded;
+  if (!c.state_matches)
+  {
+    WF_WARN_WALL_THROTTLE(5.0, kLog,
+                          "a recorded state differs from this table's "
+                              << setup_.agent().stateSpace().label(c.state)
+                              << ": was the bag recorded with another discretiser?");
+  }
+  ROS_DEBUG_STREAM_NAMED(kLog, "t " << c.stamp << " state " << setup_.agent().stateSpace().label(c.state) << " greedy "
+                                    << actionName(c.greedy) << " recorded " << actionName(c.recorded));
+  WF_INFO_WALL_THROTTLE(
+      2.0, kLog,
+      "bag: " << recorded_.compared() << " steps compared, agreement " << 100.0 * recorded_.agreement() << " %");
+  if (comparison_csv_.is_open())
+  {
+    comparison_csv_ << formatDouble(c.stamp) << ',' << c.state << ",\"" << setup_.agent().stateSpace().label(c.state)
+                    << "\"," << actionName(c.greedy) << ',' << actionName(c.recorded) << ',' << (agree ? 1 : 0) << ','
+                    << (c.state_matches ? 1 : 0) << '\n';
+  }
+}
+
+bool BagComparison::ended(const ros::WallTime& now) const
+{
+  return recorded_.scans() > 0 && (now - last_scan_wall_).toSec() > setup_.settings().bag_end_timeout;
+}
+
+bool BagComparison::writeReport()
+{
+  if (report_written_)
+  {
+    return true;
+  }
+  report_written_ = true;
+  comparison_csv_.close();
+  ROS_INFO_STREAM_NAMED(kLog, "bag evaluation: " << recorded_.scans() << " scans, " << recorded_.compared()
+                                                 << " steps compared (" << recorded_.source() << "), agreement "
+                                                 << 100.0 * recorded_.agreement() << " %, "
+                                                 << recorded_.stateMismatches() << " state mismatches");
+  const std::string report = recorded_.reportYaml(setup_.settings().q_table);
+  if (setup_.settings().out.empty())
+  {
+    ROS_INFO_STREAM_NAMED(kLog, "\n" << report);
+    return true;
+  }
+  try
+  {
+    writeFileAtomically(setup_.outPath("bag_evaluation.yaml"), report);
+    ROS_INFO_STREAM_NAMED(
+        kLog, "report: " << setup_.outPath("bag_evaluation.yaml") << ", per step: " << setup_.outPath("bag_steps.csv"));
+  }
+  catch (const std::exception& e)
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, e.what());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace wallfollow_rl

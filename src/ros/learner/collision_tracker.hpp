@@ -1,0 +1,52 @@
+// The collisions a training or evaluating learner counts (docs/design.md, "Lockstep protocol",
+// rule 4): they travel on their own connection, into their own queue, which the scan handling
+// drains so that a contact precedes its scan.
+#pragma once
+
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+
+#include "wallfollow_rl/Collision.h"
+#include "wallfollow_rl/learner_ros.hpp"
+#include "wallfollow_rl/scan_view_ros.hpp"
+
+namespace wallfollow_rl
+{
+
+class CollisionTracker
+{
+public:
+  CollisionTracker(ros::NodeHandle nh, const LearnerSettings& settings) : nh_(nh), settings_(settings) {}
+
+  void subscribe(const ros::TransportHints& hints);
+  int publishers() const
+  {
+    return sub_.getNumPublishers();
+  }
+  // Contacts stamped before `stamp` belong to the previous episode.
+  void ignoreBefore(const ros::Time& stamp)
+  {
+    ignore_before_ = stamp;
+  }
+  // Forgets a contact not yet counted (a new episode).
+  void clear()
+  {
+    pending_ = false;
+  }
+  // True (once) when a contact stamped no later than the scan has arrived; in lockstep, a scan
+  // close to a wall waits up to ~collision_wait for a contact still in flight.
+  bool collidedAt(const ros::Time& stamp, const ScanView& view);
+
+private:
+  void callback(const Collision::ConstPtr& msg);
+
+  ros::NodeHandle nh_;
+  const LearnerSettings& settings_;
+  ros::CallbackQueue queue_;
+  ros::Subscriber sub_;
+  ros::Time ignore_before_;
+  bool pending_ = false;
+  ros::Time stamp_;
+};
+
+}  // namespace wallfollow_rl

@@ -1,0 +1,31 @@
+// The learner's progress line: episode, ε, return, steps/s and the time left, every
+// ~progress_period wall s (in place on a terminal, to the log otherwise).
+#pragma once
+
+#include <ros/ros.h>
+
+#include <string>
+
+#include "wallfollow_rl/agent.hpp"
+#include "wallfollow_rl/learner_ros.hpp"
+
+namespace wallfollow_rl
+{
+
+class ProgressReport
+{
+public:
+  // `first_episode`: the first episode this run does (a resumed run starts later).
+  ProgressReport(const LearnerSettings& settings, int first_episode);
+
+  // `force`: the last episode, always reported.
+  void report(const EpisodeSummary& s, int episodes_done, long total_steps, bool force);
+
+private:
+  const LearnerSettings& settings_;
+  int first_episode_;
+  ros::WallTime started_wall_;
+  ros::WallTime last_wall_;
+};
+
+}  // namespace wallfollow_rl

@@ -1,0 +1,220 @@
+// The learner node's set-up: parameters, preset, strategy, tables, episode log and starts.
+#include "learner_setup.hpp"
+
+#include <filesystem>
+
+#include "wallfollow_rl/agent_config.hpp"
+#include "wallfollow_rl/plugin_strategy_loader.hpp"
+#include "wallfollow_rl/q_table.hpp"
+#include "wallfollow_rl/world.hpp"
+
+#ifndef WALLFOLLOW_RL_VERSION
+#define WALLFOLLOW_RL_VERSION "unknown"
+#endif
+
+namespace wallfollow_rl
+{
+namespace
+{
+const char* const kLog = "learner";
+}  // namespace
+
+LearnerSetup::LearnerSetup(ros::NodeHandle pnh) : pnh_(pnh) {}
+
+LearnerSetup::~LearnerSetup() = default;
+
+bool LearnerSetup::init()
+{
+  if (!readLearnerSettings(private_params_, pnh_.getNamespace(), &settings_))
+  {
+    return false;
+  }
+  const std::string& preset = settings_.preset;
+  YAML::Node root;
+  try
+  {
+    // The preset file is read here with yaml-cpp, not loaded by `rosparam load` (which evaluates
+    // `!radians` tags as Python); the private parameters override it.
+    root = preset.empty() ? YAML::Node(YAML::NodeType::Map)
+                          : loadYamlFile(resolveLaunchPath(settings_.launch_dir, preset));
+    XmlRpc::XmlRpcValue tree;
+    if (ros::param::get(pnh_.getNamespace(), tree))
+    {
+      overlayYaml(root, xmlRpcToYaml(tree));
+    }
+  }
+  catch (const std::exception& e)
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, e.what());
+    return false;
+  }
+  return settings_.mode_id == LearnerMode::kTrain ? setUpTraining(root, experimentRequest())
+                                                  : setUpGreedy(root, experimentRequest());
+}
+
+ExperimentRequest LearnerSetup::experimentRequest() const
+{
+  const std::string& preset = settings_.preset;
+  ExperimentRequest request;
+  request.algorithm = settings_.algorithm;
+  request.source =
+      "parameters under " + pnh_.getNamespace() + (preset.empty() ? std::string() : " (preset " + preset + ")");
+  // The node's own parameters (every one readLearnerSettings reads) besides the learning settings.
+  request.also_allowed = private_params_.known();
+  return request;
+}
+
+bool LearnerSetup::setUpTraining(const YAML::Node& root, ExperimentRequest request)
+{
+  const std::string checkpoint = outPath("checkpoint.yaml");
+  request.table = settings_.resume ? checkpoint : settings_.q_table;
+  request.table_use = settings_.resume ? TableUse::kResume : TableUse::kStart;
+  AgentConfig config;
+  try
+  {
+    const std::unique_ptr<StrategyLoader> loader = makeStrategyLoader();
+    if (loader->origin() != "pluginlib")
+    {
+      ROS_WARN_STREAM_NAMED(kLog, "update strategies: " << loader->origin());
+    }
+    const Experiment experiment = setUpExperiment(root, request, loader.get());
+    config = experiment.config;
+    seed_ = config.seed;
+    strategy_ = experiment.strategy;
+    WatchedStates watched =
+        settings_.watched_states.empty() ? WatchedStates() : WatchedStates::load(settings_.watched_states);
+    agent_ = std::make_unique<Agent>(config, strategy_, watched);
+    hyperparameters_ = experiment.hyperparameters;
+    std::filesystem::create_directories(settings_.out);
+    if (experiment.start)
+    {
+      agent_->setTable(*experiment.start);
+    }
+    if (settings_.resume)
+    {
+      episodes_done_ = experiment.start->metadata.episodes_done;
+      ROS_INFO_STREAM_NAMED(kLog, "resuming from " << checkpoint << " after episode " << episodes_done_);
+    }
+    else if (!settings_.q_table.empty())
+    {
+      ROS_INFO_STREAM_NAMED(kLog, "training starts from the table " << settings_.q_table);
+    }
+    if (settings_.resume)
+    {
+      const int dropped = keepEpisodesThrough(outPath("episodes.csv"), episodes_done_);
+      if (dropped > 0)
+      {
+        ROS_INFO_STREAM_NAMED(kLog, outPath("episodes.csv")
+                                        << ": dropped " << dropped << " rows of episodes after the checkpoint's "
+                                        << episodes_done_ << " (they run again)");
+      }
+    }
+    csv_ = std::make_unique<EpisodeCsvWriter>(outPath("episodes.csv"), settings_.resume);
+  }
+  catch (const std::exception& e)
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, e.what());
+    return false;
+  }
+  if (!setUpStarts())
+  {
+    return false;
+  }
+  ROS_INFO_STREAM_NAMED(kLog, "train: " << settings_.algorithm << ", " << settings_.episodes << " episodes, decision "
+                                        << decisionModeName(config.decision) << ", discount "
+                                        << discountModeName(config.discount) << ", alpha " << strategy_->alpha()
+                                        << ", gamma " << strategy_->gamma() << ", seed " << seed_ << ", out "
+                                        << settings_.out);
+  return true;
+}
+
+bool LearnerSetup::setUpGreedy(const YAML::Node& root, ExperimentRequest request)
+{
+  request.table = settings_.q_table;
+  request.learns = false;
+  try
+  {
+    WatchedStates watched;
+    if (settings_.mode_id == LearnerMode::kEvaluate && !settings_.watched_states.empty())
+    {
+      watched = WatchedStates::load(settings_.watched_states);
+    }
+    // Drive the table with the discretiser it was trained with, whatever the preset says.
+    const Experiment experiment = setUpExperiment(root, request, nullptr);
+    seed_ = experiment.config.seed;
+    if (experiment.settings_from_table)
+    {
+      ROS_INFO_STREAM_NAMED(
+          kLog, "using the state discretisation stored in " << settings_.q_table << " (it differs from the preset's)");
+    }
+    agent_ = std::make_unique<Agent>(experiment.config, nullptr, watched);
+    agent_->setTable(*experiment.start);
+    if (settings_.mode_id == LearnerMode::kEvaluate)
+    {
+      if (!settings_.out.empty())
+      {
+        std::filesystem::create_directories(settings_.out);
+        csv_ = std::make_unique<EpisodeCsvWriter>(outPath("episodes.csv"), false);
+      }
+    }
+  }
+  catch (const std::exception& e)
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, e.what());
+    return false;
+  }
+  return true;
+}
+
+bool LearnerSetup::setUpStarts()
+{
+  if (!settings_.use_reset || settings_.world.empty())
+  {
+    // Without the world's start names the simulator draws the start (Reset.random).
+    return true;
+  }
+  const std::string path = resolveWorldPath(settings_.world, settings_.worlds_dir, settings_.launch_dir);
+  try
+  {
+    StartSelector::Mode mode = StartSelector::Mode::kCycle;
+    StartSelector::parseMode(settings_.start_selection, &mode);
+    std::vector<std::string> names;
+    for (const Start& start : loadWorld(path).starts)
+    {
+      names.push_back(start.name);
+    }
+    starts_ = std::make_unique<StartSelector>(names, mode, seed_);
+  }
+  catch (const std::exception& e)
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, e.what());
+    return false;
+  }
+  return true;
+}
+
+QTableMetadata LearnerSetup::metadata(int episodes_done) const
+{
+  QTableMetadata md;
+  md.algorithm = settings_.algorithm;
+  md.package_version = WALLFOLLOW_RL_VERSION;
+  md.world = settings_.world;
+  md.episodes_done = episodes_done;
+  md.episodes_total = settings_.episodes;
+  md.seed = seed_;
+  md.sim_seed = settings_.sim_seed < 0 ? seed_ : static_cast<std::uint64_t>(settings_.sim_seed);
+  md.hyperparameters = hyperparameters_;
+  return md;
+}
+
+void LearnerSetup::save(const std::string& path, int episodes_done) const
+{
+  saveQTable(path, agent_->tableFile(metadata(episodes_done)));
+}
+
+std::string LearnerSetup::outPath(const std::string& name) const
+{
+  return (std::filesystem::path(settings_.out) / name).string();
+}
+
+}  // namespace wallfollow_rl

@@ -1,0 +1,91 @@
+// Run mode of the learner (run_controller.hpp).
+#include "run_controller.hpp"
+
+#include "wallfollow_rl/wall_log.hpp"
+
+namespace wallfollow_rl
+{
+namespace
+{
+const char* const kLog = "learner";
+}  // namespace
+
+RunController::RunController(LearnerSetup& setup, LearnerOutput& output)
+  : setup_(setup),
+    output_(output),
+    unusable_(setup.agent(), setup.settings().min_scan_returns),
+    reward_(setup.agent().config().reward),
+    scan_wall_(ros::WallTime::now())
+{
+  ROS_INFO_STREAM_NAMED(kLog, "run: driving greedily from " << setup_.settings().q_table);
+}
+
+void RunController::onTimer(const ros::WallTime& now)
+{
+  // A lockstep simulator that published its first scan before this node connected is waiting for
+  // a command; the stop command makes it step and scan.
+  if ((now - scan_wall_).toSec() > setup_.settings().scan_timeout && output_.commandSubscribers() > 0)
+  {
+    WF_WARN_WALL_THROTTLE(5.0, kLog, "no scan for " << setup_.settings().scan_timeout << " s: stopping the robot");
+    output_.publishZero();
+  }
+}
+
+void RunController::stop()
+{
+  output_.publishZero();
+}
+
+void RunController::handleScan(const sensor_msgs::LaserScan& msg)
+{
+  const ros::Time stamp = msg.header.stamp;
+  if (!resent_.isNew(stamp))
+  {
+    return;
+  }
+  output_.commandAnswered();
+  const ScanView view = scanViewOf(msg);
+  if (!output_.recorderReady())
+  {
+    // A lockstep simulator waits meanwhile; the stop command of the timer restarts it.
+    WF_INFO_WALL_THROTTLE(5.0, kLog, "waiting for the recorder to subscribe to transition");
+    return;
+  }
+  scan_wall_ = ros::WallTime::now();
+  if (!unusable_.usable(view, stamp))
+  {
+    output_.publishStop();
+    return;
+  }
+  const Agent& agent = setup_.agent();
+  const int action = greedyAction(agent.table().row(agent.stateSpace().stateOf(view)));
+  output_.publishCommand(action);
+  publishTransition(view, stamp, action);
+}
+
+void RunController::publishTransition(const ScanView& view, const ros::Time& stamp, int action)
+{
+  const StateSpace& space = setup_.agent().stateSpace();
+  const SectorDistances d = space.distances(view);
+  const int state = space.index(space.bin(d));
+  if (has_previous_ && stamp > stamp_)
+  {
+    StepRecord r;
+    r.episode = 1;
+    r.step = step_++;
+    r.state = state_;
+    r.action = action_;
+    r.reward = reward_(action_, d.right, d.front, false);
+    r.next_state = state;
+    r.greedy = true;
+    r.d_right = d.right;
+    r.d_front = d.front;
+    output_.publishTransition(r, stamp);
+  }
+  stamp_ = stamp;
+  has_previous_ = true;
+  state_ = state;
+  action_ = action;
+}
+
+}  // namespace wallfollow_rl

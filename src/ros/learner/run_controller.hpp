@@ -1,0 +1,51 @@
+// Run mode (docs/nodes.md): greedy from a table, scan in and cmd_vel out only, as on a real robot.
+// Its steps go out as `transition` messages, so a recorded demo carries stamped actions.
+#pragma once
+
+#include <ros/ros.h>
+#include <sensor_msgs/LaserScan.h>
+
+#include <memory>
+
+#include "learner_output.hpp"
+#include "learner_setup.hpp"
+#include "wallfollow_rl/reward.hpp"
+#include "wallfollow_rl/scan_view_ros.hpp"
+
+namespace wallfollow_rl
+{
+
+class RunController
+{
+public:
+  RunController(LearnerSetup& setup, LearnerOutput& output);
+
+  void handleScan(const sensor_msgs::LaserScan& msg);
+  // No scan for ~scan_timeout wall s: stop rather than drive blind.
+  void onTimer(const ros::WallTime& now);
+  // The node stops: a real robot must not keep the last command after the node is gone.
+  void stop();
+  // Transitions published so far (the recorder's step count).
+  int steps() const
+  {
+    return step_;
+  }
+
+private:
+  void publishTransition(const ScanView& view, const ros::Time& stamp, int action);
+
+  LearnerSetup& setup_;
+  LearnerOutput& output_;
+  UnusableScans unusable_;
+  ResentScanFilter resent_;
+  Reward reward_;
+  ros::WallTime scan_wall_;  // when the last scan arrived (watchdog)
+  // The previous scan's state and action, for its `transition`.
+  bool has_previous_ = false;
+  int state_ = 0;
+  int action_ = 0;
+  int step_ = 0;
+  ros::Time stamp_;
+};
+
+}  // namespace wallfollow_rl
