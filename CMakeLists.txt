@@ -112,7 +112,8 @@ target_link_libraries(wallfollow_rl_core ${ODE_LIBRARIES} ${YAML_CPP_LIBRARIES})
 # Simulator: ROS adapter and node
 # =====================================================================================
 # ---- simulator targets ----
-add_library(wallfollow_rl_simulator_ros src/ros/simulator/simulator_ros.cpp src/ros/simulator/simulator_publish.cpp)
+add_library(wallfollow_rl_simulator_ros src/ros/simulator/simulator_ros.cpp src/ros/simulator/simulator_params.cpp
+            src/ros/simulator/simulator_publisher.cpp)
 add_dependencies(wallfollow_rl_simulator_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(wallfollow_rl_simulator_ros wallfollow_rl_core ${catkin_LIBRARIES})
 

@@ -7,17 +7,12 @@
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <std_srvs/Empty.h>
-#include <tf2_ros/static_transform_broadcaster.h>
 
 #include <csignal>
-#include <deque>
 #include <memory>
 #include <string>
-#include <vector>
 
-#include <geometry_msgs/Point.h>
 #include <geometry_msgs/Twist.h>
-#include <sensor_msgs/LaserScan.h>
 
 #include "wallfollow_rl/private_params.hpp"
 #include "wallfollow_rl/wall_log.hpp"
@@ -60,17 +55,21 @@ struct SimulatorParams
   bool record = false;
 };
 
+class SimulatorPublisher;
+
+// The stepping loops (lockstep and real time), cmd_vel and the reset/pause/resume services; what
+// goes out is SimulatorPublisher's (src/ros/simulator).
 class SimulatorRos
 {
 public:
   SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+  ~SimulatorRos();
   // Reads and checks the parameters and loads the world; false (after one ROS_FATAL) on error.
   bool init();
   // Runs until shutdown or `stop`; returns the exit code (1: recording incomplete).
   int run(const volatile std::sig_atomic_t& stop);
 
 private:
-  bool readParams();
   void runLockstep();
   void runRealTime();
   void advancePeriod();
@@ -80,18 +79,6 @@ private:
   bool onPause(std_srvs::Empty::Request& req, std_srvs::Empty::Response& res);
   bool onResume(std_srvs::Empty::Request& req, std_srvs::Empty::Response& res);
 
-  // In simulator_publish.cpp.
-  void advertise();
-  void publishClock();
-  bool publishCollisions();  // true when there was one
-  void publishState();       // odom, ground truth, tf, then the scan
-  void publishWorldMarkers();
-  void publishRobotMarkers(bool force);
-  std::string frame(const std::string& name) const
-  {
-    return params_.frame_prefix + name;
-  }
-
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
   ros::CallbackQueue queue_;
@@ -100,19 +87,11 @@ private:
   std::unique_ptr<SimWorld> sim_;
   double period_ = 0.1;
 
-  ros::Publisher clock_pub_;
-  ros::Publisher scan_pub_;
-  ros::Publisher odom_pub_;
-  ros::Publisher truth_pub_;
-  ros::Publisher collision_pub_;
-  ros::Publisher world_markers_pub_;
-  ros::Publisher robot_markers_pub_;
+  std::unique_ptr<SimulatorPublisher> out_;
   ros::Subscriber cmd_sub_;
   ros::ServiceServer reset_srv_;
   ros::ServiceServer pause_srv_;
   ros::ServiceServer resume_srv_;
-  ros::Publisher tf_pub_;  // /tf (own publisher: tf2_ros's broadcaster has a fixed queue of 100)
-  std::unique_ptr<tf2_ros::StaticTransformBroadcaster> static_tf_;
 
   std::unique_ptr<RecordLedger> ledger_;
   const volatile std::sig_atomic_t* stop_ = nullptr;
@@ -124,19 +103,13 @@ private:
   bool paused_ = false;
   bool cmd_pending_ = false;  // lockstep: a cmd_vel arrived since the last scan
   geometry_msgs::Twist pending_cmd_;
-  int substep_count_ = 0;  // real time: substeps since the last scan
-  ros::WallTime last_scan_wall_;
-  sensor_msgs::LaserScan last_scan_;
+  int substep_count_ = 0;             // real time: substeps since the last scan
   std::uint32_t cmd_publishers_ = 0;  // connected cmd_vel publishers seen by the lockstep loop
-  std::vector<float> readings_;
-  std::deque<geometry_msgs::Point> trail_;
   WallThrottle nan_throttle_{ 2.0 };
   WallThrottle wait_throttle_{ 5.0 };
   MasterWatch master_watch_{ "simulator" };
   PrivateParams private_params_{ pnh_ };
-  WallThrottle marker_throttle_{ 0.1 };
   WallThrottle clock_throttle_{ 0.01 };
-  std::int64_t clock_ns_ = -1;  // the time /clock last said
 };
 
 }  // namespace wallfollow_rl

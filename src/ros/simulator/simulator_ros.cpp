@@ -1,5 +1,8 @@
 #include "wallfollow_rl/simulator_ros.hpp"
 
+#include "simulator_params.hpp"
+#include "simulator_publisher.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -18,67 +21,11 @@ SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   nh_.setCallbackQueue(&queue_);
 }
 
-bool SimulatorRos::readParams()
-{
-  SimulatorParams& p = params_;
-  private_params_.get("world", p.world);
-  private_params_.get("worlds_dir", p.worlds_dir);
-  private_params_.get("launch_dir", p.launch_dir);
-  private_params_.get("start", p.start);
-  private_params_.get("lockstep", p.lockstep);
-  private_params_.get("scan_rate", p.scan_rate);
-  private_params_.get("real_time_factor", p.real_time_factor);
-  private_params_.get("physics_substeps", p.physics_substeps);
-  private_params_.get("noise", p.noise);
-  private_params_.get("seed", p.seed);
-  private_params_.get("no_return", p.no_return);
-  private_params_.get("cmd_timeout", p.cmd_timeout);
-  private_params_.get("lockstep_warn_after", p.lockstep_warn_after);
-  private_params_.get("odom_noise_linear", p.odom_noise_linear);
-  private_params_.get("odom_noise_angular", p.odom_noise_angular);
-  private_params_.get("publish_tf", p.publish_tf);
-  private_params_.get("publish_map_tf", p.publish_map_tf);
-  private_params_.get("frame_prefix", p.frame_prefix);
-  private_params_.get("trail_length", p.trail_length);
-  private_params_.get("marker_rate", p.marker_rate);
-  private_params_.get("collision_lead", p.collision_lead);
-  private_params_.get("record", p.record);
-  private_params_.get("lockstep_clock_rate", p.lockstep_clock_rate);
-
-  const auto bad = [this](const std::string& name, const std::string& why) {
-    ROS_FATAL_STREAM_NAMED(kLog, "parameter " << pnh_.resolveName(name) << ": " << why);
-    return false;
-  };
-  if (!(p.scan_rate > 0.0 && p.scan_rate <= 1000.0))
-    return bad("scan_rate", "must be in (0, 1000] Hz");
-  if (!(p.real_time_factor >= 0.0) || !std::isfinite(p.real_time_factor))
-    return bad("real_time_factor", "must be >= 0 (0 = as fast as possible)");
-  if (p.physics_substeps < 1 || p.physics_substeps > 1000)
-    return bad("physics_substeps", "must be in [1, 1000]");
-  if (p.no_return != "zero" && p.no_return != "inf")
-    return bad("no_return", "must be \"zero\" or \"inf\"");
-  if (!std::isfinite(p.cmd_timeout))
-    return bad("cmd_timeout", "must be finite (<= 0 disables it)");
-  if (!(p.lockstep_warn_after > 0.0))
-    return bad("lockstep_warn_after", "must be > 0 s");
-  if (!(p.odom_noise_linear >= 0.0) || !(p.odom_noise_angular >= 0.0))
-    return bad("odom_noise_linear/odom_noise_angular", "must be >= 0");
-  if (p.trail_length < 0)
-    return bad("trail_length", "must be >= 0");
-  if (!(p.marker_rate > 0.0))
-    return bad("marker_rate", "must be > 0 Hz");
-  if (!(p.collision_lead >= 0.0 && p.collision_lead <= 1.0))
-    return bad("collision_lead", "must be in [0, 1] s");
-  if (!(p.lockstep_clock_rate >= 0.0) || !std::isfinite(p.lockstep_clock_rate))
-    return bad("lockstep_clock_rate", "must be >= 0 Hz (0 = every step)");
-  if (p.world.empty())
-    return bad("world", "must name a world (e.g. paper) or a world file");
-  return true;
-}
+SimulatorRos::~SimulatorRos() = default;
 
 bool SimulatorRos::init()
 {
-  if (!readParams())
+  if (!readSimulatorParams(private_params_, pnh_, &params_))
   {
     return false;
   }
@@ -125,9 +72,9 @@ bool SimulatorRos::init()
     sim_->reset(s->pose);
   }
   wait_throttle_ = WallThrottle(p.lockstep_warn_after);
-  marker_throttle_ = WallThrottle(1.0 / p.marker_rate);
   clock_throttle_ = WallThrottle(p.lockstep_clock_rate > 0.0 ? 1.0 / p.lockstep_clock_rate : 0.0);
-  advertise();
+  out_ = std::make_unique<SimulatorPublisher>(nh_, params_, *sim_, period_);
+  out_->advertise();
   if (p.record)
   {
     ledger_ = std::make_unique<RecordLedger>(
@@ -159,9 +106,9 @@ int SimulatorRos::run(const volatile std::sig_atomic_t& stop)
   {
     return 0;
   }
-  publishWorldMarkers();
-  publishClock();
-  publishState();
+  out_->publishWorldMarkers();
+  out_->publishClock();
+  out_->publishState();
   if (params_.lockstep)
   {
     runLockstep();
@@ -200,23 +147,24 @@ void SimulatorRos::runLockstep()
       advancePeriod();
       ++steps_;
     }
-    else if (clock_ns_ != sim_->timeNs())
+    else if (out_->clockNs() != sim_->timeNs())
     {
       // Stepping paused (no command yet): /clock catches up with the last scan.
-      publishClock();
+      out_->publishClock();
     }
     else if (cmd_sub_.getNumPublishers() > cmd_publishers_)
     {
       // A controller that just connected may have answered the latched scan before its cmd_vel
       // connection existed; a second copy of the scan lets it answer again instead of stalling.
       cmd_publishers_ = cmd_sub_.getNumPublishers();
-      scan_pub_.publish(last_scan_);
+      out_->resendScan();
       ROS_DEBUG_STREAM_NAMED(kLog, "new cmd_vel publisher: scan of t=" << sim_->time() << " sent again");
     }
-    else if ((ros::WallTime::now() - last_scan_wall_).toSec() >= params_.lockstep_warn_after && wait_throttle_.ready())
+    else if ((ros::WallTime::now() - out_->lastScanWall()).toSec() >= params_.lockstep_warn_after &&
+             wait_throttle_.ready())
     {
       ROS_WARN_STREAM_NAMED(kLog, "lockstep: no cmd_vel for "
-                                      << std::lround((ros::WallTime::now() - last_scan_wall_).toSec())
+                                      << std::lround((ros::WallTime::now() - out_->lastScanWall()).toSec())
                                       << " s since the scan at t=" << sim_->time() << " s; is a controller running on "
                                       << nh_.resolveName("cmd_vel") << "?");
     }
@@ -228,16 +176,16 @@ void SimulatorRos::advancePeriod()
   sim_->step(period_);
   if (params_.record || clock_throttle_.ready())
   {
-    publishClock();
+    out_->publishClock();
   }
-  if (publishCollisions() && params_.collision_lead > 0.0)
+  if (out_->publishCollisions() && params_.collision_lead > 0.0)
   {
     // Collision and scan travel on different connections; a head start makes the controller
     // (almost always) see the collision before the scan of the same instant, as the protocol
     // intends. Collisions are rare, so this costs nothing measurable.
     ros::WallDuration(params_.collision_lead).sleep();
   }
-  publishState();
+  out_->publishState();
 }
 
 void SimulatorRos::runRealTime()
@@ -271,13 +219,13 @@ void SimulatorRos::runRealTime()
       continue;
     }
     sim_->step(tick);
-    publishClock();
-    publishCollisions();
+    out_->publishClock();
+    out_->publishCollisions();
     if (++substep_count_ >= params_.physics_substeps)
     {
       substep_count_ = 0;
       ++steps_;
-      publishState();
+      out_->publishState();
     }
   }
 }
@@ -344,14 +292,14 @@ bool SimulatorRos::onReset(Reset::Request& req, Reset::Response& res)
   }
   sim_->reset(pose);
   sim_->advanceTime(period_);
-  trail_.clear();
+  out_->clearTrail();
   cmd_pending_ = false;
   substep_count_ = 0;
   // The fresh scan below reaches every controller connected now: no need to send it again.
   cmd_publishers_ = cmd_sub_.getNumPublishers();
-  publishClock();
-  publishState();
-  publishRobotMarkers(true);
+  out_->publishClock();
+  out_->publishState();
+  out_->publishRobotMarkers(true);
   res.success = true;
   res.message = res.start.empty() ? "explicit pose" : "start " + res.start;
   res.pose.x = pose.x;

@@ -1,4 +1,4 @@
-// Message building and publishing of SimulatorRos: clock, scan, odometry, tf, collisions, markers.
+// Message building and publishing of the simulator (simulator_publisher.hpp).
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <rosgraph_msgs/Clock.h>
@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "wallfollow_rl/Collision.h"
-#include "wallfollow_rl/simulator_ros.hpp"
+#include "simulator_publisher.hpp"
 
 namespace wallfollow_rl
 {
@@ -64,7 +64,11 @@ nav_msgs::Odometry odometryOf(const ros::Time& stamp, const std::string& parent,
 
 }  // namespace
 
-void SimulatorRos::advertise()
+SimulatorPublisher::SimulatorPublisher(ros::NodeHandle nh, const SimulatorParams& params, SimWorld& sim, double period)
+  : nh_(nh), params_(params), sim_(sim), period_(period), marker_throttle_(1.0 / params.marker_rate)
+{}
+
+void SimulatorPublisher::advertise()
 {
   // Latched, so that a controller connecting to a lockstep simulator that is already waiting gets
   // the scan it must answer (and the time and pose that go with it).
@@ -81,24 +85,24 @@ void SimulatorRos::advertise()
   {
     tf_pub_ = nh_.advertise<tf2_msgs::TFMessage>("/tf", params_.record ? 0 : 100);
     static_tf_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
-    const Pose2D& m = sim_->config().robot.scan_mount;
+    const Pose2D& m = sim_.config().robot.scan_mount;
     geometry_msgs::TransformStamped t = transformOf(ros::Time(0), frame("base_footprint"), frame("base_scan"), m);
     t.transform.translation.z = kScanHeight;
     static_tf_->sendTransform(t);
   }
 }
 
-void SimulatorRos::publishClock()
+void SimulatorPublisher::publishClock()
 {
   rosgraph_msgs::Clock c;
-  clock_ns_ = sim_->timeNs();
+  clock_ns_ = sim_.timeNs();
   c.clock = stampOf(clock_ns_);
   clock_pub_.publish(c);
 }
 
-bool SimulatorRos::publishCollisions()
+bool SimulatorPublisher::publishCollisions()
 {
-  const std::vector<CollisionEvent> events = sim_->takeCollisions();
+  const std::vector<CollisionEvent> events = sim_.takeCollisions();
   for (const CollisionEvent& e : events)
   {
     wallfollow_rl::Collision msg;
@@ -116,13 +120,13 @@ bool SimulatorRos::publishCollisions()
   return !events.empty();
 }
 
-void SimulatorRos::publishState()
+void SimulatorPublisher::publishState()
 {
-  const ros::Time stamp = stampOf(sim_->timeNs());
-  const Pose2D truth = sim_->pose();
-  const Pose2D odom = sim_->odomPose();
-  odom_pub_.publish(odometryOf(stamp, frame("odom"), frame("base_footprint"), odom, sim_->odomVelocity()));
-  truth_pub_.publish(odometryOf(stamp, frame("map"), frame("base_footprint"), truth, sim_->velocity()));
+  const ros::Time stamp = stampOf(sim_.timeNs());
+  const Pose2D truth = sim_.pose();
+  const Pose2D odom = sim_.odomPose();
+  odom_pub_.publish(odometryOf(stamp, frame("odom"), frame("base_footprint"), odom, sim_.odomVelocity()));
+  truth_pub_.publish(odometryOf(stamp, frame("map"), frame("base_footprint"), truth, sim_.velocity()));
   if (tf_pub_)
   {
     tf2_msgs::TFMessage ts;
@@ -134,10 +138,10 @@ void SimulatorRos::publishState()
     tf_pub_.publish(ts);
   }
 
-  sim_->scan(readings_);
+  sim_.scan(readings_);
   sensor_msgs::LaserScan scan;
-  const BeamLayout& beams = sim_->config().beams;
-  const LdsConfig& lds = sim_->config().lds;
+  const BeamLayout& beams = sim_.config().beams;
+  const LdsConfig& lds = sim_.config().lds;
   scan.header.stamp = stamp;
   scan.header.frame_id = frame("base_scan");
   scan.angle_min = static_cast<float>(beams.angle_min);
@@ -167,11 +171,11 @@ void SimulatorRos::publishState()
   publishRobotMarkers(false);
 }
 
-void SimulatorRos::publishWorldMarkers()
+void SimulatorPublisher::publishWorldMarkers()
 {
   visualization_msgs::MarkerArray array;
   int id = 0;
-  for (const Wall& w : sim_->world().walls)
+  for (const Wall& w : sim_.world().walls)
   {
     visualization_msgs::Marker m;
     m.header.frame_id = frame("map");
@@ -194,18 +198,18 @@ void SimulatorRos::publishWorldMarkers()
   world_markers_pub_.publish(array);
 }
 
-void SimulatorRos::publishRobotMarkers(bool force)
+void SimulatorPublisher::publishRobotMarkers(bool force)
 {
   if (robot_markers_pub_.getNumSubscribers() == 0 || (!force && !marker_throttle_.ready()))
   {
     return;
   }
-  const Pose2D p = sim_->pose();
-  const RobotConfig& r = sim_->config().robot;
+  const Pose2D p = sim_.pose();
+  const RobotConfig& r = sim_.config().robot;
   visualization_msgs::MarkerArray array;
   visualization_msgs::Marker body;
   body.header.frame_id = frame("map");
-  body.header.stamp = stampOf(sim_->timeNs());
+  body.header.stamp = stampOf(sim_.timeNs());
   body.ns = "footprint";
   body.type = visualization_msgs::Marker::LINE_STRIP;
   body.pose.orientation.w = 1.0;

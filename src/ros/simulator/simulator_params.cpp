@@ -1,0 +1,72 @@
+// The simulator node's parameters (simulator_params.hpp).
+#include "simulator_params.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace wallfollow_rl
+{
+namespace
+{
+constexpr const char* kLog = "simulator";
+}  // namespace
+
+bool readSimulatorParams(PrivateParams& params, const ros::NodeHandle& pnh, SimulatorParams* out)
+{
+  SimulatorParams& p = *out;
+  params.get("world", p.world);
+  params.get("worlds_dir", p.worlds_dir);
+  params.get("launch_dir", p.launch_dir);
+  params.get("start", p.start);
+  params.get("lockstep", p.lockstep);
+  params.get("scan_rate", p.scan_rate);
+  params.get("real_time_factor", p.real_time_factor);
+  params.get("physics_substeps", p.physics_substeps);
+  params.get("noise", p.noise);
+  params.get("seed", p.seed);
+  params.get("no_return", p.no_return);
+  params.get("cmd_timeout", p.cmd_timeout);
+  params.get("lockstep_warn_after", p.lockstep_warn_after);
+  params.get("odom_noise_linear", p.odom_noise_linear);
+  params.get("odom_noise_angular", p.odom_noise_angular);
+  params.get("publish_tf", p.publish_tf);
+  params.get("publish_map_tf", p.publish_map_tf);
+  params.get("frame_prefix", p.frame_prefix);
+  params.get("trail_length", p.trail_length);
+  params.get("marker_rate", p.marker_rate);
+  params.get("collision_lead", p.collision_lead);
+  params.get("record", p.record);
+  params.get("lockstep_clock_rate", p.lockstep_clock_rate);
+
+  const auto bad = [&pnh](const std::string& name, const std::string& why) {
+    ROS_FATAL_STREAM_NAMED(kLog, "parameter " << pnh.resolveName(name) << ": " << why);
+    return false;
+  };
+  if (!(p.scan_rate > 0.0 && p.scan_rate <= 1000.0))
+    return bad("scan_rate", "must be in (0, 1000] Hz");
+  if (!(p.real_time_factor >= 0.0) || !std::isfinite(p.real_time_factor))
+    return bad("real_time_factor", "must be >= 0 (0 = as fast as possible)");
+  if (p.physics_substeps < 1 || p.physics_substeps > 1000)
+    return bad("physics_substeps", "must be in [1, 1000]");
+  if (p.no_return != "zero" && p.no_return != "inf")
+    return bad("no_return", "must be \"zero\" or \"inf\"");
+  if (!std::isfinite(p.cmd_timeout))
+    return bad("cmd_timeout", "must be finite (<= 0 disables it)");
+  if (!(p.lockstep_warn_after > 0.0))
+    return bad("lockstep_warn_after", "must be > 0 s");
+  if (!(p.odom_noise_linear >= 0.0) || !(p.odom_noise_angular >= 0.0))
+    return bad("odom_noise_linear/odom_noise_angular", "must be >= 0");
+  if (p.trail_length < 0)
+    return bad("trail_length", "must be >= 0");
+  if (!(p.marker_rate > 0.0))
+    return bad("marker_rate", "must be > 0 Hz");
+  if (!(p.collision_lead >= 0.0 && p.collision_lead <= 1.0))
+    return bad("collision_lead", "must be in [0, 1] s");
+  if (!(p.lockstep_clock_rate >= 0.0) || !std::isfinite(p.lockstep_clock_rate))
+    return bad("lockstep_clock_rate", "must be >= 0 Hz (0 = every step)");
+  if (p.world.empty())
+    return bad("world", "must name a world (e.g. paper) or a world file");
+  return true;
+}
+
+}  // namespace wallfollow_rl
