@@ -201,7 +201,8 @@ target_link_libraries(learner wallfollow_rl_learner_ros)
 # Evaluation, baselines and tools
 # =====================================================================================
 # ---- evaluation targets ----
-add_executable(evaluator src/nodes/evaluator_node.cpp src/ros/evaluator/evaluator_ros.cpp src/ros/evaluator/evaluator_ros_samples.cpp)
+add_executable(evaluator src/nodes/evaluator_node.cpp src/ros/evaluator/evaluator_ros.cpp src/ros/evaluator/evaluator_streams.cpp
+               src/ros/evaluator/evaluator_simulator.cpp)
 target_link_libraries(evaluator wallfollow_rl_core ${catkin_LIBRARIES})
 add_dependencies(evaluator ${PROJECT_NAME}_generate_messages_cpp)
 

@@ -1,5 +1,9 @@
+// The evaluator node's set-up, its run loop and its result.
 #include "wallfollow_rl/evaluator_ros.hpp"
 #include "wallfollow_rl/world_evaluation.hpp"
+
+#include "evaluator_simulator.hpp"
+#include "evaluator_streams.hpp"
 
 #include <ros/callback_queue.h>
 
@@ -14,7 +18,6 @@
 #include <std_msgs/String.h>
 #include <std_srvs/Empty.h>
 
-#include "wallfollow_rl/Reset.h"
 #include "wallfollow_rl/scan_sectors.hpp"
 #include "wallfollow_rl/world.hpp"
 
@@ -23,15 +26,9 @@ namespace wallfollow_rl
 namespace
 {
 constexpr char kName[] = "evaluator";
-// Large enough that a lockstep run never drops a message while the evaluator writes its output.
-constexpr uint32_t kQueueSize = 100000;
 // Wall seconds without a command after a reset before the reset is repeated, and how often.
 constexpr double kKickAfter = 2.0;
 constexpr int kMaxKicks = 5;
-// Before a reset: the controller counts as settled after this long without a command (wall s),
-// waiting at most kSettleMax.
-constexpr double kSettleQuiet = 0.3;
-constexpr double kSettleMax = 3.0;
 
 std::string paramText(XmlRpc::XmlRpcValue& v)
 {
@@ -53,6 +50,8 @@ std::string paramText(XmlRpc::XmlRpcValue& v)
 }  // namespace
 
 EvaluatorRos::EvaluatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {}
+
+EvaluatorRos::~EvaluatorRos() = default;
 
 bool EvaluatorRos::readParameters()
 {
@@ -114,6 +113,8 @@ bool EvaluatorRos::init()
   {
     return false;
   }
+  streams_ = std::make_unique<EvaluatorStreams>(nh_, *pairing_, scan_period_);
+  simulator_ = std::make_unique<EvaluatorSimulator>(nh_, wait_timeout_);
   std::string world;
   std::string worlds_dir;
   std::string launch_dir;
@@ -145,100 +146,29 @@ bool EvaluatorRos::init()
 
   // Without a reset the evaluation starts with the first message: keep those that arrive while
   // waiting for the other topics.
-  started_ = !(reset_ && !reset_start_.empty());
+  streams_->setStarted(!(reset_ && !reset_start_.empty()));
   result_pub_ = pnh_.advertise<std_msgs::String>("result", 1, true);
-  const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
-  scan_sub_ = nh_.subscribe("scan", kQueueSize, &EvaluatorRos::scanCallback, this, hints);
-  ground_truth_sub_ = nh_.subscribe("ground_truth", kQueueSize, &EvaluatorRos::groundTruthCallback, this, hints);
-  cmd_sub_ = nh_.subscribe("cmd_vel", kQueueSize, &EvaluatorRos::cmdCallback, this, hints);
-  collision_sub_ = nh_.subscribe("collision", kQueueSize, &EvaluatorRos::collisionCallback, this, hints);
+  streams_->subscribe();
   ROS_INFO_STREAM_NAMED(kName, "evaluating into " << out_dir_ << " (lockstep " << (lockstep_ ? "on" : "off")
                                                   << ", duration " << config_.stop.duration << " s, laps "
                                                   << config_.stop.laps << ")");
   return true;
 }
 
-bool EvaluatorRos::waitForTopics()
-{
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(wait_timeout_);
-  // The controller must be up before the reset: its first command answers the reset's scan.
-  while (ros::ok() && (scan_sub_.getNumPublishers() == 0 || ground_truth_sub_.getNumPublishers() == 0 ||
-                       cmd_sub_.getNumPublishers() == 0))
-  {
-    master_watch_.poll();
-    WF_INFO_WALL_THROTTLE(5.0, kName,
-                          "waiting for publishers of " << scan_sub_.getTopic() << ", " << ground_truth_sub_.getTopic()
-                                                       << " and " << cmd_sub_.getTopic());
-    if (ros::WallTime::now() > deadline)
-    {
-      ROS_ERROR_STREAM_NAMED(kName, "no publisher of " << scan_sub_.getTopic() << ", " << ground_truth_sub_.getTopic()
-                                                       << " or " << cmd_sub_.getTopic() << " after " << wait_timeout_
-                                                       << " s (are the simulator and a controller running?)");
-      return false;
-    }
-    ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.05));
-  }
-  return ros::ok();
-}
-
-bool EvaluatorRos::pauseAndSettle(ros::ServiceClient* resume)
-{
-  ros::ServiceClient pause = nh_.serviceClient<std_srvs::Empty>("pause");
-  *resume = nh_.serviceClient<std_srvs::Empty>("resume");
-  std_srvs::Empty empty;
-  if (!pause.exists() || !resume->exists() || !pause.call(empty))
-  {
-    ROS_WARN_STREAM_NAMED(kName, "no pause/resume services: resetting a running simulator");
-    *resume = ros::ServiceClient();
-    return false;
-  }
-  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(kSettleMax);
-  std::size_t seen = cmds_received_;
-  ros::WallTime quiet_since = ros::WallTime::now();
-  while (ros::ok() && ros::WallTime::now() < deadline && (ros::WallTime::now() - quiet_since).toSec() < kSettleQuiet)
-  {
-    ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.01));
-    if (cmds_received_ != seen)
-    {
-      seen = cmds_received_;
-      quiet_since = ros::WallTime::now();
-    }
-  }
-  return true;
-}
-
 bool EvaluatorRos::resetRobot()
 {
-  ros::ServiceClient client = nh_.serviceClient<wallfollow_rl::Reset>("reset");
-  if (!client.waitForExistence(ros::Duration(wait_timeout_)))
+  double stamp = 0.0;
+  if (!simulator_->reset(reset_start_, *streams_, &stamp))
   {
-    ROS_ERROR_STREAM_NAMED(kName, "service " << client.getService() << " not available");
     return false;
   }
-  ros::ServiceClient resume;
-  const bool paused = pauseAndSettle(&resume);
-  settled_ = paused;
-  wallfollow_rl::Reset srv;
-  srv.request.start = reset_start_;
-  const bool reset_ok = client.call(srv) && srv.response.success;
-  std_srvs::Empty empty;
-  if (paused && !resume.call(empty))
-  {
-    ROS_ERROR_STREAM_NAMED(kName, "service " << resume.getService() << " failed");
-    return false;
-  }
-  if (!reset_ok)
-  {
-    ROS_ERROR_STREAM_NAMED(kName, "reset to start '" << reset_start_ << "' failed: " << srv.response.message);
-    return false;
-  }
-  start_stamp_ = srv.response.stamp.toSec();
+  streams_->setStartStamp(stamp);
   if (std::find_if(context_.begin(), context_.end(), [](const auto& kv) { return kv.first == "start"; }) ==
       context_.end())
   {
     context_.emplace_back("start", reset_start_);
   }
-  ROS_INFO_STREAM_NAMED(kName, "robot reset to '" << reset_start_ << "', evaluating from t = " << start_stamp_);
+  ROS_INFO_STREAM_NAMED(kName, "robot reset to '" << reset_start_ << "', evaluating from t = " << stamp);
   return true;
 }
 
@@ -301,16 +231,9 @@ int EvaluatorRos::finish(const std::string& why)
 {
   if (reset_)
   {
-    // The evaluated run is over: hold the simulator, which would otherwise step on under the
-    // controller until the launch has shut both down (about 100 s of simulated time in lockstep).
-    std_srvs::Empty empty;
-    ros::ServiceClient pause = nh_.serviceClient<std_srvs::Empty>("pause");
-    if (!pause.exists() || !pause.call(empty))
-    {
-      ROS_WARN_STREAM_NAMED(kName, "could not pause the simulator at the end of the run");
-    }
+    simulator_->pauseAtEnd();
   }
-  assemble(true);
+  streams_->assemble(true);
   // Collisions travel on their own connection and may trail the scans: wait a moment for those
   // stamped inside the evaluated span before the result is final.
   const ros::WallTime grace_end = ros::WallTime::now() + ros::WallDuration(late_collision_grace_);
@@ -320,31 +243,33 @@ int EvaluatorRos::finish(const std::string& why)
   }
   if (lockstep_)
   {
-    checkCommandAlignment();
+    streams_->checkCommandAlignment();
   }
   const EvaluationMetrics metrics = pairing_->evaluation().metrics();
-  countMessages(metrics.end_time);
-  writeTrajectory();
+  streams_->countMessages(metrics.end_time);
+  const MessageCounts& counts = streams_->counts();
+  pairing_->writeTrajectory(trajectory_);
+  trajectory_.flush();
   int code = 0;
   try
   {
-    writeEvaluationYaml(out_dir_ + "/evaluation.yaml", context_, config_.stop, metrics, counts_);
+    writeEvaluationYaml(out_dir_ + "/evaluation.yaml", context_, config_.stop, metrics, counts);
   }
   catch (const std::runtime_error& e)
   {
     ROS_ERROR_STREAM_NAMED(kName, e.what());
     code = 1;
   }
-  if (counts_.scan_gaps > 0 || counts_.uncommanded > 0 || counts_.pose_mismatch > 0)
+  if (counts.scan_gaps > 0 || counts.uncommanded > 0 || counts.pose_mismatch > 0)
   {
-    ROS_WARN_STREAM_NAMED(kName, counts_.scan_gaps << " scan gaps, " << counts_.uncommanded << " samples without a "
-                                                   << "command, " << counts_.pose_mismatch
-                                                   << " without a pose of their own");
+    ROS_WARN_STREAM_NAMED(kName, counts.scan_gaps << " scan gaps, " << counts.uncommanded << " samples without a "
+                                                  << "command, " << counts.pose_mismatch
+                                                  << " without a pose of their own");
   }
   std_msgs::String done;
   done.data = out_dir_ + "/evaluation.yaml";
   result_pub_.publish(done);
-  std::cout << formatSummary(context_, metrics, counts_) << "  results               " << out_dir_
+  std::cout << formatSummary(context_, metrics, counts) << "  results               " << out_dir_
             << "/evaluation.yaml\n"
             << std::flush;
   if (!why.empty())
@@ -359,16 +284,10 @@ int EvaluatorRos::run()
 {
   if (reset_ && !reset_start_.empty())
   {
-    // Hold the simulator before a controller can drive it: the scan noise generator is not reset
-    // with the robot, so steps taken before our reset would change the evaluated run.
-    ros::ServiceClient pause = nh_.serviceClient<std_srvs::Empty>("pause");
-    std_srvs::Empty empty;
-    if (pause.waitForExistence(ros::Duration(wait_timeout_)) && pause.call(empty))
-    {
-      ROS_DEBUG_STREAM_NAMED(kName, "simulator paused until the reset");
-    }
+    // Hold the simulator before a controller can drive it.
+    simulator_->holdUntilReset();
   }
-  if (!waitForTopics())
+  if (!streams_->waitForPublishers(wait_timeout_, master_watch_))
   {
     return 1;
   }
@@ -376,9 +295,9 @@ int EvaluatorRos::run()
   {
     return 1;
   }
-  started_ = true;
-  last_scan_wall_ = ros::WallTime::now();
-  ros::WallTime last_reset_wall = last_scan_wall_;
+  streams_->setStarted(true);
+  streams_->markScanWall();
+  ros::WallTime last_reset_wall = streams_->lastScanWall();
   int kicks = 0;
   ros::CallbackQueue* queue = ros::getGlobalCallbackQueue();
   while (ros::ok() && !pairing_->done())
@@ -399,25 +318,23 @@ int EvaluatorRos::run()
     {
       ++kicks;
       ROS_WARN_STREAM_NAMED(kName, "no command after the reset; resetting again (" << kicks << ")");
-      started_ = false;
+      streams_->setStarted(false);
       if (!resetRobot())
       {
         return 1;
       }
       pairing_->clearPending();
-      scan_stamps_.clear();
-      ground_truth_stamps_.clear();
-      last_scan_stamp_ = -1.0;
-      started_ = true;
+      streams_->restart();
+      streams_->setStarted(true);
       last_reset_wall = ros::WallTime::now();
     }
     master_watch_.poll();
-    if (!clock_went_back_.empty())
+    if (!streams_->clockWentBack().empty())
     {
-      ROS_ERROR_STREAM_NAMED(kName, clock_went_back_);
-      return finish(clock_went_back_);
+      ROS_ERROR_STREAM_NAMED(kName, streams_->clockWentBack());
+      return finish(streams_->clockWentBack());
     }
-    if ((ros::WallTime::now() - last_scan_wall_).toSec() > stall_timeout_)
+    if ((ros::WallTime::now() - streams_->lastScanWall()).toSec() > stall_timeout_)
     {
       return finish("no scan for " + std::to_string(stall_timeout_) + " s");
     }
