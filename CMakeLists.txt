@@ -272,7 +272,7 @@ add_dependencies(wallfollow_rl_record_ledger ${PROJECT_NAME}_generate_messages_c
 target_link_libraries(wallfollow_rl_record_ledger ${catkin_LIBRARIES})
 target_link_libraries(wallfollow_rl_simulator_ros wallfollow_rl_record_ledger)
 target_link_libraries(wallfollow_rl_learner_ros wallfollow_rl_record_ledger)
-add_executable(bag_recorder src/nodes/bag_recorder_node.cpp src/ros/bag/bag_recorder.cpp)
+add_executable(bag_recorder src/nodes/bag_recorder_node.cpp src/ros/bag/bag_recorder.cpp src/ros/bag/split_bag.cpp)
 add_dependencies(bag_recorder ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(bag_recorder wallfollow_rl_core ${catkin_LIBRARIES})
 install(TARGETS bag_recorder RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

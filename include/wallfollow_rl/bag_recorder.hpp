@@ -5,11 +5,9 @@
 #pragma once
 
 #include <ros/ros.h>
-#include <rosbag/bag.h>
 #include <topic_tools/shape_shifter.h>
 
 #include <csignal>
-#include <deque>
 #include <map>
 #include <memory>
 #include <string>
@@ -33,10 +31,15 @@ struct BagRecorderParams
   double finish_timeout = 10.0;  // wall s to wait, at the end, for the producers' final counts
 };
 
+class SplitBag;
+
+// The recorder: what is subscribed, the producers' counts and the verdict; the bag files are
+// SplitBag's (src/ros/bag).
 class BagRecorder
 {
 public:
   BagRecorder(const ros::NodeHandle& nh, const ros::NodeHandle& pnh);
+  ~BagRecorder();
   bool init();
   // Records until every producer has settled after sending final counts, or until `stop` (then
   // waits up to finish_timeout for them). Returns 0 when the bag is complete, 1 otherwise.
@@ -45,8 +48,6 @@ public:
 private:
   void onMessage(const ros::MessageEvent<const topic_tools::ShapeShifter>& event, const std::string& topic);
   void onCounts(const RecordCounts::ConstPtr& msg);
-  void openPart();
-  void closePart();
   void update();
   bool allSettled() const;
 
@@ -58,16 +59,8 @@ private:
   std::map<std::string, ros::Subscriber> sub_of_;  // resolved topic -> subscription
   ros::Subscriber counts_sub_;
   ros::Publisher status_pub_;
-  rosbag::Bag bag_;
-  std::string base_;  // path without ".bag" (stamped)
-  int part_ = 0;
-  std::deque<std::string> parts_;
-  std::string active_;
+  std::unique_ptr<SplitBag> bag_;
   std::uint64_t messages_ = 0;
-  // Where a topic's messages carry their stamp (see stampOf), found from the first message.
-  std::map<std::string, int> stamp_offset_;
-  ros::Time stampOf(const topic_tools::ShapeShifter& msg, const std::string& topic);
-  ros::Time newest_stamp_;  // the bag time of messages without a stamp of their own
   ReceivedCounts received_;
   std::map<std::string, ProducerCounts> producers_;
   std::map<std::string, int> connected_ticks_;  // node -> consecutive checks with all publishers connected

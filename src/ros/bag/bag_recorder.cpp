@@ -1,4 +1,7 @@
+// The recorder node: subscriptions, the producers' counts, the verdict on the bag.
 #include "wallfollow_rl/bag_recorder.hpp"
+
+#include "split_bag.hpp"
 
 #include <ros/callback_queue.h>
 
@@ -37,6 +40,8 @@ std::vector<std::string> splitWords(const std::string& s)
 
 BagRecorder::BagRecorder(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {}
 
+BagRecorder::~BagRecorder() = default;
+
 bool BagRecorder::init()
 {
   BagRecorderParams& p = params_;
@@ -64,18 +69,19 @@ bool BagRecorder::init()
   if (!(p.finish_timeout > 0.0))
     return bad("finish_timeout", "must be > 0 s");
 
-  base_ = p.name;
-  if (base_.size() > 4 && base_.compare(base_.size() - 4, 4, ".bag") == 0)
-    base_.resize(base_.size() - 4);
+  std::string base = p.name;
+  if (base.size() > 4 && base.compare(base.size() - 4, 4, ".bag") == 0)
+    base.resize(base.size() - 4);
   if (p.stamp)
-    base_ += dateSuffix();
+    base += dateSuffix();
+  bag_ = std::make_unique<SplitBag>(base, params_);
   try
   {
-    openPart();
+    bag_->open();
   }
   catch (const rosbag::BagException& e)
   {
-    ROS_FATAL_STREAM_NAMED(kLog, "cannot open the bag " << active_ << ": " << e.what());
+    ROS_FATAL_STREAM_NAMED(kLog, "cannot open the bag " << bag_->activePath() << ": " << e.what());
     return false;
   }
   for (const std::string& topic : p.topics)
@@ -99,89 +105,10 @@ bool BagRecorder::init()
   status_pub_ = nh_.advertise<RecordStatus>("record_status", 1, true);
   status_pub_.publish(status_);
   ROS_INFO_STREAM_NAMED(
-      kLog, "recording " << resolved_.size() << " topics into " << active_
+      kLog, "recording " << resolved_.size() << " topics into " << bag_->activePath()
                          << (p.split_size > 0.0 ? " (split every " + std::to_string(p.split_size) + " MB)" : "")
                          << (p.lz4 ? ", LZ4" : ""));
   return true;
-}
-
-void BagRecorder::openPart()
-{
-  const std::string path = base_ + (params_.split_size > 0.0 ? "_" + std::to_string(part_) : "") + ".bag";
-  active_ = path + ".active";
-  bag_.open(active_, rosbag::bagmode::Write);
-  bag_.setCompression(params_.lz4 ? rosbag::compression::LZ4 : rosbag::compression::Uncompressed);
-  parts_.push_back(path);
-}
-
-void BagRecorder::closePart()
-{
-  bag_.close();
-  std::rename(active_.c_str(), parts_.back().c_str());
-  if (params_.max_splits > 0)
-  {
-    while (static_cast<int>(parts_.size()) > params_.max_splits)
-    {
-      std::remove(parts_.front().c_str());
-      parts_.pop_front();
-    }
-  }
-}
-
-namespace
-{
-constexpr int kNoStamp = -1;
-
-// Byte offset of the stamp's seconds in a serialized message of this type: 4 for a message that
-// starts with a std_msgs/Header (after its seq), 8 for a tf2_msgs/TFMessage (its first
-// transform's header, after the array length and seq), kNoStamp otherwise.
-int stampOffset(const topic_tools::ShapeShifter& msg)
-{
-  if (msg.getDataType() == "tf2_msgs/TFMessage")
-  {
-    return 8;
-  }
-  std::istringstream definition(msg.getMessageDefinition());
-  for (std::string line; std::getline(definition, line);)
-  {
-    const std::size_t first = line.find_first_not_of(" \t");
-    if (first == std::string::npos || line[first] == '#')
-    {
-      continue;
-    }
-    const std::string field =
-        line.substr(first, line.find('#') == std::string::npos ? std::string::npos : line.find('#') - first);
-    return field.rfind("Header header", 0) == 0 || field.rfind("std_msgs/Header header", 0) == 0 ? 4 : kNoStamp;
-  }
-  return kNoStamp;
-}
-}  // namespace
-
-ros::Time BagRecorder::stampOf(const topic_tools::ShapeShifter& msg, const std::string& topic)
-{
-  auto it = stamp_offset_.find(topic);
-  if (it == stamp_offset_.end())
-  {
-    it = stamp_offset_.emplace(topic, stampOffset(msg)).first;
-  }
-  const int offset = it->second;
-  if (offset != kNoStamp && msg.size() >= static_cast<std::uint32_t>(offset + 8))
-  {
-    std::vector<std::uint8_t> bytes(msg.size());
-    ros::serialization::OStream out(bytes.data(), static_cast<std::uint32_t>(bytes.size()));
-    msg.write(out);
-    std::uint32_t sec = 0;
-    std::uint32_t nsec = 0;
-    std::memcpy(&sec, bytes.data() + offset, 4);
-    std::memcpy(&nsec, bytes.data() + offset + 4, 4);
-    const ros::Time stamp(sec, std::min<std::uint32_t>(nsec, 999999999U));
-    if (!stamp.isZero() || newest_stamp_.isZero())
-    {
-      newest_stamp_ = std::max(newest_stamp_, stamp);
-      return stamp < ros::TIME_MIN ? ros::TIME_MIN : stamp;
-    }
-  }
-  return newest_stamp_ < ros::TIME_MIN ? ros::TIME_MIN : newest_stamp_;
 }
 
 void BagRecorder::onMessage(const ros::MessageEvent<const topic_tools::ShapeShifter>& event, const std::string& topic)
@@ -190,23 +117,14 @@ void BagRecorder::onMessage(const ros::MessageEvent<const topic_tools::ShapeShif
   {
     return;
   }
-  // Bag time is the message's own stamp (its simulated time), not the time it arrived: in a full-speed
-  // lockstep run the recorder's /clock lags, and bag times taken from it jump by up to 100 s,
-  // which a played bag then reproduces as silent pauses. Messages without a stamp take the newest.
-  const ros::Time t = stampOf(*event.getConstMessage(), topic);
   try
   {
-    bag_.write(topic, t, event.getConstMessage(), event.getConnectionHeaderPtr());
-    if (params_.split_size > 0.0 && static_cast<double>(bag_.getSize()) > params_.split_size * 1048576.0)
-    {
-      closePart();
-      ++part_;
-      openPart();
-    }
+    bag_->write(event, topic);
   }
   catch (const rosbag::BagException& e)
   {
-    ROS_ERROR_STREAM_NAMED(kLog, "cannot write to " << active_ << ": " << e.what() << "; the recording fails");
+    ROS_ERROR_STREAM_NAMED(kLog,
+                           "cannot write to " << bag_->activePath() << ": " << e.what() << "; the recording fails");
     failed_ = true;
     return;
   }
@@ -291,14 +209,14 @@ int BagRecorder::run(const volatile std::sig_atomic_t& stop)
   const bool complete = v.complete && !failed_;
   try
   {
-    closePart();
+    bag_->close();
   }
   catch (const rosbag::BagException& e)
   {
-    ROS_ERROR_STREAM_NAMED(kLog, "cannot close " << active_ << ": " << e.what());
+    ROS_ERROR_STREAM_NAMED(kLog, "cannot close " << bag_->activePath() << ": " << e.what());
   }
   std::ostringstream files;
-  for (const std::string& f : parts_)
+  for (const std::string& f : bag_->parts())
     files << (files.tellp() > 0 ? " " : "") << f;
   std::ostringstream line;
   if (producers.empty())
