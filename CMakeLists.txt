@@ -27,6 +27,10 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED ode)
 find_package(yaml-cpp REQUIRED)
 
+# The Python package python/wallfollow_rl (setup.py), beside the generated messages; before
+# generate_messages, as catkin requires.
+catkin_python_setup()
+
 add_message_files(FILES
   Collision.msg
   EpisodeStats.msg
@@ -219,8 +223,6 @@ catkin_install_python(PROGRAMS
   scripts/launch_checked.py
   scripts/world_suite.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-# The scripts import these modules from their own directory.
-install(FILES scripts/eval_common.py scripts/experiment_hosts.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- end evaluation targets ----
 
@@ -261,8 +263,6 @@ add_executable(learn_from_bag src/tools/learn_from_bag.cpp)
 target_compile_definitions(learn_from_bag PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}")
 target_link_libraries(learn_from_bag wallfollow_rl_bag wallfollow_rl_strategy_loader ${catkin_LIBRARIES})
 install(TARGETS learn_from_bag RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-# Imported by plot_learning.py and plot_trajectory.py for bag inputs.
-install(FILES scripts/bag_data.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # Lossless recording: the verdict (core), the producers' ledger (simulator and learner) and the
 # recorder node that replaces `rosbag record` in record.launch.

@@ -21,9 +21,8 @@ import tempfile
 import time
 
 PKG = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-sys.path.insert(0, os.path.join(PKG, "scripts"))
 sys.path.insert(0, os.path.join(PKG, "test", "support"))
-import eval_common as ec  # noqa: E402
+from wallfollow_rl import eval_common as ec  # noqa: E402
 import loopback_sshd  # noqa: E402
 
 

@@ -36,12 +36,11 @@ done
 # Watched-state ratios as docs/results.md and the experiment summary report them: per seed, correct
 # choices over all visits to an action's watched states in the last 10 % of the episodes
 # (run_experiments.py computes them); then the median over the seeds.
-watched=$(python3 - "$(dirname "${BASH_SOURCE[0]}")" "$out_root" "$@" <<'PY'
+watched=$(python3 - "$out_root" "$@" <<'PY'
 import statistics, sys
-sys.path.insert(0, sys.argv[1])
-import eval_common as ec
-import run_experiments as rx
-root, seeds = sys.argv[2], sys.argv[3:]
+from wallfollow_rl import eval_common as ec
+from wallfollow_rl import run_experiments as rx
+root, seeds = sys.argv[1], sys.argv[2:]
 per = {a: [] for a in ec.ACTIONS}
 for seed in seeds:
     m = rx.final_episode_metrics("%s/seed_%s/episodes.csv" % (root, seed))

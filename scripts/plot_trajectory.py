@@ -14,8 +14,13 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import eval_common as ec  # noqa: E402
+try:
+    from wallfollow_rl import eval_common as ec
+except ImportError:
+    # Run from a source tree whose workspace is not sourced: the package is in ../python.
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), os.pardir, "python"))
+    sys.modules.pop("wallfollow_rl", None)
+    from wallfollow_rl import eval_common as ec
 
 COLUMNS = ["t", "x", "y", "yaw", "d_right", "v", "w", "collision"]
 RESET_SPEED = 1.0  # m/s, as the evaluator: only a reset moves the robot faster

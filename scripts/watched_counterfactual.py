@@ -22,8 +22,13 @@ import sys
 
 import yaml
 
-sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))
-import eval_common as ec  # noqa: E402
+try:
+    from wallfollow_rl import eval_common as ec
+except ImportError:
+    # Run from a source tree whose workspace is not sourced: the package is in ../python.
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.realpath(__file__)), os.pardir, "python"))
+    sys.modules.pop("wallfollow_rl", None)
+    from wallfollow_rl import eval_common as ec
 
 ACTIONS = ec.ACTIONS
 WORLDS = ec.BEHAVIOUR_WORLDS

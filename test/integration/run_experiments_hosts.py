@@ -20,9 +20,8 @@ import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PKG = os.path.normpath(os.path.join(HERE, "..", ".."))
-sys.path.insert(0, os.path.join(PKG, "scripts"))
 sys.path.insert(0, os.path.join(PKG, "test", "support"))
-import eval_common as ec  # noqa: E402
+from wallfollow_rl import eval_common as ec  # noqa: E402
 import loopback_sshd  # noqa: E402
 
 PORT = int(sys.argv[1]) if len(sys.argv) > 1 else 11781
@@ -148,7 +147,7 @@ class HostsSpread(unittest.TestCase):
         self.assertFalse(os.path.isdir(os.path.join(out, "q_learning")))
 
     def test_runs_are_dealt_in_turn_to_the_slots(self):
-        import experiment_hosts as eh
+        from wallfollow_rl import experiment_hosts as eh
         hosts = [eh.Host("a", 1), eh.Host("b", 2)]
         dealt = [h.name for _, h in eh.round_robin(list(range(7)), hosts)]
         self.assertEqual(dealt, ["a", "b", "b", "a", "b", "b", "a"])

@@ -129,7 +129,7 @@ class LoopbackSshd:
     def write_env_loader(self, path, calls_log):
         """An env-loader that notes each command roslaunch runs through it, then hands over to
         catkin's env.sh of this workspace (the remote roslaunch child runs with its environment)."""
-        import experiment_hosts
+        from wallfollow_rl import experiment_hosts
         env_sh = experiment_hosts.default_env_loader()
         if not env_sh:
             raise RuntimeError("no env.sh in CMAKE_PREFIX_PATH (source the workspace's setup.bash)")

@@ -1,7 +1,6 @@
 """Shared helpers of the evaluation scripts: package paths, a private ROS master, namespaced
-roslaunch runs, world files and result tables. Imported by evaluate_behaviours.py,
-run_experiments.py (with experiment_hosts.py), plot_learning.py and plot_trajectory.py (which put
-this directory on sys.path).
+roslaunch runs, world files and result tables. Imported by evaluate_behaviours, run_experiments
+(with experiment_hosts), plot_learning and the scripts in scripts/.
 """
 import csv
 import math
@@ -31,8 +30,9 @@ def fail(message):
     sys.exit(2)
 
 
-def script_dir():
-    return os.path.dirname(os.path.realpath(__file__))
+def source_dir():
+    """The package's source tree, when this module is run from one (python/wallfollow_rl/)."""
+    return os.path.dirname(os.path.dirname(os.path.dirname(os.path.realpath(__file__))))
 
 
 def package_dir():
@@ -44,7 +44,7 @@ def package_dir():
             return path
     except (OSError, subprocess.CalledProcessError):
         pass
-    here = os.path.dirname(script_dir())
+    here = source_dir()
     if os.path.isdir(os.path.join(here, "worlds")):
         return here
     raise UsageError("cannot find package %s (source its workspace's setup.bash)" % PACKAGE)

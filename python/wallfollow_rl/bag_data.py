@@ -10,7 +10,7 @@ selects a namespace.
 import bisect
 import math
 
-import eval_common as ec
+from wallfollow_rl import eval_common as ec
 
 ACTIONS = ec.ACTIONS
 RIGHT_SECTOR_DEG = (245.0, 335.0)  # as the learner's default discretiser (docs/design.md, State)

@@ -20,7 +20,7 @@ there. Whether an address is local is roslaunch's decision (roslaunch.core.is_ma
 import os
 import re
 
-import eval_common as ec
+from wallfollow_rl import eval_common as ec
 
 KEYS = ("name", "address", "user", "ssh_port", "env_loader", "timeout", "slots")
 DEFAULT_TIMEOUT = 30.0

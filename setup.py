@@ -1,0 +1,6 @@
+# The Python package python/wallfollow_rl (catkin_python_setup); not for pip.
+from setuptools import setup
+
+from catkin_pkg.python_setup import generate_distutils_setup
+
+setup(**generate_distutils_setup(packages=["wallfollow_rl"], package_dir={"": "python"}))
