@@ -28,7 +28,7 @@ RESET_SPEED = 1.0  # m/s, as the evaluator: only a reset moves the robot faster
 
 def read_trajectory(path):
     if path.endswith(".bag"):  # ground_truth, transition/scan and collision of a recording (docs/rosbag.md)
-        import bag_data
+        from wallfollow_rl import bag_data
         return bag_data.trajectory_from_bag(path)
     if not os.path.isfile(path):
         raise ec.UsageError("trajectory %s does not exist" % path)
