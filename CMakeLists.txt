@@ -79,6 +79,7 @@ set(LEARN_CORE_SOURCES
   src/core/learning/exploration.cpp
   src/core/io/q_table_io.cpp
   src/core/io/text_file.cpp
+  src/core/io/yaml_reader.cpp
   src/core/io/atomic_write.cpp
   src/core/learning/update_strategy.cpp
   src/core/learning/strategy_loader.cpp

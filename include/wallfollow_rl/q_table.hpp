@@ -11,6 +11,7 @@
 
 #include "wallfollow_rl/exploration.hpp"
 #include "wallfollow_rl/state_space.hpp"
+#include "wallfollow_rl/yaml_reader.hpp"
 
 namespace wallfollow_rl
 {
@@ -83,11 +84,7 @@ struct QTableFile
 };
 
 // A Q-table file that cannot be read or written; the message names the file and what is wrong.
-class QTableError : public std::runtime_error
-{
-public:
-  using std::runtime_error::runtime_error;
-};
+using QTableError = ConfigError;
 
 // The state space a table's metadata declares (its hyperparameters' state.* keys over the
 // paper's defaults); throws QTableError naming `source` when they are invalid.

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "wallfollow_rl/pose2d.hpp"
+#include "wallfollow_rl/yaml_reader.hpp"
 
 namespace wallfollow_rl
 {
@@ -24,11 +25,7 @@ constexpr double kMaxWorldCoordinate = 1000.0;
 constexpr std::size_t kMaxWorldFileBytes = 1U << 20U;
 
 // The message reads "<file>: <field>: <problem>", e.g. "worlds/x.yaml: walls[3].thickness: must be > 0".
-class WorldError : public std::runtime_error
-{
-public:
-  using std::runtime_error::runtime_error;
-};
+using WorldError = ConfigError;
 
 // Every wall, whether written as a thick segment or as a box, becomes an oriented rectangle.
 struct Wall

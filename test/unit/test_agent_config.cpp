@@ -10,6 +10,7 @@
 
 #include "wallfollow_rl/agent_config.hpp"
 #include "wallfollow_rl/state_space.hpp"
+#include "wallfollow_rl/yaml_reader.hpp"
 
 namespace wallfollow_rl
 {
@@ -88,6 +89,26 @@ TEST(AgentConfig, RejectsUnknownAndMalformedKeys)
   EXPECT_NE(errorOf("reward: {mirror_close: 1.5}").find("reward.mirror_close"), std::string::npos);
   EXPECT_NE(errorOf("seed: -3").find("non-negative integer"), std::string::npos);
   EXPECT_NE(errorOf("gama: 0.9").find("p.yaml"), std::string::npos);
+}
+
+// A misspelt key in a preset file: the error names the file, the key's line and the key.
+TEST(AgentConfig, MisspeltKeyNamesFileLineAndKey)
+{
+  const std::string text = "decision: on_state_change\nreward:\n  band: 0.1\n  colision_reward: -100\n";
+  try
+  {
+    agentConfigFromYaml(YAML::Load(text), "presets/mine.yaml");
+    FAIL() << "accepted a misspelt key";
+  }
+  catch (const ConfigError& e)
+  {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("presets/mine.yaml"), std::string::npos) << what;
+    EXPECT_NE(what.find("line 4: unknown key 'reward.colision_reward'"), std::string::npos) << what;
+    EXPECT_EQ(e.file(), "presets/mine.yaml");
+    EXPECT_EQ(e.line(), 4);
+    EXPECT_EQ(e.field(), "reward.colision_reward");
+  }
 }
 
 TEST(AgentConfig, StrategySectionBecomesExtraParameters)

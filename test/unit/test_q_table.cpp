@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -171,6 +172,33 @@ TEST_F(QTableIo, RejectsMalformedTablesNamingFileAndField)
 
   e = errorAfterEdit("[", "{");
   EXPECT_NE(e.find("not valid YAML"), std::string::npos) << e;
+}
+
+// A misspelt key in a table file: the error names the file, the key's line and the key.
+TEST_F(QTableIo, MisspeltKeyNamesFileLineAndKey)
+{
+  std::string text = qTableToYaml(sample());
+  const std::size_t at = text.find("  algorithm: double_q\n");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, std::string("  algorithm").size(), "  algoritm");
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  const std::string p = path("misspelt.yaml");
+  std::ofstream(p) << text;
+  try
+  {
+    loadQTable(p);
+    FAIL() << "accepted a misspelt key";
+  }
+  catch (const ConfigError& e)
+  {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("Q-table file '" + p + "': line " + std::to_string(line) + ": unknown key 'algoritm'"),
+              std::string::npos)
+        << what;
+    EXPECT_EQ(e.file(), p);
+    EXPECT_EQ(e.line(), line);
+    EXPECT_EQ(e.field(), "algoritm");
+  }
 }
 
 TEST_F(QTableIo, RejectsWrongShapes)

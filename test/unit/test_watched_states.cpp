@@ -9,6 +9,7 @@
 #include "wallfollow_rl/hand_table.hpp"
 #include "wallfollow_rl/state_space.hpp"
 #include "wallfollow_rl/watched_states.hpp"
+#include "wallfollow_rl/yaml_reader.hpp"
 
 namespace wallfollow_rl
 {
@@ -109,6 +110,30 @@ TEST(WatchedStates, RejectsBadFiles)
             std::string::npos);
   EXPECT_NE(errorOf("straight: []").find("non-empty list"), std::string::npos);
   EXPECT_NE(errorOf("[1, 2]").find("w.yaml"), std::string::npos);
+}
+
+// A misspelt action name (the file's keys) in a watched-states file: the error names the file, the
+// key's line and the key.
+TEST(WatchedStates, MisspeltKeyNamesFileLineAndKey)
+{
+  const std::string text =
+      "straight:\n  - \"right=good front=far diag=far left=far\"\n"
+      "slight_rigth:\n  - \"right=tilted_far front=far diag=far left=far\"\n";
+  try
+  {
+    WatchedStates::fromYaml(text, "config/mine.yaml");
+    FAIL() << "accepted a misspelt key";
+  }
+  catch (const ConfigError& e)
+  {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("watched-states file 'config/mine.yaml': line 3: 'slight_rigth' is not an action name"),
+              std::string::npos)
+        << what;
+    EXPECT_NE(what.find("unknown key"), std::string::npos) << what;
+    EXPECT_EQ(e.line(), 3);
+    EXPECT_EQ(e.field(), "slight_rigth");
+  }
 }
 
 TEST(WatchedTally, CountsOnlyAUniqueCorrectMaximum)

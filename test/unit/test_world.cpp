@@ -117,6 +117,24 @@ TEST(World, NotYamlNamesTheLine)
   }
 }
 
+// A misspelt key in a world file names the file and the key (the message keeps the world format,
+// "<file>: <field>: unknown key"); the error carries the key's line.
+TEST(World, MisspeltKeyNamesFileLineAndKey)
+{
+  try
+  {
+    parseWorld(kMinimalHead + kMinimalStarts + "taks: {behaviour: straight}\n", "worlds/mine.yaml");
+    FAIL() << "accepted a misspelt key";
+  }
+  catch (const ConfigError& e)
+  {
+    EXPECT_EQ(std::string(e.what()), "worlds/mine.yaml: taks: unknown key");
+    EXPECT_EQ(e.file(), "worlds/mine.yaml");
+    EXPECT_EQ(e.line(), 6);
+    EXPECT_EQ(e.field(), "taks");
+  }
+}
+
 TEST(World, RejectsBadStructure)
 {
   EXPECT_EQ(errorOf(""), "mem.yaml: (document): is empty");

@@ -12,6 +12,7 @@
 
 #include "wallfollow_rl/agent_config.hpp"
 #include "wallfollow_rl/text_file.hpp"
+#include "wallfollow_rl/yaml_reader.hpp"
 
 namespace wallfollow_rl
 {
@@ -20,21 +21,26 @@ namespace
 const char* const kFormat = "wallfollow_rl/q_table";
 constexpr int kFormatVersion = 1;
 
+// Table files up to a few MB hold thousands of states; far larger is not a table.
+constexpr std::size_t kMaxQTableBytes = 64U << 20U;
+
+YamlReader reader(const std::string& source)
+{
+  return YamlReader(source, "Q-table", "Q-table file '" + source + "': ", kMaxQTableBytes);
+}
+
 [[noreturn]] void fail(const std::string& source, const std::string& what)
 {
-  throw QTableError("Q-table file '" + source + "': " + what);
+  reader(source).fail(what);
 }
 
 void checkKeys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& where,
                const std::string& source)
 {
-  for (const auto& kv : map)
+  const YAML::Node key = YamlReader::unknownKey(map, allowed);
+  if (key.IsDefined())
   {
-    const std::string key = kv.first.as<std::string>();
-    if (allowed.count(key) == 0)
-    {
-      fail(source, "unknown key '" + key + "' in " + where);
-    }
+    reader(source).fail(key, key.as<std::string>(), "unknown key '" + key.as<std::string>() + "' in " + where);
   }
 }
 
@@ -53,7 +59,7 @@ T scalarAs(const YAML::Node& n, const std::string& field, const std::string& sou
 {
   if (!n.IsScalar())
   {
-    fail(source, "'" + field + "' must be a " + type);
+    reader(source).fail(n, field, "'" + field + "' must be a " + type);
   }
   try
   {
@@ -61,7 +67,7 @@ T scalarAs(const YAML::Node& n, const std::string& field, const std::string& sou
   }
   catch (const YAML::Exception&)
   {
-    fail(source, "'" + field + "' must be a " + type + ", got '" + n.Scalar() + "'");
+    reader(source).fail(n, field, "'" + field + "' must be a " + type + ", got '" + n.Scalar() + "'");
   }
 }
 
@@ -73,11 +79,11 @@ double finiteValue(const YAML::Node& n, const std::string& field, const std::str
   // YAML spells the special values .nan and .inf, which strtod does not read.
   if ((text.empty() || end == text.c_str() || *end != '\0') && !YAML::convert<double>::decode(n, v))
   {
-    fail(source, "'" + field + "' must be a number, got '" + text + "'");
+    reader(source).fail(n, field, "'" + field + "' must be a number, got '" + text + "'");
   }
   if (!std::isfinite(v))
   {
-    fail(source, "'" + field + "' is not finite (" + text + ")");
+    reader(source).fail(n, field, "'" + field + "' is not finite (" + text + ")");
   }
   return v;
 }
@@ -86,7 +92,7 @@ ActionValues readRow(const YAML::Node& n, const std::string& field, const std::s
 {
   if (!n.IsSequence() || n.size() != static_cast<std::size_t>(kNumActions))
   {
-    fail(source, "'" + field + "' must be a list of " + std::to_string(kNumActions) + " values");
+    reader(source).fail(n, field, "'" + field + "' must be a list of " + std::to_string(kNumActions) + " values");
   }
   ActionValues row{};
   for (std::size_t a = 0; a < row.size(); ++a)
@@ -313,15 +319,7 @@ std::string qTableToYaml(const QTableFile& file)
 
 QTableFile qTableFromYaml(const std::string& text, const std::string& source)
 {
-  YAML::Node root;
-  try
-  {
-    root = YAML::Load(text);
-  }
-  catch (const YAML::Exception& e)
-  {
-    fail(source, std::string("not valid YAML: ") + e.what());
-  }
+  const YAML::Node root = reader(source).parse(text);
   if (!root.IsMap())
   {
     fail(source, "the top level must be a map");
@@ -398,15 +396,7 @@ void saveQTable(const std::string& path, const QTableFile& file)
 
 QTableFile loadQTable(const std::string& path)
 {
-  // A table of thousands of states is a few MB; far larger is not a table.
-  constexpr std::size_t kMaxQTableBytes = 64U << 20U;
-  std::string text;
-  const std::string problem = readTextFile(path, kMaxQTableBytes, "Q-table", &text);
-  if (!problem.empty())
-  {
-    throw QTableError("Q-table file '" + path + "': " + problem);
-  }
-  return qTableFromYaml(text, path);
+  return qTableFromYaml(reader(path).readText(), path);
 }
 
 }  // namespace wallfollow_rl

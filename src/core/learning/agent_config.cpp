@@ -1,5 +1,5 @@
 #include "wallfollow_rl/agent_config.hpp"
-#include "wallfollow_rl/text_file.hpp"
+#include "wallfollow_rl/yaml_reader.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -14,9 +14,22 @@ namespace wallfollow_rl
 {
 namespace
 {
+// Presets as files (loadYamlFile) and as text or parameter trees: their errors read
+// "learner configuration 'SOURCE': [line N: ]what" (parameter trees have no lines).
+YamlReader reader(const std::string& source)
+{
+  return YamlReader(source, "preset", "learner configuration '" + source + "': ", 1U << 20U);
+}
+
 [[noreturn]] void fail(const std::string& source, const std::string& what)
 {
-  throw std::runtime_error("learner configuration '" + source + "': " + what);
+  reader(source).fail(what);
+}
+
+[[noreturn]] void fail(const std::string& source, const YAML::Node& at, const std::string& field,
+                       const std::string& what)
+{
+  reader(source).fail(at, field, what);
 }
 
 // The value of `node` among the named options, in the order given; anything else is an error
@@ -35,14 +48,14 @@ T choice(const YAML::Node& node, const std::string& key, const std::vector<std::
     }
     names += (i == 0 ? "" : (i + 1 == options.size() ? " or " : ", ")) + options[i].first;
   }
-  fail(source, "'" + key + "' must be " + names + ", got '" + value + "'");
+  fail(source, node, key, "'" + key + "' must be " + names + ", got '" + value + "'");
 }
 
 double number(const YAML::Node& n, const std::string& field, const std::string& source)
 {
   if (!n.IsScalar())
   {
-    fail(source, "'" + field + "' must be a number");
+    fail(source, n, field, "'" + field + "' must be a number");
   }
   try
   {
@@ -55,7 +68,7 @@ double number(const YAML::Node& n, const std::string& field, const std::string& 
     {
       return b ? 1.0 : 0.0;
     }
-    fail(source, "'" + field + "' must be a number, got '" + n.Scalar() + "'");
+    fail(source, n, field, "'" + field + "' must be a number, got '" + n.Scalar() + "'");
   }
 }
 
@@ -64,7 +77,7 @@ bool boolean(const YAML::Node& n, const std::string& field, const std::string& s
   bool b = false;
   if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b))
   {
-    fail(source, "'" + field + "' must be true or false");
+    fail(source, n, field, "'" + field + "' must be true or false");
   }
   return b;
 }
@@ -78,7 +91,7 @@ public:
   {
     if (node_ && !node_.IsMap())
     {
-      fail(source_, "'" + name_ + "' must be a map");
+      fail(source_, node_, name_, "'" + name_ + "' must be a map");
     }
   }
   void read(const std::string& key, double& value)
@@ -95,7 +108,7 @@ public:
     read(key, v);
     if (v != std::floor(v) || std::abs(v) > 1e6)
     {
-      fail(source_, "'" + name_ + "." + key + "' must be an integer");
+      fail(source_, node_ ? node_[key] : node_, name_ + "." + key, "'" + name_ + "." + key + "' must be an integer");
     }
     value = static_cast<int>(v);
   }
@@ -119,7 +132,7 @@ public:
     const std::string field = name_ + "." + key;
     if (!list.IsSequence() || list.size() != N)
     {
-      fail(source_, "'" + field + "' must be a list of " + std::to_string(N) + " numbers");
+      fail(source_, list, field, "'" + field + "' must be a list of " + std::to_string(N) + " numbers");
     }
     for (std::size_t i = 0; i < N; ++i)
     {
@@ -138,7 +151,7 @@ public:
     const std::string field = name_ + "." + key;
     if (!list.IsSequence() || list.size() < min_size)
     {
-      fail(source_, "'" + field + "' must be a list of at least " + std::to_string(min_size) + " numbers");
+      fail(source_, list, field, "'" + field + "' must be a list of at least " + std::to_string(min_size) + " numbers");
     }
     values.assign(list.size(), 0.0);
     for (std::size_t i = 0; i < list.size(); ++i)
@@ -163,7 +176,7 @@ public:
       const std::string key = kv.first.as<std::string>();
       if (known_.count(key) == 0)
       {
-        fail(source_, "unknown key '" + name_ + "." + key + "'");
+        fail(source_, kv.first, name_ + "." + key, "unknown key '" + name_ + "." + key + "'");
       }
     }
   }
@@ -209,7 +222,7 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
   }
   if (!root.IsMap())
   {
-    fail(source, "the top level must be a map");
+    fail(source, root, "", "the top level must be a map");
   }
   const std::set<std::string> scalars = { "decision", "discount", "alpha", "gamma", "linear_speed", "seed" };
   const std::set<std::string> sections = { "state", "reward", "exploration", "episode", "actions" };
@@ -218,7 +231,7 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
     const std::string key = kv.first.as<std::string>();
     if (scalars.count(key) == 0 && sections.count(key) == 0 && also_allowed.count(key) == 0 && !kv.second.IsMap())
     {
-      fail(source, "unknown key '" + key + "'");
+      fail(source, kv.first, key, "unknown key '" + key + "'");
     }
   }
   if (root["decision"])
@@ -250,7 +263,7 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
     const double seed = number(root["seed"], "seed", source);
     if (seed < 0.0 || seed != static_cast<double>(static_cast<std::uint64_t>(seed)))
     {
-      fail(source, "'seed' must be a non-negative integer");
+      fail(source, root["seed"], "seed", "'seed' must be a non-negative integer");
     }
     c.seed = static_cast<std::uint64_t>(seed);
   }
@@ -321,7 +334,7 @@ std::map<std::string, double> strategyExtraFromYaml(const YAML::Node& root, cons
   }
   if (!section.IsMap())
   {
-    fail(source, "'" + algorithm + "' must be a map of the strategy's parameters");
+    fail(source, section, algorithm, "'" + algorithm + "' must be a map of the strategy's parameters");
   }
   for (const auto& kv : section)
   {
@@ -340,9 +353,9 @@ void rejectTags(const YAML::Node& node, const std::string& path)
   const std::string& tag = node.Tag();
   if (tag.size() > 1 && tag[0] == '!')
   {
-    throw std::runtime_error("learner configuration '" + path + "': line " + std::to_string(node.Mark().line + 1) +
-                             ": the tag " + tag + " is not supported (write the plain value, angles in degrees " +
-                             "where the key says so)");
+    reader(path).fail(
+        node, "",
+        "the tag " + tag + " is not supported (write the plain value, angles in degrees where the key says so)");
   }
   if (node.IsMap())
   {
@@ -385,22 +398,9 @@ void overlayYaml(YAML::Node base, const YAML::Node& overlay)
 
 YAML::Node loadYamlFile(const std::string& path)
 {
-  std::string text;
-  const std::string problem = readTextFile(path, 1U << 20U, "preset", &text);
-  if (!problem.empty())
-  {
-    throw std::runtime_error("learner configuration '" + path + "': " + problem);
-  }
-  try
-  {
-    YAML::Node root = YAML::Load(text);
-    rejectTags(root, path);
-    return root;
-  }
-  catch (const YAML::Exception& e)
-  {
-    throw std::runtime_error("learner configuration '" + path + "': not valid YAML: " + e.what());
-  }
+  const YAML::Node root = reader(path).load();
+  rejectTags(root, path);
+  return root;
 }
 
 std::map<std::string, std::string> describeAgentConfig(const AgentConfig& c)
@@ -501,8 +501,8 @@ ActionConfig actionConfigFromMetadata(const std::map<std::string, std::string>& 
     const double v = std::strtod(it->second.c_str(), &end);
     if (it->second.empty() || *end != '\0' || !std::isfinite(v))
     {
-      throw std::runtime_error("Q-table file '" + source + "': metadata.hyperparameters.actions." + actionName(a) +
-                               ": not a number: '" + it->second + "'");
+      throw ConfigError("Q-table file '" + source + "': metadata.hyperparameters.actions." + actionName(a) +
+                        ": not a number: '" + it->second + "'");
     }
     c.angular[static_cast<std::size_t>(a)] = v;
   }
@@ -541,8 +541,8 @@ StateConfig stateConfigFromMetadata(const std::map<std::string, std::string>& hy
     }
     catch (const YAML::Exception& e)
     {
-      throw std::runtime_error("Q-table file '" + source + "': metadata.hyperparameters." + kv.first + ": not YAML: '" +
-                               kv.second + "'");
+      throw ConfigError("Q-table file '" + source + "': metadata.hyperparameters." + kv.first + ": not YAML: '" +
+                        kv.second + "'");
     }
   }
   return agentConfigFromYaml(root, source + " (metadata.hyperparameters)").state;
@@ -588,7 +588,7 @@ std::vector<std::string> tableConflicts(const std::map<std::string, std::string>
   }
   catch (const std::invalid_argument& e)
   {
-    throw std::runtime_error("Q-table file '" + source + "': the stored state space is invalid: " + e.what());
+    throw ConfigError("Q-table file '" + source + "': the stored state space is invalid: " + e.what());
   }
   std::map<std::string, std::string> want = describeAgentConfig(requested);
   for (const auto& kv : strategy_described)

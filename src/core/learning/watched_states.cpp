@@ -7,32 +7,35 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "wallfollow_rl/text_file.hpp"
+#include "wallfollow_rl/yaml_reader.hpp"
 
 namespace wallfollow_rl
 {
 namespace
 {
+YamlReader reader(const std::string& source)
+{
+  return YamlReader(source, "watched-states", "watched-states file '" + source + "': ", 1U << 20U);
+}
+
 [[noreturn]] void fail(const std::string& source, const std::string& what)
 {
-  throw std::runtime_error("watched-states file '" + source + "': " + what);
+  reader(source).fail(what);
+}
+
+[[noreturn]] void fail(const std::string& source, const YAML::Node& at, const std::string& field,
+                       const std::string& what)
+{
+  reader(source).fail(at, field, what);
 }
 }  // namespace
 
 WatchedStates WatchedStates::fromYaml(const std::string& text, const std::string& source)
 {
-  YAML::Node root;
-  try
-  {
-    root = YAML::Load(text);
-  }
-  catch (const YAML::Exception& e)
-  {
-    fail(source, std::string("not valid YAML: ") + e.what());
-  }
+  const YAML::Node root = reader(source).parse(text);
   if (!root.IsMap() || root.size() == 0)
   {
-    fail(source, "the top level must be a map from action name to a list of state labels");
+    fail(source, root, "", "the top level must be a map from action name to a list of state labels");
   }
   WatchedStates w;
   for (const auto& kv : root)
@@ -41,11 +44,12 @@ WatchedStates WatchedStates::fromYaml(const std::string& text, const std::string
     const int action = actionFromName(name);
     if (action < 0)
     {
-      fail(source, "'" + name + "' is not an action name");
+      // Its keys are the action names: anything else is an unknown key.
+      fail(source, kv.first, name, "'" + name + "' is not an action name (unknown key)");
     }
     if (!kv.second.IsSequence() || kv.second.size() == 0)
     {
-      fail(source, "'" + name + "' must be a non-empty list of state labels");
+      fail(source, kv.second, name, "'" + name + "' must be a non-empty list of state labels");
     }
     for (std::size_t i = 0; i < kv.second.size(); ++i)
     {
@@ -55,11 +59,11 @@ WatchedStates WatchedStates::fromYaml(const std::string& text, const std::string
       const int state = paperStateSpace().fromLabel(label);
       if (state < 0)
       {
-        fail(source, "'" + field + "' is not a state label: '" + label + "'");
+        fail(source, item, field, "'" + field + "' is not a state label: '" + label + "'");
       }
       if (w.correct_[static_cast<std::size_t>(state)] >= 0)
       {
-        fail(source, "'" + field + "': state '" + label + "' is listed twice");
+        fail(source, item, field, "'" + field + "': state '" + label + "' is listed twice");
       }
       w.correct_[static_cast<std::size_t>(state)] = action;
     }
@@ -69,13 +73,7 @@ WatchedStates WatchedStates::fromYaml(const std::string& text, const std::string
 
 WatchedStates WatchedStates::load(const std::string& path)
 {
-  std::string text;
-  const std::string problem = readTextFile(path, 1U << 20U, "watched-states", &text);
-  if (!problem.empty())
-  {
-    fail(path, problem);
-  }
-  return fromYaml(text, path);
+  return fromYaml(reader(path).readText(), path);
 }
 
 std::vector<int> WatchedStates::statesOf(int action) const

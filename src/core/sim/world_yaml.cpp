@@ -1,5 +1,5 @@
 // Reading and validating world YAML (format in worlds/README.md). Every error names the file
-// and the field.
+// and the field, and carries the line where the fault is at one node (ConfigError::line).
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -38,21 +38,26 @@ public:
 
   [[noreturn]] void fail(const std::string& field, const std::string& problem) const
   {
-    throw WorldError(source_ + ": " + field + ": " + problem);
+    throw WorldError(source_ + ": " + field + ": " + problem, source_, 0, field);
+  }
+  // The same at a node: the error carries its line.
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& field, const std::string& problem) const
+  {
+    throw WorldError(source_ + ": " + field + ": " + problem, source_, lineOf(at), field);
   }
 
   void onlyKeys(const YAML::Node& map, const std::string& field, const std::set<std::string>& allowed) const
   {
     if (!map.IsMap())
     {
-      fail(field.empty() ? "(document)" : field, "must be a mapping");
+      fail(map, field.empty() ? "(document)" : field, "must be a mapping");
     }
     for (const auto& kv : map)
     {
       const std::string key = kv.first.as<std::string>();
       if (allowed.count(key) == 0)
       {
-        fail(join(field, key), "unknown key");
+        fail(kv.first, join(field, key), "unknown key");
       }
     }
   }
@@ -62,7 +67,7 @@ public:
     const YAML::Node n = map[key];
     if (!n)
     {
-      fail(join(field, key), "missing");
+      fail(map, join(field, key), "missing");
     }
     return n;
   }
@@ -71,7 +76,7 @@ public:
   {
     if (!n.IsScalar())
     {
-      fail(field, "must be a number");
+      fail(n, field, "must be a number");
     }
     double v = 0.0;
     try
@@ -80,11 +85,11 @@ public:
     }
     catch (const YAML::Exception&)
     {
-      fail(field, "must be a number, got '" + n.Scalar() + "'");
+      fail(n, field, "must be a number, got '" + n.Scalar() + "'");
     }
     if (!std::isfinite(v))
     {
-      fail(field, "must be finite");
+      fail(n, field, "must be finite");
     }
     return v;
   }
@@ -95,7 +100,7 @@ public:
     const double v = number(n, field);
     if (std::abs(v) > kMaxWorldCoordinate)
     {
-      fail(field, show(v) + " is outside the world's coordinate range " + kRange);
+      fail(n, field, show(v) + " is outside the world's coordinate range " + kRange);
     }
     return v;
   }
@@ -106,7 +111,7 @@ public:
     const double v = number(n, field);
     if (std::abs(v) > kMaxExtent)
     {
-      fail(field, show(v) + " is longer than the world's coordinate range " + kRange + " allows");
+      fail(n, field, show(v) + " is longer than the world's coordinate range " + kRange + " allows");
     }
     return v;
   }
@@ -125,7 +130,7 @@ public:
   {
     if (!n.IsScalar() || n.Scalar().empty())
     {
-      fail(field, "must be a non-empty string");
+      fail(n, field, "must be a non-empty string");
     }
     return n.Scalar();
   }
@@ -152,7 +157,7 @@ private:
   {
     if (!n.IsSequence() || n.size() != count)
     {
-      fail(field, "must be a list of " + std::to_string(count) + " numbers");
+      fail(n, field, "must be a list of " + std::to_string(count) + " numbers");
     }
     std::vector<double> out;
     for (std::size_t i = 0; i < count; ++i)
@@ -430,15 +435,7 @@ World parseWorld(const std::string& yaml_text, const std::string& source)
   {
     reader.fail("(document)", problem);
   }
-  YAML::Node root;
-  try
-  {
-    root = YAML::Load(yaml_text);
-  }
-  catch (const YAML::Exception& e)
-  {
-    reader.fail("line " + std::to_string(e.mark.line + 1), "not valid YAML: " + e.msg);
-  }
+  const YAML::Node root = YamlReader(source, "world", source + ": ", kMaxWorldFileBytes).parse(yaml_text);
   World w;
   try
   {
@@ -447,7 +444,7 @@ World parseWorld(const std::string& yaml_text, const std::string& source)
   catch (const YAML::Exception& e)
   {
     // Safety net for shapes the reader does not anticipate (e.g. a mapping where a key was expected).
-    reader.fail("line " + std::to_string(e.mark.line + 1), e.msg);
+    throw WorldError(source + ": line " + std::to_string(e.mark.line + 1) + ": " + e.msg, source, e.mark.line + 1);
   }
   w.source = source;
   return w;
@@ -456,13 +453,7 @@ World parseWorld(const std::string& yaml_text, const std::string& source)
 World loadWorld(const std::string& path)
 {
   // Checked before parsing: YAML of tens of megabytes takes minutes and gigabytes to parse.
-  std::string text;
-  const std::string problem = readTextFile(path, kMaxWorldFileBytes, "world", &text);
-  if (!problem.empty())
-  {
-    throw WorldError(path + ": (file): " + problem);
-  }
-  return parseWorld(text, path);
+  return parseWorld(YamlReader(path, "world", path + ": (file): ", kMaxWorldFileBytes).readText(), path);
 }
 
 }  // namespace wallfollow_rl
