@@ -188,6 +188,7 @@ add_library(wallfollow_rl_learner_ros
   src/ros/learner/learner_progress.cpp
   src/ros/learner/collision_tracker.cpp
   src/ros/learner/episode_loop.cpp
+  src/ros/learner/reset_client.cpp
   src/ros/learner/run_controller.cpp
 )
 target_compile_definitions(wallfollow_rl_learner_ros PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}")
@@ -207,7 +208,7 @@ target_link_libraries(learner wallfollow_rl_learner_ros)
 # =====================================================================================
 # ---- evaluation targets ----
 add_executable(evaluator src/nodes/evaluator_node.cpp src/ros/evaluator/evaluator_ros.cpp src/ros/evaluator/evaluator_streams.cpp
-               src/ros/evaluator/evaluator_simulator.cpp)
+               src/ros/evaluator/evaluator_simulator.cpp src/ros/evaluator/evaluator_result.cpp)
 target_link_libraries(evaluator wallfollow_rl_core ${catkin_LIBRARIES})
 add_dependencies(evaluator ${PROJECT_NAME}_generate_messages_cpp)
 

@@ -2,6 +2,7 @@
 #include "wallfollow_rl/evaluator_ros.hpp"
 #include "wallfollow_rl/world_evaluation.hpp"
 
+#include "evaluator_result.hpp"
 #include "evaluator_simulator.hpp"
 #include "evaluator_streams.hpp"
 
@@ -10,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <iostream>
 #include <iterator>
 #include <limits>
 #include <stdexcept>
@@ -250,28 +250,7 @@ int EvaluatorRos::finish(const std::string& why)
   const MessageCounts& counts = streams_->counts();
   pairing_->writeTrajectory(trajectory_);
   trajectory_.flush();
-  int code = 0;
-  try
-  {
-    writeEvaluationYaml(out_dir_ + "/evaluation.yaml", context_, config_.stop, metrics, counts);
-  }
-  catch (const std::runtime_error& e)
-  {
-    ROS_ERROR_STREAM_NAMED(kName, e.what());
-    code = 1;
-  }
-  if (counts.scan_gaps > 0 || counts.uncommanded > 0 || counts.pose_mismatch > 0)
-  {
-    ROS_WARN_STREAM_NAMED(kName, counts.scan_gaps << " scan gaps, " << counts.uncommanded << " samples without a "
-                                                  << "command, " << counts.pose_mismatch
-                                                  << " without a pose of their own");
-  }
-  std_msgs::String done;
-  done.data = out_dir_ + "/evaluation.yaml";
-  result_pub_.publish(done);
-  std::cout << formatSummary(context_, metrics, counts) << "  results               " << out_dir_
-            << "/evaluation.yaml\n"
-            << std::flush;
+  int code = publishEvaluationResult(out_dir_, context_, config_.stop, metrics, counts, result_pub_);
   if (!why.empty())
   {
     ROS_WARN_STREAM_NAMED(kName, "evaluation ended early: " << why);

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "wallfollow_rl/Reset.h"
 #include "wallfollow_rl/wall_log.hpp"
 
 namespace wallfollow_rl
@@ -22,6 +21,7 @@ EpisodeLoop::EpisodeLoop(ros::NodeHandle nh, LearnerSetup& setup, LearnerOutput&
     collisions_(nh, setup.settings()),
     unusable_(setup.agent(), setup.settings().min_scan_returns),
     progress_(setup.settings(), setup.episodesDone() + 1),
+    reset_client_(nh),
     next_episode_(setup.episodesDone() + 1),
     episodes_done_(setup.episodesDone())
 {}
@@ -40,9 +40,7 @@ void EpisodeLoop::connect()
   }
   if (settings_.use_reset)
   {
-    // Persistent: one connection for every episode's reset instead of a master look-up and a
-    // connection each (requestReset makes a new one if the simulator went away).
-    reset_client_ = nh_.serviceClient<wallfollow_rl::Reset>("reset", true);
+    reset_client_.connect();
     phase_ = Phase::kConnecting;
   }
   else
@@ -104,31 +102,12 @@ void EpisodeLoop::ignoreBefore(const ros::Time& stamp)
 
 bool EpisodeLoop::requestReset()
 {
-  wallfollow_rl::Reset srv;
-  if (setup_.starts())
+  ros::Time stamp;
+  if (!reset_client_.reset(setup_.starts(), next_episode_, &stamp))
   {
-    srv.request.start = setup_.starts()->startFor(next_episode_);
-  }
-  else
-  {
-    srv.request.random = true;
-  }
-  if (!reset_client_.isValid())
-  {
-    reset_client_ = nh_.serviceClient<wallfollow_rl::Reset>("reset", true);
-  }
-  if (!reset_client_.call(srv) || !srv.response.success)
-  {
-    if (!reset_client_.isValid())
-    {
-      reset_client_ = nh_.serviceClient<wallfollow_rl::Reset>("reset", true);
-    }
-    WF_ERROR_WALL_THROTTLE(5.0, kLog,
-                           "reset of the simulator failed: " << (srv.response.message.empty() ? std::string("no answer")
-                                                                                              : srv.response.message));
     return false;
   }
-  ignoreBefore(srv.response.stamp);
+  ignoreBefore(stamp);
   return true;
 }
 

@@ -12,6 +12,7 @@
 #include "learner_output.hpp"
 #include "learner_setup.hpp"
 #include "learner_progress.hpp"
+#include "reset_client.hpp"
 #include "wallfollow_rl/scan_view_ros.hpp"
 
 namespace wallfollow_rl
@@ -77,7 +78,7 @@ private:
   UnusableScans unusable_;
   ProgressReport progress_;
   std::unique_ptr<BagComparison> bag_;  // evaluate on a played bag with ~compare_recorded
-  ros::ServiceClient reset_client_;
+  ResetClient reset_client_;
 
   Phase phase_ = Phase::kConnecting;
   int next_episode_ = 1;  // 1-based number of the episode to run next
