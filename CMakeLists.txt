@@ -28,6 +28,10 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED ode)
 find_package(yaml-cpp REQUIRED)
 
+# The Python package python/wallfollow_rl (setup.py), beside the generated messages; before
+# generate_messages, as catkin requires.
+catkin_python_setup()
+
 add_message_files(FILES
   Collision.msg
   EpisodeStats.msg
@@ -76,6 +80,7 @@ set(LEARN_CORE_SOURCES
   src/core/learning/exploration.cpp
   src/core/io/q_table_io.cpp
   src/core/io/text_file.cpp
+  src/core/io/yaml_reader.cpp
   src/core/io/atomic_write.cpp
   src/core/learning/update_strategy.cpp
   src/core/learning/strategy_loader.cpp
@@ -113,7 +118,8 @@ target_link_libraries(wallfollow_rl_core ${ODE_LIBRARIES} ${YAML_CPP_LIBRARIES})
 # Simulator: ROS adapter and node
 # =====================================================================================
 # ---- simulator targets ----
-add_library(wallfollow_rl_simulator_ros src/ros/simulator/simulator_ros.cpp src/ros/simulator/simulator_publish.cpp)
+add_library(wallfollow_rl_simulator_ros src/ros/simulator/simulator_ros.cpp src/ros/simulator/simulator_params.cpp
+            src/ros/simulator/simulator_publisher.cpp)
 add_dependencies(wallfollow_rl_simulator_ros ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(wallfollow_rl_simulator_ros wallfollow_rl_core ${catkin_LIBRARIES})
 
@@ -175,7 +181,17 @@ target_link_libraries(wallfollow_rl_strategy_loader wallfollow_rl_strategies ${c
 add_executable(make_hand_table src/tools/make_hand_table.cpp)
 target_link_libraries(make_hand_table wallfollow_rl_core)
 
-add_library(wallfollow_rl_learner_ros src/ros/learner/learner_ros.cpp src/ros/learner/learner_ros_loop.cpp src/ros/learner/learner_params.cpp)
+add_library(wallfollow_rl_learner_ros
+  src/ros/learner/learner_ros.cpp
+  src/ros/learner/learner_params.cpp
+  src/ros/learner/learner_setup.cpp
+  src/ros/learner/learner_output.cpp
+  src/ros/learner/learner_progress.cpp
+  src/ros/learner/collision_tracker.cpp
+  src/ros/learner/episode_loop.cpp
+  src/ros/learner/reset_client.cpp
+  src/ros/learner/run_controller.cpp
+)
 target_compile_definitions(wallfollow_rl_learner_ros PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}")
 target_link_libraries(wallfollow_rl_learner_ros wallfollow_rl_core wallfollow_rl_strategy_loader ${catkin_LIBRARIES})
 add_dependencies(wallfollow_rl_learner_ros ${PROJECT_NAME}_generate_messages_cpp)
@@ -192,7 +208,8 @@ target_link_libraries(learner wallfollow_rl_learner_ros)
 # Evaluation, baselines and tools
 # =====================================================================================
 # ---- evaluation targets ----
-add_executable(evaluator src/nodes/evaluator_node.cpp src/ros/evaluator/evaluator_ros.cpp src/ros/evaluator/evaluator_ros_samples.cpp)
+add_executable(evaluator src/nodes/evaluator_node.cpp src/ros/evaluator/evaluator_ros.cpp src/ros/evaluator/evaluator_streams.cpp
+               src/ros/evaluator/evaluator_simulator.cpp src/ros/evaluator/evaluator_result.cpp)
 target_link_libraries(evaluator wallfollow_rl_core ${catkin_LIBRARIES})
 add_dependencies(evaluator ${PROJECT_NAME}_generate_messages_cpp)
 
@@ -209,8 +226,6 @@ catkin_install_python(PROGRAMS
   scripts/launch_checked.py
   scripts/world_suite.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-# The scripts import these modules from their own directory.
-install(FILES scripts/eval_common.py scripts/experiment_hosts.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- end evaluation targets ----
 
@@ -242,7 +257,7 @@ target_link_libraries(pd_state_actions wallfollow_rl_in_process ${catkin_LIBRARI
 # Offline learning (core, ROS-free) and the bag comparison of evaluate mode join the existing
 # libraries here, so the other sections stay untouched.
 target_sources(wallfollow_rl_core PRIVATE src/core/offline/offline_learner.cpp src/core/offline/recorded_actions.cpp)
-target_sources(wallfollow_rl_learner_ros PRIVATE src/ros/learner/learner_ros_bag.cpp)
+target_sources(wallfollow_rl_learner_ros PRIVATE src/ros/learner/bag_comparison.cpp)
 
 add_library(wallfollow_rl_bag src/ros/bag/bag_steps.cpp)
 add_dependencies(wallfollow_rl_bag ${PROJECT_NAME}_generate_messages_cpp)
@@ -252,8 +267,6 @@ add_executable(learn_from_bag src/tools/learn_from_bag.cpp)
 target_compile_definitions(learn_from_bag PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}")
 target_link_libraries(learn_from_bag wallfollow_rl_bag wallfollow_rl_strategy_loader ${catkin_LIBRARIES})
 install(TARGETS learn_from_bag RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-# Imported by plot_learning.py and plot_trajectory.py for bag inputs.
-install(FILES scripts/bag_data.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # Lossless recording: the verdict (core), the producers' ledger (simulator and learner) and the
 # recorder node that replaces `rosbag record` in record.launch.
@@ -263,7 +276,7 @@ add_dependencies(wallfollow_rl_record_ledger ${PROJECT_NAME}_generate_messages_c
 target_link_libraries(wallfollow_rl_record_ledger ${catkin_LIBRARIES})
 target_link_libraries(wallfollow_rl_simulator_ros wallfollow_rl_record_ledger)
 target_link_libraries(wallfollow_rl_learner_ros wallfollow_rl_record_ledger)
-add_executable(bag_recorder src/nodes/bag_recorder_node.cpp src/ros/bag/bag_recorder.cpp)
+add_executable(bag_recorder src/nodes/bag_recorder_node.cpp src/ros/bag/bag_recorder.cpp src/ros/bag/split_bag.cpp)
 add_dependencies(bag_recorder ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(bag_recorder wallfollow_rl_core ${catkin_LIBRARIES})
 install(TARGETS bag_recorder RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
