@@ -291,7 +291,7 @@ install(TARGETS wallfollow_rl_record_ledger
 # Seeded generated worlds (core, ROS-free) and the tool that writes them as YAML; the core sources
 # join the existing library here, so the other sections stay untouched.
 target_sources(wallfollow_rl_core PRIVATE src/core/sim/world_yaml_writer.cpp src/core/sim/world_generator.cpp
-               src/core/sim/world_generator_checks.cpp)
+               src/core/sim/world_generator_checks.cpp src/core/sim/world_list.cpp)
 add_executable(generate_world src/tools/generate_world.cpp)
 target_link_libraries(generate_world wallfollow_rl_core ${catkin_LIBRARIES})
 # ---- end world generator ----

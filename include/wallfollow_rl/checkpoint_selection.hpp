@@ -31,6 +31,11 @@ struct CheckpointScore
   SuiteFigures figures;
 };
 
+// The metadata.selection line of a chosen table: its episode, how many checkpoints it was chosen
+// from (every `every` episodes from `from`), on which worlds (`worlds`, as given) and its score.
+std::string selectionNote(const CheckpointScore& best, std::size_t checkpoints, int every, int from, double seconds,
+                          const std::string& worlds);
+
 class CheckpointSelector
 {
 public:

@@ -29,7 +29,7 @@
 #include "wallfollow_rl/checkpoint_selection.hpp"
 #include "wallfollow_rl/greedy_runs.hpp"
 #include "wallfollow_rl/world_evaluation.hpp"
-#include "wallfollow_rl/world_generator.hpp"
+#include "wallfollow_rl/world_list.hpp"
 
 namespace wf = wallfollow_rl;
 
@@ -243,55 +243,10 @@ std::shared_ptr<wf::Agent> greedyAgent(wf::AgentConfig config, double seconds)
   return std::make_shared<wf::Agent>(config, nullptr);
 }
 
-// The worlds of a comma-separated list of names or paths, and of "dir:DIR" items (every DIR/*.yaml,
-// sorted), with their paths.
+// The worlds of a list (world_list.hpp), bare names from the package's worlds/.
 std::vector<std::pair<std::string, wf::World>> loadWorlds(const std::string& list, const std::string& pkg)
 {
-  std::vector<std::pair<std::string, wf::World>> worlds;
-  std::stringstream items(list);
-  std::string item;
-  while (std::getline(items, item, ','))
-  {
-    if (item.empty())
-      continue;
-    if (item.rfind("gen:", 0) == 0)
-    {
-      // The worlds generate_world writes for these seeds, read back as the file would be.
-      const std::string range = item.substr(4);
-      const std::size_t dash = range.find('-');
-      const long first = parseLong("gen:", range.substr(0, dash));
-      const long last = dash == std::string::npos ? first : parseLong("gen:", range.substr(dash + 1));
-      if (first < 0 || last < first)
-        throw std::invalid_argument("gen:A-B needs 0 <= A <= B, got 'gen:" + range + "'");
-      for (long seed = first; seed <= last; ++seed)
-      {
-        const wf::World world = wf::generateWorld(static_cast<std::uint64_t>(seed));
-        worlds.emplace_back("gen:" + std::to_string(seed), wf::parseWorld(wf::worldToYaml(world), world.name));
-      }
-      continue;
-    }
-    if (item.rfind("dir:", 0) == 0)
-    {
-      const std::string dir = item.substr(4);
-      if (!std::filesystem::is_directory(dir))
-        throw std::invalid_argument("no world directory '" + dir + "'");
-      std::vector<std::string> paths;
-      for (const auto& e : std::filesystem::directory_iterator(dir))
-        if (e.path().extension() == ".yaml")
-          paths.push_back(e.path().string());
-      std::sort(paths.begin(), paths.end());
-      if (paths.empty())
-        throw std::invalid_argument("world directory '" + dir + "' holds no .yaml file");
-      for (const std::string& path : paths)
-        worlds.emplace_back(path, wf::loadWorld(path));
-      continue;
-    }
-    const std::string path = wf::resolveWorldPath(item, pkg + "/worlds", "");
-    worlds.emplace_back(path, wf::loadWorld(path));
-  }
-  if (worlds.empty())
-    throw std::invalid_argument("no world given");
-  return worlds;
+  return wf::loadWorldList(list, pkg + "/worlds");
 }
 
 // Drives the greedy `table` (or the PD, or the hand-written table: --controller) from every start
@@ -521,14 +476,8 @@ public:
   wf::QTableFile chosen() const
   {
     wf::QTableFile file = selector_.bestTable();
-    const wf::CheckpointScore& b = selector_.bestScore();
-    char text[512];
-    std::snprintf(text, sizeof(text),
-                  "episode %d, best of %zu checkpoints (every %d episodes from %d) driven greedily for %.0f s from "
-                  "the %d starts of %s: %d crash-free, %.1f %% in band",
-                  b.episode, selector_.scores().size(), o_.select_every, from_, o_.select_seconds, b.figures.starts,
-                  names_.c_str(), b.figures.crash_free, 100.0 * b.figures.band);
-    file.metadata.selection = text;
+    file.metadata.selection = wf::selectionNote(selector_.bestScore(), selector_.scores().size(), o_.select_every,
+                                                from_, o_.select_seconds, names_);
     return file;
   }
 

@@ -1,5 +1,6 @@
 #include "wallfollow_rl/checkpoint_selection.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 #include <utility>
 
@@ -11,6 +12,21 @@ bool betterCheckpoint(const SuiteFigures& a, const SuiteFigures& b)
   if (a.crash_free != b.crash_free)
     return a.crash_free > b.crash_free;
   return a.band > b.band;
+}
+
+std::string selectionNote(const CheckpointScore& best, std::size_t checkpoints, int every, int from, double seconds,
+                          const std::string& worlds)
+{
+  char text[256];
+  std::snprintf(
+      text, sizeof(text),
+      "episode %d, best of %zu checkpoints (every %d episodes from %d) driven greedily for %.0f s from the %d "
+      "starts of ",
+      best.episode, checkpoints, every, from, seconds, best.figures.starts);
+  char score[96];
+  std::snprintf(score, sizeof(score), ": %d crash-free, %.1f %% in band", best.figures.crash_free,
+                100.0 * best.figures.band);
+  return text + worlds + score;
 }
 
 CheckpointSelector::CheckpointSelector(std::vector<World> worlds, const InProcessConfig& config,

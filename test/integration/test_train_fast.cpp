@@ -273,6 +273,6 @@ TEST_F(TrainFast, BadSelectionOptionsAreRejected)
   EXPECT_EQ(run("--episodes 10 --select-every 5 --select-from 11 --out " + (dir_ / "o").string()), 2);
   EXPECT_EQ(run("--episodes 10 --select-every 5 --select-seconds 0 --out " + (dir_ / "o").string()), 2);
   EXPECT_EQ(run("--episodes 10 --select-every 5 --select-worlds gen:9-3 --out " + (dir_ / "o").string()), 2);
-  EXPECT_NE(readFile(dir_ / "out.txt").find("gen:A-B needs 0 <= A <= B"), std::string::npos)
+  EXPECT_NE(readFile(dir_ / "out.txt").find("gen:A-B needs seeds 0 <= A <= B"), std::string::npos)
       << readFile(dir_ / "out.txt");
 }

@@ -266,7 +266,7 @@ TEST(TableConflicts, AResumedCheckpointMustContinueWithEveryStoredSetting)
 TEST(TableConflicts, AnInvalidStoredStateSpaceIsAnError)
 {
   const AgentConfig run = presetConfig("paper");
-  for (const std::string& bounds : { "[0.45, 0.35, 0.55, 0.75]", "[0.35, nan, 0.55, 0.75]", "[]" })
+  for (const std::string bounds : { "[0.45, 0.35, 0.55, 0.75]", "[0.35, nan, 0.55, 0.75]", "[]" })
   {
     std::map<std::string, std::string> stored = describeAgentConfig(run);
     stored["state.right_bounds"] = bounds;

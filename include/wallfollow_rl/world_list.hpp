@@ -1,0 +1,22 @@
+// A list of worlds as the tools and the learner take it on the command line or as a parameter.
+#pragma once
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "wallfollow_rl/world.hpp"
+
+namespace wallfollow_rl
+{
+
+// The worlds of a comma-separated list, each item
+// - a name (worlds_dir/NAME.yaml) or a path to a world file;
+// - dir:DIR: every DIR/*.yaml, sorted by path;
+// - gen:A-B (or gen:A): the generated worlds of seeds A..B, exactly as generate_world writes and
+//   the loader reads them back;
+// with the name each is known by (its path, or gen:SEED). Throws std::invalid_argument for an
+// empty list or a bad item, and the loader's error for a bad world file.
+std::vector<std::pair<std::string, World>> loadWorldList(const std::string& list, const std::string& worlds_dir);
+
+}  // namespace wallfollow_rl
