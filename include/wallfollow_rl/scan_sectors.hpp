@@ -51,8 +51,10 @@ bool inSector(double beam_deg, const Sector& sector);
 std::string scanProblem(const ScanView& scan, const std::vector<Sector>& sectors, int min_returns);
 
 // The default `min_returns` of every driver (the learner's and the PD follower's
-// ~min_scan_returns, the in-process trainer): far fewer than a scan beside any wall holds.
-constexpr int kDefaultMinScanReturns = 10;
+// ~min_scan_returns, the in-process trainer). Small: next to a thin wall seen edge-on (rounding the
+// free end of i_turn.yaml's 5 cm wall, on its line) a good scan holds only the 4-5 returns of the
+// wall's end face; at 10 the robot stopped there for good (the I-turn failed for every controller).
+constexpr int kDefaultMinScanReturns = 3;
 
 // Indices of the beams of `scan` that fall inside `sector` (useful to precompute once per scan
 // layout).

@@ -276,3 +276,12 @@ TEST_F(TrainFast, BadSelectionOptionsAreRejected)
   EXPECT_NE(readFile(dir_ / "out.txt").find("gen:A-B needs seeds 0 <= A <= B"), std::string::npos)
       << readFile(dir_ / "out.txt");
 }
+
+TEST_F(TrainFast, TheIturnIsDrivenPastAThinWallSeenEdgeOn)
+{
+  // Rounding the free end of i_turn.yaml's 5 cm wall, on its line, the scan holds only the few
+  // returns of the wall's end face: a good scan, on which the PD must keep driving (with a
+  // threshold of 10 returns the robot stopped there for good and the task failed).
+  ASSERT_EQ(run("--quiet --world i_turn --episodes 0 --controller pd --eval 60"), 0) << readFile(dir_ / "out.txt");
+  EXPECT_NE(readFile(dir_ / "out.txt").find("task i_turn: success"), std::string::npos) << readFile(dir_ / "out.txt");
+}
