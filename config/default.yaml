@@ -1,10 +1,13 @@
 # The package default. What it adds to the 60-state set-up (config/sixty_states.yaml, whose comments
 # below still apply) is chosen on paper.yaml and 20 generated validation worlds against the PD
 # baseline (docs/state_and_reward.md: scripts/world_suite.py): a heading feature, a reward whose
-# optimum is d_w itself, and a hard left at the robot's limit; train it for 2000 episodes (the
-# launch files' and train_fast's default). docs/results.md has the figures: trained 2000 episodes,
-# 9 of 10 seeds pass all five behaviour worlds and drive every start of paper.yaml for 300 s
-# without a collision; the time in band varies between seeds (33-87 %; the 60 states: 21-28 %).
+# optimum is d_w itself, and a hard left at the robot's limit. The package default table is this
+# preset trained for 3000 episodes with checkpoint selection:
+#   rosrun wallfollow_rl train_fast --episodes 3000 --select-every 100 --out DIR
+# (docs/results.md: 10 of 10 seeds pass all five behaviour worlds and drive every start of
+# paper.yaml for 300 s without a collision, 98.5 % of the starts of 20 unseen worlds). The launch
+# files and a plain train_fast train 2000 episodes and keep the last table (9 of 10 seeds pass; the
+# time in band varies more between seeds, 33-87 %; the 60 states: 21-28 %).
 # The watched-state ratios do not exist in this state space (180 states).
 #
 # From the 60-state set-up:

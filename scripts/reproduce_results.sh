@@ -23,7 +23,11 @@ start=$(date +%s)
 suite() { rosrun wallfollow_rl world_suite.py --out "$OUT/worlds_suite" --jobs 2 "$@" || failed=1; }
 suite --seeds 1-3 --variants paper,sixty_states,default,default_no_heading,default_paper_actions,default_paper_reward,default_multi \
   > "$OUT/worlds_suite_validation.md"
-suite --seeds 1-10 --variants paper,sixty_states,default --held-out > "$OUT/worlds_suite_held_out.md"
+# The package default (3000 episodes, checkpoint selection) against the 2000-episode last tables.
+suite --seeds 1-10 --variants default,default_selected_3000 > "$OUT/worlds_suite_selection.md"
+# The second held-out set (9100-9119); the first (9000-9019, the 2000-episode default) was reported once.
+suite --seeds 1-10 --variants paper,sixty_states,default,default_selected_3000 --held-out --eval-seed 9100 \
+  > "$OUT/worlds_suite_held_out.md"
 log "world suites: $OUT/worlds_suite_validation.md, $OUT/worlds_suite_held_out.md ($(( $(date +%s) - start )) s)"
 start=$(date +%s)
 # The 60-state set-up (the watched-state diagnostic exists only there); results in OUT/default.

@@ -6,8 +6,10 @@ variant that asks for them), then drives the greedy table from every start of pa
 each evaluation world for --seconds with scan noise, and prints one markdown table of the means
 over seeds beside the PD baseline and the hand-written table (driven on the same starts).
 
-World seed ranges (never mixed): training 1000+, validation 2000+ (choose on these), held-out
-9000+ (--held-out: report once). Worlds are generated into OUT/worlds/ on first use.
+World seed ranges (never mixed): training 1000+, validation 2000+ (choose on these), checkpoint
+selection 3000+ (train_fast --select-every, inside the default_selected* variants), held-out 9000+
+and 9100+ (--held-out [--eval-seed 9100]: report once). Worlds are generated into OUT/worlds/ on
+first use.
 
   world_suite.py --out /tmp/suite --seeds 1-3
   world_suite.py --out /tmp/suite --seeds 1-10 --variants sixty_states,default --held-out
