@@ -187,13 +187,15 @@ add_library(wallfollow_rl_learner_ros
   src/ros/learner/learner_setup.cpp
   src/ros/learner/learner_output.cpp
   src/ros/learner/learner_progress.cpp
+  src/ros/learner/learner_selection.cpp
   src/ros/learner/collision_tracker.cpp
   src/ros/learner/episode_loop.cpp
   src/ros/learner/reset_client.cpp
   src/ros/learner/run_controller.cpp
 )
 target_compile_definitions(wallfollow_rl_learner_ros PRIVATE WALLFOLLOW_RL_VERSION="${wallfollow_rl_VERSION}")
-target_link_libraries(wallfollow_rl_learner_ros wallfollow_rl_core wallfollow_rl_strategy_loader ${catkin_LIBRARIES})
+target_link_libraries(wallfollow_rl_learner_ros wallfollow_rl_core wallfollow_rl_in_process wallfollow_rl_strategy_loader
+                      ${catkin_LIBRARIES})
 add_dependencies(wallfollow_rl_learner_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(learner src/nodes/learner_node.cpp)

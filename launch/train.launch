@@ -26,6 +26,10 @@
   <arg name="alpha" default=""/>
   <arg name="gamma" default=""/>
   <arg name="collision_reward" default=""/>
+  <arg name="select_every" default="0" doc="checkpoint selection (docs/state_and_reward.md): every N episodes from select_from on, keep the table; at the end the best on select_worlds becomes q_table.yaml, the last q_table_last.yaml (0: none; the package default: 100 with episodes:=3000)"/>
+  <arg name="select_from" default="-1" doc="first episode a checkpoint may be chosen from (-1: half the episodes)"/>
+  <arg name="select_worlds" default="gen:3000-3019" doc="worlds of the selection: names, paths, dir:DIR, gen:A-B"/>
+  <arg name="select_seconds" default="150" doc="simulated seconds of each selection run"/>
   <arg name="wait_for_episode_subscriber" default="false" doc="true: training starts only once something subscribes to episode (a monitor that must see every episode)"/>
   <arg name="required" default="true" doc="the launch ends when the learner ends (false: for rostest)"/>
   <arg name="nodelet" default="false" doc="true: simulator and learner as nodelets in one manager (train_manager): messages in-process, without serialization; the same table as lockstep:=true"/>
@@ -77,6 +81,13 @@
     <!-- Recording: no step before the recorder listens, so the bag holds every transition. -->
     <param name="wait_for_recorder" value="$(arg record)"/>
     <param name="wait_for_episode_subscriber" value="$(arg wait_for_episode_subscriber)"/>
+    <param name="select_every" value="$(arg select_every)"/>
+    <param name="select_from" value="$(arg select_from)"/>
+    <param name="select_worlds" value="$(arg select_worlds)"/>
+    <param name="select_seconds" value="$(arg select_seconds)"/>
+    <!-- The simulator's, for the selection's in-process simulators. -->
+    <param name="noise" value="$(arg noise)"/>
+    <param name="scan_rate" value="$(arg scan_rate)"/>
     <param if="$(eval str(arg('decision')) != '')" name="decision" value="$(arg decision)"/>
     <param if="$(eval str(arg('discount')) != '')" name="discount" value="$(arg discount)"/>
     <param if="$(eval str(arg('alpha')) != '')" name="alpha" value="$(arg alpha)"/>

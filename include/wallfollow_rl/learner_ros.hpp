@@ -74,6 +74,17 @@ struct LearnerSettings
   // A scan with fewer real returns than this (or bad metadata, or a state sector without a beam)
   // is not driven on: the robot is stopped (zero cmd_vel) with a warning, in every mode.
   int min_scan_returns = kDefaultMinScanReturns;
+  // Checkpoint selection (docs/state_and_reward.md), as train_fast --select-*: every select_every
+  // episodes from select_from (-1: half the episodes) the table is kept in out/checkpoints/; when
+  // training ends each is driven in-process on select_worlds for select_seconds, the best becomes
+  // q_table.yaml and the last q_table_last.yaml. 0: no selection.
+  int select_every = 0;
+  int select_from = -1;
+  std::string select_worlds = "gen:3000-3019";
+  double select_seconds = 150.0;
+  // The simulator's scan noise and scan rate, for the selection's in-process simulators.
+  bool noise = true;
+  double scan_rate = 10.0;
 };
 
 // Parameter tree (XmlRpc) as YAML, so the core parser reads the learner's private parameters.

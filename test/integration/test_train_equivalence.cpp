@@ -4,6 +4,8 @@
 // (labels and values) must be identical; the metadata differs only in what each tool adds.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <string>
 
 #include "scratch_dir.hpp"
@@ -47,6 +49,37 @@ TEST_F(TrainEquivalence, TheDefaultPresetGivesTheSameTableOverRosAndInProcess)
   expectSameTable("default", 11751);
   // The default's table has the heading feature.
   EXPECT_NE(statesOf((dir_ / "ros_default" / "q_table.yaml").string()).find("heading=toward"), std::string::npos);
+}
+
+TEST_F(TrainEquivalence, CheckpointSelectionChoosesTheSameTableOverRosAndInProcess)
+{
+  // Checkpoints after episodes 10 and 12 (from half of the 12 on, every 5 and the last), each driven
+  // 20 s from the starts of one generated world: the same scores, the same chosen and last tables.
+  const std::string ros = (dir_ / "ros_selected").string();
+  const std::string fast = (dir_ / "fast_selected").string();
+  ASSERT_EQ(shell("ROS_MASTER_URI=http://localhost:11753 /usr/bin/python3 " + kLaunch + " --expect " + ros +
+                  "/q_table.yaml train.launch episodes:=12 seed:=3 select_every:=5 select_worlds:=gen:3000 "
+                  "select_seconds:=20 out:=" +
+                  ros + " > " + (dir_ / "ros.txt").string() + " 2>&1"),
+            0)
+      << readFile(dir_ / "ros.txt");
+  ASSERT_EQ(shell(std::string(TRAIN_FAST_PATH) + " --quiet --episodes 12 --seed 3 --select-every 5 " +
+                  "--select-worlds gen:3000 --select-seconds 20 --out " + fast + " > " + (dir_ / "fast.txt").string() +
+                  " 2>&1"),
+            0)
+      << readFile(dir_ / "fast.txt");
+  const std::string scores = readFile(ros + "/selection.csv");
+  EXPECT_EQ(std::count(scores.begin(), scores.end(), '\n'), 3) << scores;  // header + episodes 10, 12
+  EXPECT_EQ(scores, readFile(fast + "/selection.csv"));
+  ASSERT_FALSE(statesOf(ros + "/q_table.yaml").empty());
+  EXPECT_EQ(statesOf(ros + "/q_table.yaml"), statesOf(fast + "/q_table.yaml"));
+  EXPECT_EQ(statesOf(ros + "/q_table_last.yaml"), statesOf(fast + "/q_table_last.yaml"));
+  const std::string chosen = readFile(ros + "/q_table.yaml");
+  const auto note = chosen.find("selection: ");
+  ASSERT_NE(note, std::string::npos) << chosen;
+  const std::string line = chosen.substr(note, chosen.find('\n', note) - note);
+  EXPECT_NE(readFile(fast + "/q_table.yaml").find(line), std::string::npos) << line;
+  EXPECT_TRUE(std::filesystem::exists(ros + "/checkpoints/q_table_000010.yaml"));
 }
 
 TEST_F(TrainEquivalence, ThePaperPresetGivesTheSameTableOverRosAndInProcess)

@@ -22,6 +22,7 @@ EpisodeLoop::EpisodeLoop(ros::NodeHandle nh, LearnerSetup& setup, LearnerOutput&
     unusable_(setup.agent(), setup.settings().min_scan_returns),
     progress_(setup.settings(), setup.episodesDone() + 1),
     reset_client_(nh),
+    selection_(setup),
     next_episode_(setup.episodesDone() + 1),
     episodes_done_(setup.episodesDone())
 {}
@@ -228,6 +229,10 @@ void EpisodeLoop::endEpisode()
     {
       setup_.save(setup_.outPath("checkpoint.yaml"), episodes_done_);
     }
+    if (learning() && selection_.due(episodes_done_))
+    {
+      selection_.keep(episodes_done_);
+    }
   }
   catch (const std::exception& e)
   {
@@ -273,8 +278,19 @@ void EpisodeLoop::finish()
     exit_code_ = 1;
     return;
   }
+  // The steps/s figure is taken before the selection, which drives in-process, not over ROS.
+  const ros::WallTime trained = ros::WallTime::now();
+  if (selection_.enabled())
+  {
+    ROS_INFO_STREAM_NAMED(kLog, "checkpoint selection: driving the kept checkpoints on " << settings_.select_worlds);
+    if (!selection_.choose())
+    {
+      exit_code_ = 1;
+      return;
+    }
+  }
   // From the first reset to the last step: the figure bench/lockstep_table.py reads.
-  const double wall = std::max(1e-9, (ros::WallTime::now() - first_reset_wall_).toSec());
+  const double wall = std::max(1e-9, (trained - first_reset_wall_).toSec());
   char rate[96];
   std::snprintf(rate, sizeof(rate), "%ld steps in %.3f s wall = %.0f steps/s", total_steps_, wall, total_steps_ / wall);
   ROS_INFO_STREAM_NAMED(

@@ -12,6 +12,7 @@
 #include "learner_output.hpp"
 #include "learner_setup.hpp"
 #include "learner_progress.hpp"
+#include "learner_selection.hpp"
 #include "reset_client.hpp"
 #include "wallfollow_rl/scan_view_ros.hpp"
 
@@ -79,6 +80,7 @@ private:
   ProgressReport progress_;
   std::unique_ptr<BagComparison> bag_;  // evaluate on a played bag with ~compare_recorded
   ResetClient reset_client_;
+  LearnerSelection selection_;
 
   Phase phase_ = Phase::kConnecting;
   int next_episode_ = 1;  // 1-based number of the episode to run next

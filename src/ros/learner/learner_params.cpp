@@ -68,6 +68,12 @@ bool readLearnerSettings(PrivateParams& params, const std::string& ns, LearnerSe
   params.get("max_step_rate", s.max_step_rate);
   params.get("wait_for_episode_subscriber", s.wait_for_episode_subscriber);
   params.get("min_scan_returns", s.min_scan_returns);
+  params.get("select_every", s.select_every);
+  params.get("select_from", s.select_from);
+  params.get("select_worlds", s.select_worlds);
+  params.get("select_seconds", s.select_seconds);
+  params.get("noise", s.noise);
+  params.get("scan_rate", s.scan_rate);
   s.out = resolveLaunchPath(s.launch_dir, s.out);
   s.q_table = resolveLaunchPath(s.launch_dir, s.q_table);
   s.watched_states = resolveLaunchPath(s.launch_dir, s.watched_states);
@@ -79,6 +85,13 @@ bool readLearnerSettings(PrivateParams& params, const std::string& ns, LearnerSe
   if (s.episodes < 1 || s.checkpoint_every < 0)
   {
     ROS_ERROR_STREAM_NAMED(kLog, ns << "/episodes must be >= 1 and " << ns << "/checkpoint_every >= 0");
+    return false;
+  }
+  if (s.select_every < 0 || s.select_from < -1 || s.select_from > s.episodes || !(s.select_seconds > 0.0) ||
+      !(s.scan_rate > 0.0))
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, ns << "/select_every must be >= 0, " << ns << "/select_from between -1 and " << ns
+                                    << "/episodes, " << ns << "/select_seconds and " << ns << "/scan_rate > 0");
     return false;
   }
   if (s.min_scan_returns < 1)

@@ -68,6 +68,11 @@ public:
   std::string outPath(const std::string& name) const;
   // Writes the table with this run's metadata (atomically).
   void save(const std::string& path, int episodes_done) const;
+  // The simulator seed of the run (~sim_seed, or the seed).
+  std::uint64_t simSeed() const
+  {
+    return settings_.sim_seed < 0 ? seed_ : static_cast<std::uint64_t>(settings_.sim_seed);
+  }
 
 private:
   // The parameters and the strategy, starting table and hyperparameters (setUpExperiment).

@@ -1,0 +1,101 @@
+#include "learner_selection.hpp"
+
+#include <ros/ros.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+#include "wallfollow_rl/checkpoint_selection.hpp"
+#include "wallfollow_rl/in_process_trainer.hpp"
+#include "wallfollow_rl/world_list.hpp"
+
+namespace wallfollow_rl
+{
+namespace
+{
+const char* const kLog = "learner";
+}  // namespace
+
+LearnerSelection::LearnerSelection(LearnerSetup& setup)
+  : setup_(setup),
+    every_(setup.settings().select_every),
+    from_(setup.settings().select_from < 0 ? setup.settings().episodes / 2 : setup.settings().select_from)
+{}
+
+bool LearnerSelection::due(int episode) const
+{
+  return enabled() && episode >= from_ && (episode % every_ == 0 || episode == setup_.settings().episodes);
+}
+
+std::string LearnerSelection::checkpointPath(int episode) const
+{
+  char name[64];
+  std::snprintf(name, sizeof(name), "checkpoints/q_table_%06d.yaml", episode);
+  return setup_.outPath(name);
+}
+
+void LearnerSelection::keep(int episode) const
+{
+  std::filesystem::create_directories(setup_.outPath("checkpoints"));
+  setup_.save(checkpointPath(episode), episode);
+}
+
+bool LearnerSelection::choose() const
+{
+  const LearnerSettings& s = setup_.settings();
+  try
+  {
+    std::vector<World> worlds;
+    for (auto& w : loadWorldList(s.select_worlds, s.worlds_dir))
+    {
+      worlds.push_back(std::move(w.second));
+    }
+    CheckpointSelector selector(std::move(worlds), inProcessConfig(setup_.simSeed(), s.noise, s.scan_rate),
+                                setup_.agent().config(), s.select_seconds);
+    std::unique_ptr<std::FILE, int (*)(std::FILE*)> csv(std::fopen(setup_.outPath("selection.csv").c_str(), "w"),
+                                                        &std::fclose);
+    if (!csv)
+    {
+      ROS_ERROR_STREAM_NAMED(kLog, "cannot write " << setup_.outPath("selection.csv"));
+      return false;
+    }
+    std::fprintf(csv.get(), "episode,starts,crash_free,band,mean_abs_error,laps\n");
+    for (int episode = from_; episode <= s.episodes; ++episode)
+    {
+      if (!due(episode))
+      {
+        continue;
+      }
+      const std::string path = checkpointPath(episode);
+      if (!std::filesystem::exists(path))
+      {
+        ROS_ERROR_STREAM_NAMED(kLog, "checkpoint selection: " << path
+                                                              << " is missing (was part of this run trained without "
+                                                                 "~select_every?)");
+        return false;
+      }
+      const CheckpointScore& c = selector.score(episode, loadQTable(path));
+      const SuiteFigures& f = c.figures;
+      std::fprintf(csv.get(), "%d,%d,%d,%.4f,%.4f,%zu\n", episode, f.starts, f.crash_free, f.band, f.error, f.laps);
+      std::fflush(csv.get());
+      ROS_INFO_STREAM_NAMED(kLog, "selection: episode " << episode << ": " << f.crash_free << " of " << f.starts
+                                                        << " starts crash-free, " << 100.0 * f.band << " % in band");
+    }
+    setup_.save(setup_.outPath("q_table_last.yaml"), s.episodes);
+    QTableFile best = selector.bestTable();
+    best.metadata.selection =
+        selectionNote(selector.bestScore(), selector.scores().size(), every_, from_, s.select_seconds, s.select_worlds);
+    saveQTable(setup_.outPath("q_table.yaml"), best);
+    ROS_INFO_STREAM_NAMED(kLog, "selected: " << best.metadata.selection);
+  }
+  catch (const std::exception& e)
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, "checkpoint selection: " << e.what());
+    return false;
+  }
+  return true;
+}
+
+}  // namespace wallfollow_rl

@@ -1,0 +1,38 @@
+// The learner's checkpoint selection (~select_every): the same choice as train_fast --select-every
+// for the same run, so that train.launch and train_fast give the same chosen table.
+#pragma once
+
+#include <string>
+
+#include "learner_setup.hpp"
+
+namespace wallfollow_rl
+{
+
+class LearnerSelection
+{
+public:
+  explicit LearnerSelection(LearnerSetup& setup);
+
+  bool enabled() const
+  {
+    return every_ > 0;
+  }
+  // Whether the table after `episode` is a checkpoint of the selection.
+  bool due(int episode) const;
+  // Keeps the table after `episode` in out/checkpoints/ (throws when it cannot be written).
+  void keep(int episode) const;
+  // Drives every kept checkpoint in-process on the selection worlds (in episode order, as they
+  // were kept), writes selection.csv, the last table as q_table_last.yaml and the best as
+  // q_table.yaml. False, with the reason logged, when a checkpoint or a world cannot be read.
+  bool choose() const;
+
+private:
+  std::string checkpointPath(int episode) const;
+
+  LearnerSetup& setup_;
+  int every_;
+  int from_;
+};
+
+}  // namespace wallfollow_rl
