@@ -1,14 +1,7 @@
 #!/usr/bin/env python3
-"""Evaluates one controller (the PD baseline, or a Q-table run greedily by the learner) on the five
-behaviour worlds and on laps of paper.yaml, and writes one summary table.
+"""Evaluates one controller (the PD baseline, or a greedy Q-table) on the behaviour worlds and laps.
 
-    evaluate_behaviours.py --controller pd --out /tmp/pd_eval
-    evaluate_behaviours.py --controller table --q-table run/q_table.yaml --out run/eval
-
-Each world runs `evaluate.launch` (simulator + controller + evaluator, lockstep) to completion in
-its own namespace on one master; results go to <out>/<world>/evaluation.yaml and the table to
-<out>/summary.{yaml,csv,md}. Worlds with an evaluation.yaml already in place are not run again
-unless --force is given.
+The command of python/wallfollow_rl/evaluate_behaviours.py: its docstring (and --help) has the details.
 """
 # The code is the package's module (python/wallfollow_rl/evaluate_behaviours.py); this is its command.
 import os
