@@ -41,6 +41,7 @@ private:
   ros::NodeHandle pnh_;
   volatile std::sig_atomic_t stop_ = 0;
   std::thread thread_;
+  ros::WallTime started_;  // onInit
 };
 
 }  // namespace wallfollow_rl

@@ -30,6 +30,7 @@ void LoopNodelet::onInit()
   nh_.setCallbackQueue(&queue_);
   pnh_.setCallbackQueue(&queue_);
   pnh_.deleteParam("exit_status");
+  started_ = ros::WallTime::now();
   thread_ = std::thread(&LoopNodelet::threadMain, this);
 }
 
@@ -53,6 +54,14 @@ void LoopNodelet::threadMain()
   if (code != 0)
   {
     NODELET_ERROR_STREAM("ended with exit status " << code << " (" << pnh_.resolveName("exit_status") << ")");
+  }
+  // A loop that ended at once (a failed set-up) would ask its `nodelet load` process to shut down
+  // while that process is still setting up, and roscpp's default handler then left it waiting for
+  // ever: the request waits until the loader has been up for a few seconds.
+  const ros::WallTime ready = started_ + ros::WallDuration(3.0);
+  while (!stop_ && ros::ok() && ros::WallTime::now() < ready)
+  {
+    ros::WallDuration(0.05).sleep();
   }
   if (!stop_)
   {
