@@ -31,6 +31,26 @@ struct CheckpointScore
   SuiteFigures figures;
 };
 
+// When the checkpoints are taken: every `every` episodes from `from` on (from < 0: half of
+// `total`), and after the last of `total`; train_fast and the learner node share it so that they
+// score the same checkpoints.
+struct SelectionSchedule
+{
+  SelectionSchedule(int every, int from, int total) : every(every), from(from < 0 ? total / 2 : from), total(total) {}
+  bool due(int episode) const
+  {
+    return every > 0 && episode >= from && (episode % every == 0 || episode == total);
+  }
+
+  int every;
+  int from;
+  int total;
+};
+
+// selection.csv: its header and one checkpoint's row.
+const char* selectionCsvHeader();
+std::string selectionCsvRow(const CheckpointScore& score);
+
 // The metadata.selection line of a chosen table: its episode, how many checkpoints it was chosen
 // from (every `every` episodes from `from`), on which worlds (`worlds`, as given) and its score.
 std::string selectionNote(const CheckpointScore& best, std::size_t checkpoints, int every, int from, double seconds,

@@ -445,24 +445,24 @@ public:
   Selection(const Options& o, const std::vector<std::pair<std::string, wf::World>>& worlds,
             const wf::AgentConfig& config, const wf::InProcessConfig& ip)
     : o_(o),
-      from_(o.select_from < 0 ? o.episodes / 2 : o.select_from),
+      schedule_(o.select_every, o.select_from, o.episodes),
       selector_(worldsOf(worlds), ip, config, o.select_seconds)
   {
     csv_.reset(std::fopen((o.out + "/selection.csv").c_str(), "w"));
     if (!csv_)
       throw std::runtime_error("cannot write '" + o.out + "/selection.csv'");
-    std::fprintf(csv_.get(), "episode,starts,crash_free,band,mean_abs_error,laps\n");
+    std::fputs(wf::selectionCsvHeader(), csv_.get());
     names_ = o.select_worlds;
   }
 
   // After training episode `episode`; `md` is the metadata of the table after it.
   void after(int episode, const wf::Agent& agent, const wf::QTableMetadata& md)
   {
-    if (episode < from_ || (episode % o_.select_every != 0 && episode != o_.episodes))
+    if (!schedule_.due(episode))
       return;
     const wf::CheckpointScore& s = selector_.score(episode, agent.tableFile(md));
     const wf::SuiteFigures& f = s.figures;
-    std::fprintf(csv_.get(), "%d,%d,%d,%.4f,%.4f,%zu\n", episode, f.starts, f.crash_free, f.band, f.error, f.laps);
+    std::fputs(wf::selectionCsvRow(s).c_str(), csv_.get());
     std::fflush(csv_.get());
     if (!o_.quiet)
     {
@@ -476,8 +476,8 @@ public:
   wf::QTableFile chosen() const
   {
     wf::QTableFile file = selector_.bestTable();
-    file.metadata.selection = wf::selectionNote(selector_.bestScore(), selector_.scores().size(), o_.select_every,
-                                                from_, o_.select_seconds, names_);
+    file.metadata.selection = wf::selectionNote(selector_.bestScore(), selector_.scores().size(), schedule_.every,
+                                                schedule_.from, o_.select_seconds, names_);
     return file;
   }
 
@@ -491,7 +491,7 @@ private:
   }
 
   const Options& o_;
-  int from_;
+  wf::SelectionSchedule schedule_;
   wf::CheckpointSelector selector_;
   std::string names_;
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> csv_{ nullptr, &std::fclose };

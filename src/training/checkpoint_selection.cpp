@@ -14,6 +14,20 @@ bool betterCheckpoint(const SuiteFigures& a, const SuiteFigures& b)
   return a.band > b.band;
 }
 
+const char* selectionCsvHeader()
+{
+  return "episode,starts,crash_free,band,mean_abs_error,laps\n";
+}
+
+std::string selectionCsvRow(const CheckpointScore& score)
+{
+  const SuiteFigures& f = score.figures;
+  char row[160];
+  std::snprintf(row, sizeof(row), "%d,%d,%d,%.4f,%.4f,%zu\n", score.episode, f.starts, f.crash_free, f.band, f.error,
+                f.laps);
+  return row;
+}
+
 std::string selectionNote(const CheckpointScore& best, std::size_t checkpoints, int every, int from, double seconds,
                           const std::string& worlds)
 {

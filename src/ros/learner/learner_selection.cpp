@@ -19,14 +19,12 @@ const char* const kLog = "learner";
 }  // namespace
 
 LearnerSelection::LearnerSelection(LearnerSetup& setup)
-  : setup_(setup),
-    every_(setup.settings().select_every),
-    from_(setup.settings().select_from < 0 ? setup.settings().episodes / 2 : setup.settings().select_from)
+  : setup_(setup), schedule_(setup.settings().select_every, setup.settings().select_from, setup.settings().episodes)
 {}
 
 bool LearnerSelection::due(int episode) const
 {
-  return enabled() && episode >= from_ && (episode % every_ == 0 || episode == setup_.settings().episodes);
+  return schedule_.due(episode);
 }
 
 std::string LearnerSelection::checkpointPath(int episode) const
@@ -61,8 +59,8 @@ bool LearnerSelection::choose() const
       ROS_ERROR_STREAM_NAMED(kLog, "cannot write " << setup_.outPath("selection.csv"));
       return false;
     }
-    std::fprintf(csv.get(), "episode,starts,crash_free,band,mean_abs_error,laps\n");
-    for (int episode = from_; episode <= s.episodes; ++episode)
+    std::fputs(selectionCsvHeader(), csv.get());
+    for (int episode = schedule_.from; episode <= s.episodes; ++episode)
     {
       if (!due(episode))
       {
@@ -78,15 +76,15 @@ bool LearnerSelection::choose() const
       }
       const CheckpointScore& c = selector.score(episode, loadQTable(path));
       const SuiteFigures& f = c.figures;
-      std::fprintf(csv.get(), "%d,%d,%d,%.4f,%.4f,%zu\n", episode, f.starts, f.crash_free, f.band, f.error, f.laps);
+      std::fputs(selectionCsvRow(c).c_str(), csv.get());
       std::fflush(csv.get());
       ROS_INFO_STREAM_NAMED(kLog, "selection: episode " << episode << ": " << f.crash_free << " of " << f.starts
                                                         << " starts crash-free, " << 100.0 * f.band << " % in band");
     }
     setup_.save(setup_.outPath("q_table_last.yaml"), s.episodes);
     QTableFile best = selector.bestTable();
-    best.metadata.selection =
-        selectionNote(selector.bestScore(), selector.scores().size(), every_, from_, s.select_seconds, s.select_worlds);
+    best.metadata.selection = selectionNote(selector.bestScore(), selector.scores().size(), schedule_.every,
+                                            schedule_.from, s.select_seconds, s.select_worlds);
     saveQTable(setup_.outPath("q_table.yaml"), best);
     ROS_INFO_STREAM_NAMED(kLog, "selected: " << best.metadata.selection);
   }

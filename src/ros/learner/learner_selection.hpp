@@ -5,6 +5,7 @@
 #include <string>
 
 #include "learner_setup.hpp"
+#include "wallfollow_rl/checkpoint_selection.hpp"
 
 namespace wallfollow_rl
 {
@@ -16,7 +17,7 @@ public:
 
   bool enabled() const
   {
-    return every_ > 0;
+    return schedule_.every > 0;
   }
   // Whether the table after `episode` is a checkpoint of the selection.
   bool due(int episode) const;
@@ -31,8 +32,7 @@ private:
   std::string checkpointPath(int episode) const;
 
   LearnerSetup& setup_;
-  int every_;
-  int from_;
+  SelectionSchedule schedule_;
 };
 
 }  // namespace wallfollow_rl
