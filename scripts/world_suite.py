@@ -39,6 +39,15 @@ VARIANTS = {
     # The default with checkpoint selection on the selection worlds (gen:3000-3019, a range of its own).
     "default_selected": (["--select-every", "100"], False),
     "default_selected_3000": (["--episodes", "3000", "--select-every", "100"], False),
+    # Finer state on top of the package default's recipe: the "good" right bin split at d_w, and/or
+    # five heading bins (+-5 and +-15 degrees) instead of three.
+    "default_fine_right": (["--episodes", "3000", "--select-every", "100",
+                            "--set", "state.right_bounds=[0.35,0.45,0.5,0.55,0.75]"], False),
+    "default_fine_heading": (["--episodes", "3000", "--select-every", "100",
+                              "--set", "state.heading_bounds=[-15,-5,5,15]"], False),
+    "default_fine_both": (["--episodes", "3000", "--select-every", "100",
+                           "--set", "state.right_bounds=[0.35,0.45,0.5,0.55,0.75]",
+                           "--set", "state.heading_bounds=[-15,-5,5,15]"], False),
     "default_multi": (["--episodes", "3000"], True),
     "sixty_states_multi": (["--preset", "sixty_states", "--episodes", "3000"], True),
 }

@@ -47,6 +47,10 @@ struct SelectionSchedule
   int total;
 };
 
+// Where a run keeps the checkpoint after `episode`, relative to its output directory
+// ("checkpoints/q_table_001500.yaml"): train_fast and the learner node write the same files.
+std::string checkpointFileName(int episode);
+
 // selection.csv: its header and one checkpoint's row.
 const char* selectionCsvHeader();
 std::string selectionCsvRow(const CheckpointScore& score);

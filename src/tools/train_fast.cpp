@@ -448,6 +448,7 @@ public:
       schedule_(o.select_every, o.select_from, o.episodes),
       selector_(worldsOf(worlds), ip, config, o.select_seconds)
   {
+    std::filesystem::create_directories(o.out + "/checkpoints");
     csv_.reset(std::fopen((o.out + "/selection.csv").c_str(), "w"));
     if (!csv_)
       throw std::runtime_error("cannot write '" + o.out + "/selection.csv'");
@@ -460,7 +461,9 @@ public:
   {
     if (!schedule_.due(episode))
       return;
-    const wf::CheckpointScore& s = selector_.score(episode, agent.tableFile(md));
+    const wf::QTableFile file = agent.tableFile(md);
+    wf::saveQTable(o_.out + "/" + wf::checkpointFileName(episode), file);
+    const wf::CheckpointScore& s = selector_.score(episode, file);
     const wf::SuiteFigures& f = s.figures;
     std::fputs(wf::selectionCsvRow(s).c_str(), csv_.get());
     std::fflush(csv_.get());

@@ -14,6 +14,13 @@ bool betterCheckpoint(const SuiteFigures& a, const SuiteFigures& b)
   return a.band > b.band;
 }
 
+std::string checkpointFileName(int episode)
+{
+  char name[64];
+  std::snprintf(name, sizeof(name), "checkpoints/q_table_%06d.yaml", episode);
+  return name;
+}
+
 const char* selectionCsvHeader()
 {
   return "episode,starts,crash_free,band,mean_abs_error,laps\n";

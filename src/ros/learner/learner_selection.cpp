@@ -29,9 +29,7 @@ bool LearnerSelection::due(int episode) const
 
 std::string LearnerSelection::checkpointPath(int episode) const
 {
-  char name[64];
-  std::snprintf(name, sizeof(name), "checkpoints/q_table_%06d.yaml", episode);
-  return setup_.outPath(name);
+  return setup_.outPath(checkpointFileName(episode));
 }
 
 void LearnerSelection::keep(int episode) const
