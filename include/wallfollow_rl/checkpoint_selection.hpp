@@ -8,7 +8,6 @@
 #pragma once
 
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +29,14 @@ struct CheckpointScore
   int episode = 0;
   SuiteFigures figures;
 };
+
+// The index of the chosen checkpoint of `scores` (not empty). With `margin` 0 the best by
+// betterCheckpoint. With a margin (a share of the starts, 0..1) every checkpoint that drives at most
+// floor(margin * starts) fewer starts without a collision than the most crash-free one competes,
+// and the most time in band wins among them (a tie: the earlier one): a checkpoint one crash short
+// of the safest one but keeping three times its time in band is the better table. Throws
+// std::invalid_argument for an empty list or a margin outside [0, 1].
+std::size_t chooseCheckpoint(const std::vector<CheckpointScore>& scores, double margin);
 
 // When the checkpoints are taken: every `every` episodes from `from` on (from < 0: half of
 // `total`), and after the last of `total`; train_fast and the learner node share it so that they
@@ -56,34 +63,40 @@ const char* selectionCsvHeader();
 std::string selectionCsvRow(const CheckpointScore& score);
 
 // The metadata.selection line of a chosen table: its episode, how many checkpoints it was chosen
-// from (every `every` episodes from `from`), on which worlds (`worlds`, as given) and its score.
+// from (every `every` episodes from `from`), on which worlds (`worlds`, as given), its score and,
+// with a margin > 0, the rule it won by.
 std::string selectionNote(const CheckpointScore& best, std::size_t checkpoints, int every, int from, double seconds,
-                          const std::string& worlds);
+                          const std::string& worlds, double margin = 0.0);
 
 class CheckpointSelector
 {
 public:
   // Greedy runs of `seconds` from every start of `worlds`, in simulators with `config`, with the
-  // state space and actions of `agent_config`. Throws std::invalid_argument without a world or a
-  // start, or for seconds <= 0.
+  // state space and actions of `agent_config`; the best is chosen by chooseCheckpoint with
+  // `margin`. Throws std::invalid_argument without a world or a start, for seconds <= 0 or a
+  // margin outside [0, 1].
   CheckpointSelector(std::vector<World> worlds, const InProcessConfig& config, const AgentConfig& agent_config,
-                     double seconds);
+                     double seconds, double margin = 0.0);
 
-  // Scores `file` (the table after `episode`) and keeps it when it beats the best so far.
+  // Scores `file` (the table after `episode`) and keeps it.
   const CheckpointScore& score(int episode, const QTableFile& file);
 
   bool hasBest() const
   {
-    return best_.has_value();
+    return !tables_.empty();
   }
   // The best table so far and its score; only with hasBest().
   const QTableFile& bestTable() const
   {
-    return *best_;
+    return tables_[best_];
   }
   const CheckpointScore& bestScore() const
   {
-    return best_score_;
+    return scores_[best_];
+  }
+  double margin() const
+  {
+    return margin_;
   }
   const std::vector<CheckpointScore>& scores() const
   {
@@ -99,10 +112,11 @@ private:
   std::vector<World> worlds_;
   InProcessConfig config_;
   double seconds_;
+  double margin_;
   std::shared_ptr<Agent> greedy_;
   std::vector<CheckpointScore> scores_;
-  std::optional<QTableFile> best_;
-  CheckpointScore best_score_;
+  std::vector<QTableFile> tables_;  // one per score (a 180-state table is 7 KB)
+  std::size_t best_ = 0;
 };
 
 }  // namespace wallfollow_rl

@@ -82,6 +82,9 @@ struct LearnerSettings
   int select_from = -1;
   std::string select_worlds = "gen:3000-3019";
   double select_seconds = 150.0;
+  // A share of the selection starts (0..1): checkpoints at most this many starts short of the most
+  // crash-free one compete on time in band (chooseCheckpoint); 0: the most crash-free wins.
+  double select_margin = 0.0;
   // The simulator's scan noise and scan rate, for the selection's in-process simulators.
   bool noise = true;
   double scan_rate = 10.0;

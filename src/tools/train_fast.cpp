@@ -76,6 +76,9 @@ const char* const kUsage =
     "  --select-worlds LIST     worlds of the selection, as --eval-world (default gen:3000-3019, a seed range\n"
     "                           that neither the training nor the validation or held-out worlds use)\n"
     "  --select-seconds S       simulated seconds of each selection run (default 150)\n"
+    "  --select-margin M        a share of the selection starts (0..1): every checkpoint at most M x starts\n"
+    "                           short of the most crash-free one competes, the most time in band wins\n"
+    "                           (default 0: the most crash-free wins, then time in band)\n"
     "  --controller NAME        what --eval drives: table (the trained or --table table, default), pd (the\n"
     "                           PD baseline) or hand (the hand-written 60-state table); with pd or hand,\n"
     "                           --episodes 0 needs no --table\n"
@@ -113,6 +116,7 @@ struct Options
   int select_from = -1;
   std::string select_worlds = "gen:3000-3019";
   double select_seconds = 150.0;
+  double select_margin = 0.0;
 };
 
 using wf::tools::parseDouble;
@@ -182,6 +186,8 @@ Options parseOptions(int argc, char** argv)
       o.select_worlds = value();
     else if (flag == "--select-seconds")
       o.select_seconds = parseDouble(flag, value());
+    else if (flag == "--select-margin")
+      o.select_margin = parseDouble(flag, value());
     else if (flag == "--list-algorithms")
       o.list_algorithms = true;
     else if (flag == "--help" || flag == "-h")
@@ -208,6 +214,8 @@ Options parseOptions(int argc, char** argv)
     throw std::invalid_argument("--select-from must be between 0 and --episodes");
   if (!(o.select_seconds > 0.0))
     throw std::invalid_argument("--select-seconds must be > 0 s");
+  if (!(o.select_margin >= 0.0 && o.select_margin <= 1.0))
+    throw std::invalid_argument("--select-margin must be between 0 and 1");
   if (o.select_every > 0 && o.out.empty())
     throw std::invalid_argument("--select-every needs --out (where the chosen table goes)");
   if (!(o.scan_rate > 0.0))
@@ -446,7 +454,7 @@ public:
             const wf::AgentConfig& config, const wf::InProcessConfig& ip)
     : o_(o),
       schedule_(o.select_every, o.select_from, o.episodes),
-      selector_(worldsOf(worlds), ip, config, o.select_seconds)
+      selector_(worldsOf(worlds), ip, config, o.select_seconds, o.select_margin)
   {
     std::filesystem::create_directories(o.out + "/checkpoints");
     csv_.reset(std::fopen((o.out + "/selection.csv").c_str(), "w"));
@@ -480,7 +488,7 @@ public:
   {
     wf::QTableFile file = selector_.bestTable();
     file.metadata.selection = wf::selectionNote(selector_.bestScore(), selector_.scores().size(), schedule_.every,
-                                                schedule_.from, o_.select_seconds, names_);
+                                                schedule_.from, o_.select_seconds, names_, o_.select_margin);
     return file;
   }
 

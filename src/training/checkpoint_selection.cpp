@@ -1,5 +1,7 @@
 #include "wallfollow_rl/checkpoint_selection.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <utility>
@@ -12,6 +14,29 @@ bool betterCheckpoint(const SuiteFigures& a, const SuiteFigures& b)
   if (a.crash_free != b.crash_free)
     return a.crash_free > b.crash_free;
   return a.band > b.band;
+}
+
+std::size_t chooseCheckpoint(const std::vector<CheckpointScore>& scores, double margin)
+{
+  if (scores.empty())
+    throw std::invalid_argument("no checkpoint to choose from");
+  if (!(margin >= 0.0 && margin <= 1.0))
+    throw std::invalid_argument("the checkpoint selection margin must be between 0 and 1");
+  int most_crash_free = 0;
+  for (const CheckpointScore& s : scores)
+    most_crash_free = std::max(most_crash_free, s.figures.crash_free);
+  std::size_t best = scores.size();
+  for (std::size_t i = 0; i < scores.size(); ++i)
+  {
+    const SuiteFigures& f = scores[i].figures;
+    // The share of the starts, rounded down, so that a margin of 0 admits only the most crash-free.
+    const int allowed = static_cast<int>(std::floor(margin * f.starts + 1e-9));
+    if (f.crash_free < most_crash_free - allowed)
+      continue;
+    if (best == scores.size() || f.band > scores[best].figures.band)
+      best = i;
+  }
+  return best;
 }
 
 std::string checkpointFileName(int episode)
@@ -36,7 +61,7 @@ std::string selectionCsvRow(const CheckpointScore& score)
 }
 
 std::string selectionNote(const CheckpointScore& best, std::size_t checkpoints, int every, int from, double seconds,
-                          const std::string& worlds)
+                          const std::string& worlds, double margin)
 {
   char text[256];
   std::snprintf(
@@ -47,13 +72,23 @@ std::string selectionNote(const CheckpointScore& best, std::size_t checkpoints, 
   char score[96];
   std::snprintf(score, sizeof(score), ": %d crash-free, %.1f %% in band", best.figures.crash_free,
                 100.0 * best.figures.band);
-  return text + worlds + score;
+  std::string note = text + worlds + score;
+  if (margin > 0.0)
+  {
+    char rule[96];
+    std::snprintf(rule, sizeof(rule), " (the most in band of those within %.0f %% of the starts of the safest)",
+                  100.0 * margin);
+    note += rule;
+  }
+  return note;
 }
 
 CheckpointSelector::CheckpointSelector(std::vector<World> worlds, const InProcessConfig& config,
-                                       const AgentConfig& agent_config, double seconds)
-  : worlds_(std::move(worlds)), config_(config), seconds_(seconds)
+                                       const AgentConfig& agent_config, double seconds, double margin)
+  : worlds_(std::move(worlds)), config_(config), seconds_(seconds), margin_(margin)
 {
+  if (!(margin_ >= 0.0 && margin_ <= 1.0))
+    throw std::invalid_argument("the checkpoint selection margin must be between 0 and 1");
   if (worlds_.empty())
     throw std::invalid_argument("checkpoint selection needs at least one world");
   if (!(seconds_ > 0.0))
@@ -86,11 +121,8 @@ const CheckpointScore& CheckpointSelector::score(int episode, const QTableFile& 
   score.episode = episode;
   score.figures = summarize(outcomes);
   scores_.push_back(score);
-  if (!best_ || betterCheckpoint(score.figures, best_score_.figures))
-  {
-    best_ = file;
-    best_score_ = score;
-  }
+  tables_.push_back(file);
+  best_ = chooseCheckpoint(scores_, margin_);
   return scores_.back();
 }
 

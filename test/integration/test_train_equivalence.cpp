@@ -55,16 +55,17 @@ TEST_F(TrainEquivalence, CheckpointSelectionChoosesTheSameTableOverRosAndInProce
 {
   // Checkpoints after episodes 10 and 12 (from half of the 12 on, every 5 and the last), each driven
   // 20 s from the starts of one generated world: the same scores, the same chosen and last tables.
+  // With a margin (half the starts), so that ~select_margin reaches the choice too.
   const std::string ros = (dir_ / "ros_selected").string();
   const std::string fast = (dir_ / "fast_selected").string();
   ASSERT_EQ(shell("ROS_MASTER_URI=http://localhost:11753 /usr/bin/python3 " + kLaunch + " --expect " + ros +
                   "/q_table.yaml train.launch episodes:=12 seed:=3 select_every:=5 select_worlds:=gen:3000 "
-                  "select_seconds:=20 out:=" +
+                  "select_seconds:=20 select_margin:=0.5 out:=" +
                   ros + " > " + (dir_ / "ros.txt").string() + " 2>&1"),
             0)
       << readFile(dir_ / "ros.txt");
   ASSERT_EQ(shell(std::string(TRAIN_FAST_PATH) + " --quiet --episodes 12 --seed 3 --select-every 5 " +
-                  "--select-worlds gen:3000 --select-seconds 20 --out " + fast + " > " + (dir_ / "fast.txt").string() +
+                  "--select-worlds gen:3000 --select-seconds 20 --select-margin 0.5 --out " + fast + " > " + (dir_ / "fast.txt").string() +
                   " 2>&1"),
             0)
       << readFile(dir_ / "fast.txt");
@@ -79,6 +80,7 @@ TEST_F(TrainEquivalence, CheckpointSelectionChoosesTheSameTableOverRosAndInProce
   ASSERT_NE(note, std::string::npos) << chosen;
   const std::string line = chosen.substr(note, chosen.find('\n', note) - note);
   EXPECT_NE(readFile(fast + "/q_table.yaml").find(line), std::string::npos) << line;
+  EXPECT_NE(line.find("within 50 % of the starts"), std::string::npos) << line;
   EXPECT_TRUE(std::filesystem::exists(ros + "/checkpoints/q_table_000010.yaml"));
 }
 

@@ -247,6 +247,23 @@ TEST_F(TrainFast, CheckpointSelectionKeepsTheBestCheckAndLeavesTrainingUntouched
       << chosen;
   EXPECT_NE(out.find("selected: episode " + std::to_string(best_episode)), std::string::npos) << out;
   EXPECT_EQ(readFile(selected / "q_table_last.yaml").find("selection:"), std::string::npos);
+
+  // Every scored checkpoint is kept: the last one is the last table, the chosen one the chosen
+  // table but for its selection line.
+  const auto kept = [&](int episode) {
+    char name[64];
+    std::snprintf(name, sizeof(name), "checkpoints/q_table_%06d.yaml", episode);
+    return selected / name;
+  };
+  for (int episode : { 10, 20, 30, 40 })
+    EXPECT_TRUE(fs::exists(kept(episode))) << episode;
+  EXPECT_EQ(readFile(kept(40)), readFile(selected / "q_table_last.yaml"));
+  std::istringstream lines(chosen);
+  std::string without_selection, line;
+  while (std::getline(lines, line))
+    if (line.find("selection:") == std::string::npos)
+      without_selection += line + "\n";
+  EXPECT_EQ(without_selection, readFile(kept(best_episode)));
 }
 
 TEST_F(TrainFast, GeneratedWorldsAreTheFilesGenerateWorldWrites)
@@ -272,6 +289,9 @@ TEST_F(TrainFast, BadSelectionOptionsAreRejected)
   EXPECT_EQ(run("--episodes 10 --select-every -1 --out " + (dir_ / "o").string()), 2);
   EXPECT_EQ(run("--episodes 10 --select-every 5 --select-from 11 --out " + (dir_ / "o").string()), 2);
   EXPECT_EQ(run("--episodes 10 --select-every 5 --select-seconds 0 --out " + (dir_ / "o").string()), 2);
+  EXPECT_EQ(run("--episodes 10 --select-every 5 --select-margin 1.5 --out " + (dir_ / "o").string()), 2);
+  EXPECT_NE(readFile(dir_ / "out.txt").find("--select-margin must be between 0 and 1"), std::string::npos)
+      << readFile(dir_ / "out.txt");
   EXPECT_EQ(run("--episodes 10 --select-every 5 --select-worlds gen:9-3 --out " + (dir_ / "o").string()), 2);
   EXPECT_NE(readFile(dir_ / "out.txt").find("gen:A-B needs seeds 0 <= A <= B"), std::string::npos)
       << readFile(dir_ / "out.txt");

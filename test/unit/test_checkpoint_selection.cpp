@@ -2,6 +2,8 @@
 // best, whatever order the checkpoints come in.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -54,6 +56,53 @@ TEST(CheckpointOrder, FewerCollisionsFirstThenTimeInBand)
   EXPECT_FALSE(wf::betterCheckpoint(figures(9, 0.5), figures(9, 0.5)));
 }
 
+wf::CheckpointScore scored(int episode, int crash_free, double band)
+{
+  wf::CheckpointScore s;
+  s.episode = episode;
+  s.figures = figures(crash_free, band);
+  return s;
+}
+
+TEST(CheckpointChoice, WithoutAMarginTheMostCrashFreeWins)
+{
+  const std::vector<wf::CheckpointScore> scores{ scored(100, 8, 0.9), scored(200, 10, 0.2), scored(300, 10, 0.3),
+                                                 scored(400, 10, 0.3), scored(500, 9, 0.8) };
+  EXPECT_EQ(wf::chooseCheckpoint(scores, 0.0), 2U);  // 10 starts, then the band; a tie keeps 300
+  for (std::size_t i = 0; i < scores.size(); ++i)  // the same as betterCheckpoint's order
+    EXPECT_FALSE(wf::betterCheckpoint(scores[i].figures, scores[2].figures)) << i;
+}
+
+TEST(CheckpointChoice, AMarginLetsANearlyAsSafeTableWinOnBand)
+{
+  const std::vector<wf::CheckpointScore> scores{ scored(100, 8, 0.9), scored(200, 10, 0.2), scored(300, 9, 0.7),
+                                                 scored(400, 9, 0.7) };
+  // 10 starts: a margin of 0.1 allows one start fewer, 0.19 still one, 0.2 two.
+  EXPECT_EQ(wf::chooseCheckpoint(scores, 0.1), 2U);   // 9 crash-free at 70 % beats 10 at 20 %; 300 before 400
+  EXPECT_EQ(wf::chooseCheckpoint(scores, 0.19), 2U);
+  EXPECT_EQ(wf::chooseCheckpoint(scores, 0.2), 0U);   // 8 of 10 now competes, and keeps the most in band
+  EXPECT_EQ(wf::chooseCheckpoint(scores, 0.05), 1U);  // less than one start: as without a margin
+  EXPECT_EQ(wf::chooseCheckpoint({ scored(100, 0, 0.5) }, 1.0), 0U);
+}
+
+TEST(CheckpointChoice, RejectsNothingToChooseAndABadMargin)
+{
+  EXPECT_THROW(wf::chooseCheckpoint({}, 0.0), std::invalid_argument);
+  EXPECT_THROW(wf::chooseCheckpoint({ scored(100, 1, 0.5) }, -0.1), std::invalid_argument);
+  EXPECT_THROW(wf::chooseCheckpoint({ scored(100, 1, 0.5) }, 1.1), std::invalid_argument);
+  EXPECT_THROW(wf::chooseCheckpoint({ scored(100, 1, 0.5) }, std::nan("")), std::invalid_argument);
+}
+
+TEST(CheckpointChoice, TheNoteNamesTheRuleOnlyWithAMargin)
+{
+  const wf::CheckpointScore best = scored(2900, 9, 0.738);
+  const std::string plain = wf::selectionNote(best, 16, 100, 1500, 150.0, "gen:3000-3019");
+  EXPECT_EQ(plain, "episode 2900, best of 16 checkpoints (every 100 episodes from 1500) driven greedily for 150 s "
+                   "from the 10 starts of gen:3000-3019: 9 crash-free, 73.8 % in band");
+  EXPECT_EQ(wf::selectionNote(best, 16, 100, 1500, 150.0, "gen:3000-3019", 0.03),
+            plain + " (the most in band of those within 3 % of the starts of the safest)");
+}
+
 TEST_F(Selection, KeepsTheTableThatDrivesWithoutACollision)
 {
   wf::CheckpointSelector s = selector();
@@ -90,6 +139,8 @@ TEST_F(Selection, KeepsTheTableThatDrivesWithoutACollision)
 TEST_F(Selection, RejectsWhatCannotBeScored)
 {
   EXPECT_THROW(wf::CheckpointSelector({}, wf::inProcessConfig(1, true), wf::AgentConfig(), 30.0),
+               std::invalid_argument);
+  EXPECT_THROW(wf::CheckpointSelector({ world_ }, wf::inProcessConfig(1, true), wf::AgentConfig(), 30.0, 2.0),
                std::invalid_argument);
   EXPECT_THROW(wf::CheckpointSelector({ world_ }, wf::inProcessConfig(1, true), wf::AgentConfig(), 0.0),
                std::invalid_argument);

@@ -72,6 +72,7 @@ bool readLearnerSettings(PrivateParams& params, const std::string& ns, LearnerSe
   params.get("select_from", s.select_from);
   params.get("select_worlds", s.select_worlds);
   params.get("select_seconds", s.select_seconds);
+  params.get("select_margin", s.select_margin);
   params.get("noise", s.noise);
   params.get("scan_rate", s.scan_rate);
   s.out = resolveLaunchPath(s.launch_dir, s.out);
@@ -88,10 +89,11 @@ bool readLearnerSettings(PrivateParams& params, const std::string& ns, LearnerSe
     return false;
   }
   if (s.select_every < 0 || s.select_from < -1 || s.select_from > s.episodes || !(s.select_seconds > 0.0) ||
-      !(s.scan_rate > 0.0))
+      !(s.scan_rate > 0.0) || !(s.select_margin >= 0.0 && s.select_margin <= 1.0))
   {
     ROS_ERROR_STREAM_NAMED(kLog, ns << "/select_every must be >= 0, " << ns << "/select_from between -1 and " << ns
-                                    << "/episodes, " << ns << "/select_seconds and " << ns << "/scan_rate > 0");
+                                    << "/episodes, " << ns << "/select_seconds and " << ns << "/scan_rate > 0, "
+                                    << ns << "/select_margin between 0 and 1");
     return false;
   }
   if (s.min_scan_returns < 1)

@@ -49,7 +49,7 @@ bool LearnerSelection::choose() const
       worlds.push_back(std::move(w.second));
     }
     CheckpointSelector selector(std::move(worlds), inProcessConfig(setup_.simSeed(), s.noise, s.scan_rate),
-                                setup_.agent().config(), s.select_seconds);
+                                setup_.agent().config(), s.select_seconds, s.select_margin);
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> csv(std::fopen(setup_.outPath("selection.csv").c_str(), "w"),
                                                         &std::fclose);
     if (!csv)
@@ -82,7 +82,7 @@ bool LearnerSelection::choose() const
     setup_.save(setup_.outPath("q_table_last.yaml"), s.episodes);
     QTableFile best = selector.bestTable();
     best.metadata.selection = selectionNote(selector.bestScore(), selector.scores().size(), schedule_.every,
-                                            schedule_.from, s.select_seconds, s.select_worlds);
+                                            schedule_.from, s.select_seconds, s.select_worlds, s.select_margin);
     saveQTable(setup_.outPath("q_table.yaml"), best);
     ROS_INFO_STREAM_NAMED(kLog, "selected: " << best.metadata.selection);
   }
