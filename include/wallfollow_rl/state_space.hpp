@@ -32,6 +32,13 @@ struct StateConfig
   // Any number of right bounds: 4 are the paper's bins with its names (close ... far); other
   // counts name each bin by its range in cm ("right=45-50").
   std::vector<double> right_bounds{ 0.35, 0.45, 0.55, 0.75 };
+  // Coarser right bins while the front is close (empty: right_bounds there too). Each must be one
+  // of right_bounds; a coarse bin is stored as the fine bin that starts where it starts (with
+  // right_bounds {0.35, 0.45, 0.5, 0.55, 0.75} and these {0.35, 0.45, 0.55, 0.75}, 0.52 m with the
+  // front close is the state "right=45-50 front=close ..."). Finer bins pay for tracking along a
+  // wall; at a dead end's end wall they split rare states and leave each too few visits to learn
+  // the turn, as the heading did (heading_when_front_close).
+  std::vector<double> right_bounds_front_close{};
   std::array<double, kFrontBins - 1> front_bounds{ 0.5, 0.75 };
   // The paper gives no bins for the right diagonal. 0.5 m = d_w: the diagonal sector overlaps
   // most of the right sector, so with the wall at d_w it reads about d_w; "far" then means the

@@ -181,6 +181,26 @@ TEST(AgentConfig, ActionSpeedsArePresetOptionsStoredOnlyWhenChanged)
   EXPECT_THROW(agentConfigFromYaml(YAML::Load("actions: {hard_up: 1.0}"), "p.yaml"), std::exception);
 }
 
+TEST(AgentConfig, CoarseFrontCloseBinsAreStoredOnlyWhenSetAndRuleWhereTheTableIsLoaded)
+{
+  AgentConfig plain;
+  EXPECT_EQ(describeAgentConfig(plain).count("state.right_bounds_front_close"), 0U);
+  AgentConfig trained;
+  trained.state.right_bounds = { 0.35, 0.45, 0.5, 0.55, 0.75 };
+  trained.state.right_bounds_front_close = { 0.35, 0.45, 0.55, 0.75 };
+  const auto hp = describeAgentConfig(trained);
+  EXPECT_EQ(hp.at("state.right_bounds_front_close"), "[0.35, 0.45, 0.55, 0.75]");
+  EXPECT_EQ(stateConfigFromMetadata(hp, StateConfig(), "t.yaml").right_bounds_front_close,
+            trained.state.right_bounds_front_close);
+  // A table trained without it has none, whatever the preset that loads it says.
+  EXPECT_TRUE(stateConfigFromMetadata(describeAgentConfig(plain), trained.state, "t.yaml")
+                  .right_bounds_front_close.empty());
+  EXPECT_EQ(agentConfigFromYaml(YAML::Load("state: {right_bounds: [0.3, 0.5], right_bounds_front_close: [0.5]}"),
+                                "p.yaml")
+                .state.right_bounds_front_close,
+            std::vector<double>{ 0.5 });
+}
+
 TEST(AgentConfig, AStoredStateSpaceWithoutHeadingHasNoneWhateverTheFallback)
 {
   // The heading keys are written only for tables with a heading, so a table trained without one

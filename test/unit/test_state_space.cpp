@@ -234,6 +234,31 @@ TEST(StateSpace, FinerRightBinsAreNamedByTheirRange)
   EXPECT_EQ(space.label(space.index({ 0, 2, 0, 1, 0 })), "right=0-35 front=far diag=close left=far");
 }
 
+TEST(StateSpace, CoarserRightBinsWhileTheFrontIsClose)
+{
+  StateConfig c;
+  c.right_bounds = { 0.35, 0.45, 0.5, 0.55, 0.75 };
+  c.right_bounds_front_close = { 0.35, 0.45, 0.55, 0.75 };
+  const StateSpace space(c);
+  EXPECT_EQ(space.numStates(), 72);  // the same layout: the front-close states of 50-55 go unused
+  // Front far: the fine bins.
+  EXPECT_EQ(space.bin(dist(0.48)).right, 2);
+  EXPECT_EQ(space.bin(dist(0.52)).right, 3);
+  // Front close: 0.45-0.55 is one bin, stored as 45-50, the fine bin starting at 0.45.
+  EXPECT_EQ(space.bin(dist(0.48, 0.4)).right, 2);
+  EXPECT_EQ(space.bin(dist(0.52, 0.4)).right, 2);
+  EXPECT_EQ(space.bin(dist(0.30, 0.4)).right, 0);
+  EXPECT_EQ(space.bin(dist(0.60, 0.4)).right, 4);  // 55-75
+  EXPECT_EQ(space.bin(dist(0.90, 0.4)).right, 5);  // 75+
+  EXPECT_EQ(space.bin(dist(0.52, 0.6)).right, 3);  // front medium: fine again
+
+  // Coarse bounds that are not fine ones are rejected, and so are unordered ones.
+  c.right_bounds_front_close = { 0.35, 0.5, 0.6 };
+  EXPECT_THROW(StateSpace{ c }, std::invalid_argument);
+  c.right_bounds_front_close = { 0.45, 0.35 };
+  EXPECT_THROW(StateSpace{ c }, std::invalid_argument);
+}
+
 TEST(StateSpace, BadHeadingSettingsAreRejected)
 {
   StateConfig c;

@@ -274,6 +274,7 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
   state.readSector("diag_sector", c.state.diag);
   state.readSector("left_sector", c.state.left);
   state.readVector("right_bounds", c.state.right_bounds, 1);
+  state.readVector("right_bounds_front_close", c.state.right_bounds_front_close, 0);
   state.readList("front_bounds", c.state.front_bounds);
   state.read("diag_bound", c.state.diag_bound);
   state.read("left_bound", c.state.left_bound);
@@ -436,6 +437,12 @@ std::map<std::string, std::string> describeAgentConfig(const AgentConfig& c)
   m["state.diag_sector"] = sector(c.state.diag);
   m["state.left_sector"] = sector(c.state.left);
   m["state.right_bounds"] = list(c.state.right_bounds.data(), c.state.right_bounds.size());
+  if (!c.state.right_bounds_front_close.empty())
+  {
+    // Only when set, so that tables without it keep their metadata.
+    m["state.right_bounds_front_close"] =
+        list(c.state.right_bounds_front_close.data(), c.state.right_bounds_front_close.size());
+  }
   m["state.front_bounds"] = list(c.state.front_bounds.data(), c.state.front_bounds.size());
   m["state.diag_bound"] = formatDouble(c.state.diag_bound);
   m["state.left_bound"] = formatDouble(c.state.left_bound);
@@ -519,6 +526,10 @@ StateConfig stateConfigFromMetadata(const std::map<std::string, std::string>& hy
     // Heading keys are written only for a table with a heading: their absence means none, not
     // the fallback's (a hand-written table stores no state keys at all and has the 60 states).
     base.state.heading_bounds.clear();
+  }
+  if (hyperparameters.count("state.right_bounds_front_close") == 0)
+  {
+    base.state.right_bounds_front_close.clear();  // written only when set: absent means none
   }
   std::map<std::string, std::string> merged = describeAgentConfig(base);
   for (const auto& kv : hyperparameters)

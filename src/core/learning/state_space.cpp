@@ -1,5 +1,7 @@
 #include "wallfollow_rl/state_space.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -71,6 +73,15 @@ StateSpace::StateSpace(const StateConfig& config) : config_(config)
     throw std::invalid_argument("state bounds 'right' need at least one bound");
   }
   checkBounds(config_.right_bounds, "right");
+  checkBounds(config_.right_bounds_front_close, "right_front_close");
+  for (double b : config_.right_bounds_front_close)
+  {
+    if (std::find(config_.right_bounds.begin(), config_.right_bounds.end(), b) == config_.right_bounds.end())
+    {
+      throw std::invalid_argument("state bounds 'right_front_close' must each be one of the right bounds; " +
+                                  std::to_string(b) + " is not");
+    }
+  }
   checkBounds(config_.front_bounds, "front");
   checkBounds(std::array<double, 1>{ config_.diag_bound }, "diag");
   checkBounds(std::array<double, 1>{ config_.left_bound }, "left");
@@ -119,6 +130,15 @@ StateComponents StateSpace::bin(const SectorDistances& d) const
   c.diag = d.diag > config_.diag_bound ? 1 : 0;
   c.left = d.left > config_.left_bound ? 1 : 0;
   c.heading = hasHeading() ? binOf(d.heading, config_.heading_bounds) : 0;
+  if (c.front == 0 && !config_.right_bounds_front_close.empty())
+  {
+    // The fine bin that starts where the coarse bin does.
+    const int coarse = binOf(d.right, config_.right_bounds_front_close);
+    c.right = coarse == 0 ? 0
+                          : 1 + static_cast<int>(std::find(config_.right_bounds.begin(), config_.right_bounds.end(),
+                                                           config_.right_bounds_front_close[coarse - 1]) -
+                                                 config_.right_bounds.begin());
+  }
   if (hasHeading() && c.front == 0 && !config_.heading_when_front_close)
   {
     c.heading = headingBins() / 2;
