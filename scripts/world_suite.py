@@ -48,6 +48,8 @@ VARIANTS = {
     "default_fine_both": (["--episodes", "3000", "--select-every", "100",
                            "--set", "state.right_bounds=[0.35,0.45,0.5,0.55,0.75]",
                            "--set", "state.heading_bounds=[-15,-5,5,15]"], False),
+    "default_finer_right": (["--episodes", "3000", "--select-every", "100",
+                             "--set", "state.right_bounds=[0.35,0.42,0.47,0.53,0.58,0.75]"], False),
     "default_multi": (["--episodes", "3000"], True),
     "sixty_states_multi": (["--preset", "sixty_states", "--episodes", "3000"], True),
 }
