@@ -50,6 +50,10 @@ VARIANTS = {
                            "--set", "state.heading_bounds=[-15,-5,5,15]"], False),
     "default_finer_right": (["--episodes", "3000", "--select-every", "100",
                              "--set", "state.right_bounds=[0.35,0.42,0.47,0.53,0.58,0.75]"], False),
+    # default_fine_right, but the paper's right bins while the front is close (the U-turn's states).
+    "default_fine_right_fc": (["--episodes", "3000", "--select-every", "100",
+                               "--set", "state.right_bounds=[0.35,0.45,0.5,0.55,0.75]",
+                               "--set", "state.right_bounds_front_close=[0.35,0.45,0.55,0.75]"], False),
     "default_multi": (["--episodes", "3000"], True),
     "sixty_states_multi": (["--preset", "sixty_states", "--episodes", "3000"], True),
 }
