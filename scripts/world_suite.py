@@ -54,6 +54,13 @@ VARIANTS = {
     "default_fine_right_fc": (["--episodes", "3000", "--select-every", "100",
                                "--set", "state.right_bounds=[0.35,0.45,0.5,0.55,0.75]",
                                "--set", "state.right_bounds_front_close=[0.35,0.45,0.55,0.75]"], False),
+    # The same runs, a checkpoint chosen with a margin (--select-margin): the same training.
+    "default_fine_right_fc_m2": (["--episodes", "3000", "--select-every", "100", "--select-margin", "0.02",
+                                  "--set", "state.right_bounds=[0.35,0.45,0.5,0.55,0.75]",
+                                  "--set", "state.right_bounds_front_close=[0.35,0.45,0.55,0.75]"], False),
+    "default_fine_right_fc_m3": (["--episodes", "3000", "--select-every", "100", "--select-margin", "0.03",
+                                  "--set", "state.right_bounds=[0.35,0.45,0.5,0.55,0.75]",
+                                  "--set", "state.right_bounds_front_close=[0.35,0.45,0.55,0.75]"], False),
     "default_multi": (["--episodes", "3000"], True),
     "sixty_states_multi": (["--preset", "sixty_states", "--episodes", "3000"], True),
 }
