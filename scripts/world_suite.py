@@ -61,6 +61,8 @@ VARIANTS = {
     "default_fine_right_fc_m3": (["--episodes", "3000", "--select-every", "100", "--select-margin", "0.03",
                                   "--set", "state.right_bounds=[0.35,0.45,0.5,0.55,0.75]",
                                   "--set", "state.right_bounds_front_close=[0.35,0.45,0.55,0.75]"], False),
+    "default_selected_3000_m2": (["--episodes", "3000", "--select-every", "100", "--select-margin", "0.02"], False),
+    "default_selected_3000_m3": (["--episodes", "3000", "--select-every", "100", "--select-margin", "0.03"], False),
     "default_multi": (["--episodes", "3000"], True),
     "sixty_states_multi": (["--preset", "sixty_states", "--episodes", "3000"], True),
 }
