@@ -30,7 +30,7 @@
   <arg name="select_from" default="-1" doc="first episode a checkpoint may be chosen from (-1: half the episodes)"/>
   <arg name="select_worlds" default="gen:3000-3019" doc="worlds of the selection: names, paths, dir:DIR, gen:A-B"/>
   <arg name="select_seconds" default="150" doc="simulated seconds of each selection run"/>
-  <arg name="select_margin" default="0" doc="share of the selection starts (0..1): checkpoints at most this many starts short of the most crash-free one compete on time in band (0: the most crash-free wins)"/>
+  <arg name="select_margin" default="0.03" doc="share of the selection starts (0..1): checkpoints at most this many starts short of the most crash-free one compete on time in band (0: the most crash-free wins)"/>
   <arg name="wait_for_episode_subscriber" default="false" doc="true: training starts only once something subscribes to episode (a monitor that must see every episode)"/>
   <arg name="required" default="true" doc="the launch ends when the learner ends (false: for rostest)"/>
   <arg name="nodelet" default="false" doc="true: simulator and learner as nodelets in one manager (train_manager): messages in-process, without serialization; the same table as lockstep:=true"/>

@@ -7,9 +7,9 @@ each evaluation world for --seconds with scan noise, and prints one markdown tab
 over seeds beside the PD baseline and the hand-written table (driven on the same starts).
 
 World seed ranges (never mixed): training 1000+, validation 2000+ (choose on these), checkpoint
-selection 3000+ (train_fast --select-every, inside the default_selected* variants), held-out 9000+
-and 9100+ (--held-out [--eval-seed 9100]: report once). Worlds are generated into OUT/worlds/ on
-first use.
+selection 3000+ (train_fast --select-every, inside the default_selected* variants), held-out 9000+,
+9100+ and 9200+ (--held-out [--eval-seed 9100|9200]: each reported once, for one release's
+default). Worlds are generated into OUT/worlds/ on first use.
 
   world_suite.py --out /tmp/suite --seeds 1-3
   world_suite.py --out /tmp/suite --seeds 1-10 --variants sixty_states,default --held-out
@@ -37,8 +37,9 @@ VARIANTS = {
     "default_paper_reward": (["--set", "reward.graded=false", "--set", "reward.mirror_close=false",
                               "--set", "reward.front_weight=1"], False),
     # The default with checkpoint selection on the selection worlds (gen:3000-3019, a range of its own).
-    "default_selected": (["--select-every", "100"], False),
-    "default_selected_3000": (["--episodes", "3000", "--select-every", "100"], False),
+    "default_selected": (["--select-every", "100", "--select-margin", "0"], False),
+    # Without a margin: the rule of the previous release (the most crash-free checkpoint wins).
+    "default_selected_3000": (["--episodes", "3000", "--select-every", "100", "--select-margin", "0"], False),
     # Finer state on top of the package default's recipe: the "good" right bin split at d_w, and/or
     # five heading bins (+-5 and +-15 degrees) instead of three.
     "default_fine_right": (["--episodes", "3000", "--select-every", "100",
@@ -62,6 +63,7 @@ VARIANTS = {
                                   "--set", "state.right_bounds=[0.35,0.45,0.5,0.55,0.75]",
                                   "--set", "state.right_bounds_front_close=[0.35,0.45,0.55,0.75]"], False),
     "default_selected_3000_m2": (["--episodes", "3000", "--select-every", "100", "--select-margin", "0.02"], False),
+    # The package default (--select-margin 0.03 is train_fast's default).
     "default_selected_3000_m3": (["--episodes", "3000", "--select-every", "100", "--select-margin", "0.03"], False),
     "default_multi": (["--episodes", "3000"], True),
     "sixty_states_multi": (["--preset", "sixty_states", "--episodes", "3000"], True),

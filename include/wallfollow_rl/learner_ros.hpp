@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 
+#include "wallfollow_rl/checkpoint_selection.hpp"
 #include "wallfollow_rl/scan_sectors.hpp"
 #include "wallfollow_rl/wall_log.hpp"
 
@@ -84,7 +85,7 @@ struct LearnerSettings
   double select_seconds = 150.0;
   // A share of the selection starts (0..1): checkpoints at most this many starts short of the most
   // crash-free one compete on time in band (chooseCheckpoint); 0: the most crash-free wins.
-  double select_margin = 0.0;
+  double select_margin = kDefaultSelectionMargin;
   // The simulator's scan noise and scan rate, for the selection's in-process simulators.
   bool noise = true;
   double scan_rate = 10.0;

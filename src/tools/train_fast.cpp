@@ -69,7 +69,8 @@ const char* const kUsage =
     "  --lap-check-seconds S    simulated seconds of each check run (default 300)\n"
     "  --select-every N         every N episodes from --select-from on (and after the last), drive the greedy\n"
     "                           table from every start of the --select-worlds and keep the best checkpoint\n"
-    "                           (most starts without a collision, then most time in band) as q_table.yaml;\n"
+    "                           (most time in band among those nearly as crash-free as the safest, below)\n"
+    "                           as q_table.yaml;\n"
     "                           the last table goes to q_table_last.yaml, the scores to selection.csv\n"
     "                           (default 0: no selection, q_table.yaml is the last table)\n"
     "  --select-from E          first episode a checkpoint may be chosen from (default: half the episodes)\n"
@@ -78,7 +79,7 @@ const char* const kUsage =
     "  --select-seconds S       simulated seconds of each selection run (default 150)\n"
     "  --select-margin M        a share of the selection starts (0..1): every checkpoint at most M x starts\n"
     "                           short of the most crash-free one competes, the most time in band wins\n"
-    "                           (default 0: the most crash-free wins, then time in band)\n"
+    "                           (default 0.03, chosen on the validation worlds; 0: the most crash-free wins)\n"
     "  --controller NAME        what --eval drives: table (the trained or --table table, default), pd (the\n"
     "                           PD baseline) or hand (the hand-written 60-state table); with pd or hand,\n"
     "                           --episodes 0 needs no --table\n"
@@ -116,7 +117,7 @@ struct Options
   int select_from = -1;
   std::string select_worlds = "gen:3000-3019";
   double select_seconds = 150.0;
-  double select_margin = 0.0;
+  double select_margin = wf::kDefaultSelectionMargin;
 };
 
 using wf::tools::parseDouble;
