@@ -2,11 +2,13 @@
 # below still apply) is chosen on paper.yaml and 20 generated validation worlds against the PD
 # baseline (docs/state_and_reward.md: scripts/world_suite.py): a heading feature, a reward whose
 # optimum is d_w itself, and a hard left at the robot's limit. The package default table is this
-# preset trained for 3000 episodes with checkpoint selection:
+# preset trained for 3000 episodes with checkpoint selection (its margin 0.03 by default):
 #   rosrun wallfollow_rl train_fast --episodes 3000 --select-every 100 --out DIR
 #   roslaunch wallfollow_rl train.launch episodes:=3000 select_every:=100 out:=DIR   (the same table)
 # (docs/results.md: 10 of 10 seeds pass all five behaviour worlds and drive every start of
-# paper.yaml for 300 s without a collision, 98.5 % of the starts of 20 unseen worlds). Without
+# paper.yaml for 300 s without a collision, 83 % of the time in band; 97.3 % of the starts of 20
+# unseen worlds, 76 % in band). Finer right bins and five heading bins were tried for this
+# release and did not do better (docs/results.md). Without
 # these options the launch files and train_fast train 2000 episodes and keep the last table (9 of
 # 10 seeds pass; the time in band varies more between seeds, 33-87 %; the 60 states: 21-28 %).
 # The watched-state ratios do not exist in this state space (180 states).

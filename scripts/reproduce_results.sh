@@ -25,9 +25,18 @@ suite --seeds 1-3 --variants paper,sixty_states,default,default_no_heading,defau
   > "$OUT/worlds_suite_validation.md"
 # The package default (3000 episodes, checkpoint selection) against the 2000-episode last tables.
 suite --seeds 1-10 --variants default,default_selected_3000 > "$OUT/worlds_suite_selection.md"
-# The second held-out set (9100-9119); the first (9000-9019, the 2000-episode default) was reported once.
+# The selection margin and the finer right / heading bins, on the validation worlds (the package
+# default, default_selected_3000_m3, was chosen here). Each _m2/_m3 variant trains its runs again:
+# the same tables as the variant without the suffix, another checkpoint chosen.
+suite --seeds 1-10 --variants default_selected_3000,default_selected_3000_m2,default_selected_3000_m3,default_fine_right,default_fine_right_fc,default_fine_right_fc_m2,default_fine_right_fc_m3 \
+  > "$OUT/worlds_suite_margin.md"
+suite --seeds 1-3 --variants default_fine_heading,default_fine_both > "$OUT/worlds_suite_heading_bins.md"
+# The second held-out set (9100-9119, the default without a margin) and the third (9200-9219, the
+# package default); the first (9000-9019, the 2000-episode default) was reported once.
 suite --seeds 1-10 --variants paper,sixty_states,default,default_selected_3000 --held-out --eval-seed 9100 \
   > "$OUT/worlds_suite_held_out.md"
+suite --seeds 1-10 --variants paper,sixty_states,default,default_selected_3000,default_selected_3000_m3 --held-out \
+  --eval-seed 9200 > "$OUT/worlds_suite_held_out_3.md"
 log "world suites: $OUT/worlds_suite_validation.md, $OUT/worlds_suite_held_out.md ($(( $(date +%s) - start )) s)"
 start=$(date +%s)
 # The 60-state set-up (the watched-state diagnostic exists only there); results in OUT/default.
