@@ -21,11 +21,6 @@ YamlReader reader(const std::string& source)
   return YamlReader(source, "preset", "learner configuration '" + source + "': ", 1U << 20U);
 }
 
-[[noreturn]] void fail(const std::string& source, const std::string& what)
-{
-  reader(source).fail(what);
-}
-
 [[noreturn]] void fail(const std::string& source, const YAML::Node& at, const std::string& field,
                        const std::string& what)
 {
