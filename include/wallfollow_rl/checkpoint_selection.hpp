@@ -100,10 +100,6 @@ public:
   {
     return scores_[best_];
   }
-  double margin() const
-  {
-    return margin_;
-  }
   const std::vector<CheckpointScore>& scores() const
   {
     return scores_;
