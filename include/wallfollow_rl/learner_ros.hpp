@@ -53,14 +53,13 @@ struct LearnerSettings
   double reset_retry = 5.0;      // wall s without a scan after a reset before it is repeated
   double scan_timeout = 1.0;     // run: wall s without a scan before the robot is stopped
   bool lockstep = false;         // the simulator waits for every command
-  // Lockstep: a scan with a return closer than contact_range (m) may follow a contact whose message
-  // is still in flight (it travels on its own connection, and roscpp writes both asynchronously);
-  // wait up to collision_wait (wall s) for it. The body reaches at most 0.2095 m from the LDS-01
-  // (the footprint's corners); 0.24 m is 6 sigma of the scan noise (5 mm under 0.5 m) beyond, so a
-  // farther scan cannot follow a contact (58 measured contacts: closest return at most 0.207 m).
-  // Late messages were measured at most 0.3 ms behind their scan; without the wait, runs were not
-  // repeatable. 0.28 m made 5 % of all scans wait, most of them the full 3 ms.
-  double contact_range = 0.24;
+  // Lockstep: a scan with a return within contact_margin (m) of the robot's body may follow a
+  // contact whose message is still in flight (it travels on its own connection, and roscpp writes
+  // both asynchronously); wait up to collision_wait (wall s) for it. A return farther from the
+  // body cannot follow a contact: 0.03 m is 6 sigma of the scan noise (5 mm under 0.5 m). Late
+  // messages were measured at most 0.3 ms behind their scan; without the wait, runs were not
+  // repeatable (docs/design.md, "Lockstep protocol").
+  double contact_margin = 0.03;
   double collision_wait = 0.003;
   // evaluate on a played bag (use_reset false): compare with the recorded actions on
   // recorded/transition (or recorded/cmd_vel), and end when no scan came for bag_end_timeout wall s.

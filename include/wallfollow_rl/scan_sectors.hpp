@@ -56,6 +56,20 @@ std::string scanProblem(const ScanView& scan, const std::vector<Sector>& sectors
 // wall's end face; at 10 the robot stopped there for good (the I-turn failed for every controller).
 constexpr int kDefaultMinScanReturns = 3;
 
+// A rectangle in the scan's frame (m; x ahead, y to the left): the robot's body as the scanner
+// sees it.
+struct BodyBox
+{
+  double x_min = 0.0;
+  double x_max = 0.0;
+  double y_min = 0.0;
+  double y_max = 0.0;
+};
+
+// Distance (m) from `body` to the closest real return of `scan` (isReturn), 0 for a return inside
+// it, +inf for a scan without a return. Throws std::invalid_argument as sectorMin does.
+double bodyClearance(const ScanView& scan, const BodyBox& body);
+
 // Indices of the beams of `scan` that fall inside `sector` (useful to precompute once per scan
 // layout).
 std::vector<std::size_t> sectorBeams(const ScanView& scan, const Sector& sector);

@@ -1,6 +1,8 @@
 #include "wallfollow_rl/scan_sectors.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -156,6 +158,27 @@ double sectorMin(const ScanView& scan, const Sector& sector)
     {
       best = r;
     }
+  }
+  return best;
+}
+
+double bodyClearance(const ScanView& scan, const BodyBox& body)
+{
+  checkScan(scan);
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < scan.size; ++i)
+  {
+    const float r = scan.ranges[i];
+    if (!isReturn(r, scan.range_min, scan.range_max))
+    {
+      continue;
+    }
+    const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    const double x = r * std::cos(angle);
+    const double y = r * std::sin(angle);
+    const double dx = std::max({ body.x_min - x, x - body.x_max, 0.0 });
+    const double dy = std::max({ body.y_min - y, y - body.y_max, 0.0 });
+    best = std::min(best, std::hypot(dx, dy));
   }
   return best;
 }

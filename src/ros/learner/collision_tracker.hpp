@@ -8,6 +8,7 @@
 
 #include "wallfollow_rl/Collision.h"
 #include "wallfollow_rl/learner_ros.hpp"
+#include "wallfollow_rl/scan_sectors.hpp"
 #include "wallfollow_rl/scan_view_ros.hpp"
 
 namespace wallfollow_rl
@@ -16,7 +17,7 @@ namespace wallfollow_rl
 class CollisionTracker
 {
 public:
-  CollisionTracker(ros::NodeHandle nh, const LearnerSettings& settings) : nh_(nh), settings_(settings) {}
+  CollisionTracker(ros::NodeHandle nh, const LearnerSettings& settings);
 
   void subscribe(const ros::TransportHints& hints);
   int publishers() const
@@ -34,8 +35,25 @@ public:
     pending_ = false;
   }
   // True (once) when a contact stamped no later than the scan has arrived; in lockstep, a scan
-  // close to a wall waits up to ~collision_wait for a contact still in flight.
+  // with a return within ~contact_margin of the body waits up to ~collision_wait for a contact
+  // still in flight.
   bool collidedAt(const ros::Time& stamp, const ScanView& view);
+
+  // Lockstep: how many scans waited for a contact in flight, how many of them for nothing (no
+  // contact came), and the wall time they waited; and for the scans that came with a contact, the
+  // farthest their closest return was from the body (what ~contact_margin must cover).
+  struct WaitStats
+  {
+    long scans = 0;
+    long in_vain = 0;
+    double wall = 0.0;
+    long contacts = 0;
+    double contact_clearance = 0.0;
+  };
+  const WaitStats& waits() const
+  {
+    return waits_;
+  }
 
 private:
   void callback(const Collision::ConstPtr& msg);
@@ -47,6 +65,8 @@ private:
   ros::Time ignore_before_;
   bool pending_ = false;
   ros::Time stamp_;
+  BodyBox body_;  // the Waffle Pi's footprint in the scan's frame, as the simulator's
+  WaitStats waits_;
 };
 
 }  // namespace wallfollow_rl

@@ -295,6 +295,21 @@ void EpisodeLoop::finish()
   std::snprintf(rate, sizeof(rate), "%ld steps in %.3f s wall = %.0f steps/s", total_steps_, wall, total_steps_ / wall);
   ROS_INFO_STREAM_NAMED(
       kLog, "training finished after " << episodes_done_ << " episodes (" << rate << "); table saved to " << table);
+  if (settings_.lockstep)
+  {
+    reportContactWaits();
+  }
+}
+
+void EpisodeLoop::reportContactWaits() const
+{
+  const CollisionTracker::WaitStats& w = collisions_.waits();
+  char line[256];
+  std::snprintf(line, sizeof(line),
+                "lockstep: %ld of %ld scans waited for a contact in flight (%ld in vain, %.3f s wall); %ld contacts, "
+                "their scans' closest return %.3f m from the body at most (~contact_margin %.3f m)",
+                w.scans, total_steps_, w.in_vain, w.wall, w.contacts, w.contact_clearance, settings_.contact_margin);
+  ROS_INFO_STREAM_NAMED(kLog, line);
 }
 
 void EpisodeLoop::stopOnSignal()

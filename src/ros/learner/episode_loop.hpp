@@ -69,6 +69,8 @@ private:
   bool requestReset();
   void endEpisode();
   void finish();
+  // Lockstep: the contact waits of the run, on one line (bench/lockstep_table.py reads it).
+  void reportContactWaits() const;
   void writeBagReport();
 
   ros::NodeHandle nh_;

@@ -55,7 +55,7 @@ bool readLearnerSettings(PrivateParams& params, const std::string& ns, LearnerSe
   params.get("launch_dir", s.launch_dir);
   params.get("scan_timeout", s.scan_timeout);
   params.get("lockstep", s.lockstep);
-  params.get("contact_range", s.contact_range);
+  params.get("contact_margin", s.contact_margin);
   params.get("collision_wait", s.collision_wait);
   params.get("start_selection", s.start_selection);
   params.get("watched_states", s.watched_states);
@@ -94,6 +94,13 @@ bool readLearnerSettings(PrivateParams& params, const std::string& ns, LearnerSe
     ROS_ERROR_STREAM_NAMED(kLog, ns << "/select_every must be >= 0, " << ns << "/select_from between -1 and " << ns
                                     << "/episodes, " << ns << "/select_seconds and " << ns << "/scan_rate > 0, "
                                     << ns << "/select_margin between 0 and 1");
+    return false;
+  }
+  if (!(s.contact_margin >= 0.0 && s.contact_margin <= 1.0) || !(s.collision_wait >= 0.0 && s.collision_wait <= 1.0))
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, ns << "/contact_margin must be between 0 and 1 m and " << ns
+                                    << "/collision_wait between 0 and 1 s, got " << s.contact_margin << " and "
+                                    << s.collision_wait);
     return false;
   }
   if (s.min_scan_returns < 1)
