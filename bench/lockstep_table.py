@@ -19,6 +19,8 @@ import time
 
 ALGORITHMS = ["q_learning", "sarsa", "sarsa_lambda", "expected_sarsa", "double_q"]
 HIDDEN_NODES = {"rosout"}
+# The learner's last line in lockstep: scans that waited for a contact in flight and their wall time.
+CONTACT_WAITS = r"lockstep: (\d+) of \d+ scans waited for a contact in flight \(\d+ in vain, ([\d.]+) s wall\)"
 POLL_PERIOD = 0.05  # s between peak-RSS samples (VmHWM only grows, so the last sample is the peak)
 
 
@@ -104,8 +106,9 @@ def launch(port, args, pattern, timeout, cwd):
     found = re.findall(pattern, out)
     if not found:
         sys.stderr.write("roslaunch %s: no figure; its output ends:\n%s\n" % (" ".join(args), out[-3000:]))
-        return None, rss
-    return float(found[-1]), rss
+        return None, rss, None
+    waits = re.findall(CONTACT_WAITS, out)
+    return float(found[-1]), rss, (int(waits[-1][0]), float(waits[-1][1])) if waits else None
 
 
 def in_process(args, pattern, timeout, cwd):
@@ -115,8 +118,8 @@ def in_process(args, pattern, timeout, cwd):
     found = re.findall(pattern, proc.stdout)
     if not found:
         sys.stderr.write("train_fast %s: no figure; its output ends:\n%s\n" % (" ".join(args), proc.stdout[-3000:]))
-        return None, {}
-    return float(found[-1]), {}
+        return None, {}, None
+    return float(found[-1]), {}, None
 
 
 def main():
@@ -159,9 +162,9 @@ def main():
             limit = None
             for name, args, pattern in rows:
                 if args[0] == "@train_fast":
-                    value, peaks = in_process(args[1:], pattern, a.timeout, out_root)
+                    value, peaks, waits = in_process(args[1:], pattern, a.timeout, out_root)
                 else:
-                    value, peaks = launch(port, args, pattern, a.timeout, out_root)
+                    value, peaks, waits = launch(port, args, pattern, a.timeout, out_root)
                     port += 1
                 for node, mb in peaks.items():
                     rss[name][node] = max(rss[name].get(node, 0.0), mb)
@@ -172,9 +175,10 @@ def main():
                 rates[name].append(value)
                 if limit:
                     ratios[name].append(value / limit)
-                print("round %d  %-24s %8.0f steps/s  %5s  %s" % (
+                print("round %d  %-24s %8.0f steps/s  %5s  %s%s" % (
                     r + 1, name, value, "%.2fx" % (value / limit) if limit else "-",
-                    "  ".join("%s %.1f MB" % kv for kv in sorted(peaks.items()))), flush=True)
+                    "  ".join("%s %.1f MB" % kv for kv in sorted(peaks.items())),
+                    "  contact waits: %d scans, %.2f s" % waits if waits else ""), flush=True)
     finally:
         shutil.rmtree(out_root, ignore_errors=True)
 

@@ -65,6 +65,14 @@ VARIANTS = {
     "default_selected_3000_m2": (["--episodes", "3000", "--select-every", "100", "--select-margin", "0.02"], False),
     # The package default (--select-margin 0.03 is train_fast's default).
     "default_selected_3000_m3": (["--episodes", "3000", "--select-every", "100", "--select-margin", "0.03"], False),
+    # The package default with gentler slight turns (rad/s; the paper's pi/4 otherwise).
+    "default_slight_0p4": (["--episodes", "3000", "--select-every", "100",
+                            "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4"], False),
+    "default_slight_0p3": (["--episodes", "3000", "--select-every", "100",
+                            "--set", "actions.slight_left=0.3", "--set", "actions.slight_right=-0.3"], False),
+    # The package default with a narrower front sector (+-20 degrees instead of the paper's +-30).
+    "default_front20": (["--episodes", "3000", "--select-every", "100", "--set", "state.front_sector=[-20,20]"],
+                        False),
     "default_multi": (["--episodes", "3000"], True),
     "sixty_states_multi": (["--preset", "sixty_states", "--episodes", "3000"], True),
 }

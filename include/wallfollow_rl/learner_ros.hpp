@@ -56,10 +56,11 @@ struct LearnerSettings
   // Lockstep: a scan with a return within contact_margin (m) of the robot's body may follow a
   // contact whose message is still in flight (it travels on its own connection, and roscpp writes
   // both asynchronously); wait up to collision_wait (wall s) for it. A return farther from the
-  // body cannot follow a contact: 0.03 m is 6 sigma of the scan noise (5 mm under 0.5 m). Late
-  // messages were measured at most 0.3 ms behind their scan; without the wait, runs were not
+  // body cannot follow a contact: of 1,470 measured contacts, the scan's closest return was at
+  // most 0.005 m from the body (the scan noise is 5 mm under 0.5 m); 0.015 m is three times that.
+  // Late messages were measured at most 0.3 ms behind their scan; without the wait, runs were not
   // repeatable (docs/design.md, "Lockstep protocol").
-  double contact_margin = 0.03;
+  double contact_margin = 0.015;
   double collision_wait = 0.003;
   // evaluate on a played bag (use_reset false): compare with the recorded actions on
   // recorded/transition (or recorded/cmd_vel), and end when no scan came for bag_end_timeout wall s.

@@ -57,7 +57,8 @@ const char* const kUsage =
     "  --scan-rate HZ           scans (and decisions) per second (default 10; the real LDS-01 spins at 5)\n"
     "  --out DIR                write q_table.yaml and episodes.csv there (default: nothing written)\n"
     "  --eval SECONDS           after training, run the greedy policy from every start for SECONDS of\n"
-    "                           simulated time and print what happened (default 0: no evaluation)\n"
+    "                           simulated time and print what happened, one line per start (distance,\n"
+    "                           laps, band, mean error, the first lap's time; default 0: no evaluation)\n"
     "  --table PATH             start from this Q-table (with --episodes 0: only evaluate it)\n"
     "  --initial-q V            start from a table filled with V instead of 0 (optimistic values)\n"
     "  --trajectory PATH        with --eval: write every step (start,t,x,y,yaw,state,action,d_right,collision,\n"
@@ -342,10 +343,17 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
       {
         std::printf("  task %s: %s\n", m.behaviour.c_str(), m.success ? "success" : "FAILED");
       }
-      std::printf("  %s from %-12s %6.1f s  %-10s  %5.1f m  laps %zu  band %5.1f %%  mean|d-dw| %.3f m\n",
+      // The first lap's time (from entering a lap checkpoint to entering it again after the others),
+      // to tell a start that drives too slowly for a lap in --eval seconds from one that never laps.
+      char lap[32] = "-";
+      if (!m.lap_times.empty())
+      {
+        std::snprintf(lap, sizeof(lap), "%.1f s", m.lap_times.front());
+      }
+      std::printf("  %s from %-12s %6.1f s  %-10s  %5.1f m  laps %zu  band %5.1f %%  mean|d-dw| %.3f m  first lap %s\n",
                   o.controller == "table" ? "greedy" : o.controller.c_str(), s.name.c_str(), m.duration,
                   result.collision ? "collision" : "time_limit", m.distance, m.laps_before_collision,
-                  100.0 * m.band_share, m.mean_abs_error);
+                  100.0 * m.band_share, m.mean_abs_error, lap);
     }
   }
   if (all_starts == 0)

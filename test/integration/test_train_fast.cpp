@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cstdio>
-
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -167,6 +166,29 @@ TEST_F(TrainFast, EveryStartIsEvaluatedInAFreshSimulator)
   ASSERT_FALSE(line(alone).empty()) << alone;
   EXPECT_EQ(line(all), line(alone));
   EXPECT_EQ(run("--quiet --episodes 0 --controller pd --eval 30 --eval-start nowhere"), 2);
+}
+
+TEST_F(TrainFast, EachStartReportsItsFirstLapTime)
+{
+  // The PD laps paper.yaml from `south` in under 200 s; in 30 s no start can.
+  ASSERT_EQ(run("--quiet --episodes 0 --controller pd --eval 200 --eval-start south"), 0)
+      << readFile(dir_ / "out.txt");
+  std::string text = readFile(dir_ / "out.txt");
+  const auto at = text.find("pd from south");
+  ASSERT_NE(at, std::string::npos) << text;
+  const std::string line = text.substr(at, text.find('\n', at) - at);
+  const auto lap_at = line.find("first lap ");
+  ASSERT_NE(lap_at, std::string::npos) << line;
+  double lap = 0.0;
+  ASSERT_EQ(std::sscanf(line.c_str() + lap_at + 10, "%lf", &lap), 1) << line;
+  EXPECT_GT(lap, 100.0) << line;
+  EXPECT_LT(lap, 200.0) << line;
+  EXPECT_NE(line.find("laps 1"), std::string::npos) << line;
+  ASSERT_EQ(run("--quiet --episodes 0 --controller pd --eval 30 --eval-start south"), 0)
+      << readFile(dir_ / "out.txt");
+  text = readFile(dir_ / "out.txt");
+  EXPECT_NE(text.find("laps 0  band"), std::string::npos) << text;
+  EXPECT_NE(text.find("first lap -\n"), std::string::npos) << text;
 }
 
 TEST_F(TrainFast, TheTrajectoryFileHasWhatPlotTrajectoryReads)

@@ -166,5 +166,46 @@ TEST(ScanProblem, BadMetadataIsUnusable)
   EXPECT_NE(scanProblem(no_data, kStateSectors, 10), "");
 }
 
+// The Waffle Pi's body in the LDS-01's frame: 0.141 m ahead and behind, 0.155 m to each side.
+const BodyBox kBody{ -0.141, 0.141, -0.155, 0.155 };
+
+TEST(BodyClearance, MeasuresFromTheBodyNotFromTheScanner)
+{
+  std::vector<float> r(360, 0.0F);  // no return but where set
+  r[0] = 0.20F;                     // straight ahead: 0.059 m beyond the front
+  EXPECT_NEAR(bodyClearance(viewOf(r, 0.0, 1.0 * kDeg), kBody), 0.059, 1e-6);
+  r[90] = 0.17F;  // to the left: 0.015 m beyond the side, closer than the front return
+  EXPECT_NEAR(bodyClearance(viewOf(r, 0.0, 1.0 * kDeg), kBody), 0.015, 1e-6);
+  // Beyond a corner the distance is to the corner itself.
+  std::vector<float> c(360, 0.0F);
+  const double corner = std::atan2(0.155, 0.141);
+  c[static_cast<std::size_t>(std::lround(corner / kDeg))] = 0.25F;
+  const double a = std::lround(corner / kDeg) * kDeg;
+  EXPECT_NEAR(bodyClearance(viewOf(c, 0.0, 1.0 * kDeg), kBody),
+              std::hypot(0.25 * std::cos(a) - 0.141, 0.25 * std::sin(a) - 0.155), 1e-6);
+}
+
+TEST(BodyClearance, AReturnInsideTheBodyIsZeroAndNoReturnIsInfinite)
+{
+  std::vector<float> r(360, 0.0F);
+  EXPECT_TRUE(std::isinf(bodyClearance(viewOf(r, 0.0, 1.0 * kDeg), kBody)));
+  r[180] = 0.13F;  // behind, 0.011 m inside the rear edge (a wall pressed into the body)
+  EXPECT_DOUBLE_EQ(bodyClearance(viewOf(r, 0.0, 1.0 * kDeg), kBody), 0.0);
+  // NaN, inf and readings below range_min are no return, as for the state.
+  std::vector<float> bad(360, std::numeric_limits<float>::quiet_NaN());
+  bad[1] = std::numeric_limits<float>::infinity();
+  bad[2] = 0.05F;
+  EXPECT_TRUE(std::isinf(bodyClearance(viewOf(bad, 0.0, 1.0 * kDeg), kBody)));
+}
+
+TEST(BodyClearance, FollowsTheScansOwnAngles)
+{
+  // 720 beams from -pi: beam 360 points straight ahead.
+  std::vector<float> r(720, 0.0F);
+  r[360] = 0.16F;
+  EXPECT_NEAR(bodyClearance(viewOf(r, -M_PI, 0.5 * kDeg), kBody), 0.019, 1e-6);
+  EXPECT_THROW(bodyClearance(viewOf(r, 0.0, 0.0), kBody), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace wallfollow_rl
