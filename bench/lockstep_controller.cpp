@@ -17,13 +17,15 @@ namespace
 class BenchController
 {
 public:
-  BenchController(ros::NodeHandle& nh, ros::NodeHandle& pnh)
+  BenchController(ros::NodeHandle& nh, ros::NodeHandle& pnh) : nh_(nh)
   {
     pnh.param("steps", steps_, steps_);
     pnh.param("warmup", warmup_, warmup_);
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 1);
+    // Persistent, so made only once the service exists: a persistent client made before stays
+    // without a connection, and its first call fails (seen in bench/lockstep_table.py's rounds).
+    ros::service::waitForService(nh.resolveName("reset"));
     reset_ = nh.serviceClient<wallfollow_rl::Reset>("reset", true);
-    reset_.waitForExistence();
     // A cmd_vel published before the simulator has connected would be lost, and lockstep would stall.
     while (ros::ok() && cmd_pub_.getNumSubscribers() == 0)
     {
@@ -81,6 +83,10 @@ private:
       collided_ = false;
       wallfollow_rl::Reset srv;
       srv.request.random = true;
+      if (!reset_.isValid())
+      {
+        reset_ = nh_.serviceClient<wallfollow_rl::Reset>("reset", true);  // the connection broke
+      }
       if (reset_.call(srv) && srv.response.success)
       {
         ignore_before_ = srv.response.stamp;
@@ -111,6 +117,7 @@ private:
   ros::Time ignore_before_;
   ros::Time last_answered_{ 0, 1 };
   ros::WallTime start_;
+  ros::NodeHandle nh_;
   ros::Publisher cmd_pub_;
   ros::ServiceClient reset_;
   ros::Subscriber scan_sub_;

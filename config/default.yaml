@@ -1,16 +1,17 @@
 # The package default. What it adds to the 60-state set-up (config/sixty_states.yaml, whose comments
 # below still apply) is chosen on paper.yaml and 20 generated validation worlds against the PD
 # baseline (docs/state_and_reward.md: scripts/world_suite.py): a heading feature, a reward whose
-# optimum is d_w itself, and a hard left at the robot's limit. The package default table is this
-# preset trained for 3000 episodes with checkpoint selection (its margin 0.03 by default):
+# optimum is d_w itself, a hard left at the robot's limit and gentler slight turns. The package
+# default table is this preset trained for 3000 episodes with checkpoint selection (its margin 0.03
+# by default):
 #   rosrun wallfollow_rl train_fast --episodes 3000 --select-every 100 --out DIR
 #   roslaunch wallfollow_rl train.launch episodes:=3000 select_every:=100 out:=DIR   (the same table)
-# (docs/results.md: 10 of 10 seeds pass all five behaviour worlds and drive every start of
-# paper.yaml for 300 s without a collision, 83 % of the time in band; 97.3 % of the starts of 20
-# unseen worlds, 76 % in band). Finer right bins and five heading bins were tried for this
-# release and did not do better (docs/results.md). Without
-# these options the launch files and train_fast train 2000 episodes and keep the last table (9 of
-# 10 seeds pass; the time in band varies more between seeds, 33-87 %; the 60 states: 21-28 %).
+# (docs/results.md: 10 of 10 seeds pass all five behaviour worlds, drive every start of paper.yaml
+# for 300 s without a collision and lap from every one, 83 % of the time in band; 99.6 % of the
+# starts of 20 unseen worlds, 77 % in band). Finer right bins, five heading bins, slight turns at
+# 0.3 rad/s, seven actions and a narrower front sector were tried and did not do better
+# (docs/results.md). Without these options the launch files and train_fast train 2000 episodes and
+# keep the last table: 62 % of the unseen worlds' starts crash-free, 66 % in band.
 # The watched-state ratios do not exist in this state space (180 states).
 #
 # From the 60-state set-up:
@@ -54,6 +55,13 @@ actions:
   # corridor offset the 60-state tables learn (with pi/2 and the reward below, every start crashed
   # there).
   hard_left: 1.82
+  # Gentler slight turns than the paper's pi/4: with pi/4, 3 of 10 seeds' tables sometimes (13 of
+  # 220 passes) swung left off the east wall of paper.yaml at the mouth of its dead end and went
+  # round the outside of it, so that those starts drove no lap; at 0.4 rad/s 1 pass of 220 did, and
+  # every seed laps from every start (docs/results.md). 0.3 rad/s tracked worse, and two extra
+  # gentle actions beside the five learned far worse in 3000 episodes.
+  slight_left: 0.4
+  slight_right: -0.4
 
 reward:
   collision_reward: -100.0

@@ -32,11 +32,18 @@ suite --seeds 1-10 --variants default_selected_3000,default_selected_3000_m2,def
   > "$OUT/worlds_suite_margin.md"
 suite --seeds 1-3 --variants default_fine_heading,default_fine_both > "$OUT/worlds_suite_heading_bins.md"
 # The second held-out set (9100-9119, the default without a margin) and the third (9200-9219, the
-# package default); the first (9000-9019, the 2000-episode default) was reported once.
+# previous package default); the first (9000-9019, the 2000-episode default) was reported once.
 suite --seeds 1-10 --variants paper,sixty_states,default,default_selected_3000 --held-out --eval-seed 9100 \
   > "$OUT/worlds_suite_held_out.md"
 suite --seeds 1-10 --variants paper,sixty_states,default,default_selected_3000,default_selected_3000_m3 --held-out \
   --eval-seed 9200 > "$OUT/worlds_suite_held_out_3.md"
+# Slight turns at 0.4 rad/s (the package default since) and 0.3, a narrower front sector, on the
+# validation worlds; then the fourth held-out set (9300-9319) for the package default.
+suite --seeds 1-10 --variants default_selected_3000_m3,default_slight_0p4 > "$OUT/worlds_suite_slight.md"
+suite --seeds 1-5 --variants default_slight_0p3 > "$OUT/worlds_suite_slight_0p3.md"
+suite --seeds 1-2 --variants default_front20 > "$OUT/worlds_suite_front20.md"
+suite --seeds 1-10 --variants paper,sixty_states,default_selected_3000_m3,default_slight_0p4,default_slight_0p4_last_2000 \
+  --held-out --eval-seed 9300 > "$OUT/worlds_suite_held_out_4.md"
 log "world suites: $OUT/worlds_suite_validation.md, $OUT/worlds_suite_held_out.md ($(( $(date +%s) - start )) s)"
 start=$(date +%s)
 # The 60-state set-up (the watched-state diagnostic exists only there); results in OUT/default.

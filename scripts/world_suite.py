@@ -65,17 +65,27 @@ VARIANTS = {
     "default_selected_3000_m2": (["--episodes", "3000", "--select-every", "100", "--select-margin", "0.02"], False),
     # The package default (--select-margin 0.03 is train_fast's default).
     "default_selected_3000_m3": (["--episodes", "3000", "--select-every", "100", "--select-margin", "0.03"], False),
-    # The package default with gentler slight turns (rad/s; the paper's pi/4 otherwise).
+    # Slight turns at 0.4 rad/s: the package default (config/default.yaml) since they were chosen on
+    # the validation worlds; 0.3 rad/s (both against the paper's pi/4 of the rows above).
     "default_slight_0p4": (["--episodes", "3000", "--select-every", "100",
                             "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4"], False),
+    # What train.launch and train_fast give without options: the last table of 2000 episodes.
+    "default_slight_0p4_last_2000": (["--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4"], False),
     "default_slight_0p3": (["--episodes", "3000", "--select-every", "100",
                             "--set", "actions.slight_left=0.3", "--set", "actions.slight_right=-0.3"], False),
-    # The package default with a narrower front sector (+-20 degrees instead of the paper's +-30).
+    # The previous package default (slight turns at pi/4) with a narrower front sector (+-20 degrees
+    # instead of the paper's +-30).
     "default_front20": (["--episodes", "3000", "--select-every", "100", "--set", "state.front_sector=[-20,20]"],
                         False),
     "default_multi": (["--episodes", "3000"], True),
     "sixty_states_multi": (["--preset", "sixty_states", "--episodes", "3000"], True),
 }
+# The default preset turned slightly at the paper's pi/4 rad/s until slight turns at 0.4 rad/s were
+# chosen: the rows measured before keep pi/4, whatever config/default.yaml says now.
+PREVIOUS_SLIGHT = ["--set", "actions.slight_left=0.7853981633974483", "--set", "actions.slight_right=-0.7853981633974483"]
+for _name, (_opts, _multi) in list(VARIANTS.items()):
+    if _name.startswith("default") and not _name.startswith("default_slight_"):
+        VARIANTS[_name] = (_opts + PREVIOUS_SLIGHT, _multi)
 SUMMARY = re.compile(r"greedy summary: controller \S+\s+worlds (\d+)\s+starts (\d+)\s+crash-free ([\d.]+) %\s+"
                      r"band ([\d.]+) %\s+mean\|d-dw\| ([\d.]+) m\s+laps (\d+)")
 

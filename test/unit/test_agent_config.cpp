@@ -56,6 +56,11 @@ TEST(AgentConfig, DefaultPresetDecidesOnStateChange)
   EXPECT_EQ(c.strategy.gamma, 0.95);
   EXPECT_EQ(c.reward.collision_reward, -100.0);
   EXPECT_EQ(c.exploration.temperature, 100.0);
+  // The robot's hard left and gentler slight turns than the paper's; the others are the paper's.
+  EXPECT_EQ(c.action.angular[kHardLeft], 1.82);
+  EXPECT_EQ(c.action.angular[kSlightLeft], 0.4);
+  EXPECT_EQ(c.action.angular[kSlightRight], -0.4);
+  EXPECT_DOUBLE_EQ(c.action.angular[kHardRight], -M_PI / 2.0);
 }
 
 TEST(AgentConfig, MissingKeysKeepDefaultsAndSeedIsRead)
