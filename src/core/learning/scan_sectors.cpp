@@ -165,20 +165,40 @@ double sectorMin(const ScanView& scan, const Sector& sector)
 double bodyClearance(const ScanView& scan, const BodyBox& body)
 {
   checkScan(scan);
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < scan.size; ++i)
-  {
-    const float r = scan.ranges[i];
-    if (!isReturn(r, scan.range_min, scan.range_max))
-    {
-      continue;
-    }
+  const auto clearance = [&](std::size_t i) {
+    const double r = scan.ranges[i];
     const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
     const double x = r * std::cos(angle);
     const double y = r * std::sin(angle);
     const double dx = std::max({ body.x_min - x, x - body.x_max, 0.0 });
     const double dy = std::max({ body.y_min - y, y - body.y_max, 0.0 });
-    best = std::min(best, std::hypot(dx, dy));
+    return std::hypot(dx, dy);
+  };
+  // The closest return first, then only the beams that can beat it: no point of the body is
+  // farther than `reach` from the scanner, so a return at range r is at least r - reach from the
+  // body (a scan beside a wall computes a few dozen beams' cos and sin instead of all of them).
+  std::size_t closest = scan.size;
+  for (std::size_t i = 0; i < scan.size; ++i)
+  {
+    if (isReturn(scan.ranges[i], scan.range_min, scan.range_max) &&
+        (closest == scan.size || scan.ranges[i] < scan.ranges[closest]))
+    {
+      closest = i;
+    }
+  }
+  if (closest == scan.size)
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  const double reach = std::max({ std::hypot(body.x_min, body.y_min), std::hypot(body.x_min, body.y_max),
+                                  std::hypot(body.x_max, body.y_min), std::hypot(body.x_max, body.y_max) });
+  double best = clearance(closest);
+  for (std::size_t i = 0; i < scan.size; ++i)
+  {
+    if (isReturn(scan.ranges[i], scan.range_min, scan.range_max) && scan.ranges[i] - reach < best)
+    {
+      best = std::min(best, clearance(i));
+    }
   }
   return best;
 }
