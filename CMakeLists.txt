@@ -303,7 +303,7 @@ target_link_libraries(generate_world wallfollow_rl_core ${catkin_LIBRARIES})
 # ---- nodelets ----
 # The simulator, the learner and the PD follower as nodelets (nodelet_plugins.xml fixes the
 # library's name), for lockstep within one process (train.launch nodelet:=true).
-add_library(wallfollow_rl_nodelets src/nodelets/loop_nodelet.cpp src/nodelets/nodelets.cpp
+add_library(wallfollow_rl_nodelets src/nodelets/loop_group.cpp src/nodelets/loop_nodelet.cpp src/nodelets/nodelets.cpp
             src/ros/pd_follower/pd_follower_ros.cpp)
 add_dependencies(wallfollow_rl_nodelets ${PROJECT_NAME}_generate_messages_cpp)
 target_link_libraries(wallfollow_rl_nodelets wallfollow_rl_simulator_ros wallfollow_rl_learner_ros ${catkin_LIBRARIES})
@@ -490,6 +490,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_train_nodelet test/integration/test_train_nodelet.cpp)
   target_link_libraries(test_train_nodelet gtest_main)
   add_dependencies(test_train_nodelet learner simulator train_fast wallfollow_rl_nodelets)
+  catkin_add_gtest(test_loop_group test/unit/test_loop_group.cpp)
+  target_link_libraries(test_loop_group wallfollow_rl_nodelets gtest_main)
   target_compile_definitions(test_train_nodelet PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              TRAIN_FAST_PATH="$<TARGET_FILE:train_fast>")
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Lockstep steps per second, side by side in one run: the transport limit (transport_probe.launch),
 the simulator against the minimal controller (lockstep_bench.launch) and train.launch for each
-algorithm, as nodes, as nodelets in one manager (nodelet:=true) and in one process without ROS
+algorithm, as nodes, as nodelets in one manager (nodelet:=true: their loops on one thread, and with
+one_thread:=false on a thread each) and in one process without ROS
 (train_fast), as steps/s and as a ratio to the limit measured in the same round, with each node's
 (and the nodelet manager's) peak RSS. Every launch gets a master of its own. Figures are printed, never asserted.
 
@@ -141,11 +142,17 @@ def main():
     for alg in algorithms:
         rows.append(("train " + alg, ["train.launch", "algorithm:=" + alg, "episodes:=%d" % a.episodes, "seed:=1",
                                       "lockstep:=true", "out:=%s/%s" % (out_root, alg)], trained))
-    # The same trainings with simulator and learner as nodelets in one manager (train_manager).
+    # The same trainings with simulator and learner as nodelets in one manager (train_manager): their
+    # loops on one thread (one_thread, the default), then on a thread each.
     for alg in algorithms:
         rows.append(("nodelet " + alg, ["train.launch", "nodelet:=true", "algorithm:=" + alg,
                                         "episodes:=%d" % a.episodes, "seed:=1", "lockstep:=true",
                                         "out:=%s/nodelet_%s" % (out_root, alg)], trained))
+    for alg in algorithms:
+        rows.append(("nodelet 2 threads " + alg, ["train.launch", "nodelet:=true", "one_thread:=false",
+                                                  "algorithm:=" + alg, "episodes:=%d" % a.episodes, "seed:=1",
+                                                  "lockstep:=true", "out:=%s/threads_%s" % (out_root, alg)],
+                     trained))
 
     # The same trainings in one process (no ROS): what is left once transport and threads are gone.
     for alg in algorithms:
@@ -175,7 +182,7 @@ def main():
                 rates[name].append(value)
                 if limit:
                     ratios[name].append(value / limit)
-                print("round %d  %-24s %8.0f steps/s  %5s  %s%s" % (
+                print("round %d  %-32s %8.0f steps/s  %5s  %s%s" % (
                     r + 1, name, value, "%.2fx" % (value / limit) if limit else "-",
                     "  ".join("%s %.1f MB" % kv for kv in sorted(peaks.items())),
                     "  contact waits: %d scans, %.2f s" % waits if waits else ""), flush=True)
@@ -189,10 +196,10 @@ def main():
 
     print("\n%d rounds; ratio = steps/s / transport limit of the same round; peak RSS per node (max over rounds)"
           % a.rounds)
-    print("| %-24s | %-13s | %-11s | %s |" % ("benchmark", "steps/s", "x limit", "peak RSS (MB)"))
-    print("|%s|%s|%s|%s|" % ("-" * 26, "-" * 15, "-" * 13, "-" * 30))
+    print("| %-32s | %-13s | %-11s | %s |" % ("benchmark", "steps/s", "x limit", "peak RSS (MB)"))
+    print("|%s|%s|%s|%s|" % ("-" * 34, "-" * 15, "-" * 13, "-" * 30))
     for name, _, _ in rows:
-        print("| %-24s | %-13s | %-11s | %s |" % (
+        print("| %-32s | %-13s | %-11s | %s |" % (
             name, span(rates[name], "%.0f"), span(ratios[name], "%.2f"),
             ", ".join("%s %.1f" % kv for kv in sorted(rss[name].items()))))
     return 0 if all(rates[name] for name, _, _ in rows) else 1

@@ -33,3 +33,7 @@ publish_map_tf: true       # map -> odom (the ground-truth correction), so RViz 
 frame_prefix: ""           # prepended to every frame id, for several robots on one /tf
 trail_length: 2000         # points of the trail marker (0 = none)
 marker_rate: 10.0          # Hz (wall) of robot and trail markers, only while someone subscribes
+
+# Nodelets, lockstep: the loop group whose thread runs the loop in turn with the other members'
+# (docs/nodes.md, "One thread"); train.launch nodelet:=true sets "train". Empty: a thread of its own.
+loop_group: ""

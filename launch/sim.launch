@@ -19,6 +19,7 @@
   <arg name="nodelet" default="false" doc="true: the simulator as a nodelet (wallfollow_rl/Simulator) in the manager `manager`"/>
   <arg name="manager" default="" doc="nodelet mode: the nodelet manager to load into (empty: one of its own, simulator_manager)"/>
   <arg name="collision_lead" default="" doc="wall s between a collision message and the next scan (empty: config/simulator.yaml's); 0 only with the controller in the same manager, where messages arrive in publishing order"/>
+  <arg name="loop_group" default="" doc="nodelet mode, lockstep: the loop group whose thread runs the simulator's loop, in turn with the other members' (docs/nodes.md, One thread); empty: a thread of its own"/>
   <arg name="manager_name" value="$(eval arg('manager') if arg('manager') else 'simulator_manager')"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
@@ -47,6 +48,7 @@
     <param name="odom_noise_angular" value="$(arg odom_noise)"/>
     <param name="record" value="$(arg record)"/>
     <param if="$(eval str(arg('collision_lead')) != '')" name="collision_lead" value="$(arg collision_lead)"/>
+    <param if="$(eval str(arg('loop_group')) != '')" name="loop_group" value="$(arg loop_group)"/>
   </node>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find wallfollow_rl)/config/wallfollow.rviz"/>

@@ -34,6 +34,8 @@
   <arg name="wait_for_episode_subscriber" default="false" doc="true: training starts only once something subscribes to episode (a monitor that must see every episode)"/>
   <arg name="required" default="true" doc="the launch ends when the learner ends (false: for rostest)"/>
   <arg name="nodelet" default="false" doc="true: simulator and learner as nodelets in one manager (train_manager): messages in-process, without serialization; the same table as lockstep:=true"/>
+  <arg name="one_thread" default="true" doc="nodelet mode, lockstep: the simulator's and the learner's loops on one thread (loop group `train`), no thread switch per step (docs/nodes.md, One thread); false: a thread each"/>
+  <arg name="loop_group" value="$(eval 'train' if (arg('nodelet') and arg('one_thread') and arg('lockstep')) else '')"/>
 
   <arg name="preset_file" value="$(eval arg('preset') if ('/' in str(arg('preset')) or str(arg('preset')).endswith('.yaml')) else find('wallfollow_rl') + '/config/' + str(arg('preset')) + '.yaml')"/>
 
@@ -49,6 +51,7 @@
     <arg name="nodelet" value="$(arg nodelet)"/>
     <arg name="manager" value="train_manager"/>
     <arg if="$(arg nodelet)" name="collision_lead" value="0"/>
+    <arg name="loop_group" value="$(arg loop_group)"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
@@ -96,6 +99,7 @@
     <param if="$(eval str(arg('gamma')) != '')" name="gamma" value="$(arg gamma)"/>
     <param if="$(eval str(arg('collision_reward')) != '')" name="reward/collision_reward" value="$(arg collision_reward)"/>
     <param if="$(arg nodelet)" name="collision_wait" value="0"/>
+    <param if="$(eval str(arg('loop_group')) != '')" name="loop_group" value="$(arg loop_group)"/>
   </node>
 
   <!-- The bag says what run it is: out/train_ALGORITHM_WORLD_seedSEED_0.bag (split parts _1, _2...). -->

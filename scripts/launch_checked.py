@@ -55,6 +55,10 @@ class Watch(roslaunch.pmon.ProcessListener):
     def process_died(self, process_name, exit_code):
         if process_name.rsplit("-", 1)[0] == RECORDER:
             self.recorder_exit_code = exit_code
+            if exit_code == 0:
+                # Its bag is complete; a main node that is a nodelet ends a little later (its
+                # loader exits after the unload).
+                return
         if self.ended.is_set():
             return
         # roslaunch names processes NODE-N.

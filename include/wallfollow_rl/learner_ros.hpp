@@ -14,6 +14,7 @@
 #include <string>
 
 #include "wallfollow_rl/checkpoint_selection.hpp"
+#include "wallfollow_rl/loop_group.hpp"
 #include "wallfollow_rl/scan_sectors.hpp"
 #include "wallfollow_rl/wall_log.hpp"
 
@@ -77,6 +78,10 @@ struct LearnerSettings
   // A scan with fewer real returns than this (or bad metadata, or a state sector without a beam)
   // is not driven on: the robot is stopped (zero cmd_vel) with a warning, in every mode.
   int min_scan_returns = kDefaultMinScanReturns;
+  // Nodelets only (docs/nodes.md, "One thread"): the loop runs on the thread of this loop group, in
+  // turn with the other members' loops (a simulator's in the same group answers reset on a thread
+  // of its own). Empty: a thread of the nodelet's own.
+  std::string loop_group;
   // Checkpoint selection (docs/state_and_reward.md), as train_fast --select-*: every select_every
   // episodes from select_from (-1: half the episodes) the table is kept in out/checkpoints/; when
   // training ends each is driven in-process on select_worlds for select_seconds, the best becomes
@@ -115,6 +120,13 @@ public:
   // signal handler; on a stop during training it saves the table (atomically) and the partial
   // episode's row, in run mode it stops the robot. Returns the process exit code.
   int spin(const volatile std::sig_atomic_t& stop);
+
+  // spin() in parts, for a loop run by a loop group (loop_group.hpp): pass() until it returns
+  // kDone (it waits up to `wait` for a callback when none is queued), then finish() for the exit
+  // code.
+  LoopPass pass(const volatile std::sig_atomic_t& stop, ros::WallDuration wait);
+  int finish();
+  const LearnerSettings& settings() const;  // after a successful init()
 
 private:
   void scanCallback(const sensor_msgs::LaserScan::ConstPtr& msg);

@@ -10,10 +10,12 @@
 
 #include <csignal>
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include <geometry_msgs/Twist.h>
 
+#include "wallfollow_rl/loop_group.hpp"
 #include "wallfollow_rl/private_params.hpp"
 #include "wallfollow_rl/wall_log.hpp"
 #include "wallfollow_rl/Reset.h"
@@ -50,6 +52,9 @@ struct SimulatorParams
   // and none of this package's reads it (they take time from the stamps), so one per step cost each
   // a message per step. Recording (record) publishes it every step: the bag's times come from it.
   double lockstep_clock_rate = 100.0;
+  // Nodelets only (docs/nodes.md, "One thread"): the lockstep loop runs on the thread of this loop
+  // group, in turn with the other members' loops; the services then run on a thread of their own.
+  std::string loop_group;
   // A bag_recorder records the run: nothing is published before it listens, queues are unbounded,
   // and the node leaves only once the bag holds everything it published (docs/rosbag.md).
   bool record = false;
@@ -69,8 +74,18 @@ public:
   // Runs until shutdown or `stop`; returns the exit code (1: recording incomplete).
   int run(const volatile std::sig_atomic_t& stop);
 
+  // run() in parts, for a loop run by a loop group (loop_group.hpp): begin() before the first
+  // pass (false: stopped before the start), lockstepPass() until it returns kDone, then finish()
+  // for the exit code.
+  bool begin(const volatile std::sig_atomic_t& stop);
+  LoopPass lockstepPass(ros::WallDuration wait);
+  int finish();
+  const SimulatorParams& params() const
+  {
+    return params_;
+  }
+
 private:
-  void runLockstep();
   void runRealTime();
   void advancePeriod();
 
@@ -82,6 +97,11 @@ private:
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
   ros::CallbackQueue queue_;
+  // With a loop group: the services' queue and thread, and the lock that keeps a service away
+  // from the state while a lockstep pass uses it.
+  ros::CallbackQueue service_queue_;
+  std::unique_ptr<ros::AsyncSpinner> service_spinner_;
+  std::mutex state_mutex_;
   SimulatorParams params_;
   std::string world_path_;
   std::unique_ptr<SimWorld> sim_;

@@ -1,7 +1,8 @@
-// train.launch nodelet:=true (simulator and learner as nodelets in one manager) against the same
-// training as separate nodes (lockstep) and in one process (train_fast): the same table bit for
-// bit and the same episodes; the launch ends by itself when training ends; a learner nodelet that
-// fails is a failure through launch_checked.py (its ~exit_status). Each run has its own master.
+// train.launch nodelet:=true (simulator and learner as nodelets in one manager, their loops on one
+// thread, and with one_thread:=false on a thread each) against the same training as separate
+// nodes (lockstep) and in one process (train_fast): the same table bit for bit and the same
+// episodes; the launch ends by itself when training ends; a recorded run is a success and a learner
+// nodelet that fails a failure through launch_checked.py (its ~exit_status). Each run has its own master.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -54,6 +55,7 @@ protected:
 TEST_F(TrainNodelet, NodeletsGiveTheSameTableAsNodesAndTrainFast)
 {
   const std::string nodelet = (dir_ / "nodelet").string();
+  const std::string threads = (dir_ / "threads").string();
   const std::string nodes = (dir_ / "nodes").string();
   const std::string fast = (dir_ / "fast").string();
   const std::string common = " train.launch episodes:=12 seed:=3 lockstep:=true";
@@ -62,6 +64,14 @@ TEST_F(TrainNodelet, NodeletsGiveTheSameTableAsNodesAndTrainFast)
             0)
       << readFile(dir_ / "nodelet.txt");
   EXPECT_NE(readFile(dir_ / "nodelet.txt").find("done: learner finished successfully"), std::string::npos);
+  EXPECT_NE(readFile(dir_ / "nodelet.txt").find("simulator: lockstep loop on the thread of loop group 'train'"), std::string::npos);
+  EXPECT_NE(readFile(dir_ / "nodelet.txt").find("learner: loop on the thread of loop group 'train'"), std::string::npos);
+  ASSERT_EQ(launchChecked("--expect " + threads + "/q_table.yaml" + common +
+                              " nodelet:=true one_thread:=false out:=" + threads,
+                          11761, "threads.txt"),
+            0)
+      << readFile(dir_ / "threads.txt");
+  EXPECT_EQ(readFile(dir_ / "threads.txt").find("loop group"), std::string::npos);
   ASSERT_EQ(launchChecked("--expect " + nodes + "/q_table.yaml" + common + " out:=" + nodes, 11762, "nodes.txt"), 0)
       << readFile(dir_ / "nodes.txt");
   ASSERT_EQ(shell(std::string(TRAIN_FAST_PATH) + " --quiet --episodes 12 --seed 3 --out " + fast + " > " +
@@ -73,11 +83,14 @@ TEST_F(TrainNodelet, NodeletsGiveTheSameTableAsNodesAndTrainFast)
   ASSERT_FALSE(table.empty());
   EXPECT_EQ(table, statesOf(nodes + "/q_table.yaml"));
   EXPECT_EQ(table, statesOf(fast + "/q_table.yaml"));
+  EXPECT_EQ(table, statesOf(threads + "/q_table.yaml"));
   EXPECT_EQ(statesOf(nodelet + "/checkpoint.yaml"), statesOf(nodes + "/checkpoint.yaml"));
+  EXPECT_EQ(statesOf(threads + "/checkpoint.yaml"), statesOf(nodes + "/checkpoint.yaml"));
   // episode, epsilon, steps, sim time, return, end reason, distance, good-band share: no wall time.
   const std::string episodes = leadingColumns(nodelet + "/episodes.csv", 8);
   EXPECT_EQ(std::count(episodes.begin(), episodes.end(), '\n'), 13) << episodes;  // header + 12
   EXPECT_EQ(episodes, leadingColumns(nodes + "/episodes.csv", 8));
+  EXPECT_EQ(episodes, leadingColumns(threads + "/episodes.csv", 8));
 }
 
 TEST_F(TrainNodelet, PlainRoslaunchEndsWhenTheLearnerNodeletIsDone)
@@ -90,6 +103,18 @@ TEST_F(TrainNodelet, PlainRoslaunchEndsWhenTheLearnerNodeletIsDone)
       out + " > " + (dir_ / "roslaunch.txt").string() + " 2>&1");
   EXPECT_NE(code, 124) << readFile(dir_ / "roslaunch.txt");
   EXPECT_FALSE(statesOf(out + "/q_table.yaml").empty()) << readFile(dir_ / "roslaunch.txt");
+}
+
+TEST_F(TrainNodelet, ARecordedNodeletRunIsASuccessThroughLaunchChecked)
+{
+  // The recorder ends, its bag complete, a little before the learner's loader does.
+  const std::string out = (dir_ / "recorded").string();
+  EXPECT_EQ(launchChecked("--expect " + out + "/q_table.yaml train.launch nodelet:=true record:=true episodes:=3 out:=" +
+                              out,
+                          11765, "recorded.txt"),
+            0)
+      << readFile(dir_ / "recorded.txt");
+  EXPECT_NE(readFile(dir_ / "recorded.txt").find("bag complete"), std::string::npos) << readFile(dir_ / "recorded.txt");
 }
 
 TEST_F(TrainNodelet, AFailingLearnerNodeletIsAFailureThroughLaunchChecked)

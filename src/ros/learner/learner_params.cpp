@@ -68,6 +68,7 @@ bool readLearnerSettings(PrivateParams& params, const std::string& ns, LearnerSe
   params.get("max_step_rate", s.max_step_rate);
   params.get("wait_for_episode_subscriber", s.wait_for_episode_subscriber);
   params.get("min_scan_returns", s.min_scan_returns);
+  params.get("loop_group", s.loop_group);
   params.get("select_every", s.select_every);
   params.get("select_from", s.select_from);
   params.get("select_worlds", s.select_worlds);

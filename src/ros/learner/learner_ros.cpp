@@ -58,16 +58,37 @@ bool LearnerRos::done() const
 
 int LearnerRos::spin(const volatile std::sig_atomic_t& stop)
 {
-  // The global queue in a node; the nodelet's own queue in a nodelet manager (LoopNodelet).
+  const ros::WallDuration wait(0.05);
+  while (pass(stop, wait) != LoopPass::kDone)
+  {
+  }
+  return finish();
+}
+
+LoopPass LearnerRos::pass(const volatile std::sig_atomic_t& stop, ros::WallDuration wait)
+{
+  if (!ros::ok() || stop || done())
+  {
+    return LoopPass::kDone;
+  }
+  // The global queue in a node; the nodelet's own queue (or its loop group's) in a nodelet manager.
   ros::CallbackQueue* queue = dynamic_cast<ros::CallbackQueue*>(nh_.getCallbackQueue());
   if (!queue)
   {
     queue = ros::getGlobalCallbackQueue();
   }
-  while (ros::ok() && !stop && !done())
-  {
-    queue->callAvailable(ros::WallDuration(0.05));
-  }
+  const bool queued = !queue->isEmpty();
+  queue->callAvailable(queued ? ros::WallDuration(0) : wait);
+  return queued ? LoopPass::kBusy : LoopPass::kIdle;
+}
+
+const LearnerSettings& LearnerRos::settings() const
+{
+  return setup_->settings();
+}
+
+int LearnerRos::finish()
+{
   if (!done())
   {
     if (run_)

@@ -37,6 +37,7 @@ bool readSimulatorParams(PrivateParams& params, const ros::NodeHandle& pnh, Simu
   params.get("collision_lead", p.collision_lead);
   params.get("record", p.record);
   params.get("lockstep_clock_rate", p.lockstep_clock_rate);
+  params.get("loop_group", p.loop_group);
 
   const auto bad = [&pnh](const std::string& name, const std::string& why) {
     ROS_FATAL_STREAM_NAMED(kLog, "parameter " << pnh.resolveName(name) << ": " << why);

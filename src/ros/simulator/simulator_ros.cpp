@@ -21,7 +21,14 @@ SimulatorRos::SimulatorRos(const ros::NodeHandle& nh, const ros::NodeHandle& pnh
   nh_.setCallbackQueue(&queue_);
 }
 
-SimulatorRos::~SimulatorRos() = default;
+SimulatorRos::~SimulatorRos()
+{
+  // No service may run on its thread while the members it uses go.
+  if (service_spinner_)
+  {
+    service_spinner_->stop();
+  }
+}
 
 bool SimulatorRos::init()
 {
@@ -82,9 +89,36 @@ bool SimulatorRos::init()
                                        "world_markers", "robot_markers" });
   }
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &SimulatorRos::onCmdVel, this, ros::TransportHints().tcpNoDelay());
-  reset_srv_ = nh_.advertiseService("reset", &SimulatorRos::onReset, this);
-  pause_srv_ = nh_.advertiseService("pause", &SimulatorRos::onPause, this);
-  resume_srv_ = nh_.advertiseService("resume", &SimulatorRos::onResume, this);
+  if (p.loop_group.empty())
+  {
+    reset_srv_ = nh_.advertiseService("reset", &SimulatorRos::onReset, this);
+    pause_srv_ = nh_.advertiseService("pause", &SimulatorRos::onPause, this);
+    resume_srv_ = nh_.advertiseService("resume", &SimulatorRos::onResume, this);
+  }
+  else
+  {
+    // A controller in the same loop group calls reset from inside its pass, so the service cannot
+    // wait for the group's thread: it runs on a thread of its own, under the state lock.
+    ros::NodeHandle service_nh(nh_);
+    service_nh.setCallbackQueue(&service_queue_);
+    reset_srv_ = service_nh.advertiseService<Reset::Request, Reset::Response>(
+        "reset", [this](Reset::Request& req, Reset::Response& res) {
+          const std::lock_guard<std::mutex> lock(state_mutex_);
+          return onReset(req, res);
+        });
+    pause_srv_ = service_nh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>(
+        "pause", [this](std_srvs::Empty::Request& req, std_srvs::Empty::Response& res) {
+          const std::lock_guard<std::mutex> lock(state_mutex_);
+          return onPause(req, res);
+        });
+    resume_srv_ = service_nh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>(
+        "resume", [this](std_srvs::Empty::Request& req, std_srvs::Empty::Response& res) {
+          const std::lock_guard<std::mutex> lock(state_mutex_);
+          return onResume(req, res);
+        });
+    service_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &service_queue_);
+    service_spinner_->start();
+  }
 
   ROS_INFO_STREAM_NAMED(
       kLog, "world " << world_path_ << " ('" << world.name << "', " << world.walls.size() << " walls, "
@@ -101,22 +135,39 @@ bool SimulatorRos::init()
 
 int SimulatorRos::run(const volatile std::sig_atomic_t& stop)
 {
-  stop_ = &stop;
-  if (ledger_ && !ledger_->waitUntilListening(stop))
+  if (!begin(stop))
   {
     return 0;
   }
-  out_->publishWorldMarkers();
-  out_->publishClock();
-  out_->publishState();
   if (params_.lockstep)
   {
-    runLockstep();
+    while (lockstepPass(kQueueWait) != LoopPass::kDone)
+    {
+    }
   }
   else
   {
     runRealTime();
   }
+  return finish();
+}
+
+bool SimulatorRos::begin(const volatile std::sig_atomic_t& stop)
+{
+  stop_ = &stop;
+  if (ledger_ && !ledger_->waitUntilListening(stop))
+  {
+    return false;
+  }
+  const std::unique_lock<std::mutex> lock(state_mutex_);
+  out_->publishWorldMarkers();
+  out_->publishClock();
+  out_->publishState();
+  return true;
+}
+
+int SimulatorRos::finish()
+{
   // Recording: leave only once the bag holds everything published (unbounded queues may still
   // hold some); the recorder's report says what is missing otherwise.
   constexpr double kRecordFinishTimeout = 8.0;  // wall s, below roslaunch's 15 s before SIGTERM
@@ -127,48 +178,59 @@ int SimulatorRos::run(const volatile std::sig_atomic_t& stop)
   return 0;
 }
 
-void SimulatorRos::runLockstep()
+LoopPass SimulatorRos::lockstepPass(ros::WallDuration wait)
 {
-  while (running())
+  if (!running())
   {
-    queue_.callAvailable(kQueueWait);
-    master_watch_.poll();
-    cmd_publishers_ = std::min(cmd_publishers_, cmd_sub_.getNumPublishers());
-    if (paused_)
-    {
-      WF_INFO_WALL_THROTTLE(30.0, kLog,
-                            "paused at t=" << sim_->time() << ": waiting for " << nh_.resolveName("resume"));
-      continue;
-    }
-    if (cmd_pending_)
-    {
-      cmd_pending_ = false;
-      sim_->setCommand(pending_cmd_.linear.x, pending_cmd_.angular.z, sim_->time());
-      advancePeriod();
-      ++steps_;
-    }
-    else if (out_->clockNs() != sim_->timeNs())
-    {
-      // Stepping paused (no command yet): /clock catches up with the last scan.
-      out_->publishClock();
-    }
-    else if (cmd_sub_.getNumPublishers() > cmd_publishers_)
-    {
-      // A controller that just connected may have answered the latched scan before its cmd_vel
-      // connection existed; a second copy of the scan lets it answer again instead of stalling.
-      cmd_publishers_ = cmd_sub_.getNumPublishers();
-      out_->resendScan();
-      ROS_DEBUG_STREAM_NAMED(kLog, "new cmd_vel publisher: scan of t=" << sim_->time() << " sent again");
-    }
-    else if ((ros::WallTime::now() - out_->lastScanWall()).toSec() >= params_.lockstep_warn_after &&
-             wait_throttle_.ready())
-    {
-      ROS_WARN_STREAM_NAMED(kLog, "lockstep: no cmd_vel for "
-                                      << std::lround((ros::WallTime::now() - out_->lastScanWall()).toSec())
-                                      << " s since the scan at t=" << sim_->time() << " s; is a controller running on "
-                                      << nh_.resolveName("cmd_vel") << "?");
-    }
+    return LoopPass::kDone;
   }
+  // Without a loop group the services are on queue_ and take no lock: the lock is then never
+  // contended.
+  std::unique_lock<std::mutex> lock(state_mutex_, std::defer_lock);
+  if (service_spinner_)
+  {
+    lock.lock();
+  }
+  const bool queued = !queue_.isEmpty();
+  queue_.callAvailable(queued ? ros::WallDuration(0) : wait);
+  master_watch_.poll();
+  cmd_publishers_ = std::min(cmd_publishers_, cmd_sub_.getNumPublishers());
+  if (paused_)
+  {
+    WF_INFO_WALL_THROTTLE(30.0, kLog, "paused at t=" << sim_->time() << ": waiting for " << nh_.resolveName("resume"));
+    return queued ? LoopPass::kBusy : LoopPass::kIdle;
+  }
+  if (cmd_pending_)
+  {
+    cmd_pending_ = false;
+    sim_->setCommand(pending_cmd_.linear.x, pending_cmd_.angular.z, sim_->time());
+    advancePeriod();
+    ++steps_;
+    return LoopPass::kBusy;
+  }
+  if (out_->clockNs() != sim_->timeNs())
+  {
+    // Stepping paused (no command yet): /clock catches up with the last scan.
+    out_->publishClock();
+  }
+  else if (cmd_sub_.getNumPublishers() > cmd_publishers_)
+  {
+    // A controller that just connected may have answered the latched scan before its cmd_vel
+    // connection existed; a second copy of the scan lets it answer again instead of stalling.
+    cmd_publishers_ = cmd_sub_.getNumPublishers();
+    out_->resendScan();
+    ROS_DEBUG_STREAM_NAMED(kLog, "new cmd_vel publisher: scan of t=" << sim_->time() << " sent again");
+    return LoopPass::kBusy;
+  }
+  else if ((ros::WallTime::now() - out_->lastScanWall()).toSec() >= params_.lockstep_warn_after &&
+           wait_throttle_.ready())
+  {
+    ROS_WARN_STREAM_NAMED(kLog, "lockstep: no cmd_vel for "
+                                    << std::lround((ros::WallTime::now() - out_->lastScanWall()).toSec())
+                                    << " s since the scan at t=" << sim_->time() << " s; is a controller running on "
+                                    << nh_.resolveName("cmd_vel") << "?");
+  }
+  return queued ? LoopPass::kBusy : LoopPass::kIdle;
 }
 
 void SimulatorRos::advancePeriod()
