@@ -139,25 +139,26 @@ def main():
             ("bench controller", ["lockstep_bench.launch", "steps:=%d" % a.steps], r"lockstep_steps_per_second (\d+)")]
     out_root = tempfile.mkdtemp(prefix="lockstep_table_")
     trained = r"training finished after \d+ episodes \(\d+ steps in [\d.]+ s wall = ([\d.]+) steps/s\)"
+    # Training only (select_every 0: the preset's checkpoint selection is not part of the step rate).
+    common = ["episodes:=%d" % a.episodes, "select_every:=0", "seed:=1", "lockstep:=true"]
     for alg in algorithms:
-        rows.append(("train " + alg, ["train.launch", "algorithm:=" + alg, "episodes:=%d" % a.episodes, "seed:=1",
-                                      "lockstep:=true", "out:=%s/%s" % (out_root, alg)], trained))
+        rows.append(("train " + alg, ["train.launch", "algorithm:=" + alg] + common +
+                     ["out:=%s/%s" % (out_root, alg)], trained))
     # The same trainings with simulator and learner as nodelets in one manager (train_manager): their
     # loops on one thread (one_thread, the default), then on a thread each.
     for alg in algorithms:
-        rows.append(("nodelet " + alg, ["train.launch", "nodelet:=true", "algorithm:=" + alg,
-                                        "episodes:=%d" % a.episodes, "seed:=1", "lockstep:=true",
-                                        "out:=%s/nodelet_%s" % (out_root, alg)], trained))
+        rows.append(("nodelet " + alg, ["train.launch", "nodelet:=true", "algorithm:=" + alg] + common +
+                     ["out:=%s/nodelet_%s" % (out_root, alg)], trained))
     for alg in algorithms:
         rows.append(("nodelet 2 threads " + alg, ["train.launch", "nodelet:=true", "one_thread:=false",
-                                                  "algorithm:=" + alg, "episodes:=%d" % a.episodes, "seed:=1",
-                                                  "lockstep:=true", "out:=%s/threads_%s" % (out_root, alg)],
-                     trained))
+                                                  "algorithm:=" + alg] + common +
+                     ["out:=%s/threads_%s" % (out_root, alg)], trained))
 
     # The same trainings in one process (no ROS): what is left once transport and threads are gone.
     for alg in algorithms:
         rows.append(("in-process " + alg, ["@train_fast", "--algorithm", alg, "--episodes", str(a.episodes),
-                                           "--seed", "1", "--out", "%s/fast_%s" % (out_root, alg)],
+                                           "--select-every", "0", "--seed", "1",
+                                           "--out", "%s/fast_%s" % (out_root, alg)],
                      r"steps in [\d.]+ s wall \((\d+) steps/s\)"))
 
     rates = {name: [] for name, _, _ in rows}

@@ -3,15 +3,15 @@
 # baseline (docs/state_and_reward.md: scripts/world_suite.py): a heading feature, a reward whose
 # optimum is d_w itself, a hard left at the robot's limit and gentler slight turns. The package
 # default table is this preset trained for 3000 episodes with checkpoint selection (its margin 0.03
-# by default):
-#   rosrun wallfollow_rl train_fast --episodes 3000 --select-every 100 --out DIR
-#   roslaunch wallfollow_rl train.launch episodes:=3000 select_every:=100 out:=DIR   (the same table)
+# by default), which is what `training` below makes the launch files and train_fast do unless told:
+#   rosrun wallfollow_rl train_fast --out DIR
+#   roslaunch wallfollow_rl train.launch out:=DIR   (the same table)
 # (docs/results.md: 10 of 10 seeds pass all five behaviour worlds, drive every start of paper.yaml
 # for 300 s without a collision and lap from every one, 83 % of the time in band; 99.6 % of the
 # starts of 20 unseen worlds, 77 % in band). Finer right bins, five heading bins, slight turns at
 # 0.3 rad/s, seven actions and a narrower front sector were tried and did not do better
-# (docs/results.md). Without these options the launch files and train_fast train 2000 episodes and
-# keep the last table: 62 % of the unseen worlds' starts crash-free, 66 % in band.
+# (docs/results.md). The last table of 2000 episodes (episodes:=2000 select_every:=0) drove only
+# 62 % of the unseen worlds' starts without a collision, 66 % in band.
 # The watched-state ratios do not exist in this state space (180 states).
 #
 # From the 60-state set-up:
@@ -34,6 +34,14 @@
 # cue the other sectors lack. 0.75 m did worse (docs/results.md: 4 of 10 seeds passed all
 # behaviours against 6 of 10).
 # Keys as in paper.yaml.
+
+# How train.launch and train_fast train this preset unless told (episodes:=, select_every:=;
+# --episodes, --select-every): the package default's recipe, 3000 episodes and the best of the
+# checkpoints every 100 episodes from episode 1500 on 20 generated worlds (docs/results.md; the last
+# table of 2000 episodes drove 62 % of the unseen worlds' starts without a collision).
+training:
+  episodes: 3000
+  select_every: 100
 
 decision: on_state_change
 discount: per_decision

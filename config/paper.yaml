@@ -2,6 +2,12 @@
 # learner's private namespace by train.launch (preset:=paper). Every key is optional; a missing one
 # keeps the default of the struct it belongs to (include/wallfollow_rl/*.hpp).
 
+# How train.launch and train_fast train this preset unless told (episodes:=, select_every:=;
+# --episodes, --select-every): the paper's 1000 episodes (sec. IV), its last table.
+training:
+  episodes: 1000
+  select_every: 0
+
 decision: every_step        # a decision and an update on every scan (paper, sec. III.I)
 alpha: 0.1                  # eq. 14
 gamma: 0.8                  # eq. 14

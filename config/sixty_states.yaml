@@ -23,6 +23,12 @@
 # behaviours against 6 of 10).
 # Keys as in paper.yaml.
 
+# How train.launch and train_fast train this preset unless told (episodes:=, select_every:=;
+# --episodes, --select-every): 1000 episodes, the last table (its rows in docs/results.md).
+training:
+  episodes: 1000
+  select_every: 0
+
 decision: on_state_change
 discount: per_decision
 alpha: 0.1

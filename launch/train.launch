@@ -4,7 +4,7 @@
      Relative names only: include it inside a <group ns> (with /clock remapped) to run several. -->
 <launch>
   <arg name="algorithm" default="sarsa_lambda" doc="an update-strategy plugin, this package's or another's: rosrun wallfollow_rl train_fast --list-algorithms lists them"/>
-  <arg name="episodes" default="2000" doc="2000: the default preset's 180 states need them (at 1000, 3 of 10 seeds missed the U-turn); the paper used 1000"/>
+  <arg name="episodes" default="" doc="episodes to train (empty: the preset's training.episodes: the default preset's 3000, the paper's 1000)"/>
   <arg name="world" default="paper" doc="a world name in worlds/ or a path to a world file"/>
   <arg name="seed" default="1" doc="seed of the learner and the simulator"/>
   <arg name="lockstep" default="true" doc="true: one period per command, as fast as the CPU allows (deterministic)"/>
@@ -26,7 +26,7 @@
   <arg name="alpha" default=""/>
   <arg name="gamma" default=""/>
   <arg name="collision_reward" default=""/>
-  <arg name="select_every" default="0" doc="checkpoint selection (docs/state_and_reward.md): every N episodes from select_from on, keep the table; at the end the best on select_worlds becomes q_table.yaml, the last q_table_last.yaml (0: none; the package default: 100 with episodes:=3000)"/>
+  <arg name="select_every" default="" doc="checkpoint selection (docs/state_and_reward.md): every N episodes from select_from on, keep the table; at the end the best on select_worlds becomes q_table.yaml, the last q_table_last.yaml (0: none; empty: the preset's training.select_every, the default preset's 100; fewer than two checkpoints: none)"/>
   <arg name="select_from" default="-1" doc="first episode a checkpoint may be chosen from (-1: half the episodes)"/>
   <arg name="select_worlds" default="gen:3000-3019" doc="worlds of the selection: names, paths, dir:DIR, gen:A-B"/>
   <arg name="select_seconds" default="150" doc="simulated seconds of each selection run"/>
@@ -69,7 +69,7 @@
     <param name="preset" value="$(arg preset_file)"/>
     <param name="mode" value="train"/>
     <param name="algorithm" value="$(arg algorithm)"/>
-    <param name="episodes" value="$(arg episodes)"/>
+    <param if="$(eval str(arg('episodes')) != '')" name="episodes" value="$(arg episodes)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="sim_seed" value="$(arg seed)"/>
     <param name="world" value="$(arg world)"/>
@@ -85,7 +85,7 @@
     <!-- Recording: no step before the recorder listens, so the bag holds every transition. -->
     <param name="wait_for_recorder" value="$(arg record)"/>
     <param name="wait_for_episode_subscriber" value="$(arg wait_for_episode_subscriber)"/>
-    <param name="select_every" value="$(arg select_every)"/>
+    <param if="$(eval str(arg('select_every')) != '')" name="select_every" value="$(arg select_every)"/>
     <param name="select_from" value="$(arg select_from)"/>
     <param name="select_worlds" value="$(arg select_worlds)"/>
     <param name="select_seconds" value="$(arg select_seconds)"/>

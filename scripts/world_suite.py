@@ -28,7 +28,7 @@ import sys
 # additions to the 60-state set-up, one left out per ablation row.
 PAPER_HARD_LEFT = "actions.hard_left=1.5707963267948966"
 VARIANTS = {
-    # The paper's and the 60-state set-up's 1000 episodes; the default preset's 2000 (train_fast's).
+    # The paper's and the 60-state set-up's 1000 episodes; the default preset's 2000 (MEASURED_WITH).
     "paper": (["--preset", "paper", "--episodes", "1000"], False),
     "sixty_states": (["--preset", "sixty_states", "--episodes", "1000"], False),
     "default": ([], False),
@@ -63,13 +63,14 @@ VARIANTS = {
                                   "--set", "state.right_bounds=[0.35,0.45,0.5,0.55,0.75]",
                                   "--set", "state.right_bounds_front_close=[0.35,0.45,0.55,0.75]"], False),
     "default_selected_3000_m2": (["--episodes", "3000", "--select-every", "100", "--select-margin", "0.02"], False),
-    # The package default (--select-margin 0.03 is train_fast's default).
+    # The package default's recipe (--select-margin 0.03 is train_fast's default).
     "default_selected_3000_m3": (["--episodes", "3000", "--select-every", "100", "--select-margin", "0.03"], False),
     # Slight turns at 0.4 rad/s: the package default (config/default.yaml) since they were chosen on
     # the validation worlds; 0.3 rad/s (both against the paper's pi/4 of the rows above).
     "default_slight_0p4": (["--episodes", "3000", "--select-every", "100",
                             "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4"], False),
-    # What train.launch and train_fast give without options: the last table of 2000 episodes.
+    # What train.launch and train_fast gave without options until the presets' training recipes:
+    # the last table of 2000 episodes.
     "default_slight_0p4_last_2000": (["--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4"], False),
     "default_slight_0p3": (["--episodes", "3000", "--select-every", "100",
                             "--set", "actions.slight_left=0.3", "--set", "actions.slight_right=-0.3"], False),
@@ -86,6 +87,10 @@ PREVIOUS_SLIGHT = ["--set", "actions.slight_left=0.7853981633974483", "--set", "
 for _name, (_opts, _multi) in list(VARIANTS.items()):
     if _name.startswith("default") and not _name.startswith("default_slight_"):
         VARIANTS[_name] = (_opts + PREVIOUS_SLIGHT, _multi)
+# train_fast trains a preset by its training recipe unless told (config/default.yaml: 3000 episodes,
+# selection every 100); the variants above were measured when it trained 2000 and kept the last
+# table, so that stays their base (a later --episodes or --select-every wins).
+MEASURED_WITH = ["--episodes", "2000", "--select-every", "0"]
 SUMMARY = re.compile(r"greedy summary: controller \S+\s+worlds (\d+)\s+starts (\d+)\s+crash-free ([\d.]+) %\s+"
                      r"band ([\d.]+) %\s+mean\|d-dw\| ([\d.]+) m\s+laps (\d+)")
 
@@ -149,7 +154,9 @@ def job(args, variant, seed, train_dir, eval_dir):
         opts, multi = VARIANTS[variant]
         table = os.path.join(d, "q_table.yaml")
         if not os.path.isfile(table):
-            cmd = tf + ["--quiet", "--seed", str(seed), "--out", d] + opts
+            # Each variant's options on top of train_fast's defaults as they were when these rows were
+            # measured (2000 episodes, the last table), not of the preset's training recipe.
+            cmd = tf + ["--quiet", "--seed", str(seed), "--out", d] + MEASURED_WITH + opts
             if args.episodes:
                 cmd += ["--episodes", str(args.episodes)]  # the last --episodes counts
             if multi:
@@ -182,7 +189,7 @@ def main(argv=None):
     ap.add_argument("--seconds", type=float, default=300.0)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--episodes", type=int, default=0,
-                    help="training episodes of every variant (default: each variant's: 1000 for paper and sixty_states, 3000 for *_multi, else train_fast's 2000)")
+                    help="training episodes of every variant (default: each variant's: 1000 for paper and sixty_states, 3000 for *_multi, else 2000)")
     ap.add_argument("--bin-dir", help="where train_fast and generate_world are (default: PATH, then rosrun)")
     args = ap.parse_args(argv)
     global BIN_DIR

@@ -21,6 +21,20 @@ namespace wallfollow_rl
 AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& source,
                                 const std::set<std::string>& also_allowed = {});
 
+// How a preset is trained when the command line does not say (train.launch episodes:= and
+// select_every:=, train_fast --episodes and --select-every): its `training` map. A preset without
+// one trains kDefaultTrainingEpisodes and keeps the last table.
+constexpr int kDefaultTrainingEpisodes = 2000;
+struct TrainingRecipe
+{
+  int episodes = kDefaultTrainingEpisodes;  // >= 1
+  int select_every = 0;                     // checkpoint selection every N episodes; 0: none
+};
+
+// root["training"]: the keys episodes and select_every (integers), nothing else. Throws
+// std::runtime_error naming `source` and the field.
+TrainingRecipe trainingRecipeFromYaml(const YAML::Node& root, const std::string& source);
+
 // The extra parameters of strategy `algorithm`: the map at root[algorithm] (numbers; booleans
 // become 1 and 0). Empty when there is no such section.
 std::map<std::string, double> strategyExtraFromYaml(const YAML::Node& root, const std::string& algorithm,

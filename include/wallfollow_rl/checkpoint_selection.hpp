@@ -7,6 +7,7 @@
 // without them.
 #pragma once
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -46,18 +47,39 @@ constexpr double kDefaultSelectionMargin = 0.03;
 
 // When the checkpoints are taken: every `every` episodes from `from` on (from < 0: half of
 // `total`), and after the last of `total`; train_fast and the learner node share it so that they
-// score the same checkpoints.
+// score the same checkpoints. Fewer than two such checkpoints leave nothing to choose from (a short
+// run of a preset whose recipe selects, e.g. 20 episodes every 100): the schedule is then off,
+// `every` 0, and the run keeps its last table as without selection (`asked` keeps the value).
 struct SelectionSchedule
 {
-  SelectionSchedule(int every, int from, int total) : every(every), from(from < 0 ? total / 2 : from), total(total) {}
+  SelectionSchedule(int every, int from, int total)
+    : every(every), from(from < 0 ? total / 2 : from), total(total), asked(every), checkpoints(count(every, this->from, total))
+  {
+    if (checkpoints < 2)
+    {
+      this->every = 0;
+    }
+  }
   bool due(int episode) const
   {
     return every > 0 && episode >= from && (episode % every == 0 || episode == total);
+  }
+  // How many checkpoints every `every` episodes from `from` on and after the last of `total` are.
+  static int count(int every, int from, int total)
+  {
+    if (every <= 0 || from > total || total < 1)
+    {
+      return 0;
+    }
+    const int first = std::max(from, 1);
+    return total / every - (first - 1) / every + (total % every != 0 ? 1 : 0);
   }
 
   int every;
   int from;
   int total;
+  int asked;        // the `every` asked for
+  int checkpoints;  // how many the schedule asked for takes
 };
 
 // Where a run keeps the checkpoint after `episode`, relative to its output directory

@@ -38,7 +38,10 @@ struct LearnerSettings
   LearnerMode mode_id = LearnerMode::kTrain;
   std::string preset;  // preset YAML (read here; the other parameters override it)
   std::string algorithm = "sarsa_lambda";
-  int episodes = 100;         // train / evaluate (with resets)
+  // Train / evaluate (with resets). Unset: in train mode the preset's training.episodes
+  // (TrainingRecipe), in evaluate mode 100.
+  int episodes = 100;
+  bool episodes_given = false;
   std::string out;            // output directory (train, evaluate)
   std::string q_table;        // run / evaluate: the table; train: optional starting table
   std::string launch_dir;     // relative out / q_table / world paths start here (user's cwd)
@@ -85,8 +88,10 @@ struct LearnerSettings
   // Checkpoint selection (docs/state_and_reward.md), as train_fast --select-*: every select_every
   // episodes from select_from (-1: half the episodes) the table is kept in out/checkpoints/; when
   // training ends each is driven in-process on select_worlds for select_seconds, the best becomes
-  // q_table.yaml and the last q_table_last.yaml. 0: no selection.
+  // q_table.yaml and the last q_table_last.yaml. 0: no selection; unset: the preset's
+  // training.select_every. Fewer than two checkpoints: none (SelectionSchedule).
   int select_every = 0;
+  bool select_every_given = false;
   int select_from = -1;
   std::string select_worlds = "gen:3000-3019";
   double select_seconds = 150.0;

@@ -45,7 +45,8 @@ const char* const kUsage =
     "  --algorithm NAME         update strategy: a plugin pluginlib finds, this package's or another's\n"
     "                           (--list-algorithms; default sarsa_lambda)\n"
     "  --list-algorithms        print the strategies --algorithm accepts, one a line, and exit\n"
-    "  --episodes N             episodes to train (default 2000)\n"
+    "  --episodes N             episodes to train (default: the preset's training.episodes, 2000 without one;\n"
+    "                           the default preset's 3000, the paper's 1000)\n"
     "  --seed S                 learner seed; the simulator uses it too unless --sim-seed (default 1)\n"
     "  --sim-seed S             simulator seed (scan noise uses S + 1)\n"
     "  --preset NAME|PATH       default | paper | a YAML file (default: default)\n"
@@ -73,7 +74,9 @@ const char* const kUsage =
     "                           (most time in band among those nearly as crash-free as the safest, below)\n"
     "                           as q_table.yaml;\n"
     "                           the last table goes to q_table_last.yaml, the scores to selection.csv\n"
-    "                           (default 0: no selection, q_table.yaml is the last table)\n"
+    "                           (default: the preset's training.select_every, 0 without one: no selection,\n"
+    "                           q_table.yaml is the last table; the default preset's 100, off without --out;\n"
+    "                           fewer than two checkpoints leave nothing to choose: off)\n"
     "  --select-from E          first episode a checkpoint may be chosen from (default: half the episodes)\n"
     "  --select-worlds LIST     worlds of the selection, as --eval-world (default gen:3000-3019, a seed range\n"
     "                           that neither the training nor the validation or held-out worlds use)\n"
@@ -93,7 +96,8 @@ struct Options
   std::string worlds_dir;
   std::string eval_world;
   std::string algorithm = "sarsa_lambda";
-  int episodes = 2000;
+  int episodes = -1;  // -1: the preset's (applyRecipe)
+  bool episodes_asked = false;  // --episodes given
   long seed = 1;
   long sim_seed = -1;
   std::string preset = "default";
@@ -114,7 +118,8 @@ struct Options
   std::string controller = "table";
   std::string eval_start;
   bool list_algorithms = false;
-  int select_every = 0;
+  int select_every = -1;  // -1: the preset's (applyRecipe)
+  bool select_asked = false;  // --select-every given
   int select_from = -1;
   std::string select_worlds = "gen:3000-3019";
   double select_seconds = 150.0;
@@ -145,7 +150,10 @@ Options parseOptions(int argc, char** argv)
     else if (flag == "--algorithm")
       o.algorithm = value();
     else if (flag == "--episodes")
+    {
       o.episodes = static_cast<int>(parseLong(flag, value()));
+      o.episodes_asked = true;
+    }
     else if (flag == "--seed")
       o.seed = parseLong(flag, value());
     else if (flag == "--sim-seed")
@@ -181,7 +189,10 @@ Options parseOptions(int argc, char** argv)
     else if (flag == "--lap-check-seconds")
       o.lap_check_seconds = parseDouble(flag, value());
     else if (flag == "--select-every")
+    {
       o.select_every = static_cast<int>(parseLong(flag, value()));
+      o.select_asked = true;
+    }
     else if (flag == "--select-from")
       o.select_from = static_cast<int>(parseLong(flag, value()));
     else if (flag == "--select-worlds")
@@ -204,21 +215,19 @@ Options parseOptions(int argc, char** argv)
     return o;
   if (o.controller != "table" && o.controller != "pd" && o.controller != "hand")
     throw std::invalid_argument("--controller must be table, pd or hand");
-  if (o.episodes < 0 || (o.episodes == 0 && o.table.empty() && o.controller == "table"))
+  if (o.episodes_asked && (o.episodes < 0 || (o.episodes == 0 && o.table.empty() && o.controller == "table")))
     throw std::invalid_argument("--episodes must be >= 1 (0 only with --table)");
   if (o.seed < 0)
     throw std::invalid_argument("--seed must be >= 0");
   if (o.eval_seconds < 0.0)
     throw std::invalid_argument("--eval must be >= 0 s");
-  if (o.select_every < 0)
+  if (o.select_asked && o.select_every < 0)
     throw std::invalid_argument("--select-every must be >= 0");
-  if (o.select_from < -1 || o.select_from > o.episodes)
-    throw std::invalid_argument("--select-from must be between 0 and --episodes");
   if (!(o.select_seconds > 0.0))
     throw std::invalid_argument("--select-seconds must be > 0 s");
   if (!(o.select_margin >= 0.0 && o.select_margin <= 1.0))
     throw std::invalid_argument("--select-margin must be between 0 and 1");
-  if (o.select_every > 0 && o.out.empty())
+  if (o.select_asked && o.select_every > 0 && o.out.empty())
     throw std::invalid_argument("--select-every needs --out (where the chosen table goes)");
   if (!(o.scan_rate > 0.0))
     throw std::invalid_argument("--scan-rate must be > 0 Hz");
@@ -366,6 +375,37 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
   // Last, as fast_experiment.sh and watched_counterfactual.py read it.
   std::printf("greedy: %d of %d starts without a collision in %.0f s, %zu laps in all\n", clean, all_starts,
               o.eval_seconds, total_laps);
+}
+
+// What the command line left to the preset: its training recipe (its `training` map, after --set)
+// fills --episodes and --select-every; then the checks that depend on them.
+void applyRecipe(Options& o, const std::string& pkg)
+{
+  const std::string preset_path = wf::tools::presetPath(o.preset, pkg);
+  const wf::TrainingRecipe recipe = wf::trainingRecipeFromYaml(wf::presetTree(preset_path, o.sets), preset_path);
+  if (!o.episodes_asked)
+    o.episodes = recipe.episodes;
+  if (!o.select_asked)
+  {
+    o.select_every = recipe.select_every;
+    if (o.select_every > 0 && o.out.empty() && o.episodes > 0)
+    {
+      std::fprintf(stderr, "train_fast: the preset's checkpoint selection (select_every %d) is off without --out\n",
+                   o.select_every);
+      o.select_every = 0;
+    }
+  }
+  if (o.select_from < -1 || o.select_from > o.episodes)
+    throw std::invalid_argument("--select-from must be between 0 and --episodes");
+  const wf::SelectionSchedule schedule(o.select_every, o.select_from, o.episodes);
+  if (o.episodes > 0 && schedule.asked > 0 && schedule.every == 0)
+  {
+    std::fprintf(stderr,
+                 "train_fast: checkpoint selection off: %d episodes hold %d checkpoint(s) of every %d from episode %d, "
+                 "nothing to choose from; q_table.yaml is the last table\n",
+                 o.episodes, schedule.checkpoints, schedule.asked, schedule.from);
+    o.select_every = 0;
+  }
 }
 
 // The run's set-up (setUpExperiment): the preset with --set, the strategy, the starting table.
@@ -588,7 +628,7 @@ void train(const Options& o, Training& t, const wf::Agent& agent, const wf::Worl
               trained_on.c_str(), o.episodes, steps, wall, steps / std::max(wall, 1e-9));
 }
 
-int run(const Options& o)
+int run(Options o)
 {
   const std::string pkg = wf::tools::packageDir(WALLFOLLOW_RL_SOURCE_DIR);
   if (o.list_algorithms)
@@ -596,6 +636,7 @@ int run(const Options& o)
     wf::tools::printAlgorithms("train_fast");
     return 0;
   }
+  applyRecipe(o, pkg);
   const auto train_worlds = loadWorlds(o.world + (o.worlds_dir.empty() ? "" : ",dir:" + o.worlds_dir), pkg);
   const wf::Experiment experiment = setUp(o, pkg);
   const wf::AgentConfig& config = experiment.config;

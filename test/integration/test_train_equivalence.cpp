@@ -89,4 +89,38 @@ TEST_F(TrainEquivalence, ThePaperPresetGivesTheSameTableOverRosAndInProcess)
   expectSameTable("paper", 11752);
 }
 
+TEST_F(TrainEquivalence, BothTrainByThePresetsRecipeWhenNotTold)
+{
+  // The default preset with a recipe of 12 episodes and a checkpoint every 5: neither the launch nor
+  // train_fast is given episodes or select_every, and both train 12 episodes, score the checkpoints
+  // after episodes 10 and 12 and choose the same table.
+  std::string preset = readFile(std::string(WALLFOLLOW_RL_SOURCE_DIR) + "/config/default.yaml");
+  const std::string recipe = "training:\n  episodes: 3000\n  select_every: 100\n";
+  const auto at = preset.find(recipe);
+  ASSERT_NE(at, std::string::npos) << "config/default.yaml has no recipe of 3000 episodes every 100";
+  preset.replace(at, recipe.size(), "training:\n  episodes: 12\n  select_every: 5\n");
+  const std::string path = (dir_ / "recipe.yaml").string();
+  writeFile(path, preset);
+  const std::string ros = (dir_ / "ros_recipe").string();
+  const std::string fast = (dir_ / "fast_recipe").string();
+  ASSERT_EQ(shell("ROS_MASTER_URI=http://localhost:11754 /usr/bin/python3 " + kLaunch + " --expect " + ros +
+                  "/q_table.yaml train.launch seed:=3 preset:=" + path +
+                  " select_worlds:=gen:3000 select_seconds:=20 out:=" + ros + " > " + (dir_ / "ros.txt").string() +
+                  " 2>&1"),
+            0)
+      << readFile(dir_ / "ros.txt");
+  ASSERT_EQ(shell(std::string(TRAIN_FAST_PATH) + " --quiet --seed 3 --preset " + path +
+                  " --select-worlds gen:3000 --select-seconds 20 --out " + fast + " > " + (dir_ / "fast.txt").string() +
+                  " 2>&1"),
+            0)
+      << readFile(dir_ / "fast.txt");
+  const std::string episodes = readFile(ros + "/episodes.csv");
+  EXPECT_EQ(std::count(episodes.begin(), episodes.end(), '\n'), 13) << episodes;  // header + 12
+  const std::string scores = readFile(ros + "/selection.csv");
+  EXPECT_EQ(std::count(scores.begin(), scores.end(), '\n'), 3) << scores;  // header + episodes 10, 12
+  EXPECT_EQ(scores, readFile(fast + "/selection.csv"));
+  ASSERT_FALSE(statesOf(ros + "/q_table.yaml").empty());
+  EXPECT_EQ(statesOf(ros + "/q_table.yaml"), statesOf(fast + "/q_table.yaml"));
+}
+
 }  // namespace

@@ -303,6 +303,34 @@ TEST_F(TrainFast, GeneratedWorldsAreTheFilesGenerateWorldWrites)
   EXPECT_NE(from_file.find("greedy summary: controller pd"), std::string::npos) << from_file;
 }
 
+TEST_F(TrainFast, ThePresetsSelectionIsOffWhereItHasNothingToChooseOrNowhereToGo)
+{
+  // The default preset's recipe selects every 100 episodes: 20 episodes hold one checkpoint, the last.
+  const fs::path out = dir_ / "short";
+  ASSERT_EQ(run("--quiet --seed 3 --episodes 20 --out " + out.string()), 0) << readFile(dir_ / "out.txt");
+  EXPECT_NE(readFile(dir_ / "out.txt").find("checkpoint selection off: 20 episodes hold 1 checkpoint(s) of every 100"),
+            std::string::npos)
+      << readFile(dir_ / "out.txt");
+  EXPECT_TRUE(fs::exists(out / "q_table.yaml"));
+  EXPECT_FALSE(fs::exists(out / "selection.csv"));
+  EXPECT_FALSE(fs::exists(out / "q_table_last.yaml"));
+  // Without --out the checkpoints have nowhere to go; an explicit --select-every is an error then
+  // (BadSelectionOptionsAreRejected), the preset's is switched off.
+  ASSERT_EQ(run("--quiet --seed 3 --set training.episodes=250"), 0) << readFile(dir_ / "out.txt");
+  EXPECT_NE(readFile(dir_ / "out.txt").find("the preset's checkpoint selection (select_every 100) is off without --out"),
+            std::string::npos)
+      << readFile(dir_ / "out.txt");
+  EXPECT_NE(readFile(dir_ / "out.txt").find(": 250 episodes"), std::string::npos) << readFile(dir_ / "out.txt");
+  // --set reaches the recipe: 4 episodes of the paper preset instead of its 1000.
+  const fs::path paper = dir_ / "paper";
+  ASSERT_EQ(run("--quiet --preset paper --set training.episodes=4 --out " + paper.string()), 0)
+      << readFile(dir_ / "out.txt");
+  const std::string rows = readFile(paper / "episodes.csv");
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 5) << rows;
+  EXPECT_EQ(run("--quiet --set training.episodes=0"), 2);
+  EXPECT_NE(readFile(dir_ / "out.txt").find("training.episodes"), std::string::npos) << readFile(dir_ / "out.txt");
+}
+
 TEST_F(TrainFast, BadSelectionOptionsAreRejected)
 {
   EXPECT_EQ(run("--episodes 10 --select-every 5"), 2);  // nowhere to put the chosen table

@@ -48,6 +48,11 @@ protected:
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
 
+  static void writeFile(const std::filesystem::path& p, const std::string& text)
+  {
+    std::ofstream(p) << text;
+  }
+
   std::filesystem::path dir_;
 };
 

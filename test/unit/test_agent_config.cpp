@@ -365,5 +365,50 @@ TEST(AgentConfig, ParametersOverlayThePresetKeyByKey)
   EXPECT_DOUBLE_EQ(c.reward.collision_reward, -100.0);
 }
 
+TEST(TrainingRecipe, EachShippedPresetSaysHowItIsTrained)
+{
+  // The paper's 1000 episodes and no selection; the package default's 3000 with a checkpoint every
+  // 100 (docs/results.md); the 60-state set-up's 1000, as its results row.
+  const TrainingRecipe paper = trainingRecipeFromYaml(loadYamlFile(kConfigDir + "paper.yaml"), "paper.yaml");
+  EXPECT_EQ(paper.episodes, 1000);
+  EXPECT_EQ(paper.select_every, 0);
+  const TrainingRecipe def = trainingRecipeFromYaml(loadYamlFile(kConfigDir + "default.yaml"), "default.yaml");
+  EXPECT_EQ(def.episodes, 3000);
+  EXPECT_EQ(def.select_every, 100);
+  const TrainingRecipe sixty =
+      trainingRecipeFromYaml(loadYamlFile(kConfigDir + "sixty_states.yaml"), "sixty_states.yaml");
+  EXPECT_EQ(sixty.episodes, 1000);
+  EXPECT_EQ(sixty.select_every, 0);
+  // The training section is not a learning setting: the agent's parser accepts it.
+  EXPECT_NO_THROW(agentConfigFromYaml(loadYamlFile(kConfigDir + "default.yaml"), "default.yaml"));
+}
+
+TEST(TrainingRecipe, WithoutASectionTheOldDefaultsAndBadValuesAreErrors)
+{
+  const TrainingRecipe none = trainingRecipeFromYaml(YAML::Load("alpha: 0.1"), "p.yaml");
+  EXPECT_EQ(none.episodes, kDefaultTrainingEpisodes);
+  EXPECT_EQ(none.select_every, 0);
+  const TrainingRecipe some = trainingRecipeFromYaml(YAML::Load("training: {episodes: 30}"), "p.yaml");
+  EXPECT_EQ(some.episodes, 30);
+  EXPECT_EQ(some.select_every, 0);
+  auto error = [](const std::string& text) {
+    try
+    {
+      trainingRecipeFromYaml(YAML::Load(text), "p.yaml");
+    }
+    catch (const std::runtime_error& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("training: {episodes: 0}").find("training.episodes"), std::string::npos);
+  EXPECT_NE(error("training: {episodes: 2.5}").find("integer"), std::string::npos);
+  EXPECT_NE(error("training: {select_every: -1}").find("training.select_every"), std::string::npos);
+  EXPECT_NE(error("training: {episode: 10}").find("unknown key 'training.episode'"), std::string::npos);
+  EXPECT_NE(error("training: 3000").find("must be a map"), std::string::npos);
+  EXPECT_NE(error("training: {episodes: lots}").find("training.episodes"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace wallfollow_rl

@@ -149,3 +149,35 @@ TEST_F(Selection, RejectsWhatCannotBeScored)
   EXPECT_THROW(wf::CheckpointSelector({ empty }, wf::inProcessConfig(1, true), wf::AgentConfig(), 30.0),
                std::invalid_argument);
 }
+
+TEST(SelectionSchedule, TakesACheckpointEveryNFromTheMiddleAndAfterTheLast)
+{
+  const wf::SelectionSchedule recipe(100, -1, 3000);  // the package default's
+  EXPECT_EQ(recipe.from, 1500);
+  EXPECT_EQ(recipe.checkpoints, 16);
+  EXPECT_EQ(recipe.every, 100);
+  EXPECT_FALSE(recipe.due(1400));
+  EXPECT_TRUE(recipe.due(1500));
+  EXPECT_FALSE(recipe.due(1550));
+  EXPECT_TRUE(recipe.due(3000));
+  const wf::SelectionSchedule odd(5, -1, 12);  // 10 and the last, 12
+  EXPECT_EQ(odd.checkpoints, 2);
+  EXPECT_TRUE(odd.due(10));
+  EXPECT_TRUE(odd.due(12));
+  EXPECT_FALSE(odd.due(11));
+  EXPECT_EQ(wf::SelectionSchedule(10, 10, 40).checkpoints, 4);
+}
+
+TEST(SelectionSchedule, FewerThanTwoCheckpointsLeaveNothingToChooseAndTurnItOff)
+{
+  // A short run of a preset that selects (20 episodes, a checkpoint every 100): only the last.
+  const wf::SelectionSchedule short_run(100, -1, 20);
+  EXPECT_EQ(short_run.checkpoints, 1);
+  EXPECT_EQ(short_run.asked, 100);
+  EXPECT_EQ(short_run.every, 0);
+  for (int e = 0; e <= 20; ++e)
+    EXPECT_FALSE(short_run.due(e)) << e;
+  const wf::SelectionSchedule none(0, -1, 3000);
+  EXPECT_EQ(none.checkpoints, 0);
+  EXPECT_EQ(none.every, 0);
+}

@@ -207,6 +207,45 @@ const char* discountModeName(DiscountMode mode)
   return mode == DiscountMode::kPerScan ? "per_scan" : "per_decision";
 }
 
+TrainingRecipe trainingRecipeFromYaml(const YAML::Node& root, const std::string& source)
+{
+  TrainingRecipe r;
+  if (!root || !root.IsMap() || !root["training"])
+  {
+    return r;
+  }
+  const YAML::Node training = root["training"];
+  if (!training.IsMap())
+  {
+    fail(source, training, "training", "'training' must be a map (episodes, select_every)");
+  }
+  auto integer = [&source](const YAML::Node& n, const std::string& field, int least) {
+    const double v = number(n, field, source);
+    if (!(v >= least) || v != std::floor(v) || v > 1e9)
+    {
+      fail(source, n, field, "'" + field + "' must be an integer >= " + std::to_string(least));
+    }
+    return static_cast<int>(v);
+  };
+  for (const auto& kv : training)
+  {
+    const std::string key = kv.first.as<std::string>();
+    if (key == "episodes")
+    {
+      r.episodes = integer(kv.second, "training.episodes", 1);
+    }
+    else if (key == "select_every")
+    {
+      r.select_every = integer(kv.second, "training.select_every", 0);
+    }
+    else
+    {
+      fail(source, kv.first, "training." + key, "unknown key 'training." + key + "' (episodes, select_every)");
+    }
+  }
+  return r;
+}
+
 AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& source,
                                 const std::set<std::string>& also_allowed)
 {

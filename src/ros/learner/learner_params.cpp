@@ -44,7 +44,7 @@ bool readLearnerSettings(PrivateParams& params, const std::string& ns, LearnerSe
   params.get("mode", s.mode);
   params.get("preset", s.preset);
   params.get("algorithm", s.algorithm);
-  params.get("episodes", s.episodes);
+  s.episodes_given = params.getIfSet("episodes", s.episodes);
   params.get("out", s.out);
   params.get("q_table", s.q_table);
   params.get("resume", s.resume);
@@ -69,7 +69,7 @@ bool readLearnerSettings(PrivateParams& params, const std::string& ns, LearnerSe
   params.get("wait_for_episode_subscriber", s.wait_for_episode_subscriber);
   params.get("min_scan_returns", s.min_scan_returns);
   params.get("loop_group", s.loop_group);
-  params.get("select_every", s.select_every);
+  s.select_every_given = params.getIfSet("select_every", s.select_every);
   params.get("select_from", s.select_from);
   params.get("select_worlds", s.select_worlds);
   params.get("select_seconds", s.select_seconds);
@@ -89,11 +89,11 @@ bool readLearnerSettings(PrivateParams& params, const std::string& ns, LearnerSe
     ROS_ERROR_STREAM_NAMED(kLog, ns << "/episodes must be >= 1 and " << ns << "/checkpoint_every >= 0");
     return false;
   }
-  if (s.select_every < 0 || s.select_from < -1 || s.select_from > s.episodes || !(s.select_seconds > 0.0) ||
+  if (s.select_every < 0 || s.select_from < -1 || !(s.select_seconds > 0.0) ||
       !(s.scan_rate > 0.0) || !(s.select_margin >= 0.0 && s.select_margin <= 1.0))
   {
-    ROS_ERROR_STREAM_NAMED(kLog, ns << "/select_every must be >= 0, " << ns << "/select_from between -1 and " << ns
-                                    << "/episodes, " << ns << "/select_seconds and " << ns << "/scan_rate > 0, "
+    ROS_ERROR_STREAM_NAMED(kLog, ns << "/select_every must be >= 0, " << ns << "/select_from >= -1, " << ns
+                                    << "/select_seconds and " << ns << "/scan_rate > 0, "
                                     << ns << "/select_margin between 0 and 1");
     return false;
   }

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "wallfollow_rl/agent_config.hpp"
+#include "wallfollow_rl/checkpoint_selection.hpp"
 #include "wallfollow_rl/plugin_strategy_loader.hpp"
 #include "wallfollow_rl/q_table.hpp"
 #include "wallfollow_rl/world.hpp"
@@ -42,14 +43,46 @@ bool LearnerSetup::init()
     {
       overlayYaml(root, xmlRpcToYaml(tree));
     }
+    if (settings_.mode_id == LearnerMode::kTrain)
+    {
+      applyRecipe(trainingRecipeFromYaml(root, experimentRequest().source));
+    }
   }
   catch (const std::exception& e)
   {
     ROS_ERROR_STREAM_NAMED(kLog, e.what());
     return false;
   }
+  if (settings_.select_from > settings_.episodes)
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, pnh_.resolveName("select_from") << " must be between -1 and the episodes ("
+                                                                 << settings_.episodes << "), got "
+                                                                 << settings_.select_from);
+    return false;
+  }
   return settings_.mode_id == LearnerMode::kTrain ? setUpTraining(root, experimentRequest())
                                                   : setUpGreedy(root, experimentRequest());
+}
+
+void LearnerSetup::applyRecipe(const TrainingRecipe& recipe)
+{
+  if (!settings_.episodes_given)
+  {
+    settings_.episodes = recipe.episodes;
+  }
+  if (!settings_.select_every_given)
+  {
+    settings_.select_every = recipe.select_every;
+  }
+  const SelectionSchedule schedule(settings_.select_every, settings_.select_from, settings_.episodes);
+  if (schedule.asked > 0 && schedule.every == 0 && settings_.select_from <= settings_.episodes)
+  {
+    ROS_INFO_STREAM_NAMED(kLog, "checkpoint selection off: " << settings_.episodes << " episodes hold "
+                                                             << schedule.checkpoints << " checkpoint(s) of every "
+                                                             << schedule.asked << " from episode " << schedule.from
+                                                             << ", nothing to choose from; q_table.yaml is the last table");
+    settings_.select_every = 0;
+  }
 }
 
 ExperimentRequest LearnerSetup::experimentRequest() const

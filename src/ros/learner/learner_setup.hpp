@@ -11,6 +11,7 @@
 #include <string>
 
 #include "wallfollow_rl/agent.hpp"
+#include "wallfollow_rl/agent_config.hpp"
 #include "wallfollow_rl/episode_log.hpp"
 #include "wallfollow_rl/experiment_setup.hpp"
 #include "wallfollow_rl/learner_ros.hpp"
@@ -77,6 +78,9 @@ public:
 private:
   // The parameters and the strategy, starting table and hyperparameters (setUpExperiment).
   ExperimentRequest experimentRequest() const;
+  // Train mode: the preset's training recipe for ~episodes and ~select_every where they are unset;
+  // a schedule with fewer than two checkpoints turns selection off (with a line saying so).
+  void applyRecipe(const TrainingRecipe& recipe);
   bool setUpTraining(const YAML::Node& root, ExperimentRequest request);
   bool setUpGreedy(const YAML::Node& root, ExperimentRequest request);
   bool setUpStarts();
