@@ -207,5 +207,57 @@ TEST(BodyClearance, FollowsTheScansOwnAngles)
   EXPECT_THROW(bodyClearance(viewOf(r, 0.0, 0.0), kBody), std::invalid_argument);
 }
 
+TEST(InSector, AgreesWithTheFmodDefinitionOnEveryAngle)
+{
+  // inSector as it was written with fmod for every wrap; the shortcuts for angles within two turns
+  // of 0 must give the same answer everywhere, multiples of 360 and sector bounds included.
+  const auto wrap = [](double deg) {
+    const double w = std::fmod(deg, 360.0);
+    return w < 0.0 ? w + 360.0 : w;
+  };
+  constexpr double kTol = 5e-7;
+  const auto reference = [&](double beam, const Sector& s) {
+    const double width = s.to_deg - s.from_deg;
+    if (width >= 360.0 - kTol)
+      return true;
+    const double offset = wrap(beam - s.from_deg + kTol) - kTol;
+    return offset <= wrap(width) + kTol;
+  };
+  const std::vector<Sector> sectors = { { 245, 335 }, { -30, 30 }, { -90, 0 }, { 45, 135 }, { 250, 290 },
+                                        { -400, -350 }, { 700, 710 }, { 0, 360 }, { 10, 10 } };
+  std::vector<double> beams;
+  for (double b = -1500.0; b <= 1500.0; b += 0.37)
+    beams.push_back(b);
+  for (int k = -4; k <= 4; ++k)
+  {
+    for (double d : { -1e-9, -5e-7, 0.0, 5e-7, 1e-9 })
+    {
+      beams.push_back(360.0 * k + d);
+      for (const Sector& s : sectors)
+      {
+        beams.push_back(s.from_deg + 360.0 * k + d);
+        beams.push_back(s.to_deg + 360.0 * k + d);
+      }
+    }
+  }
+  for (int i = 0; i < 720; ++i)  // a 360-beam scan's angles, from -pi and from 0
+  {
+    beams.push_back((-M_PI + i * kDeg) * 180.0 / M_PI);
+    beams.push_back((i * kDeg) * 180.0 / M_PI);
+  }
+  beams.push_back(-0.0);
+  beams.push_back(std::numeric_limits<double>::quiet_NaN());
+  int checked = 0;
+  for (const Sector& s : sectors)
+  {
+    for (double b : beams)
+    {
+      ASSERT_EQ(inSector(b, s), reference(b, s)) << "beam " << b << " sector [" << s.from_deg << ", " << s.to_deg << "]";
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 70000);
+}
+
 }  // namespace
 }  // namespace wallfollow_rl

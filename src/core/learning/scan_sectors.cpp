@@ -14,8 +14,27 @@ namespace
 // a beam sitting exactly on a sector bound (e.g. 335°) must be counted inside.
 constexpr double kAngleToleranceDeg = 5e-7;
 
+// deg mod 360 in [0, 360). fmod's result for the angles a scan gives (within a turn or two of 0),
+// without its call: there fmod(deg, 360) is deg, deg - 360 or deg + 360 exactly (Sterbenz), so
+// the shortcuts return the same bits; anything else (and NaN) goes through fmod.
 double wrap360(double deg)
 {
+  if (deg >= 0.0 && deg < 360.0)
+  {
+    return deg;
+  }
+  if (deg >= 360.0 && deg < 720.0)
+  {
+    return deg - 360.0;
+  }
+  if (deg > -360.0 && deg < 0.0)
+  {
+    return deg + 360.0;
+  }
+  if (deg > -720.0 && deg < -360.0)
+  {
+    return (deg + 360.0) + 360.0;
+  }
   double w = std::fmod(deg, 360.0);
   return w < 0.0 ? w + 360.0 : w;
 }
