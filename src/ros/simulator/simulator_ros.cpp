@@ -89,8 +89,9 @@ bool SimulatorRos::init()
                                        "world_markers", "robot_markers" });
   }
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &SimulatorRos::onCmdVel, this, ros::TransportHints().tcpNoDelay());
-  if (p.loop_group.empty())
+  if (p.loop_group.empty() || !p.lockstep)
   {
+    // Real time keeps its own thread (and the services on its queue) even in a loop group.
     reset_srv_ = nh_.advertiseService("reset", &SimulatorRos::onReset, this);
     pause_srv_ = nh_.advertiseService("pause", &SimulatorRos::onPause, this);
     resume_srv_ = nh_.advertiseService("resume", &SimulatorRos::onResume, this);
