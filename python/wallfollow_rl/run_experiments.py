@@ -88,6 +88,9 @@ def parse_args(argv=None):
     p.add_argument("--algorithms", default="q_learning,sarsa", help="comma-separated update strategies (train_fast --list-algorithms)")
     p.add_argument("--episodes", type=int, default=1000)
     p.add_argument("--preset", default="default", help="learner preset (config/<preset>.yaml): default, paper")
+    p.add_argument("--select-every", type=int, default=0,
+                   help="checkpoint selection as train_fast --select-every (default 0: each run keeps its last "
+                        "table, whatever the preset's training recipe says)")
     p.add_argument("--world", default="paper", help="training world")
     p.add_argument("--jobs", type=int, default=None, help="runs in parallel on this host (default 2)")
     p.add_argument("--hosts", default="", help="hosts file: spread the runs over these machines (slots instead of --jobs)")
@@ -127,6 +130,8 @@ def parse_args(argv=None):
     args.jobs = sum(h.slots for h in args.host_list)
     if args.lap_check_every < 0:
         raise ec.UsageError("--lap-check-every must be >= 0")
+    if args.select_every < 0:
+        raise ec.UsageError("--select-every must be >= 0")
     if not args.scan_rate > 0.0:
         raise ec.UsageError("--scan-rate must be > 0 Hz")
     return args
@@ -141,6 +146,8 @@ def run_settings(args, algorithm, seed):
         s.update({"episodes": args.episodes, "preset": args.preset, "backend": args.backend})
         if args.backend == "inprocess":
             s["lap_check_every"] = args.lap_check_every
+        if args.select_every:  # recorded only when set, so older directories still match
+            s["select_every"] = args.select_every
     return s
 
 
@@ -201,13 +208,14 @@ def train(master, args, algorithm, seed, run_dir, ns, host, resume=False):
         cmd = [find_train_fast(args)]
         for k, v in train_args.items():
             cmd += ["--" + k, str(v)]
-        cmd += ["--lap-check-every", str(args.lap_check_every), "--scan-rate", str(args.scan_rate), "--quiet"]
+        cmd += ["--lap-check-every", str(args.lap_check_every), "--scan-rate", str(args.scan_rate),
+                "--select-every", str(args.select_every), "--quiet"]
         start = time.monotonic()
         with open(log, "a") as f:
             status = subprocess.run(cmd, stdout=f, stderr=subprocess.STDOUT, timeout=args.train_timeout).returncode
     else:
         train_args.update({"lockstep": "true", "record": "false", "resume": "true" if resume else "false",
-                           "scan_rate": args.scan_rate})
+                           "scan_rate": args.scan_rate, "select_every": args.select_every})
         launch = os.path.join(run_dir, "train_run.launch")
         ec.namespaced_launch(launch, ns, os.path.join(ec.package_dir(), "launch", "train.launch"), train_args,
                              eh.machine_tag(host))

@@ -102,6 +102,8 @@ class HostsSpread(unittest.TestCase):
             self.assertEqual(ec.load_yaml(os.path.join(d, "train_time.yaml"))["machine"], host)
             for launch in ("train_run.launch", os.path.join("eval", "straight", "evaluate_run.launch")):
                 self.assertIn('<machine name="%s"' % host, text(os.path.join(d, launch)), launch)
+            # Each run keeps its last table whatever the preset's recipe: selection off, explicitly.
+            self.assertIn('<arg name="select_every" value="0"', text(os.path.join(d, "train_run.launch")))
             self.assertTrue(os.path.isfile(os.path.join(d, "COMPLETE")), seed)
         # The remote run's training and its evaluation each started one roslaunch child over SSH
         # through the env-loader; the local run never went through it.
@@ -144,6 +146,8 @@ class HostsSpread(unittest.TestCase):
         self.assertEqual(run_experiments(RUN_ARGS + ["--hosts", bad, "--backend", "inprocess", "--out", out],
                                          self.env, log), 2)
         self.assertIn("--backend ros", text(log))
+        self.assertEqual(run_experiments(RUN_ARGS + ["--select-every", "-1", "--out", out], self.env, log), 2)
+        self.assertIn("--select-every must be >= 0", text(log))
         self.assertFalse(os.path.isdir(os.path.join(out, "q_learning")))
 
     def test_runs_are_dealt_in_turn_to_the_slots(self):
