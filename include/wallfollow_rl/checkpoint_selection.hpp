@@ -75,6 +75,15 @@ struct SelectionSchedule
     return total / every - (first - 1) / every + (total % every != 0 ? 1 : 0);
   }
 
+  // Why a schedule asked for is off (every 0 though asked > 0): "checkpoint selection off: 20
+  // episodes hold 1 checkpoint(s) of every 100 from episode 10, ...".
+  std::string offNote() const
+  {
+    return "checkpoint selection off: " + std::to_string(total) + " episodes hold " + std::to_string(checkpoints) +
+           " checkpoint(s) of every " + std::to_string(asked) + " from episode " + std::to_string(from) +
+           ", nothing to choose from; q_table.yaml is the last table";
+  }
+
   int every;
   int from;
   int total;

@@ -4,6 +4,7 @@
 // BagComparison on a played bag), RunController drives in run mode.
 #pragma once
 
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
 #include <sensor_msgs/LaserScan.h>
 #include <xmlrpcpp/XmlRpcValue.h>
@@ -140,6 +141,7 @@ private:
 
   ros::NodeHandle nh_;
   ros::NodeHandle pnh_;
+  ros::CallbackQueue* queue_ = nullptr;  // what nh_'s callbacks go to; pass() polls it
   std::unique_ptr<LearnerSetup> setup_;
   std::unique_ptr<LearnerOutput> output_;
   std::unique_ptr<EpisodeLoop> episodes_;  // train, evaluate

@@ -90,6 +90,15 @@ private:
   void advancePeriod();
 
   void onCmdVel(const geometry_msgs::Twist::ConstPtr& msg);
+  // A service handler that runs under the state lock.
+  template <class Request, class Response>
+  boost::function<bool(Request&, Response&)> locked(bool (SimulatorRos::*handler)(Request&, Response&))
+  {
+    return [this, handler](Request& req, Response& res) {
+      const std::lock_guard<std::mutex> lock(state_mutex_);
+      return (this->*handler)(req, res);
+    };
+  }
   bool onReset(Reset::Request& req, Reset::Response& res);
   bool onPause(std_srvs::Empty::Request& req, std_srvs::Empty::Response& res);
   bool onResume(std_srvs::Empty::Request& req, std_srvs::Empty::Response& res);

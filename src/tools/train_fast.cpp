@@ -379,10 +379,9 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
 
 // What the command line left to the preset: its training recipe (its `training` map, after --set)
 // fills --episodes and --select-every; then the checks that depend on them.
-void applyRecipe(Options& o, const std::string& pkg)
+void applyRecipe(Options& o, const YAML::Node& preset, const std::string& preset_path)
 {
-  const std::string preset_path = wf::tools::presetPath(o.preset, pkg);
-  const wf::TrainingRecipe recipe = wf::trainingRecipeFromYaml(wf::presetTree(preset_path, o.sets), preset_path);
+  const wf::TrainingRecipe recipe = wf::trainingRecipeFromYaml(preset, preset_path);
   if (!o.episodes_asked)
     o.episodes = recipe.episodes;
   if (!o.select_asked)
@@ -400,20 +399,15 @@ void applyRecipe(Options& o, const std::string& pkg)
   const wf::SelectionSchedule schedule(o.select_every, o.select_from, o.episodes);
   if (o.episodes > 0 && schedule.asked > 0 && schedule.every == 0)
   {
-    std::fprintf(stderr,
-                 "train_fast: checkpoint selection off: %d episodes hold %d checkpoint(s) of every %d from episode %d, "
-                 "nothing to choose from; q_table.yaml is the last table\n",
-                 o.episodes, schedule.checkpoints, schedule.asked, schedule.from);
+    std::fprintf(stderr, "train_fast: %s\n", schedule.offNote().c_str());
     o.select_every = 0;
   }
 }
 
-// The run's set-up (setUpExperiment): the preset with --set, the strategy, the starting table.
+// The run's set-up (setUpExperiment): the preset tree (with --set), the strategy, the starting table.
 // With --episodes 0 a --table is only driven, with the discretiser and actions it was trained with.
-wf::Experiment setUp(const Options& o, const std::string& pkg)
+wf::Experiment setUp(const Options& o, YAML::Node root, const std::string& preset_path)
 {
-  const std::string preset_path = wf::tools::presetPath(o.preset, pkg);
-  YAML::Node root = wf::presetTree(preset_path, o.sets);
   root["seed"] = o.seed;
   wf::ExperimentRequest request;
   request.algorithm = o.algorithm;
@@ -636,9 +630,12 @@ int run(Options o)
     wf::tools::printAlgorithms("train_fast");
     return 0;
   }
-  applyRecipe(o, pkg);
+  // The preset with --set, read once: its training recipe, then the experiment.
+  const std::string preset_path = wf::tools::presetPath(o.preset, pkg);
+  const YAML::Node preset = wf::presetTree(preset_path, o.sets);
+  applyRecipe(o, preset, preset_path);
   const auto train_worlds = loadWorlds(o.world + (o.worlds_dir.empty() ? "" : ",dir:" + o.worlds_dir), pkg);
-  const wf::Experiment experiment = setUp(o, pkg);
+  const wf::Experiment experiment = setUp(o, preset, preset_path);
   const wf::AgentConfig& config = experiment.config;
   const std::string watched_path = o.watched.empty() ? pkg + "/config/watched_states.yaml" : o.watched;
   auto agent = std::make_shared<wf::Agent>(config, experiment.strategy, wf::WatchedStates::load(watched_path));

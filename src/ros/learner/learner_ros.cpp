@@ -16,7 +16,15 @@ namespace
 const char* const kLog = "learner";
 }  // namespace
 
-LearnerRos::LearnerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {}
+LearnerRos::LearnerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
+{
+  // The global queue in a node; the nodelet's own queue in a nodelet manager.
+  queue_ = dynamic_cast<ros::CallbackQueue*>(nh_.getCallbackQueue());
+  if (!queue_)
+  {
+    queue_ = ros::getGlobalCallbackQueue();
+  }
+}
 
 LearnerRos::~LearnerRos() = default;
 
@@ -71,14 +79,8 @@ LoopPass LearnerRos::pass(const volatile std::sig_atomic_t& stop, ros::WallDurat
   {
     return LoopPass::kDone;
   }
-  // The global queue in a node; the nodelet's own queue (or its loop group's) in a nodelet manager.
-  ros::CallbackQueue* queue = dynamic_cast<ros::CallbackQueue*>(nh_.getCallbackQueue());
-  if (!queue)
-  {
-    queue = ros::getGlobalCallbackQueue();
-  }
-  const bool queued = !queue->isEmpty();
-  queue->callAvailable(queued ? ros::WallDuration(0) : wait);
+  const bool queued = !queue_->isEmpty();
+  queue_->callAvailable(queued ? ros::WallDuration(0) : wait);
   return queued ? LoopPass::kBusy : LoopPass::kIdle;
 }
 

@@ -77,10 +77,7 @@ void LearnerSetup::applyRecipe(const TrainingRecipe& recipe)
   const SelectionSchedule schedule(settings_.select_every, settings_.select_from, settings_.episodes);
   if (schedule.asked > 0 && schedule.every == 0 && settings_.select_from <= settings_.episodes)
   {
-    ROS_INFO_STREAM_NAMED(kLog, "checkpoint selection off: " << settings_.episodes << " episodes hold "
-                                                             << schedule.checkpoints << " checkpoint(s) of every "
-                                                             << schedule.asked << " from episode " << schedule.from
-                                                             << ", nothing to choose from; q_table.yaml is the last table");
+    ROS_INFO_STREAM_NAMED(kLog, schedule.offNote());
     settings_.select_every = 0;
   }
 }

@@ -89,35 +89,23 @@ bool SimulatorRos::init()
                                        "world_markers", "robot_markers" });
   }
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &SimulatorRos::onCmdVel, this, ros::TransportHints().tcpNoDelay());
-  if (p.loop_group.empty() || !p.lockstep)
+  // A controller in the same loop group calls reset from inside its pass, so the services cannot
+  // wait for the group's thread: in a lockstep loop group they run on a thread of their own, under
+  // the state lock the pass takes (elsewhere on the loop's queue, where the lock is never contended;
+  // real time keeps its own thread even in a loop group).
+  ros::NodeHandle service_nh(nh_);
+  if (!p.loop_group.empty() && p.lockstep)
   {
-    // Real time keeps its own thread (and the services on its queue) even in a loop group.
-    reset_srv_ = nh_.advertiseService("reset", &SimulatorRos::onReset, this);
-    pause_srv_ = nh_.advertiseService("pause", &SimulatorRos::onPause, this);
-    resume_srv_ = nh_.advertiseService("resume", &SimulatorRos::onResume, this);
-  }
-  else
-  {
-    // A controller in the same loop group calls reset from inside its pass, so the service cannot
-    // wait for the group's thread: it runs on a thread of its own, under the state lock.
-    ros::NodeHandle service_nh(nh_);
     service_nh.setCallbackQueue(&service_queue_);
-    reset_srv_ = service_nh.advertiseService<Reset::Request, Reset::Response>(
-        "reset", [this](Reset::Request& req, Reset::Response& res) {
-          const std::lock_guard<std::mutex> lock(state_mutex_);
-          return onReset(req, res);
-        });
-    pause_srv_ = service_nh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>(
-        "pause", [this](std_srvs::Empty::Request& req, std_srvs::Empty::Response& res) {
-          const std::lock_guard<std::mutex> lock(state_mutex_);
-          return onPause(req, res);
-        });
-    resume_srv_ = service_nh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>(
-        "resume", [this](std_srvs::Empty::Request& req, std_srvs::Empty::Response& res) {
-          const std::lock_guard<std::mutex> lock(state_mutex_);
-          return onResume(req, res);
-        });
     service_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &service_queue_);
+  }
+  reset_srv_ = service_nh.advertiseService<Reset::Request, Reset::Response>("reset", locked(&SimulatorRos::onReset));
+  pause_srv_ = service_nh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>(
+      "pause", locked(&SimulatorRos::onPause));
+  resume_srv_ = service_nh.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>(
+      "resume", locked(&SimulatorRos::onResume));
+  if (service_spinner_)
+  {
     service_spinner_->start();
   }
 
@@ -160,7 +148,7 @@ bool SimulatorRos::begin(const volatile std::sig_atomic_t& stop)
   {
     return false;
   }
-  const std::unique_lock<std::mutex> lock(state_mutex_);
+  const std::lock_guard<std::mutex> lock(state_mutex_);
   out_->publishWorldMarkers();
   out_->publishClock();
   out_->publishState();
@@ -185,8 +173,8 @@ LoopPass SimulatorRos::lockstepPass(ros::WallDuration wait)
   {
     return LoopPass::kDone;
   }
-  // Without a loop group the services are on queue_ and take no lock: the lock is then never
-  // contended.
+  // The lock keeps the services' own thread away; without one they run inside callAvailable below,
+  // on this thread, and take the lock themselves.
   std::unique_lock<std::mutex> lock(state_mutex_, std::defer_lock);
   if (service_spinner_)
   {
