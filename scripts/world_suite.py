@@ -72,6 +72,31 @@ VARIANTS = {
     # What train.launch and train_fast gave without options until the presets' training recipes:
     # the last table of 2000 episodes.
     "default_slight_0p4_last_2000": (["--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4"], False),
+    # The package default with a gentler hard right (-1.0 rad/s, a 0.2 m radius at 0.2 m/s, instead of
+    # the paper's -pi/2, 0.13 m): the tables cut round the free ends of wall stubs with it.
+    "default_slight_0p4_hr1p0": (["--episodes", "3000", "--select-every", "100",
+                                  "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4",
+                                  "--set", "actions.hard_right=-1.0"], False),
+    # The package default with the front "close" bound at 0.6 m instead of the paper's 0.5: a hard left
+    # begun at 0.5 m ends an inside corner 0.39 m from the new wall (its radius is 0.11 m).
+    "default_slight_0p4_front0p6": (["--episodes", "3000", "--select-every", "100",
+                                     "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4",
+                                     "--set", "state.front_bounds=[0.6,0.75]"], False),
+    # The same with the PD baseline's front_turn_distance (0.62 m = d_w + the hard left's radius) and a
+    # wider "medium" bin (0.62-0.9 m).
+    "default_slight_0p4_front0p62": (["--episodes", "3000", "--select-every", "100",
+                                      "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4",
+                                      "--set", "state.front_bounds=[0.62,0.9]"], False),
+    # The front "close" bound at 0.6 m and the gentler hard right together.
+    "default_slight_0p4_front0p6_hr1p0": (["--episodes", "3000", "--select-every", "100",
+                                           "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4",
+                                           "--set", "state.front_bounds=[0.6,0.75]", "--set", "actions.hard_right=-1.0"],
+                                          False),
+    # The package default with the PD baseline's bearing as the heading (state.heading_fit_radius
+    # 0.3 m: the nearest wall point's direction, not the line through the whole heading sector).
+    "default_slight_0p4_bearing": (["--episodes", "3000", "--select-every", "100",
+                                    "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4",
+                                    "--set", "state.heading_fit_radius=0.3"], False),
     "default_slight_0p3": (["--episodes", "3000", "--select-every", "100",
                             "--set", "actions.slight_left=0.3", "--set", "actions.slight_right=-0.3"], False),
     # The previous package default (slight turns at pi/4) with a narrower front sector (+-20 degrees

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "wallfollow_rl/pose2d.hpp"
+
 namespace wallfollow_rl
 {
 
@@ -73,5 +75,27 @@ double bodyClearance(const ScanView& scan, const BodyBox& body);
 // Indices of the beams of `scan` that fall inside `sector` (useful to precompute once per scan
 // layout).
 std::vector<std::size_t> sectorBeams(const ScanView& scan, const Sector& sector);
+
+// Fewer returns than this near the nearest one cannot give a wall segment's direction.
+constexpr std::size_t kMinSegmentPoints = 3;
+
+// The point nearest the scanner (m, scan frame) of the wall segment through `pts` (at least two
+// points): the total-least-squares line through them, clipped to their extent along it. `is_end`
+// is set when that point is an end of the segment (a wall's free end seen from beyond it) rather
+// than the foot of the perpendicular.
+Vec2 nearestOnWallSegment(const std::vector<Vec2>& pts, bool* is_end);
+
+// The nearest wall of `sector` as a wall follower sees it: among the returns closer than
+// `max_range`, the ones within `fit_radius` of the nearest return form a segment
+// (nearestOnWallSegment; with fewer than kMinSegmentPoints, the nearest return itself, an end).
+// `found` is false when fewer than `min_points` returns of the sector qualify.
+struct NearestWall
+{
+  bool found = false;
+  Vec2 point;
+  bool is_end = true;
+};
+NearestWall nearestWall(const ScanView& scan, const Sector& sector, double max_range, double fit_radius,
+                        std::size_t min_points);
 
 }  // namespace wallfollow_rl

@@ -55,6 +55,14 @@ struct StateConfig
   Sector heading_sector{ 230.0, 310.0 };
   double heading_max_range = 1.2;
   int heading_min_points = 6;
+  // 0: the heading is the line fitted to all those returns. Above 0 (m): it is the PD baseline's
+  // bearing instead, the direction of the nearest point of the wall segment formed by the returns
+  // within heading_fit_radius of the nearest one (nearestWall), 90 degrees off the robot's right:
+  // along a straight wall the same angle, but round a wall's free end (an I-turn, a block's corner)
+  // the bearing of the end itself, so that circling it at a constant distance reads parallel. The
+  // line through the end face and the side beyond it read "away" while the robot closed in on the
+  // side (it passed stub ends 0.3 m off).
+  double heading_fit_radius = 0.0;
   // false: with the front close the heading bin is always the middle one (the state says only
   // "front close", as without a heading). Whatever the wall's angle the answer there is to turn
   // away from the front; splitting those rare states three ways leaves each too few visits to
@@ -158,5 +166,10 @@ const StateSpace& paperStateSpace();
 // than max_range, in (-90, 90], positive when the line runs towards the robot's left ahead; 0
 // when fewer than min_points returns qualify.
 double wallHeading(const ScanView& scan, const Sector& sector, double max_range, int min_points);
+
+// Bearing in degrees of the nearest wall point of `sector` (nearestWall with `fit_radius`), 90
+// degrees off the robot's right: positive when that point lies ahead of the right (the robot heads
+// towards the wall), in (-180, 180]; 0 when fewer than min_points returns qualify.
+double wallBearing(const ScanView& scan, const Sector& sector, double max_range, double fit_radius, int min_points);
 
 }  // namespace wallfollow_rl

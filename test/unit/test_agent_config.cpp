@@ -225,6 +225,17 @@ TEST(AgentConfig, AStoredStateSpaceWithoutHeadingHasNoneWhateverTheFallback)
   EXPECT_EQ(back.heading_bounds, trained.state.heading_bounds);
   EXPECT_DOUBLE_EQ(back.heading_sector.from_deg, 240.0);
   EXPECT_EQ(StateSpace(back).numStates(), 300);
+  // The bearing (heading_fit_radius) is stored only when set: a heading table trained before it
+  // keeps the line fit whatever the preset that loads it says, one trained with it keeps it.
+  EXPECT_EQ(describeAgentConfig(trained).count("state.heading_fit_radius"), 0u);
+  StateConfig with_bearing = trained.state;
+  with_bearing.heading_fit_radius = 0.3;
+  EXPECT_EQ(stateConfigFromMetadata(describeAgentConfig(trained), with_bearing, "t.yaml").heading_fit_radius, 0.0);
+  trained.state.heading_fit_radius = 0.3;
+  EXPECT_DOUBLE_EQ(stateConfigFromMetadata(describeAgentConfig(trained), StateConfig(), "t.yaml").heading_fit_radius,
+                   0.3);
+  EXPECT_DOUBLE_EQ(agentConfigFromYaml(YAML::Load("state: {heading_fit_radius: 0.25}"), "p.yaml").state.heading_fit_radius,
+                   0.25);
 }
 
 TEST(AgentConfig, MissingFileNamesIt)

@@ -182,6 +182,55 @@ TEST(StateSpace, WallHeadingIsTheFittedLinesAngle)
   EXPECT_EQ(wallHeading(test::TestScan().view(), right, 1.2, 6), 0.0);
 }
 
+// A wall on the robot's right, parallel to its heading at distance `d`, that ends at x = x_end
+// (m, ahead positive): the free end of a wall stub the robot passes or circles.
+test::TestScan wallEndingAt(double d, double x_end)
+{
+  test::TestScan s;
+  for (int i = 0; i < 360; ++i)
+  {
+    const double a = i * kDeg;
+    if (std::sin(a) < -1e-6)
+    {
+      const double r = -d / std::sin(a);
+      if (r < 3.5 && r * std::cos(a) <= x_end)
+        s.ranges[static_cast<std::size_t>(i)] = static_cast<float>(r);
+    }
+  }
+  return s;
+}
+
+TEST(StateSpace, WallBearingAlongAStraightWallIsItsAngle)
+{
+  const Sector right{ 230.0, 310.0 };
+  EXPECT_NEAR(wallBearing(wallOnTheRight(0.5, 0.0).view(), right, 1.2, 0.3, 6), 0.0, 1e-6);
+  EXPECT_NEAR(wallBearing(wallOnTheRight(0.5, 15.0).view(), right, 1.2, 0.3, 6), 15.0, 1e-3);
+  EXPECT_NEAR(wallBearing(wallOnTheRight(0.5, -20.0).view(), right, 1.2, 0.3, 6), -20.0, 1e-3);
+  EXPECT_EQ(wallBearing(test::TestScan().view(), right, 1.2, 0.3, 6), 0.0);
+}
+
+TEST(StateSpace, RoundAWallsFreeEndTheBearingIsTheEnds)
+{
+  const Sector right{ 230.0, 310.0 };
+  // The end beside the robot's right: circling it at this distance is following it (parallel);
+  // the line through the wall behind says the same.
+  EXPECT_NEAR(wallBearing(wallEndingAt(0.5, 0.0).view(), right, 1.2, 0.3, 6), 0.0, 1.0);
+  // The end 0.3 m behind: the robot moves away from the wall it follows, by the end's bearing
+  // atan2(0.5, 0.3) - 90 = -31 degrees, where the line through the wall behind reads parallel.
+  const test::TestScan passed = wallEndingAt(0.5, -0.3);
+  EXPECT_NEAR(wallBearing(passed.view(), right, 1.2, 0.3, 6), -30.96, 1.0);
+  EXPECT_NEAR(wallHeading(passed.view(), right, 1.2, 6), 0.0, 1e-3);
+
+  // heading_fit_radius chooses it in the state space, and a negative one is refused.
+  StateConfig c;
+  c.heading_bounds = { -10.0, 10.0 };
+  EXPECT_EQ(StateSpace(c).bin(StateSpace(c).distances(passed.view())).heading, 1);  // parallel
+  c.heading_fit_radius = 0.3;
+  EXPECT_EQ(StateSpace(c).bin(StateSpace(c).distances(passed.view())).heading, 0);  // away
+  c.heading_fit_radius = -0.1;
+  EXPECT_THROW(StateSpace{ c }, std::invalid_argument);
+}
+
 TEST(StateSpace, HeadingIsAnOptionalLastDigit)
 {
   StateConfig c;

@@ -8,55 +8,6 @@
 
 namespace wallfollow_rl
 {
-namespace
-{
-struct Point
-{
-  double x = 0.0;
-  double y = 0.0;
-};
-
-// Fewer returns than this near the nearest one cannot give a line direction.
-constexpr std::size_t kMinFitPoints = 3;
-
-// The point of the wall segment through `pts` nearest to the scanner, and whether it is an end.
-Point nearestOnSegment(const std::vector<Point>& pts, bool* is_end)
-{
-  double cx = 0.0;
-  double cy = 0.0;
-  for (const Point& p : pts)
-  {
-    cx += p.x;
-    cy += p.y;
-  }
-  cx /= static_cast<double>(pts.size());
-  cy /= static_cast<double>(pts.size());
-  double sxx = 0.0;
-  double syy = 0.0;
-  double sxy = 0.0;
-  for (const Point& p : pts)
-  {
-    sxx += (p.x - cx) * (p.x - cx);
-    syy += (p.y - cy) * (p.y - cy);
-    sxy += (p.x - cx) * (p.y - cy);
-  }
-  const double theta = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
-  const double ux = std::cos(theta);
-  const double uy = std::sin(theta);
-  double t_min = 0.0;
-  double t_max = 0.0;
-  for (const Point& p : pts)
-  {
-    const double t = (p.x - cx) * ux + (p.y - cy) * uy;
-    t_min = std::min(t_min, t);
-    t_max = std::max(t_max, t);
-  }
-  const double t_foot = -(cx * ux + cy * uy);
-  const double t = std::clamp(t_foot, t_min, t_max);
-  *is_end = t != t_foot;
-  return Point{ cx + t * ux, cy + t * uy };
-}
-}  // namespace
 
 std::string toString(PdMode mode)
 {
@@ -108,7 +59,7 @@ PdCommand PdWallFollower::compute(const ScanView& scan) const
     return cmd;
   }
 
-  std::vector<Point> right;
+  std::vector<Vec2> right;
   std::size_t nearest = 0;
   double nearest_range = c.lost_distance;
   for (std::size_t i : sectorBeams(scan, c.right))
@@ -124,7 +75,7 @@ PdCommand PdWallFollower::compute(const ScanView& scan) const
       nearest_range = r;
       nearest = right.size();
     }
-    right.push_back(Point{ r * std::cos(a), r * std::sin(a) });
+    right.push_back(Vec2{ r * std::cos(a), r * std::sin(a) });
   }
   if (nearest_range >= c.lost_distance)
   {
@@ -133,9 +84,9 @@ PdCommand PdWallFollower::compute(const ScanView& scan) const
     return cmd;
   }
 
-  const Point p0 = right[nearest];
-  std::vector<Point> segment;
-  for (const Point& p : right)
+  const Vec2 p0 = right[nearest];
+  std::vector<Vec2> segment;
+  for (const Vec2& p : right)
   {
     if (std::hypot(p.x - p0.x, p.y - p0.y) <= c.fit_radius)
     {
@@ -143,7 +94,7 @@ PdCommand PdWallFollower::compute(const ScanView& scan) const
     }
   }
   bool is_end = true;
-  const Point q = segment.size() >= kMinFitPoints ? nearestOnSegment(segment, &is_end) : p0;
+  const Vec2 q = segment.size() >= kMinSegmentPoints ? nearestOnWallSegment(segment, &is_end) : p0;
   cmd.distance = std::hypot(q.x, q.y);
   cmd.bearing = normalizeAngle(std::atan2(q.y, q.x) + M_PI / 2.0);
   cmd.mode = is_end ? PdMode::circle_end : PdMode::follow_wall;

@@ -316,6 +316,7 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
   state.readSector("heading_sector", c.state.heading_sector);
   state.read("heading_max_range", c.state.heading_max_range);
   state.readInt("heading_min_points", c.state.heading_min_points);
+  state.read("heading_fit_radius", c.state.heading_fit_radius);
   state.readBool("heading_when_front_close", c.state.heading_when_front_close);
   state.finish();
 
@@ -488,6 +489,11 @@ std::map<std::string, std::string> describeAgentConfig(const AgentConfig& c)
     m["state.heading_max_range"] = formatDouble(c.state.heading_max_range);
     m["state.heading_min_points"] = std::to_string(c.state.heading_min_points);
     m["state.heading_when_front_close"] = c.state.heading_when_front_close ? "true" : "false";
+    if (c.state.heading_fit_radius > 0.0)
+    {
+      // Only when set, so that the heading tables trained before it keep their metadata.
+      m["state.heading_fit_radius"] = formatDouble(c.state.heading_fit_radius);
+    }
   }
   const RewardConfig& r = c.reward;
   m["reward.desired_distance"] = formatDouble(r.desired_distance);
@@ -564,6 +570,10 @@ StateConfig stateConfigFromMetadata(const std::map<std::string, std::string>& hy
   if (hyperparameters.count("state.right_bounds_front_close") == 0)
   {
     base.state.right_bounds_front_close.clear();  // written only when set: absent means none
+  }
+  if (hyperparameters.count("state.heading_fit_radius") == 0)
+  {
+    base.state.heading_fit_radius = 0.0;  // written only when set: absent means the line fit
   }
   std::map<std::string, std::string> merged = describeAgentConfig(base);
   for (const auto& kv : hyperparameters)

@@ -222,4 +222,84 @@ double bodyClearance(const ScanView& scan, const BodyBox& body)
   return best;
 }
 
+Vec2 nearestOnWallSegment(const std::vector<Vec2>& pts, bool* is_end)
+{
+  double cx = 0.0;
+  double cy = 0.0;
+  for (const Vec2& p : pts)
+  {
+    cx += p.x;
+    cy += p.y;
+  }
+  cx /= static_cast<double>(pts.size());
+  cy /= static_cast<double>(pts.size());
+  double sxx = 0.0;
+  double syy = 0.0;
+  double sxy = 0.0;
+  for (const Vec2& p : pts)
+  {
+    sxx += (p.x - cx) * (p.x - cx);
+    syy += (p.y - cy) * (p.y - cy);
+    sxy += (p.x - cx) * (p.y - cy);
+  }
+  const double theta = 0.5 * std::atan2(2.0 * sxy, sxx - syy);
+  const double ux = std::cos(theta);
+  const double uy = std::sin(theta);
+  double t_min = 0.0;
+  double t_max = 0.0;
+  for (const Vec2& p : pts)
+  {
+    const double t = (p.x - cx) * ux + (p.y - cy) * uy;
+    t_min = std::min(t_min, t);
+    t_max = std::max(t_max, t);
+  }
+  const double t_foot = -(cx * ux + cy * uy);
+  const double t = std::clamp(t_foot, t_min, t_max);
+  *is_end = t != t_foot;
+  return Vec2{ cx + t * ux, cy + t * uy };
+}
+
+NearestWall nearestWall(const ScanView& scan, const Sector& sector, double max_range, double fit_radius,
+                        std::size_t min_points)
+{
+  // Called on every scan by a state space with a bearing: the buffers are kept between calls.
+  thread_local std::vector<Vec2> returns;
+  thread_local std::vector<Vec2> segment;
+  returns.clear();
+  segment.clear();
+  std::size_t nearest = 0;
+  double nearest_range = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < scan.size; ++i)
+  {
+    const float r = scan.ranges[i];
+    const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    if (!isReturn(r, scan.range_min, scan.range_max) || r > max_range || !inSector(a * 180.0 / M_PI, sector))
+    {
+      continue;
+    }
+    if (r < nearest_range)
+    {
+      nearest_range = r;
+      nearest = returns.size();
+    }
+    returns.push_back(Vec2{ r * std::cos(a), r * std::sin(a) });
+  }
+  NearestWall wall;
+  if (returns.size() < min_points || returns.empty())
+  {
+    return wall;
+  }
+  wall.found = true;
+  const Vec2 p0 = returns[nearest];
+  for (const Vec2& p : returns)
+  {
+    if (std::hypot(p.x - p0.x, p.y - p0.y) <= fit_radius)
+    {
+      segment.push_back(p);
+    }
+  }
+  wall.point = segment.size() >= kMinSegmentPoints ? nearestOnWallSegment(segment, &wall.is_end) : p0;
+  return wall;
+}
+
 }  // namespace wallfollow_rl

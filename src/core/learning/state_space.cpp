@@ -90,6 +90,10 @@ StateSpace::StateSpace(const StateConfig& config) : config_(config)
   {
     throw std::invalid_argument("state heading needs heading_max_range > 0 and heading_min_points >= 2");
   }
+  if (!(config_.heading_fit_radius >= 0.0) || !std::isfinite(config_.heading_fit_radius))
+  {
+    throw std::invalid_argument("state heading_fit_radius must be finite and not negative");
+  }
   num_states_ = rightBins() * kFrontBins * kDiagBins * kLeftBins * headingBins();
   labels_.reserve(static_cast<std::size_t>(num_states_));
   for (int s = 0; s < num_states_; ++s)
@@ -117,7 +121,10 @@ SectorDistances StateSpace::distances(const ScanView& scan) const
   d.left = sectorMin(scan, config_.left);
   if (hasHeading())
   {
-    d.heading = wallHeading(scan, config_.heading_sector, config_.heading_max_range, config_.heading_min_points);
+    d.heading = config_.heading_fit_radius > 0.0
+                    ? wallBearing(scan, config_.heading_sector, config_.heading_max_range,
+                                  config_.heading_fit_radius, config_.heading_min_points)
+                    : wallHeading(scan, config_.heading_sector, config_.heading_max_range, config_.heading_min_points);
   }
   return d;
 }
@@ -248,6 +255,22 @@ double wallHeading(const ScanView& scan, const Sector& sector, double max_range,
   if (deg <= -90.0)
   {
     deg += 180.0;
+  }
+  return deg;
+}
+
+double wallBearing(const ScanView& scan, const Sector& sector, double max_range, double fit_radius, int min_points)
+{
+  const NearestWall wall =
+      nearestWall(scan, sector, max_range, fit_radius, static_cast<std::size_t>(std::max(min_points, 0)));
+  if (!wall.found)
+  {
+    return 0.0;
+  }
+  double deg = (std::atan2(wall.point.y, wall.point.x) + kPi / 2.0) * 180.0 / kPi;
+  if (deg > 180.0)
+  {
+    deg -= 360.0;
   }
   return deg;
 }
