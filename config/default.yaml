@@ -1,17 +1,19 @@
 # The package default. What it adds to the 60-state set-up (config/sixty_states.yaml, whose comments
 # below still apply) is chosen on paper.yaml and 20 generated validation worlds against the PD
-# baseline (docs/state_and_reward.md: scripts/world_suite.py): a heading feature, a reward whose
-# optimum is d_w itself, a hard left at the robot's limit and gentler slight turns. The package
-# default table is this preset trained for 3000 episodes with checkpoint selection (its margin 0.03
-# by default), which is what `training` below makes the launch files and train_fast do unless told:
+# baseline (docs/state_and_reward.md: scripts/world_suite.py): a heading feature (the PD's bearing
+# of the nearest wall point), a front "close" bound at 0.6 m, a reward whose optimum is d_w itself,
+# a hard left at the robot's limit and gentler slight turns. The package default table is this
+# preset trained for 3000 episodes with checkpoint selection, the most crash-free checkpoint
+# winning, which is what `training` below makes the launch files and train_fast do unless told:
 #   rosrun wallfollow_rl train_fast --out DIR
 #   roslaunch wallfollow_rl train.launch out:=DIR   (the same table)
-# (docs/results.md: 10 of 10 seeds pass all five behaviour worlds, drive every start of paper.yaml
-# for 300 s without a collision and lap from every one, 83 % of the time in band; 99.6 % of the
-# starts of 20 unseen worlds, 77 % in band). Finer right bins, five heading bins, slight turns at
-# 0.3 rad/s, seven actions and a narrower front sector were tried and did not do better
-# (docs/results.md). The last table of 2000 episodes (episodes:=2000 select_every:=0) drove only
-# 62 % of the unseen worlds' starts without a collision, 66 % in band.
+# (docs/results.md, 20 held-out worlds and paper.yaml, 10 seeds: 99.4 % of the unseen worlds'
+# starts driven 300 s without a collision, 84.8 % of the time in band, 0.031 m mean error, where
+# the PD keeps 87.7 % and 0.025 m; every start of paper.yaml crash-free, 85 % in band; all five
+# behaviour worlds for 10 of 10 seeds; 9 of 10 seeds lap from every start of paper.yaml, seed 7
+# skips its dead end from 2 of the 8). Finer right bins, five heading bins, slight turns at
+# 0.3 rad/s, seven actions, a narrower front sector and a gentler hard right were tried and did
+# not do better (docs/results.md).
 # The watched-state ratios do not exist in this state space (180 states).
 #
 # From the 60-state set-up:
@@ -35,13 +37,17 @@
 # behaviours against 6 of 10).
 # Keys as in paper.yaml.
 
-# How train.launch and train_fast train this preset unless told (episodes:=, select_every:=;
-# --episodes, --select-every): the package default's recipe, 3000 episodes and the best of the
+# How train.launch and train_fast train this preset unless told (episodes:=, select_every:=,
+# select_margin:=; --episodes, --select-every, --select-margin): the package default's recipe, 3000 episodes and the best of the
 # checkpoints every 100 episodes from episode 1500 on 20 generated worlds (docs/results.md; the last
 # table of 2000 episodes drove 62 % of the unseen worlds' starts without a collision).
+# The margin 0: the most crash-free checkpoint wins (with the bearing below the checkpoints differ
+# little in tracking, and a margin of 3 % cost crash-free starts: 96.8 % of the validation starts
+# against 99.1 %, docs/results.md).
 training:
   episodes: 3000
   select_every: 100
+  select_margin: 0
 
 decision: on_state_change
 discount: per_decision
@@ -51,12 +57,23 @@ linear_speed: 0.2
 
 state:
   diag_bound: 0.5
+  # Front "close" from 0.6 m instead of the paper's 0.5: a hard left (0.11 m radius at 0.2 m/s)
+  # begun at 0.5 m from the wall ahead ends an inside corner 0.39 m from the new wall, most of the
+  # tables' error before; begun at 0.6 m, near d_w (the PD baseline turns at 0.62 m).
+  front_bounds: [0.6, 0.75]
   # The right wall's angle from a line fitted to the right-side returns: away / parallel / toward
   # at +-10 degrees (the bearing term a PD wall follower needs; without it no PD gain setting keeps
   # 30 % in band). Not when the front is close: there the answer is to turn left whatever the angle,
   # and splitting those rare states three ways left them unlearned (U-turn crashes).
   heading_bounds: [-10.0, 10.0]
   heading_when_front_close: false
+  # The heading is the PD baseline's bearing: the direction of the nearest point of the wall segment
+  # within 0.3 m of the nearest return, not the line through the whole sector. Round the free end of
+  # a wall stub the line read "away" while the robot closed in on the stub's side, and the tables
+  # passed stub ends 0.3 m off; with the bearing they circle the end at about d_w (docs/results.md:
+  # with the front bound below, 83.5 % in band and 0.033 m on the validation worlds instead of
+  # 74.7 % and 0.043 m).
+  heading_fit_radius: 0.3
 
 actions:
   # The TurtleBot3's limit instead of the paper's pi/2: the 1-tile U-turn fits from d_w without the

@@ -30,7 +30,7 @@
   <arg name="select_from" default="-1" doc="first episode a checkpoint may be chosen from (-1: half the episodes)"/>
   <arg name="select_worlds" default="gen:3000-3019" doc="worlds of the selection: names, paths, dir:DIR, gen:A-B"/>
   <arg name="select_seconds" default="150" doc="simulated seconds of each selection run"/>
-  <arg name="select_margin" default="0.03" doc="share of the selection starts (0..1): checkpoints at most this many starts short of the most crash-free one compete on time in band (0: the most crash-free wins)"/>
+  <arg name="select_margin" default="" doc="share of the selection starts (0..1): checkpoints at most this many starts short of the most crash-free one compete on time in band (0: the most crash-free wins; empty: the preset's training.select_margin, the default preset's 0, else 0.03)"/>
   <arg name="wait_for_episode_subscriber" default="false" doc="true: training starts only once something subscribes to episode (a monitor that must see every episode)"/>
   <arg name="required" default="true" doc="the launch ends when the learner ends (false: for rostest)"/>
   <arg name="nodelet" default="false" doc="true: simulator and learner as nodelets in one manager (train_manager): messages in-process, without serialization; the same table as lockstep:=true"/>
@@ -89,7 +89,7 @@
     <param name="select_from" value="$(arg select_from)"/>
     <param name="select_worlds" value="$(arg select_worlds)"/>
     <param name="select_seconds" value="$(arg select_seconds)"/>
-    <param name="select_margin" value="$(arg select_margin)"/>
+    <param if="$(eval str(arg('select_margin')) != '')" name="select_margin" value="$(arg select_margin)"/>
     <!-- The simulator's, for the selection's in-process simulators. -->
     <param name="noise" value="$(arg noise)"/>
     <param name="scan_rate" value="$(arg scan_rate)"/>

@@ -97,6 +97,18 @@ VARIANTS = {
     "default_slight_0p4_bearing": (["--episodes", "3000", "--select-every", "100",
                                     "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4",
                                     "--set", "state.heading_fit_radius=0.3"], False),
+    # The same runs, the checkpoint chosen without a margin (the most crash-free one wins).
+    "default_slight_0p4_bearing_m0": (["--episodes", "3000", "--select-every", "100", "--select-margin", "0",
+                                       "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4",
+                                       "--set", "state.heading_fit_radius=0.3"], False),
+    "default_slight_0p4_bearing_front0p6": (["--episodes", "3000", "--select-every", "100",
+                                             "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4",
+                                             "--set", "state.heading_fit_radius=0.3",
+                                             "--set", "state.front_bounds=[0.6,0.75]"], False),
+    "default_slight_0p4_bearing_front0p6_m0": (["--episodes", "3000", "--select-every", "100", "--select-margin", "0",
+                                                "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4",
+                                                "--set", "state.heading_fit_radius=0.3",
+                                                "--set", "state.front_bounds=[0.6,0.75]"], False),
     "default_slight_0p3": (["--episodes", "3000", "--select-every", "100",
                             "--set", "actions.slight_left=0.3", "--set", "actions.slight_right=-0.3"], False),
     # The previous package default (slight turns at pi/4) with a narrower front sector (+-20 degrees
@@ -112,10 +124,18 @@ PREVIOUS_SLIGHT = ["--set", "actions.slight_left=0.7853981633974483", "--set", "
 for _name, (_opts, _multi) in list(VARIANTS.items()):
     if _name.startswith("default") and not _name.startswith("default_slight_"):
         VARIANTS[_name] = (_opts + PREVIOUS_SLIGHT, _multi)
+# The default preset's heading was the line fitted to the whole heading sector until the PD
+# baseline's bearing (state.heading_fit_radius 0.3) was chosen: the rows measured before keep it.
+PREVIOUS_HEADING = ["--set", "state.heading_fit_radius=0"]
+for _name, (_opts, _multi) in list(VARIANTS.items()):
+    if _name.startswith("default") and "bearing" not in _name:
+        VARIANTS[_name] = (_opts + PREVIOUS_HEADING, _multi)
 # train_fast trains a preset by its training recipe unless told (config/default.yaml: 3000 episodes,
 # selection every 100); the variants above were measured when it trained 2000 and kept the last
-# table, so that stays their base (a later --episodes or --select-every wins).
-MEASURED_WITH = ["--episodes", "2000", "--select-every", "0"]
+# table, so that stays their base (a later --episodes or --select-every wins); a variant that selects
+# a checkpoint does so with the margin of its day, 0.03, unless it names one (the default preset's
+# recipe now says 0).
+MEASURED_WITH = ["--episodes", "2000", "--select-every", "0", "--select-margin", "0.03"]
 SUMMARY = re.compile(r"greedy summary: controller \S+\s+worlds (\d+)\s+starts (\d+)\s+crash-free ([\d.]+) %\s+"
                      r"band ([\d.]+) %\s+mean\|d-dw\| ([\d.]+) m\s+laps (\d+)")
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "wallfollow_rl/agent.hpp"
+#include "wallfollow_rl/checkpoint_selection.hpp"
 
 namespace wallfollow_rl
 {
@@ -21,17 +22,18 @@ namespace wallfollow_rl
 AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& source,
                                 const std::set<std::string>& also_allowed = {});
 
-// How a preset is trained when the command line does not say (train.launch episodes:= and
-// select_every:=, train_fast --episodes and --select-every): its `training` map. A preset without
-// one trains kDefaultTrainingEpisodes and keeps the last table.
+// How a preset is trained when the command line does not say (train.launch episodes:=,
+// select_every:= and select_margin:=, train_fast --episodes, --select-every and --select-margin):
+// its `training` map. A preset without one trains kDefaultTrainingEpisodes and keeps the last table.
 constexpr int kDefaultTrainingEpisodes = 2000;
 struct TrainingRecipe
 {
   int episodes = kDefaultTrainingEpisodes;  // >= 1
   int select_every = 0;                     // checkpoint selection every N episodes; 0: none
+  double select_margin = kDefaultSelectionMargin;  // chooseCheckpoint's margin, 0..1
 };
 
-// root["training"]: the keys episodes and select_every (integers), nothing else. Throws
+// root["training"]: the keys episodes and select_every (integers) and select_margin, nothing else. Throws
 // std::runtime_error naming `source` and the field.
 TrainingRecipe trainingRecipeFromYaml(const YAML::Node& root, const std::string& source);
 

@@ -99,6 +99,7 @@ struct LearnerSettings
   // A share of the selection starts (0..1): checkpoints at most this many starts short of the most
   // crash-free one compete on time in band (chooseCheckpoint); 0: the most crash-free wins.
   double select_margin = kDefaultSelectionMargin;
+  bool select_margin_given = false;  // false: the preset's training.select_margin
   // The simulator's scan noise and scan rate, for the selection's in-process simulators.
   bool noise = true;
   double scan_rate = 10.0;

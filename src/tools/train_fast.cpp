@@ -83,7 +83,8 @@ const char* const kUsage =
     "  --select-seconds S       simulated seconds of each selection run (default 150)\n"
     "  --select-margin M        a share of the selection starts (0..1): every checkpoint at most M x starts\n"
     "                           short of the most crash-free one competes, the most time in band wins\n"
-    "                           (default 0.03, chosen on the validation worlds; 0: the most crash-free wins)\n"
+    "                           (default: the preset's training.select_margin, the default preset's 0; else\n"
+    "                           0.03; 0: the most crash-free wins)\n"
     "  --controller NAME        what --eval drives: table (the trained or --table table, default), pd (the\n"
     "                           PD baseline) or hand (the hand-written 60-state table); with pd or hand,\n"
     "                           --episodes 0 needs no --table\n"
@@ -124,6 +125,7 @@ struct Options
   std::string select_worlds = "gen:3000-3019";
   double select_seconds = 150.0;
   double select_margin = wf::kDefaultSelectionMargin;
+  bool margin_asked = false;  // --select-margin given
 };
 
 using wf::tools::parseDouble;
@@ -200,7 +202,10 @@ Options parseOptions(int argc, char** argv)
     else if (flag == "--select-seconds")
       o.select_seconds = parseDouble(flag, value());
     else if (flag == "--select-margin")
+    {
       o.select_margin = parseDouble(flag, value());
+      o.margin_asked = true;
+    }
     else if (flag == "--list-algorithms")
       o.list_algorithms = true;
     else if (flag == "--help" || flag == "-h")
@@ -384,6 +389,8 @@ void applyRecipe(Options& o, const YAML::Node& preset, const std::string& preset
   const wf::TrainingRecipe recipe = wf::trainingRecipeFromYaml(preset, preset_path);
   if (!o.episodes_asked)
     o.episodes = recipe.episodes;
+  if (!o.margin_asked)
+    o.select_margin = recipe.select_margin;
   if (!o.select_asked)
   {
     o.select_every = recipe.select_every;

@@ -383,9 +383,11 @@ TEST(TrainingRecipe, EachShippedPresetSaysHowItIsTrained)
   const TrainingRecipe paper = trainingRecipeFromYaml(loadYamlFile(kConfigDir + "paper.yaml"), "paper.yaml");
   EXPECT_EQ(paper.episodes, 1000);
   EXPECT_EQ(paper.select_every, 0);
+  EXPECT_EQ(paper.select_margin, kDefaultSelectionMargin);
   const TrainingRecipe def = trainingRecipeFromYaml(loadYamlFile(kConfigDir + "default.yaml"), "default.yaml");
   EXPECT_EQ(def.episodes, 3000);
   EXPECT_EQ(def.select_every, 100);
+  EXPECT_EQ(def.select_margin, 0.0);  // the most crash-free checkpoint wins
   const TrainingRecipe sixty =
       trainingRecipeFromYaml(loadYamlFile(kConfigDir + "sixty_states.yaml"), "sixty_states.yaml");
   EXPECT_EQ(sixty.episodes, 1000);
@@ -416,6 +418,9 @@ TEST(TrainingRecipe, WithoutASectionTheOldDefaultsAndBadValuesAreErrors)
   EXPECT_NE(error("training: {episodes: 0}").find("training.episodes"), std::string::npos);
   EXPECT_NE(error("training: {episodes: 2.5}").find("integer"), std::string::npos);
   EXPECT_NE(error("training: {select_every: -1}").find("training.select_every"), std::string::npos);
+  EXPECT_NE(error("training: {select_margin: 1.5}").find("training.select_margin' must be between 0 and 1"),
+            std::string::npos);
+  EXPECT_DOUBLE_EQ(trainingRecipeFromYaml(YAML::Load("training: {select_margin: 0.05}"), "p.yaml").select_margin, 0.05);
   EXPECT_NE(error("training: {episode: 10}").find("unknown key 'training.episode'"), std::string::npos);
   EXPECT_NE(error("training: 3000").find("must be a map"), std::string::npos);
   EXPECT_NE(error("training: {episodes: lots}").find("training.episodes"), std::string::npos);

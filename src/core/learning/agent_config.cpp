@@ -217,7 +217,7 @@ TrainingRecipe trainingRecipeFromYaml(const YAML::Node& root, const std::string&
   const YAML::Node training = root["training"];
   if (!training.IsMap())
   {
-    fail(source, training, "training", "'training' must be a map (episodes, select_every)");
+    fail(source, training, "training", "'training' must be a map (episodes, select_every, select_margin)");
   }
   auto integer = [&source](const YAML::Node& n, const std::string& field, int least) {
     const double v = number(n, field, source);
@@ -238,9 +238,17 @@ TrainingRecipe trainingRecipeFromYaml(const YAML::Node& root, const std::string&
     {
       r.select_every = integer(kv.second, "training.select_every", 0);
     }
+    else if (key == "select_margin")
+    {
+      r.select_margin = number(kv.second, "training.select_margin", source);
+      if (!(r.select_margin >= 0.0 && r.select_margin <= 1.0))
+      {
+        fail(source, kv.second, "training.select_margin", "'training.select_margin' must be between 0 and 1");
+      }
+    }
     else
     {
-      fail(source, kv.first, "training." + key, "unknown key 'training." + key + "' (episodes, select_every)");
+      fail(source, kv.first, "training." + key, "unknown key 'training." + key + "' (episodes, select_every, select_margin)");
     }
   }
   return r;

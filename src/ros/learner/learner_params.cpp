@@ -73,7 +73,7 @@ bool readLearnerSettings(PrivateParams& params, const std::string& ns, LearnerSe
   params.get("select_from", s.select_from);
   params.get("select_worlds", s.select_worlds);
   params.get("select_seconds", s.select_seconds);
-  params.get("select_margin", s.select_margin);
+  s.select_margin_given = params.getIfSet("select_margin", s.select_margin);
   params.get("noise", s.noise);
   params.get("scan_rate", s.scan_rate);
   s.out = resolveLaunchPath(s.launch_dir, s.out);

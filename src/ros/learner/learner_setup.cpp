@@ -74,6 +74,10 @@ void LearnerSetup::applyRecipe(const TrainingRecipe& recipe)
   {
     settings_.select_every = recipe.select_every;
   }
+  if (!settings_.select_margin_given)
+  {
+    settings_.select_margin = recipe.select_margin;
+  }
   const SelectionSchedule schedule(settings_.select_every, settings_.select_from, settings_.episodes);
   if (schedule.asked > 0 && schedule.every == 0 && settings_.select_from <= settings_.episodes)
   {
