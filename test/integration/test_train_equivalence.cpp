@@ -91,14 +91,15 @@ TEST_F(TrainEquivalence, ThePaperPresetGivesTheSameTableOverRosAndInProcess)
 
 TEST_F(TrainEquivalence, BothTrainByThePresetsRecipeWhenNotTold)
 {
-  // The default preset with a recipe of 12 episodes and a checkpoint every 5: neither the launch nor
-  // train_fast is given episodes or select_every, and both train 12 episodes, score the checkpoints
-  // after episodes 10 and 12 and choose the same table.
+  // The default preset with a recipe of 12 episodes, a checkpoint every 5 and a margin of half the
+  // starts: neither the launch nor train_fast is given episodes, select_every or select_margin, and
+  // both train 12 episodes, score the checkpoints after episodes 10 and 12 and choose the same table
+  // by the recipe's margin.
   std::string preset = readFile(std::string(WALLFOLLOW_RL_SOURCE_DIR) + "/config/default.yaml");
-  const std::string recipe = "training:\n  episodes: 3000\n  select_every: 100\n";
+  const std::string recipe = "training:\n  episodes: 3000\n  select_every: 100\n  select_margin: 0\n";
   const auto at = preset.find(recipe);
-  ASSERT_NE(at, std::string::npos) << "config/default.yaml has no recipe of 3000 episodes every 100";
-  preset.replace(at, recipe.size(), "training:\n  episodes: 12\n  select_every: 5\n");
+  ASSERT_NE(at, std::string::npos) << "config/default.yaml has no recipe of 3000 episodes every 100, margin 0";
+  preset.replace(at, recipe.size(), "training:\n  episodes: 12\n  select_every: 5\n  select_margin: 0.5\n");
   const std::string path = (dir_ / "recipe.yaml").string();
   writeFile(path, preset);
   const std::string ros = (dir_ / "ros_recipe").string();
@@ -121,6 +122,11 @@ TEST_F(TrainEquivalence, BothTrainByThePresetsRecipeWhenNotTold)
   EXPECT_EQ(scores, readFile(fast + "/selection.csv"));
   ASSERT_FALSE(statesOf(ros + "/q_table.yaml").empty());
   EXPECT_EQ(statesOf(ros + "/q_table.yaml"), statesOf(fast + "/q_table.yaml"));
+  for (const std::string& out : { ros, fast })
+  {
+    EXPECT_NE(readFile(out + "/q_table.yaml").find("within 50 % of the starts of the safest"), std::string::npos)
+        << out;
+  }
 }
 
 }  // namespace
