@@ -8,7 +8,7 @@ over seeds beside the PD baseline and the hand-written table (driven on the same
 
 World seed ranges (never mixed): training 1000+, validation 2000+ (choose on these), checkpoint
 selection 3000+ (train_fast --select-every, inside the default_selected* variants), held-out 9000+,
-9100+ and 9200+ (--held-out [--eval-seed 9100|9200]: each reported once, for one release's
+9100+, 9200+, 9300+ and 9400+ (--held-out [--eval-seed 9100|...|9400]: each reported once, for one release's
 default). Worlds are generated into OUT/worlds/ on first use.
 
   world_suite.py --out /tmp/suite --seeds 1-3
