@@ -33,8 +33,8 @@ struct TrainingRecipe
   double select_margin = kDefaultSelectionMargin;  // chooseCheckpoint's margin, 0..1
 };
 
-// root["training"]: the keys episodes and select_every (integers) and select_margin, nothing else. Throws
-// std::runtime_error naming `source` and the field.
+// root["training"]: the keys episodes and select_every (integers) and select_margin (0..1), nothing
+// else. Throws std::runtime_error naming `source` and the field.
 TrainingRecipe trainingRecipeFromYaml(const YAML::Node& root, const std::string& source);
 
 // The extra parameters of strategy `algorithm`: the map at root[algorithm] (numbers; booleans

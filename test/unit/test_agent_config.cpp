@@ -154,8 +154,8 @@ TEST(AgentConfig, StateConfigComesBackFromTableMetadata)
   EXPECT_DOUBLE_EQ(got.diag_bound, 0.8);
   EXPECT_DOUBLE_EQ(got.front.from_deg, -25.0);
   EXPECT_DOUBLE_EQ(got.front.to_deg, 25.0);
-  // A table without state metadata (hand-written) keeps the fallback.
-  EXPECT_DOUBLE_EQ(stateConfigFromMetadata({}, fallback, "t.yaml").diag_bound, 0.3);
+  // A table without state metadata (hand-written) has the paper's states, not the fallback's.
+  EXPECT_DOUBLE_EQ(stateConfigFromMetadata({}, fallback, "t.yaml").diag_bound, StateConfig().diag_bound);
   // A malformed value names the file.
   try
   {
@@ -214,9 +214,16 @@ TEST(AgentConfig, AStoredStateSpaceWithoutHeadingHasNoneWhateverTheFallback)
   with_heading.heading_bounds = { -10.0, 10.0 };
   const StateConfig got = stateConfigFromMetadata(describeAgentConfig(AgentConfig()), with_heading, "t.yaml");
   EXPECT_TRUE(got.heading_bounds.empty());
-  // Nor does a table that stores no state keys at all (the hand-written one: 60 states).
+  // Nor does a table that stores no state keys at all (the hand-written one: 60 states), and it has
+  // the paper's bins whatever the preset's are (the default preset's front is close from 0.6 m).
   EXPECT_TRUE(
       stateConfigFromMetadata({ { "rule", "front close: hard_left" } }, with_heading, "t.yaml").heading_bounds.empty());
+  StateConfig other_bins;
+  other_bins.front_bounds = { 0.6, 0.75 };
+  other_bins.heading_fit_radius = 0.3;
+  const StateConfig hand = stateConfigFromMetadata({ { "rule", "front close: hard_left" } }, other_bins, "t.yaml");
+  EXPECT_EQ(hand.front_bounds, StateConfig().front_bounds);
+  EXPECT_TRUE(StateSpace(hand).isPaperLayout());
   // A table with a heading keeps it, bounds, sector and all.
   AgentConfig trained;
   trained.state.heading_bounds = { -20.0, -5.0, 5.0, 20.0 };
@@ -234,8 +241,8 @@ TEST(AgentConfig, AStoredStateSpaceWithoutHeadingHasNoneWhateverTheFallback)
   trained.state.heading_fit_radius = 0.3;
   EXPECT_DOUBLE_EQ(stateConfigFromMetadata(describeAgentConfig(trained), StateConfig(), "t.yaml").heading_fit_radius,
                    0.3);
-  EXPECT_DOUBLE_EQ(agentConfigFromYaml(YAML::Load("state: {heading_fit_radius: 0.25}"), "p.yaml").state.heading_fit_radius,
-                   0.25);
+  EXPECT_DOUBLE_EQ(
+      agentConfigFromYaml(YAML::Load("state: {heading_fit_radius: 0.25}"), "p.yaml").state.heading_fit_radius, 0.25);
 }
 
 TEST(AgentConfig, MissingFileNamesIt)

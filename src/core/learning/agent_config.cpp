@@ -1,6 +1,7 @@
 #include "wallfollow_rl/agent_config.hpp"
 #include "wallfollow_rl/yaml_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iterator>
@@ -248,7 +249,8 @@ TrainingRecipe trainingRecipeFromYaml(const YAML::Node& root, const std::string&
     }
     else
     {
-      fail(source, kv.first, "training." + key, "unknown key 'training." + key + "' (episodes, select_every, select_margin)");
+      fail(source, kv.first, "training." + key,
+           "unknown key 'training." + key + "' (episodes, select_every, select_margin)");
     }
   }
   return r;
@@ -568,7 +570,11 @@ StateConfig stateConfigFromMetadata(const std::map<std::string, std::string>& hy
                                     const StateConfig& fallback, const std::string& source)
 {
   AgentConfig base;
-  base.state = fallback;
+  // A table that stores no state key at all (the hand-written one) has the paper's 60 states, not
+  // the sectors and bins of the preset that loads it (the default preset's front bounds differ).
+  const bool stores_state = std::any_of(hyperparameters.begin(), hyperparameters.end(),
+                                        [](const auto& kv) { return kv.first.rfind("state.", 0) == 0; });
+  base.state = stores_state ? fallback : StateConfig();
   if (hyperparameters.count("state.heading_bounds") == 0)
   {
     // Heading keys are written only for a table with a heading: their absence means none, not

@@ -122,8 +122,8 @@ SectorDistances StateSpace::distances(const ScanView& scan) const
   if (hasHeading())
   {
     d.heading = config_.heading_fit_radius > 0.0
-                    ? wallBearing(scan, config_.heading_sector, config_.heading_max_range,
-                                  config_.heading_fit_radius, config_.heading_min_points)
+                    ? wallBearing(scan, config_.heading_sector, config_.heading_max_range, config_.heading_fit_radius,
+                                  config_.heading_min_points)
                     : wallHeading(scan, config_.heading_sector, config_.heading_max_range, config_.heading_min_points);
   }
   return d;
