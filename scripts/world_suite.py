@@ -109,6 +109,22 @@ VARIANTS = {
                                                 "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4",
                                                 "--set", "state.heading_fit_radius=0.3",
                                                 "--set", "state.front_bounds=[0.6,0.75]"], False),
+    # The package default with the front read in the lane ahead (state.front_width): the sector's
+    # edge read the followed wall, or a wall end beside the lane, as "close" or "medium".
+    "default_slight_0p4_bearing_front0p6_m0_lane0p4": (["--episodes", "3000", "--select-every", "100",
+                                                        "--select-margin", "0",
+                                                        "--set", "actions.slight_left=0.4",
+                                                        "--set", "actions.slight_right=-0.4",
+                                                        "--set", "state.heading_fit_radius=0.3",
+                                                        "--set", "state.front_bounds=[0.6,0.75]",
+                                                        "--set", "state.front_width=0.4"], False),
+    "default_slight_0p4_bearing_front0p6_m0_lane0p6": (["--episodes", "3000", "--select-every", "100",
+                                                        "--select-margin", "0",
+                                                        "--set", "actions.slight_left=0.4",
+                                                        "--set", "actions.slight_right=-0.4",
+                                                        "--set", "state.heading_fit_radius=0.3",
+                                                        "--set", "state.front_bounds=[0.6,0.75]",
+                                                        "--set", "state.front_width=0.6"], False),
     "default_slight_0p3": (["--episodes", "3000", "--select-every", "100",
                             "--set", "actions.slight_left=0.3", "--set", "actions.slight_right=-0.3"], False),
     # The previous package default (slight turns at pi/4) with a narrower front sector (+-20 degrees

@@ -40,6 +40,13 @@ bool isReturn(float range, double range_min, double range_max);
 // increment or range_max.
 double sectorMin(const ScanView& scan, const Sector& sector);
 
+// sectorMin over only the returns in the lane ahead: those of `sector` at most `half_width` (m) to
+// either side of the scanner's forward axis (|r sin(angle)| <= half_width). What the robot would
+// drive into if it held its heading; a wall beside the lane (the wall being followed, seen at the
+// sector's edge when the robot heads slightly into it, or the free end of a wall on the other
+// side) does not count. range_max when no return lies in the lane. Throws as sectorMin does.
+double sectorMinInLane(const ScanView& scan, const Sector& sector, double half_width);
+
 // True when a beam at `beam_deg` (degrees CCW from ahead) lies in `sector` (bounds inclusive, with
 // a small tolerance for the float angles of a real scan).
 bool inSector(double beam_deg, const Sector& sector);

@@ -40,6 +40,13 @@ struct StateConfig
   // the turn, as the heading did (heading_when_front_close).
   std::vector<double> right_bounds_front_close{};
   std::array<double, kFrontBins - 1> front_bounds{ 0.5, 0.75 };
+  // 0: the front distance is the front sector's minimum (the paper's). Above 0 (m): only the
+  // returns of the front sector in the lane of this width centred on the robot's heading count
+  // (sectorMinInLane), what it would drive into. The sector's edge otherwise catches the wall
+  // being followed whenever the robot heads a few degrees into it (0.44 m off, 10 degrees in:
+  // 0.68 m, "medium"), and the free end of a wall beside the lane ("close" at 0.6 m, 34 degrees
+  // left, at the mouth of a dead end).
+  double front_width = 0.0;
   // The paper gives no bins for the right diagonal. 0.5 m = d_w: the diagonal sector overlaps
   // most of the right sector, so with the wall at d_w it reads about d_w; "far" then means the
   // wall ahead-right falls away (an outside corner), "close" that it is there or closing in.

@@ -245,6 +245,24 @@ TEST(AgentConfig, AStoredStateSpaceWithoutHeadingHasNoneWhateverTheFallback)
       agentConfigFromYaml(YAML::Load("state: {heading_fit_radius: 0.25}"), "p.yaml").state.heading_fit_radius, 0.25);
 }
 
+TEST(AgentConfig, TheFrontLaneIsStoredOnlyWhenSet)
+{
+  // A table trained before state.front_width keeps the sector's minimum whatever the preset that
+  // loads it says; one trained with it keeps its width, with or without a heading.
+  AgentConfig before;
+  EXPECT_EQ(describeAgentConfig(before).count("state.front_width"), 0u);
+  StateConfig with_lane;
+  with_lane.front_width = 0.4;
+  EXPECT_EQ(stateConfigFromMetadata(describeAgentConfig(before), with_lane, "t.yaml").front_width, 0.0);
+  AgentConfig trained;
+  trained.state.front_width = 0.4;
+  EXPECT_EQ(describeAgentConfig(trained).at("state.front_width"), "0.4");
+  EXPECT_DOUBLE_EQ(stateConfigFromMetadata(describeAgentConfig(trained), StateConfig(), "t.yaml").front_width, 0.4);
+  trained.state.heading_bounds = { -10.0, 10.0 };
+  EXPECT_DOUBLE_EQ(stateConfigFromMetadata(describeAgentConfig(trained), StateConfig(), "t.yaml").front_width, 0.4);
+  EXPECT_DOUBLE_EQ(agentConfigFromYaml(YAML::Load("state: {front_width: 0.5}"), "p.yaml").state.front_width, 0.5);
+}
+
 TEST(AgentConfig, MissingFileNamesIt)
 {
   try

@@ -231,6 +231,41 @@ TEST(StateSpace, RoundAWallsFreeEndTheBearingIsTheEnds)
   EXPECT_THROW(StateSpace{ c }, std::invalid_argument);
 }
 
+TEST(StateSpace, TheFrontLaneIgnoresWhatIsBesideIt)
+{
+  const Sector front{ -30.0, 30.0 };
+  // Heading 10 degrees into the followed wall 0.44 m off: the sector's edge (-30 degrees) reads the
+  // wall at 0.44 / sin 40 = 0.68 m; the lane 0.2 m to either side first meets it 1.42 m ahead
+  // (the beam at -8 degrees; at -9 the return is 0.21 m to the side).
+  const test::TestScan into_wall = wallOnTheRight(0.44, 10.0);
+  EXPECT_NEAR(sectorMin(into_wall.view(), front), 0.684, 0.01);
+  EXPECT_NEAR(sectorMinInLane(into_wall.view(), front, 0.2), 1.424, 0.01);
+  // A wall straight ahead reads the same either way.
+  const test::TestScan ahead = wallOnTheRight(0.55, 90.0);
+  EXPECT_NEAR(sectorMin(ahead.view(), front), 0.55, 1e-4);
+  EXPECT_NEAR(sectorMinInLane(ahead.view(), front, 0.2), 0.55, 1e-4);
+  // A wall's free end 0.55 m away, 28 degrees left (0.26 m to the side): outside the lane, which is
+  // then empty (range_max); a return in the lane but outside the sector does not count either.
+  test::TestScan wall_end;
+  wall_end.ranges[28] = 0.55F;
+  wall_end.ranges[40] = 0.2F;  // 0.13 m to the side, at 40 degrees
+  EXPECT_NEAR(sectorMin(wall_end.view(), front), 0.55, 1e-6);
+  EXPECT_EQ(sectorMinInLane(wall_end.view(), front, 0.2), 3.5);
+
+  // front_width chooses it in the state space (close < 0.6 <= medium < 0.75 <= far here), and a
+  // negative width is refused.
+  StateConfig c;
+  c.front_bounds = { 0.6, 0.75 };
+  EXPECT_EQ(StateSpace(c).bin(StateSpace(c).distances(into_wall.view())).front, 1);  // medium
+  EXPECT_EQ(StateSpace(c).bin(StateSpace(c).distances(wall_end.view())).front, 0);   // close
+  c.front_width = 0.4;
+  EXPECT_EQ(StateSpace(c).bin(StateSpace(c).distances(into_wall.view())).front, 2);  // far
+  EXPECT_EQ(StateSpace(c).bin(StateSpace(c).distances(wall_end.view())).front, 2);
+  EXPECT_EQ(StateSpace(c).bin(StateSpace(c).distances(ahead.view())).front, 0);  // close
+  c.front_width = -0.4;
+  EXPECT_THROW(StateSpace{ c }, std::invalid_argument);
+}
+
 TEST(StateSpace, HeadingIsAnOptionalLastDigit)
 {
   StateConfig c;

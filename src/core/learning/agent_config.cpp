@@ -320,6 +320,7 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
   state.readVector("right_bounds", c.state.right_bounds, 1);
   state.readVector("right_bounds_front_close", c.state.right_bounds_front_close, 0);
   state.readList("front_bounds", c.state.front_bounds);
+  state.read("front_width", c.state.front_width);
   state.read("diag_bound", c.state.diag_bound);
   state.read("left_bound", c.state.left_bound);
   state.readVector("heading_bounds", c.state.heading_bounds, 0);
@@ -489,6 +490,11 @@ std::map<std::string, std::string> describeAgentConfig(const AgentConfig& c)
         list(c.state.right_bounds_front_close.data(), c.state.right_bounds_front_close.size());
   }
   m["state.front_bounds"] = list(c.state.front_bounds.data(), c.state.front_bounds.size());
+  if (c.state.front_width > 0.0)
+  {
+    // Only when set, so that the tables trained before it keep their metadata.
+    m["state.front_width"] = formatDouble(c.state.front_width);
+  }
   m["state.diag_bound"] = formatDouble(c.state.diag_bound);
   m["state.left_bound"] = formatDouble(c.state.left_bound);
   if (!c.state.heading_bounds.empty())
@@ -584,6 +590,10 @@ StateConfig stateConfigFromMetadata(const std::map<std::string, std::string>& hy
   if (hyperparameters.count("state.right_bounds_front_close") == 0)
   {
     base.state.right_bounds_front_close.clear();  // written only when set: absent means none
+  }
+  if (hyperparameters.count("state.front_width") == 0)
+  {
+    base.state.front_width = 0.0;  // written only when set: absent means the sector's minimum
   }
   if (hyperparameters.count("state.heading_fit_radius") == 0)
   {

@@ -181,6 +181,27 @@ double sectorMin(const ScanView& scan, const Sector& sector)
   return best;
 }
 
+double sectorMinInLane(const ScanView& scan, const Sector& sector, double half_width)
+{
+  checkScan(scan);
+  constexpr double kRadToDeg = 180.0 / M_PI;
+  double best = scan.range_max;
+  for (std::size_t i = 0; i < scan.size; ++i)
+  {
+    const float r = scan.ranges[i];
+    if (!isReturn(r, scan.range_min, scan.range_max) || !(r < best))
+    {
+      continue;
+    }
+    const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    if (inSector(angle * kRadToDeg, sector) && std::fabs(r * std::sin(angle)) <= half_width)
+    {
+      best = r;
+    }
+  }
+  return best;
+}
+
 double bodyClearance(const ScanView& scan, const BodyBox& body)
 {
   checkScan(scan);

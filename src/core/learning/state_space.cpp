@@ -90,6 +90,10 @@ StateSpace::StateSpace(const StateConfig& config) : config_(config)
   {
     throw std::invalid_argument("state heading needs heading_max_range > 0 and heading_min_points >= 2");
   }
+  if (!(config_.front_width >= 0.0) || !std::isfinite(config_.front_width))
+  {
+    throw std::invalid_argument("state front_width must be finite and not negative");
+  }
   if (!(config_.heading_fit_radius >= 0.0) || !std::isfinite(config_.heading_fit_radius))
   {
     throw std::invalid_argument("state heading_fit_radius must be finite and not negative");
@@ -116,7 +120,8 @@ SectorDistances StateSpace::distances(const ScanView& scan) const
 {
   SectorDistances d;
   d.right = sectorMin(scan, config_.right);
-  d.front = sectorMin(scan, config_.front);
+  d.front = config_.front_width > 0.0 ? sectorMinInLane(scan, config_.front, 0.5 * config_.front_width)
+                                      : sectorMin(scan, config_.front);
   d.diag = sectorMin(scan, config_.diag);
   d.left = sectorMin(scan, config_.left);
   if (hasHeading())
