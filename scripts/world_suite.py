@@ -142,10 +142,15 @@ for _name, (_opts, _multi) in list(VARIANTS.items()):
         VARIANTS[_name] = (_opts + PREVIOUS_SLIGHT, _multi)
 # The default preset's heading was the line fitted to the whole heading sector until the PD
 # baseline's bearing (state.heading_fit_radius 0.3) was chosen: the rows measured before keep it.
-PREVIOUS_HEADING = ["--set", "state.heading_fit_radius=0"]
+# Likewise its front was close below the paper's 0.5 m until 0.6 m was chosen with the bearing. Each
+# pin goes to the default* variants that do not set the key themselves.
+PREVIOUS_STATE = {"state.heading_fit_radius": "0", "state.front_bounds": "[0.5,0.75]"}
 for _name, (_opts, _multi) in list(VARIANTS.items()):
-    if _name.startswith("default") and "bearing" not in _name:
-        VARIANTS[_name] = (_opts + PREVIOUS_HEADING, _multi)
+    if _name.startswith("default"):
+        for _key, _value in PREVIOUS_STATE.items():
+            if not any(o.startswith(_key + "=") for o in _opts):
+                _opts = _opts + ["--set", "%s=%s" % (_key, _value)]
+        VARIANTS[_name] = (_opts, _multi)
 # train_fast trains a preset by its training recipe unless told (config/default.yaml: 3000 episodes,
 # selection every 100); the variants above were measured when it trained 2000 and kept the last
 # table, so that stays their base (a later --episodes or --select-every wins); a variant that selects
