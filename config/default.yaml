@@ -1,19 +1,19 @@
 # The package default. What it adds to the 60-state set-up (config/sixty_states.yaml, whose comments
 # below still apply) is chosen on paper.yaml and 20 generated validation worlds against the PD
 # baseline (docs/state_and_reward.md: scripts/world_suite.py): a heading feature (the PD's bearing
-# of the nearest wall point), a front "close" bound at 0.6 m, a reward whose optimum is d_w itself,
-# a hard left at the robot's limit and gentler slight turns. The package default table is this
-# preset trained for 3000 episodes with checkpoint selection, the most crash-free checkpoint
-# winning, which is what `training` below makes the launch files and train_fast do unless told:
+# of the nearest wall point), the front read in the lane ahead and "close" from 0.6 m, a reward
+# whose optimum is d_w itself, a hard left at the robot's limit and gentler slight turns. The
+# package default table is this preset trained for 3000 episodes with checkpoint selection, the
+# most crash-free checkpoint winning, which is what `training` below makes the launch files and
+# train_fast do unless told:
 #   rosrun wallfollow_rl train_fast --out DIR
 #   roslaunch wallfollow_rl train.launch out:=DIR   (the same table)
-# (docs/results.md, 20 held-out worlds and paper.yaml, 10 seeds: 99.4 % of the unseen worlds'
-# starts driven 300 s without a collision, 84.8 % of the time in band, 0.031 m mean error, where
-# the PD keeps 87.7 % and 0.025 m; every start of paper.yaml crash-free, 85 % in band; all five
-# behaviour worlds for 10 of 10 seeds; 9 of 10 seeds lap from every start of paper.yaml, seed 7
-# skips its dead end from 2 of the 8). Finer right bins, five heading bins, slight turns at
-# 0.3 rad/s, seven actions, a narrower front sector and a gentler hard right were tried and did
-# not do better (docs/results.md).
+# (docs/results.md, 20 held-out worlds and paper.yaml, 10 seeds: 99.8 % of the unseen worlds'
+# starts driven 300 s without a collision, 85.7 % of the time in band, 0.030 m mean error, where
+# the PD keeps 86.4 % and 0.026 m; every start of paper.yaml crash-free and lapped, 88.6 % in
+# band; all five behaviour worlds for 10 of 10 seeds). Finer right bins, five heading bins, slight
+# turns at 0.3 rad/s, seven actions, a narrower front sector, a wider lane and a gentler hard
+# right were tried and did not do better (docs/results.md).
 # The watched-state ratios do not exist in this state space (180 states).
 #
 # From the 60-state set-up:
@@ -61,6 +61,15 @@ state:
   # begun at 0.5 m from the wall ahead ends an inside corner 0.39 m from the new wall, most of the
   # tables' error before; begun at 0.6 m, near d_w (the PD baseline turns at 0.62 m).
   front_bounds: [0.6, 0.75]
+  # The front read in the lane ahead, 0.4 m wide (the robot's 0.31 m and 5 cm either side): only
+  # what the robot would drive into if it held its heading. The +-30 degree sector's edge read the
+  # followed wall as "medium" whenever the robot headed a few degrees into it, and the free end of
+  # the wall at a dead end's mouth, beside the lane, as "close": the turn away from it took some
+  # tables round that end instead of into the dead end (docs/results.md: with the sector, 5 of 221
+  # passes of paper.yaml's dead end skipped it and seed 7 lapped from 6 of 8 starts; with the lane
+  # none of 220, and 85.7 % in band and 0.030 m on the validation worlds instead of 83.5 % and
+  # 0.033 m; a 0.6 m lane tracked no better than the sector).
+  front_width: 0.4
   # The right wall's angle from a line fitted to the right-side returns: away / parallel / toward
   # at +-10 degrees (the bearing term a PD wall follower needs; without it no PD gain setting keeps
   # 30 % in band). Not when the front is close: there the answer is to turn left whatever the angle,

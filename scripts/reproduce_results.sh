@@ -45,13 +45,19 @@ suite --seeds 1-2 --variants default_front20 > "$OUT/worlds_suite_front20.md"
 suite --seeds 1-10 --variants paper,sixty_states,default_selected_3000_m3,default_slight_0p4,default_slight_0p4_last_2000 \
   --held-out --eval-seed 9300 > "$OUT/worlds_suite_held_out_4.md"
 # The bearing and the corners (docs/results.md) on the validation worlds; then the fifth held-out
-# set (9400-9419) for the package default.
+# set (9400-9419) for the previous package default (the front over the sector).
 suite --seeds 1-10 --variants default_slight_0p4,default_slight_0p4_front0p6,default_slight_0p4_bearing,default_slight_0p4_bearing_m0,default_slight_0p4_bearing_front0p6,default_slight_0p4_bearing_front0p6_m0 \
   > "$OUT/worlds_suite_bearing.md"
 suite --seeds 1-5 --variants default_slight_0p4_hr1p0,default_slight_0p4_front0p62,default_slight_0p4_front0p6_hr1p0 \
   > "$OUT/worlds_suite_corners.md"
 suite --seeds 1-10 --variants paper,sixty_states,default_slight_0p4,default_slight_0p4_bearing_m0,default_slight_0p4_bearing_front0p6_m0 \
   --held-out --eval-seed 9400 > "$OUT/worlds_suite_held_out_5.md"
+# The front in the lane ahead (state.front_width, the package default since) on the validation
+# worlds; then the sixth held-out set (9500-9519) for the package default.
+suite --seeds 1-10 --variants default_slight_0p4_bearing_front0p6_m0_lane0p4,default_slight_0p4_bearing_front0p6_m0_lane0p6 \
+  > "$OUT/worlds_suite_lane.md"
+suite --seeds 1-10 --variants paper,sixty_states,default_slight_0p4,default_slight_0p4_bearing_front0p6_m0,default_slight_0p4_bearing_front0p6_m0_lane0p4 \
+  --held-out --eval-seed 9500 > "$OUT/worlds_suite_held_out_6.md"
 log "world suites: $OUT/worlds_suite_validation.md, $OUT/worlds_suite_held_out.md ($(( $(date +%s) - start )) s)"
 start=$(date +%s)
 # The 60-state set-up (the watched-state diagnostic exists only there); results in OUT/default.

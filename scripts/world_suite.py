@@ -8,8 +8,8 @@ over seeds beside the PD baseline and the hand-written table (driven on the same
 
 World seed ranges (never mixed): training 1000+, validation 2000+ (choose on these), checkpoint
 selection 3000+ (train_fast --select-every, inside the default_selected* variants), held-out 9000+,
-9100+, 9200+, 9300+ and 9400+ (--held-out [--eval-seed 9100|...|9400]: each reported once, for one release's
-default). Worlds are generated into OUT/worlds/ on first use.
+9100+, 9200+, 9300+, 9400+ and 9500+ (--held-out [--eval-seed 9100|...|9500]: each reported once, for
+one release's default). Worlds are generated into OUT/worlds/ on first use.
 
   world_suite.py --out /tmp/suite --seeds 1-3
   world_suite.py --out /tmp/suite --seeds 1-10 --variants sixty_states,default --held-out
@@ -142,9 +142,10 @@ for _name, (_opts, _multi) in list(VARIANTS.items()):
         VARIANTS[_name] = (_opts + PREVIOUS_SLIGHT, _multi)
 # The default preset's heading was the line fitted to the whole heading sector until the PD
 # baseline's bearing (state.heading_fit_radius 0.3) was chosen: the rows measured before keep it.
-# Likewise its front was close below the paper's 0.5 m until 0.6 m was chosen with the bearing. Each
-# pin goes to the default* variants that do not set the key themselves.
-PREVIOUS_STATE = {"state.heading_fit_radius": "0", "state.front_bounds": "[0.5,0.75]"}
+# Likewise its front was close below the paper's 0.5 m until 0.6 m was chosen with the bearing, and
+# the front was the sector's minimum until the lane ahead (state.front_width 0.4) was. Each pin goes
+# to the default* variants that do not set the key themselves.
+PREVIOUS_STATE = {"state.heading_fit_radius": "0", "state.front_bounds": "[0.5,0.75]", "state.front_width": "0"}
 for _name, (_opts, _multi) in list(VARIANTS.items()):
     if _name.startswith("default"):
         for _key, _value in PREVIOUS_STATE.items():
