@@ -27,6 +27,14 @@ import sys
 # name -> (train_fast options, trains on the generated training worlds too). The default preset's
 # additions to the 60-state set-up, one left out per ablation row.
 PAPER_HARD_LEFT = "actions.hard_left=1.5707963267948966"
+# Option lists the variants below combine: the package default's training recipe (3000 episodes,
+# a checkpoint every 100), the selection without a margin, and the additions tried on top of it.
+RECIPE = ["--episodes", "3000", "--select-every", "100"]
+MARGIN_0 = ["--select-margin", "0"]
+SLIGHT_0P4 = ["--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4"]
+HARD_RIGHT_1P0 = ["--set", "actions.hard_right=-1.0"]
+FRONT_0P6 = ["--set", "state.front_bounds=[0.6,0.75]"]
+BEARING = ["--set", "state.heading_fit_radius=0.3"]
 VARIANTS = {
     # The paper's and the 60-state set-up's 1000 episodes; the default preset's 2000 (MEASURED_WITH).
     "paper": (["--preset", "paper", "--episodes", "1000"], False),
@@ -67,70 +75,38 @@ VARIANTS = {
     "default_selected_3000_m3": (["--episodes", "3000", "--select-every", "100", "--select-margin", "0.03"], False),
     # Slight turns at 0.4 rad/s: the package default (config/default.yaml) since they were chosen on
     # the validation worlds; 0.3 rad/s (both against the paper's pi/4 of the rows above).
-    "default_slight_0p4": (["--episodes", "3000", "--select-every", "100",
-                            "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4"], False),
+    "default_slight_0p4": (RECIPE + SLIGHT_0P4, False),
     # What train.launch and train_fast gave without options until the presets' training recipes:
     # the last table of 2000 episodes.
-    "default_slight_0p4_last_2000": (["--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4"], False),
+    "default_slight_0p4_last_2000": (SLIGHT_0P4, False),
     # The package default with a gentler hard right (-1.0 rad/s, a 0.2 m radius at 0.2 m/s, instead of
     # the paper's -pi/2, 0.13 m): the tables cut round the free ends of wall stubs with it.
-    "default_slight_0p4_hr1p0": (["--episodes", "3000", "--select-every", "100",
-                                  "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4",
-                                  "--set", "actions.hard_right=-1.0"], False),
+    "default_slight_0p4_hr1p0": (RECIPE + SLIGHT_0P4 + HARD_RIGHT_1P0, False),
     # The package default with the front "close" bound at 0.6 m instead of the paper's 0.5: a hard left
     # begun at 0.5 m ends an inside corner 0.39 m from the new wall (its radius is 0.11 m).
-    "default_slight_0p4_front0p6": (["--episodes", "3000", "--select-every", "100",
-                                     "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4",
-                                     "--set", "state.front_bounds=[0.6,0.75]"], False),
+    "default_slight_0p4_front0p6": (RECIPE + SLIGHT_0P4 + FRONT_0P6, False),
     # The same with the PD baseline's front_turn_distance (0.62 m = d_w + the hard left's radius) and a
     # wider "medium" bin (0.62-0.9 m).
-    "default_slight_0p4_front0p62": (["--episodes", "3000", "--select-every", "100",
-                                      "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4",
-                                      "--set", "state.front_bounds=[0.62,0.9]"], False),
+    "default_slight_0p4_front0p62": (RECIPE + SLIGHT_0P4 + ["--set", "state.front_bounds=[0.62,0.9]"], False),
     # The front "close" bound at 0.6 m and the gentler hard right together.
-    "default_slight_0p4_front0p6_hr1p0": (["--episodes", "3000", "--select-every", "100",
-                                           "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4",
-                                           "--set", "state.front_bounds=[0.6,0.75]", "--set", "actions.hard_right=-1.0"],
-                                          False),
+    "default_slight_0p4_front0p6_hr1p0": (RECIPE + SLIGHT_0P4 + FRONT_0P6 + HARD_RIGHT_1P0, False),
     # The package default with the PD baseline's bearing as the heading (state.heading_fit_radius
     # 0.3 m: the nearest wall point's direction, not the line through the whole heading sector).
-    "default_slight_0p4_bearing": (["--episodes", "3000", "--select-every", "100",
-                                    "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4",
-                                    "--set", "state.heading_fit_radius=0.3"], False),
+    "default_slight_0p4_bearing": (RECIPE + SLIGHT_0P4 + BEARING, False),
     # The same runs, the checkpoint chosen without a margin (the most crash-free one wins).
-    "default_slight_0p4_bearing_m0": (["--episodes", "3000", "--select-every", "100", "--select-margin", "0",
-                                       "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4",
-                                       "--set", "state.heading_fit_radius=0.3"], False),
-    "default_slight_0p4_bearing_front0p6": (["--episodes", "3000", "--select-every", "100",
-                                             "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4",
-                                             "--set", "state.heading_fit_radius=0.3",
-                                             "--set", "state.front_bounds=[0.6,0.75]"], False),
-    "default_slight_0p4_bearing_front0p6_m0": (["--episodes", "3000", "--select-every", "100", "--select-margin", "0",
-                                                "--set", "actions.slight_left=0.4", "--set", "actions.slight_right=-0.4",
-                                                "--set", "state.heading_fit_radius=0.3",
-                                                "--set", "state.front_bounds=[0.6,0.75]"], False),
+    "default_slight_0p4_bearing_m0": (RECIPE + MARGIN_0 + SLIGHT_0P4 + BEARING, False),
+    "default_slight_0p4_bearing_front0p6": (RECIPE + SLIGHT_0P4 + BEARING + FRONT_0P6, False),
+    "default_slight_0p4_bearing_front0p6_m0": (RECIPE + MARGIN_0 + SLIGHT_0P4 + BEARING + FRONT_0P6, False),
     # The package default with the front read in the lane ahead (state.front_width): the sector's
     # edge read the followed wall, or a wall end beside the lane, as "close" or "medium".
-    "default_slight_0p4_bearing_front0p6_m0_lane0p4": (["--episodes", "3000", "--select-every", "100",
-                                                        "--select-margin", "0",
-                                                        "--set", "actions.slight_left=0.4",
-                                                        "--set", "actions.slight_right=-0.4",
-                                                        "--set", "state.heading_fit_radius=0.3",
-                                                        "--set", "state.front_bounds=[0.6,0.75]",
-                                                        "--set", "state.front_width=0.4"], False),
-    "default_slight_0p4_bearing_front0p6_m0_lane0p6": (["--episodes", "3000", "--select-every", "100",
-                                                        "--select-margin", "0",
-                                                        "--set", "actions.slight_left=0.4",
-                                                        "--set", "actions.slight_right=-0.4",
-                                                        "--set", "state.heading_fit_radius=0.3",
-                                                        "--set", "state.front_bounds=[0.6,0.75]",
-                                                        "--set", "state.front_width=0.6"], False),
-    "default_slight_0p3": (["--episodes", "3000", "--select-every", "100",
-                            "--set", "actions.slight_left=0.3", "--set", "actions.slight_right=-0.3"], False),
+    "default_slight_0p4_bearing_front0p6_m0_lane0p4": (RECIPE + MARGIN_0 + SLIGHT_0P4 + BEARING + FRONT_0P6 +
+                                                       ["--set", "state.front_width=0.4"], False),
+    "default_slight_0p4_bearing_front0p6_m0_lane0p6": (RECIPE + MARGIN_0 + SLIGHT_0P4 + BEARING + FRONT_0P6 +
+                                                       ["--set", "state.front_width=0.6"], False),
+    "default_slight_0p3": (RECIPE + ["--set", "actions.slight_left=0.3", "--set", "actions.slight_right=-0.3"], False),
     # The previous package default (slight turns at pi/4) with a narrower front sector (+-20 degrees
     # instead of the paper's +-30).
-    "default_front20": (["--episodes", "3000", "--select-every", "100", "--set", "state.front_sector=[-20,20]"],
-                        False),
+    "default_front20": (RECIPE + ["--set", "state.front_sector=[-20,20]"], False),
     "default_multi": (["--episodes", "3000"], True),
     "sixty_states_multi": (["--preset", "sixty_states", "--episodes", "3000"], True),
 }
