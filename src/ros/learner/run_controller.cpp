@@ -58,16 +58,16 @@ void RunController::handleScan(const sensor_msgs::LaserScan& msg)
     return;
   }
   const Agent& agent = setup_.agent();
-  const int action = greedyAction(agent.table().row(agent.stateSpace().stateOf(view)));
-  output_.publishCommand(action);
-  publishTransition(view, stamp, action);
-}
-
-void RunController::publishTransition(const ScanView& view, const ros::Time& stamp, int action)
-{
-  const StateSpace& space = setup_.agent().stateSpace();
+  const StateSpace& space = agent.stateSpace();
   const SectorDistances d = space.distances(view);
   const int state = space.index(space.bin(d));
+  const int action = greedyAction(agent.table().row(state));
+  output_.publishCommand(action);
+  publishTransition(d, state, stamp, action);
+}
+
+void RunController::publishTransition(const SectorDistances& d, int state, const ros::Time& stamp, int action)
+{
   if (has_previous_ && stamp > stamp_)
   {
     StepRecord r;

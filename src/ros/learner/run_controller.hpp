@@ -11,6 +11,7 @@
 #include "learner_setup.hpp"
 #include "wallfollow_rl/reward.hpp"
 #include "wallfollow_rl/scan_view_ros.hpp"
+#include "wallfollow_rl/state_space.hpp"
 
 namespace wallfollow_rl
 {
@@ -32,7 +33,8 @@ public:
   }
 
 private:
-  void publishTransition(const ScanView& view, const ros::Time& stamp, int action);
+  // The scan's sector distances and state, as the greedy choice read them.
+  void publishTransition(const SectorDistances& d, int state, const ros::Time& stamp, int action);
 
   LearnerSetup& setup_;
   LearnerOutput& output_;
