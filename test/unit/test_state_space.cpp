@@ -252,7 +252,7 @@ TEST(StateSpace, TheFrontLaneIgnoresWhatIsBesideIt)
   EXPECT_NEAR(sectorMin(wall_end.view(), front), 0.55, 1e-6);
   EXPECT_EQ(sectorMinInLane(wall_end.view(), front, 0.2), 3.5);
 
-  // front_width chooses it in the state space (close < 0.6 <= medium < 0.75 <= far here), and a
+  // front_width chooses it in the state space (close up to 0.6 m, medium up to 0.75, far beyond), and a
   // negative width is refused.
   StateConfig c;
   c.front_bounds = { 0.6, 0.75 };
