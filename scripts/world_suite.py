@@ -110,21 +110,22 @@ VARIANTS = {
     "default_multi": (["--episodes", "3000"], True),
     "sixty_states_multi": (["--preset", "sixty_states", "--episodes", "3000"], True),
 }
-# The default preset turned slightly at the paper's pi/4 rad/s until slight turns at 0.4 rad/s were
-# chosen: the rows measured before keep pi/4, whatever config/default.yaml says now.
-PREVIOUS_SLIGHT = ["--set", "actions.slight_left=0.7853981633974483", "--set", "actions.slight_right=-0.7853981633974483"]
-for _name, (_opts, _multi) in list(VARIANTS.items()):
-    if _name.startswith("default") and not _name.startswith("default_slight_"):
-        VARIANTS[_name] = (_opts + PREVIOUS_SLIGHT, _multi)
-# The default preset's heading was the line fitted to the whole heading sector until the PD
-# baseline's bearing (state.heading_fit_radius 0.3) was chosen: the rows measured before keep it.
-# Likewise its front was close below the paper's 0.5 m until 0.6 m was chosen with the bearing, and
-# the front was the sector's minimum until the lane ahead (state.front_width 0.4) was. Each pin goes
-# to the default* variants that do not set the key themselves.
-PREVIOUS_STATE = {"state.heading_fit_radius": "0", "state.front_bounds": "[0.5,0.75]", "state.front_width": "0"}
+# What the default preset said when the rows above were measured, where it has changed since: slight
+# turns at the paper's pi/4 rad/s (0.4 rad/s since), the heading the line fitted to the whole
+# heading sector (the PD baseline's bearing since, state.heading_fit_radius 0.3), the front close
+# below 0.5 m (0.6 m since) and the front the sector's minimum (the lane ahead since,
+# state.front_width 0.4). Each pin goes to the default* variants that do not set the key themselves,
+# so that those rows stay what they were whatever config/default.yaml says now.
+PREVIOUS_DEFAULT = {
+    "actions.slight_left": "0.7853981633974483",
+    "actions.slight_right": "-0.7853981633974483",
+    "state.heading_fit_radius": "0",
+    "state.front_bounds": "[0.5,0.75]",
+    "state.front_width": "0",
+}
 for _name, (_opts, _multi) in list(VARIANTS.items()):
     if _name.startswith("default"):
-        for _key, _value in PREVIOUS_STATE.items():
+        for _key, _value in PREVIOUS_DEFAULT.items():
             if not any(o.startswith(_key + "=") for o in _opts):
                 _opts = _opts + ["--set", "%s=%s" % (_key, _value)]
         VARIANTS[_name] = (_opts, _multi)

@@ -101,6 +101,7 @@ struct NearestWall
   bool found = false;
   Vec2 point;
   bool is_end = true;
+  double nearest_range = 0.0;  // m, the nearest qualifying return's range
 };
 NearestWall nearestWall(const ScanView& scan, const Sector& sector, double max_range, double fit_radius,
                         std::size_t min_points);

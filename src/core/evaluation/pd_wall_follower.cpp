@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
-#include <vector>
 
 namespace wallfollow_rl
 {
@@ -59,42 +59,18 @@ PdCommand PdWallFollower::compute(const ScanView& scan) const
     return cmd;
   }
 
-  std::vector<Vec2> right;
-  std::size_t nearest = 0;
-  double nearest_range = c.lost_distance;
-  for (std::size_t i : sectorBeams(scan, c.right))
-  {
-    const float r = scan.ranges[i];
-    if (!isReturn(r, scan.range_min, scan.range_max))
-    {
-      continue;
-    }
-    const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
-    if (r < nearest_range)
-    {
-      nearest_range = r;
-      nearest = right.size();
-    }
-    right.push_back(Vec2{ r * std::cos(a), r * std::sin(a) });
-  }
-  if (nearest_range >= c.lost_distance)
+  // Every return of the right sector may belong to the segment; the nearest must be within
+  // lost_distance.
+  const NearestWall wall = nearestWall(scan, c.right, std::numeric_limits<double>::infinity(), c.fit_radius, 1);
+  if (!wall.found || wall.nearest_range >= c.lost_distance)
   {
     cmd.mode = PdMode::wall_lost;
     cmd.w = -c.linear_speed / c.search_radius;
     return cmd;
   }
 
-  const Vec2 p0 = right[nearest];
-  std::vector<Vec2> segment;
-  for (const Vec2& p : right)
-  {
-    if (std::hypot(p.x - p0.x, p.y - p0.y) <= c.fit_radius)
-    {
-      segment.push_back(p);
-    }
-  }
-  bool is_end = true;
-  const Vec2 q = segment.size() >= kMinSegmentPoints ? nearestOnWallSegment(segment, &is_end) : p0;
+  const bool is_end = wall.is_end;
+  const Vec2 q = wall.point;
   cmd.distance = std::hypot(q.x, q.y);
   cmd.bearing = normalizeAngle(std::atan2(q.y, q.x) + M_PI / 2.0);
   cmd.mode = is_end ? PdMode::circle_end : PdMode::follow_wall;

@@ -13,6 +13,7 @@ namespace
 // Half a micro-degree: beam angles computed as angle_min + i * increment carry rounding error, and
 // a beam sitting exactly on a sector bound (e.g. 335°) must be counted inside.
 constexpr double kAngleToleranceDeg = 5e-7;
+constexpr double kRadToDeg = 180.0 / M_PI;
 
 // deg mod 360 in [0, 360). fmod's result for the angles a scan gives (within a turn or two of 0),
 // without its call: there fmod(deg, 360) is deg, deg - 360 or deg + 360 exactly (Sterbenz), so
@@ -97,7 +98,6 @@ std::string scanProblem(const ScanView& scan, const std::vector<Sector>& sectors
   {
     return "the scan has beams but no range data";
   }
-  constexpr double kRadToDeg = 180.0 / M_PI;
   // Runs on every scan of every driver, so it stops as soon as the scan is known to be usable. A scan
   // of a full turn puts a beam in every sector at least one increment wide; other sectors (and
   // scans) are checked beam by beam.
@@ -147,7 +147,6 @@ std::vector<std::size_t> sectorBeams(const ScanView& scan, const Sector& sector)
 {
   checkScan(scan);
   std::vector<std::size_t> beams;
-  constexpr double kRadToDeg = 180.0 / M_PI;
   for (std::size_t i = 0; i < scan.size; ++i)
   {
     const double beam_deg = (scan.angle_min + static_cast<double>(i) * scan.angle_increment) * kRadToDeg;
@@ -159,32 +158,15 @@ std::vector<std::size_t> sectorBeams(const ScanView& scan, const Sector& sector)
   return beams;
 }
 
-double sectorMin(const ScanView& scan, const Sector& sector)
+namespace
+{
+// The smallest range among the real returns of `sector` that keep(range, angle in rad) accepts,
+// range_max when there is none. Beam by beam as sectorBeams selects them, without building the
+// index list on every scan.
+template <class Keep>
+double minReturnInSector(const ScanView& scan, const Sector& sector, Keep keep)
 {
   checkScan(scan);
-  // Same beam selection as sectorBeams, without building the index list on every scan.
-  constexpr double kRadToDeg = 180.0 / M_PI;
-  double best = scan.range_max;
-  for (std::size_t i = 0; i < scan.size; ++i)
-  {
-    const float r = scan.ranges[i];
-    if (!isReturn(r, scan.range_min, scan.range_max) || !(r < best))
-    {
-      continue;
-    }
-    const double beam_deg = (scan.angle_min + static_cast<double>(i) * scan.angle_increment) * kRadToDeg;
-    if (inSector(beam_deg, sector))
-    {
-      best = r;
-    }
-  }
-  return best;
-}
-
-double sectorMinInLane(const ScanView& scan, const Sector& sector, double half_width)
-{
-  checkScan(scan);
-  constexpr double kRadToDeg = 180.0 / M_PI;
   double best = scan.range_max;
   for (std::size_t i = 0; i < scan.size; ++i)
   {
@@ -194,12 +176,24 @@ double sectorMinInLane(const ScanView& scan, const Sector& sector, double half_w
       continue;
     }
     const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
-    if (inSector(angle * kRadToDeg, sector) && std::fabs(r * std::sin(angle)) <= half_width)
+    if (inSector(angle * kRadToDeg, sector) && keep(r, angle))
     {
       best = r;
     }
   }
   return best;
+}
+}  // namespace
+
+double sectorMin(const ScanView& scan, const Sector& sector)
+{
+  return minReturnInSector(scan, sector, [](float, double) { return true; });
+}
+
+double sectorMinInLane(const ScanView& scan, const Sector& sector, double half_width)
+{
+  return minReturnInSector(
+      scan, sector, [half_width](float r, double angle) { return std::fabs(r * std::sin(angle)) <= half_width; });
 }
 
 double bodyClearance(const ScanView& scan, const BodyBox& body)
@@ -294,7 +288,7 @@ NearestWall nearestWall(const ScanView& scan, const Sector& sector, double max_r
   {
     const float r = scan.ranges[i];
     const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
-    if (!isReturn(r, scan.range_min, scan.range_max) || r > max_range || !inSector(a * 180.0 / M_PI, sector))
+    if (!isReturn(r, scan.range_min, scan.range_max) || r > max_range || !inSector(a * kRadToDeg, sector))
     {
       continue;
     }
@@ -311,6 +305,7 @@ NearestWall nearestWall(const ScanView& scan, const Sector& sector, double max_r
     return wall;
   }
   wall.found = true;
+  wall.nearest_range = nearest_range;
   const Vec2 p0 = returns[nearest];
   for (const Vec2& p : returns)
   {

@@ -1,4 +1,5 @@
 #include "wallfollow_rl/state_space.hpp"
+#include "wallfollow_rl/pose2d.hpp"
 
 #include <algorithm>
 
@@ -272,12 +273,7 @@ double wallBearing(const ScanView& scan, const Sector& sector, double max_range,
   {
     return 0.0;
   }
-  double deg = (std::atan2(wall.point.y, wall.point.x) + kPi / 2.0) * 180.0 / kPi;
-  if (deg > 180.0)
-  {
-    deg -= 360.0;
-  }
-  return deg;
+  return normalizeAngle(std::atan2(wall.point.y, wall.point.x) + kPi / 2.0) * 180.0 / kPi;
 }
 
 }  // namespace wallfollow_rl
