@@ -46,6 +46,20 @@ struct Wall
 // [x_min, x_max] and y in [-half_width, half_width] in the robot's frame.
 Wall footprintAt(const Pose2D& pose, double x_min, double x_max, double half_width);
 
+// A round wall (a pillar, a table leg, a bin): an upright cylinder, as tall as every wall.
+struct Circle
+{
+  std::string name;
+  Vec2 center;
+  double radius = 0.0;  // m, > 0
+  bool contains(double x, double y) const
+  {
+    const double dx = x - center.x;
+    const double dy = y - center.y;
+    return dx * dx + dy * dy < radius * radius;
+  }
+};
+
 struct Start
 {
   std::string name;
@@ -74,6 +88,8 @@ struct World
   std::string description;
   std::string source;  // the file it came from (or the label given to parseWorld)
   std::vector<Wall> walls;
+  // Round walls (`circle:` entries of `walls:`); their names are unique together with the walls'.
+  std::vector<Circle> circles;
   std::vector<Start> starts;
   std::vector<Region> regions;
   std::vector<std::string> lap;
