@@ -293,9 +293,11 @@ install(TARGETS wallfollow_rl_record_ledger
 # Seeded generated worlds (core, ROS-free) and the tool that writes them as YAML; the core sources
 # join the existing library here, so the other sections stay untouched.
 target_sources(wallfollow_rl_core PRIVATE src/core/sim/world_yaml_writer.cpp src/core/sim/world_generator.cpp
-               src/core/sim/world_generator_checks.cpp src/core/sim/world_list.cpp)
+               src/core/sim/world_generator_checks.cpp src/core/sim/world_list.cpp src/core/sim/world_tiling.cpp)
 add_executable(generate_world src/tools/generate_world.cpp)
 target_link_libraries(generate_world wallfollow_rl_core ${catkin_LIBRARIES})
+add_executable(tile_worlds src/tools/tile_worlds.cpp)
+target_link_libraries(tile_worlds wallfollow_rl_core ${catkin_LIBRARIES})
 # ---- end world generator ----
 
 
@@ -323,7 +325,7 @@ install(DIRECTORY launch worlds config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTIN
 install(FILES strategies_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # The nodes and tools, and the shared libraries they (and the strategy plugins) load.
 install(TARGETS simulator learner make_hand_table train_fast pd_state_actions bench_scan bench_lockstep_controller bench_transport_probe
-                generate_world
+                generate_world tile_worlds
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS wallfollow_rl_core wallfollow_rl_simulator_ros wallfollow_rl_strategies wallfollow_rl_strategy_loader
                 wallfollow_rl_learner_ros
@@ -343,7 +345,8 @@ if(CATKIN_ENABLE_TESTING)
   include_directories(test/support)
 
   # ---- simulator tests ----
-  foreach(t test_world test_ray_caster test_lds_model test_sim_world test_shipped_worlds test_world_generator)
+  foreach(t test_world test_ray_caster test_lds_model test_sim_world test_shipped_worlds test_world_generator
+          test_world_tiling)
     catkin_add_gtest(${t} test/unit/${t}.cpp)
     target_link_libraries(${t} wallfollow_rl_core gtest_main)
     target_compile_definitions(${t} PRIVATE TEST_WORLDS_DIR="${PROJECT_SOURCE_DIR}/test/fixtures/worlds"
