@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Top-down PNG of an evaluated run over its world map: walls as rectangles, regions as
+"""Top-down PNG of an evaluated run over its world map: walls as rectangles and circles, regions as
 dashed outlines, the path coloured by the right-wall distance, collisions as red crosses and the
 start as a green triangle.
 
@@ -61,12 +61,13 @@ def numbers(value, count, where):
         raise ec.UsageError("%s: expected numbers" % where)
 
 
-def wall_rectangles(world, path):
-    """Each wall as (center_x, center_y, length, width, yaw), as the simulator builds it."""
+def wall_shapes(world, path):
+    """The rectangles as (center_x, center_y, length, width, yaw), as the simulator builds them, and
+    the circles as (center_x, center_y, radius)."""
     walls = world.get("walls")
     if not isinstance(walls, list) or not walls:
         raise ec.UsageError("world %s: walls: expected a non-empty list" % path)
-    out = []
+    out, circles = [], []
     for i, w in enumerate(walls):
         where = "world %s: walls[%d]" % (path, i)
         if not isinstance(w, dict):
@@ -85,9 +86,14 @@ def wall_rectangles(world, path):
             cx, cy = numbers(b.get("center"), 2, where + ".box.center")
             sx, sy = numbers(b.get("size"), 2, where + ".box.size")
             out.append((cx, cy, sx, sy, float(b.get("yaw", 0.0))))
+        elif isinstance(w.get("circle"), dict):
+            c = w["circle"]
+            cx, cy = numbers(c.get("center"), 2, where + ".circle.center")
+            (radius,) = numbers([c.get("radius")], 1, where + ".circle.radius")
+            circles.append((cx, cy, radius))
         else:
-            raise ec.UsageError(where + ": needs 'segment' or 'box'")
-    return out
+            raise ec.UsageError(where + ": needs 'segment', 'box' or 'circle'")
+    return out, circles
 
 
 def region_outlines(world, path):
@@ -140,7 +146,7 @@ def main(argv=None):
         rows = read_trajectory(args.trajectory)
         world_path = world_from_args(args)
         world = ec.load_yaml(world_path, "world")
-        walls = wall_rectangles(world, world_path)
+        walls, circles = wall_shapes(world, world_path)
         regions = region_outlines(world, world_path)
     except ec.UsageError as e:
         ec.fail(str(e))
@@ -150,11 +156,13 @@ def main(argv=None):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.collections import LineCollection
-    from matplotlib.patches import Polygon
+    from matplotlib.patches import Circle, Polygon
 
     fig, ax = plt.subplots(figsize=(8, 7))
     for rect in walls:
         ax.add_patch(Polygon(rectangle_corners(*rect), closed=True, facecolor="0.35", edgecolor="0.2"))
+    for cx, cy, radius in circles:
+        ax.add_patch(Circle((cx, cy), radius, facecolor="0.35", edgecolor="0.2"))
     for name, pts in regions:
         ax.add_patch(Polygon(pts, closed=True, fill=False, edgecolor="tab:blue", linestyle="--", linewidth=1))
         ax.text(sum(x for x, _ in pts) / len(pts), sum(y for _, y in pts) / len(pts), name, color="tab:blue",
@@ -184,6 +192,8 @@ def main(argv=None):
     ax.autoscale_view()
     xs = [c[0] for rect in walls for c in rectangle_corners(*rect)] + [r[1] for r in rows]
     ys = [c[1] for rect in walls for c in rectangle_corners(*rect)] + [r[2] for r in rows]
+    xs += [cx + s * radius for cx, _, radius in circles for s in (-1, 1)]
+    ys += [cy + s * radius for _, cy, radius in circles for s in (-1, 1)]
     ax.set_xlim(min(xs) - 0.3, max(xs) + 0.3)
     ax.set_ylim(min(ys) - 0.3, max(ys) + 0.3)
     ax.set_xlabel("x (m)")

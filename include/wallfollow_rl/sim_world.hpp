@@ -1,5 +1,6 @@
 // The simulated world: the TurtleBot3 Waffle Pi as an ODE rigid body driven by a differential-drive
-// command, walls as static ODE boxes, contacts from ODE's collision detection, and the LDS-01 scan.
+// command, walls as static ODE boxes and circles as static upright ODE cylinders, contacts from ODE's
+// collision detection, and the LDS-01 scan.
 // ROS-free and clock-free: time only moves through step() and advanceTime(). Same inputs give
 // bit-identical outputs.
 #pragma once
@@ -63,8 +64,9 @@ struct CollisionEvent
 class SimWorld
 {
 public:
-  // Throws WorldError naming the world's source and the field when a wall reaches outside
-  // +-kMaxWorldCoordinate or a start is not a valid reset pose (poseProblem), and
+  // Throws WorldError naming the world's source and the field when a wall or a circle reaches outside
+  // +-kMaxWorldCoordinate, a circle's radius is not > 0, or a start is not a valid reset pose
+  // (poseProblem), and
   // std::invalid_argument for a bad config.
   SimWorld(const World& world, SimConfig config);
   ~SimWorld();
@@ -73,7 +75,7 @@ public:
 
   // Places the robot at rest, drops the command, zeroes odometry there and forgets contacts.
   // Throws std::invalid_argument, changing nothing, for a pose that is not finite or lies outside
-  // +-kMaxWorldCoordinate. A footprint placed overlapping a wall is in contact at once and is a
+  // +-kMaxWorldCoordinate. A footprint placed overlapping a wall (or circle) is in contact at once and is a
   // collision of the first substep after the reset (the robot stops, as at any new contact), so a
   // caller that drops the collisions found before its first step still sees it.
   void reset(const Pose2D& pose);
@@ -119,10 +121,10 @@ public:
   void scan(std::vector<float>& readings);
   // Collision events since the last call, in time order.
   std::vector<CollisionEvent> takeCollisions();
-  // True when the footprint at `pose` would overlap no wall.
+  // True when the footprint at `pose` would overlap no wall and no circle.
   bool poseIsFree(const Pose2D& pose) const;
   // "" when the robot may be placed at `pose` (finite, x and y within +-kMaxWorldCoordinate, the
-  // whole footprint clear of every wall); otherwise why not, naming the value or the wall.
+  // whole footprint clear of every wall and circle); otherwise why not, naming the value or the wall.
   std::string poseProblem(const Pose2D& pose) const;
 
   const World& world() const
@@ -141,8 +143,10 @@ private:
   void detectContacts(std::int64_t now_ns);
   void keepPlanar();
   void integrateOdometry(const Pose2D& before, const Pose2D& after, double dt);
-  // Index of a wall the footprint at `pose` would overlap, or -1.
+  // Index of a wall the footprint at `pose` would overlap, or -1 (see nameOf).
   int firstOverlap(const Pose2D& pose) const;
+  // The name of wall `index`: world().walls[index], or world().circles[index - walls.size()].
+  const std::string& nameOf(int index) const;
   // The world's file (or its name) for error messages.
   std::string label() const;
 
@@ -158,7 +162,7 @@ private:
   double command_stamp_ = 0.0;
   Pose2D odom_pose_;
   Velocity2D odom_velocity_;
-  std::vector<int> touching_;  // wall indices in contact after the last substep
+  std::vector<int> touching_;  // wall indices (nameOf) in contact after the last substep
   std::vector<CollisionEvent> collisions_;
   std::vector<CollisionEvent> begun_inside_;  // contacts found by reset(), reported at the next substep
   std::vector<double> distances_;

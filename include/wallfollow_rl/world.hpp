@@ -1,5 +1,5 @@
-// A simulator world read from YAML (format in worlds/README.md): wall rectangles, named start
-// poses, named regions, an optional lap and an optional behaviour task. Loading validates
+// A simulator world read from YAML (format in worlds/README.md): wall rectangles, round walls,
+// named start poses, named regions, an optional lap and an optional behaviour task. Loading validates
 // everything and names the file and the field of the first problem.
 #pragma once
 
@@ -58,6 +58,8 @@ struct Circle
     const double dy = y - center.y;
     return dx * dx + dy * dy < radius * radius;
   }
+  // True when the interiors overlap; a rectangle that only touches the circle does not.
+  bool overlaps(const Wall& rectangle) const;
 };
 
 struct Start
@@ -102,13 +104,14 @@ struct World
 // Throws WorldError naming `path` when the file is missing, not a regular file, larger than
 // kMaxWorldFileBytes, binary (holds a NUL byte), not YAML, or not a valid world. A valid world has
 // every coordinate within +-kMaxWorldCoordinate and every start with the robot's whole default
-// footprint (RobotConfig) clear of every wall.
+// footprint (RobotConfig) clear of every wall and circle.
 World loadWorld(const std::string& path);
 // Same validation on YAML text; `source` names the text in error messages.
 World parseWorld(const std::string& yaml_text, const std::string& source);
-// The world as YAML that parseWorld reads back to the same walls, starts, regions, lap and task
-// (numbers with 17 significant digits, so doubles survive exactly). Every wall is written as a
-// box with its yaw and every region as a polygon, the forms that carry any orientation.
+// The world as YAML that parseWorld reads back to the same walls, circles, starts, regions, lap and
+// task (numbers with 17 significant digits, so doubles survive exactly). Every wall is written as a
+// box with its yaw, after it every circle, and every region as a polygon, the forms that carry any
+// orientation.
 std::string worldToYaml(const World& world);
 
 // `world` is either a bare name ("paper" -> <worlds_dir>/paper.yaml) or a path; a relative path

@@ -1,5 +1,5 @@
 // Test oracle shared by the ray-caster unit test and the simulator contract test: the distance
-// along one beam by intersecting it with every edge of every wall rectangle.
+// along one beam by intersecting it with every edge of every wall rectangle and every circle.
 #pragma once
 
 #include <algorithm>
@@ -36,6 +36,22 @@ inline double bruteForceRange(const World& world, double ox, double oy, double a
       if (t > 0.0 && s >= 0.0 && s <= 1.0)
         best = std::min(best, t);
     }
+  }
+  for (const Circle& c : world.circles)
+  {
+    if (c.contains(ox, oy))
+      return 0.0;
+    // |o + t d - c|^2 = r^2, the nearer root of t^2 + 2 b t + k = 0 by the textbook formula.
+    const double mx = ox - c.center.x;
+    const double my = oy - c.center.y;
+    const double b = mx * dx + my * dy;
+    const double k = mx * mx + my * my - c.radius * c.radius;
+    const double disc = b * b - k;
+    if (disc < 0.0)
+      continue;
+    const double t = -b - std::sqrt(disc);
+    if (t > 0.0)
+      best = std::min(best, t);
   }
   return best;
 }

@@ -317,6 +317,107 @@ TEST(SimWorld, RejectsAWorldWhoseStartOrWallIsNotPlaceable)
   EXPECT_EQ(constructionError(room()), "");
 }
 
+// The room with a pillar of radius 0.2 m at (7, 5), straight ahead of the centre start.
+World roomWithPillar()
+{
+  World w = room();
+  w.circles = { { "pillar", { 7.0, 5.0 }, 0.2 } };
+  return w;
+}
+
+TEST(SimWorld, DrivingIntoAPillarCollidesAndNamesIt)
+{
+  SimWorld sim(roomWithPillar(), quiet());
+  std::vector<double> exact;
+  sim.exactRanges(exact);
+  EXPECT_NEAR(exact[0], 6.8 - (5.0 - 0.064), kExact);  // the scanner sees the pillar's near side
+  drive(sim, 0.26, 0.0, 10.0);
+  const std::vector<CollisionEvent> events = sim.takeCollisions();
+  ASSERT_EQ(events.size(), 1U);
+  EXPECT_EQ(events[0].wall, "pillar");
+  // The front of the footprint (0.077 m ahead) reached the pillar's near side, x = 6.8.
+  EXPECT_NEAR(events[0].pose.x + 0.077, 6.8, kContactTravel);
+  EXPECT_NEAR(events[0].contact.x, 6.8, kContactTravel);
+  EXPECT_NEAR(events[0].contact.y, 5.0, kContactTravel);
+  EXPECT_TRUE(sim.inContact());
+  // The cylinder is solid: pushing on does not get the robot into it, and is no new collision.
+  drive(sim, 0.26, 0.0, 2.0);
+  EXPECT_LT(sim.pose().x + 0.077, 6.8 + kContactTravel);
+  EXPECT_NEAR(sim.pose().y, 5.0, kContactTravel);
+  EXPECT_TRUE(sim.takeCollisions().empty());
+  drive(sim, -0.2, 0.0, 1.0);
+  EXPECT_FALSE(sim.inContact());
+}
+
+TEST(SimWorld, GrazingAPillarWithTheSideIsACollision)
+{
+  // Passing the pillar 0.3 m to its side: the footprint's half width 0.155 + 0.2 > 0.3.
+  World w = roomWithPillar();
+  w.starts = { { "beside", { 5.0, 5.3, 0.0 } } };
+  SimWorld sim(w, quiet());
+  drive(sim, 0.26, 0.0, 10.0);
+  // Re-commanded every period, the robot pushes on and is turned off the round flank, contact after
+  // contact; the first is where the footprint's front-right corner (0.077, -0.155) meets the rim.
+  const std::vector<CollisionEvent> events = sim.takeCollisions();
+  ASSERT_GE(events.size(), 1U);
+  EXPECT_EQ(events[0].wall, "pillar");
+  const double corner_x = events[0].pose.x + 0.077;
+  const double corner_y = events[0].pose.y - 0.155;
+  EXPECT_NEAR(std::hypot(corner_x - 7.0, corner_y - 5.0), 0.2, kContactTravel);
+  EXPECT_NEAR(events[0].contact.x, corner_x, kContactTravel);
+  EXPECT_NEAR(events[0].contact.y, corner_y, kContactTravel);
+  // 0.4 m to its side the robot passes by.
+  w.starts = { { "clear", { 5.0, 5.4, 0.0 } } };
+  SimWorld clear(w, quiet());
+  drive(clear, 0.26, 0.0, 10.0);
+  EXPECT_TRUE(clear.takeCollisions().empty());
+  EXPECT_GT(clear.pose().x, 7.5);
+}
+
+TEST(SimWorld, PosesOverlappingACircleAreRefused)
+{
+  SimWorld sim(roomWithPillar(), quiet());
+  EXPECT_TRUE(sim.poseIsFree({ 6.6, 5.0, 0.0 }));    // the nose 0.123 m short of the rim
+  EXPECT_FALSE(sim.poseIsFree({ 6.75, 5.0, 0.0 }));  // the nose 0.027 m into it
+  EXPECT_FALSE(sim.poseIsFree({ 7.0, 5.0, 1.0 }));   // the centre on the pillar's axis
+  // The footprint's front-left corner (0.077, 0.155 ahead and left) diagonally off the pillar: 0.15 m
+  // out in x and y it is 0.212 m from the axis, clear of the 0.2 m rim (a bounding-square test would
+  // not say so); 0.14 m out, 0.198 m from it, it is inside.
+  EXPECT_TRUE(sim.poseIsFree({ 7.0 - 0.15 - 0.077, 5.0 - 0.15 - 0.155, 0.0 }));
+  EXPECT_FALSE(sim.poseIsFree({ 7.0 - 0.14 - 0.077, 5.0 - 0.14 - 0.155, 0.0 }));
+  EXPECT_EQ(sim.poseProblem({ 6.75, 5.0, 0.0 }),
+            "the robot's footprint at (6.75, 5, 0) (x from -0.205 to 0.077 m, y within +-0.155 m of the pose) overlaps "
+            "wall 'pillar'");
+  World w = roomWithPillar();
+  w.starts.push_back({ "nose_in_pillar", { 6.75, 5.0, 0.0 } });
+  EXPECT_EQ(constructionError(w),
+            "world 'room': starts[3].pose: the robot's footprint at (6.75, 5, 0) (x from -0.205 to 0.077 m, y within "
+            "+-0.155 m of the pose) overlaps wall 'pillar'");
+  // Placed there anyway by a reset, it is in contact at once and collides on the first substep.
+  sim.reset({ 6.75, 5.0, 0.0 });
+  EXPECT_TRUE(sim.inContact());
+  sim.takeCollisions();
+  sim.step(kPeriod);
+  const std::vector<CollisionEvent> events = sim.takeCollisions();
+  ASSERT_EQ(events.size(), 1U);
+  EXPECT_EQ(events[0].wall, "pillar");
+}
+
+TEST(SimWorld, RejectsACircleThatIsNotPlaceable)
+{
+  World w = roomWithPillar();
+  w.circles[0].radius = 0.0;
+  EXPECT_EQ(constructionError(w), "world 'room': circles[0].radius: must be > 0 and finite, got 0");
+  w.circles[0].radius = std::nan("");
+  EXPECT_EQ(constructionError(w), "world 'room': circles[0].radius: must be > 0 and finite, got nan");
+  w = roomWithPillar();
+  w.circles[0].center.x = 999.9;
+  EXPECT_EQ(constructionError(w),
+            "world 'room': circles[0]: centre (999.9, 5) and radius 0.2 reach outside the world's coordinate range "
+            "+-1000 m");
+  EXPECT_EQ(constructionError(roomWithPillar()), "");
+}
+
 TEST(SimWorld, SameInputsGiveBitIdenticalRuns)
 {
   const auto run = [](std::vector<float>& scans, std::vector<double>& poses) {

@@ -151,7 +151,7 @@ TEST(World, RejectsBadStructure)
   EXPECT_EQ(errorOf("name: t\nwalls:\n  - {name: w, segment: [0, 0, .nan, 0], thickness: 0.1}\n" + kMinimalStarts),
             "mem.yaml: walls[0].segment[2]: must be finite");
   EXPECT_EQ(errorOf("name: t\nwalls:\n  - {name: w}\n" + kMinimalStarts),
-            "mem.yaml: walls[0]: needs exactly one of 'segment' or 'box'");
+            "mem.yaml: walls[0]: needs exactly one of 'segment', 'box' or 'circle'");
   EXPECT_EQ(errorOf("name: t\nwalls:\n  - {name: w, box: {center: [0, 0], size: [1, -1]}}\n" + kMinimalStarts),
             "mem.yaml: walls[0].box.size: both sizes must be > 0");
   EXPECT_EQ(
@@ -236,6 +236,138 @@ TEST(World, RejectsAStartWhoseFootprintOverlapsAWall)
             "mem.yaml: starts[0].pose: " + overlaps);  // facing north, the rear reaches down to y = 0.045
   EXPECT_EQ(errorOf(kMinimalHead + "starts:\n  - {name: s, pose: [0.5, 0.21, 0.0]}\n"), "");
   EXPECT_EQ(errorOf(kMinimalHead + "starts:\n  - {name: s, pose: [0.5, 0.26, 1.5707963267948966]}\n"), "");
+}
+
+TEST(World, LoadsCirclesBesideTheWalls)
+{
+  const World w = loadWorld(kFixtures + "/circles.yaml");
+  ASSERT_EQ(w.walls.size(), 4U);
+  EXPECT_EQ(w.walls[1].name, "north");  // the rectangles keep their order without the circles
+  ASSERT_EQ(w.circles.size(), 3U);
+  EXPECT_EQ(w.circles[0].name, "pillar_west");
+  EXPECT_EQ(w.circles[0].center.x, 1.0);
+  EXPECT_EQ(w.circles[0].center.y, 1.5);
+  EXPECT_EQ(w.circles[0].radius, 0.15);
+  EXPECT_EQ(w.circles[1].name, "pillar_east");
+  EXPECT_EQ(w.circles[1].radius, 0.25);
+  EXPECT_EQ(w.circles[2].name, "bin");  // written in block style
+  EXPECT_EQ(w.circles[2].center.x, 3.6);
+  EXPECT_TRUE(w.circles[1].contains(3.2, 1.6));
+  EXPECT_FALSE(w.circles[1].contains(3.2, 1.7));
+}
+
+TEST(World, CircleOverlapsARectangleOnlyWhenTheInteriorsDo)
+{
+  Wall square;  // [-1, 1]^2
+  square.center = { 0.0, 0.0 };
+  square.size = { 2.0, 2.0 };
+  // Off a corner the distance is to the corner: sqrt(0.5) = 0.7071 from (1.5, 1.5).
+  EXPECT_FALSE((Circle{ "c", { 1.5, 1.5 }, 0.7 }.overlaps(square)));
+  EXPECT_TRUE((Circle{ "c", { 1.5, 1.5 }, 0.71 }.overlaps(square)));
+  // Touching a side is not overlapping; reaching past it is.
+  EXPECT_FALSE((Circle{ "c", { 2.0, 0.0 }, 1.0 }.overlaps(square)));
+  EXPECT_TRUE((Circle{ "c", { 2.0, 0.0 }, 1.001 }.overlaps(square)));
+  EXPECT_TRUE((Circle{ "c", { 0.2, -0.3 }, 0.01 }.overlaps(square)));  // inside
+  // Turned by 45 degrees the square's corner points along +x, to x = sqrt(2).
+  square.yaw = M_PI / 4;
+  EXPECT_TRUE((Circle{ "c", { 2.0, 0.0 }, 0.6 }.overlaps(square)));
+  EXPECT_FALSE((Circle{ "c", { 2.0, 0.0 }, 0.58 }.overlaps(square)));
+}
+
+TEST(World, RejectsBadCircles)
+{
+  const std::string head = kMinimalHead + "  - {name: p, circle: ";
+  EXPECT_EQ(errorOf(head + "{center: [3, 3], radius: 0}}\n" + kMinimalStarts),
+            "mem.yaml: walls[1].circle.radius: must be > 0");
+  EXPECT_EQ(errorOf(head + "{center: [3, 3], radius: -0.2}}\n" + kMinimalStarts),
+            "mem.yaml: walls[1].circle.radius: must be > 0");
+  EXPECT_EQ(errorOf(head + "{center: [3, 3], radius: .inf}}\n" + kMinimalStarts),
+            "mem.yaml: walls[1].circle.radius: must be finite");
+  EXPECT_EQ(errorOf(head + "{center: [3, 3], radius: big}}\n" + kMinimalStarts),
+            "mem.yaml: walls[1].circle.radius: must be a number, got 'big'");
+  EXPECT_EQ(errorOf(head + "{center: [3, 3]}}\n" + kMinimalStarts), "mem.yaml: walls[1].circle.radius: missing");
+  EXPECT_EQ(errorOf(head + "{radius: 1}}\n" + kMinimalStarts), "mem.yaml: walls[1].circle.center: missing");
+  EXPECT_EQ(errorOf(head + "{center: [3], radius: 1}}\n" + kMinimalStarts),
+            "mem.yaml: walls[1].circle.center: must be a list of 2 numbers");
+  EXPECT_EQ(errorOf(head + "{center: [3, 3], radius: 1, height: 2}}\n" + kMinimalStarts),
+            "mem.yaml: walls[1].circle.height: unknown key");
+  EXPECT_EQ(errorOf(head + "[3, 3, 1]}\n" + kMinimalStarts), "mem.yaml: walls[1].circle: must be a mapping");
+  EXPECT_EQ(errorOf(head + "{center: [3, 3], radius: 1}, box: {center: [0, 0], size: [1, 1]}}\n" + kMinimalStarts),
+            "mem.yaml: walls[1]: needs exactly one of 'segment', 'box' or 'circle'");
+  EXPECT_EQ(errorOf(head + "{center: [3, 3], radius: 1}, thickness: 0.1}\n" + kMinimalStarts),
+            "mem.yaml: walls[1].thickness: only allowed with 'segment'");
+  EXPECT_EQ(errorOf(kMinimalHead + "  - {circle: {center: [3, 3], radius: 1}}\n" + kMinimalStarts),
+            "mem.yaml: walls[1].name: missing");
+  // Names are unique across rectangles and circles, named at the later entry in file order.
+  EXPECT_EQ(errorOf(kMinimalHead + "  - {name: w, circle: {center: [3, 3], radius: 1}}\n" + kMinimalStarts),
+            "mem.yaml: walls[1].name: duplicate name 'w'");
+  EXPECT_EQ(errorOf("name: t\nwalls:\n  - {name: p, circle: {center: [3, 3], radius: 1}}\n"
+                    "  - {name: q, circle: {center: [6, 3], radius: 1}}\n"
+                    "  - {name: p, segment: [0, 0, 1, 0], thickness: 0.1}\n" +
+                    kMinimalStarts),
+            "mem.yaml: walls[2].name: duplicate name 'p'");
+}
+
+TEST(World, RejectsCirclesOutsideTheRange)
+{
+  const std::string range = "outside the world's coordinate range +-1000 m";
+  const std::string head = kMinimalHead + "  - {name: p, circle: ";
+  EXPECT_EQ(errorOf(head + "{center: [2000, 3], radius: 1}}\n" + kMinimalStarts),
+            "mem.yaml: walls[1].circle.center[0]: 2000 is " + range);
+  EXPECT_EQ(errorOf(head + "{center: [3, 3], radius: 3000}}\n" + kMinimalStarts),
+            "mem.yaml: walls[1].circle.radius: 3000 is longer than the world's coordinate range +-1000 m allows");
+  // The centre in range, the rim beyond it.
+  EXPECT_EQ(errorOf(head + "{center: [-999.9, 3], radius: 0.2}}\n" + kMinimalStarts),
+            "mem.yaml: walls[1]: reaches (-1000.1, 3), " + range);
+  EXPECT_EQ(errorOf(head + "{center: [3, 999.5], radius: 0.5}}\n" + kMinimalStarts), "");  // the rim on the edge
+  EXPECT_EQ(errorOf(head + "{center: [3, 999.5], radius: 0.6}}\n" + kMinimalStarts),
+            "mem.yaml: walls[1]: reaches (3, 1000.1), " + range);
+}
+
+TEST(World, RejectsAStartInsideOrTouchingACircle)
+{
+  // A pillar of radius 0.3 at (0.5, 1.6); the minimal start is at (0.5, 1.0) facing +x.
+  const std::string pillar = "  - {name: pillar, circle: {center: [0.5, 1.6], radius: 0.3}}\n";
+  EXPECT_EQ(errorOf(kMinimalHead + pillar + "starts:\n  - {name: s, pose: [0.5, 1.7, 0.0]}\n"),
+            "mem.yaml: starts[0].pose: lies inside wall 'pillar'");
+  // The footprint reaches y = 1.155, the pillar down to 1.3: clear; 0.15 m higher it is not.
+  EXPECT_EQ(errorOf(kMinimalHead + pillar + kMinimalStarts), "");
+  EXPECT_EQ(errorOf(kMinimalHead + pillar + "starts:\n  - {name: s, pose: [0.5, 1.15, 0.0]}\n"),
+            "mem.yaml: starts[0].pose: the robot's footprint there (x from -0.205 to 0.077 m, y within +-0.155 m of "
+            "the pose) overlaps wall 'pillar'");
+  // Off the footprint's front-left corner (0.577, 1.155), 0.07 m out along both axes: 0.099 m from it.
+  const auto bin = [](const std::string& radius) {
+    return kMinimalHead + "  - {name: bin, circle: {center: [0.647, 1.225], radius: " + radius + "}}\n" +
+           kMinimalStarts;
+  };
+  EXPECT_EQ(errorOf(bin("0.098")), "");  // its bounding square overlaps the footprint, the circle does not
+  EXPECT_NE(errorOf(bin("0.1")).find("overlaps wall 'bin'"), std::string::npos);
+}
+
+TEST(World, CirclesSurviveTheWriterExactly)
+{
+  World w = parseWorld(kMinimalHead + kMinimalStarts, "mem.yaml");
+  w.circles.push_back({ "third", { 1.0 / 3.0, 2.0 + 0.1 + 0.2 }, 0.1 + 0.2 });
+  w.circles.push_back({ "needs \"quotes\": yes", { -7.123456789012345, 1e-7 }, 1.0 / 7.0 });
+  const std::string yaml = worldToYaml(w);
+  const World back = parseWorld(yaml, "back.yaml");
+  ASSERT_EQ(back.walls.size(), 1U);
+  ASSERT_EQ(back.circles.size(), 2U);
+  for (std::size_t i = 0; i < 2; ++i)
+  {
+    EXPECT_EQ(back.circles[i].name, w.circles[i].name);
+    EXPECT_EQ(back.circles[i].center.x, w.circles[i].center.x);
+    EXPECT_EQ(back.circles[i].center.y, w.circles[i].center.y);
+    EXPECT_EQ(back.circles[i].radius, w.circles[i].radius);
+  }
+  EXPECT_EQ(worldToYaml(back), yaml);
+  // The fixture too: rectangles first, then circles, read back the same.
+  const World fixture = loadWorld(kFixtures + "/circles.yaml");
+  const World again = parseWorld(worldToYaml(fixture), "again.yaml");
+  ASSERT_EQ(again.circles.size(), fixture.circles.size());
+  EXPECT_EQ(again.circles[2].name, "bin");
+  EXPECT_EQ(again.circles[2].radius, 0.1);
+  EXPECT_EQ(worldToYaml(again), worldToYaml(fixture));
 }
 
 class WorldFile : public test::ScratchDirTest

@@ -270,5 +270,17 @@ TEST(WorldGenerator, FootprintClearance)
   EXPECT_EQ(footprintClearance(w, { 1.0, 0.0, 0.0 }), 0.0);                        // overlapping
 }
 
+TEST(WorldGenerator, FootprintClearanceCountsCircles)
+{
+  World w;
+  w.circles.push_back({ "pillar", { 1.0, 0.0 }, 0.1 });
+  EXPECT_NEAR(footprintClearance(w, { 0.0, 0.0, 0.0 }), 1.0 - 0.1 - 0.077, 1e-12);       // front edge
+  EXPECT_NEAR(footprintClearance(w, { 0.0, 0.0, M_PI / 2 }), 1.0 - 0.1 - 0.155, 1e-12);  // right side
+  // Off the footprint's front-left corner (0.077, 0.155): the distance to that corner.
+  EXPECT_NEAR(footprintClearance(w, { 0.0, -1.0, 0.0 }), std::hypot(1.0 - 0.077, 1.0 - 0.155) - 0.1, 1e-12);
+  EXPECT_EQ(footprintClearance(w, { 0.85, 0.0, 0.0 }), 0.0);  // the nose inside the circle
+  EXPECT_EQ(footprintClearance(w, { 1.0, 0.0, 0.0 }), 0.0);   // the centre inside the footprint
+}
+
 }  // namespace
 }  // namespace wallfollow_rl

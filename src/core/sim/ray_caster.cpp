@@ -23,7 +23,8 @@ double wrapTwoPi(double a)
 }
 }  // namespace
 
-RayCaster::RayCaster(const World& world, BeamLayout layout) : layout_(layout), walls_(world.walls)
+RayCaster::RayCaster(const World& world, BeamLayout layout)
+  : layout_(layout), walls_(world.walls), circles_(world.circles)
 {
   if (layout_.count == 0 || !(layout_.angle_increment > 0.0) ||
       layout_.angle_increment * static_cast<double>(layout_.count - 1) >= kTwoPi)
@@ -61,9 +62,21 @@ void RayCaster::cast(const Pose2D& origin, double max_range, std::vector<double>
       return;
     }
   }
+  for (const Circle& c : circles_)
+  {
+    if (c.contains(origin.x, origin.y))
+    {
+      std::fill(ranges.begin(), ranges.end(), 0.0);
+      return;
+    }
+  }
   for (const Edge& e : edges_)
   {
     sweepEdge(e, origin.x, origin.y, origin.yaw, max_range, ranges);
+  }
+  for (const Circle& c : circles_)
+  {
+    sweepCircle(c, origin.x, origin.y, origin.yaw, max_range, ranges);
   }
 }
 
@@ -90,17 +103,30 @@ void RayCaster::sweepEdge(const Edge& e, double ox, double oy, double heading, d
   sweepWindow(start - kTwoPi, start + span - kTwoPi, facing_dir, -dist, ranges);
 }
 
+bool RayCaster::beamsIn(double from, double to, std::size_t& lo, std::size_t& hi) const
+{
+  const double inc = layout_.angle_increment;
+  const double first = std::max(0.0, std::ceil(from / inc - kAngleSlack));
+  const double last = std::min(static_cast<double>(layout_.count - 1), std::floor(to / inc + kAngleSlack));
+  if (last < first)
+  {
+    return false;
+  }
+  lo = static_cast<std::size_t>(first);
+  hi = static_cast<std::size_t>(last);
+  return true;
+}
+
 void RayCaster::sweepWindow(double from, double to, const Vec2& facing_dir, double dist,
                             std::vector<double>& ranges) const
 {
-  const double inc = layout_.angle_increment;
-  const double lo = std::max(0.0, std::ceil(from / inc - kAngleSlack));
-  const double hi = std::min(static_cast<double>(layout_.count - 1), std::floor(to / inc + kAngleSlack));
-  if (hi < lo)
+  std::size_t lo = 0;
+  std::size_t end = 0;
+  if (!beamsIn(from, to, lo, end))
   {
     return;
   }
-  for (std::size_t i = static_cast<std::size_t>(lo), end = static_cast<std::size_t>(hi); i <= end; ++i)
+  for (std::size_t i = lo; i <= end; ++i)
   {
     const double facing = cos_[i] * facing_dir.x + sin_[i] * facing_dir.y;
     if (facing > 0.0)
@@ -110,6 +136,57 @@ void RayCaster::sweepWindow(double from, double to, const Vec2& facing_dir, doub
       {
         ranges[i] = t;
       }
+    }
+  }
+}
+
+void RayCaster::sweepCircle(const Circle& c, double ox, double oy, double heading, double max_range,
+                            std::vector<double>& ranges) const
+{
+  const double mx = c.center.x - ox;
+  const double my = c.center.y - oy;
+  const double dist = std::hypot(mx, my);
+  if (dist - c.radius > max_range)
+  {
+    return;
+  }
+  // The centre in the sensor frame; the beams that can meet the circle lie within its angular
+  // radius asin(r / dist) of the centre's bearing.
+  const double ch = std::cos(heading);
+  const double sh = std::sin(heading);
+  const Vec2 centre{ ch * mx + sh * my, -sh * mx + ch * my };
+  const double half = std::asin(std::min(1.0, c.radius / dist));
+  const double start = wrapTwoPi(std::atan2(centre.y, centre.x) - half - layout_.angle_min);
+  // |origin - centre|^2 - r^2: the product of the two roots, > 0 for an origin outside.
+  const double outside = (dist - c.radius) * (dist + c.radius);
+  sweepCircleWindow(start, start + 2.0 * half, centre, c.radius, outside, ranges);
+  sweepCircleWindow(start - kTwoPi, start + 2.0 * half - kTwoPi, centre, c.radius, outside, ranges);
+}
+
+void RayCaster::sweepCircleWindow(double from, double to, const Vec2& centre, double radius, double outside,
+                                  std::vector<double>& ranges) const
+{
+  std::size_t lo = 0;
+  std::size_t end = 0;
+  if (!beamsIn(from, to, lo, end))
+  {
+    return;
+  }
+  for (std::size_t i = lo; i <= end; ++i)
+  {
+    // Along the beam to the centre's foot point, and across it to the centre.
+    const double along = cos_[i] * centre.x + sin_[i] * centre.y;
+    const double across = std::abs(cos_[i] * centre.y - sin_[i] * centre.x);
+    if (along <= 0.0 || across > radius)
+    {
+      continue;
+    }
+    // The nearer root along - sqrt(r^2 - across^2), written as outside / (along + sqrt(...)) so
+    // that it keeps its precision when the origin is close to the circle.
+    const double t = outside / (along + std::sqrt((radius - across) * (radius + across)));
+    if (t < ranges[i])
+    {
+      ranges[i] = t;
     }
   }
 }

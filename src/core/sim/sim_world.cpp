@@ -140,6 +140,24 @@ SimWorld::SimWorld(const World& world, SimConfig config)
       }
     }
   }
+  for (std::size_t i = 0; i < world_.circles.size(); ++i)
+  {
+    const Circle& c = world_.circles[i];
+    std::ostringstream out;
+    out << label() << ": circles[" << i << "]";
+    if (!(c.radius > 0.0) || !std::isfinite(c.radius))
+    {
+      out << ".radius: must be > 0 and finite, got " << c.radius;
+      throw WorldError(out.str());
+    }
+    if (!(std::abs(c.center.x) + c.radius <= kMaxWorldCoordinate &&
+          std::abs(c.center.y) + c.radius <= kMaxWorldCoordinate))
+    {
+      out << ": centre (" << c.center.x << ", " << c.center.y << ") and radius " << c.radius
+          << " reach outside the world's coordinate range +-" << kMaxWorldCoordinate << " m";
+      throw WorldError(out.str());
+    }
+  }
   if (world_.starts.empty())
   {
     throw WorldError(label() + ": starts: must be a non-empty list");
@@ -158,6 +176,14 @@ SimWorld::SimWorld(const World& world, SimConfig config)
     const dGeomID g = dCreateBox(o.walls, w.size.x, w.size.y, kWallHeight);
     setPlanarPose(g, { w.center.x, w.center.y, w.yaw }, 0.5 * kWallHeight);
     dGeomSetData(g, reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
+  }
+  // Circles after the walls, numbered on from them (nameOf); a cylinder's axis is its own z.
+  for (std::size_t i = 0; i < world_.circles.size(); ++i)
+  {
+    const Circle& c = world_.circles[i];
+    const dGeomID g = dCreateCylinder(o.walls, c.radius, kWallHeight);
+    setPlanarPose(g, { c.center.x, c.center.y, 0.0 }, 0.5 * kWallHeight);
+    dGeomSetData(g, reinterpret_cast<void*>(static_cast<std::intptr_t>(world_.walls.size() + i)));
   }
   const double length = r.footprint_x_max - r.footprint_x_min;
   const double width = 2.0 * r.footprint_half_width;
@@ -185,6 +211,12 @@ SimWorld::SimWorld(const World& world, SimConfig config)
 }
 
 SimWorld::~SimWorld() = default;
+
+const std::string& SimWorld::nameOf(int index) const
+{
+  const auto i = static_cast<std::size_t>(index);
+  return i < world_.walls.size() ? world_.walls[i].name : world_.circles[i - world_.walls.size()].name;
+}
 
 std::string SimWorld::label() const
 {
@@ -326,11 +358,8 @@ void SimWorld::detectContacts(std::int64_t now_ns)
     if (std::find(touching_.begin(), touching_.end(), h.wall) == touching_.end())
     {
       began = true;
-      collisions_.push_back({ static_cast<double>(now_ns) * 1e-9,
-                              now_ns,
-                              pose(),
-                              { h.geom.pos[0], h.geom.pos[1] },
-                              world_.walls[static_cast<std::size_t>(h.wall)].name });
+      collisions_.push_back(
+          { static_cast<double>(now_ns) * 1e-9, now_ns, pose(), { h.geom.pos[0], h.geom.pos[1] }, nameOf(h.wall) });
     }
   }
   if (began)
@@ -418,7 +447,7 @@ std::string SimWorld::poseProblem(const Pose2D& pose) const
   std::ostringstream why;
   why << "the robot's footprint at " << showPose(pose) << " (x from " << r.footprint_x_min << " to "
       << r.footprint_x_max << " m, y within +-" << r.footprint_half_width << " m of the pose) overlaps wall '"
-      << world_.walls[static_cast<std::size_t>(wall)].name << "'";
+      << nameOf(wall) << "'";
   return why.str();
 }
 

@@ -55,6 +55,22 @@ bool Wall::overlaps(const Wall& other) const
   return true;
 }
 
+bool Circle::overlaps(const Wall& rectangle) const
+{
+  // The rectangle's point nearest the centre, in the rectangle's own frame: the centre clamped to it.
+  const double c = std::cos(rectangle.yaw);
+  const double s = std::sin(rectangle.yaw);
+  const double dx = center.x - rectangle.center.x;
+  const double dy = center.y - rectangle.center.y;
+  const double u = c * dx + s * dy;
+  const double v = -s * dx + c * dy;
+  const double hx = 0.5 * rectangle.size.x;
+  const double hy = 0.5 * rectangle.size.y;
+  const double gap_x = u - std::clamp(u, -hx, hx);
+  const double gap_y = v - std::clamp(v, -hy, hy);
+  return gap_x * gap_x + gap_y * gap_y < radius * radius;
+}
+
 Wall footprintAt(const Pose2D& pose, double x_min, double x_max, double half_width)
 {
   Wall f;

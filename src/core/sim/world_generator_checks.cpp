@@ -1,5 +1,5 @@
 // The generator's config validation and the footprint clearance its starts are checked with (also
-// used by the tests, so "clear of every wall" means one thing).
+// used by the tests, so "clear of every wall" means one thing; circles count as walls).
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -77,6 +77,16 @@ double footprintClearance(const World& world, const Pose2D& pose)
         nearest =
             std::min({ nearest, pointSegment(f[i], w[j], w[(j + 1) % 4]), pointSegment(w[j], f[i], f[(i + 1) % 4]) });
       }
+    }
+  }
+  for (const Circle& circle : world.circles)
+  {
+    if (circle.overlaps(footprint))
+      return 0.0;
+    // Outside the footprint the nearest point to the centre lies on one of its edges.
+    for (std::size_t i = 0; i < 4; ++i)
+    {
+      nearest = std::min(nearest, pointSegment(circle.center, f[i], f[(i + 1) % 4]) - circle.radius);
     }
   }
   return nearest;

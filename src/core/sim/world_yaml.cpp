@@ -183,18 +183,9 @@ void checkExtent(const Reader& r, const Wall& w, const std::string& f)
   }
 }
 
-Wall readWall(const Reader& r, const YAML::Node& n, const std::string& f)
+Wall readRectangle(const Reader& r, const YAML::Node& n, const std::string& f, Wall w)
 {
-  r.onlyKeys(n, f, { "name", "segment", "thickness", "box" });
-  Wall w;
-  w.name = r.text(r.required(n, f, "name"), f + ".name");
-  const bool has_segment = static_cast<bool>(n["segment"]);
-  const bool has_box = static_cast<bool>(n["box"]);
-  if (has_segment == has_box)
-  {
-    r.fail(f, "needs exactly one of 'segment' or 'box'");
-  }
-  if (has_segment)
+  if (n["segment"])
   {
     const auto s = r.coordinates(n["segment"], f + ".segment", 4);
     const double thickness = r.length(r.required(n, f, "thickness"), f + ".thickness");
@@ -232,6 +223,68 @@ Wall readWall(const Reader& r, const YAML::Node& n, const std::string& f)
   w.yaw = b["yaw"] ? r.number(b["yaw"], bf + ".yaw") : 0.0;
   checkExtent(r, w, f);
   return w;
+}
+
+// A circle's centre is in range, but its radius can still reach outside.
+void checkExtent(const Reader& r, const Circle& c, const std::string& f)
+{
+  const auto reach = [&](double x, double y) {
+    r.fail(f, "reaches (" + show(x) + ", " + show(y) + "), outside the world's coordinate range " + kRange);
+  };
+  if (std::abs(c.center.x) + c.radius > kMaxWorldCoordinate)
+  {
+    reach(c.center.x + std::copysign(c.radius, c.center.x), c.center.y);
+  }
+  if (std::abs(c.center.y) + c.radius > kMaxWorldCoordinate)
+  {
+    reach(c.center.x, c.center.y + std::copysign(c.radius, c.center.y));
+  }
+}
+
+Circle readCircle(const Reader& r, const YAML::Node& n, const std::string& f, std::string name)
+{
+  if (n["thickness"])
+  {
+    r.fail(f + ".thickness", "only allowed with 'segment'");
+  }
+  const YAML::Node c = n["circle"];
+  const std::string cf = f + ".circle";
+  r.onlyKeys(c, cf, { "center", "radius" });
+  const auto xy = r.coordinates(r.required(c, cf, "center"), cf + ".center", 2);
+  const YAML::Node radius = r.required(c, cf, "radius");
+  Circle out;
+  out.name = std::move(name);
+  out.center = { xy[0], xy[1] };
+  out.radius = r.length(radius, cf + ".radius");
+  if (!(out.radius > 0.0))
+  {
+    r.fail(radius, cf + ".radius", "must be > 0");
+  }
+  checkExtent(r, out, f);
+  return out;
+}
+
+// One entry of `walls:`: a rectangle (segment or box) goes to w.walls, a circle to w.circles.
+// Returns the entry's name.
+std::string readWall(const Reader& r, const YAML::Node& n, const std::string& f, World& world)
+{
+  r.onlyKeys(n, f, { "name", "segment", "thickness", "box", "circle" });
+  Wall w;
+  w.name = r.text(r.required(n, f, "name"), f + ".name");
+  const bool has_segment = static_cast<bool>(n["segment"]);
+  const bool has_box = static_cast<bool>(n["box"]);
+  const bool has_circle = static_cast<bool>(n["circle"]);
+  if (int{ has_segment } + int{ has_box } + int{ has_circle } != 1)
+  {
+    r.fail(f, "needs exactly one of 'segment', 'box' or 'circle'");
+  }
+  if (has_circle)
+  {
+    world.circles.push_back(readCircle(r, n, f, w.name));
+    return w.name;
+  }
+  world.walls.push_back(readRectangle(r, n, f, std::move(w)));
+  return world.walls.back().name;
 }
 
 Region readRegion(const Reader& r, const YAML::Node& n, const std::string& f)
@@ -282,17 +335,27 @@ Region readRegion(const Reader& r, const YAML::Node& n, const std::string& f)
   return g;
 }
 
+void checkUnique(const Reader& r, const std::vector<std::string>& names, const std::string& field)
+{
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < names.size(); ++i)
+  {
+    if (!seen.insert(names[i]).second)
+    {
+      r.fail(Reader::item(field, i) + ".name", "duplicate name '" + names[i] + "'");
+    }
+  }
+}
+
 template <typename T>
 void checkUnique(const Reader& r, const std::vector<T>& items, const std::string& field)
 {
-  std::set<std::string> seen;
-  for (std::size_t i = 0; i < items.size(); ++i)
+  std::vector<std::string> names;
+  for (const T& item : items)
   {
-    if (!seen.insert(items[i].name).second)
-    {
-      r.fail(Reader::item(field, i) + ".name", "duplicate name '" + items[i].name + "'");
-    }
+    names.push_back(item.name);
   }
+  checkUnique(r, names, field);
 }
 
 World readWorld(const Reader& r, const YAML::Node& root)
@@ -318,11 +381,13 @@ World readWorld(const Reader& r, const YAML::Node& root)
   {
     r.fail("walls", "must be a non-empty list");
   }
+  // Names in file order, so a duplicate is named at its own entry whatever its shape.
+  std::vector<std::string> wall_names;
   for (std::size_t i = 0; i < walls.size(); ++i)
   {
-    w.walls.push_back(readWall(r, walls[i], Reader::item("walls", i)));
+    wall_names.push_back(readWall(r, walls[i], Reader::item("walls", i), w));
   }
-  checkUnique(r, w.walls, "walls");
+  checkUnique(r, wall_names, "walls");
 
   const YAML::Node starts = r.required(root, "", "starts");
   if (!starts.IsSequence() || starts.size() == 0)
@@ -345,18 +410,35 @@ World readWorld(const Reader& r, const YAML::Node& root)
         r.fail(f + ".pose", "lies inside wall '" + wall.name + "'");
       }
     }
+    for (const Circle& circle : w.circles)
+    {
+      if (circle.contains(s.pose.x, s.pose.y))
+      {
+        r.fail(f + ".pose", "lies inside wall '" + circle.name + "'");
+      }
+    }
     // The centre being clear is not enough: a start the footprint already overlaps would begin in
     // contact with the wall.
     const RobotConfig robot;
     const Wall footprint =
         footprintAt(s.pose, robot.footprint_x_min, robot.footprint_x_max, robot.footprint_half_width);
+    const auto overlapping = [&](const std::string& wall) {
+      r.fail(f + ".pose", "the robot's footprint there (x from " + show(robot.footprint_x_min) + " to " +
+                              show(robot.footprint_x_max) + " m, y within +-" + show(robot.footprint_half_width) +
+                              " m of the pose) overlaps wall '" + wall + "'");
+    };
     for (const Wall& wall : w.walls)
     {
       if (footprint.overlaps(wall))
       {
-        r.fail(f + ".pose", "the robot's footprint there (x from " + show(robot.footprint_x_min) + " to " +
-                                show(robot.footprint_x_max) + " m, y within +-" + show(robot.footprint_half_width) +
-                                " m of the pose) overlaps wall '" + wall.name + "'");
+        overlapping(wall.name);
+      }
+    }
+    for (const Circle& circle : w.circles)
+    {
+      if (circle.overlaps(footprint))
+      {
+        overlapping(circle.name);
       }
     }
     w.starts.push_back(s);

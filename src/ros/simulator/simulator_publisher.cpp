@@ -208,6 +208,27 @@ void SimulatorPublisher::publishWorldMarkers()
     m.color.a = 1.0F;
     array.markers.push_back(m);
   }
+  id = 0;
+  for (const Circle& c : sim_.world().circles)
+  {
+    visualization_msgs::Marker m;
+    m.header.frame_id = frame("map");
+    m.ns = "circles";
+    m.id = id++;
+    m.type = visualization_msgs::Marker::CYLINDER;
+    m.pose.position.x = c.center.x;
+    m.pose.position.y = c.center.y;
+    m.pose.position.z = 0.5 * kWallMarkerHeight;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = 2.0 * c.radius;  // a CYLINDER's scale is its diameter in x and y
+    m.scale.y = 2.0 * c.radius;
+    m.scale.z = kWallMarkerHeight;
+    m.color.r = 0.55F;
+    m.color.g = 0.55F;
+    m.color.b = 0.6F;
+    m.color.a = 1.0F;
+    array.markers.push_back(m);
+  }
   world_markers_pub_.publish(array);
 }
 

@@ -1,5 +1,5 @@
 // What the simulator publishes: /clock, scan, odom, ground_truth, tf, collisions and the RViz
-// markers (the robot's footprint and trail, the walls), built from the SimWorld's state.
+// markers (the robot's footprint and trail, the walls and circles), built from the SimWorld's state.
 #pragma once
 
 #include <geometry_msgs/Point.h>

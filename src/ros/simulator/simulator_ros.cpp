@@ -109,15 +109,16 @@ bool SimulatorRos::init()
     service_spinner_->start();
   }
 
-  ROS_INFO_STREAM_NAMED(
-      kLog, "world " << world_path_ << " ('" << world.name << "', " << world.walls.size() << " walls, "
-                     << world.starts.size() << " starts); " << (p.lockstep ? "lockstep" : "real time") << ", scan_rate "
-                     << p.scan_rate << " Hz, real_time_factor " << p.real_time_factor << ", physics_substeps "
-                     << p.physics_substeps << ", seed " << p.seed << ", scan noise " << (p.noise ? "on" : "off")
-                     << " (seed " << config.lds.seed << "), no_return " << p.no_return << ", cmd_timeout "
-                     << p.cmd_timeout << " s, odom noise " << p.odom_noise_linear << "/" << p.odom_noise_angular
-                     << ", publish_tf " << p.publish_tf << ", trail_length " << p.trail_length
-                     << (p.record ? ", recorded (waits for bag_recorder)" : ""));
+  ROS_INFO_STREAM_NAMED(kLog, "world " << world_path_ << " ('" << world.name << "', " << world.walls.size()
+                                       << " walls, " << world.circles.size() << " circles, " << world.starts.size()
+                                       << " starts); " << (p.lockstep ? "lockstep" : "real time") << ", scan_rate "
+                                       << p.scan_rate << " Hz, real_time_factor " << p.real_time_factor
+                                       << ", physics_substeps " << p.physics_substeps << ", seed " << p.seed
+                                       << ", scan noise " << (p.noise ? "on" : "off") << " (seed " << config.lds.seed
+                                       << "), no_return " << p.no_return << ", cmd_timeout " << p.cmd_timeout
+                                       << " s, odom noise " << p.odom_noise_linear << "/" << p.odom_noise_angular
+                                       << ", publish_tf " << p.publish_tf << ", trail_length " << p.trail_length
+                                       << (p.record ? ", recorded (waits for bag_recorder)" : ""));
   private_params_.warnUnknown(kLog);
   return true;
 }
