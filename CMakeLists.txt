@@ -294,6 +294,8 @@ install(TARGETS wallfollow_rl_record_ledger
 # join the existing library here, so the other sections stay untouched.
 target_sources(wallfollow_rl_core PRIVATE src/core/sim/world_yaml_writer.cpp src/core/sim/world_generator.cpp
                src/core/sim/world_generator_checks.cpp src/core/sim/world_list.cpp src/core/sim/world_tiling.cpp)
+target_sources(wallfollow_rl_core PRIVATE src/core/sim/world_families.cpp src/core/sim/world_families_rooms.cpp
+               src/core/sim/world_families_objects.cpp)
 add_executable(generate_world src/tools/generate_world.cpp)
 target_link_libraries(generate_world wallfollow_rl_core ${catkin_LIBRARIES})
 add_executable(tile_worlds src/tools/tile_worlds.cpp)
@@ -354,6 +356,8 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   target_link_libraries(test_shipped_worlds wallfollow_rl_in_process)  # scanLayoutOf
   target_link_libraries(test_world_generator wallfollow_rl_in_process)  # scanLayoutOf
+  catkin_add_gtest(test_world_families test/unit/test_world_families.cpp)
+  target_link_libraries(test_world_families wallfollow_rl_core wallfollow_rl_in_process gtest_main)
   catkin_add_gtest(test_checkpoint_selection test/unit/test_checkpoint_selection.cpp)
   target_link_libraries(test_checkpoint_selection wallfollow_rl_in_process gtest_main)
   target_compile_definitions(test_checkpoint_selection PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")

@@ -15,7 +15,10 @@ namespace wallfollow_rl
 // - dir:DIR: every DIR/*.yaml, sorted by path;
 // - gen:A-B (or gen:A): the generated worlds of seeds A..B, exactly as generate_world writes and
 //   the loader reads them back;
-// with the name each is known by (its path, or gen:SEED). Throws std::invalid_argument for an
+// - FAMILY:A-B (or FAMILY:A), FAMILY a world family of world_families.hpp (polygon, pillars,
+//   clutter, furniture, floorplan, curved): that family's worlds of seeds A..B;
+// - families:A-B: every family's world for each seed A..B, seed by seed;
+// with the name each is known by (its path, gen:SEED or FAMILY:SEED). Throws std::invalid_argument for an
 // empty list or a bad item, and the loader's error for a bad world file.
 std::vector<std::pair<std::string, World>> loadWorldList(const std::string& list, const std::string& worlds_dir);
 

@@ -1,5 +1,6 @@
 // Writes seeded generated worlds (world_generator.hpp, worlds/README.md "Generated worlds") as
-// world YAML files the simulator loads: `generate_world --seed 7` writes ./gen_7.yaml.
+// world YAML files the simulator loads: `generate_world --seed 7` writes ./gen_7.yaml, and the
+// world families (world_families.hpp): `generate_world --family polygon --seed 7`, ./polygon_7.yaml.
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,7 @@
 #include <string>
 
 #include "wallfollow_rl/tool_args.hpp"
+#include "wallfollow_rl/world_families.hpp"
 #include "wallfollow_rl/world_generator.hpp"
 
 namespace wf = wallfollow_rl;
@@ -16,15 +18,20 @@ namespace fs = std::filesystem;
 namespace
 {
 const char* const kUsage =
-    "usage: generate_world --seed N [--count K] [--out DIR|FILE]\n"
-    "  --seed N        seed of the first world (>= 0); the world is named gen_N\n"
+    "usage: generate_world [--family NAME] --seed N [--count K] [--out DIR|FILE]\n"
+    "  --family NAME   a world family: polygon, pillars, clutter, furniture, floorplan or curved\n"
+    "                  (world_families.hpp); the world is named NAME_N. Default: the generated\n"
+    "                  rooms of world_generator.hpp, named gen_N\n"
+    "  --seed N        seed of the first world (>= 0)\n"
     "  --count K       K worlds, seeds N .. N+K-1 (default 1)\n"
     "  --out DIR|FILE  a directory (created if missing) to write gen_<seed>.yaml into, or, for one\n"
-    "                  world, a file name ending in .yaml (default: the current directory)\n"
+    "                  world, a file name ending in .yaml (default: the current directory),\n"
+    "                  named after the world: gen_<seed>.yaml, <family>_<seed>.yaml\n"
     "Same seed, same world. The generator's defaults are documented in worlds/README.md.\n";
 
 struct Options
 {
+  std::string family;  // empty: the generated rooms
   long seed = -1;
   long count = 1;
   std::string out = ".";
@@ -39,7 +46,12 @@ Options parseOptions(int argc, char** argv)
   {
     const std::string flag = args.flag();
     auto value = [&args] { return args.value(); };
-    if (flag == "--seed")
+    if (flag == "--family")
+    {
+      o.family = value();
+      wf::worldFamilyFromName(o.family);  // an unknown name is a usage error naming the families
+    }
+    else if (flag == "--seed")
       o.seed = wf::tools::parseLong(flag, value());
     else if (flag == "--count")
       o.count = wf::tools::parseLong(flag, value());
@@ -75,7 +87,8 @@ int run(const Options& o)
   for (long k = 0; k < o.count; ++k)
   {
     const std::uint64_t seed = static_cast<std::uint64_t>(o.seed + k);
-    const wf::World world = wf::generateWorld(seed, config);
+    const wf::World world = o.family.empty() ? wf::generateWorld(seed, config)
+                                             : wf::generateFamilyWorld(wf::worldFamilyFromName(o.family), seed);
     const fs::path path = to_file ? fs::path(o.out) : fs::path(o.out) / (world.name + ".yaml");
     std::ofstream file(path);
     file << wf::worldToYaml(world);

@@ -5,14 +5,16 @@
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
+#include "wallfollow_rl/world_families.hpp"
 #include "wallfollow_rl/world_generator.hpp"
 
 namespace wallfollow_rl
 {
 namespace
 {
-long parseSeed(const std::string& text, const std::string& item)
+long parseSeed(const std::string& text, const std::string& item, const std::string& prefix)
 {
   std::size_t used = 0;
   long value = -1;
@@ -25,8 +27,34 @@ long parseSeed(const std::string& text, const std::string& item)
     used = 0;
   }
   if (text.empty() || used != text.size() || value < 0)
-    throw std::invalid_argument("gen:A-B needs seeds 0 <= A <= B, got '" + item + "'");
+    throw std::invalid_argument(prefix + ":A-B needs seeds 0 <= A <= B, got '" + item + "'");
   return value;
+}
+// The seeds of "PREFIX:A-B" or "PREFIX:A".
+std::pair<long, long> seedRange(const std::string& item, const std::string& prefix)
+{
+  const std::string range = item.substr(prefix.size() + 1);
+  const std::size_t dash = range.find('-');
+  const long first = parseSeed(range.substr(0, dash), item, prefix);
+  const long last = dash == std::string::npos ? first : parseSeed(range.substr(dash + 1), item, prefix);
+  if (last < first)
+    throw std::invalid_argument(prefix + ":A-B needs seeds 0 <= A <= B, got '" + item + "'");
+  return { first, last };
+}
+
+// The family names an item "FAMILY:A-B" asks for (every family for "families:"), or none.
+std::vector<std::string> familiesOf(const std::string& item)
+{
+  const std::size_t colon = item.find(':');
+  if (colon == std::string::npos)
+    return {};
+  const std::string prefix = item.substr(0, colon);
+  if (prefix == "families")
+    return worldFamilyNames();
+  for (const std::string& name : worldFamilyNames())
+    if (name == prefix)
+      return { name };
+  return {};
 }
 }  // namespace
 
@@ -41,16 +69,26 @@ std::vector<std::pair<std::string, World>> loadWorldList(const std::string& list
       continue;
     if (item.rfind("gen:", 0) == 0)
     {
-      const std::string range = item.substr(4);
-      const std::size_t dash = range.find('-');
-      const long first = parseSeed(range.substr(0, dash), item);
-      const long last = dash == std::string::npos ? first : parseSeed(range.substr(dash + 1), item);
-      if (last < first)
-        throw std::invalid_argument("gen:A-B needs seeds 0 <= A <= B, got '" + item + "'");
+      const auto [first, last] = seedRange(item, "gen");
       for (long seed = first; seed <= last; ++seed)
       {
         const World world = generateWorld(static_cast<std::uint64_t>(seed));
         worlds.emplace_back("gen:" + std::to_string(seed), parseWorld(worldToYaml(world), world.name));
+      }
+      continue;
+    }
+    if (const std::vector<std::string> families = familiesOf(item); !families.empty())
+    {
+      const auto [first, last] = seedRange(item, item.substr(0, item.find(':')));
+      // Seed by seed, every family of the item for each: families:5-6 is polygon:5, pillars:5, ...
+      // The worlds are used as generated: written as YAML they read back to the same doubles.
+      for (long seed = first; seed <= last; ++seed)
+      {
+        for (const std::string& family : families)
+        {
+          World world = generateFamilyWorld(worldFamilyFromName(family), static_cast<std::uint64_t>(seed));
+          worlds.emplace_back(family + ":" + std::to_string(seed), std::move(world));
+        }
       }
       continue;
     }
