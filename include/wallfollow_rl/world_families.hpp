@@ -82,12 +82,12 @@ struct PillarsFamilyConfig
   double size_min = 0.1;  // diameter or side
   double size_max = 0.4;
   double round_probability = 0.5;
-  double row_probability = 0.4;
+  double row_probability = 0.4;  // of a group after the first (a row) being a row
   double near_wall_probability = 0.5;
   int row_pillars_min = 3;
   int row_pillars_max = 5;
   double row_spacing_min = 1.2;  // centre to centre
-  double row_spacing_max = 2.5;
+  double row_spacing_max = 2.0;
   double near_wall_gap_min = 0.05;  // pillar to wall
   double near_wall_gap_max = 1.0;
 };

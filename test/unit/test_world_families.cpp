@@ -101,11 +101,17 @@ TEST(WorldFamilies, EveryFamilysStartsPassTheStartChecks)
     std::cout << "[          ] " << worldFamilyName(f) << ": " << circles << " circles, " << laps << " of " << kSeeds
               << " worlds with a lap\n";
     if (f == WorldFamily::polygon)
+    {
       EXPECT_EQ(laps, static_cast<std::size_t>(kSeeds));
+    }
     if (f == WorldFamily::curved)  // a lap wherever two straight edges hold no stub
+    {
       EXPECT_GE(laps, static_cast<std::size_t>(kSeeds * 3 / 4));
+    }
     if (f == WorldFamily::pillars || f == WorldFamily::clutter || f == WorldFamily::furniture)
+    {
       EXPECT_GT(circles, 0U);
+    }
   }
 }
 

@@ -88,14 +88,18 @@ bool buildPillars(Builder& b, const PillarsFamilyConfig& c)
       const double size = round2(b.uniform(c.size_min, c.size_max));
       const bool round = b.chance(c.round_probability);
       const bool near = b.chance(c.near_wall_probability);
-      const int count = b.chance(c.row_probability) ? b.integer(c.row_pillars_min, c.row_pillars_max) : 1;
+      // The first group is a row; the others are rows or single pillars.
+      const bool row = g == 0 || b.chance(c.row_probability);
+      const int count = row ? b.integer(c.row_pillars_min, c.row_pillars_max) : 1;
       const double spacing = round2(b.uniform(c.row_spacing_min, c.row_spacing_max));
       const double gap = round2(near ? b.uniform(c.near_wall_gap_min, c.near_wall_gap_max)
                                      : b.uniform(b.room().min_gap, b.room().min_gap + 2.0));
       const double span = (count - 1) * spacing;
-      if (span + size > f.length)
+      // Clear of the walls at either end of this one.
+      const double end = b.room().min_gap + 0.5 * size;
+      if (span + 2.0 * end > f.length)
         continue;
-      const double t0 = b.uniform(0.5 * size, f.length - span - 0.5 * size);
+      const double t0 = b.uniform(end, f.length - span - end);
       const double yaw = count == 1 && !near ? b.uniform(0.0, M_PI / 2) : f.yaw;
       std::vector<Shape> group;
       for (int i = 0; i < count; ++i)
