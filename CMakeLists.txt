@@ -224,6 +224,7 @@ catkin_install_python(PROGRAMS
   scripts/run_experiments.py
   scripts/plot_learning.py
   scripts/plot_trajectory.py
+  scripts/plot_world_gallery.py
   scripts/watched_counterfactual.py
   scripts/launch_checked.py
   scripts/world_suite.py

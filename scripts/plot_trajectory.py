@@ -85,25 +85,8 @@ def wall_rectangles(world, path):
             cx, cy = numbers(b.get("center"), 2, where + ".box.center")
             sx, sy = numbers(b.get("size"), 2, where + ".box.size")
             out.append((cx, cy, sx, sy, float(b.get("yaw", 0.0))))
-        elif isinstance(w.get("circle"), dict):
-            continue  # wall_circles
         else:
-            raise ec.UsageError(where + ": needs 'segment', 'box' or 'circle'")
-    return out
-
-
-def wall_circles(world, path):
-    """Each round wall (`circle: {center: [x, y], radius: r}`) as (center_x, center_y, radius)."""
-    out = []
-    for i, w in enumerate(world.get("walls") or []):
-        if isinstance(w, dict) and isinstance(w.get("circle"), dict):
-            where = "world %s: walls[%d].circle" % (path, i)
-            cx, cy = numbers(w["circle"].get("center"), 2, where + ".center")
-            try:
-                r = float(w["circle"].get("radius"))
-            except (TypeError, ValueError):
-                raise ec.UsageError(where + ".radius: expected a number")
-            out.append((cx, cy, r))
+            raise ec.UsageError(where + ": needs 'segment' or 'box'")
     return out
 
 
@@ -158,7 +141,6 @@ def main(argv=None):
         world_path = world_from_args(args)
         world = ec.load_yaml(world_path, "world")
         walls = wall_rectangles(world, world_path)
-        circles = wall_circles(world, world_path)
         regions = region_outlines(world, world_path)
     except ec.UsageError as e:
         ec.fail(str(e))
@@ -168,13 +150,11 @@ def main(argv=None):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.collections import LineCollection
-    from matplotlib.patches import Circle, Polygon
+    from matplotlib.patches import Polygon
 
     fig, ax = plt.subplots(figsize=(8, 7))
     for rect in walls:
         ax.add_patch(Polygon(rectangle_corners(*rect), closed=True, facecolor="0.35", edgecolor="0.2"))
-    for cx, cy, r in circles:
-        ax.add_patch(Circle((cx, cy), r, facecolor="0.35", edgecolor="0.2"))
     for name, pts in regions:
         ax.add_patch(Polygon(pts, closed=True, fill=False, edgecolor="tab:blue", linestyle="--", linewidth=1))
         ax.text(sum(x for x, _ in pts) / len(pts), sum(y for _, y in pts) / len(pts), name, color="tab:blue",

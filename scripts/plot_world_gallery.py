@@ -16,6 +16,24 @@ import plot_trajectory as pt  # noqa: E402  (the world drawing lives there)
 ec = pt.ec
 
 
+def shapes(world, path):
+    """The world's rectangles as plot_trajectory reads them, and its circles
+    (`circle: {center: [x, y], radius: r}` entries of `walls:`) as (center_x, center_y, radius)."""
+    circles, boxes = [], []
+    for i, w in enumerate(world.get("walls") or []):
+        if isinstance(w, dict) and isinstance(w.get("circle"), dict):
+            where = "world %s: walls[%d].circle" % (path, i)
+            cx, cy = pt.numbers(w["circle"].get("center"), 2, where + ".center")
+            (r,) = pt.numbers([w["circle"].get("radius")], 1, where + ".radius")
+            circles.append((cx, cy, r))
+        else:
+            boxes.append(w)
+    boxes_only = dict(world, walls=boxes)
+    if hasattr(pt, "wall_shapes"):  # plot_trajectory that reads circles itself
+        return pt.wall_shapes(boxes_only, path)[0], circles
+    return pt.wall_rectangles(boxes_only, path), circles
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("worlds", nargs="+", help="world YAML files")
@@ -29,7 +47,8 @@ def main(argv=None):
         worlds = []
         for path in args.worlds:
             w = ec.load_yaml(path, "world")
-            worlds.append((w, pt.wall_rectangles(w, path), pt.wall_circles(w, path), pt.region_outlines(w, path)))
+            rects, circles = shapes(w, path)
+            worlds.append((w, rects, circles, pt.region_outlines(w, path)))
     except ec.UsageError as e:
         ec.fail(str(e))
 

@@ -88,7 +88,7 @@ struct WorldGeneratorConfig
 void validateWorldGeneratorConfig(const WorldGeneratorConfig& config);
 
 // Distance (m) from the robot's footprint (RobotConfig's rectangle in base_footprint) at `pose`
-// to the nearest wall or circle of `world`; 0 when they overlap. The generator keeps it >= start_clearance
+// to the nearest wall of `world`; 0 when they overlap. The generator keeps it >= start_clearance
 // for every start.
 double footprintClearance(const World& world, const Pose2D& pose);
 

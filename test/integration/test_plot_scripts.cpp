@@ -62,6 +62,28 @@ TEST_F(PlotScripts, TrajectoryOverTheWorld)
   EXPECT_TRUE(isPng(png));
 }
 
+// The gallery of worlds (worlds/README.md "World families") draws boxes and circles, one panel
+// per world; a bad circle is an error naming the field.
+TEST_F(PlotScripts, WorldGalleryDrawsBoxesAndCircles)
+{
+  const std::string walls = "walls:\n"
+                            "  - {name: a, box: {center: [0, 0], size: [4, 0.1], yaw: 0}}\n"
+                            "  - {name: p, circle: {center: [1, 1], radius: 0.2}}\n"
+                            "starts:\n"
+                            "  - {name: s, pose: [0, 0.6, 0]}\n";
+  writeFile(dir_ / "one.yaml", "name: one\n" + walls);
+  writeFile(dir_ / "two.yaml", "name: two\n" + walls);
+  const fs::path png = dir_ / "gallery.png";
+  ASSERT_EQ(run("plot_world_gallery.py", (dir_ / "one.yaml").string() + " " + (dir_ / "two.yaml").string() +
+                                             " --columns 2 --out " + png.string()),
+            0)
+      << stderrText();
+  EXPECT_TRUE(isPng(png));
+  writeFile(dir_ / "bad.yaml", "name: bad\nwalls:\n  - {name: p, circle: {center: [1, 1], radius: wide}}\n");
+  EXPECT_EQ(run("plot_world_gallery.py", (dir_ / "bad.yaml").string() + " --out " + png.string()), 2);
+  EXPECT_NE(stderrText().find("walls[0].circle.radius"), std::string::npos) << stderrText();
+}
+
 // The experiment summary's final watched-state ratio pools the visits of the last 10 % of the
 // episodes (the paper: correct choices over all occurrences), it does not average the episodes'
 // ratios. In the fixture's last 4 episodes slight_right has 0.752, 0.840, 0.678, 0.752 over 27,

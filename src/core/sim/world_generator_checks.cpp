@@ -79,15 +79,6 @@ double footprintClearance(const World& world, const Pose2D& pose)
       }
     }
   }
-  for (const Circle& circle : world.circles)
-  {
-    if (footprint.contains(circle.center.x, circle.center.y))
-      return 0.0;
-    double to_centre = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < 4; ++i)
-      to_centre = std::min(to_centre, pointSegment(circle.center, f[i], f[(i + 1) % 4]));
-    nearest = std::min(nearest, std::max(0.0, to_centre - circle.radius));
-  }
   return nearest;
 }
 

@@ -75,11 +75,6 @@ std::string worldToYaml(const World& world)
     out << "  - {name: " << quoted(w.name) << ", box: {center: " << point(w.center) << ", size: " << point(w.size)
         << ", yaw: " << num(w.yaw) << "}}\n";
   }
-  for (const Circle& c : world.circles)
-  {
-    out << "  - {name: " << quoted(c.name) << ", circle: {center: " << point(c.center) << ", radius: " << num(c.radius)
-        << "}}\n";
-  }
   out << "starts:\n";
   for (const Start& s : world.starts)
   {
