@@ -65,6 +65,7 @@ set(SIM_CORE_SOURCES
   src/core/sim/ray_caster.cpp
   src/core/sim/lds_model.cpp
   src/core/sim/sim_world.cpp
+  src/core/sim/sim_randomisation.cpp
 )
 
 # ---- end simulator core ----
@@ -351,6 +352,8 @@ if(CATKIN_ENABLE_TESTING)
   endforeach()
   target_link_libraries(test_shipped_worlds wallfollow_rl_in_process)  # scanLayoutOf
   target_link_libraries(test_world_generator wallfollow_rl_in_process)  # scanLayoutOf
+  catkin_add_gtest(test_sim_randomisation test/unit/test_sim_randomisation.cpp)
+  target_link_libraries(test_sim_randomisation wallfollow_rl_core gtest_main)
   catkin_add_gtest(test_checkpoint_selection test/unit/test_checkpoint_selection.cpp)
   target_link_libraries(test_checkpoint_selection wallfollow_rl_in_process gtest_main)
   target_compile_definitions(test_checkpoint_selection PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")

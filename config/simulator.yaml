@@ -23,6 +23,17 @@ noise: true
 seed: 1                    # random starts and odometry noise; the scan noise uses seed + 1
 no_return: zero            # zero (what the real driver publishes) | inf (REP-117)
 
+# Sim-to-real (docs/real_robot.md); the defaults are the ideal robot.
+latency: 0.0               # s, [0, 1]: a cmd_vel acts this long after it arrives (in simulated time)
+accel_limits: false        # true: wheel speeds ramp at most 2.5 m/s^2 and 3.2 rad/s^2 (the Waffle Pi's)
+dropout: 0.0               # share of beams, [0, 1], that read no return (seeded from seed + 1)
+# Domain randomisation: drawn afresh at every reset (the reset service) from a generator seeded
+# from seed; "MIN,MAX" draws uniformly, "" keeps the fixed value above.
+randomise_latency: ""      # s, within [0, 1]
+randomise_dropout: ""      # share, within [0, 1]
+randomise_scan_rate: ""    # Hz, within (0, 1000]
+randomise_accel_limits: -1.0  # chance (0..1) of an episode with the acceleration limits; < 0: not drawn
+
 # Odometry: relative std. dev. of each substep's translation and rotation increment.
 odom_noise_linear: 0.0
 odom_noise_angular: 0.0

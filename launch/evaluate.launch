@@ -17,6 +17,9 @@
   <arg name="seed" default="1" doc="simulator seed (scan noise)"/>
   <arg name="noise" default="true"/>
   <arg name="scan_rate" default="10.0" doc="Hz: scans and decisions per second (the real LDS-01 spins at 5 Hz; docs/real_robot.md)"/>
+  <arg name="latency" default="0.0" doc="s (0..1): scan-to-command latency (docs/real_robot.md)"/>
+  <arg name="accel_limits" default="false" doc="true: the Waffle Pi's acceleration limits"/>
+  <arg name="dropout" default="0.0" doc="share of beams (0..1) that read no return"/>
   <arg name="rviz" default="false"/>
   <arg name="exit_when_done" default="true" doc="false keeps the evaluator (and the launch) up after it wrote its results"/>
   <arg name="record" default="false" doc="true: record the evaluation into out/ (see record.launch, docs/rosbag.md)"/>
@@ -33,6 +36,9 @@
     <arg name="start" value="$(arg start)"/>
     <arg name="noise" value="$(arg noise)"/>
     <arg name="scan_rate" value="$(arg scan_rate)"/>
+    <arg name="latency" value="$(arg latency)"/>
+    <arg name="accel_limits" value="$(arg accel_limits)"/>
+    <arg name="dropout" value="$(arg dropout)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="record" value="$(arg record)"/>
   </include>

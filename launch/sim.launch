@@ -16,6 +16,13 @@
   <arg name="frame_prefix" default="" doc="prepended to every frame id, e.g. robot1/ when several simulators share /tf"/>
   <arg name="record" default="false" doc="true: a bag_recorder records the run (record.launch): nothing is published before it listens, nothing is dropped, and the simulator reports its message counts to it"/>
   <arg name="odom_noise" default="0.0" doc="relative std. dev. of odometry increments (translation and rotation)"/>
+  <arg name="latency" default="0.0" doc="s (0..1): a cmd_vel acts this long after it arrives, in simulated time (docs/real_robot.md)"/>
+  <arg name="accel_limits" default="false" doc="true: the Waffle Pi's acceleration limits, 2.5 m/s^2 and 3.2 rad/s^2"/>
+  <arg name="dropout" default="0.0" doc="share of beams (0..1) that read no return"/>
+  <arg name="randomise_latency" default="" doc="MIN,MAX: draw the latency (s) at every reset (empty: the fixed latency)"/>
+  <arg name="randomise_dropout" default="" doc="MIN,MAX: draw the dropout share at every reset"/>
+  <arg name="randomise_scan_rate" default="" doc="MIN,MAX: draw the scan rate (Hz) at every reset"/>
+  <arg name="randomise_accel_limits" default="-1" doc="chance (0..1) that a reset turns the acceleration limits on (negative: not drawn)"/>
   <arg name="nodelet" default="false" doc="true: the simulator as a nodelet (wallfollow_rl/Simulator) in the manager `manager`"/>
   <arg name="manager" default="" doc="nodelet mode: the nodelet manager to load into (empty: one of its own, simulator_manager)"/>
   <arg name="collision_lead" default="" doc="wall s between a collision message and the next scan (empty: config/simulator.yaml's); 0 only with the controller in the same manager, where messages arrive in publishing order"/>
@@ -47,6 +54,13 @@
     <param name="odom_noise_linear" value="$(arg odom_noise)"/>
     <param name="odom_noise_angular" value="$(arg odom_noise)"/>
     <param name="record" value="$(arg record)"/>
+    <param name="latency" type="double" value="$(arg latency)"/>
+    <param name="accel_limits" value="$(arg accel_limits)"/>
+    <param name="dropout" type="double" value="$(arg dropout)"/>
+    <param name="randomise_latency" type="str" value="$(arg randomise_latency)"/>
+    <param name="randomise_dropout" type="str" value="$(arg randomise_dropout)"/>
+    <param name="randomise_scan_rate" type="str" value="$(arg randomise_scan_rate)"/>
+    <param name="randomise_accel_limits" type="double" value="$(arg randomise_accel_limits)"/>
     <param if="$(eval str(arg('collision_lead')) != '')" name="collision_lead" value="$(arg collision_lead)"/>
     <param if="$(eval str(arg('loop_group')) != '')" name="loop_group" value="$(arg loop_group)"/>
   </node>

@@ -20,6 +20,13 @@
   <arg name="rviz" default="false"/>
   <arg name="noise" default="true" doc="LDS-01 range noise"/>
   <arg name="scan_rate" default="10.0" doc="Hz: scans and decisions per second (the real LDS-01 spins at 5 Hz; docs/real_robot.md)"/>
+  <arg name="latency" default="0.0" doc="s (0..1): scan-to-command latency (docs/real_robot.md); the selection's simulators too"/>
+  <arg name="accel_limits" default="false" doc="true: the Waffle Pi's acceleration limits; the selection's simulators too"/>
+  <arg name="dropout" default="0.0" doc="share of beams (0..1) that read no return; the selection's simulators too"/>
+  <arg name="randomise_latency" default="" doc="MIN,MAX: draw the latency (s) at every episode's reset (train_fast --randomise-latency)"/>
+  <arg name="randomise_dropout" default="" doc="MIN,MAX: draw the dropout share at every episode's reset"/>
+  <arg name="randomise_scan_rate" default="" doc="MIN,MAX: draw the scan rate (Hz) at every episode's reset"/>
+  <arg name="randomise_accel_limits" default="-1" doc="chance (0..1) of an episode with the acceleration limits (negative: not drawn)"/>
   <!-- Optional overrides of the preset (empty: the preset's value). -->
   <arg name="decision" default="" doc="every_step | on_state_change"/>
   <arg name="discount" default="" doc="per_scan | per_decision (how a held action is discounted)"/>
@@ -59,6 +66,13 @@
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="noise" value="$(arg noise)"/>
     <arg name="scan_rate" value="$(arg scan_rate)"/>
+    <arg name="latency" value="$(arg latency)"/>
+    <arg name="accel_limits" value="$(arg accel_limits)"/>
+    <arg name="dropout" value="$(arg dropout)"/>
+    <arg name="randomise_latency" value="$(arg randomise_latency)"/>
+    <arg name="randomise_dropout" value="$(arg randomise_dropout)"/>
+    <arg name="randomise_scan_rate" value="$(arg randomise_scan_rate)"/>
+    <arg name="randomise_accel_limits" value="$(arg randomise_accel_limits)"/>
   </include>
 
   <!-- Nodelet mode: the learner's `nodelet load` process ends when training does; its status is
@@ -93,6 +107,9 @@
     <!-- The simulator's, for the selection's in-process simulators. -->
     <param name="noise" value="$(arg noise)"/>
     <param name="scan_rate" value="$(arg scan_rate)"/>
+    <param name="latency" type="double" value="$(arg latency)"/>
+    <param name="accel_limits" value="$(arg accel_limits)"/>
+    <param name="dropout" type="double" value="$(arg dropout)"/>
     <param if="$(eval str(arg('decision')) != '')" name="decision" value="$(arg decision)"/>
     <param if="$(eval str(arg('discount')) != '')" name="discount" value="$(arg discount)"/>
     <param if="$(eval str(arg('alpha')) != '')" name="alpha" value="$(arg alpha)"/>

@@ -5,13 +5,14 @@
 #   usage: fast_experiment.sh "TRAIN_FAST ARGS" SEED...
 #   e.g.   fast_experiment.sh "--algorithm sarsa_lambda --episodes 1000" 1 2 3 4 5
 # Evaluation uses the same --preset/--set/--scan-rate options as training (the discretiser and the
-# control period must match).
+# control period must match), and its fixed sim-to-real conditions (--latency, --dropout,
+# --accel-limits; never the --randomise-* ones, which are training's only).
 set -eo pipefail
 export PATH="/usr/bin:/bin:$PATH"
 args="$1"; shift
 [ $# -gt 0 ] || { echo "usage: $0 \"TRAIN_FAST ARGS\" SEED..." >&2; exit 2; }
 # Options that change the state or the agent must reach the evaluation too.
-eval_args=$(echo " $args" | grep -oE -- '--(set|preset|scan-rate) [^ ]+' | tr '\n' ' ' || true)
+eval_args=$(echo " $args" | grep -oE -- '--(set|preset|scan-rate|latency|dropout) [^ ]+|--accel-limits' | tr '\n' ' ' || true)
 out_root="${FAST_EXPERIMENT_OUT:-/tmp/wallfollow_fast_experiment}"
 passed_all=0
 lapped=0

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "wallfollow_rl/agent.hpp"
+#include "wallfollow_rl/sim_randomisation.hpp"
 #include "wallfollow_rl/sim_world.hpp"
 #include "wallfollow_rl/start_selector.hpp"
 #include "wallfollow_rl/world.hpp"
@@ -21,16 +22,26 @@
 namespace wallfollow_rl
 {
 
+// The simulator node's default physics_substeps, which the in-process simulator always uses.
+constexpr int kInProcessSubsteps = 10;
+
 struct InProcessConfig
 {
   double scan_rate = 10.0;  // Hz: one decision per scan, the simulator's control period
-  SimConfig sim;            // as the simulator node builds it (seed, noise, limits)
+  SimConfig sim;            // as the simulator node builds it (seed, noise, limits, latency)
+  // Drawn at every reset (episode or controller run) as the simulator node draws them at its reset
+  // service; off by default.
+  SimRandomisation randomise;
 };
 
 // What the simulator node runs with simulator seed `seed` (scan noise seeded with seed + 1, as the
 // node does), scan noise on or off, one control period per scan at `scan_rate` Hz and the node's
 // default 10 physics substeps per period.
 InProcessConfig inProcessConfig(std::uint64_t seed, bool noise, double scan_rate = 10.0);
+
+// The simulator node's sim-to-real parameters (docs/nodes.md) in `config`: latency (s), the Waffle
+// Pi's acceleration limits on or off, the share of beams that drop out.
+void setRealism(InProcessConfig& config, double latency, bool accel_limits, double dropout);
 
 // The scan metadata a controller of the simulator with `config` sees over ROS, without ranges: the
 // angles and limits rounded to float32 as sensor_msgs/LaserScan carries them, so that sectors
@@ -83,9 +94,12 @@ public:
 
 private:
   ScanView takeScan();
+  // Before a reset: the next conditions, when they are randomised.
+  void drawConditions();
 
   InProcessConfig config_;
   double period_;
+  ConditionSampler conditions_;
   std::unique_ptr<SimWorld> sim_;
   std::shared_ptr<Agent> agent_;
   std::vector<float> readings_;

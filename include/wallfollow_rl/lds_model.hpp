@@ -31,6 +31,9 @@ struct LdsConfig
   double far_accuracy_ratio = 0.05;
   double accuracy_sigmas = 3.0;  // how many sigmas the quoted accuracy spans
   NoReturn no_return = NoReturn::kZero;
+  // Share of beams (0..1) that read no return whatever they hit, each beam drawn on every scan
+  // from a generator of its own (seeded from `seed`), so dropouts leave the noise stream alone.
+  double dropout = 0.0;
 };
 
 class LdsModel
@@ -41,13 +44,12 @@ public:
   // Standard deviation (m) of the reading of a wall at `range` m.
   double sigma(double range) const;
   // Fills `readings` from exact distances (m, +inf for no hit); a noisy reading outside
-  // [range_min, range_max] becomes the no-return value.
+  // [range_min, range_max], or a beam that drops out, becomes the no-return value.
   void measure(const std::vector<double>& distances, std::vector<float>& readings);
   float noReturnValue() const;
-  void reseed(std::uint64_t seed)
-  {
-    gauss_.reseed(seed);
-  }
+  void reseed(std::uint64_t seed);
+  // Throws std::invalid_argument for a share outside [0, 1].
+  void setDropout(double share);
   const LdsConfig& config() const
   {
     return config_;
@@ -56,6 +58,7 @@ public:
 private:
   LdsConfig config_;
   Gaussian gauss_;
+  Gaussian dropouts_;
 };
 
 }  // namespace wallfollow_rl

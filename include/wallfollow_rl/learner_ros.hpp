@@ -100,9 +100,14 @@ struct LearnerSettings
   // crash-free one compete on time in band (chooseCheckpoint); 0: the most crash-free wins.
   double select_margin = kDefaultSelectionMargin;
   bool select_margin_given = false;  // false: the preset's training.select_margin
-  // The simulator's scan noise and scan rate, for the selection's in-process simulators.
+  // The simulator's scan noise, scan rate and sim-to-real parameters (never its randomisation: the
+  // selection judges every checkpoint under the same conditions), for the selection's in-process
+  // simulators.
   bool noise = true;
   double scan_rate = 10.0;
+  double latency = 0.0;
+  bool accel_limits = false;
+  double dropout = 0.0;
 };
 
 // Parameter tree (XmlRpc) as YAML, so the core parser reads the learner's private parameters.

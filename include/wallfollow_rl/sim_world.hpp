@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +31,10 @@ struct RobotConfig
   double wheel_radius = 0.033;            // m
   double max_linear = 0.26;               // m/s
   double max_angular = 1.82;              // rad/s
+  // Acceleration limits (SimConfig::accel_limits): ROBOTIS's navigation parameters for the Waffle Pi,
+  // acc_lim_x and acc_lim_theta (docs/real_robot.md says where from).
+  double max_linear_accel = 2.5;   // m/s^2
+  double max_angular_accel = 3.2;  // rad/s^2
   Pose2D scan_mount{ -0.064, 0.0, 0.0 };  // base_scan in base_footprint (its z, 0.132 m, is the adapter's)
 };
 
@@ -43,6 +48,20 @@ struct SimConfig
   double odom_noise_linear = 0.0;   // relative std. dev. of each odometry translation increment
   double odom_noise_angular = 0.0;  // relative std. dev. of each odometry rotation increment
   std::uint64_t seed = 1;           // random starts and odometry noise (the scan has lds.seed)
+  // Sim-to-real (docs/real_robot.md); the defaults are the ideal robot. Beam dropouts: lds.dropout.
+  double latency = 0.0;       // s from a command's stamp until the wheels act on it, in [0, kMaxLatency]
+  bool accel_limits = false;  // the wheel speeds ramp to a command at most at the robot's max_*_accel
+};
+
+constexpr double kMaxLatency = 1.0;  // s
+
+// What may change between episodes (domain randomisation, sim_randomisation.hpp).
+struct SimConditions
+{
+  double max_substep = 0.01;  // s
+  double latency = 0.0;       // s
+  bool accel_limits = false;
+  double dropout = 0.0;  // share of beams
 };
 
 struct Velocity2D
@@ -79,12 +98,17 @@ public:
   void reset(const Pose2D& pose);
   // One of the world's starts, drawn with the seeded generator.
   const Start& randomStart();
-  // Clamped to the robot's limits. `stamp` (s, simulated) starts the command timeout. Returns false,
-  // changing nothing, when v or w is NaN or infinite.
+  // Clamped to the robot's limits. The command takes effect at `stamp` + latency (s, simulated; a
+  // step applies it at that instant, splitting a substep if need be), which starts its timeout.
+  // Returns false, changing nothing, when v or w is NaN or infinite.
   bool setCommand(double linear, double angular, double stamp);
   void step(double dt);
   // Moves the clock without physics (used by a reset in lockstep).
   void advanceTime(double dt);
+  // Changes the conditions (for the next episode: call before reset()). Throws std::invalid_argument,
+  // changing nothing, for a substep <= 0, a latency outside [0, kMaxLatency] or a dropout outside [0, 1].
+  void setConditions(const SimConditions& conditions);
+  SimConditions conditions() const;
 
   double time() const
   {
@@ -104,6 +128,7 @@ public:
   {
     return odom_velocity_;
   }
+  // The command the wheels act on now (one still in flight, latency, is not).
   Velocity2D command() const
   {
     return command_;
@@ -137,7 +162,16 @@ public:
 private:
   struct Ode;
 
+  struct PendingCommand
+  {
+    std::int64_t due_ns;
+    Velocity2D command;
+  };
+
   void substep(double dt, std::int64_t end_ns);
+  void applyDueCommands();
+  // The wheels' speeds after one substep of `dt` towards `target` (acceleration limits).
+  Velocity2D ramp(const Velocity2D& target, double dt) const;
   void detectContacts(std::int64_t now_ns);
   void keepPlanar();
   void integrateOdometry(const Pose2D& before, const Pose2D& after, double dt);
@@ -156,6 +190,8 @@ private:
   Velocity2D command_;
   bool command_active_ = false;
   double command_stamp_ = 0.0;
+  std::deque<PendingCommand> in_flight_;  // latency: sent, not yet acting, in order of due time
+  Velocity2D wheels_;                      // the speeds the wheels drive at (acceleration limits)
   Pose2D odom_pose_;
   Velocity2D odom_velocity_;
   std::vector<int> touching_;  // wall indices in contact after the last substep

@@ -20,6 +20,7 @@
 #include "wallfollow_rl/wall_log.hpp"
 #include "wallfollow_rl/Reset.h"
 #include "wallfollow_rl/record_ledger.hpp"
+#include "wallfollow_rl/sim_randomisation.hpp"
 #include "wallfollow_rl/sim_world.hpp"
 
 namespace wallfollow_rl
@@ -42,6 +43,13 @@ struct SimulatorParams
   double lockstep_warn_after = 5.0;  // s of wall time without cmd_vel before a warning
   double odom_noise_linear = 0.0;
   double odom_noise_angular = 0.0;
+  // Sim-to-real (docs/real_robot.md); the defaults are the ideal robot.
+  double latency = 0.0;       // s from a cmd_vel's arrival until the wheels act on it
+  bool accel_limits = false;  // the Waffle Pi's acceleration limits
+  double dropout = 0.0;       // share of beams that read no return
+  // Drawn at every reset (randomise_latency, randomise_dropout, randomise_scan_rate: "MIN,MAX";
+  // randomise_accel_limits: the chance of the limits); nothing set: off.
+  SimRandomisation randomise;
   bool publish_tf = true;
   bool publish_map_tf = true;     // map -> odom, so RViz can show the walls with the robot
   std::string frame_prefix;       // prepended to every frame id (several robots on one master)
@@ -115,6 +123,7 @@ private:
   std::string world_path_;
   std::unique_ptr<SimWorld> sim_;
   double period_ = 0.1;
+  std::unique_ptr<ConditionSampler> conditions_;
 
   std::unique_ptr<SimulatorPublisher> out_;
   ros::Subscriber cmd_sub_;

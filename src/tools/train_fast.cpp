@@ -56,6 +56,14 @@ const char* const kUsage =
     "  --start-selection MODE   cycle | random (default cycle)\n"
     "  --no-noise               exact scans\n"
     "  --scan-rate HZ           scans (and decisions) per second (default 10; the real LDS-01 spins at 5)\n"
+    "  --latency S              scan-to-command latency: a command acts S s (0..1) after its scan (default 0)\n"
+    "  --accel-limits           the Waffle Pi's acceleration limits, 2.5 m/s^2 and 3.2 rad/s^2 (default: none)\n"
+    "  --dropout P              share of beams (0..1) that read no return (default 0)\n"
+    "                           (these three hold for training, selection, lap checks and --eval alike)\n"
+    "  --randomise-latency MIN,MAX      training only: at every episode's reset draw the latency (s),\n"
+    "  --randomise-dropout MIN,MAX      the dropout share, the scan rate (Hz) uniformly from the range\n"
+    "  --randomise-scan-rate MIN,MAX    and the acceleration limits on with chance P, from a generator of\n"
+    "  --randomise-accel-limits P       its own seeded from the simulator seed (default: none randomised)\n"
     "  --out DIR                write q_table.yaml and episodes.csv there (default: nothing written)\n"
     "  --eval SECONDS           after training, run the greedy policy from every start for SECONDS of\n"
     "                           simulated time and print what happened, one line per start (distance,\n"
@@ -107,6 +115,10 @@ struct Options
   std::string start_selection = "cycle";
   bool noise = true;
   double scan_rate = 10.0;
+  double latency = 0.0;
+  bool accel_limits = false;
+  double dropout = 0.0;
+  wf::SimRandomisation randomise;  // training only
   std::string out;
   double eval_seconds = 0.0;
   bool quiet = false;
@@ -172,6 +184,20 @@ Options parseOptions(int argc, char** argv)
       o.noise = false;
     else if (flag == "--scan-rate")
       o.scan_rate = parseDouble(flag, value());
+    else if (flag == "--latency")
+      o.latency = parseDouble(flag, value());
+    else if (flag == "--accel-limits")
+      o.accel_limits = true;
+    else if (flag == "--dropout")
+      o.dropout = parseDouble(flag, value());
+    else if (flag == "--randomise-latency")
+      o.randomise.latency = wf::parseValueRange(value(), flag);
+    else if (flag == "--randomise-dropout")
+      o.randomise.dropout = wf::parseValueRange(value(), flag);
+    else if (flag == "--randomise-scan-rate")
+      o.randomise.scan_rate = wf::parseValueRange(value(), flag);
+    else if (flag == "--randomise-accel-limits")
+      o.randomise.accel_limits = parseDouble(flag, value());
     else if (flag == "--out")
       o.out = value();
     else if (flag == "--eval")
@@ -236,6 +262,13 @@ Options parseOptions(int argc, char** argv)
     throw std::invalid_argument("--select-every needs --out (where the chosen table goes)");
   if (!(o.scan_rate > 0.0))
     throw std::invalid_argument("--scan-rate must be > 0 Hz");
+  if (!(o.latency >= 0.0 && o.latency <= wf::kMaxLatency))
+    throw std::invalid_argument("--latency must be between 0 and 1 s");
+  if (!(o.dropout >= 0.0 && o.dropout <= 1.0))
+    throw std::invalid_argument("--dropout must be between 0 and 1");
+  const std::string randomise_problem = o.randomise.problem();
+  if (!randomise_problem.empty())
+    throw std::invalid_argument("--randomise-*: " + randomise_problem);
   if (o.lap_check_every < 0)
     throw std::invalid_argument("--lap-check-every must be >= 0");
   if (!(o.lap_check_seconds > 0.0))
@@ -650,8 +683,12 @@ int run(Options o)
     agent->setTable(*experiment.start);
 
   const long sim_seed = o.sim_seed < 0 ? o.seed : o.sim_seed;
-  const wf::InProcessConfig ip = wf::inProcessConfig(static_cast<std::uint64_t>(sim_seed), o.noise, o.scan_rate);
-  Training training = setUpTraining(o, train_worlds, agent, ip);
+  wf::InProcessConfig ip = wf::inProcessConfig(static_cast<std::uint64_t>(sim_seed), o.noise, o.scan_rate);
+  wf::setRealism(ip, o.latency, o.accel_limits, o.dropout);
+  // Only training draws its conditions: selection, lap checks and --eval judge under fixed ones.
+  wf::InProcessConfig train_ip = ip;
+  train_ip.randomise = o.randomise;
+  Training training = setUpTraining(o, train_worlds, agent, train_ip);
   std::unique_ptr<LapChecker> checker;
   if (o.lap_check_every > 0 && o.episodes > 0)
   {

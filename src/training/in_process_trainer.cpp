@@ -16,8 +16,15 @@ InProcessConfig inProcessConfig(std::uint64_t seed, bool noise, double scan_rate
   ip.sim.seed = seed;
   ip.sim.lds.seed = seed + 1U;
   ip.sim.lds.noise = noise;
-  ip.sim.max_substep = 1.0 / scan_rate / 10.0;
+  ip.sim.max_substep = 1.0 / scan_rate / kInProcessSubsteps;
   return ip;
+}
+
+void setRealism(InProcessConfig& config, double latency, bool accel_limits, double dropout)
+{
+  config.sim.latency = latency;
+  config.sim.accel_limits = accel_limits;
+  config.sim.lds.dropout = dropout;
 }
 
 ScanView scanLayoutOf(const SimConfig& config)
@@ -31,7 +38,7 @@ ScanView scanLayoutOf(const SimConfig& config)
 }
 
 InProcessTrainer::InProcessTrainer(const World& world, const InProcessConfig& config, std::shared_ptr<Agent> agent)
-  : config_(config), agent_(std::move(agent))
+  : config_(config), conditions_(config.randomise, config.sim.seed), agent_(std::move(agent))
 {
   if (!(config_.scan_rate > 0.0))
   {
@@ -52,6 +59,19 @@ InProcessTrainer::InProcessTrainer(const World& world, const InProcessConfig& co
   takeScan();
 }
 
+void InProcessTrainer::drawConditions()
+{
+  if (!conditions_.active())
+  {
+    return;
+  }
+  const SimConfig& fixed = config_.sim;
+  const EpisodeConditions c =
+      conditions_.next({ config_.scan_rate, fixed.latency, fixed.accel_limits, fixed.lds.dropout });
+  period_ = 1.0 / c.scan_rate;
+  sim_->setConditions(c.sim(kInProcessSubsteps));
+}
+
 ScanView InProcessTrainer::takeScan()
 {
   sim_->scan(readings_);
@@ -69,6 +89,7 @@ const EpisodeSummary& InProcessTrainer::runEpisode(const std::string& start, int
     throw std::invalid_argument("world '" + sim_->world().name + "' has no start named '" + start + "'");
   }
   agent_->beginEpisode(episode, total);
+  drawConditions();
   sim_->reset(s->pose);
   sim_->advanceTime(period_);
   sim_->takeCollisions();
@@ -109,6 +130,7 @@ bool InProcessTrainer::runController(const std::string& start, double seconds, c
     throw std::invalid_argument("world '" + sim_->world().name + "' has no start named '" + start + "'");
   }
   // The same sequence as runEpisode: reset, one period, then scan -> command -> step.
+  drawConditions();
   sim_->reset(s->pose);
   sim_->advanceTime(period_);
   sim_->takeCollisions();

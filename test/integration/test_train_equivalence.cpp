@@ -84,6 +84,39 @@ TEST_F(TrainEquivalence, CheckpointSelectionChoosesTheSameTableOverRosAndInProce
   EXPECT_TRUE(std::filesystem::exists(ros + "/checkpoints/q_table_000010.yaml"));
 }
 
+TEST_F(TrainEquivalence, RandomisedConditionsGiveTheSameTableOverRosAndInProcess)
+{
+  // Every sim-to-real condition drawn per episode (the scan rate too), over a fixed latency and the
+  // acceleration limits that the selection's simulators share: the same draws, scores and tables.
+  const std::string ros = (dir_ / "ros_randomised").string();
+  const std::string fast = (dir_ / "fast_randomised").string();
+  ASSERT_EQ(shell("ROS_MASTER_URI=http://localhost:11759 /usr/bin/python3 " + kLaunch + " --expect " + ros +
+                  "/q_table.yaml train.launch episodes:=12 seed:=3 latency:=0.05 accel_limits:=true "
+                  "randomise_latency:=0,0.15 randomise_dropout:=0,0.05 randomise_scan_rate:=5,10 "
+                  "randomise_accel_limits:=0.5 select_every:=5 select_worlds:=gen:3000 select_seconds:=20 out:=" +
+                  ros + " > " + (dir_ / "ros.txt").string() + " 2>&1"),
+            0)
+      << readFile(dir_ / "ros.txt");
+  const std::string common = std::string(TRAIN_FAST_PATH) +
+                             " --quiet --episodes 12 --seed 3 --latency 0.05 --accel-limits --select-every 5 "
+                             "--select-worlds gen:3000 --select-seconds 20";
+  ASSERT_EQ(shell(common +
+                  " --randomise-latency 0,0.15 --randomise-dropout 0,0.05 --randomise-scan-rate 5,10 "
+                  "--randomise-accel-limits 0.5 --out " +
+                  fast + " > " + (dir_ / "fast.txt").string() + " 2>&1"),
+            0)
+      << readFile(dir_ / "fast.txt");
+  const std::string fixed = (dir_ / "fast_fixed").string();
+  ASSERT_EQ(shell(common + " --out " + fixed + " > " + (dir_ / "fixed.txt").string() + " 2>&1"), 0)
+      << readFile(dir_ / "fixed.txt");
+  EXPECT_EQ(readFile(ros + "/selection.csv"), readFile(fast + "/selection.csv"));
+  ASSERT_FALSE(statesOf(ros + "/q_table_last.yaml").empty());
+  EXPECT_EQ(statesOf(ros + "/q_table_last.yaml"), statesOf(fast + "/q_table_last.yaml"));
+  EXPECT_EQ(statesOf(ros + "/q_table.yaml"), statesOf(fast + "/q_table.yaml"));
+  // The draws changed the training: the same run under the fixed conditions learns another table.
+  EXPECT_NE(statesOf(fast + "/q_table_last.yaml"), statesOf(fixed + "/q_table_last.yaml"));
+}
+
 TEST_F(TrainEquivalence, ThePaperPresetGivesTheSameTableOverRosAndInProcess)
 {
   expectSameTable("paper", 11752);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "wallfollow_rl/gaussian.hpp"
@@ -118,6 +119,73 @@ TEST(LdsModel, RejectsBadConfig)
   c = LdsConfig{};
   c.accuracy_sigmas = 0.0;
   EXPECT_THROW(LdsModel{ c }, std::invalid_argument);
+}
+
+TEST(LdsModel, DropoutShareIsWithinToleranceSeededAndLeavesTheNoiseAlone)
+{
+  constexpr int kScans = 100;
+  constexpr double kShare = 0.05;
+  // Binomial over 36,000 beams: standard error 0.0011; 4 of them.
+  constexpr double kShareTolerance = 0.0046;
+  LdsConfig c;
+  c.seed = 11;
+  c.dropout = kShare;
+  LdsModel a(c);
+  LdsModel b(c);
+  c.seed = 12;
+  LdsModel other(c);
+  c.seed = 11;
+  c.dropout = 0.0;
+  LdsModel none(c);
+  const std::vector<double> exact(360, 1.0);
+  std::vector<float> ra, rb, ro, rn;
+  int dropped = 0;
+  int beams = 0;
+  bool patterns_differ = false;
+  for (int scan = 0; scan < kScans; ++scan)
+  {
+    a.measure(exact, ra);
+    b.measure(exact, rb);
+    other.measure(exact, ro);
+    none.measure(exact, rn);
+    ASSERT_EQ(ra, rb);
+    for (std::size_t i = 0; i < ra.size(); ++i)
+    {
+      ++beams;
+      if (ra[i] == 0.0F)
+      {
+        ++dropped;
+      }
+      else
+      {
+        // A beam that did not drop out reads what it reads without dropouts.
+        ASSERT_EQ(ra[i], rn[i]) << "scan " << scan << " beam " << i;
+      }
+      patterns_differ = patterns_differ || ((ra[i] == 0.0F) != (ro[i] == 0.0F));
+    }
+  }
+  EXPECT_NEAR(static_cast<double>(dropped) / beams, kShare, kShareTolerance);
+  EXPECT_TRUE(patterns_differ);
+  c.no_return = NoReturn::kInfinity;
+  c.dropout = 1.0;
+  LdsModel all(c);
+  all.measure(exact, ra);
+  for (float r : ra)
+  {
+    ASSERT_TRUE(std::isinf(r));
+  }
+}
+
+TEST(LdsModel, RejectsADropoutOutsideAShare)
+{
+  LdsConfig c;
+  c.dropout = -0.1;
+  EXPECT_THROW(LdsModel{ c }, std::invalid_argument);
+  c.dropout = 1.1;
+  EXPECT_THROW(LdsModel{ c }, std::invalid_argument);
+  LdsModel lds(LdsConfig{});
+  EXPECT_THROW(lds.setDropout(2.0), std::invalid_argument);
+  EXPECT_EQ(lds.config().dropout, 0.0);
 }
 
 TEST(Gaussian, StandardNormalAndUniform)

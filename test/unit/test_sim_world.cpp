@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -346,6 +347,204 @@ TEST(SimWorld, SameInputsGiveBitIdenticalRuns)
   ASSERT_EQ(p1.size(), p2.size());
   EXPECT_EQ(std::memcmp(s1.data(), s2.data(), s1.size() * sizeof(float)), 0);
   EXPECT_EQ(std::memcmp(p1.data(), p2.data(), p1.size() * sizeof(double)), 0);
+}
+
+// --- sim-to-real: latency, acceleration limits (dropouts: test_lds_model) ---
+
+constexpr double kSubstep = 0.01;  // the default max_substep
+
+TEST(SimWorld, LatencyDelaysTheResponseByItsSubsteps)
+{
+  SimConfig c = quiet();
+  c.latency = 0.05;
+  SimWorld sim(room(), c);
+  sim.setCommand(0.2, 0.0, sim.time());
+  EXPECT_DOUBLE_EQ(sim.command().linear, 0.0);  // in flight
+  for (int k = 0; k < 5; ++k)
+  {
+    sim.step(kSubstep);
+    EXPECT_EQ(sim.velocity().linear, 0.0) << "substep " << k;
+  }
+  EXPECT_EQ(sim.pose().x, 5.0);
+  sim.step(kSubstep);
+  EXPECT_NEAR(sim.velocity().linear, 0.2, kExact);
+  EXPECT_DOUBLE_EQ(sim.command().linear, 0.2);
+  EXPECT_NEAR(sim.pose().x, 5.0 + 0.2 * kSubstep, kExact);
+}
+
+TEST(SimWorld, LatencyOfOnePeriodActsInTheNextPeriodInLockstep)
+{
+  SimConfig c = quiet();
+  c.latency = kPeriod;
+  SimWorld sim(room(), c);
+  sim.setCommand(0.2, 0.0, sim.time());
+  sim.step(kPeriod);
+  EXPECT_EQ(sim.pose().x, 5.0);
+  // The second command is in flight for this whole period: the first one drives it.
+  sim.setCommand(0.1, 0.0, sim.time());
+  sim.step(kPeriod);
+  EXPECT_NEAR(sim.pose().x, 5.0 + 0.2 * kPeriod, kExact);
+  sim.setCommand(0.0, 0.0, sim.time());
+  sim.step(kPeriod);
+  EXPECT_NEAR(sim.pose().x, 5.0 + 0.3 * kPeriod, kExact);
+}
+
+TEST(SimWorld, ACommandDueInsideASubstepActsFromItsDueTime)
+{
+  SimConfig c = quiet();
+  c.latency = 0.035;
+  SimWorld sim(room(), c);
+  sim.setCommand(0.2, 0.0, sim.time());
+  sim.step(kPeriod);
+  EXPECT_NEAR(sim.pose().x, 5.0 + 0.2 * (kPeriod - 0.035), kExact);
+  EXPECT_EQ(sim.timeNs(), 100000000);
+}
+
+TEST(SimWorld, TheCommandTimeoutCountsFromTheCommandsArrival)
+{
+  SimConfig c = quiet();
+  c.latency = 0.3;
+  c.cmd_timeout = 0.5;
+  SimWorld sim(room(), c);
+  sim.setCommand(0.2, 0.0, 0.0);
+  sim.step(2.0);
+  // Arrives at 0.3 s, drives until the timeout 0.5 s later (and the substep that crosses it).
+  EXPECT_NEAR(sim.pose().x, 5.0 + 0.2 * 0.51, kExact);
+}
+
+TEST(SimWorld, AResetDropsTheCommandsInFlight)
+{
+  SimConfig c = quiet();
+  c.latency = kPeriod;
+  SimWorld sim(room(), c);
+  sim.setCommand(0.2, 0.0, sim.time());
+  sim.reset(room().starts.front().pose);
+  sim.step(0.5);
+  EXPECT_EQ(sim.pose().x, 5.0);
+}
+
+TEST(SimWorld, AccelerationNeverExceedsTheLimit)
+{
+  SimConfig c = quiet();
+  c.accel_limits = true;
+  SimWorld sim(room(), c);
+  const double max_dv = c.robot.max_linear_accel * kSubstep;
+  const double max_dw = c.robot.max_angular_accel * kSubstep;
+  Velocity2D before = sim.velocity();
+  double largest_dv = 0.0;
+  double largest_dw = 0.0;
+  // Full speed ahead turning left, then stop and turn hard right: every change ramps.
+  for (int k = 0; k < 250; ++k)
+  {
+    if (k == 0)
+      sim.setCommand(0.26, 1.82, sim.time());
+    if (k == 100)
+      sim.setCommand(0.0, -1.82, sim.time());
+    sim.step(kSubstep);
+    const Velocity2D now = sim.velocity();
+    largest_dv = std::max(largest_dv, std::abs(now.linear - before.linear));
+    largest_dw = std::max(largest_dw, std::abs(now.angular - before.angular));
+    if (k == 9)
+    {
+      // 0.26 m/s at 2.5 m/s^2 takes 0.104 s: after 0.1 s it is 0.25 m/s.
+      EXPECT_NEAR(now.linear, 10 * max_dv, kExact);
+      EXPECT_NEAR(now.angular, 10 * max_dw, kExact);
+    }
+    if (k == 99)
+    {
+      EXPECT_NEAR(now.linear, 0.26, kExact);
+      EXPECT_NEAR(now.angular, 1.82, kExact);
+    }
+    before = now;
+  }
+  EXPECT_NEAR(before.linear, 0.0, kExact);
+  EXPECT_NEAR(before.angular, -1.82, kExact);
+  EXPECT_LE(largest_dv, max_dv + kExact);
+  EXPECT_LE(largest_dw, max_dw + kExact);
+  // The ramp is the limit itself, not slower.
+  EXPECT_NEAR(largest_dv, max_dv, kExact);
+  EXPECT_NEAR(largest_dw, max_dw, kExact);
+}
+
+TEST(SimWorld, AContactStopsTheWheelsAndTheyRampAgainFromRest)
+{
+  World w = room();
+  w.starts = { { "near_east", { 9.0, 5.0, 0.0 } } };
+  SimConfig c = quiet();
+  c.accel_limits = true;
+  SimWorld sim(w, c);
+  bool hit = false;
+  for (int i = 0; i < 60 && !hit; ++i)
+  {
+    sim.setCommand(0.26, 0.0, sim.time());
+    sim.step(kPeriod);
+    hit = !sim.takeCollisions().empty();
+  }
+  ASSERT_TRUE(hit);
+  const double x = sim.pose().x;
+  sim.setCommand(-0.26, 0.0, sim.time());
+  sim.step(kPeriod);
+  // From rest: -a dt, -2 a dt, ... -10 a dt over ten substeps (wheels still at full speed ahead
+  // would keep it at the wall). ODE's push out of the wall adds under a millimetre.
+  const double back = c.robot.max_linear_accel * kSubstep * kSubstep * 55.0;
+  EXPECT_NEAR(sim.pose().x, x - back, kContactTravel);
+}
+
+TEST(SimWorld, BackToTheDefaultConditionsIsTheIdealRobotBitForBit)
+{
+  // Episode 1 under latency and acceleration limits, then the defaults again: episode 2 is the
+  // one a simulator that never had them drives.
+  const auto run = [](bool realism, std::vector<float>& scans, std::vector<double>& poses) {
+    SimConfig c;
+    c.lds.seed = 5;
+    SimWorld sim(room(), c);
+    const SimConditions ideal = sim.conditions();
+    if (realism)
+      sim.setConditions({ ideal.max_substep, 0.1, true, 0.0 });
+    std::vector<float> r;
+    for (int episode = 0; episode < 2; ++episode)
+    {
+      if (episode == 1)
+        sim.setConditions(ideal);
+      sim.reset(room().starts[1].pose);
+      for (int i = 0; i < 100; ++i)
+      {
+        sim.setCommand(0.26, std::sin(0.05 * i) * 1.5, sim.time());
+        sim.step(kPeriod);
+        sim.scan(r);
+        if (episode == 1)
+        {
+          scans.insert(scans.end(), r.begin(), r.end());
+          poses.insert(poses.end(), { sim.pose().x, sim.pose().y, sim.pose().yaw });
+        }
+      }
+    }
+  };
+  std::vector<float> s1, s2;
+  std::vector<double> p1, p2;
+  run(false, s1, p1);
+  run(true, s2, p2);
+  ASSERT_EQ(s1.size(), s2.size());
+  ASSERT_EQ(p1.size(), p2.size());
+  EXPECT_EQ(std::memcmp(s1.data(), s2.data(), s1.size() * sizeof(float)), 0);
+  EXPECT_EQ(std::memcmp(p1.data(), p2.data(), p1.size() * sizeof(double)), 0);
+}
+
+TEST(SimWorld, RejectsBadConditions)
+{
+  SimConfig c = quiet();
+  c.latency = -0.1;
+  EXPECT_THROW(SimWorld(room(), c), std::invalid_argument);
+  c.latency = 2.0;
+  EXPECT_THROW(SimWorld(room(), c), std::invalid_argument);
+  c = quiet();
+  c.lds.dropout = 1.5;
+  EXPECT_THROW(SimWorld(room(), c), std::invalid_argument);
+  SimWorld sim(room(), quiet());
+  EXPECT_THROW(sim.setConditions({ 0.0, 0.0, false, 0.0 }), std::invalid_argument);
+  EXPECT_THROW(sim.setConditions({ 0.01, 5.0, false, 0.0 }), std::invalid_argument);
+  EXPECT_THROW(sim.setConditions({ 0.01, 0.0, false, -0.1 }), std::invalid_argument);
+  EXPECT_EQ(sim.conditions().latency, 0.0);  // unchanged
 }
 
 }  // namespace

@@ -6,9 +6,16 @@
 
 namespace wallfollow_rl
 {
-
-LdsModel::LdsModel(LdsConfig config) : config_(config), gauss_(config.seed)
+namespace
 {
+// The dropout generator's seed is the noise's moved by this constant: two streams from one seed.
+constexpr std::uint64_t kDropoutStream = 0xD1B54A32D192ED03ULL;
+}  // namespace
+
+LdsModel::LdsModel(LdsConfig config)
+  : config_(config), gauss_(config.seed), dropouts_(config.seed + kDropoutStream)
+{
+  setDropout(config_.dropout);
   if (!(config_.range_min >= 0.0) || !(config_.range_max > config_.range_min))
   {
     throw std::invalid_argument("LDS range limits need 0 <= range_min < range_max");
@@ -17,6 +24,21 @@ LdsModel::LdsModel(LdsConfig config) : config_(config), gauss_(config.seed)
   {
     throw std::invalid_argument("LDS accuracy figures must be >= 0 and accuracy_sigmas > 0");
   }
+}
+
+void LdsModel::reseed(std::uint64_t seed)
+{
+  gauss_.reseed(seed);
+  dropouts_.reseed(seed + kDropoutStream);
+}
+
+void LdsModel::setDropout(double share)
+{
+  if (!(share >= 0.0 && share <= 1.0))
+  {
+    throw std::invalid_argument("LDS dropout must be a share in [0, 1]");
+  }
+  config_.dropout = share;
 }
 
 double LdsModel::sigma(double range) const
@@ -47,6 +69,16 @@ void LdsModel::measure(const std::vector<double>& distances, std::vector<float>&
       }
     }
     readings[i] = (r >= config_.range_min && r <= config_.range_max) ? static_cast<float>(r) : none;
+  }
+  if (config_.dropout > 0.0)
+  {
+    for (float& reading : readings)
+    {
+      if (dropouts_.uniform() < config_.dropout)
+      {
+        reading = none;
+      }
+    }
   }
 }
 

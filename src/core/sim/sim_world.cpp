@@ -28,6 +28,28 @@ double clampAbs(double v, double limit)
   return std::max(-limit, std::min(limit, v));
 }
 
+// Moves `from` towards `to` by at most `max_change`.
+double approach(double from, double to, double max_change)
+{
+  return from + clampAbs(to - from, max_change);
+}
+
+void checkRealism(double latency, double dropout, const RobotConfig& robot)
+{
+  if (!(robot.max_linear_accel > 0.0) || !(robot.max_angular_accel > 0.0))
+  {
+    throw std::invalid_argument("RobotConfig: max_linear_accel and max_angular_accel must be > 0");
+  }
+  if (!(latency >= 0.0 && latency <= kMaxLatency))
+  {
+    throw std::invalid_argument("SimConfig: latency must be in [0, " + std::to_string(kMaxLatency) + "] s");
+  }
+  if (!(dropout >= 0.0 && dropout <= 1.0))
+  {
+    throw std::invalid_argument("SimConfig: lds.dropout must be a share in [0, 1]");
+  }
+}
+
 std::string showPose(const Pose2D& p)
 {
   std::ostringstream out;
@@ -126,6 +148,7 @@ SimWorld::SimWorld(const World& world, SimConfig config)
   {
     throw std::invalid_argument("SimConfig: substep, mass, footprint and height must be > 0, limits >= 0");
   }
+  checkRealism(config_.latency, config_.lds.dropout, config_.robot);
   // The loader checks files; worlds built in code get the same geometry checks here.
   for (std::size_t i = 0; i < world_.walls.size(); ++i)
   {
@@ -207,6 +230,8 @@ void SimWorld::reset(const Pose2D& pose)
   dBodySetAngularVel(o.body, 0, 0, 0);
   command_ = {};
   command_active_ = false;
+  in_flight_.clear();
+  wheels_ = {};
   odom_pose_ = {};
   odom_velocity_ = {};
   touching_.clear();
@@ -230,10 +255,49 @@ bool SimWorld::setCommand(double linear, double angular, double stamp)
   {
     return false;
   }
-  command_ = { clampAbs(linear, config_.robot.max_linear), clampAbs(angular, config_.robot.max_angular) };
+  const Velocity2D command{ clampAbs(linear, config_.robot.max_linear), clampAbs(angular, config_.robot.max_angular) };
+  if (config_.latency > 0.0)
+  {
+    const PendingCommand pending{ static_cast<std::int64_t>(std::llround((stamp + config_.latency) * 1e9)), command };
+    const auto later = std::upper_bound(in_flight_.begin(), in_flight_.end(), pending.due_ns,
+                                        [](std::int64_t due, const PendingCommand& p) { return due < p.due_ns; });
+    in_flight_.insert(later, pending);
+    return true;
+  }
+  command_ = command;
   command_active_ = true;
   command_stamp_ = stamp;
   return true;
+}
+
+void SimWorld::applyDueCommands()
+{
+  while (!in_flight_.empty() && in_flight_.front().due_ns <= time_ns_)
+  {
+    command_ = in_flight_.front().command;
+    command_active_ = true;
+    command_stamp_ = static_cast<double>(in_flight_.front().due_ns) * 1e-9;
+    in_flight_.pop_front();
+  }
+}
+
+void SimWorld::setConditions(const SimConditions& conditions)
+{
+  if (!(conditions.max_substep > 0.0) || !std::isfinite(conditions.max_substep))
+  {
+    throw std::invalid_argument("SimConditions: max_substep must be > 0 s");
+  }
+  checkRealism(conditions.latency, conditions.dropout, config_.robot);
+  config_.max_substep = conditions.max_substep;
+  config_.latency = conditions.latency;
+  config_.accel_limits = conditions.accel_limits;
+  config_.lds.dropout = conditions.dropout;
+  lds_.setDropout(conditions.dropout);
+}
+
+SimConditions SimWorld::conditions() const
+{
+  return { config_.max_substep, config_.latency, config_.accel_limits, config_.lds.dropout };
 }
 
 void SimWorld::step(double dt)
@@ -248,8 +312,29 @@ void SimWorld::step(double dt)
   for (std::int64_t k = 0; k < n; ++k)
   {
     const std::int64_t end_ns = start_ns + total_ns * (k + 1) / n;
-    substep(static_cast<double>(end_ns - time_ns_) * 1e-9, end_ns);
+    // A command in flight acts from its due time on: a substep it falls inside is split there.
+    for (;;)
+    {
+      applyDueCommands();
+      const bool split = !in_flight_.empty() && in_flight_.front().due_ns < end_ns;
+      const std::int64_t until = split ? in_flight_.front().due_ns : end_ns;
+      substep(static_cast<double>(until - time_ns_) * 1e-9, until);
+      if (!split)
+      {
+        break;
+      }
+    }
   }
+}
+
+Velocity2D SimWorld::ramp(const Velocity2D& target, double dt) const
+{
+  if (!config_.accel_limits)
+  {
+    return target;
+  }
+  return { approach(wheels_.linear, target.linear, config_.robot.max_linear_accel * dt),
+           approach(wheels_.angular, target.angular, config_.robot.max_angular_accel * dt) };
 }
 
 void SimWorld::advanceTime(double dt)
@@ -264,7 +349,8 @@ void SimWorld::substep(double dt, std::int64_t end_ns)
 {
   Ode& o = *ode_;
   const bool timed_out = config_.cmd_timeout > 0.0 && time() - command_stamp_ > config_.cmd_timeout;
-  const Velocity2D v = command_active_ && !timed_out ? command_ : Velocity2D{};
+  const Velocity2D v = ramp(command_active_ && !timed_out ? command_ : Velocity2D{}, dt);
+  wheels_ = v;
   const Pose2D before = pose();
   // The wheels set the body's velocity; ODE's contact joints then keep it out of the walls.
   dBodySetLinearVel(o.body, v.linear * std::cos(before.yaw), v.linear * std::sin(before.yaw), 0);
@@ -338,6 +424,7 @@ void SimWorld::detectContacts(std::int64_t now_ns)
     // A new contact stops the robot; it moves again on the next command.
     command_active_ = false;
     command_ = {};
+    wheels_ = {};
     dBodySetLinearVel(o.body, 0, 0, 0);
     dBodySetAngularVel(o.body, 0, 0, 0);
   }

@@ -9,6 +9,7 @@
 #include "learner_setup.hpp"
 #include "wallfollow_rl/learner_ros.hpp"
 #include "wallfollow_rl/q_table.hpp"
+#include "wallfollow_rl/sim_world.hpp"
 
 namespace wallfollow_rl
 {
@@ -76,6 +77,9 @@ bool readLearnerSettings(PrivateParams& params, const std::string& ns, LearnerSe
   s.select_margin_given = params.getIfSet("select_margin", s.select_margin);
   params.get("noise", s.noise);
   params.get("scan_rate", s.scan_rate);
+  params.get("latency", s.latency);
+  params.get("accel_limits", s.accel_limits);
+  params.get("dropout", s.dropout);
   s.out = resolveLaunchPath(s.launch_dir, s.out);
   s.q_table = resolveLaunchPath(s.launch_dir, s.q_table);
   s.watched_states = resolveLaunchPath(s.launch_dir, s.watched_states);
@@ -95,6 +99,12 @@ bool readLearnerSettings(PrivateParams& params, const std::string& ns, LearnerSe
     ROS_ERROR_STREAM_NAMED(kLog, ns << "/select_every must be >= 0, " << ns << "/select_from >= -1, " << ns
                                     << "/select_seconds and " << ns << "/scan_rate > 0, "
                                     << ns << "/select_margin between 0 and 1");
+    return false;
+  }
+  if (!(s.latency >= 0.0 && s.latency <= kMaxLatency) || !(s.dropout >= 0.0 && s.dropout <= 1.0))
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, ns << "/latency must be in [0, " << kMaxLatency << "] s and " << ns
+                                    << "/dropout in [0, 1], got " << s.latency << " and " << s.dropout);
     return false;
   }
   if (!(s.contact_margin >= 0.0 && s.contact_margin <= 1.0) || !(s.collision_wait >= 0.0 && s.collision_wait <= 1.0))

@@ -48,8 +48,10 @@ bool LearnerSelection::choose() const
     {
       worlds.push_back(std::move(w.second));
     }
-    CheckpointSelector selector(std::move(worlds), inProcessConfig(setup_.simSeed(), s.noise, s.scan_rate),
-                                setup_.agent().config(), s.select_seconds, s.select_margin);
+    InProcessConfig conditions = inProcessConfig(setup_.simSeed(), s.noise, s.scan_rate);
+    setRealism(conditions, s.latency, s.accel_limits, s.dropout);
+    CheckpointSelector selector(std::move(worlds), conditions, setup_.agent().config(), s.select_seconds,
+                                s.select_margin);
     std::unique_ptr<std::FILE, int (*)(std::FILE*)> csv(std::fopen(setup_.outPath("selection.csv").c_str(), "w"),
                                                         &std::fclose);
     if (!csv)

@@ -29,6 +29,9 @@ bool readSimulatorParams(PrivateParams& params, const ros::NodeHandle& pnh, Simu
   params.get("lockstep_warn_after", p.lockstep_warn_after);
   params.get("odom_noise_linear", p.odom_noise_linear);
   params.get("odom_noise_angular", p.odom_noise_angular);
+  params.get("latency", p.latency);
+  params.get("accel_limits", p.accel_limits);
+  params.get("dropout", p.dropout);
   params.get("publish_tf", p.publish_tf);
   params.get("publish_map_tf", p.publish_map_tf);
   params.get("frame_prefix", p.frame_prefix);
@@ -43,6 +46,33 @@ bool readSimulatorParams(PrivateParams& params, const ros::NodeHandle& pnh, Simu
     ROS_FATAL_STREAM_NAMED(kLog, "parameter " << pnh.resolveName(name) << ": " << why);
     return false;
   };
+  // Randomised ranges: "MIN,MAX" (or "[MIN, MAX]"); empty or unset: not randomised.
+  for (const auto& range : { std::make_pair("randomise_latency", &p.randomise.latency),
+                             std::make_pair("randomise_dropout", &p.randomise.dropout),
+                             std::make_pair("randomise_scan_rate", &p.randomise.scan_rate) })
+  {
+    std::string text;
+    params.get(range.first, text);
+    if (text.empty())
+      continue;
+    try
+    {
+      *range.second = parseValueRange(text, pnh.resolveName(range.first));
+    }
+    catch (const std::invalid_argument& e)
+    {
+      ROS_FATAL_STREAM_NAMED(kLog, "parameter " << e.what());
+      return false;
+    }
+  }
+  double accel_chance = -1.0;
+  params.get("randomise_accel_limits", accel_chance);
+  if (accel_chance >= 0.0)
+    p.randomise.accel_limits = accel_chance;
+  const std::string randomise_problem = p.randomise.problem();
+  if (!randomise_problem.empty())
+    return bad("randomise_" + randomise_problem.substr(0, randomise_problem.find(':')),
+               randomise_problem.substr(randomise_problem.find(':') + 2));
   if (!(p.scan_rate > 0.0 && p.scan_rate <= 1000.0))
     return bad("scan_rate", "must be in (0, 1000] Hz");
   if (!(p.real_time_factor >= 0.0) || !std::isfinite(p.real_time_factor))
@@ -57,6 +87,10 @@ bool readSimulatorParams(PrivateParams& params, const ros::NodeHandle& pnh, Simu
     return bad("lockstep_warn_after", "must be > 0 s");
   if (!(p.odom_noise_linear >= 0.0) || !(p.odom_noise_angular >= 0.0))
     return bad("odom_noise_linear/odom_noise_angular", "must be >= 0");
+  if (!(p.latency >= 0.0 && p.latency <= kMaxLatency))
+    return bad("latency", "must be in [0, " + std::to_string(kMaxLatency) + "] s");
+  if (!(p.dropout >= 0.0 && p.dropout <= 1.0))
+    return bad("dropout", "must be a share in [0, 1]");
   if (p.trail_length < 0)
     return bad("trail_length", "must be >= 0");
   if (!(p.marker_rate > 0.0))

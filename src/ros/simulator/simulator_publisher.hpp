@@ -25,6 +25,11 @@ class SimulatorPublisher
 public:
   // `sim` and `params` outlive this; `period` is the control period (s).
   SimulatorPublisher(ros::NodeHandle nh, const SimulatorParams& params, SimWorld& sim, double period);
+  // A scan rate drawn at a reset (randomise_scan_rate): the scans' scan_time from now on.
+  void setPeriod(double period)
+  {
+    period_ = period;
+  }
 
   // Every topic above, and the static base_footprint -> base_scan mount.
   void advertise();

@@ -54,6 +54,9 @@ bool SimulatorRos::init()
   config.cmd_timeout = p.cmd_timeout;
   config.odom_noise_linear = p.odom_noise_linear;
   config.odom_noise_angular = p.odom_noise_angular;
+  config.latency = p.latency;
+  config.accel_limits = p.accel_limits;
+  config.lds.dropout = p.dropout;
   config.seed = static_cast<std::uint64_t>(p.seed);
   config.lds.noise = p.noise;
   config.lds.seed = static_cast<std::uint64_t>(p.seed) + 1U;
@@ -61,6 +64,7 @@ bool SimulatorRos::init()
   try
   {
     sim_ = std::make_unique<SimWorld>(world, config);
+    conditions_ = std::make_unique<ConditionSampler>(p.randomise, config.seed);
   }
   catch (const WorldError& e)
   {
@@ -116,6 +120,8 @@ bool SimulatorRos::init()
                      << p.physics_substeps << ", seed " << p.seed << ", scan noise " << (p.noise ? "on" : "off")
                      << " (seed " << config.lds.seed << "), no_return " << p.no_return << ", cmd_timeout "
                      << p.cmd_timeout << " s, odom noise " << p.odom_noise_linear << "/" << p.odom_noise_angular
+                     << ", latency " << p.latency << " s, accel_limits " << (p.accel_limits ? "on" : "off")
+                     << ", dropout " << p.dropout << ", randomised per reset: " << p.randomise.describe()
                      << ", publish_tf " << p.publish_tf << ", trail_length " << p.trail_length
                      << (p.record ? ", recorded (waits for bag_recorder)" : ""));
   private_params_.warnUnknown(kLog);
@@ -241,10 +247,11 @@ void SimulatorRos::advancePeriod()
 
 void SimulatorRos::runRealTime()
 {
-  const double tick = period_ / params_.physics_substeps;
   ros::WallTime next = ros::WallTime::now();
   while (running())
   {
+    // Each pass: a reset may have drawn a new scan rate (randomise_scan_rate).
+    const double tick = period_ / params_.physics_substeps;
     master_watch_.poll();
     if (params_.real_time_factor > 0.0)
     {
@@ -340,6 +347,17 @@ bool SimulatorRos::onReset(Reset::Request& req, Reset::Response& res)
       res.message = problem;
       return true;
     }
+  }
+  if (conditions_->active())
+  {
+    const EpisodeConditions c =
+        conditions_->next({ params_.scan_rate, params_.latency, params_.accel_limits, params_.dropout });
+    period_ = 1.0 / c.scan_rate;
+    sim_->setConditions(c.sim(params_.physics_substeps));
+    out_->setPeriod(period_);
+    ROS_DEBUG_STREAM_NAMED(kLog, "conditions drawn: scan_rate " << c.scan_rate << " Hz, latency " << c.latency
+                                                                << " s, accel_limits " << c.accel_limits << ", dropout "
+                                                                << c.dropout);
   }
   sim_->reset(pose);
   sim_->advanceTime(period_);
