@@ -56,7 +56,9 @@ TEST(SimRandomisation, ProblemsNameTheField)
   EXPECT_EQ(r.problem().rfind("accel_limits:", 0), 0U) << r.problem();
   r.accel_limits = 0.5;
   EXPECT_EQ(r.problem(), "");
-  EXPECT_THROW(ConditionSampler(SimRandomisation{ ValueRange{ 0.0, 2.0 } }, 1), std::invalid_argument);
+  SimRandomisation too_late;
+  too_late.latency = ValueRange{ 0.0, 2.0 };
+  EXPECT_THROW(ConditionSampler(too_late, 1), std::invalid_argument);
 }
 
 TEST(ConditionSampler, OffKeepsTheFixedConditions)

@@ -433,13 +433,23 @@ TEST(SimWorld, AccelerationNeverExceedsTheLimit)
   Velocity2D before = sim.velocity();
   double largest_dv = 0.0;
   double largest_dw = 0.0;
-  // Full speed ahead turning left, then stop and turn hard right: every change ramps.
-  for (int k = 0; k < 250; ++k)
+  // Straight ahead at full speed, then stop; then hard left on the spot, then hard right: every
+  // change ramps. (Driving and turning at once would turn the body within each substep, and
+  // velocity() projects the speed on the heading at its end.) A command every period, as a
+  // controller sends them (cmd_timeout).
+  const auto command = [](int k) {
+    if (k < 100)
+      return Velocity2D{ 0.26, 0.0 };
+    if (k < 200)
+      return Velocity2D{ 0.0, 0.0 };
+    if (k < 300)
+      return Velocity2D{ 0.0, 1.82 };
+    return Velocity2D{ 0.0, -1.82 };
+  };
+  for (int k = 0; k < 450; ++k)
   {
-    if (k == 0)
-      sim.setCommand(0.26, 1.82, sim.time());
-    if (k == 100)
-      sim.setCommand(0.0, -1.82, sim.time());
+    if (k % 10 == 0)
+      sim.setCommand(command(k).linear, command(k).angular, sim.time());
     sim.step(kSubstep);
     const Velocity2D now = sim.velocity();
     largest_dv = std::max(largest_dv, std::abs(now.linear - before.linear));
@@ -448,16 +458,26 @@ TEST(SimWorld, AccelerationNeverExceedsTheLimit)
     {
       // 0.26 m/s at 2.5 m/s^2 takes 0.104 s: after 0.1 s it is 0.25 m/s.
       EXPECT_NEAR(now.linear, 10 * max_dv, kExact);
-      EXPECT_NEAR(now.angular, 10 * max_dw, kExact);
     }
-    if (k == 99)
+    else if (k == 99)
     {
       EXPECT_NEAR(now.linear, 0.26, kExact);
-      EXPECT_NEAR(now.angular, 1.82, kExact);
+    }
+    else if (k == 199)
+    {
+      EXPECT_NEAR(now.linear, 0.0, kExact);
+    }
+    else if (k == 209)
+    {
+      EXPECT_NEAR(now.angular, 10 * max_dw, kExact);
+    }
+    else if (k == 299)
+    {
+      EXPECT_NEAR(now.angular, 1.82, kExact);  // 0.57 s at 3.2 rad/s^2
     }
     before = now;
   }
-  EXPECT_NEAR(before.linear, 0.0, kExact);
+  // 3.64 rad/s from hard left to hard right take 1.14 s.
   EXPECT_NEAR(before.angular, -1.82, kExact);
   EXPECT_LE(largest_dv, max_dv + kExact);
   EXPECT_LE(largest_dw, max_dw + kExact);
