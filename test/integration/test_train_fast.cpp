@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scratch_dir.hpp"
@@ -147,6 +148,45 @@ TEST_F(TrainFast, EvaluatesThePdBaselineAndTheHandTableOnTheSameStarts)
   EXPECT_NE(readFile(dir_ / "out.txt").find("--controller must be table, pd or hand"), std::string::npos);
   // A table controller still needs a table to evaluate without training.
   EXPECT_EQ(run("--quiet --episodes 0 --eval 20"), 2);
+}
+
+TEST_F(TrainFast, SimToRealFlagsChangeTheEvaluationAndBadOnesAreRejected)
+{
+  const std::string pd = "--quiet --episodes 0 --controller pd --world straight --eval 20";
+  // What the evaluation printed (without the first line, the training's wall time).
+  const auto evaluation = [this] {
+    const std::string text = readFile(dir_ / "out.txt");
+    return text.substr(std::min(text.size(), text.find('\n')));
+  };
+  ASSERT_EQ(run(pd), 0) << readFile(dir_ / "out.txt");
+  const std::string ideal = evaluation();
+  ASSERT_NE(ideal.find("  pd from "), std::string::npos) << ideal;
+  ASSERT_EQ(run(pd + " --latency 0 --dropout 0"), 0) << readFile(dir_ / "out.txt");
+  EXPECT_EQ(evaluation(), ideal);  // the defaults are the ideal robot
+  for (const std::string& flags : { " --latency 0.1", " --accel-limits", " --dropout 0.05" })
+  {
+    ASSERT_EQ(run(pd + flags), 0) << readFile(dir_ / "out.txt");
+    const std::string real = evaluation();
+    EXPECT_NE(real, ideal) << flags;
+    EXPECT_NE(real.find("crash-free 100.0 %"), std::string::npos) << flags << "\n" << real;
+    ASSERT_EQ(run(pd + flags), 0);
+    EXPECT_EQ(evaluation(), real) << flags;  // seeded: the same again
+  }
+  // Randomisation is training's only: the evaluation after it runs under the fixed conditions.
+  ASSERT_EQ(run(pd + " --randomise-latency 0,0.15 --randomise-accel-limits 1"), 0) << readFile(dir_ / "out.txt");
+  EXPECT_EQ(evaluation(), ideal);
+  const std::pair<const char*, const char*> bad[] = {
+    { "--latency 2", "--latency must be between 0 and 1 s" },
+    { "--dropout -0.1", "--dropout must be between 0 and 1" },
+    { "--randomise-latency 0.2,0.1", "--randomise-latency: '0.2,0.1' needs finite MIN <= MAX" },
+    { "--randomise-scan-rate 0,10", "scan_rate: [0, 10] must lie within (0, 1000]" },
+    { "--randomise-accel-limits 2", "accel_limits: the chance" },
+  };
+  for (const auto& b : bad)
+  {
+    EXPECT_EQ(run(pd + " " + b.first), 2) << b.first;
+    EXPECT_NE(readFile(dir_ / "out.txt").find(b.second), std::string::npos) << readFile(dir_ / "out.txt");
+  }
 }
 
 TEST_F(TrainFast, EveryStartIsEvaluatedInAFreshSimulator)
