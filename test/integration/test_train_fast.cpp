@@ -152,29 +152,27 @@ TEST_F(TrainFast, EvaluatesThePdBaselineAndTheHandTableOnTheSameStarts)
 
 TEST_F(TrainFast, SimToRealFlagsChangeTheEvaluationAndBadOnesAreRejected)
 {
-  const std::string pd = "--quiet --episodes 0 --controller pd --world straight --eval 20";
-  // What the evaluation printed (without the first line, the training's wall time).
-  const auto evaluation = [this] {
-    const std::string text = readFile(dir_ / "out.txt");
-    return text.substr(std::min(text.size(), text.find('\n')));
-  };
+  // The trajectory file (4 decimals of every pose and command) tells the runs apart; the printed
+  // figures of 20 s on a straight wall may not.
+  const std::string trajectory = (dir_ / "trajectory.csv").string();
+  const std::string pd = "--quiet --episodes 0 --controller pd --world straight --eval 20 --trajectory " + trajectory;
   ASSERT_EQ(run(pd), 0) << readFile(dir_ / "out.txt");
-  const std::string ideal = evaluation();
-  ASSERT_NE(ideal.find("  pd from "), std::string::npos) << ideal;
+  const std::string ideal = readFile(trajectory);
+  ASSERT_GT(std::count(ideal.begin(), ideal.end(), '\n'), 100) << ideal;
   ASSERT_EQ(run(pd + " --latency 0 --dropout 0"), 0) << readFile(dir_ / "out.txt");
-  EXPECT_EQ(evaluation(), ideal);  // the defaults are the ideal robot
-  for (const std::string& flags : { " --latency 0.1", " --accel-limits", " --dropout 0.05" })
+  EXPECT_EQ(readFile(trajectory), ideal);  // the defaults are the ideal robot
+  for (const std::string flags : { " --latency 0.1", " --accel-limits", " --dropout 0.05" })
   {
     ASSERT_EQ(run(pd + flags), 0) << readFile(dir_ / "out.txt");
-    const std::string real = evaluation();
+    EXPECT_NE(readFile(dir_ / "out.txt").find("crash-free 100.0 %"), std::string::npos) << flags;
+    const std::string real = readFile(trajectory);
     EXPECT_NE(real, ideal) << flags;
-    EXPECT_NE(real.find("crash-free 100.0 %"), std::string::npos) << flags << "\n" << real;
     ASSERT_EQ(run(pd + flags), 0);
-    EXPECT_EQ(evaluation(), real) << flags;  // seeded: the same again
+    EXPECT_EQ(readFile(trajectory), real) << flags;  // seeded: the same again
   }
   // Randomisation is training's only: the evaluation after it runs under the fixed conditions.
   ASSERT_EQ(run(pd + " --randomise-latency 0,0.15 --randomise-accel-limits 1"), 0) << readFile(dir_ / "out.txt");
-  EXPECT_EQ(evaluation(), ideal);
+  EXPECT_EQ(readFile(trajectory), ideal);
   const std::pair<const char*, const char*> bad[] = {
     { "--latency 2", "--latency must be between 0 and 1 s" },
     { "--dropout -0.1", "--dropout must be between 0 and 1" },

@@ -93,6 +93,33 @@ TEST_F(TrainNodelet, NodeletsGiveTheSameTableAsNodesAndTrainFast)
   EXPECT_EQ(episodes, leadingColumns(threads + "/episodes.csv", 8));
 }
 
+TEST_F(TrainNodelet, RandomisedConditionsGiveTheSameTableAsTrainFast)
+{
+  // The simulator nodelet draws each episode's conditions at its reset as train_fast does.
+  const std::string nodelet = (dir_ / "randomised").string();
+  const std::string fast = (dir_ / "fast_randomised").string();
+  ASSERT_EQ(launchChecked("--expect " + nodelet +
+                              "/q_table.yaml train.launch episodes:=12 seed:=3 lockstep:=true nodelet:=true "
+                              "randomise_latency:=0,0.15 randomise_dropout:=0,0.05 randomise_scan_rate:=5,10 "
+                              "randomise_accel_limits:=0.5 out:=" +
+                              nodelet,
+                          11768, "randomised.txt"),
+            0)
+      << readFile(dir_ / "randomised.txt");
+  ASSERT_EQ(shell(std::string(TRAIN_FAST_PATH) +
+                  " --quiet --episodes 12 --seed 3 --randomise-latency 0,0.15 --randomise-dropout 0,0.05 "
+                  "--randomise-scan-rate 5,10 --randomise-accel-limits 0.5 --out " +
+                  fast + " > " + (dir_ / "fast.txt").string() + " 2>&1"),
+            0)
+      << readFile(dir_ / "fast.txt");
+  const std::string table = statesOf(nodelet + "/q_table.yaml");
+  ASSERT_FALSE(table.empty());
+  EXPECT_EQ(table, statesOf(fast + "/q_table.yaml"));
+  const std::string episodes = leadingColumns(nodelet + "/episodes.csv", 8);
+  EXPECT_EQ(std::count(episodes.begin(), episodes.end(), '\n'), 13) << episodes;  // header + 12
+  EXPECT_EQ(episodes, leadingColumns(fast + "/episodes.csv", 8));
+}
+
 TEST_F(TrainNodelet, PlainRoslaunchEndsWhenTheLearnerNodeletIsDone)
 {
   const std::string out = (dir_ / "run").string();
