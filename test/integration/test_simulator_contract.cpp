@@ -10,7 +10,9 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <string>
 #include <sys/wait.h>
+#include <utility>
 
 #include "brute_force_ray.hpp"
 #include "sim_client.hpp"
@@ -279,6 +281,32 @@ TEST(SimulatorContract, AStartWhoseFootprintOverlapsAWallExitsNonZeroNamingTheSt
   EXPECT_NE(WEXITSTATUS(status), 0) << output;
   EXPECT_NE(output.find(bad + ": starts[1].pose: the robot's footprint there"), std::string::npos) << output;
   EXPECT_NE(output.find("overlaps wall 'thin'"), std::string::npos) << output;
+}
+
+TEST(SimulatorContract, BadSimToRealParametersExitNonZeroNamingTheParameter)
+{
+  const std::pair<const char*, const char*> bad[] = {
+    { "_latency:=2.0", "parameter /bad_param_test/bad_param_sim/latency: must be in [0, 1" },
+    { "_dropout:=1.5", "parameter /bad_param_test/bad_param_sim/dropout: must be a share in [0, 1]" },
+    { "_randomise_latency:=0.2,0.1", "/bad_param_test/bad_param_sim/randomise_latency: '0.2,0.1' needs finite MIN <= MAX" },
+    { "_randomise_scan_rate:=0,10", "parameter /bad_param_test/bad_param_sim/randomise_scan_rate: [0, 10] must lie within (0, 1000]" },
+    { "_randomise_accel_limits:=1.5", "parameter /bad_param_test/bad_param_sim/randomise_accel_limits: the chance" },
+  };
+  for (const auto& b : bad)
+  {
+    const std::string cmd = "timeout 60 " + std::string(SIMULATOR_EXE) +
+                            " __name:=bad_param_sim __ns:=/bad_param_test " + b.first + " 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    ASSERT_NE(pipe, nullptr);
+    std::string output;
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, pipe))
+      output += buf;
+    const int status = pclose(pipe);
+    ASSERT_TRUE(WIFEXITED(status)) << output;
+    EXPECT_EQ(WEXITSTATUS(status), 1) << b.first << "\n" << output;
+    EXPECT_NE(output.find(b.second), std::string::npos) << b.first << "\n" << output;
+  }
 }
 
 }  // namespace
