@@ -286,7 +286,7 @@ TEST(SimulatorContract, AStartWhoseFootprintOverlapsAWallExitsNonZeroNamingTheSt
 TEST(SimulatorContract, BadSimToRealParametersExitNonZeroNamingTheParameter)
 {
   const std::pair<const char*, const char*> bad[] = {
-    { "_latency:=2.0", "parameter /bad_param_test/bad_param_sim/latency: must be in [0, 1" },
+    { "_latency:=2.0", "parameter /bad_param_test/bad_param_sim/latency: must be in [0, 1] s" },
     { "_dropout:=1.5", "parameter /bad_param_test/bad_param_sim/dropout: must be a share in [0, 1]" },
     { "_randomise_latency:=0.2,0.1", "/bad_param_test/bad_param_sim/randomise_latency: '0.2,0.1' needs finite MIN <= MAX" },
     { "_randomise_scan_rate:=0,10", "parameter /bad_param_test/bad_param_sim/randomise_scan_rate: [0, 10] must lie within (0, 1000]" },
@@ -294,6 +294,8 @@ TEST(SimulatorContract, BadSimToRealParametersExitNonZeroNamingTheParameter)
   };
   for (const auto& b : bad)
   {
+    // A node's command-line parameters outlive it: each case clears the last one's first.
+    ros::param::del("/bad_param_test/bad_param_sim");
     const std::string cmd = "timeout 60 " + std::string(SIMULATOR_EXE) +
                             " __name:=bad_param_sim __ns:=/bad_param_test " + b.first + " 2>&1";
     FILE* pipe = popen(cmd.c_str(), "r");

@@ -86,7 +86,9 @@ std::string SimRandomisation::problem() const
   }
   if (accel_limits && !(*accel_limits >= 0.0 && *accel_limits <= 1.0))
   {
-    return "accel_limits: the chance " + std::to_string(*accel_limits) + " must lie within [0, 1]";
+    std::ostringstream out;
+    out << "accel_limits: the chance " << *accel_limits << " must lie within [0, 1]";
+    return out.str();
   }
   return "";
 }

@@ -42,7 +42,9 @@ void checkRealism(double latency, double dropout, const RobotConfig& robot)
   }
   if (!(latency >= 0.0 && latency <= kMaxLatency))
   {
-    throw std::invalid_argument("SimConfig: latency must be in [0, " + std::to_string(kMaxLatency) + "] s");
+    std::ostringstream why;
+    why << "SimConfig: latency must be in [0, " << kMaxLatency << "] s";
+    throw std::invalid_argument(why.str());
   }
   if (!(dropout >= 0.0 && dropout <= 1.0))
   {

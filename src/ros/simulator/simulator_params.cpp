@@ -2,6 +2,7 @@
 #include "simulator_params.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <string>
 
 namespace wallfollow_rl
@@ -88,7 +89,11 @@ bool readSimulatorParams(PrivateParams& params, const ros::NodeHandle& pnh, Simu
   if (!(p.odom_noise_linear >= 0.0) || !(p.odom_noise_angular >= 0.0))
     return bad("odom_noise_linear/odom_noise_angular", "must be >= 0");
   if (!(p.latency >= 0.0 && p.latency <= kMaxLatency))
-    return bad("latency", "must be in [0, " + std::to_string(kMaxLatency) + "] s");
+  {
+    std::ostringstream why;
+    why << "must be in [0, " << kMaxLatency << "] s";
+    return bad("latency", why.str());
+  }
   if (!(p.dropout >= 0.0 && p.dropout <= 1.0))
     return bad("dropout", "must be a share in [0, 1]");
   if (p.trail_length < 0)
