@@ -1,0 +1,80 @@
+name: pal_home
+description: "Source: pal-robotics/pal_gazebo_worlds@86d0a55c, worlds/home.world (Apache-2.0). Converted by convert_world.py (sdf home.world): 60 boxes, 8 circles, 8 starts; dropped: 6 box above the robot and the scan plane (0.420..0.440 m), 2 box above the robot and the scan plane (0.495..0.515 m), 5 box above the robot and the scan plane (0.500..0.520 m), 1 box above the robot and the scan plane (0.735..0.775 m), 1 box above the robot and the scan plane (0.785..0.815 m), 6 box above the robot and the scan plane (0.790..0.810 m), 1 box above the robot and the scan plane (0.985..1.015 m), 2 box above the robot and the scan plane (0.995..1.015 m), 5 box above the robot and the scan plane (1.000..1.020 m), 6 box above the robot and the scan plane (1.180..1.200 m), 7 box below 0.02 m (the floor), 2 cylinder above the robot and the scan plane (0.660..0.695 m), 2 cylinder above the robot and the scan plane (1.015..1.165 m), 14 mesh geometry (not a box, cylinder or sphere), 1 plane (the floor), 5 tilted cylinder (roll or pitch not 0)."
+walls:
+  - {name: "cabinet/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_back_plate", box: {center: [2.4489, -2.183038], size: [0.02, 0.45], yaw: 1.59663}}
+  - {name: "cabinet/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_left_plate", box: {center: [2.220048, -2.42403], size: [0.45, 0.02], yaw: 1.59663}}
+  - {name: "cabinet/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_right_plate", box: {center: [2.689892, -2.41189], size: [0.45, 0.02], yaw: 1.59663}}
+  - {name: "cabinet_0/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_back_plate", box: {center: [4.739654, -6.648326], size: [0.02, 0.45], yaw: 0.01487}}
+  - {name: "cabinet_0/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_left_plate", box: {center: [4.501186, -6.416846], size: [0.45, 0.02], yaw: 0.01487}}
+  - {name: "cabinet_0/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_right_plate", box: {center: [4.508174, -6.886794], size: [0.45, 0.02], yaw: 0.01487}}
+  - {name: "bookshelf/link/back", box: {center: [-8.86577, -2.21166], size: [0.9, 0.01], yaw: 0.0}}
+  - {name: "bookshelf/link/left_side", box: {center: [-8.41577, -2.41166], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf/link/right_side", box: {center: [-9.31577, -2.41166], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf/link/bottom", box: {center: [-8.86577, -2.41166], size: [0.88, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_0/link/back", box: {center: [-3.00004, -1.832059], size: [0.9, 0.01], yaw: -3.1216}}
+  - {name: "bookshelf_0/link/left_side", box: {center: [-3.453948, -1.641095], size: [0.02, 0.4], yaw: -3.1216}}
+  - {name: "bookshelf_0/link/right_side", box: {center: [-2.554128, -1.623103], size: [0.02, 0.4], yaw: -3.1216}}
+  - {name: "bookshelf_0/link/bottom", box: {center: [-3.004038, -1.632099], size: [0.88, 0.4], yaw: -3.1216}}
+  - {name: "bookshelf_1/link/back", box: {center: [-2.976388, 3.26894], size: [0.9, 0.01], yaw: -0.010391}}
+  - {name: "bookshelf_1/link/left_side", box: {center: [-2.528491, 3.064275], size: [0.02, 0.4], yaw: -0.010391}}
+  - {name: "bookshelf_1/link/right_side", box: {center: [-3.428442, 3.073626], size: [0.02, 0.4], yaw: -0.010391}}
+  - {name: "bookshelf_1/link/bottom", box: {center: [-2.978466, 3.068951], size: [0.88, 0.4], yaw: -0.010391}}
+  - {name: "cabinet_1/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_back_plate", box: {center: [-9.570268, -7.31012], size: [0.02, 0.45], yaw: -3.09911}}
+  - {name: "cabinet_1/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_left_plate", box: {center: [-9.3255, -7.534928], size: [0.45, 0.02], yaw: -3.09911}}
+  - {name: "cabinet_1/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_right_plate", box: {center: [-9.34546, -7.065352], size: [0.45, 0.02], yaw: -3.09911}}
+  - {name: "cabinet_2/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_back_plate", box: {center: [-8.174776, 3.245769], size: [0.02, 0.45], yaw: 1.59163}}
+  - {name: "cabinet_2/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_left_plate", box: {center: [-8.404829, 3.005924], size: [0.45, 0.02], yaw: 1.59163}}
+  - {name: "cabinet_2/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_right_plate", box: {center: [-7.934931, 3.015716], size: [0.45, 0.02], yaw: 1.59163}}
+  - {name: "bookshelf_2/link/back", box: {center: [-2.84256, -12.3107], size: [0.9, 0.01], yaw: -1.57079}}
+  - {name: "bookshelf_2/link/left_side", box: {center: [-3.042557, -12.760701], size: [0.02, 0.4], yaw: -1.57079}}
+  - {name: "bookshelf_2/link/right_side", box: {center: [-3.042563, -11.860701], size: [0.02, 0.4], yaw: -1.57079}}
+  - {name: "bookshelf_2/link/bottom", box: {center: [-3.04256, -12.310701], size: [0.88, 0.4], yaw: -1.57079}}
+  - {name: "table_0/link/front_left_leg", circle: {center: [0.855656, -9.864015], radius: 0.02}}
+  - {name: "table_0/link/front_right_leg", circle: {center: [1.615557, -9.851762], radius: 0.02}}
+  - {name: "table_0/link/back_right_leg", circle: {center: [1.637484, -11.211585], radius: 0.02}}
+  - {name: "table_0/link/back_left_leg", circle: {center: [0.877583, -11.223838], radius: 0.02}}
+  - {name: "cabinet_3/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_back_plate", box: {center: [-8.135554, -1.753142], size: [0.02, 0.45], yaw: -1.54349}}
+  - {name: "cabinet_3/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_left_plate", box: {center: [-7.907058, -1.511814], size: [0.45, 0.02], yaw: -1.54349}}
+  - {name: "cabinet_3/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_right_plate", box: {center: [-8.376882, -1.524646], size: [0.45, 0.02], yaw: -1.54349}}
+  - {name: "bookshelf_3/link/back", box: {center: [-1.6513, -7.6374], size: [0.9, 0.01], yaw: 0.0}}
+  - {name: "bookshelf_3/link/left_side", box: {center: [-1.2013, -7.8374], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_3/link/right_side", box: {center: [-2.1013, -7.8374], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_3/link/bottom", box: {center: [-1.6513, -7.8374], size: [0.88, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_4/link/back", box: {center: [4.472201, -1.67295], size: [0.9, 0.01], yaw: 3.13785}}
+  - {name: "bookshelf_4/link/left_side", box: {center: [4.022953, -1.471267], size: [0.02, 0.4], yaw: 3.13785}}
+  - {name: "bookshelf_4/link/right_side", box: {center: [4.922947, -1.474636], size: [0.02, 0.4], yaw: 3.13785}}
+  - {name: "bookshelf_4/link/bottom", box: {center: [4.47295, -1.472951], size: [0.88, 0.4], yaw: 3.13785}}
+  - {name: "cabinet_4/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_back_plate", box: {center: [-9.53438, -13.411308], size: [0.02, 0.45], yaw: -3.14156}}
+  - {name: "cabinet_4/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_left_plate", box: {center: [-9.299372, -13.6463], size: [0.45, 0.02], yaw: -3.14156}}
+  - {name: "cabinet_4/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_right_plate", box: {center: [-9.299388, -13.1763], size: [0.45, 0.02], yaw: -3.14156}}
+  - {name: "cabinet_1/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_back_plate_2", box: {center: [-9.570268, -7.31012], size: [0.02, 0.45], yaw: -3.09911}}
+  - {name: "cabinet_1/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_left_plate_2", box: {center: [-9.3255, -7.534928], size: [0.45, 0.02], yaw: -3.09911}}
+  - {name: "cabinet_1/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_right_plate_2", box: {center: [-9.34546, -7.065352], size: [0.45, 0.02], yaw: -3.09911}}
+  - {name: "home_walls/Wall_10/Wall_10_Collision", box: {center: [-2.23267, 3.44703], size: [15.25, 0.15], yaw: 3.14159}}
+  - {name: "home_walls/Wall_14/Wall_14_Collision", box: {center: [3.65349, -2.02015], size: [3.25, 0.15], yaw: 0.0}}
+  - {name: "home_walls/Wall_16/Wall_16_Collision", box: {center: [2.10349, -0.22015], size: [3.75, 0.15], yaw: 1.5708}}
+  - {name: "home_walls/Wall_18/Wall_18_Collision", box: {center: [-3.081283, -1.9909], size: [4.75, 0.15], yaw: 3.14159}}
+  - {name: "home_walls/Wall_20/Wall_20_Collision", box: {center: [-8.71743, -1.9909], size: [2.25, 0.15], yaw: 0.0}}
+  - {name: "home_walls/Wall_25/Wall_25_Collision", box: {center: [-2.76248, -12.70309], size: [2.5, 0.15], yaw: 1.5708}}
+  - {name: "home_walls/Wall_27/Wall_27_Collision", box: {center: [-2.76248, -5.587365], size: [7.25, 0.15], yaw: 1.5708}}
+  - {name: "home_walls/Wall_29/Wall_29_Collision", box: {center: [-0.96248, -7.36844], size: [3.75, 0.15], yaw: 0.0}}
+  - {name: "home_walls/Wall_35/Wall_35_Collision", box: {center: [4.00938, -7.40382], size: [2.75, 0.15], yaw: 0.0}}
+  - {name: "home_walls/Wall_7/Wall_7_Collision", box: {center: [-9.78267, -5.22797], size: [17.5, 0.15], yaw: -1.5708}}
+  - {name: "home_walls/Wall_8/Wall_8_Collision", box: {center: [-2.23267, -13.90297], size: [15.25, 0.15], yaw: 0.0}}
+  - {name: "home_walls/Wall_9/Wall_9_Collision", box: {center: [5.31733, -5.22797], size: [17.5, 0.15], yaw: 1.5708}}
+  - {name: "cafe_table/link/column", box: {center: [-6.62411, -7.41593], size: [0.042, 0.042], yaw: 0.0}}
+  - {name: "cafe_table/link/base", box: {center: [-6.62411, -7.41593], size: [0.56, 0.56], yaw: 0.0}}
+  - {name: "table_1/wallWithREEMphoto_body/collision", box: {center: [-2.6622, -4.80329], size: [0.05, 1.0], yaw: 0.00002}}
+  - {name: "table_2/link/front_left_leg", circle: {center: [-6.52742, -4.58079], radius: 0.02}}
+  - {name: "table_2/link/front_right_leg", circle: {center: [-6.52742, -5.34079], radius: 0.02}}
+  - {name: "table_2/link/back_right_leg", circle: {center: [-7.48742, -5.34079], radius: 0.02}}
+  - {name: "table_2/link/back_left_leg", circle: {center: [-7.48742, -4.58079], radius: 0.02}}
+starts:
+  - {name: s1, pose: [-9.207697549, -12.727972112, -1.570800000000]}
+  - {name: s2, pose: [4.742300614, 2.772027888, 1.570800000000]}
+  - {name: s3, pose: [-9.207646124, 1.272027888, -1.570800000000]}
+  - {name: s4, pose: [4.742352039, -11.227972112, 1.570800000000]}
+  - {name: s5, pose: [-2.137195000, -5.053279500, -1.570776326795]}
+  - {name: s6, pose: [-1.982670000, -13.327970000, -0.000000000000]}
+  - {name: s7, pose: [-9.207671837, -5.727972112, -1.570800000000]}
+  - {name: s8, pose: [4.742326327, -4.227972112, 1.570800000000]}

@@ -1,0 +1,87 @@
+name: pal_pal_office
+description: "Source: pal-robotics/pal_gazebo_worlds@86d0a55c, worlds/pal_office.world (Apache-2.0). Converted by convert_world.py (sdf pal_office.world): 75 boxes, 0 circles, 8 starts; dropped: 4 box above the robot and the scan plane (1.100..2.780 m), 1 box above the robot and the scan plane (2.050..2.780 m), 2 box above the robot and the scan plane (2.100..2.780 m), 1 box above the robot and the scan plane (2.200..2.780 m), 4 box above the robot and the scan plane (2.700..2.780 m), 1 plane (the floor)."
+walls:
+  - {name: "PAL_office/Wall_10/Wall_10_Collision", box: {center: [10.1005, 8.10601], size: [6.73478, 0.2], yaw: 1.85624}}
+  - {name: "PAL_office/Wall_101/Wall_101_Collision", box: {center: [-14.001, 4.22701], size: [0.35, 0.1], yaw: -2.87429}}
+  - {name: "PAL_office/Wall_103/Wall_103_Collision", box: {center: [-13.915, 4.38001], size: [0.35, 0.1], yaw: 1.85075}}
+  - {name: "PAL_office/Wall_113/Wall_113_Collision", box: {center: [-13.9885, 3.88001], size: [0.183, 0.1], yaw: 0.268366}}
+  - {name: "PAL_office/Wall_118/Wall_118_Collision", box: {center: [-13.996, 4.05551], size: [0.252054, 0.1], yaw: -1.31147}}
+  - {name: "PAL_office/Wall_12/Wall_12_Collision", box: {center: [-10.23199, -5.61199], size: [2.648, 0.2], yaw: -2.8652}}
+  - {name: "PAL_office/Wall_121/Wall_121_Collision", box: {center: [-5.76149, 0.21201], size: [1.01214, 0.1], yaw: 0.266252}}
+  - {name: "PAL_office/Wall_122/Wall_122_Collision", box: {center: [-5.24649, 0.06201], size: [0.660446, 0.1], yaw: -1.29985}}
+  - {name: "PAL_office/Wall_127/Wall_127_Collision", box: {center: [-6.11149, -0.182989], size: [0.678705, 0.1], yaw: -1.25451}}
+  - {name: "PAL_office/Wall_128/Wall_128_Collision", box: {center: [-5.63149, -0.342989], size: [0.913204, 0.1], yaw: 0.286745}}
+  - {name: "PAL_office/Wall_133/Wall_133_Collision", box: {center: [2.37451, 2.66401], size: [0.754498, 0.1], yaw: 0.275362}}
+  - {name: "PAL_office/Wall_134/Wall_134_Collision", box: {center: [2.77951, 2.45301], size: [0.726947, 0.1], yaw: -1.27934}}
+  - {name: "PAL_office/Wall_14/Wall_14_Collision", box: {center: [-7.93049, -9.25999], size: [8.475, 0.2], yaw: -1.29568}}
+  - {name: "PAL_office/Wall_140/Wall_140_Collision", box: {center: [2.15251, 2.27451], size: [0.729033, 0.1], yaw: -1.27066}}
+  - {name: "PAL_office/Wall_142/Wall_142_Collision", box: {center: [2.57151, 2.06601], size: [0.721105, 0.1], yaw: -2.85754}}
+  - {name: "PAL_office/Wall_145/Wall_145_Collision", box: {center: [6.88901, -5.08549], size: [8.27375, 0.1], yaw: -1.27598}}
+  - {name: "PAL_office/Wall_147/Wall_147_Collision", box: {center: [4.94751, -1.379989], size: [1.6624, 0.1], yaw: -2.87613}}
+  - {name: "PAL_office/Wall_150/Wall_150_Collision_0", box: {center: [7.313486, -5.97313], size: [0.2671, 0.1], yaw: 0.289894}}
+  - {name: "PAL_office/Wall_150/Wall_150_Collision_1", box: {center: [9.78087, -5.237116], size: [3.24255, 0.1], yaw: 0.289894}}
+  - {name: "PAL_office/Wall_153/Wall_153_Collision", box: {center: [10.9955, -7.18599], size: [2.08407, 0.1], yaw: -2.85014}}
+  - {name: "PAL_office/Wall_154/Wall_154_Collision", box: {center: [10.176, -7.92449], size: [1.04397, 0.1], yaw: -1.29061}}
+  - {name: "PAL_office/Wall_158/Wall_158_Collision", box: {center: [-4.20649, -3.89249], size: [3.52366, 0.1], yaw: 0.269352}}
+  - {name: "PAL_office/Wall_16/Wall_16_Collision_0", box: {center: [11.30393, -8.239539], size: [2.04382, 0.2], yaw: -2.87199}}
+  - {name: "PAL_office/Wall_16/Wall_16_Collision_1", box: {center: [1.798515, -10.866174], size: [17.6795, 0.2], yaw: -2.87199}}
+  - {name: "PAL_office/Wall_160/Wall_160_Collision", box: {center: [0.79301, -2.50349], size: [3.56369, 0.1], yaw: 0.269139}}
+  - {name: "PAL_office/Wall_162/Wall_162_Collision", box: {center: [-8.30849, -5.02049], size: [1.39174, 0.1], yaw: -2.86808}}
+  - {name: "PAL_office/Wall_164/Wall_164_Collision", box: {center: [1.85601, -6.47899], size: [8.25895, 0.1], yaw: -1.3012}}
+  - {name: "PAL_office/Wall_166/Wall_166_Collision", box: {center: [-3.06049, -7.85199], size: [8.22, 0.1], yaw: -1.28668}}
+  - {name: "PAL_office/Wall_168/Wall_168_Collision", box: {center: [3.88801, -3.31549], size: [0.743567, 0.1], yaw: 0.288331}}
+  - {name: "PAL_office/Wall_169/Wall_169_Collision", box: {center: [4.27451, -3.51399], size: [0.700613, 0.1], yaw: -1.30805}}
+  - {name: "PAL_office/Wall_171/Wall_171_Collision", box: {center: [3.65701, -3.69649], size: [0.699643, 0.1], yaw: -1.30923}}
+  - {name: "PAL_office/Wall_172/Wall_172_Collision", box: {center: [4.04351, -3.89499], size: [0.74415, 0.1], yaw: 0.286402}}
+  - {name: "PAL_office/Wall_178/Wall_178_Collision", box: {center: [5.36001, -8.86249], size: [0.577966, 0.1], yaw: -2.89002}}
+  - {name: "PAL_office/Wall_179/Wall_179_Collision", box: {center: [5.20601, -9.21149], size: [0.699835, 0.1], yaw: -1.30923}}
+  - {name: "PAL_office/Wall_181/Wall_181_Collision", box: {center: [5.66901, -9.09249], size: [0.699779, 0.1], yaw: -1.30923}}
+  - {name: "PAL_office/Wall_182/Wall_182_Collision", box: {center: [5.51501, -9.44149], size: [0.578048, 0.1], yaw: -2.89002}}
+  - {name: "PAL_office/Wall_185/Wall_185_Collision", box: {center: [3.28501, -9.98999], size: [0.75, 0.1], yaw: -1.3206}}
+  - {name: "PAL_office/Wall_189/Wall_189_Collision", box: {center: [3.02201, -9.72399], size: [0.478287, 0.1], yaw: -2.87929}}
+  - {name: "PAL_office/Wall_191/Wall_191_Collision", box: {center: [-5.71249, -11.9095], size: [2.70029, 0.1], yaw: 0.261767}}
+  - {name: "PAL_office/Wall_192/Wall_192_Collision", box: {center: [-4.34599, -11.985], size: [0.952808, 0.1], yaw: -1.30876}}
+  - {name: "PAL_office/Wall_194/Wall_194_Collision", box: {center: [-2.62899, -10.93999], size: [0.950031, 0.1], yaw: 0.261815}}
+  - {name: "PAL_office/Wall_196/Wall_196_Collision", box: {center: [-2.90449, -11.525], size: [1.08791, 0.1], yaw: -1.29389}}
+  - {name: "PAL_office/Wall_200/Wall_200_Collision", box: {center: [-4.48749, -5.94449], size: [0.699598, 0.1], yaw: -1.30762}}
+  - {name: "PAL_office/Wall_202/Wall_202_Collision", box: {center: [-4.21049, -5.55299], size: [0.838717, 0.1], yaw: 0.279787}}
+  - {name: "PAL_office/Wall_204/Wall_204_Collision", box: {center: [-4.04199, -6.13399], size: [0.862099, 0.1], yaw: 0.265676}}
+  - {name: "PAL_office/Wall_21/Wall_21_Collision", box: {center: [9.873, 4.62701], size: [2.596, 0.2], yaw: -2.85034}}
+  - {name: "PAL_office/Wall_28/Wall_28_Collision", box: {center: [10.575, -1.925489], size: [12.756, 0.2], yaw: 1.86035}}
+  - {name: "PAL_office/Wall_33/Wall_33_Collision", box: {center: [-3.22699, 3.43951], size: [1.65613, 0.2], yaw: -1.31033}}
+  - {name: "PAL_office/Wall_38/Wall_38_Collision", box: {center: [-6.93999, 6.27151], size: [0.558077, 0.1], yaw: -1.29459}}
+  - {name: "PAL_office/Wall_39/Wall_39_Collision", box: {center: [-7.34099, 5.92601], size: [1.06, 0.1], yaw: -2.87817}}
+  - {name: "PAL_office/Wall_4/Wall_4_Collision", box: {center: [-12.889, -0.705989], size: [11.09, 0.2], yaw: 1.84598}}
+  - {name: "PAL_office/Wall_40/Wall_40_Collision", box: {center: [-7.86699, 6.01151], size: [0.538963, 0.1], yaw: 1.85942}}
+  - {name: "PAL_office/Wall_43/Wall_43_Collision", box: {center: [-0.610492, 4.84601], size: [3.24124, 0.1], yaw: 0.267369}}
+  - {name: "PAL_office/Wall_45/Wall_45_Collision", box: {center: [2.68951, 5.76601], size: [1.91692, 0.1], yaw: 0.273009}}
+  - {name: "PAL_office/Wall_47/Wall_47_Collision", box: {center: [4.92701, 6.39951], size: [1.06, 0.1], yaw: 0.271003}}
+  - {name: "PAL_office/Wall_50/Wall_50_Collision", box: {center: [5.18151, 7.60301], size: [4.61888, 0.1], yaw: 1.85013}}
+  - {name: "PAL_office/Wall_52/Wall_52_Collision", box: {center: [-0.469492, 6.64401], size: [3.325, 0.1], yaw: 1.84586}}
+  - {name: "PAL_office/Wall_54/Wall_54_Collision", box: {center: [2.39901, 6.96351], size: [5.612, 0.1], yaw: 0.27653}}
+  - {name: "PAL_office/Wall_59/Wall_59_Collision", box: {center: [6.85401, 10.0345], size: [0.857773, 0.1], yaw: -1.27744}}
+  - {name: "PAL_office/Wall_6/Wall_6_Collision_0", box: {center: [7.651481, 10.805246], size: [3.37984, 0.2], yaw: -2.86398}}
+  - {name: "PAL_office/Wall_6/Wall_6_Collision_1", box: {center: [1.208085, 8.969063], size: [8.17996, 0.2], yaw: -2.86398}}
+  - {name: "PAL_office/Wall_6/Wall_6_Collision_2", box: {center: [-9.332361, 5.965338], size: [10.2802, 0.2], yaw: -2.86398}}
+  - {name: "PAL_office/Wall_60/Wall_60_Collision", box: {center: [7.20951, 9.7475], size: [0.61465, 0.1], yaw: 0.297785}}
+  - {name: "PAL_office/Wall_61/Wall_61_Collision", box: {center: [7.41351, 9.9855], size: [0.435541, 0.1], yaw: 1.82372}}
+  - {name: "PAL_office/Wall_62/Wall_62_Collision", box: {center: [7.57201, 10.201], size: [0.514773, 0.1], yaw: 0.258428}}
+  - {name: "PAL_office/Wall_63/Wall_63_Collision", box: {center: [7.71601, 10.462], size: [0.530853, 0.1], yaw: 1.83603}}
+  - {name: "PAL_office/Wall_65/Wall_65_Collision", box: {center: [1.17451, 4.04351], size: [5.92278, 0.1], yaw: 0.269641}}
+  - {name: "PAL_office/Wall_66/Wall_66_Collision", box: {center: [4.44901, 3.18951], size: [3.49145, 0.1], yaw: -1.29084}}
+  - {name: "PAL_office/Wall_77/Wall_77_Collision_0", box: {center: [4.771793, 3.138948], size: [0.57715, 0.1], yaw: 0.293277}}
+  - {name: "PAL_office/Wall_77/Wall_77_Collision_1", box: {center: [7.275122, 3.894916], size: [2.81282, 0.1], yaw: 0.293277}}
+  - {name: "PAL_office/Wall_79/Wall_79_Collision", box: {center: [-7.94949, 2.45801], size: [1.70732, 0.1], yaw: 0.290265}}
+  - {name: "PAL_office/Wall_81/Wall_81_Collision", box: {center: [-5.10949, 3.25301], size: [1.67974, 0.1], yaw: 0.275691}}
+  - {name: "PAL_office/Wall_84/Wall_84_Collision", box: {center: [-12.185, -2.19749], size: [0.371808, 0.1], yaw: 0.256575}}
+  - {name: "PAL_office/Wall_88/Wall_88_Collision", box: {center: [-12.322, -1.694489], size: [0.37214, 0.1], yaw: 0.256575}}
+  - {name: "PAL_office/Wall_89/Wall_89_Collision", box: {center: [-12.122, -1.911489], size: [0.621579, 0.1], yaw: -1.30488}}
+starts:
+  - {name: s1, pose: [-6.877650779, -10.781183471, -1.295680000000]}
+  - {name: s2, pose: [8.820819911, 10.335902121, 1.856240000000]}
+  - {name: s3, pose: [11.392996024, -7.640959131, -2.850140000000]}
+  - {name: s4, pose: [-8.394240092, 5.854961796, 1.859420000000]}
+  - {name: s5, pose: [0.646764158, -1.973289893, 0.269139000000]}
+  - {name: s6, pose: [-11.700196482, -2.708299215, -1.295612653590]}
+  - {name: s7, pose: [9.000641382, 1.257496225, 1.860350000000]}
+  - {name: s8, pose: [0.170380725, 8.049459913, -2.863980000000]}

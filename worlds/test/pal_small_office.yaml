@@ -1,0 +1,80 @@
+name: pal_small_office
+description: "Source: pal-robotics/pal_gazebo_worlds@86d0a55c, worlds/small_office.world (Apache-2.0). Converted by convert_world.py (sdf small_office.world): 56 boxes, 12 circles, 8 starts; dropped: 8 box above the robot and the scan plane (0.420..0.440 m), 6 box above the robot and the scan plane (0.500..0.520 m), 8 box above the robot and the scan plane (0.790..0.810 m), 3 box above the robot and the scan plane (0.985..1.015 m), 6 box above the robot and the scan plane (1.000..1.020 m), 8 box above the robot and the scan plane (1.180..1.200 m), 6 box below 0.02 m (the floor), 1 plane (the floor)."
+walls:
+  - {name: "wall_1_model/wall_1_body/collision", box: {center: [0.0, -13.0], size: [10.0, 0.2], yaw: 0.0}}
+  - {name: "wall_2_model/wall_2_body/collision", box: {center: [0.0, 2.0], size: [10.0, 0.2], yaw: 0.0}}
+  - {name: "wall_3_model/wall_3_body/collision", box: {center: [-5.0, -5.5], size: [0.2, 15.0], yaw: 0.0}}
+  - {name: "wall_4_model/wall_4_body/collision", box: {center: [5.0, -5.5], size: [0.2, 15.0], yaw: 0.0}}
+  - {name: "wall_5_model/wall_5_body/collision", box: {center: [-2.25, -3.0], size: [5.5, 0.2], yaw: 0.0}}
+  - {name: "wall_6_model/wall_6_body/collision", box: {center: [3.75, -3.0], size: [2.5, 0.2], yaw: 0.0}}
+  - {name: "cabinet/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_back_plate", box: {center: [2.235, 1.0], size: [0.02, 0.45], yaw: 0.0}}
+  - {name: "cabinet/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_left_plate", box: {center: [2.0, 1.235], size: [0.45, 0.02], yaw: 0.0}}
+  - {name: "cabinet/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_right_plate", box: {center: [2.0, 0.765], size: [0.45, 0.02], yaw: 0.0}}
+  - {name: "cabinet_0/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_back_plate", box: {center: [2.75073, -5.43949], size: [0.02, 0.45], yaw: 0.0}}
+  - {name: "cabinet_0/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_left_plate", box: {center: [2.51573, -5.20449], size: [0.45, 0.02], yaw: 0.0}}
+  - {name: "cabinet_0/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_right_plate", box: {center: [2.51573, -5.67449], size: [0.45, 0.02], yaw: 0.0}}
+  - {name: "bookshelf/link/back", box: {center: [2.0, -9.54901], size: [0.9, 0.01], yaw: 0.0}}
+  - {name: "bookshelf/link/left_side", box: {center: [2.45, -9.74901], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf/link/right_side", box: {center: [1.55, -9.74901], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf/link/bottom", box: {center: [2.0, -9.74901], size: [0.88, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_0/link/back", box: {center: [-2.49657, -1.57394], size: [0.9, 0.01], yaw: 0.0}}
+  - {name: "bookshelf_0/link/left_side", box: {center: [-2.04657, -1.77394], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_0/link/right_side", box: {center: [-2.94657, -1.77394], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_0/link/bottom", box: {center: [-2.49657, -1.77394], size: [0.88, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_1/link/back", box: {center: [-2.49816, 1.47285], size: [0.9, 0.01], yaw: 0.0}}
+  - {name: "bookshelf_1/link/left_side", box: {center: [-2.04816, 1.27285], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_1/link/right_side", box: {center: [-2.94816, 1.27285], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_1/link/bottom", box: {center: [-2.49816, 1.27285], size: [0.88, 0.4], yaw: 0.0}}
+  - {name: "table/link/front_left_leg", circle: {center: [-0.32, -8.62], radius: 0.02}}
+  - {name: "table/link/front_right_leg", circle: {center: [-0.32, -9.38], radius: 0.02}}
+  - {name: "table/link/back_right_leg", circle: {center: [-1.68, -9.38], radius: 0.02}}
+  - {name: "table/link/back_left_leg", circle: {center: [-1.68, -8.62], radius: 0.02}}
+  - {name: "cabinet_1/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_back_plate", box: {center: [-2.765, -4.40005], size: [0.02, 0.45], yaw: 0.0}}
+  - {name: "cabinet_1/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_left_plate", box: {center: [-3.0, -4.16505], size: [0.45, 0.02], yaw: 0.0}}
+  - {name: "cabinet_1/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_right_plate", box: {center: [-3.0, -4.63505], size: [0.45, 0.02], yaw: 0.0}}
+  - {name: "cabinet_2/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_back_plate", box: {center: [-1.25683, -4.45622], size: [0.02, 0.45], yaw: 0.0}}
+  - {name: "cabinet_2/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_left_plate", box: {center: [-1.49183, -4.22122], size: [0.45, 0.02], yaw: 0.0}}
+  - {name: "cabinet_2/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_right_plate", box: {center: [-1.49183, -4.69122], size: [0.45, 0.02], yaw: 0.0}}
+  - {name: "bookshelf_2/link/back", box: {center: [-3.41849, -6.995], size: [0.9, 0.01], yaw: 0.0}}
+  - {name: "bookshelf_2/link/left_side", box: {center: [-2.96849, -7.195], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_2/link/right_side", box: {center: [-3.86849, -7.195], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_2/link/bottom", box: {center: [-3.41849, -7.195], size: [0.88, 0.4], yaw: 0.0}}
+  - {name: "table_0/link/front_left_leg", circle: {center: [-0.32, -6.62], radius: 0.02}}
+  - {name: "table_0/link/front_right_leg", circle: {center: [-0.32, -7.38], radius: 0.02}}
+  - {name: "table_0/link/back_right_leg", circle: {center: [-1.68, -7.38], radius: 0.02}}
+  - {name: "table_0/link/back_left_leg", circle: {center: [-1.68, -6.62], radius: 0.02}}
+  - {name: "table_1/link/front_left_leg", circle: {center: [-0.32, -10.62], radius: 0.02}}
+  - {name: "table_1/link/front_right_leg", circle: {center: [-0.32, -11.38], radius: 0.02}}
+  - {name: "table_1/link/back_right_leg", circle: {center: [-1.68, -11.38], radius: 0.02}}
+  - {name: "table_1/link/back_left_leg", circle: {center: [-1.68, -10.62], radius: 0.02}}
+  - {name: "cabinet_3/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_back_plate", box: {center: [3.235, -1.0], size: [0.02, 0.45], yaw: 0.0}}
+  - {name: "cabinet_3/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_left_plate", box: {center: [3.0, -0.765], size: [0.45, 0.02], yaw: 0.0}}
+  - {name: "cabinet_3/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_right_plate", box: {center: [3.0, -1.235], size: [0.45, 0.02], yaw: 0.0}}
+  - {name: "bookshelf_3/link/back", box: {center: [2.45055, -11.995], size: [0.9, 0.01], yaw: 0.0}}
+  - {name: "bookshelf_3/link/left_side", box: {center: [2.90055, -12.195], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_3/link/right_side", box: {center: [2.00055, -12.195], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_3/link/bottom", box: {center: [2.45055, -12.195], size: [0.88, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_4/link/back", box: {center: [2.51316, -7.995], size: [0.9, 0.01], yaw: 0.0}}
+  - {name: "bookshelf_4/link/left_side", box: {center: [2.96316, -8.195], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_4/link/right_side", box: {center: [2.06316, -8.195], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_4/link/bottom", box: {center: [2.51316, -8.195], size: [0.88, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_5/link/back", box: {center: [-3.53929, -10.41722], size: [0.9, 0.01], yaw: 0.0}}
+  - {name: "bookshelf_5/link/left_side", box: {center: [-3.08929, -10.61722], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_5/link/right_side", box: {center: [-3.98929, -10.61722], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_5/link/bottom", box: {center: [-3.53929, -10.61722], size: [0.88, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_6/link/back", box: {center: [-4.0, -5.46965], size: [0.9, 0.01], yaw: 0.0}}
+  - {name: "bookshelf_6/link/left_side", box: {center: [-3.55, -5.66965], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_6/link/right_side", box: {center: [-4.45, -5.66965], size: [0.02, 0.4], yaw: 0.0}}
+  - {name: "bookshelf_6/link/bottom", box: {center: [-4.0, -5.66965], size: [0.88, 0.4], yaw: 0.0}}
+  - {name: "cabinet_4/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_back_plate", box: {center: [-0.302023, -2.0], size: [0.02, 0.45], yaw: 0.0}}
+  - {name: "cabinet_4/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_left_plate", box: {center: [-0.537023, -1.765], size: [0.45, 0.02], yaw: 0.0}}
+  - {name: "cabinet_4/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_right_plate", box: {center: [-0.537023, -2.235], size: [0.45, 0.02], yaw: 0.0}}
+starts:
+  - {name: s1, pose: [-4.400000000, -12.250000000, -1.570796326795]}
+  - {name: s2, pose: [4.250000000, 1.400000000, -3.141592653590]}
+  - {name: s3, pose: [4.400000000, -8.250000000, 1.570796326795]}
+  - {name: s4, pose: [-4.400000000, -2.250000000, -1.570796326795]}
+  - {name: s5, pose: [-2.458490000, -7.195000000, -1.570796326795]}
+  - {name: s6, pose: [1.250000000, -12.400000000, -0.000000000000]}
+  - {name: s7, pose: [-0.750000000, 1.400000000, -3.141592653590]}
+  - {name: s8, pose: [2.750000000, -3.600000000, -3.141592653590]}

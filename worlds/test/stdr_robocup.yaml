@@ -1,0 +1,67 @@
+name: stdr_robocup
+description: "Source: turtlebot/turtlebot_simulator@beae4b3c, turtlebot_stdr/maps/robocup.png (BSD). Converted by convert_world.py (grid robocup.yaml): 55 boxes, 0 circles, 8 starts; dropped: nothing."
+walls:
+  - {name: "cells1", box: {center: [11.535, 21.75], size: [23.07, 0.24], yaw: 0.0}}
+  - {name: "cells2", box: {center: [6.42, 20.82], size: [12.84, 1.62], yaw: 0.0}}
+  - {name: "cells3", box: {center: [19.56, 20.835], size: [7.02, 1.59], yaw: 0.0}}
+  - {name: "cells4", box: {center: [18.75, 20.025], size: [8.64, 0.03], yaw: 0.0}}
+  - {name: "cells5", box: {center: [5.61, 19.2], size: [11.22, 1.62], yaw: 0.0}}
+  - {name: "cells6", box: {center: [15.255, 19.2], size: [1.65, 1.62], yaw: 0.0}}
+  - {name: "cells7", box: {center: [20.37, 19.2], size: [5.4, 1.62], yaw: 0.0}}
+  - {name: "cells8", box: {center: [12.885, 17.61], size: [0.15, 1.62], yaw: 0.0}}
+  - {name: "cells9", box: {center: [4.8, 16.77], size: [9.6, 3.24], yaw: 0.0}}
+  - {name: "cells10", box: {center: [21.18, 17.58], size: [3.78, 1.62], yaw: 0.0}}
+  - {name: "cells11", box: {center: [11.205, 16.065], size: [0.15, 1.53], yaw: 0.0}}
+  - {name: "cells12", box: {center: [13.635, 16.05], size: [1.65, 1.5], yaw: 0.0}}
+  - {name: "cells13", box: {center: [21.99, 15.96], size: [2.16, 1.62], yaw: 0.0}}
+  - {name: "cells14", box: {center: [12.795, 15.225], size: [3.33, 0.15], yaw: 0.0}}
+  - {name: "cells15", box: {center: [18.48, 15.165], size: [1.68, 0.15], yaw: 0.0}}
+  - {name: "cells16", box: {center: [16.095, 14.4], size: [0.15, 1.62], yaw: 0.0}}
+  - {name: "cells17", box: {center: [3.18, 14.355], size: [6.36, 1.59], yaw: 0.0}}
+  - {name: "cells18", box: {center: [12.885, 13.56], size: [0.15, 3.18], yaw: 0.0}}
+  - {name: "cells19", box: {center: [14.385, 13.59], size: [0.15, 3.12], yaw: 0.0}}
+  - {name: "cells20", box: {center: [22.74, 14.37], size: [0.66, 1.56], yaw: 0.0}}
+  - {name: "cells21", box: {center: [9.585, 13.515], size: [3.27, 0.15], yaw: 0.0}}
+  - {name: "cells22", box: {center: [19.545, 13.515], size: [7.05, 0.15], yaw: 0.0}}
+  - {name: "cells23", box: {center: [2.37, 12.825], size: [4.74, 1.47], yaw: 0.0}}
+  - {name: "cells24", box: {center: [8.775, 12.69], size: [1.65, 1.5], yaw: 0.0}}
+  - {name: "cells25", box: {center: [11.145, 12.705], size: [0.15, 1.47], yaw: 0.0}}
+  - {name: "cells26", box: {center: [17.685, 12.705], size: [0.15, 1.47], yaw: 0.0}}
+  - {name: "cells27", box: {center: [21.99, 11.895], size: [2.16, 3.09], yaw: 0.0}}
+  - {name: "cells28", box: {center: [3.24, 12.015], size: [6.48, 0.15], yaw: 0.0}}
+  - {name: "cells29", box: {center: [15.225, 11.955], size: [1.83, 0.15], yaw: 0.0}}
+  - {name: "cells30", box: {center: [12.015, 11.895], size: [1.89, 0.15], yaw: 0.0}}
+  - {name: "cells31", box: {center: [1.56, 9.525], size: [3.12, 4.83], yaw: 0.0}}
+  - {name: "cells32", box: {center: [6.405, 11.145], size: [0.15, 1.59], yaw: 0.0}}
+  - {name: "cells33", box: {center: [16.065, 11.145], size: [0.15, 1.47], yaw: 0.0}}
+  - {name: "cells34", box: {center: [12.885, 11.115], size: [0.15, 1.41], yaw: 0.0}}
+  - {name: "cells35", box: {center: [13.665, 10.335], size: [1.71, 0.15], yaw: 0.0}}
+  - {name: "cells36", box: {center: [16.845, 10.335], size: [1.71, 0.15], yaw: 0.0}}
+  - {name: "cells37", box: {center: [4.695, 9.615], size: [0.15, 1.53], yaw: 0.0}}
+  - {name: "cells38", box: {center: [7.155, 9.6], size: [1.65, 1.5], yaw: 0.0}}
+  - {name: "cells39", box: {center: [21.18, 9.54], size: [3.78, 1.62], yaw: 0.0}}
+  - {name: "cells40", box: {center: [14.445, 8.7], size: [0.15, 3.12], yaw: 0.0}}
+  - {name: "cells41", box: {center: [6.3, 8.775], size: [3.36, 0.15], yaw: 0.0}}
+  - {name: "cells42", box: {center: [12.0, 8.715], size: [1.68, 0.15], yaw: 0.0}}
+  - {name: "cells43", box: {center: [9.585, 7.92], size: [0.15, 1.68], yaw: 0.0}}
+  - {name: "cells44", box: {center: [19.56, 7.11], size: [7.02, 3.24], yaw: 0.0}}
+  - {name: "cells45", box: {center: [7.905, 7.125], size: [0.15, 3.15], yaw: 0.0}}
+  - {name: "cells46", box: {center: [12.84, 7.065], size: [3.36, 0.15], yaw: 0.0}}
+  - {name: "cells47", box: {center: [2.37, 6.3], size: [4.74, 1.62], yaw: 0.0}}
+  - {name: "cells48", box: {center: [11.235, 6.27], size: [0.15, 1.44], yaw: 0.0}}
+  - {name: "cells49", box: {center: [9.57, 5.475], size: [3.48, 0.15], yaw: 0.0}}
+  - {name: "cells50", box: {center: [3.18, 4.68], size: [6.36, 1.62], yaw: 0.0}}
+  - {name: "cells51", box: {center: [18.75, 4.68], size: [8.64, 1.62], yaw: 0.0}}
+  - {name: "cells52", box: {center: [9.585, 4.605], size: [0.15, 1.59], yaw: 0.0}}
+  - {name: "cells53", box: {center: [3.99, 3.06], size: [7.98, 1.62], yaw: 0.0}}
+  - {name: "cells54", box: {center: [17.94, 3.06], size: [10.26, 1.62], yaw: 0.0}}
+  - {name: "cells55", box: {center: [11.535, 1.125], size: [23.07, 2.25], yaw: 0.0}}
+starts:
+  - {name: s1, pose: [5.240000000, 5.800000000, -1.570796326795]}
+  - {name: s2, pose: [21.910000000, 14.870000000, 1.570796326795]}
+  - {name: s3, pose: [9.860000000, 17.890000000, -3.141592653590]}
+  - {name: s4, pose: [15.750000000, 5.990000000, -0.000000000000]}
+  - {name: s5, pose: [16.750000000, 19.510000000, -3.141592653590]}
+  - {name: s6, pose: [14.960000000, 12.840000000, -1.570796326795]}
+  - {name: s7, pose: [5.490000000, 12.590000000, -0.000000000000]}
+  - {name: s8, pose: [10.785000000, 2.750000000, -0.000000000000]}
