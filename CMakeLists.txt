@@ -229,6 +229,7 @@ catkin_install_python(PROGRAMS
   scripts/watched_counterfactual.py
   scripts/launch_checked.py
   scripts/world_suite.py
+  scripts/convert_world.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- end evaluation targets ----
@@ -379,6 +380,15 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_bench_scan bench_scan)
   target_compile_definitions(test_bench_scan PRIVATE BENCH_SCAN_PATH="$<TARGET_FILE:bench_scan>"
                                                      TEST_WORLDS_DIR="${PROJECT_SOURCE_DIR}/test/fixtures/worlds")
+
+  # The converted test worlds (worlds/test) and their converter, scripts/convert_world.py.
+  catkin_add_gtest(test_test_worlds test/unit/test_test_worlds.cpp)
+  target_link_libraries(test_test_worlds wallfollow_rl_core wallfollow_rl_in_process gtest_main)
+  target_compile_definitions(test_test_worlds PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+  catkin_add_gtest(test_convert_world test/integration/test_convert_world.cpp)
+  target_link_libraries(test_convert_world wallfollow_rl_core wallfollow_rl_in_process gtest_main)
+  target_compile_definitions(test_convert_world PRIVATE WALLFOLLOW_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts"
+                                                        WALLFOLLOW_FIXTURES_DIR="${PROJECT_SOURCE_DIR}/test/fixtures")
 
   # ---- end simulator tests ----
 

@@ -40,6 +40,7 @@
   <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-pil</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <!-- run_experiments.py with a hosts file: the master's host name, roslaunch's SSH to other machines -->
   <exec_depend>rosgraph</exec_depend>

@@ -62,6 +62,7 @@ def world_yaml(name, description, walls, starts):
                          % (_yaml_text(w["name"]), _num(cx), _num(cy), _num(r)))
     lines.append("starts:")
     for i, (x, y, yaw) in enumerate(starts):
+        yaw = 0.0 if abs(yaw) < 1e-13 else yaw  # not -0.0
         lines.append("  - {name: s%d, pose: [%.9f, %.9f, %.12f]}" % (i + 1, x, y, yaw))
     return "\n".join(lines) + "\n"
 

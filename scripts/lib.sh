@@ -23,7 +23,7 @@ DEB_PACKAGES=(
   python3-std-msgs python3-geometry-msgs python3-nav-msgs python3-sensor-msgs
   rosbash rospack-tools rviz
   libode-dev libyaml-cpp-dev googletest libgtest-dev
-  python3-matplotlib python3-numpy
+  python3-matplotlib python3-numpy python3-pil
   python3-rosgraph python3-rosparam python3-paramiko openssh-client openssh-server
 )
 

@@ -106,6 +106,8 @@ class SdfReader:
                 pose = state.get(name) or _pose_of(child, "%s: model '%s'" % (path, name))
                 self._model(child, pose, name, path, placed=True)
                 self._settle(_is_static(child), name)
+            elif child.tag == "actor":
+                self.dropped.append((child.get("name", "actor"), "actor (it moves)"))
             elif child.tag == "include":
                 model = self._include(child, Pose(), path, state)
                 if model is not None:
@@ -222,8 +224,7 @@ class SdfReader:
         hits_robot = low < self.robot_height and high > FLOOR_LEVEL
         in_scan = low <= self.scan_height <= high
         if not (hits_robot or in_scan):
-            why = "below %.2f m (the floor)" % FLOOR_LEVEL if high <= FLOOR_LEVEL else \
-                "above the robot and the scan plane (%.3f..%.3f m)" % (low, high)
+            why = "below %.2f m (the floor)" % FLOOR_LEVEL if high <= FLOOR_LEVEL else "above the robot and the scan plane"
             self.dropped.append((name, "%s %s" % (tag, why)))
         elif tag == "box":
             sx, sy = part["size"]

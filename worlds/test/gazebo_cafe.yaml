@@ -1,5 +1,5 @@
 name: gazebo_cafe
-description: "Source: gazebosim/gazebo-classic@2bb3e513, worlds/cafe.world (Apache-2.0), with osrf/gazebo_models@8163eb4b cafe and cafe_table (CC-BY-3.0, Nathan Koenig / OSRF). Converted by convert_world.py (sdf gazebo_cafe.world): 18 boxes, 0 circles, 8 starts; dropped: 5 box above the robot and the scan plane (0.745..0.785 m), 1 box above the robot and the scan plane (2.360..2.640 m), 1 box below 0.02 m (the floor), 1 plane (the floor)."
+description: "Source: gazebosim/gazebo-classic@2bb3e513, worlds/cafe.world (Apache-2.0), with osrf/gazebo_models@8163eb4b cafe and cafe_table (CC-BY-3.0, Nathan Koenig / OSRF); the floor is the cafe's floor slab, 0.1898 m up. Converted by convert_world.py (sdf gazebo_cafe.world): 18 boxes, 0 circles, 8 starts; dropped: 2 actor (it moves), 6 box above the robot and the scan plane, 1 box below 0.02 m (the floor), 1 plane (the floor)."
 walls:
   - {name: "cafe/link/wall_1", box: {center: [-5.03, 0.53], size: [0.12, 23.16], yaw: 0.0}}
   - {name: "cafe/link/wall_2", box: {center: [4.24, -0.31], size: [0.12, 21.48], yaw: 0.0}}
@@ -20,11 +20,11 @@ walls:
   - {name: "table5/link/column", box: {center: [-1.5, -9.0], size: [0.042, 0.042], yaw: 0.0}}
   - {name: "table5/link/base", box: {center: [-1.5, -9.0], size: [0.56, 0.56], yaw: 0.0}}
 starts:
-  - {name: s1, pose: [-1.635000000, -10.405000000, -0.000000000000]}
+  - {name: s1, pose: [-1.635000000, -10.405000000, 0.000000000000]}
   - {name: s2, pose: [3.405000000, 9.840000000, -3.141592653590]}
   - {name: s3, pose: [-4.470000000, 1.280000000, -1.570796326795]}
   - {name: s4, pose: [3.680000000, -3.060000000, 1.570796326795]}
   - {name: s5, pose: [3.680000000, 3.440000000, 1.570796326795]}
   - {name: s6, pose: [-2.230000000, 6.870000000, -3.141592653590]}
   - {name: s7, pose: [3.680000000, -8.560000000, 1.570796326795]}
-  - {name: s8, pose: [-1.500000000, -4.720000000, -0.000000000000]}
+  - {name: s8, pose: [-1.500000000, -4.720000000, 0.000000000000]}

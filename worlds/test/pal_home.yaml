@@ -1,5 +1,5 @@
 name: pal_home
-description: "Source: pal-robotics/pal_gazebo_worlds@86d0a55c, worlds/home.world (Apache-2.0). Converted by convert_world.py (sdf home.world): 60 boxes, 8 circles, 8 starts; dropped: 6 box above the robot and the scan plane (0.420..0.440 m), 2 box above the robot and the scan plane (0.495..0.515 m), 5 box above the robot and the scan plane (0.500..0.520 m), 1 box above the robot and the scan plane (0.735..0.775 m), 1 box above the robot and the scan plane (0.785..0.815 m), 6 box above the robot and the scan plane (0.790..0.810 m), 1 box above the robot and the scan plane (0.985..1.015 m), 2 box above the robot and the scan plane (0.995..1.015 m), 5 box above the robot and the scan plane (1.000..1.020 m), 6 box above the robot and the scan plane (1.180..1.200 m), 7 box below 0.02 m (the floor), 2 cylinder above the robot and the scan plane (0.660..0.695 m), 2 cylinder above the robot and the scan plane (1.015..1.165 m), 14 mesh geometry (not a box, cylinder or sphere), 1 plane (the floor), 5 tilted cylinder (roll or pitch not 0)."
+description: "Source: pal-robotics/pal_gazebo_worlds@86d0a55c, worlds/home.world (Apache-2.0). Converted by convert_world.py (sdf home.world): 60 boxes, 8 circles, 8 starts; dropped: 35 box above the robot and the scan plane, 7 box below 0.02 m (the floor), 4 cylinder above the robot and the scan plane, 14 mesh geometry (not a box, cylinder or sphere), 1 plane (the floor), 5 tilted cylinder (roll or pitch not 0)."
 walls:
   - {name: "cabinet/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_back_plate", box: {center: [2.4489, -2.183038], size: [0.02, 0.45], yaw: 1.59663}}
   - {name: "cabinet/cabinet_bottom_plate/cabinet_bottom_plate_geom_cabinet_left_plate", box: {center: [2.220048, -2.42403], size: [0.45, 0.02], yaw: 1.59663}}
@@ -75,6 +75,6 @@ starts:
   - {name: s3, pose: [-9.207646124, 1.272027888, -1.570800000000]}
   - {name: s4, pose: [4.742352039, -11.227972112, 1.570800000000]}
   - {name: s5, pose: [-2.137195000, -5.053279500, -1.570776326795]}
-  - {name: s6, pose: [-1.982670000, -13.327970000, -0.000000000000]}
+  - {name: s6, pose: [-1.982670000, -13.327970000, 0.000000000000]}
   - {name: s7, pose: [-9.207671837, -5.727972112, -1.570800000000]}
   - {name: s8, pose: [4.742326327, -4.227972112, 1.570800000000]}

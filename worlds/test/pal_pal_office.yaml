@@ -1,5 +1,5 @@
 name: pal_pal_office
-description: "Source: pal-robotics/pal_gazebo_worlds@86d0a55c, worlds/pal_office.world (Apache-2.0). Converted by convert_world.py (sdf pal_office.world): 75 boxes, 0 circles, 8 starts; dropped: 4 box above the robot and the scan plane (1.100..2.780 m), 1 box above the robot and the scan plane (2.050..2.780 m), 2 box above the robot and the scan plane (2.100..2.780 m), 1 box above the robot and the scan plane (2.200..2.780 m), 4 box above the robot and the scan plane (2.700..2.780 m), 1 plane (the floor)."
+description: "Source: pal-robotics/pal_gazebo_worlds@86d0a55c, worlds/pal_office.world (Apache-2.0). Converted by convert_world.py (sdf pal_office.world): 75 boxes, 0 circles, 8 starts; dropped: 12 box above the robot and the scan plane, 1 plane (the floor)."
 walls:
   - {name: "PAL_office/Wall_10/Wall_10_Collision", box: {center: [10.1005, 8.10601], size: [6.73478, 0.2], yaw: 1.85624}}
   - {name: "PAL_office/Wall_101/Wall_101_Collision", box: {center: [-14.001, 4.22701], size: [0.35, 0.1], yaw: -2.87429}}

@@ -1,5 +1,5 @@
 name: pal_small_office
-description: "Source: pal-robotics/pal_gazebo_worlds@86d0a55c, worlds/small_office.world (Apache-2.0). Converted by convert_world.py (sdf small_office.world): 56 boxes, 12 circles, 8 starts; dropped: 8 box above the robot and the scan plane (0.420..0.440 m), 6 box above the robot and the scan plane (0.500..0.520 m), 8 box above the robot and the scan plane (0.790..0.810 m), 3 box above the robot and the scan plane (0.985..1.015 m), 6 box above the robot and the scan plane (1.000..1.020 m), 8 box above the robot and the scan plane (1.180..1.200 m), 6 box below 0.02 m (the floor), 1 plane (the floor)."
+description: "Source: pal-robotics/pal_gazebo_worlds@86d0a55c, worlds/small_office.world (Apache-2.0). Converted by convert_world.py (sdf small_office.world): 56 boxes, 12 circles, 8 starts; dropped: 39 box above the robot and the scan plane, 6 box below 0.02 m (the floor), 1 plane (the floor)."
 walls:
   - {name: "wall_1_model/wall_1_body/collision", box: {center: [0.0, -13.0], size: [10.0, 0.2], yaw: 0.0}}
   - {name: "wall_2_model/wall_2_body/collision", box: {center: [0.0, 2.0], size: [10.0, 0.2], yaw: 0.0}}
@@ -75,6 +75,6 @@ starts:
   - {name: s3, pose: [4.400000000, -8.250000000, 1.570796326795]}
   - {name: s4, pose: [-4.400000000, -2.250000000, -1.570796326795]}
   - {name: s5, pose: [-2.458490000, -7.195000000, -1.570796326795]}
-  - {name: s6, pose: [1.250000000, -12.400000000, -0.000000000000]}
+  - {name: s6, pose: [1.250000000, -12.400000000, 0.000000000000]}
   - {name: s7, pose: [-0.750000000, 1.400000000, -3.141592653590]}
   - {name: s8, pose: [2.750000000, -3.600000000, -3.141592653590]}
