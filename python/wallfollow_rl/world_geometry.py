@@ -14,6 +14,8 @@ WALL_DISTANCE = 0.5  # m, the paper's d_w: a start has the wall this far on its 
 ALONG_CHECK = 0.1  # m ahead of and behind a start that the right wall must be as far (parallel)
 DISTANCE_TOLERANCE = 1e-6  # m, as test/support/world_checks.hpp
 ENCLOSURE_RAYS = 36  # a start sees a wall in every one of these directions (inside the building)
+FRONT_FREE = 1.0  # m free ahead over the front sector (+-30 degrees): room to turn before a wall ahead
+FRONT_HALF_ANGLE = math.radians(30)
 
 
 def box_corners(box):
@@ -165,8 +167,9 @@ def _right_distance(index, x, y, yaw):
 
 def valid_start(index, x, y, yaw, clearance, inside=None):
     """Whether a pose passes the start rules: footprint `clearance` from every wall, the wall 0.5 m on
-    the right here and 0.1 m ahead and behind, walls in every direction (inside a building), and
-    `inside(x, y)` when given."""
+    the right here and 0.1 m ahead and behind, 1 m free ahead (a start facing an inside corner at
+    the clearance crashes any follower that turns while it drives), walls in every direction
+    (inside a building), and `inside(x, y, yaw)` when given."""
     if inside is not None and not inside(x, y, yaw):
         return False
     if index.clearance(x, y, yaw, clearance) < clearance:
@@ -175,6 +178,8 @@ def valid_start(index, x, y, yaw, clearance, inside=None):
         if abs(_right_distance(index, x + d * math.cos(yaw), y + d * math.sin(yaw), yaw) - WALL_DISTANCE) > \
                 DISTANCE_TOLERANCE / 10:
             return False
+    if any(index.cast(x, y, yaw + FRONT_HALF_ANGLE * k / 3) < FRONT_FREE for k in range(-3, 4)):
+        return False
     return all(math.isfinite(index.cast(x, y, 2 * math.pi * k / ENCLOSURE_RAYS)) for k in range(ENCLOSURE_RAYS))
 
 
