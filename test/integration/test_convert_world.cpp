@@ -94,17 +94,17 @@ TEST_F(ConvertWorld, TheSameInputGivesTheSameFile)
   EXPECT_EQ(readFile(dir_ / "room.yaml"), first);
 }
 
-// A 4 x 4 m room of 0.1 m cells: a one-cell border and a 0.4 m block; the border is four
+// A 6 x 6 m room of 0.1 m cells: a one-cell border and a 0.4 m block; the border is four
 // rectangles by row runs, the block one. The starts pass the package's own start checks.
 TEST_F(ConvertWorld, GridMergesOccupiedCellsIntoRectanglesAndPlacesValidStarts)
 {
-  constexpr int kCells = 40;
+  constexpr int kCells = 60;
   std::string pixels(kCells * kCells, char(254));
   for (int r = 0; r < kCells; ++r)
     for (int c = 0; c < kCells; ++c)
       if (r == 0 || c == 0 || r == kCells - 1 || c == kCells - 1 || (r >= 10 && r < 14 && c >= 10 && c < 14))
         pixels[r * kCells + c] = char(0);
-  writeFile(dir_ / "room.pgm", "P5\n# fixture\n40 40\n255\n" + pixels);
+  writeFile(dir_ / "room.pgm", "P5\n# fixture\n60 60\n255\n" + pixels);
   writeFile(dir_ / "room_map.yaml", "image: room.pgm\nresolution: 0.1\norigin: [-1.0, 2.0, 0.0]\nnegate: 0\n"
                                     "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
   ASSERT_EQ(run("grid " + (dir_ / "room_map.yaml").string() + " --name grid_room --out " +
@@ -116,12 +116,12 @@ TEST_F(ConvertWorld, GridMergesOccupiedCellsIntoRectanglesAndPlacesValidStarts)
   bool block = false;
   for (const Wall& wall : w.walls)
   {
-    // Rows 10-13 from the top are y 2.6..3.0 above the origin's lower-left corner (y = 2).
+    // Rows 10-13 from the top of 60 are y 4.6..5.0 above the origin's lower-left corner (y = 2).
     if (std::abs(wall.size.x - 0.4) < kTol && std::abs(wall.size.y - 0.4) < kTol)
     {
       block = true;
       EXPECT_NEAR(wall.center.x, -1.0 + 1.2, kTol);
-      EXPECT_NEAR(wall.center.y, 2.0 + 2.8, kTol);
+      EXPECT_NEAR(wall.center.y, 2.0 + 4.8, kTol);
     }
   }
   EXPECT_TRUE(block);
