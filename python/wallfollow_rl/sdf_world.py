@@ -108,6 +108,8 @@ class SdfReader:
                 self._settle(_is_static(child), name)
             elif child.tag == "actor":
                 self.dropped.append((child.get("name", "actor"), "actor (it moves)"))
+            elif child.tag == "population":
+                self.dropped.append((child.get("name", "population"), "population (not expanded)"))
             elif child.tag == "include":
                 model = self._include(child, Pose(), path, state)
                 if model is not None:
