@@ -84,6 +84,12 @@ TEST_F(ConvertWorld, SdfKeepsBoxesAndCylindersTheRobotMeetsAndReportsTheRest)
   EXPECT_NE(out().find("tilted box"), std::string::npos) << out();
   EXPECT_NE(out().find("mesh geometry"), std::string::npos) << out();
   EXPECT_GE(world["starts"].size(), 6U);
+  // The package's own reader takes the file, the pillar as a round wall, and every start passes
+  // the shipped worlds' start checks.
+  const World w = loadWorld((dir_ / "room.yaml").string());
+  EXPECT_EQ(w.walls.size(), 5U);
+  ASSERT_EQ(w.circles.size(), 1U);
+  world_checks::checkStarts(w);
 }
 
 TEST_F(ConvertWorld, TheSameInputGivesTheSameFile)

@@ -7,8 +7,6 @@
 #include <algorithm>
 #include <exception>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 #include <vector>
 
@@ -21,25 +19,31 @@ namespace
 {
 namespace fs = std::filesystem;
 
-std::vector<fs::path> testWorlds(bool with_circles)
+std::vector<fs::path> testWorlds()
 {
   std::vector<fs::path> files;
   for (const fs::directory_entry& e : fs::directory_iterator(fs::path(WORLDS_DIR) / "test"))
   {
-    if (e.path().extension() != ".yaml")
-      continue;
-    std::ifstream in(e.path());
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if ((text.find(" circle: {") != std::string::npos) == with_circles)
+    if (e.path().extension() == ".yaml")
       files.push_back(e.path());
   }
   std::sort(files.begin(), files.end());
   return files;
 }
 
-void checkWorlds(const std::vector<fs::path>& files)
+TEST(TestWorlds, AtLeastFiveExistAndSomeHaveRoundWalls)
 {
+  const std::vector<fs::path> files = testWorlds();
+  EXPECT_GE(files.size(), 5U);
+  std::size_t with_circles = 0;
   for (const fs::path& file : files)
+    with_circles += loadWorld(file.string()).circles.empty() ? 0 : 1;
+  EXPECT_GE(with_circles, 2U);
+}
+
+TEST(TestWorlds, EveryFileLoadsAndEveryStartPassesTheStartChecks)
+{
+  for (const fs::path& file : testWorlds())
   {
     SCOPED_TRACE(file.string());
     World w;
@@ -57,43 +61,6 @@ void checkWorlds(const std::vector<fs::path>& files)
     EXPECT_LE(w.starts.size(), 12U);
     world_checks::checkStarts(w);
   }
-}
-
-// Whether this build's world reader reads round walls (`circle:` entries).
-bool readsCircles()
-{
-  try
-  {
-    parseWorld("name: probe\nwalls:\n  - {name: c, circle: {center: [0, 0], radius: 0.1}}\n"
-               "starts:\n  - {name: s, pose: [2, 0, 0]}\n",
-               "probe");
-    return true;
-  }
-  catch (const std::exception&)
-  {
-    return false;
-  }
-}
-
-TEST(TestWorlds, AtLeastFiveExist)
-{
-  EXPECT_GE(testWorlds(false).size() + testWorlds(true).size(), 5U);
-}
-
-TEST(TestWorlds, EveryWorldOfBoxesLoadsAndEveryStartPassesTheStartChecks)
-{
-  checkWorlds(testWorlds(false));
-}
-
-// Until the reader for round walls is merged, the worlds that hold table legs and pillars as
-// circles are skipped here (visibly); the converter's own test checks what it writes for them.
-TEST(TestWorlds, EveryWorldWithCirclesLoadsAndEveryStartPassesTheStartChecks)
-{
-  const std::vector<fs::path> files = testWorlds(true);
-  ASSERT_FALSE(files.empty());
-  if (!readsCircles())
-    GTEST_SKIP() << files.size() << " worlds hold circle walls, which this build's world reader does not read yet";
-  checkWorlds(files);
 }
 
 }  // namespace
