@@ -82,6 +82,7 @@ set(LEARN_CORE_SOURCES
   src/core/io/text_file.cpp
   src/core/io/yaml_reader.cpp
   src/core/io/atomic_write.cpp
+  src/core/io/output_lock.cpp
   src/core/learning/update_strategy.cpp
   src/core/learning/strategy_loader.cpp
   src/core/learning/experiment_setup.cpp
@@ -250,7 +251,7 @@ target_link_libraries(train_fast wallfollow_rl_in_process wallfollow_rl_strategy
 # states).
 add_executable(pd_state_actions src/tools/pd_state_actions.cpp)
 target_compile_definitions(pd_state_actions PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(pd_state_actions wallfollow_rl_in_process ${catkin_LIBRARIES})
+target_link_libraries(pd_state_actions wallfollow_rl_in_process wallfollow_rl_strategy_loader ${catkin_LIBRARIES})
 # ---- end lead tools ----
 
 
@@ -450,6 +451,14 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_fault_injection learner simulator)
   target_include_directories(test_fault_injection PRIVATE test/support)
   target_compile_definitions(test_fault_injection PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+  # A run trains only what it was asked: finished runs resumed, one writer per folder, no inherited
+  # parameter, misspelt sections, the Ctrl-C table.
+  catkin_add_gtest(test_run_safety test/integration/test_run_safety.cpp)
+  target_link_libraries(test_run_safety gtest_main)
+  add_dependencies(test_run_safety learner simulator train_fast wallfollow_rl_nodelets)
+  target_include_directories(test_run_safety PRIVATE test/support)
+  target_compile_definitions(test_run_safety PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   catkin_add_gtest(test_launch_checked test/integration/test_launch_checked.cpp)
   target_link_libraries(test_launch_checked gtest_main)

@@ -38,7 +38,7 @@
   </include>
 
   <!-- Declared first so that it usually pauses the simulator before a controller drives it. -->
-  <node pkg="wallfollow_rl" type="evaluator" name="evaluator" output="screen" required="true">
+  <node pkg="wallfollow_rl" type="evaluator" name="evaluator" clear_params="true" output="screen" required="true">
     <param name="world" value="$(arg world)"/>
     <param name="worlds_dir" value="$(find wallfollow_rl)/worlds"/>
     <param name="launch_dir" value="$(optenv PWD)"/>
@@ -56,11 +56,11 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>
   </node>
-  <node if="$(eval controller == 'pd')" pkg="wallfollow_rl" type="pd_follower" name="pd_follower" output="log">
+  <node if="$(eval controller == 'pd')" pkg="wallfollow_rl" type="pd_follower" name="pd_follower" clear_params="true" output="log">
     <rosparam command="load" file="$(find wallfollow_rl)/config/pd_follower.yaml"/>
   </node>
 
-  <node if="$(eval controller == 'table')" pkg="wallfollow_rl" type="learner" name="learner" output="log">
+  <node if="$(eval controller == 'table')" pkg="wallfollow_rl" type="learner" name="learner" clear_params="true" output="log">
     <param name="mode" value="run"/>
     <param name="q_table" value="$(arg q_table)"/>
     <param name="launch_dir" value="$(optenv PWD)"/>

@@ -25,7 +25,7 @@
 
   <!-- Evaluate: the recorded commands and steps move to recorded/, where the learner compares
        them with its own; the player waits for the learner so that it misses no scan. -->
-  <node pkg="rosbag" type="play" name="play" output="screen" required="$(arg play_required)"
+  <node pkg="rosbag" type="play" name="play" clear_params="true" output="screen" required="$(arg play_required)"
         args="--clock -r $(arg rate) -s $(arg start) $(arg loop_flag) $(arg evaluate_flags) --bags $(arg bag)"
         launch-prefix="bash -c 'cd &quot;$(optenv PWD .)&quot; &amp;&amp; exec &quot;$0&quot; &quot;$@&quot;'">
     <!-- The prefix: relative bag paths start in the user's directory. -->
@@ -33,7 +33,7 @@
     <remap if="$(arg evaluate)" from="/transition" to="recorded/transition"/>
   </node>
 
-  <node if="$(arg evaluate)" pkg="wallfollow_rl" type="learner" name="bag_evaluator" output="screen" required="true">
+  <node if="$(arg evaluate)" pkg="wallfollow_rl" type="learner" name="bag_evaluator" clear_params="true" output="screen" required="true">
     <param name="preset" value="$(arg preset_file)"/>
     <param name="mode" value="evaluate"/>
     <param name="use_reset" value="false"/>

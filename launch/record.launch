@@ -28,7 +28,7 @@
   <arg name="topics" value="$(eval (arg('full_topics') if arg('profile') == 'full' else arg('learning_topics')) + ' ' + arg('extra_topics'))"/>
 
   <!-- The prefix makes the directory first: the learner may not have created it yet. -->
-  <node pkg="wallfollow_rl" type="bag_recorder" name="record" output="screen"
+  <node pkg="wallfollow_rl" type="bag_recorder" name="record" clear_params="true" output="screen"
         launch-prefix="bash -c 'mkdir -p &quot;$(arg out_dir)&quot; &amp;&amp; exec &quot;$0&quot; &quot;$@&quot;'">
     <param name="topics" value="$(arg topics)"/>
     <param name="name" value="$(arg out_dir)/$(arg name)"/>

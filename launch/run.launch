@@ -25,7 +25,7 @@
     <arg name="scan_rate" value="$(arg scan_rate)"/>
   </include>
 
-  <node pkg="wallfollow_rl" type="learner" name="learner" output="screen" required="$(arg required)">
+  <node pkg="wallfollow_rl" type="learner" name="learner" clear_params="true" output="screen" required="$(arg required)">
     <param name="mode" value="run"/>
     <!-- Recording: no command before the recorder listens, so the bag holds every step. -->
     <param name="wait_for_recorder" value="$(arg record)"/>

@@ -24,13 +24,13 @@
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 
-  <node if="$(eval arg('nodelet') and not arg('manager'))" pkg="nodelet" type="nodelet" name="simulator_manager" args="manager" output="screen" required="true">
+  <node if="$(eval arg('nodelet') and not arg('manager'))" pkg="nodelet" type="nodelet" name="simulator_manager" clear_params="true" args="manager" output="screen" required="true">
     <param name="num_worker_threads" value="1"/>
   </node>
   <!-- The same node name and parameters either way; a nodelet is loaded by a `nodelet load` process. -->
   <node pkg="$(eval 'nodelet' if arg('nodelet') else 'wallfollow_rl')" type="$(eval 'nodelet' if arg('nodelet') else 'simulator')"
         args="$(eval ('load wallfollow_rl/Simulator ' + arg('manager_name')) if arg('nodelet') else '')"
-        name="simulator" output="screen" required="true">
+        name="simulator" clear_params="true" output="screen" required="true">
     <rosparam command="load" file="$(find wallfollow_rl)/config/simulator.yaml"/>
     <param name="world" value="$(arg world)"/>
     <param name="worlds_dir" value="$(find wallfollow_rl)/worlds"/>

@@ -43,7 +43,7 @@
 
   <!-- In one manager a contact message is queued for the learner before its scan is published, so
        neither side waits for it (collision_lead, collision_wait 0): the same steps, less wall time. -->
-  <node if="$(arg nodelet)" pkg="nodelet" type="nodelet" name="train_manager" args="manager" output="screen" required="true">
+  <node if="$(arg nodelet)" pkg="nodelet" type="nodelet" name="train_manager" clear_params="true" args="manager" output="screen" required="true">
     <param name="num_worker_threads" value="1"/>
   </node>
 
@@ -65,7 +65,7 @@
        ~exit_status (launch_checked.py reads it). -->
   <node pkg="$(eval 'nodelet' if arg('nodelet') else 'wallfollow_rl')" type="$(eval 'nodelet' if arg('nodelet') else 'learner')"
         args="$(eval 'load wallfollow_rl/Learner train_manager' if arg('nodelet') else '')"
-        name="learner" output="screen" required="$(arg required)">
+        name="learner" clear_params="true" output="screen" required="$(arg required)">
     <param name="preset" value="$(arg preset_file)"/>
     <param name="mode" value="train"/>
     <param name="algorithm" value="$(arg algorithm)"/>

@@ -20,6 +20,10 @@ enum Action : int
   kHardRight = 4,
 };
 
+// The TurtleBot3's command limits (the simulator clamps cmd_vel to them): an action must lie within.
+constexpr double kMaxLinearSpeed = 0.26;   // m/s
+constexpr double kMaxAngularSpeed = 1.82;  // rad/s, either way
+
 struct ActionConfig
 {
   double linear_speed = 0.2;  // m/s, the same for every action (paper eq. 10)
@@ -28,6 +32,10 @@ struct ActionConfig
   std::array<double, kNumActions> angular{ 1.5707963267948966, 0.7853981633974483, 0.0, -0.7853981633974483,
                                            -1.5707963267948966 };
 };
+
+// Empty when `c` can be driven: linear speed in (0, kMaxLinearSpeed], every angular speed finite and
+// within +-kMaxAngularSpeed; else why not, naming the key ("linear_speed", "actions.hard_left").
+std::string actionSpeedProblem(const ActionConfig& c);
 
 // Name of action `a` (e.g. "hard_left"); throws std::out_of_range for an invalid index.
 const std::string& actionName(int a);

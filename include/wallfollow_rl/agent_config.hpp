@@ -16,9 +16,9 @@ namespace wallfollow_rl
 {
 
 // Top level: decision, alpha, gamma, linear_speed, seed, and the maps state, reward,
-// exploration, episode (see config/default.yaml). Missing keys keep the struct defaults. Any other
-// top-level key must be in `also_allowed` or hold a map (a strategy's parameter section). Throws
-// std::runtime_error naming `source` and the field.
+// exploration, episode, training (see config/default.yaml). Missing keys keep the struct defaults.
+// Any other top-level key must be in `also_allowed` (the caller's own keys and the update strategies'
+// sections: strategySectionNames). Throws std::runtime_error naming `source` and the field.
 AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& source,
                                 const std::set<std::string>& also_allowed = {});
 
@@ -42,8 +42,12 @@ TrainingRecipe trainingRecipeFromYaml(const YAML::Node& root, const std::string&
 std::map<std::string, double> strategyExtraFromYaml(const YAML::Node& root, const std::string& algorithm,
                                                     const std::string& source);
 
+// The top-level keys of the strategies `names` (for "my_pkg/td_zero" the section my_pkg).
+std::set<std::string> strategySectionNames(const std::vector<std::string>& names);
+
 // Applies a command-line override "a.b=value" to a preset tree (the value is parsed as YAML, so
-// numbers, booleans and lists keep their type). Throws std::invalid_argument without a "=".
+// numbers, booleans and lists keep their type). Throws std::invalid_argument without a "=" or with
+// an empty key part (".gamma", "a..b").
 void applyYamlOverride(YAML::Node root, const std::string& assignment);
 
 // Parses a YAML file; throws std::runtime_error naming it, also for a tag such as `!radians`

@@ -21,6 +21,13 @@
 namespace wallfollow_rl
 {
 
+// The simulator node's bound on ~scan_rate (Hz); the in-process simulator keeps to it too.
+constexpr double kMaxScanRate = 1000.0;
+
+// Throws std::invalid_argument naming `what` when one period at `scan_rate` Hz is not shorter than
+// the episode's time limit or stuck time: no episode would take a step.
+void checkScanPeriod(double scan_rate, const EpisodeConfig& episode, const std::string& what);
+
 struct InProcessConfig
 {
   double scan_rate = 10.0;  // Hz: one decision per scan, the simulator's control period
@@ -48,7 +55,7 @@ class InProcessTrainer
 {
 public:
   // `agent` is the learner (its strategy decides whether it learns); the world is copied into the
-  // simulator. Throws std::invalid_argument for a non-positive scan rate.
+  // simulator. Throws std::invalid_argument for a scan rate outside (0, kMaxScanRate] Hz.
   InProcessTrainer(const World& world, const InProcessConfig& config, std::shared_ptr<Agent> agent);
 
   // Runs 1-based episodes [first, last] of a schedule of `total`, each from the start the selector

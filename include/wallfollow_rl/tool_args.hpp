@@ -4,10 +4,12 @@
 
 #include <ros/package.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -93,15 +95,32 @@ private:
 };
 
 // The value of option `flag`; std::invalid_argument naming the flag for anything else.
+// A value past the range of a long is an error, not clamped to it.
 inline long parseLong(const std::string& flag, const std::string& text)
 {
   char* end = nullptr;
+  errno = 0;
   const long v = std::strtol(text.c_str(), &end, 10);
   if (text.empty() || *end != '\0')
   {
     throw std::invalid_argument(flag + ": not an integer: '" + text + "'");
   }
+  if (errno == ERANGE)
+  {
+    throw std::invalid_argument(flag + ": out of range: '" + text + "'");
+  }
   return v;
+}
+
+// An int flag (episodes, counts): a value past an int's range is an error, not wrapped.
+inline int parseInt(const std::string& flag, const std::string& text)
+{
+  const long v = parseLong(flag, text);
+  if (v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max())
+  {
+    throw std::invalid_argument(flag + ": out of range: '" + text + "'");
+  }
+  return static_cast<int>(v);
 }
 
 inline double parseDouble(const std::string& flag, const std::string& text)

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "wallfollow_rl/q_table.hpp"
 #include "wallfollow_rl/tool_args.hpp"
 #include "wallfollow_rl/world_generator.hpp"
 
@@ -55,8 +56,13 @@ Options parseOptions(int argc, char** argv)
   }
   if (o.seed < 0)
     throw std::invalid_argument("--seed is required and must be >= 0");
-  if (o.count < 1)
-    throw std::invalid_argument("--count must be >= 1");
+  // The world names gen_<seed> (and the seeds) must stay exact; a count is a folder of files.
+  constexpr long kMaxSeed = 1L << 53;
+  constexpr long kMaxCount = 100000;
+  if (o.seed > kMaxSeed)
+    throw std::invalid_argument("--seed must be at most 2^53");
+  if (o.count < 1 || o.count > kMaxCount)
+    throw std::invalid_argument("--count must be between 1 and 100000");
   if (o.out.empty())
     throw std::invalid_argument("--out must not be empty");
   if (fs::path(o.out).extension() == ".yaml" && o.count != 1)
@@ -77,12 +83,14 @@ int run(const Options& o)
     const std::uint64_t seed = static_cast<std::uint64_t>(o.seed + k);
     const wf::World world = wf::generateWorld(seed, config);
     const fs::path path = to_file ? fs::path(o.out) : fs::path(o.out) / (world.name + ".yaml");
-    std::ofstream file(path);
-    file << wf::worldToYaml(world);
-    file.close();
-    if (!file)
+    try
     {
-      std::cerr << "generate_world: cannot write " << path.string() << "\n";
+      // Atomically: a full disk leaves the old file or none, never a truncated world.
+      wf::writeFileAtomically(path.string(), wf::worldToYaml(world));
+    }
+    catch (const std::exception& e)
+    {
+      std::cerr << "generate_world: cannot write " << path.string() << ": " << e.what() << "\n";
       return 1;
     }
     std::cout << path.string() << "\n";

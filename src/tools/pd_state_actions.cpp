@@ -103,7 +103,9 @@ int run(const Options& o)
   const std::string pkg = wf::tools::packageDir(WALLFOLLOW_RL_SOURCE_DIR);
   const wf::World world = wf::loadWorld(wf::resolveWorldPath(o.world, pkg + "/worlds", ""));
   const std::string preset_path = wf::tools::presetPath(o.preset, pkg);
-  const wf::AgentConfig config = wf::agentConfigFromYaml(wf::loadYamlFile(preset_path), preset_path);
+  const wf::AgentConfig config = wf::agentConfigFromYaml(
+      wf::loadYamlFile(preset_path), preset_path,
+      wf::strategySectionNames(wf::tools::strategyLoader("pd_state_actions")->names()));
   const wf::WatchedStates watched =
       wf::WatchedStates::load(o.watched.empty() ? pkg + "/config/watched_states.yaml" : o.watched);
   const wf::StateSpace space(config.state);

@@ -22,6 +22,7 @@
 #include "wallfollow_rl/experiment_setup.hpp"
 #include "wallfollow_rl/episode_log.hpp"
 #include "wallfollow_rl/in_process_trainer.hpp"
+#include "wallfollow_rl/output_lock.hpp"
 #include "wallfollow_rl/pd_wall_follower.hpp"
 #include "wallfollow_rl/hand_table.hpp"
 #include "wallfollow_rl/q_table.hpp"
@@ -129,6 +130,7 @@ struct Options
 };
 
 using wf::tools::parseDouble;
+using wf::tools::parseInt;
 using wf::tools::parseLong;
 
 Options parseOptions(int argc, char** argv)
@@ -153,7 +155,7 @@ Options parseOptions(int argc, char** argv)
       o.algorithm = value();
     else if (flag == "--episodes")
     {
-      o.episodes = static_cast<int>(parseLong(flag, value()));
+      o.episodes = parseInt(flag, value());
       o.episodes_asked = true;
     }
     else if (flag == "--seed")
@@ -185,18 +187,18 @@ Options parseOptions(int argc, char** argv)
     else if (flag == "--initial-q")
       o.initial_q = parseDouble(flag, value());
     else if (flag == "--lap-check-every")
-      o.lap_check_every = static_cast<int>(parseLong(flag, value()));
+      o.lap_check_every = parseInt(flag, value());
     else if (flag == "--lap-check-start")
       o.lap_check_start = value();
     else if (flag == "--lap-check-seconds")
       o.lap_check_seconds = parseDouble(flag, value());
     else if (flag == "--select-every")
     {
-      o.select_every = static_cast<int>(parseLong(flag, value()));
+      o.select_every = parseInt(flag, value());
       o.select_asked = true;
     }
     else if (flag == "--select-from")
-      o.select_from = static_cast<int>(parseLong(flag, value()));
+      o.select_from = parseInt(flag, value());
     else if (flag == "--select-worlds")
       o.select_worlds = value();
     else if (flag == "--select-seconds")
@@ -234,8 +236,8 @@ Options parseOptions(int argc, char** argv)
     throw std::invalid_argument("--select-margin must be between 0 and 1");
   if (o.select_asked && o.select_every > 0 && o.out.empty())
     throw std::invalid_argument("--select-every needs --out (where the chosen table goes)");
-  if (!(o.scan_rate > 0.0))
-    throw std::invalid_argument("--scan-rate must be > 0 Hz");
+  if (!(o.scan_rate > 0.0 && o.scan_rate <= wf::kMaxScanRate))
+    throw std::invalid_argument("--scan-rate must be in (0, 1000] Hz, as the simulator node's ~scan_rate");
   if (o.lap_check_every < 0)
     throw std::invalid_argument("--lap-check-every must be >= 0");
   if (!(o.lap_check_seconds > 0.0))
@@ -641,9 +643,14 @@ int run(Options o)
   const std::string preset_path = wf::tools::presetPath(o.preset, pkg);
   const YAML::Node preset = wf::presetTree(preset_path, o.sets);
   applyRecipe(o, preset, preset_path);
+  // One output folder, one writer: before anything in it is read or written.
+  std::unique_ptr<wf::OutputLock> lock;
+  if (!o.out.empty())
+    lock = wf::OutputLock::acquire(o.out, "train_fast");
   const auto train_worlds = loadWorlds(o.world + (o.worlds_dir.empty() ? "" : ",dir:" + o.worlds_dir), pkg);
   const wf::Experiment experiment = setUp(o, preset, preset_path);
   const wf::AgentConfig& config = experiment.config;
+  wf::checkScanPeriod(o.scan_rate, config.episode, "--scan-rate");
   const std::string watched_path = o.watched.empty() ? pkg + "/config/watched_states.yaml" : o.watched;
   auto agent = std::make_shared<wf::Agent>(config, experiment.strategy, wf::WatchedStates::load(watched_path));
   if (experiment.start)

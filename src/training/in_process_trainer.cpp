@@ -1,6 +1,7 @@
 #include "wallfollow_rl/in_process_trainer.hpp"
 
 #include <stdexcept>
+#include <utility>
 
 #include "wallfollow_rl/actions.hpp"
 #include "wallfollow_rl/scan_sectors.hpp"
@@ -8,6 +9,21 @@
 
 namespace wallfollow_rl
 {
+
+void checkScanPeriod(double scan_rate, const EpisodeConfig& episode, const std::string& what)
+{
+  const double period = 1.0 / scan_rate;
+  for (const auto& limit : { std::make_pair("episode.time_limit", episode.time_limit),
+                             std::make_pair("episode.stuck_time", episode.stuck_time) })
+  {
+    if (limit.second > 0.0 && period >= limit.second)
+    {
+      throw std::invalid_argument(what + " " + formatDouble(scan_rate) + " Hz: one period (" + formatDouble(period) +
+                                  " s) is not shorter than " + limit.first + " (" + formatDouble(limit.second) +
+                                  " s): no episode would take a step");
+    }
+  }
+}
 
 InProcessConfig inProcessConfig(std::uint64_t seed, bool noise, double scan_rate)
 {
@@ -33,9 +49,9 @@ ScanView scanLayoutOf(const SimConfig& config)
 InProcessTrainer::InProcessTrainer(const World& world, const InProcessConfig& config, std::shared_ptr<Agent> agent)
   : config_(config), agent_(std::move(agent))
 {
-  if (!(config_.scan_rate > 0.0))
+  if (!(config_.scan_rate > 0.0 && config_.scan_rate <= kMaxScanRate))
   {
-    throw std::invalid_argument("scan_rate must be > 0 Hz");
+    throw std::invalid_argument("scan_rate must be in (0, 1000] Hz");
   }
   if (!agent_)
   {

@@ -3,6 +3,10 @@
 // and reject bad options with a clear message and exit status 2.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -81,7 +85,7 @@ TEST_F(TrainFast, ScanRateSetsTheControlPeriod)
   }
   EXPECT_EQ(rows, 4);
   EXPECT_EQ(run("--episodes 5 --scan-rate 0"), 2);
-  EXPECT_NE(readFile(dir_ / "out.txt").find("--scan-rate must be > 0 Hz"), std::string::npos)
+  EXPECT_NE(readFile(dir_ / "out.txt").find("--scan-rate must be in (0, 1000] Hz"), std::string::npos)
       << readFile(dir_ / "out.txt");
 }
 
@@ -345,6 +349,81 @@ TEST_F(TrainFast, BadSelectionOptionsAreRejected)
   EXPECT_EQ(run("--episodes 10 --select-every 5 --select-worlds gen:9-3 --out " + (dir_ / "o").string()), 2);
   EXPECT_NE(readFile(dir_ / "out.txt").find("gen:A-B needs seeds 0 <= A <= B"), std::string::npos)
       << readFile(dir_ / "out.txt");
+}
+
+TEST_F(TrainFast, AnOutputFolderTakesOneTrainingAtATime)
+{
+  const fs::path out = dir_ / "busy";
+  fs::create_directories(out);
+  // Another run holds the folder's lock (as a learner or train_fast does while it trains).
+  const int fd = ::open((out / "train.lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  const std::string holder = "pid 1 on host elsewhere since 2026-01-01T00:00:00Z, learner /learner\n";
+  ASSERT_EQ(::write(fd, holder.data(), holder.size()), static_cast<ssize_t>(holder.size()));
+  EXPECT_EQ(run("--quiet --episodes 2 --out " + out.string()), 2);
+  const std::string text = readFile(dir_ / "out.txt");
+  EXPECT_NE(text.find("output folder '" + out.string() + "' is in use by another training (pid 1 on host elsewhere"),
+            std::string::npos)
+      << text;
+  EXPECT_FALSE(fs::exists(out / "episodes.csv"));
+  // Its end (however it ended: the kernel drops the lock of a killed process) frees the folder.
+  ::close(fd);
+  EXPECT_EQ(run("--quiet --episodes 2 --out " + out.string()), 0) << readFile(dir_ / "out.txt");
+  EXPECT_TRUE(fs::exists(out / "q_table.yaml"));
+}
+
+TEST_F(TrainFast, AScanRateOutsideTheSimulatorsRangeOrWithoutAStepIsRejected)
+{
+  for (const char* rate : { "1e9", "1001", "0", "-5" })
+  {
+    EXPECT_EQ(run(std::string("--quiet --episodes 2 --scan-rate ") + rate), 2) << rate;
+    EXPECT_NE(readFile(dir_ / "out.txt").find("--scan-rate must be in (0, 1000] Hz"), std::string::npos)
+        << readFile(dir_ / "out.txt");
+  }
+  // One period of 1000 s (or 1e9 s) is longer than an episode may last: every episode would end at once.
+  for (const char* rate : { "1e-3", "1e-9" })
+  {
+    EXPECT_EQ(run(std::string("--quiet --episodes 2 --scan-rate ") + rate), 2) << rate;
+    EXPECT_NE(readFile(dir_ / "out.txt").find("not shorter than episode.time_limit (120 s): no episode would take a step"),
+              std::string::npos)
+        << readFile(dir_ / "out.txt");
+  }
+}
+
+TEST_F(TrainFast, CountsPastTheirRangeAreErrorsNotWrapped)
+{
+  EXPECT_EQ(run("--quiet --episodes 4294967297"), 2);
+  EXPECT_NE(readFile(dir_ / "out.txt").find("--episodes: out of range"), std::string::npos)
+      << readFile(dir_ / "out.txt");
+  EXPECT_EQ(run("--quiet --episodes 2 --seed 100000000000000000000"), 2);
+  EXPECT_NE(readFile(dir_ / "out.txt").find("--seed: out of range"), std::string::npos) << readFile(dir_ / "out.txt");
+}
+
+TEST_F(TrainFast, ATableIsDrivenAtTheLinearSpeedItWasTrainedWith)
+{
+  const fs::path out = dir_ / "slow";
+  ASSERT_EQ(run("--quiet --episodes 2 --set linear_speed=0.1 --out " + out.string()), 0) << readFile(dir_ / "out.txt");
+  const fs::path trajectory = dir_ / "trajectory.csv";
+  ASSERT_EQ(run("--quiet --episodes 0 --table " + (out / "q_table.yaml").string() + " --eval 5 --eval-start south " +
+                "--trajectory " + trajectory.string()),
+            0)
+      << readFile(dir_ / "out.txt");
+  std::istringstream csv(readFile(trajectory));
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  ASSERT_EQ(line, "start,t,x,y,yaw,state,action,d_right,collision,v,w");
+  int rows = 0;
+  while (std::getline(csv, line))
+  {
+    const std::string v = line.substr(0, line.rfind(',')).substr(line.substr(0, line.rfind(',')).rfind(',') + 1);
+    if (std::stod(v) != 0.0)  // a stop is 0
+    {
+      EXPECT_DOUBLE_EQ(std::stod(v), 0.1) << line;
+      ++rows;
+    }
+  }
+  EXPECT_GT(rows, 0);
 }
 
 TEST_F(TrainFast, TheIturnIsDrivenPastAThinWallSeenEdgeOn)

@@ -17,6 +17,8 @@ namespace wallfollow_rl
 namespace
 {
 const std::string kConfigDir = std::string(WALLFOLLOW_RL_SOURCE_DIR) + "/config/";
+// The strategy sections the shipped presets carry (the experiment set-up passes its loader's).
+const std::set<std::string> kStrategySections = { "sarsa_lambda" };
 
 std::string errorOf(const std::string& text, const std::set<std::string>& allowed = {})
 {
@@ -33,7 +35,7 @@ std::string errorOf(const std::string& text, const std::set<std::string>& allowe
 
 TEST(AgentConfig, PaperPresetIsThePaper)
 {
-  const AgentConfig c = agentConfigFromYaml(loadYamlFile(kConfigDir + "paper.yaml"), "paper.yaml");
+  const AgentConfig c = agentConfigFromYaml(loadYamlFile(kConfigDir + "paper.yaml"), "paper.yaml", kStrategySections);
   EXPECT_EQ(c.decision, DecisionMode::kEveryStep);
   EXPECT_EQ(c.discount, DiscountMode::kPerScan);
   EXPECT_EQ(c.strategy.alpha, 0.1);
@@ -50,7 +52,7 @@ TEST(AgentConfig, PaperPresetIsThePaper)
 
 TEST(AgentConfig, DefaultPresetDecidesOnStateChange)
 {
-  const AgentConfig c = agentConfigFromYaml(loadYamlFile(kConfigDir + "default.yaml"), "default.yaml");
+  const AgentConfig c = agentConfigFromYaml(loadYamlFile(kConfigDir + "default.yaml"), "default.yaml", kStrategySections);
   EXPECT_EQ(c.decision, DecisionMode::kOnStateChange);
   EXPECT_EQ(c.discount, DiscountMode::kPerDecision);
   EXPECT_EQ(c.strategy.gamma, 0.95);
@@ -72,6 +74,37 @@ TEST(AgentConfig, MissingKeysKeepDefaultsAndSeedIsRead)
   EXPECT_FALSE(c.reward.mirror_close);
   EXPECT_TRUE(agentConfigFromYaml(YAML::Load("reward: {mirror_close: true}"), "p.yaml").reward.mirror_close);
   EXPECT_EQ(c.episode.time_limit, EpisodeConfig().time_limit);
+}
+
+TEST(AgentConfig, AMisspeltSectionIsAnErrorNamingTheFileAndTheKey)
+{
+  // `rewards:` for `reward:` once trained with every reward at its default, silently.
+  const std::string what = errorOf("alpha: 0.1\nrewards: {collision_reward: -50}\n");
+  EXPECT_NE(what.find("learner configuration 'p.yaml': line 2: unknown key 'rewards'"), std::string::npos) << what;
+  EXPECT_NE(errorOf("q_learnin: {x: 1}", { "q_learning" }).find("unknown key 'q_learnin'"), std::string::npos);
+  // A strategy's section, the training recipe and the sections themselves are known.
+  EXPECT_EQ(errorOf("q_learning: {}\ntraining: {episodes: 3}\nreward: {band: 0.1}", { "q_learning" }), "");
+  EXPECT_EQ(strategySectionNames({ "sarsa", "my_pkg/td_zero" }), (std::set<std::string>{ "sarsa", "my_pkg" }));
+}
+
+TEST(AgentConfig, AnOverrideWithAnEmptyKeyPartIsRefused)
+{
+  for (const char* bad : { ".gamma=0.5", "a..b=1", "reward.=1" })
+  {
+    YAML::Node root = YAML::Load("gamma: 0.8");
+    try
+    {
+      applyYamlOverride(root, bad);
+      ADD_FAILURE() << bad << " was accepted";
+    }
+    catch (const std::invalid_argument& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("has an empty part"), std::string::npos) << e.what();
+    }
+  }
+  YAML::Node root = YAML::Load("gamma: 0.8");
+  applyYamlOverride(root, "rewards.collision_reward=-50");
+  EXPECT_NE(errorOf(YAML::Dump(root)).find("unknown key 'rewards'"), std::string::npos);
 }
 
 TEST(AgentConfig, RejectsUnknownAndMalformedKeys)
@@ -186,6 +219,35 @@ TEST(AgentConfig, ActionSpeedsArePresetOptionsStoredOnlyWhenChanged)
   EXPECT_THROW(agentConfigFromYaml(YAML::Load("actions: {hard_up: 1.0}"), "p.yaml"), std::exception);
 }
 
+TEST(AgentConfig, ActionSpeedsOutsideTheRobotsLimitsAreErrors)
+{
+  // A NaN turn once livelocked train.launch; speeds the robot cannot drive were accepted.
+  EXPECT_NE(errorOf("actions: {hard_left: .nan}").find("line 1: 'actions.hard_left' must be within +-1.82 rad/s"),
+            std::string::npos)
+      << errorOf("actions: {hard_left: .nan}");
+  EXPECT_NE(errorOf("actions: {hard_left: 100}").find("'actions.hard_left' must be within +-1.82 rad/s"),
+            std::string::npos);
+  EXPECT_NE(errorOf("actions: {hard_right: -1.83}").find("'actions.hard_right'"), std::string::npos);
+  for (const char* speed : { "-0.2", "0", "5", ".nan", "0.27" })
+  {
+    EXPECT_NE(errorOf(std::string("linear_speed: ") + speed).find("'linear_speed' must be in (0, 0.26] m/s"),
+              std::string::npos)
+        << speed;
+  }
+  EXPECT_EQ(errorOf("linear_speed: 0.26\nactions: {hard_left: 1.82, hard_right: -1.82}"), "");
+  // A table that stores speeds beyond them is refused where it is loaded.
+  EXPECT_THROW(actionConfigFromMetadata({ { "actions.hard_left", "100" } }, ActionConfig(), "t.yaml"), ConfigError);
+  EXPECT_THROW(actionConfigFromMetadata({ { "linear_speed", "5" } }, ActionConfig(), "t.yaml"), ConfigError);
+}
+
+TEST(AgentConfig, ATablesStoredLinearSpeedRulesWhereItIsDriven)
+{
+  ActionConfig preset;  // 0.2 m/s
+  EXPECT_DOUBLE_EQ(actionConfigFromMetadata({ { "linear_speed", "0.1" } }, preset, "t.yaml").linear_speed, 0.1);
+  EXPECT_DOUBLE_EQ(actionConfigFromMetadata({}, preset, "t.yaml").linear_speed, 0.2);
+  EXPECT_THROW(actionConfigFromMetadata({ { "linear_speed", "nan" } }, preset, "t.yaml"), ConfigError);
+}
+
 TEST(AgentConfig, CoarseFrontCloseBinsAreStoredOnlyWhenSetAndRuleWhereTheTableIsLoaded)
 {
   AgentConfig plain;
@@ -287,7 +349,7 @@ TEST(AgentConfig, MissingFileNamesIt)
 
 AgentConfig presetConfig(const std::string& name)
 {
-  return agentConfigFromYaml(loadYamlFile(kConfigDir + name + ".yaml"), name);
+  return agentConfigFromYaml(loadYamlFile(kConfigDir + name + ".yaml"), name, kStrategySections);
 }
 
 TEST(TableConflicts, AResumedCheckpointMustContinueWithEveryStoredSetting)
@@ -418,7 +480,7 @@ TEST(TrainingRecipe, EachShippedPresetSaysHowItIsTrained)
   EXPECT_EQ(sixty.episodes, 1000);
   EXPECT_EQ(sixty.select_every, 0);
   // The training section is not a learning setting: the agent's parser accepts it.
-  EXPECT_NO_THROW(agentConfigFromYaml(loadYamlFile(kConfigDir + "default.yaml"), "default.yaml"));
+  EXPECT_NO_THROW(agentConfigFromYaml(loadYamlFile(kConfigDir + "default.yaml"), "default.yaml", kStrategySections));
 }
 
 TEST(TrainingRecipe, WithoutASectionTheOldDefaultsAndBadValuesAreErrors)

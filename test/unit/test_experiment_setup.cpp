@@ -9,6 +9,7 @@
 #include "wallfollow_rl/builtin_strategies.hpp"
 #include "wallfollow_rl/experiment_setup.hpp"
 #include "wallfollow_rl/state_space.hpp"
+#include "wallfollow_rl/yaml_reader.hpp"
 
 namespace wallfollow_rl
 {
@@ -113,6 +114,22 @@ TEST_F(ExperimentSetup, WithoutALoaderThereIsNoStrategyButTheParametersAreStillC
   EXPECT_THROW(setUpExperiment(preset("default", { "bogus=1" }), request("sarsa_lambda"), nullptr), std::runtime_error);
 }
 
+TEST_F(ExperimentSetup, EveryStrategysSectionIsKnownAndAnyOtherSectionIsAnError)
+{
+  // The default preset's sarsa_lambda section, read while training another strategy.
+  EXPECT_NO_THROW(setUpExperiment(preset("default"), request("q_learning"), &loader_));
+  EXPECT_NO_THROW(setUpExperiment(preset("default", { "double_q.x=1" }), request("q_learning"), &loader_));
+  try
+  {
+    setUpExperiment(preset("paper", { "rewards.collision_reward=-50" }), request("sarsa", "paper"), &loader_);
+    ADD_FAILURE() << "a misspelt section was accepted";
+  }
+  catch (const std::runtime_error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("paper.yaml': unknown key 'rewards'"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(ExperimentSetup, AFreshTableHoldsTheInitialValueWhenOneIsGiven)
 {
   ExperimentRequest r = request("q_learning");
@@ -160,6 +177,28 @@ TEST_F(ExperimentSetup, AStartTableOfAnotherStateSpaceIsAnErrorWhenLearningAndAd
   EXPECT_EQ(e.hyperparameters.count("state.heading_bounds"), 0U);
   EXPECT_EQ(e.hyperparameters.count("actions.hard_left"), 0U);
   EXPECT_EQ(e.config.decision, DecisionMode::kOnStateChange);  // the rest stays the preset's
+}
+
+TEST_F(ExperimentSetup, ATableWithANonFiniteStoredSettingIsRefusedForDriving)
+{
+  const std::string path = writeTable("nan.yaml", "default", "sarsa_lambda");
+  QTableFile file = loadQTable(path);
+  file.metadata.hyperparameters["gamma"] = "nan";
+  saveQTable(path, file);
+  ExperimentRequest r = request("sarsa_lambda");
+  r.table = path;
+  r.learns = false;
+  try
+  {
+    setUpExperiment(preset("default"), r, nullptr);
+    FAIL() << "no error";
+  }
+  catch (const ConfigError& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("metadata.hyperparameters.gamma is not a finite number: 'nan'"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST_F(ExperimentSetup, ACheckpointContinuesOnlyWithItsAlgorithmAndEveryStoredSetting)

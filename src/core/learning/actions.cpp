@@ -1,6 +1,7 @@
 #include "wallfollow_rl/actions.hpp"
 
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 
 namespace wallfollow_rl
@@ -19,6 +20,27 @@ void checkAction(int a)
   }
 }
 }  // namespace
+
+std::string actionSpeedProblem(const ActionConfig& c)
+{
+  std::ostringstream why;
+  if (!(c.linear_speed > 0.0 && c.linear_speed <= kMaxLinearSpeed))
+  {
+    why << "'linear_speed' must be in (0, " << kMaxLinearSpeed << "] m/s (the robot's limit), got " << c.linear_speed;
+    return why.str();
+  }
+  for (int a = 0; a < kNumActions; ++a)
+  {
+    const double w = c.angular[static_cast<std::size_t>(a)];
+    if (!(std::abs(w) <= kMaxAngularSpeed))
+    {
+      why << "'actions." << kNames[static_cast<std::size_t>(a)] << "' must be within +-" << kMaxAngularSpeed
+          << " rad/s (the robot's limit), got " << w;
+      return why.str();
+    }
+  }
+  return std::string();
+}
 
 const std::string& actionName(int a)
 {

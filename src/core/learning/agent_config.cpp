@@ -269,13 +269,19 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
     fail(source, root, "", "the top level must be a map");
   }
   const std::set<std::string> scalars = { "decision", "discount", "alpha", "gamma", "linear_speed", "seed" };
-  const std::set<std::string> sections = { "state", "reward", "exploration", "episode", "actions" };
+  // `training` is the recipe (trainingRecipeFromYaml); a strategy's section comes in `also_allowed`.
+  const std::set<std::string> sections = { "state", "reward", "exploration", "episode", "actions", "training" };
   for (const auto& kv : root)
   {
     const std::string key = kv.first.as<std::string>();
-    if (scalars.count(key) == 0 && sections.count(key) == 0 && also_allowed.count(key) == 0 && !kv.second.IsMap())
+    if (scalars.count(key) == 0 && sections.count(key) == 0 && also_allowed.count(key) == 0)
     {
-      fail(source, kv.first, key, "unknown key '" + key + "'");
+      // A misspelt section (`rewards:`) would otherwise leave every value in it at its default.
+      fail(source, kv.first, key,
+           "unknown key '" + key + "'" +
+               (kv.second.IsMap() ? " (a section must be state, actions, reward, exploration, episode, training or "
+                                    "an update strategy's name)"
+                                  : std::string()));
     }
   }
   if (root["decision"])
@@ -337,6 +343,14 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
     actions.read(actionName(a), c.action.angular[static_cast<std::size_t>(a)]);
   }
   actions.finish();
+  const std::string speeds = actionSpeedProblem(c.action);
+  if (!speeds.empty())
+  {
+    const bool linear = speeds.rfind("'linear_speed'", 0) == 0;
+    const std::string key = linear ? "linear_speed" : speeds.substr(1, speeds.find('\'', 1) - 1);
+    const YAML::Node at = linear ? root["linear_speed"] : root["actions"][key.substr(key.find('.') + 1)];
+    fail(source, at, key, speeds);
+  }
 
   Section reward(root, "reward", source);
   RewardConfig& r = c.reward;
@@ -368,6 +382,16 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
   episode.read("good_band", c.episode.good_band);
   episode.finish();
   return c;
+}
+
+std::set<std::string> strategySectionNames(const std::vector<std::string>& names)
+{
+  std::set<std::string> sections;
+  for (const std::string& name : names)
+  {
+    sections.insert(name.substr(0, name.find('/')));
+  }
+  return sections;
 }
 
 std::map<std::string, double> strategyExtraFromYaml(const YAML::Node& root, const std::string& algorithm,
@@ -569,6 +593,24 @@ ActionConfig actionConfigFromMetadata(const std::map<std::string, std::string>& 
     }
     c.angular[static_cast<std::size_t>(a)] = v;
   }
+  // The table's linear speed rules where it is driven, as its turns do (stored by every table).
+  const auto linear = hyperparameters.find("linear_speed");
+  if (linear != hyperparameters.end())
+  {
+    char* end = nullptr;
+    const double v = std::strtod(linear->second.c_str(), &end);
+    if (linear->second.empty() || *end != '\0' || !std::isfinite(v))
+    {
+      throw ConfigError("Q-table file '" + source + "': metadata.hyperparameters.linear_speed: not a number: '" +
+                        linear->second + "'");
+    }
+    c.linear_speed = v;
+  }
+  const std::string problem = actionSpeedProblem(c);
+  if (!problem.empty())
+  {
+    throw ConfigError("Q-table file '" + source + "': metadata.hyperparameters: " + problem);
+  }
   return c;
 }
 
@@ -640,10 +682,16 @@ void applyYamlOverride(YAML::Node root, const std::string& assignment)
     throw std::invalid_argument("--set expects KEY=VALUE, got '" + assignment + "'");
   }
   std::vector<std::string> keys;
-  std::stringstream path(assignment.substr(0, eq));
+  const std::string key_path = assignment.substr(0, eq);
+  std::stringstream path(key_path);
   for (std::string k; std::getline(path, k, '.');)
   {
     keys.push_back(k);
+  }
+  if (key_path.back() == '.' || std::find(keys.begin(), keys.end(), std::string()) != keys.end())
+  {
+    // ".gamma" or "a..b" would set a key named "" that nothing reads.
+    throw std::invalid_argument("--set '" + assignment + "': the key '" + key_path + "' has an empty part");
   }
   // Each map is entered through a copy of the handle, which still refers to the same tree.
   std::vector<YAML::Node> chain{ root };

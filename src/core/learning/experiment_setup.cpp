@@ -1,13 +1,41 @@
 #include "wallfollow_rl/experiment_setup.hpp"
 
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
 #include <stdexcept>
 
 #include "wallfollow_rl/state_space.hpp"
+#include "wallfollow_rl/yaml_reader.hpp"
 
 namespace wallfollow_rl
 {
 namespace
 {
+// A stored setting that is NaN or infinite (alone or in a list) means a table nothing can trust.
+void checkStoredFinite(const std::map<std::string, std::string>& stored, const std::string& source)
+{
+  for (const auto& kv : stored)
+  {
+    std::string text = kv.second;
+    for (char& c : text)
+    {
+      c = (c == '[' || c == ']' || c == ',') ? ' ' : c;
+    }
+    std::istringstream words(text);
+    for (std::string word; words >> word;)
+    {
+      char* end = nullptr;
+      const double v = std::strtod(word.c_str(), &end);
+      if (end != word.c_str() && *end == '\0' && !std::isfinite(v))
+      {
+        throw ConfigError("Q-table file '" + source + "': metadata.hyperparameters." + kv.first +
+                          " is not a finite number: '" + kv.second + "'");
+      }
+    }
+  }
+}
+
 // The starting table of `request`, checked against the run (learns) or adopted (greedy).
 void setUpStartTable(const ExperimentRequest& request, Experiment& ex)
 {
@@ -24,6 +52,7 @@ void setUpStartTable(const ExperimentRequest& request, Experiment& ex)
   }
   QTableFile file = loadQTable(request.table);
   const std::map<std::string, std::string>& stored = file.metadata.hyperparameters;
+  checkStoredFinite(stored, request.table);
   if (request.table_use == TableUse::kResume && file.metadata.algorithm != request.algorithm)
   {
     throw std::runtime_error("Q-table file '" + request.table + "': metadata.algorithm is '" + file.metadata.algorithm +
@@ -72,7 +101,13 @@ Experiment setUpExperiment(const YAML::Node& root, const ExperimentRequest& requ
 {
   Experiment ex;
   ex.algorithm = request.algorithm;
-  ex.config = agentConfigFromYaml(root, request.source, request.also_allowed);
+  // The sections of every strategy the loader knows (a preset may carry several) and of this run's.
+  std::set<std::string> allowed = request.also_allowed;
+  const std::set<std::string> strategies =
+      strategySectionNames(loader ? loader->names() : std::vector<std::string>{ request.algorithm });
+  allowed.insert(strategies.begin(), strategies.end());
+  allowed.insert(request.algorithm.substr(0, request.algorithm.find('/')));
+  ex.config = agentConfigFromYaml(root, request.source, allowed);
   ex.config.strategy.extra = strategyExtraFromYaml(root, request.algorithm, request.source);
   if (request.seed)
   {

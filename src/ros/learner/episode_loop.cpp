@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 
 #include "wallfollow_rl/wall_log.hpp"
 
@@ -34,6 +35,11 @@ void EpisodeLoop::subscribe(const ros::TransportHints& hints)
 
 void EpisodeLoop::connect()
 {
+  if (learning() && setup_.finishedBefore())
+  {
+    completeFinished();
+    return;
+  }
   if (settings_.mode_id == LearnerMode::kEvaluate && settings_.compare_recorded)
   {
     bag_ = std::make_unique<BagComparison>(nh_, setup_);
@@ -233,6 +239,10 @@ void EpisodeLoop::endEpisode()
     {
       selection_.keep(episodes_done_);
     }
+    if (learning())
+    {
+      setup_.rememberFinished(episodes_done_);
+    }
   }
   catch (const std::exception& e)
   {
@@ -267,27 +277,17 @@ void EpisodeLoop::finish()
     return;
   }
   const std::string table = setup_.outPath("q_table.yaml");
-  try
+  if (!saveFinalTables())
   {
-    setup_.save(table, episodes_done_);
-    setup_.save(setup_.outPath("checkpoint.yaml"), episodes_done_);
-  }
-  catch (const std::exception& e)
-  {
-    ROS_ERROR_STREAM_NAMED(kLog, e.what());
     exit_code_ = 1;
     return;
   }
   // The steps/s figure is taken before the selection, which drives in-process, not over ROS.
   const ros::WallTime trained = ros::WallTime::now();
-  if (selection_.enabled())
+  if (!select())
   {
-    ROS_INFO_STREAM_NAMED(kLog, "checkpoint selection: driving the kept checkpoints on " << settings_.select_worlds);
-    if (!selection_.choose())
-    {
-      exit_code_ = 1;
-      return;
-    }
+    exit_code_ = 1;
+    return;
   }
   // From the first reset to the last step: the figure bench/lockstep_table.py reads.
   const double wall = std::max(1e-9, (trained - first_reset_wall_).toSec());
@@ -299,6 +299,83 @@ void EpisodeLoop::finish()
   {
     reportContactWaits();
   }
+}
+
+bool EpisodeLoop::saveFinalTables()
+{
+  try
+  {
+    setup_.save(setup_.outPath("checkpoint.yaml"), episodes_done_);
+    if (selection_.enabled())
+    {
+      // q_table.yaml names the chosen table only: until the choice is written there is none, so a
+      // run killed during the selection is completed by its resume (completeFinished).
+      setup_.save(setup_.outPath("q_table_last.yaml"), episodes_done_);
+      std::filesystem::remove(setup_.outPath("q_table.yaml"));
+    }
+    else
+    {
+      setup_.save(setup_.outPath("q_table.yaml"), episodes_done_);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, e.what());
+    return false;
+  }
+  return true;
+}
+
+bool EpisodeLoop::select()
+{
+  if (!selection_.enabled())
+  {
+    return true;
+  }
+  ROS_INFO_STREAM_NAMED(kLog, "checkpoint selection: driving the kept checkpoints on " << settings_.select_worlds);
+  return selection_.choose();
+}
+
+bool EpisodeLoop::finalTableWritten() const
+{
+  const std::string path = setup_.outPath("q_table.yaml");
+  if (!std::filesystem::exists(path))
+  {
+    return false;
+  }
+  try
+  {
+    // A q_table.yaml of an earlier stop (Ctrl-C) is not the end of the run.
+    const QTableMetadata md = loadQTable(path).metadata;
+    return md.episodes_done == episodes_done_ && (!selection_.enabled() || !md.selection.empty());
+  }
+  catch (const std::exception&)
+  {
+    return false;
+  }
+}
+
+void EpisodeLoop::completeFinished()
+{
+  phase_ = Phase::kDone;
+  const std::string out = settings_.out;
+  if (finalTableWritten())
+  {
+    ROS_INFO_STREAM_NAMED(kLog, "training in " << out << " already finished after " << episodes_done_ << " of "
+                                               << settings_.episodes
+                                               << " episodes: nothing to train, every file left as it is");
+    return;
+  }
+  // Killed after the last episode's checkpoint, before the final table (or the selection) was written.
+  ROS_INFO_STREAM_NAMED(kLog, "training in " << out << " finished after " << episodes_done_
+                                             << " episodes but its final table was not written: writing it");
+  if (!saveFinalTables() || !select())
+  {
+    exit_code_ = 1;
+    return;
+  }
+  ROS_INFO_STREAM_NAMED(kLog, "training finished after " << episodes_done_ << " episodes; table saved to "
+                                                         << setup_.outPath("q_table.yaml"));
 }
 
 void EpisodeLoop::reportContactWaits() const
@@ -332,8 +409,10 @@ void EpisodeLoop::stopOnSignal()
   const std::string table = setup_.outPath("q_table.yaml");
   try
   {
-    setup_.save(table, episodes_done_);
-    setup_.save(setup_.outPath("checkpoint.yaml"), episodes_done_);
+    // Labelled with the last finished episode, so without the interrupted one's updates: its
+    // resume runs that episode again from the table as it was.
+    setup_.saveFinished(table);
+    setup_.saveFinished(setup_.outPath("checkpoint.yaml"));
     std::fprintf(stderr, "\n[learner] interrupted after %d finished episodes; table saved to %s\n", episodes_done_,
                  table.c_str());
   }

@@ -69,6 +69,15 @@ private:
   bool requestReset();
   void endEpisode();
   void finish();
+  // checkpoint.yaml and the final table (with a selection: q_table_last.yaml, and no q_table.yaml
+  // until the choice). False after a logged error.
+  bool saveFinalTables();
+  // The checkpoint selection if there is one; false after a logged error.
+  bool select();
+  // Whether q_table.yaml is this run's final table (of its last episode, chosen when it selects).
+  bool finalTableWritten() const;
+  // A resumed training with nothing left to train: writes what a kill left unwritten, else nothing.
+  void completeFinished();
   // Lockstep: the contact waits of the run, on one line (bench/lockstep_table.py reads it).
   void reportContactWaits() const;
   void writeBagReport();

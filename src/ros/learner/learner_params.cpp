@@ -90,10 +90,10 @@ bool readLearnerSettings(PrivateParams& params, const std::string& ns, LearnerSe
     return false;
   }
   if (s.select_every < 0 || s.select_from < -1 || !(s.select_seconds > 0.0) ||
-      !(s.scan_rate > 0.0) || !(s.select_margin >= 0.0 && s.select_margin <= 1.0))
+      !(s.scan_rate > 0.0 && s.scan_rate <= 1000.0) || !(s.select_margin >= 0.0 && s.select_margin <= 1.0))
   {
     ROS_ERROR_STREAM_NAMED(kLog, ns << "/select_every must be >= 0, " << ns << "/select_from >= -1, " << ns
-                                    << "/select_seconds and " << ns << "/scan_rate > 0, "
+                                    << "/select_seconds > 0, " << ns << "/scan_rate in (0, 1000] Hz, "
                                     << ns << "/select_margin between 0 and 1");
     return false;
   }

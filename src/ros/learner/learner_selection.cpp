@@ -79,7 +79,6 @@ bool LearnerSelection::choose() const
       ROS_INFO_STREAM_NAMED(kLog, "selection: episode " << episode << ": " << f.crash_free << " of " << f.starts
                                                         << " starts crash-free, " << 100.0 * f.band << " % in band");
     }
-    setup_.save(setup_.outPath("q_table_last.yaml"), s.episodes);
     QTableFile best = selector.bestTable();
     best.metadata.selection = selectionNote(selector.bestScore(), selector.scores().size(), schedule_.every,
                                             schedule_.from, s.select_seconds, s.select_worlds, s.select_margin);

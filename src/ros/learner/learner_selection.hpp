@@ -24,8 +24,8 @@ public:
   // Keeps the table after `episode` in out/checkpoints/ (throws when it cannot be written).
   void keep(int episode) const;
   // Drives every kept checkpoint in-process on the selection worlds (in episode order, as they
-  // were kept), writes selection.csv, the last table as q_table_last.yaml and the best as
-  // q_table.yaml. False, with the reason logged, when a checkpoint or a world cannot be read.
+  // were kept), writes selection.csv and the best as q_table.yaml (the last table, q_table_last.yaml,
+  // is written before: EpisodeLoop::saveFinalTables). False, with the reason logged, when a checkpoint or a world cannot be read.
   bool choose() const;
 
 private:

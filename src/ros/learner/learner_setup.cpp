@@ -8,6 +8,7 @@
 #include "wallfollow_rl/plugin_strategy_loader.hpp"
 #include "wallfollow_rl/q_table.hpp"
 #include "wallfollow_rl/world.hpp"
+#include "wallfollow_rl/world_list.hpp"
 
 #ifndef WALLFOLLOW_RL_VERSION
 #define WALLFOLLOW_RL_VERSION "unknown"
@@ -101,6 +102,21 @@ ExperimentRequest LearnerSetup::experimentRequest() const
 bool LearnerSetup::setUpTraining(const YAML::Node& root, ExperimentRequest request)
 {
   const std::string checkpoint = outPath("checkpoint.yaml");
+  try
+  {
+    // Before anything in the folder is read or written: a second training into it is refused.
+    lock_ = OutputLock::acquire(settings_.out, "learner " + pnh_.getNamespace());
+    if (settings_.select_every > 0)
+    {
+      // A selection world that cannot be read fails the run now, not after the whole training.
+      loadWorldList(settings_.select_worlds, settings_.worlds_dir);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, (settings_.select_every > 0 && lock_ ? "~select_worlds: " : "") << e.what());
+    return false;
+  }
   request.table = settings_.resume ? checkpoint : settings_.q_table;
   request.table_use = settings_.resume ? TableUse::kResume : TableUse::kStart;
   AgentConfig config;
@@ -127,11 +143,18 @@ bool LearnerSetup::setUpTraining(const YAML::Node& root, ExperimentRequest reque
     if (settings_.resume)
     {
       episodes_done_ = experiment.start->metadata.episodes_done;
+      checkResume(experiment.start->metadata, checkpoint);
       ROS_INFO_STREAM_NAMED(kLog, "resuming from " << checkpoint << " after episode " << episodes_done_);
     }
     else if (!settings_.q_table.empty())
     {
       ROS_INFO_STREAM_NAMED(kLog, "training starts from the table " << settings_.q_table);
+    }
+    rememberFinished(episodes_done_);
+    if (finishedBefore())
+    {
+      // Nothing trains: episodes.csv and every table stay as they are (EpisodeLoop::completeFinished).
+      return true;
     }
     if (settings_.resume)
     {
@@ -166,6 +189,9 @@ bool LearnerSetup::setUpGreedy(const YAML::Node& root, ExperimentRequest request
 {
   request.table = settings_.q_table;
   request.learns = false;
+  // No strategy is made, but the preset's strategy sections are known keys.
+  const std::set<std::string> sections = strategySectionNames(makeStrategyLoader()->names());
+  request.also_allowed.insert(sections.begin(), sections.end());
   try
   {
     WatchedStates watched;
@@ -225,6 +251,35 @@ bool LearnerSetup::setUpStarts()
     return false;
   }
   return true;
+}
+
+void LearnerSetup::checkResume(const QTableMetadata& stored, const std::string& checkpoint) const
+{
+  if (stored.seed != seed_)
+  {
+    throw std::runtime_error(checkpoint + ": the run was trained with seed " + std::to_string(stored.seed) +
+                             ", this run asks for " + std::to_string(seed_) + " (resume with the same seed)");
+  }
+  if (stored.episodes_done > settings_.episodes)
+  {
+    throw std::runtime_error(checkpoint + " is after episode " + std::to_string(stored.episodes_done) +
+                             ", this run trains " + std::to_string(settings_.episodes) + " episodes");
+  }
+}
+
+bool LearnerSetup::finishedBefore() const
+{
+  return settings_.resume && episodes_done_ >= settings_.episodes;
+}
+
+void LearnerSetup::rememberFinished(int episodes_done)
+{
+  finished_table_ = agent_->tableFile(metadata(episodes_done));
+}
+
+void LearnerSetup::saveFinished(const std::string& path) const
+{
+  saveQTable(path, finished_table_);
 }
 
 QTableMetadata LearnerSetup::metadata(int episodes_done) const

@@ -15,6 +15,7 @@
 #include "wallfollow_rl/episode_log.hpp"
 #include "wallfollow_rl/experiment_setup.hpp"
 #include "wallfollow_rl/learner_ros.hpp"
+#include "wallfollow_rl/output_lock.hpp"
 #include "wallfollow_rl/private_params.hpp"
 #include "wallfollow_rl/start_selector.hpp"
 #include "wallfollow_rl/update_strategy.hpp"
@@ -69,6 +70,12 @@ public:
   std::string outPath(const std::string& name) const;
   // Writes the table with this run's metadata (atomically).
   void save(const std::string& path, int episodes_done) const;
+  // A resumed training whose checkpoint is after its last episode: nothing is left to train.
+  bool finishedBefore() const;
+  // The table as of the end of episode `episodes_done` (the last finished one), kept in memory for
+  // saveFinished: a stop mid-episode saves what its label says, without the partial updates.
+  void rememberFinished(int episodes_done);
+  void saveFinished(const std::string& path) const;
   // The simulator seed of the run (~sim_seed, or the seed).
   std::uint64_t simSeed() const
   {
@@ -85,6 +92,9 @@ private:
   bool setUpGreedy(const YAML::Node& root, ExperimentRequest request);
   bool setUpStarts();
   QTableMetadata metadata(int episodes_done) const;
+  // Throws when the checkpoint `stored` cannot be continued by this run (another seed, more
+  // episodes done than this run trains).
+  void checkResume(const QTableMetadata& stored, const std::string& checkpoint) const;
 
   ros::NodeHandle pnh_;
   PrivateParams private_params_{ pnh_ };
@@ -96,6 +106,8 @@ private:
   std::unique_ptr<StartSelector> starts_;
   std::unique_ptr<EpisodeCsvWriter> csv_;
   int episodes_done_ = 0;
+  QTableFile finished_table_;
+  std::unique_ptr<OutputLock> lock_;  // train: held until the node ends
 };
 
 }  // namespace wallfollow_rl
