@@ -62,6 +62,8 @@
 
   <node if="$(eval controller == 'table')" pkg="wallfollow_rl" type="learner" name="learner" clear_params="true" output="log">
     <param name="mode" value="run"/>
+    <!-- Lockstep: a scan sent twice (one stamp) is answered once; in real time every scan is. -->
+    <param name="lockstep" value="$(arg lockstep)"/>
     <param name="q_table" value="$(arg q_table)"/>
     <param name="launch_dir" value="$(optenv PWD)"/>
     <!-- Recording: no command before the recorder listens; the counts of what it published go to the recorder. -->

@@ -42,6 +42,10 @@
     <param name="q_table" value="$(arg q_table)"/>
     <param name="out" value="$(arg out)"/>
     <param name="launch_dir" value="$(optenv PWD)"/>
+    <!-- The bag as played: checked at start-up and its scans counted, so that a player that dies
+         (an empty, truncated or damaged bag) is an error, not a wait or a half report. -->
+    <param name="bag" value="$(arg bag)"/>
+    <param name="bag_start" value="$(arg start)"/>
     <!-- The evaluator's own commands and steps must not mix with the bag's. -->
     <remap from="cmd_vel" to="evaluated/cmd_vel"/>
     <remap from="transition" to="evaluated/transition"/>

@@ -27,6 +27,8 @@
 
   <node pkg="wallfollow_rl" type="learner" name="learner" clear_params="true" output="screen" required="$(arg required)">
     <param name="mode" value="run"/>
+    <!-- Lockstep: a scan sent twice (one stamp) is answered once; in real time every scan is. -->
+    <param name="lockstep" value="$(arg lockstep)"/>
     <!-- Recording: no command before the recorder listens, so the bag holds every step. -->
     <param name="wait_for_recorder" value="$(arg record)"/>
     <param name="q_table" value="$(arg q_table)"/>

@@ -5,7 +5,9 @@ roslaunch ends a run by a required node's death, printing a red "REQUIRED proces
 banner even when the node finished its work, and exits 0 even when the node failed. This runs the
 same launch file through roslaunch's own API with the main node not required: when the main node
 ends, the launch is shut down, one line says how it ended, and the exit status is the node's (0 on
-success). When another node ends first (the simulator, say), the run fails naming it.
+success). When another required node ends first (the simulator, say), the run fails naming it; a
+node the launch file does not require (play.launch evaluate:=true's player) may end before,
+with status 0.
 
   launch_checked.py train.launch out:=/tmp/run episodes:=20
   launch_checked.py evaluate.launch q_table:=... out:=...
@@ -51,8 +53,11 @@ class Watch(roslaunch.pmon.ProcessListener):
         self.name = None
         self.exit_code = None
         self.recorder_exit_code = None  # the bag_recorder (record.launch) checks its bag at the end
+        self.optional = set()  # nodes the launch file does not require: their clean end ends nothing
 
     def process_died(self, process_name, exit_code):
+        if exit_code == 0 and process_name.rsplit("-", 1)[0] in self.optional:
+            return
         if process_name.rsplit("-", 1)[0] == RECORDER:
             self.recorder_exit_code = exit_code
             if exit_code == 0:
@@ -70,13 +75,16 @@ class Watch(roslaunch.pmon.ProcessListener):
 class Parent(roslaunch.parent.ROSLaunchParent):
     """ROSLaunchParent whose main node is not required, so that its end prints no banner."""
 
-    def __init__(self, main, *args, **kwargs):
+    def __init__(self, main, watch, *args, **kwargs):
         self._main = main
+        self._watch = watch
         self.status_param = None  # ~exit_status of a main node that is a nodelet
         super().__init__(*args, **kwargs)
 
     def _load_config(self):
         super()._load_config()
+        self._watch.optional = {n.name for n in self.config.nodes
+                                if not n.required and n.name not in (self._main, RECORDER)}
         found = [n for n in self.config.nodes if n.name == self._main]
         if not found:
             raise RLException(
@@ -114,7 +122,7 @@ def main(argv=None):
     watch = Watch(main_node)
     uuid = roslaunch.rlutil.get_or_generate_uuid(None, False)
     roslaunch.configure_logging(uuid)
-    parent = Parent(main_node, uuid, [(path, args.launch_args)], process_listeners=[watch])
+    parent = Parent(main_node, watch, uuid, [(path, args.launch_args)], process_listeners=[watch])
     try:
         parent.start()
     except RLException as e:

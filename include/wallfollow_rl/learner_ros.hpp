@@ -79,6 +79,14 @@ struct LearnerSettings
   // falls behind a lockstep run loses messages (its queues hold 100), so recording launches pace.
   double max_step_rate = 0.0;
   double bag_end_timeout = 3.0;
+  // Evaluate on a played bag: the bag file(s) being played (space separated; relative to
+  // launch_dir) and the s into it the player starts at. Set, the bags are checked when the node
+  // starts (an empty, truncated or unreadable bag is an error) and the scans they hold are counted:
+  // a playback that ends with fewer (a bag damaged mid-file), or brings none within
+  // bag_start_timeout wall s, is an error, not a report.
+  std::string bag;
+  double bag_start = 0.0;
+  double bag_start_timeout = 30.0;
   // A scan with fewer real returns than this (or bad metadata, or a state sector without a beam)
   // is not driven on: the robot is stopped (zero cmd_vel) with a warning, in every mode.
   int min_scan_returns = kDefaultMinScanReturns;

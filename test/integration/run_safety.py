@@ -2,8 +2,8 @@
 """No run silently trains what the user did not ask for: a finished training resumed trains
 nothing (and completes a selection a kill cut short), one output folder takes one training at a
 time (a kill -9 leaves no stale lock), a launch takes nothing from the parameters a run before it
-left on the master, a misspelt parameter section is an error, and Ctrl-C saves the table its
-label names. Each case has its own master on its own port (fault_injection.py's Master).
+left on the master, a misspelt parameter section is an error, Ctrl-C saves the table its
+label names, and a bag that cannot be played whole is an error, not a wait or a half report. Each case has its own master on its own port (fault_injection.py's Master).
 
   run_safety.py PORT [RunSafety.test_NAME]   (run by test_run_safety)"""
 import os
@@ -128,7 +128,9 @@ class RunSafety(unittest.TestCase):
         # The same learner name, nothing said about the episodes or alpha: the preset's, not the last run's.
         plain = self.launch("plain", "out:=" + os.path.join(self.tmp, "b"), *common)
         self.assertTrue(plain.wait_for(r"train: q_learning, \d+ episodes", 60), self.logs())
-        plain.stop()
+        # Ctrl-C: roslaunch ends its nodes (each in a session of its own, out of reach of a kill).
+        plain.signal(signal.SIGINT)
+        plain.wait(60)
         self.assertRegex(plain.text(), r"train: q_learning, 1000 episodes.*alpha 0\.1,")
         # A nodelet run leaves ~exit_status; a node run after it starts clean.
         nodelet = self.launch("nodelet", "nodelet:=true", "episodes:=2", "out:=" + os.path.join(self.tmp, "c"),
@@ -163,6 +165,76 @@ class RunSafety(unittest.TestCase):
         kept = os.path.join(again, "checkpoints", "q_table_%06d.yaml" % done)
         self.assertEqual(table_values(os.path.join(out, "q_table.yaml")), table_values(kept))
         self.assertEqual(table_values(os.path.join(out, "checkpoint.yaml")), table_values(kept))
+
+    def write_bag(self, path, scans=40, chunk_threshold=4096):
+        """A bag of `scans` usable scans on /scan, 0.1 s apart, in small chunks."""
+        import rosbag
+        import rospy
+        from sensor_msgs.msg import LaserScan
+        with rosbag.Bag(path, "w", chunk_threshold=chunk_threshold) as bag:
+            for k in range(scans):
+                scan = LaserScan()
+                scan.header.stamp = rospy.Time.from_sec(1.0 + 0.1 * k)
+                scan.header.frame_id = "base_scan"
+                scan.angle_min, scan.angle_max = 0.0, 6.2657
+                scan.angle_increment = 0.017453292
+                scan.range_min, scan.range_max = 0.12, 3.5
+                scan.ranges = [1.0 if 45 <= i <= 135 else 0.5 for i in range(360)]
+                bag.write("/scan", scan, scan.header.stamp)
+
+    def evaluate_bag(self, name, bag):
+        out = os.path.join(self.tmp, name + "_report")
+        return self.master.start(name, ["/usr/bin/python3", os.path.join(PKG, "scripts", "launch_checked.py"),
+                                        "--main", "bag_evaluator", "play.launch", "bag:=" + bag, "evaluate:=true",
+                                        "q_table:=" + os.path.join(PKG, "config", "hand_table.yaml"),
+                                        "rviz:=false", "rate:=10", "out:=" + out]), out
+
+    def test_a_bad_bag_is_an_error_not_a_wait_or_a_half_report(self):
+        self.master = fi.Master(PORT + 5, self.tmp)
+        good = os.path.join(self.tmp, "good.bag")
+        self.write_bag(good)
+        played, out = self.evaluate_bag("good", good)
+        self.assertEqual(played.wait(120), 0, self.logs())
+        self.assertTrue(os.path.exists(os.path.join(out, "bag_evaluation.yaml")), self.logs())
+        # Empty, and truncated (no index): refused when the evaluator starts.
+        empty = os.path.join(self.tmp, "empty.bag")
+        open(empty, "w").close()
+        truncated = os.path.join(self.tmp, "truncated.bag")
+        with open(truncated, "wb") as f:
+            f.write(read(good)[:len(read(good)) // 2])
+        for name, bag in (("empty", empty), ("truncated", truncated)):
+            played, out = self.evaluate_bag(name, bag)
+            self.assertEqual(played.wait(120), 1, self.logs())
+            self.assertIn("bag '%s' cannot be played" % bag, played.text())
+            self.assertFalse(os.path.exists(os.path.join(out, "bag_evaluation.yaml")))
+        # Damaged mid-file (a message of a middle chunk unreadable, the index intact): the player dies
+        # half way; the evaluator says so and writes no report. Through plain roslaunch (which exits 0
+        # whatever its nodes did) the evaluator's own count is the only check.
+        import struct
+        import rosbag
+        with rosbag.Bag(good) as bag:
+            chunks = [c.pos for c in bag._chunks]
+        data = bytearray(read(good))
+        pos = chunks[len(chunks) // 2]
+        header_len = struct.unpack_from("<I", data, pos)[0]
+        first_record = pos + 4 + header_len + 4
+        data[first_record:first_record + 4] = b"\xff\xff\xff\x7f"
+        damaged = os.path.join(self.tmp, "damaged.bag")
+        with open(damaged, "wb") as f:
+            f.write(bytes(data))
+        out = os.path.join(self.tmp, "damaged_report")
+        played = self.master.start("damaged", ["roslaunch", "wallfollow_rl", "play.launch", "bag:=" + damaged,
+                                               "evaluate:=true", "rviz:=false", "rate:=10", "out:=" + out,
+                                               "q_table:=" + os.path.join(PKG, "config", "hand_table.yaml")])
+        self.assertIsNotNone(played.wait(120), self.logs())
+        self.assertRegex(played.text(), r"\[play-1\] process has died")
+        self.assertRegex(played.text(), r"bag evaluation: \d+ of the bag's 40 scans were played: the playback ended "
+                         r"early")
+        self.assertFalse(os.path.exists(os.path.join(out, "bag_evaluation.yaml")))
+        # launch_checked.py turns it into an exit status.
+        played, out = self.evaluate_bag("damaged_checked", damaged)
+        self.assertEqual(played.wait(120), 1, self.logs())
+        self.assertFalse(os.path.exists(os.path.join(out, "bag_evaluation.yaml")))
 
 if __name__ == "__main__":
     unittest.main(argv=[sys.argv[0]] + sys.argv[2:], verbosity=2)

@@ -105,11 +105,11 @@ class Node:
             return ([e.end_reason for e in self.episodes[seen[1]:]], self.resets > seen[2],
                     self.commands[seen[0]:])
 
-    def answer(self, scan, timeout=10.0):
-        """Publishes `scan` (stamped now) and returns the next command, or None."""
+    def answer(self, scan, timeout=10.0, stamp=None):
+        """Publishes `scan` (stamped now, or `stamp`) and returns the next command, or None."""
         with self.cond:
             seen = len(self.commands)
-        scan.header.stamp = rospy.Time.now()
+        scan.header.stamp = rospy.Time.now() if stamp is None else stamp
         self.scan_pub.publish(scan)
         deadline = rospy.get_time() + timeout
         with self.cond:
@@ -118,9 +118,19 @@ class Node:
             return self.commands[seen] if len(self.commands) > seen else None
 
 
+NODES = {}
+
+
+def node(ns):
+    """The one Node of `ns` (its reset service can be offered once per process)."""
+    if ns not in NODES:
+        NODES[ns] = Node(ns)
+    return NODES[ns]
+
+
 class BadScans(unittest.TestCase):
     def test_every_driving_node_stops_on_unusable_scans(self):
-        nodes = [Node(ns) for ns in NAMESPACES]
+        nodes = [node(ns) for ns in NAMESPACES]
         deadline = rospy.get_time() + 60.0
         for n in nodes:
             while n.scan_pub.get_num_connections() == 0 and rospy.get_time() < deadline:
@@ -150,6 +160,17 @@ class BadScans(unittest.TestCase):
             after = n.answer(good_scan())
             self.assertIsNotNone(after, "%s: no answer to a good scan after the bad ones (did it die?)" % n.ns)
             self.assertAlmostEqual(after.linear.x, 0.2, places=3)
+
+    def test_run_mode_answers_every_scan_of_a_driver_that_stamps_them_alike(self):
+        # A driver without a clock stamps every scan 0: only a lockstep simulator re-sends a scan.
+        run = node("run")
+        deadline = rospy.get_time() + 60.0
+        while run.scan_pub.get_num_connections() == 0 and rospy.get_time() < deadline:
+            rospy.sleep(0.1)
+        for k in range(3):
+            answer = run.answer(good_scan(), stamp=rospy.Time(0))
+            self.assertIsNotNone(answer, "run: scan %d stamped 0 was not answered" % (k + 1))
+            self.assertAlmostEqual(answer.linear.x, 0.2, places=3)
 
 
 if __name__ == "__main__":

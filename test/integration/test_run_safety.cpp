@@ -1,6 +1,6 @@
 // The cases of run_safety.py, one gtest each (each on its own master port): a finished training
 // resumed trains nothing, one output folder takes one training, a launch inherits no parameter, a
-// misspelt section is an error, Ctrl-C saves the table its label names.
+// misspelt section is an error, Ctrl-C saves the table its label names, a bad bag is an error.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -49,6 +49,11 @@ TEST_F(RunSafety, ALaunchTakesNothingFromTheParametersARunBeforeItLeft)
 TEST_F(RunSafety, CtrlCSavesTheTableOfTheLastFinishedEpisode)
 {
   EXPECT_EQ(run("test_ctrl_c_saves_the_table_of_the_last_finished_episode", 11841), 0) << output();
+}
+
+TEST_F(RunSafety, ABadBagIsAnErrorNotAWaitOrAHalfReport)
+{
+  EXPECT_EQ(run("test_a_bad_bag_is_an_error_not_a_wait_or_a_half_report", 11851), 0) << output();
 }
 
 }  // namespace

@@ -1,7 +1,13 @@
 // Evaluate mode on a played bag (bag_comparison.hpp).
 #include "bag_comparison.hpp"
 
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+
+#include <algorithm>
 #include <cmath>
+#include <sstream>
+#include <vector>
 
 #include "wallfollow_rl/q_table.hpp"
 #include "wallfollow_rl/wall_log.hpp"
@@ -13,8 +19,70 @@ namespace
 const char* const kLog = "learner";
 }  // namespace
 
-void BagComparison::start()
+long scansInBags(const std::string& bags, const std::string& launch_dir, double start)
 {
+  std::vector<std::string> paths;
+  std::istringstream words(bags);
+  for (std::string word; words >> word;)
+  {
+    paths.push_back(resolveLaunchPath(launch_dir, word));
+  }
+  std::vector<std::unique_ptr<rosbag::Bag>> open;
+  ros::Time begin = ros::TIME_MAX;
+  for (const std::string& path : paths)
+  {
+    auto bag = std::make_unique<rosbag::Bag>();
+    try
+    {
+      // An empty or truncated bag (no index) cannot be opened: rosbag play would die at once.
+      bag->open(path, rosbag::bagmode::Read);
+      rosbag::View all(*bag);
+      if (all.size() > 0)
+      {
+        begin = std::min(begin, all.getBeginTime());
+      }
+    }
+    catch (const std::exception& e)
+    {
+      throw std::runtime_error("bag '" + path + "' cannot be played: " + e.what());
+    }
+    open.push_back(std::move(bag));
+  }
+  if (begin == ros::TIME_MAX)
+  {
+    throw std::runtime_error("bag '" + bags + "' holds no messages");
+  }
+  // The scans rosbag play -s START plays: from the earliest message of all the parts on.
+  const ros::Time from = begin + ros::Duration(start);
+  rosbag::View scans;
+  for (const auto& bag : open)
+  {
+    scans.addQuery(*bag, rosbag::TopicQuery(std::vector<std::string>{ "scan", "/scan" }), from);
+  }
+  return static_cast<long>(scans.size());
+}
+
+bool BagComparison::start()
+{
+  const LearnerSettings& s = setup_.settings();
+  if (!s.bag.empty())
+  {
+    try
+    {
+      expected_scans_ = scansInBags(s.bag, s.launch_dir, s.bag_start);
+    }
+    catch (const std::exception& e)
+    {
+      ROS_ERROR_STREAM_NAMED(kLog, "evaluate: " << e.what());
+      return false;
+    }
+    if (expected_scans_ == 0)
+    {
+      ROS_ERROR_STREAM_NAMED(kLog, "evaluate: bag '" << s.bag << "' holds no scan to evaluate on");
+      return false;
+    }
+  }
+  start_wall_ = ros::WallTime::now();
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();
   recorded_transition_sub_ =
       nh_.subscribe("recorded/transition", 100, &BagComparison::recordedTransitionCallback, this, hints);
@@ -33,6 +101,12 @@ void BagComparison::start()
   ROS_INFO_STREAM_NAMED(kLog, "evaluate: comparing " << setup_.settings().q_table
                                                      << " with the recorded actions (recorded/transition, "
                                                         "recorded/cmd_vel)");
+  return true;
+}
+
+void BagComparison::scanArrived()
+{
+  ++arrived_;
 }
 
 void BagComparison::compareScan(const ScanView& view, const ros::Time& stamp)
@@ -104,7 +178,12 @@ void BagComparison::logComparison(const ActionComparison& c)
 
 bool BagComparison::ended(const ros::WallTime& now) const
 {
-  return recorded_.scans() > 0 && (now - last_scan_wall_).toSec() > setup_.settings().bag_end_timeout;
+  if (arrived_ == 0)
+  {
+    // A player that died before its first scan (a bag damaged at its start) sends nothing.
+    return expected_scans_ > 0 && (now - start_wall_).toSec() > setup_.settings().bag_start_timeout;
+  }
+  return (now - last_scan_wall_).toSec() > setup_.settings().bag_end_timeout;
 }
 
 bool BagComparison::writeReport()
@@ -115,6 +194,15 @@ bool BagComparison::writeReport()
   }
   report_written_ = true;
   comparison_csv_.close();
+  // One scan in a hundred may go missing in transport; a player that died mid-file loses the rest.
+  if (expected_scans_ > 0 && arrived_ + expected_scans_ / 100 < expected_scans_)
+  {
+    // rosbag play ended early: the report would describe a part of the bag as if it were all.
+    ROS_ERROR_STREAM_NAMED(kLog, "bag evaluation: " << arrived_ << " of the bag's " << expected_scans_
+                                                    << " scans were played: the playback ended early (a bag "
+                                                       "damaged mid-file?); no report is written");
+    return false;
+  }
   ROS_INFO_STREAM_NAMED(kLog, "bag evaluation: " << recorded_.scans() << " scans, " << recorded_.compared()
                                                  << " steps compared (" << recorded_.source() << "), agreement "
                                                  << 100.0 * recorded_.agreement() << " %, "

@@ -7,6 +7,7 @@
 
 #include <fstream>
 #include <memory>
+#include <string>
 
 #include "learner_setup.hpp"
 #include "wallfollow_rl/Transition.h"
@@ -16,17 +17,27 @@
 namespace wallfollow_rl
 {
 
+// The scans (topic scan or /scan) that `rosbag play -s start` plays from the bag files `bags`
+// (space separated, relative to `launch_dir`). Throws std::runtime_error naming the bag when one
+// cannot be opened (empty, truncated: no index) or none holds a message.
+long scansInBags(const std::string& bags, const std::string& launch_dir, double start);
+
 class BagComparison
 {
 public:
   BagComparison(ros::NodeHandle nh, LearnerSetup& setup) : nh_(nh), setup_(setup) {}
 
-  // Subscribes to the recorded actions and opens <out>/bag_steps.csv.
-  void start();
+  // Checks and counts the scans of ~bag when it is set, subscribes to the recorded actions and
+  // opens <out>/bag_steps.csv. False, after a logged error, when the bag cannot be played.
+  bool start();
+  // Every scan message that arrives, usable or not (the count the bag's is checked against).
+  void scanArrived();
   void compareScan(const ScanView& view, const ros::Time& stamp);
-  // The bag is over: no scan for ~bag_end_timeout wall s after the first.
+  // The bag is over: no scan for ~bag_end_timeout wall s after the first (or, with ~bag, none
+  // within ~bag_start_timeout of the start).
   bool ended(const ros::WallTime& now) const;
-  // The report, once; false when it could not be written.
+  // The report, once; false when it could not be written, or (with ~bag) when fewer scans came
+  // than the bag holds.
   bool writeReport();
 
 private:
@@ -41,6 +52,9 @@ private:
   ros::Subscriber recorded_cmd_sub_;
   std::ofstream comparison_csv_;
   ros::WallTime last_scan_wall_;
+  ros::WallTime start_wall_;
+  long expected_scans_ = 0;  // the bag's scans from ~bag_start on; 0: not known
+  long arrived_ = 0;
   bool report_written_ = false;
 };
 

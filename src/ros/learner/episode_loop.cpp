@@ -43,7 +43,12 @@ void EpisodeLoop::connect()
   if (settings_.mode_id == LearnerMode::kEvaluate && settings_.compare_recorded)
   {
     bag_ = std::make_unique<BagComparison>(nh_, setup_);
-    bag_->start();
+    if (!bag_->start())
+    {
+      exit_code_ = 1;
+      phase_ = Phase::kDone;
+      return;
+    }
   }
   if (settings_.use_reset)
   {
@@ -137,6 +142,10 @@ void EpisodeLoop::startEpisode()
 
 void EpisodeLoop::handleScan(const sensor_msgs::LaserScan& msg)
 {
+  if (bag_)
+  {
+    bag_->scanArrived();
+  }
   if (phase_ == Phase::kDone || phase_ == Phase::kConnecting)
   {
     return;

@@ -64,6 +64,9 @@ bool readLearnerSettings(PrivateParams& params, const std::string& ns, LearnerSe
   params.get("reset_retry", s.reset_retry);
   params.get("compare_recorded", s.compare_recorded);
   params.get("bag_end_timeout", s.bag_end_timeout);
+  params.get("bag", s.bag);
+  params.get("bag_start", s.bag_start);
+  params.get("bag_start_timeout", s.bag_start_timeout);
   params.get("wait_for_recorder", s.wait_for_recorder);
   params.get("max_step_rate", s.max_step_rate);
   params.get("wait_for_episode_subscriber", s.wait_for_episode_subscriber);

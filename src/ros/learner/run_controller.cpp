@@ -39,7 +39,9 @@ void RunController::stop()
 void RunController::handleScan(const sensor_msgs::LaserScan& msg)
 {
   const ros::Time stamp = msg.header.stamp;
-  if (!resent_.isNew(stamp))
+  // Only a lockstep simulator sends a scan twice (with one stamp); a driver that stamps every scan
+  // alike (0, say) is answered on each.
+  if (!resent_.isNew(stamp) && setup_.settings().lockstep)
   {
     return;
   }
