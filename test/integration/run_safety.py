@@ -110,13 +110,21 @@ class RunSafety(unittest.TestCase):
         self.assertTrue(later.wait_for(r"waiting for the simulator", 30), self.logs())
         self.assertNotIn("in use", later.text())
 
-    def test_a_misspelt_parameter_section_is_an_error(self):
+    def test_a_misspelt_parameter_section_or_a_missing_selection_world_is_an_error(self):
         self.master = fi.Master(PORT + 2, self.tmp)
         learner = self.master.learner(os.path.join(self.tmp, "misspelt"), 2, "_rewards/collision_reward:=-50",
                                       "__name:=misspelt")
         self.assertEqual(learner.wait(30), 1, self.logs())
         self.assertIn("parameters under /misspelt", learner.text())
         self.assertIn("unknown key 'rewards'", learner.text())
+        # A selection world that does not exist fails the run before it trains, not after.
+        out = os.path.join(self.tmp, "no_world")
+        learner = self.master.learner(out, 4, "_select_every:=2", "_select_worlds:=straight,nosuchworld",
+                                      "__name:=no_world")
+        self.assertEqual(learner.wait(30), 1, self.logs())
+        self.assertIn("/no_world/select_worlds: ", learner.text())
+        self.assertIn("nosuchworld", learner.text())
+        self.assertFalse(os.path.exists(os.path.join(out, "episodes.csv")))
 
     def test_a_launch_takes_nothing_from_the_parameters_a_run_before_it_left(self):
         self.master = fi.Master(PORT + 3, self.tmp)
@@ -155,8 +163,11 @@ class RunSafety(unittest.TestCase):
         self.assertIn("episodes_done: %d\n" % done, read(os.path.join(out, "q_table.yaml")).decode())
         # The same run on a fresh simulator, keeping the table after every episode (a selection every
         # episode, cut short): the one after the last finished episode has the same values.
-        sim.stop()
-        self.master.simulator()
+        # (stopped cleanly, so that the master forgets its reset service before the new one offers it)
+        sim.signal(signal.SIGINT)
+        sim.wait(30)
+        fresh = self.master.simulator()
+        self.assertTrue(fresh.wait_for(r"world .*straight", 60), self.logs())
         again = os.path.join(self.tmp, "kept")
         keeping = self.master.learner(again, 50, "_checkpoint_every:=0", "_select_every:=1", "_select_from:=1",
                                       "__name:=keeping")

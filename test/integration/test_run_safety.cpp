@@ -36,9 +36,9 @@ TEST_F(RunSafety, OneOutputFolderTakesOneTrainingAtATime)
   EXPECT_EQ(run("test_one_output_folder_takes_one_training_at_a_time", 11811), 0) << output();
 }
 
-TEST_F(RunSafety, AMisspeltParameterSectionIsAnError)
+TEST_F(RunSafety, AMisspeltParameterSectionOrAMissingSelectionWorldIsAnError)
 {
-  EXPECT_EQ(run("test_a_misspelt_parameter_section_is_an_error", 11821), 0) << output();
+  EXPECT_EQ(run("test_a_misspelt_parameter_section_or_a_missing_selection_world_is_an_error", 11821), 0) << output();
 }
 
 TEST_F(RunSafety, ALaunchTakesNothingFromTheParametersARunBeforeItLeft)

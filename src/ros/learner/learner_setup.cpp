@@ -106,6 +106,14 @@ bool LearnerSetup::setUpTraining(const YAML::Node& root, ExperimentRequest reque
   {
     // Before anything in the folder is read or written: a second training into it is refused.
     lock_ = OutputLock::acquire(settings_.out, "learner " + pnh_.getNamespace());
+  }
+  catch (const std::exception& e)
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, e.what());
+    return false;
+  }
+  try
+  {
     if (settings_.select_every > 0)
     {
       // A selection world that cannot be read fails the run now, not after the whole training.
@@ -114,7 +122,7 @@ bool LearnerSetup::setUpTraining(const YAML::Node& root, ExperimentRequest reque
   }
   catch (const std::exception& e)
   {
-    ROS_ERROR_STREAM_NAMED(kLog, (settings_.select_every > 0 && lock_ ? "~select_worlds: " : "") << e.what());
+    ROS_ERROR_STREAM_NAMED(kLog, pnh_.resolveName("select_worlds") << ": " << e.what());
     return false;
   }
   request.table = settings_.resume ? checkpoint : settings_.q_table;
