@@ -157,9 +157,8 @@ class RunSafety(unittest.TestCase):
         self.assertTrue(fi.wait_rows(out, 3, 120), self.logs())
         learner.signal(signal.SIGINT)
         self.assertEqual(learner.wait(60), 0, self.logs())
-        rows = fi.episode_rows(out)
-        self.assertEqual(rows[-1]["end_reason"], "shutdown", "stopped between episodes: " + self.logs())
-        done = len(rows) - 1
+        # (mid-episode nearly always, a shutdown row then; between two episodes the check still holds)
+        done = len([r for r in fi.episode_rows(out) if r["end_reason"] != "shutdown"])
         self.assertIn("episodes_done: %d\n" % done, read(os.path.join(out, "q_table.yaml")).decode())
         # The same run on a fresh simulator, keeping the table after every episode (a selection every
         # episode, cut short): the one after the last finished episode has the same values.
