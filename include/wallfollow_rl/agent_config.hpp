@@ -11,6 +11,7 @@
 
 #include "wallfollow_rl/agent.hpp"
 #include "wallfollow_rl/checkpoint_selection.hpp"
+#include "wallfollow_rl/sim_randomisation.hpp"
 
 namespace wallfollow_rl
 {
@@ -31,10 +32,14 @@ struct TrainingRecipe
   int episodes = kDefaultTrainingEpisodes;  // >= 1
   int select_every = 0;                     // checkpoint selection every N episodes; 0: none
   double select_margin = kDefaultSelectionMargin;  // chooseCheckpoint's margin, 0..1
+  std::string world;          // the training world (a name or path); empty: the tool's default (paper)
+  std::string select_worlds;  // the selection's world list; empty: the tool's default
+  SimRandomisation randomise;  // conditions drawn at every training episode's reset; none by default
 };
 
-// root["training"]: the keys episodes and select_every (integers) and select_margin (0..1), nothing
-// else. Throws std::runtime_error naming `source` and the field.
+// root["training"]: the keys episodes and select_every (integers), select_margin (0..1), world and
+// select_worlds (strings) and randomise (a map of latency, dropout, scan_rate: [MIN, MAX], and
+// accel_limits: a chance), nothing else. Throws std::runtime_error naming `source` and the field.
 TrainingRecipe trainingRecipeFromYaml(const YAML::Node& root, const std::string& source);
 
 // The extra parameters of strategy `algorithm`: the map at root[algorithm] (numbers; booleans

@@ -23,7 +23,8 @@ struct TilingConfig
 // The worlds side by side in rows (about as many columns as rows), in the order given. Every wall,
 // circle, start and region is moved with its world and renamed "<k>_<name>" (k = its world's
 // 0-based index), so names stay unique; the laps and tasks of the parts do not carry over (a lap
-// of the whole has no meaning). The description lists the parts by the names given. Throws
+// of the whole has no meaning). The description lists the parts by the names given (a path by its
+// world's name). Throws
 // std::invalid_argument for an empty list or a gap that is not positive and finite, and
 // WorldError (from parseWorld) when the result breaks a world rule.
 World tileWorlds(const std::vector<std::pair<std::string, World>>& worlds, const TilingConfig& config = TilingConfig());

@@ -38,7 +38,8 @@ namespace
 {
 const char* const kUsage =
     "usage: train_fast [options]\n"
-    "  --world NAME|PATH[,...]  world (default paper; a bare name means worlds/NAME.yaml); a comma-separated\n"
+    "  --world NAME|PATH[,...]  world (default: the preset's training.world, else paper; a bare name means\n"
+    "                           worlds/NAME.yaml); a comma-separated\n"
     "                           list (any item --eval-world takes) trains on each in turn, episode e on\n"
     "                           world (e - 1) mod N\n"
     "  --worlds-dir DIR         add every DIR/*.yaml (sorted) to the training worlds\n"
@@ -67,7 +68,8 @@ const char* const kUsage =
     "  --randomise-latency MIN,MAX      training only: at every episode's reset draw the latency (s),\n"
     "  --randomise-dropout MIN,MAX      the dropout share, the scan rate (Hz) uniformly from the range\n"
     "  --randomise-scan-rate MIN,MAX    and the acceleration limits on with chance P, from a generator of\n"
-    "  --randomise-accel-limits P       its own seeded from the simulator seed (default: none randomised)\n"
+    "  --randomise-accel-limits P       its own seeded from the simulator seed (default: the preset's\n"
+    "                                   training.randomise, flag by flag; none without one)\n"
     "  --out DIR                write q_table.yaml and episodes.csv there (default: nothing written)\n"
     "  --eval SECONDS           after training, run the greedy policy from every start for SECONDS of\n"
     "                           simulated time and print what happened, one line per start (distance,\n"
@@ -90,8 +92,9 @@ const char* const kUsage =
     "                           q_table.yaml is the last table; the default preset's 100, off without --out;\n"
     "                           fewer than two checkpoints leave nothing to choose: off)\n"
     "  --select-from E          first episode a checkpoint may be chosen from (default: half the episodes)\n"
-    "  --select-worlds LIST     worlds of the selection, as --eval-world (default gen:3000-3019, a seed range\n"
-    "                           that neither the training nor the validation or held-out worlds use)\n"
+    "  --select-worlds LIST     worlds of the selection, as --eval-world (default: the preset's\n"
+    "                           training.select_worlds, else gen:3000-3019: seeds that neither the training\n"
+    "                           nor the validation or held-out worlds use)\n"
     "  --select-seconds S       simulated seconds of each selection run (default 150)\n"
     "  --select-margin M        a share of the selection starts (0..1): every checkpoint at most M x starts\n"
     "                           short of the most crash-free one competes, the most time in band wins\n"
@@ -105,7 +108,7 @@ const char* const kUsage =
 
 struct Options
 {
-  std::string world = "paper";
+  std::string world;  // empty: the preset's training.world, else paper (applyRecipe)
   std::string worlds_dir;
   std::string eval_world;
   std::string algorithm = "sarsa_lambda";
@@ -138,7 +141,7 @@ struct Options
   int select_every = -1;  // -1: the preset's (applyRecipe)
   bool select_asked = false;  // --select-every given
   int select_from = -1;
-  std::string select_worlds = "gen:3000-3019";
+  std::string select_worlds;  // empty: the preset's training.select_worlds, else gen:3000-3019
   double select_seconds = 150.0;
   double select_margin = wf::kDefaultSelectionMargin;
   bool margin_asked = false;  // --select-margin given
@@ -425,6 +428,19 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
 void applyRecipe(Options& o, const YAML::Node& preset, const std::string& preset_path)
 {
   const wf::TrainingRecipe recipe = wf::trainingRecipeFromYaml(preset, preset_path);
+  if (o.world.empty())
+    o.world = recipe.world.empty() ? "paper" : recipe.world;
+  if (o.select_worlds.empty())
+    o.select_worlds = recipe.select_worlds.empty() ? "gen:3000-3019" : recipe.select_worlds;
+  // Each condition the command line does not randomise itself is drawn as the preset says.
+  if (!o.randomise.latency)
+    o.randomise.latency = recipe.randomise.latency;
+  if (!o.randomise.dropout)
+    o.randomise.dropout = recipe.randomise.dropout;
+  if (!o.randomise.scan_rate)
+    o.randomise.scan_rate = recipe.randomise.scan_rate;
+  if (!o.randomise.accel_limits)
+    o.randomise.accel_limits = recipe.randomise.accel_limits;
   if (!o.episodes_asked)
     o.episodes = recipe.episodes;
   if (!o.margin_asked)

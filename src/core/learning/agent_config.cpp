@@ -208,6 +208,42 @@ const char* discountModeName(DiscountMode mode)
   return mode == DiscountMode::kPerScan ? "per_scan" : "per_decision";
 }
 
+namespace
+{
+// training.randomise: {latency: [MIN, MAX], dropout: [MIN, MAX], scan_rate: [MIN, MAX], accel_limits: P}.
+SimRandomisation randomisationFromYaml(const YAML::Node& node, const std::string& source)
+{
+  SimRandomisation r;
+  if (!node.IsMap())
+    fail(source, node, "training.randomise", "'training.randomise' must be a map (latency, dropout, scan_rate, accel_limits)");
+  for (const auto& kv : node)
+  {
+    const std::string key = kv.first.as<std::string>();
+    const std::string field = "training.randomise." + key;
+    if (key == "accel_limits")
+    {
+      r.accel_limits = number(kv.second, field, source);
+      continue;
+    }
+    std::optional<ValueRange>* range = key == "latency" ? &r.latency
+                                       : key == "dropout" ? &r.dropout
+                                       : key == "scan_rate" ? &r.scan_rate : nullptr;
+    if (range == nullptr)
+      fail(source, kv.first, field, "unknown key '" + field + "' (latency, dropout, scan_rate, accel_limits)");
+    if (!kv.second.IsSequence() || kv.second.size() != 2)
+      fail(source, kv.second, field, "'" + field + "' must be a list [MIN, MAX]");
+    const ValueRange value{ number(kv.second[0], field + "[0]", source), number(kv.second[1], field + "[1]", source) };
+    if (!(value.min <= value.max))
+      fail(source, kv.second, field, "'" + field + "' needs MIN <= MAX");
+    *range = value;
+  }
+  const std::string problem = r.problem();
+  if (!problem.empty())
+    fail(source, node, "training.randomise", "'training.randomise': " + problem);
+  return r;
+}
+}  // namespace
+
 TrainingRecipe trainingRecipeFromYaml(const YAML::Node& root, const std::string& source)
 {
   TrainingRecipe r;
@@ -247,10 +283,20 @@ TrainingRecipe trainingRecipeFromYaml(const YAML::Node& root, const std::string&
         fail(source, kv.second, "training.select_margin", "'training.select_margin' must be between 0 and 1");
       }
     }
+    else if (key == "world" || key == "select_worlds")
+    {
+      if (!kv.second.IsScalar() || kv.second.as<std::string>().empty())
+        fail(source, kv.second, "training." + key, "'training." + key + "' must be a world name, path or list");
+      (key == "world" ? r.world : r.select_worlds) = kv.second.as<std::string>();
+    }
+    else if (key == "randomise")
+    {
+      r.randomise = randomisationFromYaml(kv.second, source);
+    }
     else
     {
       fail(source, kv.first, "training." + key,
-           "unknown key 'training." + key + "' (episodes, select_every, select_margin)");
+           "unknown key 'training." + key + "' (episodes, select_every, select_margin, world, select_worlds, randomise)");
     }
   }
   return r;

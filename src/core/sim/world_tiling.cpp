@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 
 namespace wallfollow_rl
@@ -54,8 +55,10 @@ World tileWorlds(const std::vector<std::pair<std::string, World>>& worlds, const
 
   World tiled;
   tiled.name = config.name;
-  tiled.description = "Tiled from " + std::to_string(worlds.size()) + " worlds, " + std::to_string(config.gap) +
-                      " m apart, in rows of " + std::to_string(columns) + " (part k's names start with k_):";
+  std::ostringstream gap;
+  gap << config.gap;
+  tiled.description = "Tiled from " + std::to_string(worlds.size()) + " worlds, " + gap.str() + " m apart, in rows of " +
+                      std::to_string(columns) + " (part k's names start with k_):";
   double row_y = 0.0;
   double row_height = 0.0;
   double x = 0.0;
@@ -72,7 +75,9 @@ World tileWorlds(const std::vector<std::pair<std::string, World>>& worlds, const
     const double dx = x - box.min_x;
     const double dy = row_y - box.min_y;
     const std::string prefix = std::to_string(k) + "_";
-    tiled.description += " " + std::to_string(k) + " " + worlds[k].first + ";";
+    // A file is named by its world's name, so the description does not depend on where it lies.
+    const std::string& label = worlds[k].first.find('/') == std::string::npos ? worlds[k].first : part.name;
+    tiled.description += " " + std::to_string(k) + " " + label + ";";
     for (Wall wall : part.walls)
     {
       wall.name = prefix + wall.name;
