@@ -63,6 +63,7 @@ set(SIM_CORE_SOURCES
   src/core/sim/world.cpp
   src/core/sim/world_yaml.cpp
   src/core/sim/ray_caster.cpp
+  src/core/sim/uniform_grid.cpp
   src/core/sim/lds_model.cpp
   src/core/sim/sim_world.cpp
 )
@@ -134,6 +135,9 @@ add_executable(bench_transport_probe bench/transport_probe.cpp)
 target_link_libraries(bench_transport_probe ${catkin_LIBRARIES})
 add_executable(bench_scan bench/bench_scan.cpp)
 target_link_libraries(bench_scan wallfollow_rl_core)
+add_executable(bench_world bench/bench_world.cpp)
+target_link_libraries(bench_world wallfollow_rl_core)
+target_compile_definitions(bench_world PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 target_compile_definitions(bench_scan PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 
 # ---- end simulator targets ----
@@ -322,7 +326,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(DIRECTORY launch worlds config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(FILES strategies_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # The nodes and tools, and the shared libraries they (and the strategy plugins) load.
-install(TARGETS simulator learner make_hand_table train_fast pd_state_actions bench_scan bench_lockstep_controller bench_transport_probe
+install(TARGETS simulator learner make_hand_table train_fast pd_state_actions bench_scan bench_world bench_lockstep_controller bench_transport_probe
                 generate_world
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS wallfollow_rl_core wallfollow_rl_simulator_ros wallfollow_rl_strategies wallfollow_rl_strategy_loader

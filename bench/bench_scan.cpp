@@ -1,7 +1,7 @@
-// Cost of one 360-beam LDS-01 scan in a world (default worlds/paper.yaml) and of one full
-// simulator step (command, 0.1 s of ODE physics in substeps, contact check, scan), with a plain
-// timing loop. Usage: bench_scan [world.yaml] [iterations]
-#include <chrono>
+// Cost of one 360-beam LDS-01 scan in a world (default worlds/paper.yaml), with the grid index and
+// without it, and of one full simulator step (command, 0.1 s of ODE physics in substeps, contact
+// check, scan), with a plain timing loop, in the thread's CPU time. Usage: bench_scan [world.yaml] [iterations]
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -15,11 +15,22 @@
 
 namespace
 {
-using Clock = std::chrono::steady_clock;
+// The thread's CPU time, not the wall clock: on a machine shared with other work the figures then
+// count this benchmark's own cycles (cache contention still shows).
+struct Clock
+{
+  using time_point = double;  // s
+  static time_point now()
+  {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+};
 
 double microsSince(Clock::time_point start, int iterations)
 {
-  return std::chrono::duration<double, std::micro>(Clock::now() - start).count() / iterations;
+  return (Clock::now() - start) * 1e6 / iterations;
 }
 
 // Poses spread over the free space of the world: its starts, shifted and turned a little per call.
@@ -53,7 +64,9 @@ wallfollow_rl::World withPillars(wallfollow_rl::World w)
   return w;
 }
 
-double castMicros(const wallfollow_rl::World& world, const std::vector<wallfollow_rl::Pose2D>& poses, int iterations)
+// The grid-indexed cast, or (exhaustive) every edge and circle of the world.
+double castMicros(const wallfollow_rl::World& world, const std::vector<wallfollow_rl::Pose2D>& poses, int iterations,
+                  bool exhaustive = false)
 {
   const wallfollow_rl::RayCaster caster(world, wallfollow_rl::BeamLayout{});
   std::vector<double> ranges;
@@ -61,7 +74,11 @@ double castMicros(const wallfollow_rl::World& world, const std::vector<wallfollo
   const auto t0 = Clock::now();
   for (int i = 0; i < iterations; ++i)
   {
-    caster.cast(poses[static_cast<std::size_t>(i) % poses.size()], 7.0, ranges);
+    const wallfollow_rl::Pose2D& pose = poses[static_cast<std::size_t>(i) % poses.size()];
+    if (exhaustive)
+      caster.castExhaustive(pose, 7.0, ranges);
+    else
+      caster.cast(pose, 7.0, ranges);
     sink = sink + ranges[90];
   }
   return microsSince(t0, iterations);
@@ -75,6 +92,7 @@ int run(const std::string& path, int iterations)
   volatile double sink = 0.0;
 
   const double cast_us = castMicros(world, poses, iterations);
+  const double exhaustive_us = castMicros(world, poses, iterations, true);
   const wallfollow_rl::World cluttered = withPillars(world);
   const double clutter_us = castMicros(cluttered, poses, iterations);
 
@@ -108,9 +126,10 @@ int run(const std::string& path, int iterations)
   }
   const double step_us = microsSince(t0, iterations);
 
-  std::printf("world %s: %zu walls (%zu edges), %d iterations\n", path.c_str(), world.walls.size(),
-              4 * world.walls.size(), iterations);
+  std::printf("world %s: %zu walls (%zu edges), %zu circles, %d iterations\n", path.c_str(), world.walls.size(),
+              4 * world.walls.size(), world.circles.size(), iterations);
   std::printf("ray cast, 360 beams (exact distances): %8.2f us\n", cast_us);
+  std::printf("ray cast, 360 beams, every edge and circle (no grid): %8.2f us\n", exhaustive_us);
   std::printf("ray cast, 360 beams, same world + 32 pillars (%zu boxes): %8.2f us\n", cluttered.walls.size(),
               clutter_us);
   std::printf("LDS-01 scan, 360 beams (reset + cast + noise): %8.2f us\n", scan_us);

@@ -4,12 +4,22 @@
 // intersected (a per-segment angular interval sweep); each hit then costs a multiply-add and a
 // division. A circle is swept the same way over the beams its angular radius covers, each meeting it
 // at the nearer root of the ray-circle quadratic.
+//
+// A uniform grid (uniform_grid.hpp) keeps the cost flat in the world's size (a world of up to 16
+// walls, paper.yaml's size, has none: sweeping everything is cheaper there): cast() visits the
+// cells in rings of growing distance around the origin, skips a cell when every beam that could
+// reach it already has a hit nearer than the cell, and stops when every beam's hit is nearer than
+// the next ring or the ring lies beyond max_range. The nearest hit of a beam is a minimum over the
+// items it can meet, so visiting fewer of them gives the same double, bit for bit: cast() equals
+// castExhaustive() exactly (test_ray_caster checks it on random poses in random large worlds).
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "wallfollow_rl/pose2d.hpp"
+#include "wallfollow_rl/uniform_grid.hpp"
 #include "wallfollow_rl/world.hpp"
 
 namespace wallfollow_rl
@@ -29,8 +39,12 @@ public:
 
   // Distance (m) from `origin` along each beam (beam i at origin.yaw + angle_min + i * increment)
   // to the nearest wall or circle, or +inf when nothing is hit within `max_range`. An origin inside a
-  // wall or a circle gives 0 for every beam. `ranges` is resized to the beam count.
+  // wall or a circle gives 0 for every beam. `ranges` is resized to the beam count. Not for
+  // concurrent calls on one caster (it marks the items it visited): one caster per thread.
   void cast(const Pose2D& origin, double max_range, std::vector<double>& ranges) const;
+  // The same result from every edge and circle of the world, without the grid: the reference cast()
+  // must match bit for bit (tests, bench_scan).
+  void castExhaustive(const Pose2D& origin, double max_range, std::vector<double>& ranges) const;
 
   const BeamLayout& layout() const
   {
@@ -45,23 +59,44 @@ private:
     Vec2 normal;  // unit, pointing out of the rectangle
   };
 
-  void sweepEdge(const Edge& e, double ox, double oy, double heading, double max_range,
+  // `turn` is (cos, sin) of the heading.
+  void sweepEdge(const Edge& e, double ox, double oy, double heading, const Vec2& turn, double max_range,
                  std::vector<double>& ranges) const;
   void sweepWindow(double from, double to, const Vec2& facing_dir, double dist, std::vector<double>& ranges) const;
-  void sweepCircle(const Circle& c, double ox, double oy, double heading, double max_range,
+  void sweepCircle(const Circle& c, double ox, double oy, const Vec2& turn, double max_range,
                    std::vector<double>& ranges) const;
   void sweepCircleWindow(double from, double to, const Vec2& centre, double radius, double outside,
                          std::vector<double>& ranges) const;
   // The beams from..to (rad from the first beam) covers, as indices lo..hi; false when none.
   bool beamsIn(double from, double to, std::size_t& lo, std::size_t& hi) const;
+  // True when no beam that can pass through cell (i, j) may still meet anything there: each has a
+  // hit nearer than the cell, or the cell lies beyond max_range.
+  bool cellIsHidden(long i, long j, const Pose2D& origin, double max_range, const std::vector<double>& ranges) const;
+  // True when every beam within the angles from..from+span (rad from the heading, widened by a beam
+  // and the error of the fast arctangent) has a hit no farther than `limit`.
+  bool windowWithin(double from, double span, double limit, const std::vector<double>& ranges) const;
+  // True when the edge (circle) cannot give any beam a nearer hit: seen from behind, or every beam
+  // towards it already has a hit nearer than its nearest point.
+  bool edgeIsHidden(const Edge& e, const Pose2D& origin, const std::vector<double>& ranges) const;
+  bool circleIsHidden(const Circle& c, const Pose2D& origin, const std::vector<double>& ranges) const;
+  void visitCell(long i, long j, const Pose2D& origin, const Vec2& turn, double max_range,
+                 std::vector<double>& ranges) const;
 
   BeamLayout layout_;
   std::vector<Edge> edges_;
   std::vector<Wall> walls_;
   std::vector<Circle> circles_;
+  // Items: edge e is e, circle c is edges_.size() + c.
+  UniformGrid grid_;
+  // The cast that last visited each item, so an item listed in several cells is swept once.
+  mutable std::vector<std::uint32_t> visited_;
+  mutable std::uint32_t cast_count_ = 0;
+  // Per block of beams, a value no smaller than their largest range in the current cast.
+  mutable std::vector<double> block_max_;
   // Beam directions relative to the sensor heading; rotated by the heading once per cast.
   std::vector<double> cos_;
   std::vector<double> sin_;
+  double inverse_increment_ = 1.0;
 };
 
 }  // namespace wallfollow_rl

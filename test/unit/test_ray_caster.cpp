@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
@@ -261,6 +262,82 @@ TEST(RayCaster, CirclesMatchBruteForceAtRandomPoses)
     }
   }
   EXPECT_GT(circle_hits, 1000);  // the circles were seen, not only the walls around them
+}
+
+// A world of `n` random rectangles (any size, yaw, thin or thick) and n / 4 random circles over a
+// square of `side` m: the grid's cells then hold one to a handful of items.
+World randomWorld(std::mt19937& gen, int n, double side)
+{
+  std::uniform_real_distribution<double> at(0.0, side);
+  std::uniform_real_distribution<double> length(0.05, 4.0);
+  std::uniform_real_distribution<double> thickness(0.02, 0.6);
+  std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
+  std::uniform_real_distribution<double> radius(0.02, 0.8);
+  std::vector<Wall> walls;
+  for (int i = 0; i < n; ++i)
+  {
+    walls.push_back(
+        box("w" + std::to_string(i), at(gen), at(gen), length(gen), thickness(gen), i % 3 ? yaw(gen) : 0.0));
+  }
+  std::vector<Circle> circles;
+  for (int i = 0; i < n / 4; ++i)
+  {
+    circles.push_back({ "c" + std::to_string(i), { at(gen), at(gen) }, radius(gen) });
+  }
+  return worldOf(std::move(walls), std::move(circles));
+}
+
+// The grid only chooses which edges and circles are swept; each beam's nearest hit is the same
+// minimum, so cast() and castExhaustive() agree to the last bit: in and around random big worlds,
+// at the simulator's 7 m and at longer and unlimited ranges, and from far outside the grid.
+TEST(RayCaster, TheGridGivesTheExhaustiveDistancesBitForBit)
+{
+  std::mt19937 gen(2024);
+  std::size_t finite = 0;
+  std::size_t beams = 0;
+  for (const int n : { 40, 300, 1200 })
+  {
+    const double side = 4.0 * std::sqrt(static_cast<double>(n));
+    const World w = randomWorld(gen, n, side);
+    std::uniform_real_distribution<double> at(-2.0, side + 2.0);
+    std::uniform_real_distribution<double> uyaw(-4.0, 4.0);
+    for (const BeamLayout layout : { BeamLayout{}, BeamLayout{ 90, -M_PI / 4, 0.5 * kDeg } })
+    {
+      const RayCaster caster(w, layout);
+      std::vector<double> fast;
+      std::vector<double> all;
+      for (int k = 0; k < 150; ++k)
+      {
+        const Pose2D o = k == 0 ? Pose2D{ -900.0, 850.0, 0.3 } : Pose2D{ at(gen), at(gen), uyaw(gen) };
+        for (const double range : { 7.0, 30.0, kInf })
+        {
+          caster.cast(o, range, fast);
+          caster.castExhaustive(o, range, all);
+          ASSERT_EQ(fast.size(), all.size());
+          for (std::size_t i = 0; i < fast.size(); ++i)
+          {
+            ASSERT_EQ(std::memcmp(&fast[i], &all[i], sizeof(double)), 0)
+                << n << " walls, pose " << k << " range " << range << " beam " << i << ": " << fast[i] << " vs "
+                << all[i];
+            finite += std::isfinite(all[i]) && all[i] > 0.0 ? 1 : 0;
+            ++beams;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_GT(finite, beams / 2);  // mostly real hits, not empty space or origins inside walls
+}
+
+TEST(RayCaster, HitsBeyondMaxRangeReadInfinite)
+{
+  const World w = worldOf({ box("b", 5.0, 0.0, 1.0, 20.0) });  // near face x = 4.5
+  const RayCaster caster(w, BeamLayout{});
+  std::vector<double> r;
+  caster.cast({ 0.0, 0.0, 0.0 }, 5.0, r);
+  EXPECT_NEAR(r[0], 4.5, kTight);
+  EXPECT_NEAR(r[20], 4.5 / std::cos(20 * kDeg), kTight);  // 4.79 m
+  EXPECT_EQ(r[30], kInf);                                 // 5.196 m: the face's line is in range, the hit is not
 }
 
 TEST(RayCaster, RejectsBadLayouts)

@@ -2,9 +2,13 @@
 
 #include <ode/ode.h>
 
+#include "wallfollow_rl/uniform_grid.hpp"
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -14,8 +18,9 @@ namespace wallfollow_rl
 namespace
 {
 constexpr int kMaxContactsPerPair = 4;
-constexpr double kWallHeight = 0.5;  // m: taller than the robot, so every overlap in plan is a contact
-constexpr double kContactErp = 0.2;  // share of a penetration ODE removes per substep
+constexpr double kWallHeight = 0.5;   // m: taller than the robot, so every overlap in plan is a contact
+constexpr double kContactErp = 0.2;   // share of a penetration ODE removes per substep
+constexpr double kContactCell = 1.0;  // m: cells of the contact candidates' grid (the robot spans ~0.4 m)
 
 void initOdeOnce()
 {
@@ -69,32 +74,96 @@ struct SimWorld::Ode
   };
 
   dWorldID world = nullptr;
-  dSpaceID walls = nullptr;
+  // The static geoms, walls then circles (index = nameOf's), outside any ODE space: a space's
+  // collide2 tests every geom it holds, so the candidates near the robot come from `grid` instead.
+  std::vector<dGeomID> geoms;
+  std::vector<std::array<dReal, 6>> aabbs;
+  UniformGrid grid;
+  std::vector<int> candidates;
+  std::vector<std::uint32_t> marks;
+  std::uint32_t mark = 0;
   dJointGroupID contact_group = nullptr;
   dBodyID body = nullptr;
   dGeomID robot = nullptr;
   dGeomID probe = nullptr;  // a copy of the robot box without a body, for poseIsFree()
   double z = 0.0;           // height of the body origin
   std::vector<Hit> hits;
-  dGeomID querying = nullptr;
 
-  static void nearCallback(void* data, dGeomID a, dGeomID b)
+  void addStatic(dGeomID g)
   {
-    auto* self = static_cast<Ode*>(data);
-    dContactGeom contacts[kMaxContactsPerPair];
-    const int n = dCollide(a, b, kMaxContactsPerPair, contacts, sizeof(dContactGeom));
-    const dGeomID wall = a == self->querying ? b : a;
-    for (int i = 0; i < n; ++i)
-    {
-      self->hits.push_back({ static_cast<int>(reinterpret_cast<std::intptr_t>(dGeomGetData(wall))), contacts[i] });
-    }
+    dGeomSetData(g, reinterpret_cast<void*>(static_cast<std::intptr_t>(geoms.size())));
+    geoms.push_back(g);
+    std::array<dReal, 6> box;
+    dGeomGetAABB(g, box.data());
+    aabbs.push_back(box);
   }
 
+  void buildGrid()
+  {
+    if (geoms.empty())
+      return;
+    Box2D all{ aabbs[0][0], aabbs[0][2], aabbs[0][1], aabbs[0][3] };
+    for (const auto& b : aabbs)
+    {
+      all = { std::min(all.x_lo, b[0]), std::min(all.y_lo, b[2]), std::max(all.x_hi, b[1]), std::max(all.y_hi, b[3]) };
+    }
+    grid = UniformGrid(all, kContactCell);
+    for (std::size_t i = 0; i < aabbs.size(); ++i)
+    {
+      grid.add({ aabbs[i][0], aabbs[i][2], aabbs[i][1], aabbs[i][3] }, static_cast<std::uint32_t>(i));
+    }
+    grid.finish();
+    marks.assign(geoms.size(), 0);
+  }
+
+  // What dSpaceCollide2(geom, space) did with every static geom in one dSimpleSpace, on the
+  // candidates only: the same order (a simple space visits its geoms newest first, i.e. by falling
+  // index), the same AABB test, dCollide(geom, static), so the contacts are the same, bit for bit.
   void collide(dGeomID geom)
   {
     hits.clear();
-    querying = geom;
-    dSpaceCollide2(geom, reinterpret_cast<dGeomID>(walls), this, &Ode::nearCallback);
+    if (geoms.empty())
+      return;
+    dReal box[6];
+    dGeomGetAABB(geom, box);
+    candidates.clear();
+    if (++mark == 0)
+    {
+      std::fill(marks.begin(), marks.end(), 0);
+      mark = 1;
+    }
+    const long i0 = std::max(grid.column(box[0]), 0L);
+    const long i1 = std::min(grid.column(box[1]), grid.nx() - 1);
+    const long j0 = std::max(grid.row(box[2]), 0L);
+    const long j1 = std::min(grid.row(box[3]), grid.ny() - 1);
+    for (long j = j0; j <= j1; ++j)
+    {
+      for (long i = i0; i <= i1; ++i)
+      {
+        for (const std::uint32_t* it = grid.begin(i, j); it != grid.end(i, j); ++it)
+        {
+          if (marks[*it] != mark)
+          {
+            marks[*it] = mark;
+            candidates.push_back(static_cast<int>(*it));
+          }
+        }
+      }
+    }
+    std::sort(candidates.begin(), candidates.end(), std::greater<int>());
+    for (const int k : candidates)
+    {
+      const std::array<dReal, 6>& b = aabbs[static_cast<std::size_t>(k)];
+      if (b[0] > box[1] || b[1] < box[0] || b[2] > box[3] || b[3] < box[2] || b[4] > box[5] || b[5] < box[4])
+        continue;
+      dContactGeom contacts[kMaxContactsPerPair];
+      const int n =
+          dCollide(geom, geoms[static_cast<std::size_t>(k)], kMaxContactsPerPair, contacts, sizeof(dContactGeom));
+      for (int c = 0; c < n; ++c)
+      {
+        hits.push_back({ k, contacts[c] });
+      }
+    }
   }
 
   ~Ode()
@@ -103,10 +172,10 @@ struct SimWorld::Ode
       dGeomDestroy(probe);
     if (robot)
       dGeomDestroy(robot);
+    for (const dGeomID g : geoms)
+      dGeomDestroy(g);
     if (contact_group)
       dJointGroupDestroy(contact_group);
-    if (walls)
-      dSpaceDestroy(walls);  // also destroys the wall geoms it holds
     if (world)
       dWorldDestroy(world);
   }
@@ -168,23 +237,21 @@ SimWorld::SimWorld(const World& world, SimConfig config)
   dWorldSetGravity(o.world, 0, 0, 0);
   dWorldSetERP(o.world, kContactErp);
   dWorldSetAutoDisableFlag(o.world, 0);
-  o.walls = dSimpleSpaceCreate(nullptr);
   o.contact_group = dJointGroupCreate(0);
-  for (std::size_t i = 0; i < world_.walls.size(); ++i)
+  for (const Wall& w : world_.walls)
   {
-    const Wall& w = world_.walls[i];
-    const dGeomID g = dCreateBox(o.walls, w.size.x, w.size.y, kWallHeight);
+    const dGeomID g = dCreateBox(nullptr, w.size.x, w.size.y, kWallHeight);
     setPlanarPose(g, { w.center.x, w.center.y, w.yaw }, 0.5 * kWallHeight);
-    dGeomSetData(g, reinterpret_cast<void*>(static_cast<std::intptr_t>(i)));
+    o.addStatic(g);
   }
   // Circles after the walls, numbered on from them (nameOf); a cylinder's axis is its own z.
-  for (std::size_t i = 0; i < world_.circles.size(); ++i)
+  for (const Circle& c : world_.circles)
   {
-    const Circle& c = world_.circles[i];
-    const dGeomID g = dCreateCylinder(o.walls, c.radius, kWallHeight);
+    const dGeomID g = dCreateCylinder(nullptr, c.radius, kWallHeight);
     setPlanarPose(g, { c.center.x, c.center.y, 0.0 }, 0.5 * kWallHeight);
-    dGeomSetData(g, reinterpret_cast<void*>(static_cast<std::intptr_t>(world_.walls.size() + i)));
+    o.addStatic(g);
   }
+  o.buildGrid();
   const double length = r.footprint_x_max - r.footprint_x_min;
   const double width = 2.0 * r.footprint_half_width;
   const double centre_x = 0.5 * (r.footprint_x_max + r.footprint_x_min);
