@@ -5,11 +5,11 @@
 // division. A circle is swept the same way over the beams its angular radius covers, each meeting it
 // at the nearer root of the ray-circle quadratic.
 //
-// A uniform grid (uniform_grid.hpp) keeps the cost flat in the world's size (a world of up to 16
-// walls, paper.yaml's size, has none: sweeping everything is cheaper there): cast() visits the
-// cells in rings of growing distance around the origin, skips a cell when every beam that could
-// reach it already has a hit nearer than the cell, and stops when every beam's hit is nearer than
-// the next ring or the ring lies beyond max_range. The nearest hit of a beam is a minimum over the
+// A uniform grid (uniform_grid.hpp) keeps the cost flat in the world's size (a world of up to 64
+// edges, a circle counting as 4, has none: sweeping everything is cheaper there, as in paper.yaml):
+// cast() visits the cells in rings of growing distance around the origin, skips a cell or an edge
+// when every beam that could reach it already has a hit nearer than it, and stops when every beam's
+// hit is nearer than the next ring or the ring lies beyond max_range (bench/README.md). The nearest hit of a beam is a minimum over the
 // items it can meet, so visiting fewer of them gives the same double, bit for bit: cast() equals
 // castExhaustive() exactly (test_ray_caster checks it on random poses in random large worlds).
 #pragma once

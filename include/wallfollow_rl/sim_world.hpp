@@ -1,6 +1,7 @@
 // The simulated world: the TurtleBot3 Waffle Pi as an ODE rigid body driven by a differential-drive
 // command, walls as static ODE boxes and circles as static upright ODE cylinders, contacts from ODE's
-// collision detection, and the LDS-01 scan.
+// collision detection (dCollide on the static geoms a uniform grid finds near the robot), and the
+// LDS-01 scan.
 // ROS-free and clock-free: time only moves through step() and advanceTime(). Same inputs give
 // bit-identical outputs.
 #pragma once
