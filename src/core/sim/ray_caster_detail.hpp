@@ -1,0 +1,94 @@
+// Constants and small helpers the ray caster's two files share (ray_caster.cpp: construction and
+// the sweeps; ray_caster_grid.cpp: the grid traversal). Internal to the simulator core.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+#include "wallfollow_rl/uniform_grid.hpp"
+
+namespace wallfollow_rl
+{
+namespace ray_caster_detail
+{
+constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
+// Beams within this angle (rad) of an edge's end still count as hitting it, so that a beam through
+// a shared corner is never lost to rounding between its two edges.
+constexpr double kAngleSlack = 1e-9;
+// An origin closer than this (m) to an edge's line is treated as on it: grazing, no hit.
+constexpr double kMinLineDistance = 1e-12;
+// A cell or ring is skipped only when the hits are nearer than it by this much (m): far more than
+// the rounding of a hit distance, so a skipped item could never have given a smaller double.
+constexpr double kSkipMargin = 1e-9;
+// The grid's cells hold about this many walls each (and are at least kMinCell m wide); 1 to 4 cost
+// about the same in bench_world's tiles and rooms, 2 was a little faster.
+constexpr double kWallsPerCell = 2.0;
+constexpr double kMinCell = 0.5;
+// The error of fastAtan2 (rad) is below 1e-5; a cell's angular span is widened by more.
+constexpr double kSpanSlack = 1e-4;
+// Up to this many edges (a circle counting as four) sweeping them all is cheaper than the grid.
+constexpr std::size_t kExhaustiveEdges = 64;
+// Beams per block of windowWithin's running maxima.
+constexpr std::size_t kBlock = 8;
+
+inline double wrapTwoPi(double a)
+{
+  a = std::fmod(a, kTwoPi);
+  return a < 0.0 ? a + kTwoPi : a;
+}
+
+// atan2 to within 1e-5 rad, for the cell spans only (never for a distance).
+inline double fastAtan2(double y, double x)
+{
+  const double ax = std::abs(x);
+  const double ay = std::abs(y);
+  const double big = std::max(ax, ay);
+  if (big == 0.0)
+  {
+    return 0.0;
+  }
+  const double a = std::min(ax, ay) / big;
+  const double s = a * a;
+  double r = ((-0.0464964749 * s + 0.15931422) * s - 0.327622764) * s * a + a;
+  if (ay > ax)
+    r = 0.5 * M_PI - r;
+  if (x < 0.0)
+    r = M_PI - r;
+  return y < 0.0 ? -r : r;
+}
+
+// Distance from (x, y) to the boundary of `b`, which contains it.
+inline double insideClearance(const Box2D& b, double x, double y)
+{
+  return std::min(std::min(x - b.x_lo, b.x_hi - x), std::min(y - b.y_lo, b.y_hi - y));
+}
+
+// Every beam from `open` on (cyclically) has a hit no farther than `limit`; else `open` becomes
+// the first that has not, where the next check starts.
+inline bool allWithin(const std::vector<double>& ranges, double limit, std::size_t& open)
+{
+  const std::size_t n = ranges.size();
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    const std::size_t i = open + k < n ? open + k : open + k - n;
+    if (!(ranges[i] <= limit))
+    {
+      open = i;
+      return false;
+    }
+  }
+  return true;
+}
+
+inline void clampToRange(double max_range, std::vector<double>& ranges)
+{
+  for (double& r : ranges)
+  {
+    r = r > max_range ? std::numeric_limits<double>::infinity() : r;
+  }
+}
+}  // namespace ray_caster_detail
+}  // namespace wallfollow_rl
