@@ -1,3 +1,5 @@
+// RayCaster (ray_caster.hpp): construction, the exhaustive cast and the sweeps of one edge or circle;
+// the grid traversal is in ray_caster_grid.cpp.
 #include "wallfollow_rl/ray_caster.hpp"
 
 #include <algorithm>
@@ -5,23 +7,11 @@
 #include <limits>
 #include <stdexcept>
 
+#include "ray_caster_detail.hpp"
+
 namespace wallfollow_rl
 {
-namespace
-{
-constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
-// Beams within this angle (rad) of an edge's end still count as hitting it, so that a beam through
-// a shared corner is never lost to rounding between its two edges.
-constexpr double kAngleSlack = 1e-9;
-// An origin closer than this (m) to an edge's line is treated as on it: grazing, no hit.
-constexpr double kMinLineDistance = 1e-12;
-
-double wrapTwoPi(double a)
-{
-  a = std::fmod(a, kTwoPi);
-  return a < 0.0 ? a + kTwoPi : a;
-}
-}  // namespace
+using namespace ray_caster_detail;
 
 RayCaster::RayCaster(const World& world, BeamLayout layout)
   : layout_(layout), walls_(world.walls), circles_(world.circles)
@@ -49,9 +39,39 @@ RayCaster::RayCaster(const World& world, BeamLayout layout)
     cos_.push_back(std::cos(a));
     sin_.push_back(std::sin(a));
   }
+  inverse_increment_ = 1.0 / layout_.angle_increment;
+  if (edges_.size() + 4 * circles_.size() <= kExhaustiveEdges)
+  {
+    return;  // no grid: every cast sweeps everything
+  }
+  std::vector<Box2D> boxes;
+  for (const Edge& e : edges_)
+  {
+    boxes.push_back({ std::min(e.a.x, e.b.x), std::min(e.a.y, e.b.y), std::max(e.a.x, e.b.x), std::max(e.a.y, e.b.y) });
+  }
+  for (const Circle& c : circles_)
+  {
+    boxes.push_back({ c.center.x - c.radius, c.center.y - c.radius, c.center.x + c.radius, c.center.y + c.radius });
+  }
+  Box2D all = boxes.front();
+  for (const Box2D& b : boxes)
+  {
+    all = { std::min(all.x_lo, b.x_lo), std::min(all.y_lo, b.y_lo), std::max(all.x_hi, b.x_hi),
+            std::max(all.y_hi, b.y_hi) };
+  }
+  const double area = std::max(all.x_hi - all.x_lo, kMinCell) * std::max(all.y_hi - all.y_lo, kMinCell);
+  const double shapes = static_cast<double>(walls_.size() + circles_.size());
+  grid_ = UniformGrid(all, std::max(kMinCell, std::sqrt(area * kWallsPerCell / shapes)));
+  for (std::size_t k = 0; k < boxes.size(); ++k)
+  {
+    grid_.add(boxes[k], static_cast<std::uint32_t>(k));
+  }
+  grid_.finish();
+  visited_.assign(boxes.size(), 0);
+  block_max_.assign((layout_.count + kBlock - 1) / kBlock, std::numeric_limits<double>::infinity());
 }
 
-void RayCaster::cast(const Pose2D& origin, double max_range, std::vector<double>& ranges) const
+void RayCaster::castExhaustive(const Pose2D& origin, double max_range, std::vector<double>& ranges) const
 {
   ranges.assign(layout_.count, std::numeric_limits<double>::infinity());
   for (const Wall& w : walls_)
@@ -70,17 +90,19 @@ void RayCaster::cast(const Pose2D& origin, double max_range, std::vector<double>
       return;
     }
   }
+  const Vec2 turn{ std::cos(origin.yaw), std::sin(origin.yaw) };
   for (const Edge& e : edges_)
   {
-    sweepEdge(e, origin.x, origin.y, origin.yaw, max_range, ranges);
+    sweepEdge(e, origin.x, origin.y, origin.yaw, turn, max_range, ranges);
   }
   for (const Circle& c : circles_)
   {
-    sweepCircle(c, origin.x, origin.y, origin.yaw, max_range, ranges);
+    sweepCircle(c, origin.x, origin.y, turn, max_range, ranges);
   }
+  clampToRange(max_range, ranges);
 }
 
-void RayCaster::sweepEdge(const Edge& e, double ox, double oy, double heading, double max_range,
+void RayCaster::sweepEdge(const Edge& e, double ox, double oy, double heading, const Vec2& turn, double max_range,
                           std::vector<double>& ranges) const
 {
   // Distance from the origin to the edge's line, positive when the origin is outside. A ray from
@@ -96,8 +118,8 @@ void RayCaster::sweepEdge(const Edge& e, double ox, double oy, double heading, d
   const double start = wrapTwoPi(from);
   // The window may wrap past 2 pi: its beams are found both at [start, start+span] and one turn lower.
   // Edge normal expressed in the sensor frame, reversed: the hit distance is dist / cos(beam, -normal).
-  const double ch = std::cos(heading);
-  const double sh = std::sin(heading);
+  const double ch = turn.x;
+  const double sh = turn.y;
   const Vec2 facing_dir{ -(ch * e.normal.x + sh * e.normal.y), -(-sh * e.normal.x + ch * e.normal.y) };
   sweepWindow(start, start + span, facing_dir, -dist, ranges);
   sweepWindow(start - kTwoPi, start + span - kTwoPi, facing_dir, -dist, ranges);
@@ -106,6 +128,12 @@ void RayCaster::sweepEdge(const Edge& e, double ox, double oy, double heading, d
 bool RayCaster::beamsIn(double from, double to, std::size_t& lo, std::size_t& hi) const
 {
   const double inc = layout_.angle_increment;
+  // A window a whole beam below the first or above the last holds none (what the rounding below
+  // would find too, without its two divisions).
+  if (to < -inc || from > static_cast<double>(layout_.count) * inc)
+  {
+    return false;
+  }
   const double first = std::max(0.0, std::ceil(from / inc - kAngleSlack));
   const double last = std::min(static_cast<double>(layout_.count - 1), std::floor(to / inc + kAngleSlack));
   if (last < first)
@@ -140,7 +168,7 @@ void RayCaster::sweepWindow(double from, double to, const Vec2& facing_dir, doub
   }
 }
 
-void RayCaster::sweepCircle(const Circle& c, double ox, double oy, double heading, double max_range,
+void RayCaster::sweepCircle(const Circle& c, double ox, double oy, const Vec2& turn, double max_range,
                             std::vector<double>& ranges) const
 {
   const double mx = c.center.x - ox;
@@ -152,8 +180,8 @@ void RayCaster::sweepCircle(const Circle& c, double ox, double oy, double headin
   }
   // The centre in the sensor frame; the beams that can meet the circle lie within its angular
   // radius asin(r / dist) of the centre's bearing.
-  const double ch = std::cos(heading);
-  const double sh = std::sin(heading);
+  const double ch = turn.x;
+  const double sh = turn.y;
   const Vec2 centre{ ch * mx + sh * my, -sh * mx + ch * my };
   const double half = std::asin(std::min(1.0, c.radius / dist));
   const double start = wrapTwoPi(std::atan2(centre.y, centre.x) - half - layout_.angle_min);
