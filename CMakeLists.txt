@@ -1,5 +1,8 @@
-cmake_minimum_required(VERSION 3.0.2)
+cmake_minimum_required(VERSION 3.10)
 project(wallfollow_rl)
+# catkin_lint -W2 (test_catkin_lint) reports nothing else: the target names spell the package's
+# name, and lists are grouped by meaning rather than sorted.
+#catkin_lint: ignore literal_project_name unsorted_list
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -22,6 +25,7 @@ find_package(catkin REQUIRED COMPONENTS
   topic_tools
   tf2_msgs
   nodelet
+  rosgraph_msgs
   message_generation
 )
 find_package(PkgConfig REQUIRED)
@@ -48,8 +52,8 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES wallfollow_rl_core
   CATKIN_DEPENDS roscpp std_msgs sensor_msgs geometry_msgs nav_msgs std_srvs tf2_ros
-                 visualization_msgs pluginlib rosbag topic_tools tf2_msgs nodelet message_runtime
-  DEPENDS ODE
+                 visualization_msgs pluginlib rosbag topic_tools tf2_msgs nodelet rosgraph_msgs
+                 message_runtime
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${ODE_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIR})
@@ -159,7 +163,8 @@ foreach(c ${STRATEGY_CLASSES})
   endif()
   string(APPEND BUILTIN_STRATEGY_ENTRIES "  { \"${strategy_name}\", &make<${CMAKE_MATCH_1}> },\n")
 endforeach()
-configure_file(src/strategies/builtin_strategy_table.inc.in ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_strategy_table.inc)
+set(BUILTIN_STRATEGY_TABLE ${CMAKE_CURRENT_BINARY_DIR}/generated/builtin_strategy_table.inc)
+configure_file(src/strategies/builtin_strategy_table.inc.in ${BUILTIN_STRATEGY_TABLE})
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS strategies_plugins.xml)
 
 # The plugin library's name is fixed by strategies_plugins.xml.
@@ -171,7 +176,7 @@ add_library(wallfollow_rl_strategies
   src/strategies/double_q.cpp
   src/strategies/builtin_strategies.cpp
 )
-target_include_directories(wallfollow_rl_strategies PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(wallfollow_rl_strategies PRIVATE BUILTIN_STRATEGY_TABLE="${BUILTIN_STRATEGY_TABLE}")
 target_link_libraries(wallfollow_rl_strategies wallfollow_rl_core ${catkin_LIBRARIES})
 
 # The loader every program picks strategies by name with: pluginlib, the built-ins as fallback.
@@ -315,11 +320,23 @@ install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION
 
 
 
+# ---- turtlebot3 models ----
+# model:=burger|waffle_pi (core, ROS-free): the body, scanner mount and speed limits per model.
+target_sources(wallfollow_rl_core PRIVATE src/core/robot/turtlebot3_models.cpp)
+# ---- end turtlebot3 models ----
+
+
+
 # =====================================================================================
 # Install
 # =====================================================================================
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY launch worlds config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch worlds config urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+# The benchmark table (bench/README.md) and the launch files it runs; the other bench/ and scripts/
+# tools work on a source checkout (`bash scripts/setup.sh`, `python3 bench/scaleout_bench.py`).
+catkin_install_python(PROGRAMS bench/lockstep_table.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(FILES bench/lockstep_bench.launch bench/transport_probe.launch
+        DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/bench)
 install(FILES strategies_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 # The nodes and tools, and the shared libraries they (and the strategy plugins) load.
 install(TARGETS simulator learner make_hand_table train_fast pd_state_actions bench_scan bench_lockstep_controller bench_transport_probe
@@ -441,6 +458,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_dependencies test/integration/test_dependencies.cpp)
   target_link_libraries(test_dependencies gtest_main)
   target_compile_definitions(test_dependencies PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # catkin_lint -W2 on the package: no finding.
+  catkin_add_gtest(test_catkin_lint test/integration/test_catkin_lint.cpp)
+  target_link_libraries(test_catkin_lint gtest_main)
+  target_compile_definitions(test_catkin_lint PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
   # launch_checked.py: the exit status and last line of setup.sh's training.
   # Faults injected into a lockstep training: simulator restarted, learner killed and resumed,

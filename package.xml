@@ -1,5 +1,6 @@
 <?xml version="1.0"?>
-<package format="2">
+<?xml-model href="http://download.ros.org/schema/package_format3.xsd" schematypens="http://www.w3.org/2001/XMLSchema"?>
+<package format="3">
   <name>wallfollow_rl</name>
   <version>0.1.0</version>
   <description>
@@ -9,6 +10,8 @@
   </description>
   <maintainer email="maintainers@wallfollow-rl.dev">wallfollow_rl maintainers</maintainer>
   <license>BSD-3-Clause</license>
+  <url type="website">https://github.com/wallfollow-rl/wallfollow_rl</url>
+  <url type="bugtracker">https://github.com/wallfollow-rl/wallfollow_rl/issues</url>
 
   <buildtool_depend>catkin</buildtool_depend>
 
@@ -30,13 +33,20 @@
   <depend>topic_tools</depend>
   <depend>tf2_msgs</depend>
   <depend>nodelet</depend>
-  <depend>libode-dev</depend>
+  <!-- rosdep keys: ROS packages by name; system ones from rosdistro's rosdep/base.yaml (opende is
+       Debian's libode-dev) and rosdep/python.yaml -->
+  <depend>opende</depend>
   <depend>yaml-cpp</depend>
 
-  <exec_depend>rospy</exec_depend>
+  <!-- What the robot runs (robot.launch: the learner in run mode, robot_state_publisher) -->
   <exec_depend>roslaunch</exec_depend>
   <exec_depend>rosbash</exec_depend>
+  <exec_depend>robot_state_publisher</exec_depend>
+
+  <!-- Desktop only: RViz, the Python tools (plots, experiments, evaluation). A robot that only
+       drives a table can skip them with rosdep's skip-keys option (docs/real_robot.md) -->
   <exec_depend>rviz</exec_depend>
+  <exec_depend>rospy</exec_depend>
   <exec_depend>python3-rospkg</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>
   <exec_depend>python3-numpy</exec_depend>

@@ -11,6 +11,7 @@
 
 #include "wallfollow_rl/Collision.h"
 #include "wallfollow_rl/Reset.h"
+#include "wallfollow_rl/simulator_services.hpp"
 
 namespace
 {
@@ -24,8 +25,8 @@ public:
     cmd_pub_ = nh.advertise<geometry_msgs::Twist>("cmd_vel", 1);
     // Persistent, so made only once the service exists: a persistent client made before stays
     // without a connection, and its first call fails (seen in bench/lockstep_table.py's rounds).
-    ros::service::waitForService(nh.resolveName("reset"));
-    reset_ = nh.serviceClient<wallfollow_rl::Reset>("reset", true);
+    ros::service::waitForService(nh.resolveName(wallfollow_rl::simulatorService("reset")));
+    reset_ = nh.serviceClient<wallfollow_rl::Reset>(wallfollow_rl::simulatorService("reset"), true);
     // A cmd_vel published before the simulator has connected would be lost, and lockstep would stall.
     while (ros::ok() && cmd_pub_.getNumSubscribers() == 0)
     {
@@ -85,7 +86,7 @@ private:
       srv.request.random = true;
       if (!reset_.isValid())
       {
-        reset_ = nh_.serviceClient<wallfollow_rl::Reset>("reset", true);  // the connection broke
+        reset_ = nh_.serviceClient<wallfollow_rl::Reset>(wallfollow_rl::simulatorService("reset"), true);  // the connection broke
       }
       if (reset_.call(srv) && srv.response.success)
       {

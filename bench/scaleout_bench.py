@@ -8,7 +8,7 @@
 Prints one markdown row per setting: wall seconds of the whole call, training steps per wall
 second over all runs (episodes.csv), and the speed-up over one at a time.
 
-    bench/scaleout_bench.py [--seeds 1-4] [--episodes 100] [--out DIR]
+    python3 bench/scaleout_bench.py [--seeds 1-4] [--episodes 100] [--out DIR]
 
 Each setting starts its own master; the outputs stay in --out (default: a temporary directory).
 """

@@ -2,7 +2,7 @@
      out and a Twist back per step, between two nodes that do nothing else.
      roslaunch wallfollow_rl transport_probe.launch   (prints "transport_round_trips_per_second X") -->
 <launch>
-  <arg name="steps" default="20000"/>
+  <arg name="steps" default="20000" doc="lockstep steps to time"/>
   <!-- As under sim.launch: every node receives /clock. -->
   <param name="/use_sim_time" value="true"/>
   <node pkg="wallfollow_rl" type="bench_transport_probe" name="probe_sim" output="screen" required="true">

@@ -9,22 +9,23 @@
   <arg name="controller" default="pd" doc="pd: the PD baseline; table: the learner in run mode on q_table"/>
   <arg name="q_table" default="" doc="Q-table YAML (controller:=table)"/>
   <arg name="start" default="" doc="start pose name; empty = the world's task start, else its first start"/>
-  <arg name="lockstep" default="true"/>
+  <arg name="lockstep" default="true" doc="true: the simulator waits for every command (deterministic, as fast as the CPU allows); false: real time"/>
   <arg name="duration" default="0" doc="s of simulated time; 0 = none (a behaviour world stops at its goal or time limit)"/>
   <arg name="laps" default="0" doc="stop after this many laps (worlds with a lap); 0 = none"/>
-  <arg name="stop_on_collision" default="true"/>
+  <arg name="stop_on_collision" default="true" doc="true: the evaluation ends at the first collision"/>
   <arg name="out" doc="output directory of evaluation.yaml and trajectory.csv"/>
   <arg name="seed" default="1" doc="simulator seed (scan noise)"/>
-  <arg name="noise" default="true"/>
+  <arg name="noise" default="true" doc="LDS-01 range noise"/>
   <arg name="scan_rate" default="10.0" doc="Hz: scans and decisions per second (the real LDS-01 spins at 5 Hz; docs/real_robot.md)"/>
-  <arg name="rviz" default="false"/>
+  <arg name="rviz" default="false" doc="true: RViz with config/wallfollow.rviz"/>
   <arg name="exit_when_done" default="true" doc="false keeps the evaluator (and the launch) up after it wrote its results"/>
   <arg name="record" default="false" doc="true: record the evaluation into out/ (see record.launch, docs/rosbag.md)"/>
   <arg name="record_profile" default="full" doc="full | learning"/>
   <arg name="split_size" default="1024" doc="MB per bag part (0: one file)"/>
 
-  <!-- Relative paths start at the directory roslaunch was started in (not ~/.ros). -->
-  <arg name="out_dir" value="$(eval arg('out') if str(arg('out')).startswith('/') else env('PWD') + '/' + str(arg('out')))"/>
+  <!-- Relative out paths start at the directory roslaunch was started in (not ~/.ros); computed where
+       used, not in an <arg>, so that `roslaunch --ros-args` (which leaves out unset) can list the
+       arguments. -->
 
   <include file="$(find wallfollow_rl)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>
@@ -48,7 +49,7 @@
     <param name="duration" value="$(arg duration)"/>
     <param name="laps" value="$(arg laps)"/>
     <param name="stop_on_collision" value="$(arg stop_on_collision)"/>
-    <param name="out" value="$(arg out_dir)"/>
+    <param name="out" value="$(eval arg('out') if str(arg('out')).startswith('/') else env('PWD') + '/' + str(arg('out')))"/>
     <!-- A scan gap is judged against the scan period. -->
     <param name="scan_period" value="$(eval 1.0 / float(arg('scan_rate')))"/>
     <param name="controller" value="$(arg controller)"/>
@@ -71,7 +72,7 @@
   <!-- The bag says what run it is: out/eval_CONTROLLER_WORLD_0.bag (split parts _1, _2...). -->
   <include if="$(arg record)" file="$(find wallfollow_rl)/launch/record.launch">
     <arg name="name" value="$(eval 'eval_' + str(arg('controller')) + '_' + str(arg('world')).split('/')[-1].replace('.yaml', ''))"/>
-    <arg name="out" value="$(arg out_dir)"/>
+    <arg name="out" value="$(eval arg('out') if str(arg('out')).startswith('/') else env('PWD') + '/' + str(arg('out')))"/>
     <arg name="profile" value="$(arg record_profile)"/>
     <arg name="split_size" value="$(arg split_size)"/>
   </include>

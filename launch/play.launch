@@ -6,10 +6,11 @@
      The evaluating learner writes out/bag_evaluation.yaml and out/bag_steps.csv and the launch ends. -->
 <launch>
   <arg name="bag" doc="the bag file(s), space separated (the parts of a split recording: in order)"/>
-  <arg name="rviz" default="true"/>
+  <arg name="rviz" default="true" doc="true: RViz with config/wallfollow.rviz"/>
+  <arg name="model" default="$(optenv TURTLEBOT3_MODEL waffle_pi)" doc="the TurtleBot3 recorded, for its model in RViz: burger | waffle_pi (default $TURTLEBOT3_MODEL, else waffle_pi)"/>
   <arg name="rate" default="1.0" doc="playback speed factor"/>
   <arg name="start" default="0" doc="s into the bag"/>
-  <arg name="loop" default="false"/>
+  <arg name="loop" default="false" doc="true: play the bag again and again"/>
   <arg name="evaluate" default="false" doc="true: the learner in evaluate mode on the recorded scans"/>
   <arg name="q_table" default="" doc="evaluate: the table to evaluate"/>
   <arg name="out" default="" doc="evaluate: directory of the report (empty: the log only)"/>
@@ -17,8 +18,6 @@
 
   <arg name="preset_file" value="$(eval arg('preset') if ('/' in str(arg('preset')) or str(arg('preset')).endswith('.yaml')) else find('wallfollow_rl') + '/config/' + str(arg('preset')) + '.yaml')"/>
 
-  <arg name="loop_flag" value="$(eval '-l' if arg('loop') else '')"/>
-  <arg name="evaluate_flags" value="$(eval '--wait-for-subscribers --queue=1000 --topics scan collision cmd_vel transition /scan /collision /cmd_vel /transition' if arg('evaluate') else '')"/>
   <arg name="play_required" value="$(eval not arg('evaluate'))"/>
 
   <param name="/use_sim_time" value="true"/>
@@ -26,7 +25,7 @@
   <!-- Evaluate: the recorded commands and steps move to recorded/, where the learner compares
        them with its own; the player waits for the learner so that it misses no scan. -->
   <node pkg="rosbag" type="play" name="play" output="screen" required="$(arg play_required)"
-        args="--clock -r $(arg rate) -s $(arg start) $(arg loop_flag) $(arg evaluate_flags) --bags $(arg bag)"
+        args="--clock -r $(arg rate) -s $(arg start) $(eval '-l' if arg('loop') else '') $(eval '--wait-for-subscribers --queue=1000 --topics scan collision cmd_vel transition /scan /collision /cmd_vel /transition' if arg('evaluate') else '') --bags $(arg bag)"
         launch-prefix="bash -c 'cd &quot;$(optenv PWD .)&quot; &amp;&amp; exec &quot;$0&quot; &quot;$@&quot;'">
     <!-- The prefix: relative bag paths start in the user's directory. -->
     <remap if="$(arg evaluate)" from="/cmd_vel" to="recorded/cmd_vel"/>
@@ -48,5 +47,8 @@
     <remap from="episode" to="evaluated/episode"/>
   </node>
 
+  <include if="$(arg rviz)" file="$(find wallfollow_rl)/launch/description.launch">
+    <arg name="model" value="$(arg model)"/>
+  </include>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find wallfollow_rl)/config/wallfollow.rviz"/>
 </launch>

@@ -11,8 +11,9 @@
   <arg name="record_profile" default="full" doc="full | learning"/>
   <arg name="split_size" default="1024" doc="MB per bag part (0: one file)"/>
   <arg name="required" default="true" doc="the launch ends when the learner ends"/>
-  <arg name="seed" default="1"/>
-  <arg name="rviz" default="false"/>
+  <arg name="seed" default="1" doc="the simulator's seed (scan noise, odometry noise, random starts)"/>
+  <arg name="rviz" default="false" doc="true: RViz with config/wallfollow.rviz"/>
+  <arg name="model" default="$(optenv TURTLEBOT3_MODEL waffle_pi)" doc="the TurtleBot3 simulated and driven: burger | waffle_pi (default $TURTLEBOT3_MODEL, else waffle_pi)"/>
   <arg name="scan_rate" default="10.0" doc="Hz: scans and decisions per second (the real LDS-01 spins at 5 Hz; docs/real_robot.md)"/>
 
   <include file="$(find wallfollow_rl)/launch/sim.launch">
@@ -23,6 +24,7 @@
     <arg name="record" value="$(arg record)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="scan_rate" value="$(arg scan_rate)"/>
+    <arg name="model" value="$(arg model)"/>
   </include>
 
   <node pkg="wallfollow_rl" type="learner" name="learner" output="screen" required="$(arg required)">
@@ -30,6 +32,8 @@
     <!-- Recording: no command before the recorder listens, so the bag holds every step. -->
     <param name="wait_for_recorder" value="$(arg record)"/>
     <param name="q_table" value="$(arg q_table)"/>
+    <param name="model" value="$(arg model)"/>
+    <param name="scan_rate" value="$(arg scan_rate)"/>
     <param name="launch_dir" value="$(optenv PWD)"/>
   </node>
 

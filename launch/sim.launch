@@ -5,7 +5,9 @@
   <arg name="world" default="paper" doc="a world name in worlds/ (paper, straight, u_turn, ...) or a path to a world file"/>
   <arg name="seed" default="1" doc="seed of the scan noise, odometry noise and random starts"/>
   <arg name="lockstep" default="false" doc="true: wait for cmd_vel after every scan, then advance one period as fast as possible"/>
-  <arg name="rviz" default="false"/>
+  <arg name="rviz" default="false" doc="true: RViz with config/wallfollow.rviz (walls, robot model, scan, trail, the learner's step)"/>
+  <arg name="model" default="$(optenv TURTLEBOT3_MODEL waffle_pi)" doc="the TurtleBot3 simulated: burger | waffle_pi (body, scanner mount, speed limits; default $TURTLEBOT3_MODEL, else waffle_pi)"/>
+  <arg name="description" default="true" doc="true: robot_description (urdf/MODEL.urdf) and robot_state_publisher, for base_link and the robot model in RViz"/>
   <arg name="noise" default="true" doc="LDS-01 range noise"/>
   <arg name="scan_rate" default="10.0" doc="Hz; one control period per scan (the real LDS-01 spins at 5 Hz)"/>
   <arg name="real_time_factor" default="1.0" doc="real-time mode only; 0 = as fast as possible"/>
@@ -13,6 +15,7 @@
   <arg name="no_return" default="zero" doc="zero (the real driver) or inf (REP-117)"/>
   <arg name="use_sim_time" default="true" doc="sets /use_sim_time for every node on this master"/>
   <arg name="publish_tf" default="true" doc="odom -> base_footprint, map -> odom and the static base_scan mount on /tf"/>
+  <arg name="publish_map_tf" default="true" doc="map -> odom (the world frame; false where amcl or gmapping publishes it)"/>
   <arg name="frame_prefix" default="" doc="prepended to every frame id, e.g. robot1/ when several simulators share /tf"/>
   <arg name="record" default="false" doc="true: a bag_recorder records the run (record.launch): nothing is published before it listens, nothing is dropped, and the simulator reports its message counts to it"/>
   <arg name="odom_noise" default="0.0" doc="relative std. dev. of odometry increments (translation and rotation)"/>
@@ -42,7 +45,9 @@
     <param name="scan_rate" value="$(arg scan_rate)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="no_return" value="$(arg no_return)"/>
+    <param name="model" value="$(arg model)"/>
     <param name="publish_tf" value="$(arg publish_tf)"/>
+    <param name="publish_map_tf" value="$(arg publish_map_tf)"/>
     <param name="frame_prefix" value="$(arg frame_prefix)"/>
     <param name="odom_noise_linear" value="$(arg odom_noise)"/>
     <param name="odom_noise_angular" value="$(arg odom_noise)"/>
@@ -51,5 +56,8 @@
     <param if="$(eval str(arg('loop_group')) != '')" name="loop_group" value="$(arg loop_group)"/>
   </node>
 
+  <include if="$(arg description)" file="$(find wallfollow_rl)/launch/description.launch">
+    <arg name="model" value="$(arg model)"/>
+  </include>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find wallfollow_rl)/config/wallfollow.rviz"/>
 </launch>

@@ -17,15 +17,15 @@
   <arg name="checkpoint_every" default="50" doc="episodes between checkpoints (0: only at the end)"/>
   <arg name="start_selection" default="cycle" doc="cycle through the world's start poses, or random (seeded)"/>
   <arg name="q_table" default="" doc="optional table to start from"/>
-  <arg name="rviz" default="false"/>
+  <arg name="rviz" default="false" doc="true: RViz with config/wallfollow.rviz (the robot, the scan and the learner's step)"/>
   <arg name="noise" default="true" doc="LDS-01 range noise"/>
   <arg name="scan_rate" default="10.0" doc="Hz: scans and decisions per second (the real LDS-01 spins at 5 Hz; docs/real_robot.md)"/>
   <!-- Optional overrides of the preset (empty: the preset's value). -->
   <arg name="decision" default="" doc="every_step | on_state_change"/>
   <arg name="discount" default="" doc="per_scan | per_decision (how a held action is discounted)"/>
-  <arg name="alpha" default=""/>
-  <arg name="gamma" default=""/>
-  <arg name="collision_reward" default=""/>
+  <arg name="alpha" default="" doc="learning rate (empty: the preset's)"/>
+  <arg name="gamma" default="" doc="discount factor (empty: the preset's)"/>
+  <arg name="collision_reward" default="" doc="reward of a collision (empty: the preset's)"/>
   <arg name="select_every" default="" doc="checkpoint selection (docs/state_and_reward.md): every N episodes from select_from on, keep the table; at the end the best on select_worlds becomes q_table.yaml, the last q_table_last.yaml (0: none; empty: the preset's training.select_every, the default preset's 100; fewer than two checkpoints: none)"/>
   <arg name="select_from" default="-1" doc="first episode a checkpoint may be chosen from (-1: half the episodes)"/>
   <arg name="select_worlds" default="gen:3000-3019" doc="worlds of the selection: names, paths, dir:DIR, gen:A-B"/>
@@ -35,7 +35,7 @@
   <arg name="required" default="true" doc="the launch ends when the learner ends (false: for rostest)"/>
   <arg name="nodelet" default="false" doc="true: simulator and learner as nodelets in one manager (train_manager): messages in-process, without serialization; the same table as lockstep:=true"/>
   <arg name="one_thread" default="true" doc="nodelet mode, lockstep: the simulator's and the learner's loops on one thread (loop group `train`), no thread switch per step (docs/nodes.md, One thread); false: a thread each"/>
-  <arg name="loop_group" value="$(eval 'train' if (arg('nodelet') and arg('one_thread') and arg('lockstep')) else '')"/>
+  <arg name="loop_group" value="$(eval 'train' if (arg('nodelet') and arg('one_thread') and arg('lockstep')) else '')" doc="computed, not to be set: the loop group of nodelet:=true one_thread:=true lockstep:=true (train), else none"/>
 
   <arg name="preset_file" value="$(eval arg('preset') if ('/' in str(arg('preset')) or str(arg('preset')).endswith('.yaml')) else find('wallfollow_rl') + '/config/' + str(arg('preset')) + '.yaml')"/>
 

@@ -21,8 +21,8 @@ DEB_PACKAGES=(
   libnodelet-dev libnodeletlib-dev libnodeletlib-tools
   python3-rosbag python3-rostest librostest-dev python3-rospy python3-roslaunch python3-rospkg python3-yaml
   python3-std-msgs python3-geometry-msgs python3-nav-msgs python3-sensor-msgs
-  rosbash rospack-tools rviz
-  libode-dev libyaml-cpp-dev googletest libgtest-dev
+  rosbash rospack-tools rviz ros-robot-state-publisher
+  libode-dev libyaml-cpp-dev googletest libgtest-dev catkin-lint
   python3-matplotlib python3-numpy
   python3-rosgraph python3-rosparam python3-paramiko openssh-client openssh-server
 )

@@ -17,6 +17,7 @@
 #include "wallfollow_rl/checkpoint_selection.hpp"
 #include "wallfollow_rl/loop_group.hpp"
 #include "wallfollow_rl/scan_sectors.hpp"
+#include "wallfollow_rl/turtlebot3_models.hpp"
 #include "wallfollow_rl/wall_log.hpp"
 
 namespace wallfollow_rl
@@ -58,6 +59,10 @@ struct LearnerSettings
   double reset_retry = 5.0;      // wall s without a scan after a reset before it is repeated
   double scan_timeout = 1.0;     // run: wall s without a scan before the robot is stopped
   bool lockstep = false;         // the simulator waits for every command
+  // The TurtleBot3 driven (burger | waffle_pi): its body for contact_margin, its speed limits for
+  // the actions (an action beyond them is an error).
+  std::string model = kDefaultTurtleBot3Model;
+  std::string marker_frame = "base_footprint";  // frame of the text marker on `step_marker`
   // Lockstep: a scan with a return within contact_margin (m) of the robot's body may follow a
   // contact whose message is still in flight (it travels on its own connection, and roscpp writes
   // both asynchronously); wait up to collision_wait (wall s) for it. A return farther from the

@@ -21,6 +21,7 @@
 #include "wallfollow_rl/Reset.h"
 #include "wallfollow_rl/record_ledger.hpp"
 #include "wallfollow_rl/sim_world.hpp"
+#include "wallfollow_rl/turtlebot3_models.hpp"
 
 namespace wallfollow_rl
 {
@@ -31,6 +32,7 @@ struct SimulatorParams
   std::string worlds_dir;       // where bare names are looked up (the launch file sets it)
   std::string launch_dir;       // relative world paths are taken from here (the user's cwd)
   std::string start;            // initial start; "" = the world's first
+  std::string model = kDefaultTurtleBot3Model;  // the TurtleBot3 simulated: burger | waffle_pi
   bool lockstep = false;
   double scan_rate = 10.0;        // Hz: one scan and one control period per 1/scan_rate s
   double real_time_factor = 1.0;  // real-time mode only; 0 = as fast as possible

@@ -20,7 +20,7 @@ std::unique_ptr<UpdateStrategy> make()
 
 // { "q_learning", &make<wallfollow_rl::QLearning> }, ... in the order of strategies_plugins.xml.
 const Builtin kBuiltins[] = {
-#include "builtin_strategy_table.inc"
+#include BUILTIN_STRATEGY_TABLE  // generated from strategies_plugins.xml (CMakeLists.txt)
 };
 }  // namespace
 

@@ -32,7 +32,7 @@ import xml.etree.ElementTree as ET
 COMMANDS = (
     "rosrun", "roslaunch", "rostest", "rosbag", "rostopic", "rosparam", "rospack", "roscore",
     "rosnode", "rosservice", "rosmsg", "catkin_make", "catkin_test_results", "catkin_find",
-    "xvfb-run", "sshd", "ssh-keygen",
+    "xvfb-run", "sshd", "ssh-keygen", "catkin_lint",
 )
 # Where the package's own code and tools live.
 SCRIPT_GLOBS = ("scripts/*.sh", "scripts/*.py", ".ci/run", "test/*.py", "test/*.cpp", "test/*.hpp",

@@ -71,7 +71,7 @@ class Node:
         self.scan_pub = rospy.Publisher("/%s/scan" % ns, LaserScan, queue_size=10)
         self.collision_pub = rospy.Publisher("/%s/collision" % ns, Collision, queue_size=10)
         rospy.Subscriber("/%s/cmd_vel" % ns, Twist, self.on_cmd, queue_size=100)
-        rospy.Service("/%s/reset" % ns, Reset, self.on_reset)
+        rospy.Service("/%s/simulator/reset" % ns, Reset, self.on_reset)  # the simulator's ~reset
         rospy.Subscriber("/%s/episode" % ns, EpisodeStats, self.on_episode, queue_size=100)
 
     def on_episode(self, msg):

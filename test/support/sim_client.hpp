@@ -15,6 +15,7 @@
 
 #include "wallfollow_rl/Collision.h"
 #include "wallfollow_rl/Reset.h"
+#include "wallfollow_rl/simulator_services.hpp"
 
 namespace wallfollow_rl
 {
@@ -53,9 +54,9 @@ public:
     clock_sub_ = nh_.subscribe<rosgraph_msgs::Clock>(
         "clock", 100, [this](const rosgraph_msgs::Clock::ConstPtr& m) { clock_ = m; }, ros::VoidConstPtr(), hints);
     cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", 10);
-    reset_ = nh_.serviceClient<wallfollow_rl::Reset>("reset");
-    pause_ = nh_.serviceClient<std_srvs::Empty>("pause");
-    resume_ = nh_.serviceClient<std_srvs::Empty>("resume");
+    reset_ = nh_.serviceClient<wallfollow_rl::Reset>(simulatorService("reset"));
+    pause_ = nh_.serviceClient<std_srvs::Empty>(simulatorService("pause"));
+    resume_ = nh_.serviceClient<std_srvs::Empty>(simulatorService("resume"));
   }
 
   // Ready = services up, cmd_vel connected, a first (latched) scan received.

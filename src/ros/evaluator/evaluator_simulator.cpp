@@ -5,6 +5,7 @@
 #include <std_srvs/Empty.h>
 
 #include "wallfollow_rl/Reset.h"
+#include "wallfollow_rl/simulator_services.hpp"
 
 namespace wallfollow_rl
 {
@@ -21,7 +22,7 @@ void EvaluatorSimulator::holdUntilReset()
 {
   // The scan noise generator is not reset with the robot, so steps taken before our reset would
   // change the evaluated run.
-  ros::ServiceClient pause = nh_.serviceClient<std_srvs::Empty>("pause");
+  ros::ServiceClient pause = nh_.serviceClient<std_srvs::Empty>(simulatorService("pause"));
   std_srvs::Empty empty;
   if (pause.waitForExistence(ros::Duration(wait_timeout_)) && pause.call(empty))
   {
@@ -31,8 +32,8 @@ void EvaluatorSimulator::holdUntilReset()
 
 bool EvaluatorSimulator::pauseAndSettle(const EvaluatorStreams& streams, ros::ServiceClient* resume)
 {
-  ros::ServiceClient pause = nh_.serviceClient<std_srvs::Empty>("pause");
-  *resume = nh_.serviceClient<std_srvs::Empty>("resume");
+  ros::ServiceClient pause = nh_.serviceClient<std_srvs::Empty>(simulatorService("pause"));
+  *resume = nh_.serviceClient<std_srvs::Empty>(simulatorService("resume"));
   std_srvs::Empty empty;
   if (!pause.exists() || !resume->exists() || !pause.call(empty))
   {
@@ -57,7 +58,7 @@ bool EvaluatorSimulator::pauseAndSettle(const EvaluatorStreams& streams, ros::Se
 
 bool EvaluatorSimulator::reset(const std::string& start, EvaluatorStreams& streams, double* stamp)
 {
-  ros::ServiceClient client = nh_.serviceClient<wallfollow_rl::Reset>("reset");
+  ros::ServiceClient client = nh_.serviceClient<wallfollow_rl::Reset>(simulatorService("reset"));
   if (!client.waitForExistence(ros::Duration(wait_timeout_)))
   {
     ROS_ERROR_STREAM_NAMED(kName, "service " << client.getService() << " not available");
@@ -89,7 +90,7 @@ void EvaluatorSimulator::pauseAtEnd()
   // The evaluated run is over: hold the simulator, which would otherwise step on under the
   // controller until the launch has shut both down (about 100 s of simulated time in lockstep).
   std_srvs::Empty empty;
-  ros::ServiceClient pause = nh_.serviceClient<std_srvs::Empty>("pause");
+  ros::ServiceClient pause = nh_.serviceClient<std_srvs::Empty>(simulatorService("pause"));
   if (!pause.exists() || !pause.call(empty))
   {
     ROS_WARN_STREAM_NAMED(kName, "could not pause the simulator at the end of the run");

@@ -13,9 +13,9 @@ namespace wallfollow_rl
 CollisionTracker::CollisionTracker(ros::NodeHandle nh, const LearnerSettings& settings)
   : nh_(nh), settings_(settings)
 {
-  // The body the simulator's contacts are made with (RobotConfig: the TurtleBot3 Waffle Pi's
-  // footprint), in the frame of the scanner mounted inside it.
-  const RobotConfig robot;
+  // The body the simulator's contacts are made with (the model's footprint), in the frame of the
+  // scanner mounted inside it.
+  const RobotConfig& robot = findTurtleBot3Model(settings.model)->robot;
   body_ = { robot.footprint_x_min - robot.scan_mount.x, robot.footprint_x_max - robot.scan_mount.x,
             -robot.footprint_half_width - robot.scan_mount.y, robot.footprint_half_width - robot.scan_mount.y };
 }

@@ -65,7 +65,7 @@ private:
   ros::Time ignore_before_;
   bool pending_ = false;
   ros::Time stamp_;
-  BodyBox body_;  // the Waffle Pi's footprint in the scan's frame, as the simulator's
+  BodyBox body_;  // the model's footprint in the scan's frame, as the simulator's
   WaitStats waits_;
 };
 

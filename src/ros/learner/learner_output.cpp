@@ -1,7 +1,12 @@
 // What the learner publishes (learner_output.hpp).
 #include "learner_output.hpp"
 
+#include <visualization_msgs/Marker.h>
+
 #include <boost/make_shared.hpp>
+
+#include <iomanip>
+#include <sstream>
 
 #include "wallfollow_rl/EpisodeStats.h"
 #include "wallfollow_rl/Transition.h"
@@ -25,6 +30,7 @@ void LearnerOutput::advertise()
   const std::uint32_t queue = settings_.wait_for_recorder ? 0 : 10;
   cmd_pub_ = nh_.advertise<geometry_msgs::Twist>("cmd_vel", queue);
   transition_pub_ = nh_.advertise<wallfollow_rl::Transition>("transition", settings_.wait_for_recorder ? 0 : 100);
+  step_marker_pub_ = nh_.advertise<visualization_msgs::Marker>("step_marker", 1);
   const bool run = settings_.mode_id == LearnerMode::kRun;
   if (settings_.wait_for_recorder)
   {
@@ -85,6 +91,7 @@ void LearnerOutput::resendCommand()
 
 void LearnerOutput::publishTransition(const StepRecord& r, const ros::Time& stamp)
 {
+  publishStepMarker(r);
   // Its labels are two strings per step; a recorder subscribes before the first step.
   if (transition_pub_.getNumSubscribers() == 0)
   {
@@ -106,6 +113,35 @@ void LearnerOutput::publishTransition(const StepRecord& r, const ros::Time& stam
   msg.d_right = r.d_right;
   msg.d_front = r.d_front;
   transition_pub_.publish(msg);
+}
+
+void LearnerOutput::publishStepMarker(const StepRecord& r)
+{
+  if (step_marker_pub_.getNumSubscribers() == 0)
+  {
+    return;
+  }
+  const ros::WallTime now = ros::WallTime::now();
+  if (now - last_step_marker_ < ros::WallDuration(1.0 / kStepMarkerRate))
+  {
+    return;
+  }
+  last_step_marker_ = now;
+  visualization_msgs::Marker m;
+  m.header.frame_id = settings_.marker_frame;  // stamp 0: the latest transform, also in lockstep
+  m.ns = "learner";
+  m.type = visualization_msgs::Marker::TEXT_VIEW_FACING;
+  m.action = visualization_msgs::Marker::ADD;
+  m.pose.position.z = 0.45;
+  m.pose.orientation.w = 1.0;
+  m.scale.z = 0.09;
+  m.color.r = m.color.g = m.color.b = m.color.a = 1.0f;
+  std::ostringstream text;
+  text << agent_.stateSpace().label(r.state) << "\n"
+       << actionName(r.action) << (r.greedy ? "" : " (explore)") << "  reward " << std::fixed << std::setprecision(2)
+       << r.reward << (r.done ? "  done" : "");
+  m.text = text.str();
+  step_marker_pub_.publish(m);
 }
 
 void LearnerOutput::publishEpisode(const EpisodeSummary& s, const ros::Time& stamp)

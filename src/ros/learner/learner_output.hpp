@@ -17,6 +17,8 @@
 namespace wallfollow_rl
 {
 
+constexpr double kStepMarkerRate = 10.0;  // Hz of wall time, at most, for `step_marker`
+
 class LearnerOutput
 {
 public:
@@ -76,6 +78,11 @@ private:
   ros::Publisher cmd_pub_;
   ros::Publisher transition_pub_;
   ros::Publisher episode_pub_;
+  // RViz: the last step's state, action and reward as text over the robot, only while someone
+  // listens and at most kStepMarkerRate per wall second (a lockstep run is not slowed).
+  void publishStepMarker(const StepRecord& r);
+  ros::Publisher step_marker_pub_;
+  ros::WallTime last_step_marker_;
   // Recording (wait_for_recorder): tells bag_recorder what was published.
   std::unique_ptr<RecordLedger> ledger_;
   // The command answering the last scan, until the next scan arrives (lockstep watchdog).

@@ -55,6 +55,8 @@ bool readLearnerSettings(PrivateParams& params, const std::string& ns, LearnerSe
   params.get("launch_dir", s.launch_dir);
   params.get("scan_timeout", s.scan_timeout);
   params.get("lockstep", s.lockstep);
+  params.get("model", s.model);
+  params.get("marker_frame", s.marker_frame);
   params.get("contact_margin", s.contact_margin);
   params.get("collision_wait", s.collision_wait);
   params.get("start_selection", s.start_selection);
@@ -102,6 +104,12 @@ bool readLearnerSettings(PrivateParams& params, const std::string& ns, LearnerSe
     ROS_ERROR_STREAM_NAMED(kLog, ns << "/contact_margin must be between 0 and 1 m and " << ns
                                     << "/collision_wait between 0 and 1 s, got " << s.contact_margin << " and "
                                     << s.collision_wait);
+    return false;
+  }
+  if (!findTurtleBot3Model(s.model))
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, ns << "/model must be a TurtleBot3 model (" << turtleBot3ModelNames() << "), got '"
+                                    << s.model << "'");
     return false;
   }
   if (s.min_scan_returns < 1)

@@ -4,6 +4,9 @@
 
 #include <ros/callback_queue.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "episode_loop.hpp"
 #include "learner_output.hpp"
 #include "learner_setup.hpp"
@@ -14,6 +17,29 @@ namespace wallfollow_rl
 namespace
 {
 const char* const kLog = "learner";
+
+// The robot's firmware clamps a faster command: the table would not drive as it learned.
+bool withinSpeedLimits(const std::string& model, const ActionConfig& action)
+{
+  const RobotConfig& robot = findTurtleBot3Model(model)->robot;
+  double fastest_turn = 0.0;
+  for (const double w : action.angular)
+  {
+    fastest_turn = std::max(fastest_turn, std::abs(w));
+  }
+  if (std::abs(action.linear_speed) > robot.max_linear || fastest_turn > robot.max_angular)
+  {
+    ROS_ERROR_STREAM_NAMED(kLog, "the actions (" << action.linear_speed << " m/s, turns up to " << fastest_turn
+                                                 << " rad/s) exceed the TurtleBot3 " << model << "'s limits ("
+                                                 << robot.max_linear << " m/s, " << robot.max_angular
+                                                 << " rad/s): give the preset slower actions, or ~model");
+    return false;
+  }
+  ROS_INFO_STREAM_NAMED(kLog, "TurtleBot3 " << model << ": the actions (" << action.linear_speed
+                                            << " m/s, turns up to " << fastest_turn << " rad/s) are within its limits ("
+                                            << robot.max_linear << " m/s, " << robot.max_angular << " rad/s)");
+  return true;
+}
 }  // namespace
 
 LearnerRos::LearnerRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh)
@@ -36,6 +62,10 @@ bool LearnerRos::init()
     return false;
   }
   const LearnerSettings& settings = setup_->settings();
+  if (!withinSpeedLimits(settings.model, setup_->agent().config().action))
+  {
+    return false;
+  }
   const bool run = settings.mode_id == LearnerMode::kRun;
   output_ = std::make_unique<LearnerOutput>(nh_, settings, setup_->agent());
   const ros::TransportHints hints = ros::TransportHints().tcpNoDelay();

@@ -5,6 +5,7 @@
 
 #include "wallfollow_rl/Reset.h"
 #include "wallfollow_rl/wall_log.hpp"
+#include "wallfollow_rl/simulator_services.hpp"
 
 namespace wallfollow_rl
 {
@@ -17,7 +18,7 @@ void ResetClient::connect()
 {
   // Persistent: one connection for every episode's reset instead of a master look-up and a
   // connection each (reset makes a new one if the simulator went away).
-  client_ = nh_.serviceClient<wallfollow_rl::Reset>("reset", true);
+  client_ = nh_.serviceClient<wallfollow_rl::Reset>(simulatorService("reset"), true);
 }
 
 bool ResetClient::reset(StartSelector* starts, int episode, ros::Time* stamp)

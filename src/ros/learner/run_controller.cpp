@@ -1,6 +1,8 @@
 // Run mode of the learner (run_controller.hpp).
 #include "run_controller.hpp"
 
+#include <cmath>
+
 #include "wallfollow_rl/wall_log.hpp"
 
 namespace wallfollow_rl
@@ -44,6 +46,7 @@ void RunController::handleScan(const sensor_msgs::LaserScan& msg)
     return;
   }
   output_.commandAnswered();
+  checkScanRate(stamp);
   const ScanView view = scanViewOf(msg);
   if (!output_.recorderReady())
   {
@@ -64,6 +67,44 @@ void RunController::handleScan(const sensor_msgs::LaserScan& msg)
   const int action = greedyAction(agent.table().row(state));
   output_.publishCommand(action);
   publishTransition(d, state, stamp, action);
+}
+
+void RunController::checkScanRate(const ros::Time& stamp)
+{
+  constexpr int kScansMeasured = 25;
+  constexpr double kTolerance = 0.25;  // a share of ~scan_rate
+  if (scans_seen_ > kScansMeasured)
+  {
+    return;
+  }
+  if (scans_seen_++ == 0)
+  {
+    first_scan_stamp_ = stamp;
+    return;
+  }
+  if (scans_seen_ <= kScansMeasured)
+  {
+    return;
+  }
+  const double span = (stamp - first_scan_stamp_).toSec();
+  const double expected = setup_.settings().scan_rate;
+  if (!(span > 0.0))
+  {
+    ROS_WARN_STREAM_NAMED(kLog, "scan stamps do not advance (" << kScansMeasured << " scans within " << span
+                                                               << " s): the scan rate cannot be checked");
+    return;
+  }
+  const double rate = (scans_seen_ - 1) / span;  // intervals between the scans seen
+  if (std::abs(rate / expected - 1.0) > kTolerance)
+  {
+    ROS_WARN_STREAM_NAMED(kLog, "scans arrive at " << rate << " Hz, but ~scan_rate is " << expected
+                                                   << " Hz: the table decides once per scan, so it drives as it was "
+                                                      "trained only at that rate (docs/real_robot.md)");
+  }
+  else
+  {
+    ROS_INFO_STREAM_NAMED(kLog, "scans arrive at " << rate << " Hz (~scan_rate " << expected << " Hz)");
+  }
 }
 
 void RunController::publishTransition(const SectorDistances& d, int state, const ros::Time& stamp, int action)

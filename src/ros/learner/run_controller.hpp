@@ -35,6 +35,9 @@ public:
 private:
   // The scan's sector distances and state, as the greedy choice read them.
   void publishTransition(const SectorDistances& d, int state, const ros::Time& stamp, int action);
+  // Once, from the stamps of the first scans: a rate far from ~scan_rate (the rate the table was
+  // trained at) is warned about; the robot then drives a different distance between decisions.
+  void checkScanRate(const ros::Time& stamp);
 
   LearnerSetup& setup_;
   LearnerOutput& output_;
@@ -48,6 +51,8 @@ private:
   int action_ = 0;
   int step_ = 0;
   ros::Time stamp_;
+  ros::Time first_scan_stamp_;
+  int scans_seen_ = 0;
 };
 
 }  // namespace wallfollow_rl

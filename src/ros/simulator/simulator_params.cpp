@@ -18,6 +18,7 @@ bool readSimulatorParams(PrivateParams& params, const ros::NodeHandle& pnh, Simu
   params.get("worlds_dir", p.worlds_dir);
   params.get("launch_dir", p.launch_dir);
   params.get("start", p.start);
+  params.get("model", p.model);
   params.get("lockstep", p.lockstep);
   params.get("scan_rate", p.scan_rate);
   params.get("real_time_factor", p.real_time_factor);
@@ -65,6 +66,8 @@ bool readSimulatorParams(PrivateParams& params, const ros::NodeHandle& pnh, Simu
     return bad("collision_lead", "must be in [0, 1] s");
   if (!(p.lockstep_clock_rate >= 0.0) || !std::isfinite(p.lockstep_clock_rate))
     return bad("lockstep_clock_rate", "must be >= 0 Hz (0 = every step)");
+  if (!findTurtleBot3Model(p.model))
+    return bad("model", "'" + p.model + "' is no TurtleBot3 model (" + turtleBot3ModelNames() + ")");
   if (p.world.empty())
     return bad("world", "must name a world (e.g. paper) or a world file");
   return true;

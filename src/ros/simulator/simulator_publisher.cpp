@@ -17,7 +17,6 @@ namespace wallfollow_rl
 {
 namespace
 {
-constexpr double kScanHeight = 0.132;      // m: base_scan above base_footprint
 constexpr double kTrailSpacing = 0.01;     // m between trail points
 constexpr double kWallMarkerHeight = 0.3;  // m
 
@@ -89,7 +88,7 @@ void SimulatorPublisher::advertise()
     static_tf_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
     const Pose2D& m = sim_.config().robot.scan_mount;
     geometry_msgs::TransformStamped t = transformOf(ros::Time(0), frame("base_footprint"), frame("base_scan"), m);
-    t.transform.translation.z = kScanHeight;
+    t.transform.translation.z = findTurtleBot3Model(params_.model)->scan_height;
     static_tf_->sendTransform(t);
   }
 }

@@ -50,6 +50,7 @@ bool SimulatorRos::init()
   }
   period_ = 1.0 / p.scan_rate;
   SimConfig config;
+  config.robot = findTurtleBot3Model(p.model)->robot;
   config.max_substep = period_ / p.physics_substeps;
   config.cmd_timeout = p.cmd_timeout;
   config.odom_noise_linear = p.odom_noise_linear;
@@ -93,7 +94,10 @@ bool SimulatorRos::init()
   // wait for the group's thread: in a lockstep loop group they run on a thread of their own, under
   // the state lock the pass takes (elsewhere on the loop's queue, where the lock is never contended;
   // real time keeps its own thread even in a loop group).
-  ros::NodeHandle service_nh(nh_);
+  // The services are the node's own (~reset, ~pause, ~resume: simulator_services.hpp), on the
+  // loop's queue like its topics.
+  ros::NodeHandle service_nh(pnh_);
+  service_nh.setCallbackQueue(nh_.getCallbackQueue());
   if (!p.loop_group.empty() && p.lockstep)
   {
     service_nh.setCallbackQueue(&service_queue_);
@@ -111,7 +115,7 @@ bool SimulatorRos::init()
 
   ROS_INFO_STREAM_NAMED(
       kLog, "world " << world_path_ << " ('" << world.name << "', " << world.walls.size() << " walls, "
-                     << world.starts.size() << " starts); " << (p.lockstep ? "lockstep" : "real time") << ", scan_rate "
+                     << world.starts.size() << " starts); TurtleBot3 " << p.model << ", " << (p.lockstep ? "lockstep" : "real time") << ", scan_rate "
                      << p.scan_rate << " Hz, real_time_factor " << p.real_time_factor << ", physics_substeps "
                      << p.physics_substeps << ", seed " << p.seed << ", scan noise " << (p.noise ? "on" : "off")
                      << " (seed " << config.lds.seed << "), no_return " << p.no_return << ", cmd_timeout "
@@ -186,7 +190,7 @@ LoopPass SimulatorRos::lockstepPass(ros::WallDuration wait)
   cmd_publishers_ = std::min(cmd_publishers_, cmd_sub_.getNumPublishers());
   if (paused_)
   {
-    WF_INFO_WALL_THROTTLE(30.0, kLog, "paused at t=" << sim_->time() << ": waiting for " << nh_.resolveName("resume"));
+    WF_INFO_WALL_THROTTLE(30.0, kLog, "paused at t=" << sim_->time() << ": waiting for " << pnh_.resolveName("resume"));
     return queued ? LoopPass::kBusy : LoopPass::kIdle;
   }
   if (cmd_pending_)
