@@ -24,8 +24,7 @@
   <arg name="split_size" default="1024" doc="MB per bag part (0: one file)"/>
 
   <!-- Relative out paths start at the directory roslaunch was started in (not ~/.ros); computed where
-       used, not in an <arg>, so that `roslaunch --ros-args` (which leaves out unset) can list the
-       arguments. -->
+       used, not in an <arg>, so that roslaunch can list the arguments (its ros-args option leaves out unset). -->
 
   <include file="$(find wallfollow_rl)/launch/sim.launch">
     <arg name="world" value="$(arg world)"/>

@@ -15,7 +15,7 @@ export PYTHONNOUSERSITE=1
 # owner missing here. The C++ message packages (lib*-msgs-dev) do not bring the Python ones.
 DEB_PACKAGES=(
   build-essential cmake catkin
-  ros-core-dev libroscpp-dev ros-message-generation ros-message-runtime
+  ros-core-dev libroscpp-dev ros-message-generation ros-message-runtime libros-rosgraph-msgs-dev
   libsensor-msgs-dev libgeometry-msgs-dev libnav-msgs-dev libstd-srvs-dev libstd-msgs-dev
   libtf2-ros-dev libtf2-msgs-dev libvisualization-msgs-dev pluginlib-dev librosbag-dev libtopic-tools-dev
   libnodelet-dev libnodeletlib-dev libnodeletlib-tools

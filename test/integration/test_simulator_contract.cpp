@@ -27,6 +27,7 @@ constexpr double kNoScanWait = 0.3;       // s: how long a paused simulator must
 
 bool g_lockstep = true;
 bool g_twins = false;
+bool g_burger = false;  // a Burger (model:=burger, frame_prefix burger/) in /burger
 std::string g_exact_ns;
 std::unique_ptr<SimClient> g_sim;
 
@@ -193,6 +194,77 @@ TEST(SimulatorContract, ResetRefusesAPoseWhoseFootprintOverlapsAWall)
   EXPECT_TRUE(clear.success) << clear.message;
 }
 
+TEST(SimulatorContract, TheServicesAreTheSimulatorsOwn)
+{
+  for (const char* name : { "reset", "pause", "resume" })
+  {
+    EXPECT_TRUE(ros::service::exists(g_exact_ns + "/simulator/" + name, false)) << name;
+    EXPECT_FALSE(ros::service::exists(g_exact_ns + "/" + name, false)) << name << " still beside the topics";
+  }
+}
+
+// base_link comes from urdf/waffle_pi.urdf through robot_state_publisher (sim.launch), base_scan
+// from the simulator at the Waffle Pi's mount.
+TEST(SimulatorContract, TheWafflePiHasABaseLinkAndItsScannerMount)
+{
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+  std::string description;
+  EXPECT_TRUE(ros::param::get("/robot_description", description));
+  EXPECT_NE(description.find("<robot name=\"waffle_pi\">"), std::string::npos);
+  geometry_msgs::TransformStamped link, scan;
+  ASSERT_TRUE(waitUntil([&] {
+    try
+    {
+      link = buffer.lookupTransform("base_footprint", "base_link", ros::Time(0));
+      scan = buffer.lookupTransform("base_footprint", "base_scan", ros::Time(0));
+      return true;
+    }
+    catch (const tf2::TransformException&)
+    {
+      return false;
+    }
+  }));
+  EXPECT_DOUBLE_EQ(link.transform.translation.z, 0.010);
+  EXPECT_DOUBLE_EQ(scan.transform.translation.x, -kMount);
+  EXPECT_DOUBLE_EQ(scan.transform.translation.z, 0.132);
+}
+
+// model:=burger: the Burger's scanner mount, and its narrower footprint clears a pose the Waffle
+// Pi's does not (ResetRefusesAPoseWhoseFootprintOverlapsAWall).
+TEST(SimulatorContract, ABurgerHasItsOwnMountAndFootprint)
+{
+  if (!g_burger)
+    GTEST_SKIP() << "no Burger launched";
+  SimClient burger("/burger");
+  ASSERT_TRUE(burger.ready());
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+  geometry_msgs::TransformStamped scan;
+  ASSERT_TRUE(waitUntil([&] {
+    try
+    {
+      scan = buffer.lookupTransform("burger/base_footprint", "burger/base_scan", ros::Time(0));
+      return true;
+    }
+    catch (const tf2::TransformException&)
+    {
+      return false;
+    }
+  }));
+  EXPECT_DOUBLE_EQ(scan.transform.translation.x, -0.032);
+  EXPECT_DOUBLE_EQ(scan.transform.translation.z, 0.182);
+  const auto side = burger.reset("", false, 1.0, 3.1, 0.0);
+  EXPECT_TRUE(side.success) << side.message;
+  const auto nose = burger.reset("", false, 7.95, 3.0, 0.0);
+  EXPECT_TRUE(nose.success) << nose.message;  // 0.037 m ahead: clear of x = 8
+  const auto closer = burger.reset("", false, 7.97, 3.0, 0.0);
+  EXPECT_FALSE(closer.success);
+  EXPECT_NE(closer.message.find("(x from -0.101 to 0.037 m, y within +-0.089 m of the pose) overlaps wall 'east'"),
+            std::string::npos)
+      << closer.message;
+}
+
 TEST(SimulatorContract, PauseHoldsLockstepUntilResume)
 {
   if (!g_lockstep)
@@ -291,6 +363,7 @@ int main(int argc, char** argv)
   ros::NodeHandle pnh("~");
   pnh.param("lockstep", wallfollow_rl::g_lockstep, true);
   pnh.param("twins", wallfollow_rl::g_twins, false);
+  pnh.param("burger", wallfollow_rl::g_burger, false);
   pnh.param("exact_ns", wallfollow_rl::g_exact_ns, std::string());
   wallfollow_rl::g_sim = std::make_unique<wallfollow_rl::SimClient>(wallfollow_rl::g_exact_ns);
   if (!wallfollow_rl::g_sim->ready())

@@ -134,7 +134,7 @@ void LearnerOutput::publishStepMarker(const StepRecord& r)
   m.action = visualization_msgs::Marker::ADD;
   m.pose.position.z = 0.45;
   m.pose.orientation.w = 1.0;
-  m.scale.z = 0.09;
+  m.scale.z = 0.14;  // m: the height of a capital letter
   m.color.r = m.color.g = m.color.b = m.color.a = 1.0f;
   std::ostringstream text;
   text << agent_.stateSpace().label(r.state) << "\n"
