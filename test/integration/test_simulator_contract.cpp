@@ -254,7 +254,9 @@ TEST(SimulatorContract, ABurgerHasItsOwnMountAndFootprint)
   }));
   EXPECT_DOUBLE_EQ(scan.transform.translation.x, -0.032);
   EXPECT_DOUBLE_EQ(scan.transform.translation.z, 0.182);
-  const auto side = burger.reset("", false, 1.0, 3.1, 0.0);
+  // 0.089 m to the side: clear of the thin wall (y up to 3.025) from y = 3.114, where the Waffle Pi
+  // still covers it.
+  const auto side = burger.reset("", false, 1.0, 3.12, 0.0);
   EXPECT_TRUE(side.success) << side.message;
   const auto nose = burger.reset("", false, 7.95, 3.0, 0.0);
   EXPECT_TRUE(nose.success) << nose.message;  // 0.037 m ahead: clear of x = 8
