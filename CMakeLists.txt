@@ -462,6 +462,10 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_launch_args test/integration/test_launch_args.cpp)
   target_link_libraries(test_launch_args gtest_main)
   target_compile_definitions(test_launch_args PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # docs/nodes.md lists exactly the private parameters each node reads.
+  catkin_add_gtest(test_node_params test/integration/test_node_params.cpp)
+  target_link_libraries(test_node_params gtest_main)
+  target_compile_definitions(test_node_params PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # catkin_lint -W2 on the package: no finding.
   catkin_add_gtest(test_catkin_lint test/integration/test_catkin_lint.cpp)
   target_link_libraries(test_catkin_lint gtest_main)
