@@ -1,11 +1,16 @@
 # Parameters of the `simulator` node (private, ~name), with their defaults. sim.launch loads this
 # file and then sets the ones its arguments control (world, seed, lockstep, noise, scan_rate,
-# real_time_factor, start, no_return, publish_tf, frame_prefix, odom noise).
+# real_time_factor, start, model, no_return, publish_tf, publish_map_tf, frame_prefix, odom noise,
+# record).
 
 # World: a bare name is looked up in worlds_dir (sim.launch sets it to the package's worlds/);
 # anything with a '/' or '.' is a path, relative to launch_dir (sim.launch: the user's $PWD).
 world: paper
 start: ""                  # initial start pose name; "" = the world's first
+
+# Robot: the TurtleBot3 model, burger | waffle_pi (footprint, mass, wheels, speed limits, scanner
+# mount; docs/real_robot.md). sim.launch model:= sets it ($TURTLEBOT3_MODEL, else waffle_pi).
+model: waffle_pi
 
 # Time. Real time: the simulation runs at real_time_factor x wall time (0 = as fast as possible).
 # Lockstep: after each scan wait for the next cmd_vel, then advance one period (1/scan_rate).
@@ -33,6 +38,9 @@ publish_map_tf: true       # map -> odom (the ground-truth correction), so RViz 
 frame_prefix: ""           # prepended to every frame id, for several robots on one /tf
 trail_length: 2000         # points of the trail marker (0 = none)
 marker_rate: 10.0          # Hz (wall) of robot and trail markers, only while someone subscribes
+
+# Recording (record.launch): wait for bag_recorder, unbounded queues, leave once the bag has everything.
+record: false
 
 # Nodelets, lockstep: the loop group whose thread runs the loop in turn with the other members'
 # (docs/nodes.md, "One thread"); train.launch nodelet:=true sets "train". Empty: a thread of its own.
