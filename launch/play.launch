@@ -20,12 +20,14 @@
 
   <arg name="play_required" value="$(eval not arg('evaluate'))"/>
 
+  <!-- rosbag play's arguments are computed in its args attribute (one eval), not in <arg>s that
+       roslaunch would list as arguments to set. -->
   <param name="/use_sim_time" value="true"/>
 
   <!-- Evaluate: the recorded commands and steps move to recorded/, where the learner compares
        them with its own; the player waits for the learner so that it misses no scan. -->
   <node pkg="rosbag" type="play" name="play" output="screen" required="$(arg play_required)"
-        args="--clock -r $(arg rate) -s $(arg start) $(eval '-l' if arg('loop') else '') $(eval '--wait-for-subscribers --queue=1000 --topics scan collision cmd_vel transition /scan /collision /cmd_vel /transition' if arg('evaluate') else '') --bags $(arg bag)"
+        args="$(eval '--clock -r %s -s %s' % (arg('rate'), arg('start')) + (' -l' if arg('loop') else '') + (' --wait-for-subscribers --queue=1000 --topics scan collision cmd_vel transition /scan /collision /cmd_vel /transition' if arg('evaluate') else '') + ' --bags ' + str(arg('bag')))"
         launch-prefix="bash -c 'cd &quot;$(optenv PWD .)&quot; &amp;&amp; exec &quot;$0&quot; &quot;$@&quot;'">
     <!-- The prefix: relative bag paths start in the user's directory. -->
     <remap if="$(arg evaluate)" from="/cmd_vel" to="recorded/cmd_vel"/>

@@ -57,17 +57,20 @@ class RecordLossless(unittest.TestCase):
         counts = collections.Counter()
         stamps = collections.defaultdict(list)
         transitions = []
+        statics = []
         with rosbag.Bag(path) as bag:
             for topic, msg, _ in bag.read_messages():
                 topic = '/' + topic.lstrip('/')
                 counts[topic] += 1
+                if topic == '/tf_static':
+                    statics.extend(t.child_frame_id for t in msg.transforms)
                 if hasattr(msg, 'header'):
                     stamps[topic].append(msg.header.stamp)
                 if topic == '/transition':
                     transitions.append(msg)
-        return counts, stamps, transitions
+        return counts, stamps, transitions, statics
 
-    def assert_one_state_per_scan(self, counts, stamps, scans):
+    def assert_one_state_per_scan(self, counts, stamps, statics, scans):
         # The simulator publishes odometry, ground truth and tf once per scan it takes (one per
         # step, one per reset, one at the start); a scan may be sent twice (same stamp) to a
         # controller that connected late.
@@ -76,7 +79,10 @@ class RecordLossless(unittest.TestCase):
         for topic in ['/ground_truth', '/odom', '/tf']:
             self.assertEqual(counts[topic], scans, topic)
         self.assertEqual(counts['/world_markers'], 1)
-        self.assertEqual(counts['/tf_static'], 1)
+        # The static transforms once each: the simulator's base_scan mount and, from
+        # robot_state_publisher (sim.launch description:=true), base_link and the wheels.
+        self.assertEqual(counts['/tf_static'], 2)
+        self.assertEqual(sorted(statics), ['base_link', 'base_scan', 'wheel_left_link', 'wheel_right_link'])
 
     def test_1_full_speed_training_bag_holds_every_step(self):
         out = os.path.join(self.dir, 'train')
@@ -88,7 +94,7 @@ class RecordLossless(unittest.TestCase):
         self.assertNotIn('INCOMPLETE', log)
         bags = glob.glob(os.path.join(out, 'train_q_learning_paper_seed3*.bag'))
         self.assertEqual(len(bags), 1, os.listdir(out))
-        counts, stamps, transitions = self.read(bags[0])
+        counts, stamps, transitions, statics = self.read(bags[0])
         with open(os.path.join(out, 'episodes.csv')) as f:
             steps = sum(int(r.split(',')[2]) for r in f.read().strip().splitlines()[1:])
         # Exactly one transition and one command per step the learner reports, one episode each.
@@ -97,7 +103,7 @@ class RecordLossless(unittest.TestCase):
         self.assertEqual(counts['/episode'], EPISODES)
         self.assertEqual([(t.episode, t.step) for t in transitions],
                          sorted((t.episode, t.step) for t in transitions))
-        self.assert_one_state_per_scan(counts, stamps, steps + EPISODES + 1)
+        self.assert_one_state_per_scan(counts, stamps, statics, steps + EPISODES + 1)
         # The recorder's line counts the same steps.
         self.assertIn('/learner %d steps' % steps, log)
 
@@ -109,7 +115,7 @@ class RecordLossless(unittest.TestCase):
         self.assertEqual(len([l for l in log.splitlines() if 'bag complete:' in l]), 1, log[-3000:])
         bags = glob.glob(os.path.join(out, 'eval_pd_straight*.bag'))
         self.assertEqual(len(bags), 1, os.listdir(out))
-        counts, stamps, _ = self.read(bags[0])
+        counts, stamps, _, statics = self.read(bags[0])
         # The simulator's steps, as its counts on the recorder's line report them.
         line = [l for l in log.splitlines() if 'bag complete:' in l][0]
         sim_steps = int(line.split('/simulator ')[1].split(' steps')[0])
@@ -119,7 +125,7 @@ class RecordLossless(unittest.TestCase):
         # the scan before the evaluator's reset.
         self.assertIn(counts['/cmd_vel'] - sim_steps, (1, 2))
         # One state at the start, one per step and one per reset (the evaluator resets once).
-        self.assert_one_state_per_scan(counts, stamps, sim_steps + 2)
+        self.assert_one_state_per_scan(counts, stamps, statics, sim_steps + 2)
 
     def run_recorder(self, name, published, claimed):
         """A recorder of topic `fake`; this node publishes `published` messages, claims `claimed`."""
