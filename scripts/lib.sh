@@ -15,14 +15,14 @@ export PYTHONNOUSERSITE=1
 # owner missing here. The C++ message packages (lib*-msgs-dev) do not bring the Python ones.
 DEB_PACKAGES=(
   build-essential cmake catkin
-  ros-core-dev libroscpp-dev ros-message-generation ros-message-runtime
+  ros-core-dev libroscpp-dev ros-message-generation ros-message-runtime libros-rosgraph-msgs-dev
   libsensor-msgs-dev libgeometry-msgs-dev libnav-msgs-dev libstd-srvs-dev libstd-msgs-dev
   libtf2-ros-dev libtf2-msgs-dev libvisualization-msgs-dev pluginlib-dev librosbag-dev libtopic-tools-dev
   libnodelet-dev libnodeletlib-dev libnodeletlib-tools
   python3-rosbag python3-rostest librostest-dev python3-rospy python3-roslaunch python3-rospkg python3-yaml
   python3-std-msgs python3-geometry-msgs python3-nav-msgs python3-sensor-msgs
-  rosbash rospack-tools rviz
-  libode-dev libyaml-cpp-dev googletest libgtest-dev
+  rosbash rospack-tools rviz ros-robot-state-publisher
+  libode-dev libyaml-cpp-dev googletest libgtest-dev catkin-lint
   python3-matplotlib python3-numpy python3-pil
   python3-rosgraph python3-rosparam python3-paramiko openssh-client openssh-server
 )
