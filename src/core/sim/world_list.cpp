@@ -5,7 +5,6 @@
 #include <filesystem>
 #include <sstream>
 #include <stdexcept>
-#include <utility>
 
 #include "wallfollow_rl/world_families.hpp"
 #include "wallfollow_rl/world_generator.hpp"
@@ -81,13 +80,13 @@ std::vector<std::pair<std::string, World>> loadWorldList(const std::string& list
     {
       const auto [first, last] = seedRange(item, item.substr(0, item.find(':')));
       // Seed by seed, every family of the item for each: families:5-6 is polygon:5, pillars:5, ...
-      // The worlds are used as generated: written as YAML they read back to the same doubles.
+      // Read back from YAML as gen: worlds are, so the loader's checks hold for them too.
       for (long seed = first; seed <= last; ++seed)
       {
         for (const std::string& family : families)
         {
-          World world = generateFamilyWorld(worldFamilyFromName(family), static_cast<std::uint64_t>(seed));
-          worlds.emplace_back(family + ":" + std::to_string(seed), std::move(world));
+          const World world = generateFamilyWorld(worldFamilyFromName(family), static_cast<std::uint64_t>(seed));
+          worlds.emplace_back(family + ":" + std::to_string(seed), parseWorld(worldToYaml(world), world.name));
         }
       }
       continue;
