@@ -34,7 +34,7 @@ WorldFamily worldFamilyFromName(const std::string& name);
 struct FamilyRoomConfig
 {
   double wall_thickness = 0.1;
-  double wall_distance = 0.5;    // the paper's d_w: starts are this far from the wall on their right
+  double wall_distance = 0.5;     // the paper's d_w: starts are this far from the wall on their right
   double start_clearance = 0.15;  // footprint to every wall and circle at a start
   double start_end_margin = 0.6;  // free straight wall behind and ahead of a start, and free space ahead
   int starts_min = 6;
@@ -136,7 +136,7 @@ struct FurnitureFamilyConfig
   double leg_size_max = 0.08;
   double chair_size_min = 0.4;
   double chair_size_max = 0.5;
-  int chairs_max = 4;               // around a table
+  int chairs_max = 4;                // around a table
   double table_wall_gap_min = 0.05;  // a table against a wall: its legs to the wall
   double table_wall_gap_max = 0.3;
   double shelf_length_min = 0.6;

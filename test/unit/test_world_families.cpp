@@ -182,7 +182,8 @@ TEST(WorldFamilies, ClutterHasGapsNarrowerThanTheRobot)
     int narrow = 0;
     for (const Circle& circle : w.circles)
     {
-      const double gap = gapAround(w, circle.center, [&circle](double) { return circle.radius; }, circle.name);
+      const double gap = gapAround(
+          w, circle.center, [&circle](double) { return circle.radius; }, circle.name);
       EXPECT_GT(gap, 0.0) << w.name << " " << circle.name;
       EXPECT_GE(2.0 * circle.radius, c.size_min - 1e-9);
       EXPECT_LE(2.0 * circle.radius, c.size_max + 1e-9);

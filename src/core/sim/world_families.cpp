@@ -130,7 +130,7 @@ Shape boxRightOf(const std::string& name, const Vec2& a, const Vec2& b, double t
   const Vec2 u = unit(sub(b, a));
   const Vec2 right{ u.y, -u.x };
   const double length = std::hypot(b.x - a.x, b.y - a.y) + extend_a + extend_b;
-  const Vec2 mid = add(add(a, u, 0.5 * (length) - extend_a), right, 0.5 * thickness);
+  const Vec2 mid = add(add(a, u, 0.5 * (length)-extend_a), right, 0.5 * thickness);
   return box(name, mid, { length, thickness }, std::atan2(u.y, u.x));
 }
 
@@ -215,8 +215,8 @@ void Builder::setOutline(const std::vector<Vec2>& ccw, const std::string& prefix
     };
     const Vec2& a = ccw[i];
     const Vec2& b = ccw[(i + 1) % n];
-    const std::size_t index = addWall(boxRightOf(prefix + std::to_string(i + 1), a, b, t, extension(i),
-                                                 extension((i + 1) % n)));
+    const std::size_t index =
+        addWall(boxRightOf(prefix + std::to_string(i + 1), a, b, t, extension(i), extension((i + 1) % n)));
     edges_.push_back({ a, b, index });
   }
 }
@@ -225,14 +225,6 @@ std::size_t Builder::addWall(const Shape& s)
 {
   walls_.push_back(s);
   return walls_.size() - 1;
-}
-
-double Builder::distanceToWalls(const Shape& s) const
-{
-  double d = std::numeric_limits<double>::infinity();
-  for (const Shape& w : walls_)
-    d = std::min(d, distance(s, w));
-  return d;
 }
 
 bool Builder::tryPlace(const std::vector<Shape>& group, const std::vector<std::size_t>& hosts, bool may_touch_hosts)
@@ -386,7 +378,8 @@ bool Builder::finish(const std::string& name, World& out)
   if (static_cast<int>(w.starts.size()) < c_.starts_min)
     return false;
   char head[160];
-  std::snprintf(head, sizeof(head), " Rotated by %.1f deg about the room's centre, centred at (%.2f, %.2f); %zu starts%s.",
+  std::snprintf(head, sizeof(head),
+                " Rotated by %.1f deg about the room's centre, centred at (%.2f, %.2f); %zu starts%s.",
                 yaw * 180.0 / M_PI, shift.x, shift.y, w.starts.size(),
                 w.lap.empty() ? ", no lap" : (", a " + std::to_string(w.lap.size()) + "-checkpoint lap").c_str());
   w.description = headline_ + head;
@@ -419,8 +412,7 @@ void range(double lo, double hi, const std::string& name)
 
 void counts(int lo, int hi, int least, const std::string& name)
 {
-  check(lo >= least && lo <= hi,
-        "need " + std::to_string(least) + " <= " + name + "_min <= " + name + "_max");
+  check(lo >= least && lo <= hi, "need " + std::to_string(least) + " <= " + name + "_min <= " + name + "_max");
 }
 
 void probability(double p, const std::string& name)

@@ -113,8 +113,6 @@ public:
   // shapes of every other group and from every wall not in `hosts`, and overlaps none of `hosts`
   // unless `may_touch_hosts`. Returns false (and places nothing) otherwise.
   bool tryPlace(const std::vector<Shape>& group, const std::vector<std::size_t>& hosts, bool may_touch_hosts = false);
-  // The nearest distance from `s` to a wall in `hosts` (for the callers' own checks).
-  double distanceToWalls(const Shape& s) const;
 
   // The first sentence of the description, and the features after it.
   void headline(const std::string& text)

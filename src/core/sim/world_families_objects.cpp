@@ -53,8 +53,8 @@ Shape post(const std::string& name, const Vec2& centre, double size, bool round,
 }
 
 // Four legs at the corners of a length x width rectangle (inset so the legs are inside it).
-void legs(std::vector<Shape>& out, const std::string& name, const Vec2& centre, double yaw, double length,
-          double width, double leg, bool round)
+void legs(std::vector<Shape>& out, const std::string& name, const Vec2& centre, double yaw, double length, double width,
+          double leg, bool round)
 {
   const Vec2 u = direction(yaw);
   const Vec2 n = leftOf(u);
@@ -103,15 +103,16 @@ bool buildPillars(Builder& b, const PillarsFamilyConfig& c)
       const double yaw = count == 1 && !near ? b.uniform(0.0, M_PI / 2) : f.yaw;
       std::vector<Shape> group;
       for (int i = 0; i < count; ++i)
-        group.push_back(
-            post("pillar" + std::to_string(pillars + i + 1), f.at(t0 + i * spacing, gap + 0.5 * size), size, round, yaw));
+        group.push_back(post("pillar" + std::to_string(pillars + i + 1), f.at(t0 + i * spacing, gap + 0.5 * size), size,
+                             round, yaw));
       if (!b.tryPlace(group, near ? std::vector<std::size_t>{ f.wall } : std::vector<std::size_t>{}))
         continue;
       pillars += count;
       ++placed;
-      b.describe(std::string(count > 1 ? "a row of " + std::to_string(count) + " " : "a ") + (round ? "round" : "square") +
-                 (count > 1 ? " pillars " : " pillar ") + fmt(size) + " m" +
-                 (count > 1 ? ", " + fmt(spacing) + " m apart," : "") + (near ? " " + fmt(gap) + " m from a wall" : " in the open"));
+      b.describe(std::string(count > 1 ? "a row of " + std::to_string(count) + " " : "a ") +
+                 (round ? "round" : "square") + (count > 1 ? " pillars " : " pillar ") + fmt(size) + " m" +
+                 (count > 1 ? ", " + fmt(spacing) + " m apart," : "") +
+                 (near ? " " + fmt(gap) + " m from a wall" : " in the open"));
       break;
     }
   }
@@ -141,8 +142,8 @@ bool buildClutter(Builder& b, const ClutterFamilyConfig& c)
       {
         const double s = size();
         const double gap = round2(b.uniform(c.narrow_gap_min, c.narrow_gap_max));
-        group.push_back(
-            post("obstacle" + std::to_string(obstacles + i + 1), f.at(t + 0.5 * s, gap + 0.5 * s), s, b.chance(c.round_probability), f.yaw));
+        group.push_back(post("obstacle" + std::to_string(obstacles + i + 1), f.at(t + 0.5 * s, gap + 0.5 * s), s,
+                             b.chance(c.round_probability), f.yaw));
         t += s + round2(b.uniform(c.narrow_gap_min, c.narrow_gap_max));
         widest = std::max(widest, gap);
       }
@@ -164,9 +165,10 @@ bool buildClutter(Builder& b, const ClutterFamilyConfig& c)
       const double s = size();
       const double gap = round2(b.uniform(c.wall_gap_min, c.wall_gap_max));
       const bool round = b.chance(c.round_probability);
-      if (!b.tryPlace({ post("obstacle" + std::to_string(obstacles + 1), f.at(b.uniform(0.5, f.length - 0.5), gap + 0.5 * s),
-                             s, round, f.yaw + b.uniform(0.0, M_PI / 2)) },
-                      { f.wall }))
+      if (!b.tryPlace(
+              { post("obstacle" + std::to_string(obstacles + 1), f.at(b.uniform(0.5, f.length - 0.5), gap + 0.5 * s), s,
+                     round, f.yaw + b.uniform(0.0, M_PI / 2)) },
+              { f.wall }))
         continue;
       ++obstacles;
       b.describe(std::string("a ") + (round ? "round" : "square") + " obstacle " + fmt(s) + " m, " + fmt(gap) +
@@ -192,7 +194,8 @@ bool buildClutter(Builder& b, const ClutterFamilyConfig& c)
       if (!b.tryPlace({ w }, near ? std::vector<std::size_t>{ f.wall } : std::vector<std::size_t>{}))
         continue;
       ++placed_walls;
-      b.describe("a free-standing wall " + fmt(l) + " m long" + (near ? ", " + fmt(gap) + " m from a wall" : " in the open"));
+      b.describe("a free-standing wall " + fmt(l) + " m long" +
+                 (near ? ", " + fmt(gap) + " m from a wall" : " in the open"));
       break;
     }
   }
@@ -219,7 +222,10 @@ bool buildFurniture(Builder& b, const FurnitureFamilyConfig& c)
       std::vector<std::size_t> hosts{ f.wall };
       bool touch = false;
       std::string text;
-      const std::string name = std::string(kind == 0 ? "shelf" : kind == 1 ? "table" : kind == 2 ? "bed" : "chair") +
+      const std::string name = std::string(kind == 0   ? "shelf"
+                                           : kind == 1 ? "table"
+                                           : kind == 2 ? "bed"
+                                                       : "chair") +
                                std::to_string(count[kind] + 1);
       if (kind == 0)
       {
@@ -238,7 +244,8 @@ bool buildFurniture(Builder& b, const FurnitureFamilyConfig& c)
         const double into = 0.5 * b.room().wall_thickness;
         if (l > f.length - 1.0)
           continue;
-        group.push_back(box(name, f.at(b.uniform(0.5 * l, f.length - 0.5 * l), 0.5 * (d - into)), { l, d + into }, f.yaw));
+        group.push_back(
+            box(name, f.at(b.uniform(0.5 * l, f.length - 0.5 * l), 0.5 * (d - into)), { l, d + into }, f.yaw));
         touch = true;
         text = std::string(d < 1.2 ? "a sofa " : "a bed ") + fmt(l) + " x " + fmt(d) + " m against a wall";
       }

@@ -109,9 +109,9 @@ bool buildPolygon(Builder& b, const PolygonFamilyConfig& c)
     b.setOutline(v);
     for (std::size_t k = 0; k < b.edges().size(); ++k)
       b.addEdgeCheckpoint(k);
-    b.headline(std::string(regular ? "A regular " : "An irregular ") + std::to_string(n) +
-               "-sided polygonal room (" + fmt(radius) + " m to its corners), convex corners of " +
-               fmt(lo) + "-" + fmt(hi) + " deg, " + std::to_string(reflex) + " reflex.");
+    b.headline(std::string(regular ? "A regular " : "An irregular ") + std::to_string(n) + "-sided polygonal room (" +
+               fmt(radius) + " m to its corners), convex corners of " + fmt(lo) + "-" + fmt(hi) + " deg, " +
+               std::to_string(reflex) + " reflex.");
     return true;
   }
   return false;
@@ -152,8 +152,8 @@ bool buildFloorplan(Builder& b, const FloorplanFamilyConfig& c)
       auto piece = [&](double p, double q) {
         const double mid = 0.5 * (p + q);
         const Vec2 centre = along_x ? Vec2{ mid, from.y } : Vec2{ from.x, mid };
-        b.addWall(box("partition" + std::to_string(++pieces), centre, along_x ? Vec2{ q - p, t } : Vec2{ t, q - p },
-                      0.0));
+        b.addWall(
+            box("partition" + std::to_string(++pieces), centre, along_x ? Vec2{ q - p, t } : Vec2{ t, q - p }, 0.0));
       };
       piece(a - into, d);
       piece(d + w, z + into);
@@ -296,8 +296,8 @@ bool buildCurved(Builder& b, const CurvedFamilyConfig& c)
       const Vec2 root = add(base, dir, -0.5 * b.room().wall_thickness / std::sin(angle));
       const Vec2 tip = add(base, dir, stub);
       const Vec2 mid = add(root, sub(tip, root), 0.5);
-      const Shape wall = box("angled_stub" + std::to_string(s + 1), mid, { length(root, tip), 0.1 },
-                             std::atan2(dir.y, dir.x));
+      const Shape wall =
+          box("angled_stub" + std::to_string(s + 1), mid, { length(root, tip), 0.1 }, std::atan2(dir.y, dir.x));
       if (b.tryPlace({ wall }, { e.wall }, true))
       {
         hosts_stub[k] = true;
