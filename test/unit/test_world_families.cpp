@@ -1,7 +1,7 @@
 // The world families (world_families.hpp): a family and a seed name one world, every family's
-// starts pass the checks of the shipped worlds over many seeds, bad configs name their field,
-// polygon rooms keep their angles, clutter has gaps narrower than the robot, and the world lists
-// take FAMILY:A-B and families:A-B.
+// starts pass the checks of the shipped worlds over many seeds, the PD laps the rooms that have a
+// lap, bad configs name their field, polygon rooms keep their angles, clutter has gaps narrower
+// than the robot, and the world lists take FAMILY:A-B and families:A-B.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -266,6 +266,28 @@ TEST(WorldFamilies, FloorplanDoorwaysAreDoorWide)
       ++doors;
     }
     EXPECT_GE(doors, 1) << w.name;
+  }
+}
+
+// The PD baseline on exact ranges laps sampled worlds of the families with a lap: the 0.5 m path
+// round the room exists and meets the checkpoints in lap order.
+TEST(WorldFamilies, PdFollowerLapsSampledPolygonAndCurvedWorlds)
+{
+  for (const WorldFamily f : { WorldFamily::polygon, WorldFamily::curved })
+  {
+    int laps = 0, worlds = 0;
+    for (std::uint64_t seed = 9000; seed < 9010; ++seed)
+    {
+      const World w = generateFamilyWorld(f, seed);
+      if (w.lap.empty())
+        continue;
+      std::string why;
+      const bool ok = world_checks::pdLaps(w, w.starts.front().pose, 6000, why);  // 600 s
+      EXPECT_TRUE(ok) << w.name << ": " << why;
+      laps += ok ? 1 : 0;
+      ++worlds;
+    }
+    std::cout << "[          ] the PD lapped " << laps << " of " << worlds << " " << worldFamilyName(f) << " worlds\n";
   }
 }
 
