@@ -24,9 +24,9 @@ const char* const kUsage =
     "                  rooms of world_generator.hpp, named gen_N\n"
     "  --seed N        seed of the first world (>= 0)\n"
     "  --count K       K worlds, seeds N .. N+K-1 (default 1)\n"
-    "  --out DIR|FILE  a directory (created if missing) to write gen_<seed>.yaml into, or, for one\n"
-    "                  world, a file name ending in .yaml (default: the current directory),\n"
-    "                  named after the world: gen_<seed>.yaml, <family>_<seed>.yaml\n"
+    "  --out DIR|FILE  a directory (created if missing) to write each world into, named after it\n"
+    "                  (gen_<seed>.yaml, <family>_<seed>.yaml), or, for one world, a file name\n"
+    "                  ending in .yaml (default: the current directory)\n"
     "Same seed, same world. The generator's defaults are documented in worlds/README.md.\n";
 
 struct Options
