@@ -239,7 +239,7 @@ catkin_install_python(PROGRAMS
   scripts/plot_world_gallery.py
   scripts/watched_counterfactual.py
   scripts/launch_checked.py
-  scripts/world_suite.py
+  experiments/suite.py
   scripts/convert_world.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
@@ -527,11 +527,11 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_eval_equivalence PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              TRAIN_FAST_PATH="$<TARGET_FILE:train_fast>")
 
-  # world_suite.py: variants beside the baselines on paper.yaml and generated worlds.
+  # experiments/suite.py: variants (preset files) beside the PD on a suite's world sets and conditions.
   catkin_add_gtest(test_world_suite test/integration/test_world_suite.cpp)
   target_link_libraries(test_world_suite gtest_main)
   add_dependencies(test_world_suite train_fast generate_world)
-  target_compile_definitions(test_world_suite PRIVATE WALLFOLLOW_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scripts"
+  target_compile_definitions(test_world_suite PRIVATE WALLFOLLOW_EXPERIMENTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/experiments"
                              BIN_DIR="$<TARGET_FILE_DIR:train_fast>")
 
   # run_experiments.py --hosts: runs spread over this host and an sshd on a loopback port.

@@ -79,7 +79,9 @@ def load_suite(name):
     seconds = float(data.get("seconds", 300))
     if seconds <= 0:
         raise ValueError("%s: seconds must be > 0" % path)
-    return {"path": path, "seconds": seconds, "world_sets": {str(k): str(v) for k, v in sets.items()},
+    # "{package}" in a world list is the package's directory (worlds/test/... from anywhere).
+    return {"path": path, "seconds": seconds,
+            "world_sets": {str(k): str(v).replace("{package}", PACKAGE) for k, v in sets.items()},
             "conditions": {str(k): [str(x) for x in v] for k, v in conds.items()}}
 
 
@@ -171,6 +173,9 @@ def main(argv=None):
     BIN_DIR = args.bin_dir
     try:
         seeds = seeds_of(args.seeds)
+    except ValueError:
+        ap.error("--seeds: expected e.g. 1-10 or 1,4, got %r" % args.seeds)
+    try:
         suite = load_suite(args.suite)
     except ValueError as e:
         ap.error(str(e))

@@ -11,6 +11,7 @@
   <arg name="noise" default="true" doc="LDS-01 range noise"/>
   <arg name="scan_rate" default="10.0" doc="Hz; one control period per scan (the real LDS-01 spins at 5 Hz)"/>
   <arg name="real_time_factor" default="1.0" doc="real-time mode only; 0 = as fast as possible"/>
+  <arg name="training_preset" default="" doc="a preset file: its training.world when world is empty, and its training.randomise for each randomise_* left empty (train.launch passes its preset)"/>
   <arg name="start" default="" doc="initial start pose name; empty = the world's first"/>
   <arg name="no_return" default="zero" doc="zero (the real driver) or inf (REP-117)"/>
   <arg name="use_sim_time" default="true" doc="sets /use_sim_time for every node on this master"/>
@@ -43,6 +44,7 @@
         name="simulator" clear_params="true" output="screen" required="true">
     <rosparam command="load" file="$(find wallfollow_rl)/config/simulator.yaml"/>
     <param name="world" value="$(arg world)"/>
+    <param name="training_preset" value="$(arg training_preset)"/>
     <param name="worlds_dir" value="$(find wallfollow_rl)/worlds"/>
     <param name="launch_dir" value="$(optenv PWD)"/>
     <param name="start" value="$(arg start)"/>

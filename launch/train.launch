@@ -5,7 +5,7 @@
 <launch>
   <arg name="algorithm" default="sarsa_lambda" doc="an update-strategy plugin, this package's or another's: rosrun wallfollow_rl train_fast --list-algorithms lists them"/>
   <arg name="episodes" default="" doc="episodes to train (empty: the preset's training.episodes: the default preset's 3000, the paper's 1000)"/>
-  <arg name="world" default="paper" doc="a world name in worlds/ or a path to a world file"/>
+  <arg name="world" default="" doc="a world name in worlds/ or a path to a world file (empty: the preset's training.world, the default preset's worlds/training.yaml; else paper)"/>
   <arg name="seed" default="1" doc="seed of the learner and the simulator"/>
   <arg name="lockstep" default="true" doc="true: one period per command, as fast as the CPU allows (deterministic)"/>
   <arg name="out" default="out" doc="output directory (relative: from the current directory)"/>
@@ -35,7 +35,7 @@
   <arg name="collision_reward" default="" doc="reward of a collision (empty: the preset's)"/>
   <arg name="select_every" default="" doc="checkpoint selection (docs/state_and_reward.md): every N episodes from select_from on, keep the table; at the end the best on select_worlds becomes q_table.yaml, the last q_table_last.yaml (0: none; empty: the preset's training.select_every, the default preset's 100; fewer than two checkpoints: none)"/>
   <arg name="select_from" default="-1" doc="first episode a checkpoint may be chosen from (-1: half the episodes)"/>
-  <arg name="select_worlds" default="gen:3000-3019" doc="worlds of the selection: names, paths, dir:DIR, gen:A-B"/>
+  <arg name="select_worlds" default="" doc="worlds of the selection: names, paths, dir:DIR, gen:A-B, FAMILY:A-B (empty: the preset's training.select_worlds, else gen:3000-3019)"/>
   <arg name="select_seconds" default="150" doc="simulated seconds of each selection run"/>
   <arg name="select_margin" default="" doc="share of the selection starts (0..1): checkpoints at most this many starts short of the most crash-free one compete on time in band (0: the most crash-free wins; empty: the preset's training.select_margin, the default preset's 0, else 0.03)"/>
   <arg name="wait_for_episode_subscriber" default="false" doc="true: training starts only once something subscribes to episode (a monitor that must see every episode)"/>
@@ -60,6 +60,7 @@
     <arg if="$(arg nodelet)" name="collision_lead" value="0"/>
     <arg name="loop_group" value="$(arg loop_group)"/>
     <arg name="world" value="$(arg world)"/>
+    <arg name="training_preset" value="$(arg preset_file)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="record" value="$(arg record)"/>
@@ -121,7 +122,7 @@
 
   <!-- The bag says what run it is: out/train_ALGORITHM_WORLD_seedSEED_0.bag (split parts _1, _2...). -->
   <include if="$(arg record)" file="$(find wallfollow_rl)/launch/record.launch">
-    <arg name="name" value="$(eval 'train_' + str(arg('algorithm')).split('/')[-1] + '_' + str(arg('world')).split('/')[-1].replace('.yaml', '') + '_seed' + str(arg('seed')))"/>
+    <arg name="name" value="$(eval 'train_' + str(arg('algorithm')).split('/')[-1] + '_' + (str(arg('world')) or str(arg('preset'))).split('/')[-1].replace('.yaml', '') + '_seed' + str(arg('seed')))"/>
     <arg name="out" value="$(arg out_dir)"/>
     <arg name="profile" value="$(arg record_profile)"/>
     <arg name="split_size" value="$(arg split_size)"/>

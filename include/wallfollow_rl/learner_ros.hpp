@@ -23,6 +23,9 @@
 namespace wallfollow_rl
 {
 
+// The selection worlds of a preset without training.select_worlds.
+constexpr const char* kDefaultSelectWorlds = "gen:3000-3019";
+
 enum class LearnerMode
 {
   kTrain,     // learn, checkpoint, save
@@ -50,7 +53,7 @@ struct LearnerSettings
   bool resume = false;        // train: continue from <out>/checkpoint.yaml
   int checkpoint_every = 50;  // episodes; 0: only at the end
   int sim_seed = -1;          // metadata only; -1: same as seed
-  std::string world;          // bare name (worlds_dir/<name>.yaml) or path: start names, metadata
+  std::string world;          // bare name (worlds_dir/<name>.yaml) or path: start names, metadata; train: "" = the preset's training.world
   std::string worlds_dir;
   std::string start_selection = "cycle";
   std::string watched_states;    // YAML file; empty: none
@@ -107,7 +110,7 @@ struct LearnerSettings
   int select_every = 0;
   bool select_every_given = false;
   int select_from = -1;
-  std::string select_worlds = "gen:3000-3019";
+  std::string select_worlds = kDefaultSelectWorlds;  // train: "" = the preset's training.select_worlds
   double select_seconds = 150.0;
   // A share of the selection starts (0..1): checkpoints at most this many starts short of the most
   // crash-free one compete on time in band (chooseCheckpoint); 0: the most crash-free wins.

@@ -1,47 +1,58 @@
-// world_suite.py trains and judges variants beside the PD and the hand table on paper.yaml and on
-// generated worlds, and prints one markdown table (tiny settings: the figures are not checked).
+// experiments/suite.py trains variants (preset files) and judges them beside the PD on a suite's
+// world sets under its conditions, printing one markdown table per condition (tiny settings: the
+// figures are not checked).
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "scratch_dir.hpp"
 
 namespace
 {
-class WorldSuite : public wallfollow_rl::test::ScratchDirTest
+class Suite : public wallfollow_rl::test::ScratchDirTest
 {
 protected:
   int run(const std::string& args)
   {
-    return shell("/usr/bin/python3 " + std::string(WALLFOLLOW_SCRIPTS_DIR) + "/world_suite.py --bin-dir " + BIN_DIR +
+    return shell("/usr/bin/python3 " + std::string(WALLFOLLOW_EXPERIMENTS_DIR) + "/suite.py --bin-dir " + BIN_DIR +
                  " " + args + " > " + (dir_ / "out.txt").string() + " 2> " + (dir_ / "err.txt").string());
+  }
+  std::string writeSuite(const std::string& text)
+  {
+    const std::string path = (dir_ / "suite.yaml").string();
+    std::ofstream(path) << text;
+    return path;
   }
 };
 
-TEST_F(WorldSuite, PrintsOneRowPerControllerOnPaperAndTheValidationWorlds)
+TEST_F(Suite, PrintsThePdAndEachVariantPerWorldSetAndCondition)
 {
-  ASSERT_EQ(run("--out " + dir_.string() +
-                " --seeds 1 --variants default,sixty_states --episodes 2 --seconds 5 "
-                "--train-worlds 2 --eval-worlds 2"),
+  const std::string suite = writeSuite(
+      "seconds: 5\nworld_sets:\n  u_turn: u_turn\n  rooms: gen:2000\nconditions:\n  10hz: []\n  5hz: [--scan-rate, '5']\n");
+  ASSERT_EQ(run("--suite " + suite + " --out " + (dir_ / "out").string() + " --variants default --seeds 1 --episodes 2"),
             0)
       << readFile(dir_ / "err.txt");
   const std::string table = readFile(dir_ / "out.txt");
-  for (const char* row : { "| pd | 1 |", "| hand | 1 |", "| default | 1 |", "| sixty_states | 1 |" })
+  for (const char* text : { "### 10hz", "### 5hz", "| u_turn |", "| rooms |", "default (1 seeds): crash-free" })
   {
-    EXPECT_NE(table.find(row), std::string::npos) << row << "\n" << table;
+    EXPECT_NE(table.find(text), std::string::npos) << text << "\n" << table;
   }
-  EXPECT_NE(table.find("validation (2 worlds)"), std::string::npos) << table;
-  // The validation worlds are generated seeds 2000-2001, never the held-out range.
-  EXPECT_TRUE(std::filesystem::exists(dir_ / "worlds" / "seeds_2000_2001" / "gen_2000.yaml"));
-  EXPECT_FALSE(std::filesystem::exists(dir_ / "worlds" / "seeds_9000_9001"));
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / "results.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / "default" / "seed_1" / "q_table.yaml"));
 }
 
-TEST_F(WorldSuite, BadUsageIsRejected)
+TEST_F(Suite, BadUsageIsRejected)
 {
-  EXPECT_EQ(run("--out " + dir_.string() + " --variants nonsense"), 2);
-  EXPECT_NE(readFile(dir_ / "err.txt").find("unknown variant"), std::string::npos);
-  EXPECT_EQ(run("--out " + dir_.string() + " --seeds a-b"), 2);
+  const std::string suite = writeSuite("world_sets:\n  u_turn: u_turn\n");
+  EXPECT_EQ(run("--suite " + suite + " --out " + dir_.string() + " --variants nonsense"), 2);
+  EXPECT_NE(readFile(dir_ / "err.txt").find("no preset file"), std::string::npos) << readFile(dir_ / "err.txt");
+  EXPECT_EQ(run("--suite " + suite + " --out " + dir_.string() + " --seeds a-b"), 2);
+  const std::string typo = writeSuite("world_set:\n  u_turn: u_turn\n");
+  EXPECT_EQ(run("--suite " + typo + " --out " + dir_.string()), 2);
+  EXPECT_NE(readFile(dir_ / "err.txt").find("unknown key(s) world_set"), std::string::npos) << readFile(dir_ / "err.txt");
+  EXPECT_EQ(run("--suite " + suite + " --out " + dir_.string() + " --conditions 7hz"), 2);
 }
 
 }  // namespace

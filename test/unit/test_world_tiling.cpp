@@ -7,6 +7,7 @@
 
 #include "wallfollow_rl/ray_caster.hpp"
 #include "wallfollow_rl/world_generator.hpp"
+#include "wallfollow_rl/world_list.hpp"
 #include "wallfollow_rl/world_tiling.hpp"
 
 namespace wallfollow_rl
@@ -107,5 +108,25 @@ TEST(WorldTiling, RejectsNoWorldsAndABadGap)
   EXPECT_THROW(tileWorlds(someWorlds(), config), std::invalid_argument);
 }
 
+}  // namespace
+}  // namespace wallfollow_rl
+
+namespace wallfollow_rl
+{
+namespace
+{
+// worlds/training.yaml, the package default's training world, is what tile_worlds writes for this
+// list (worlds/README.md): a change to the generator or a family changes the file, and this says so.
+TEST(WorldTiling, TheShippedTrainingWorldIsTheTiledList)
+{
+  std::string list = "paper,gen:1000-1005";
+  for (const char* family : { "polygon", "pillars", "clutter", "furniture", "floorplan", "curved" })
+    list += std::string(",") + family + ":1000-1003";
+  TilingConfig config;
+  config.name = "training";
+  const World tiled = tileWorlds(loadWorldList(list, kWorlds), config);
+  const World shipped = loadWorld(kWorlds + "/training.yaml");
+  EXPECT_EQ(worldToYaml(tiled), worldToYaml(shipped));
+}
 }  // namespace
 }  // namespace wallfollow_rl

@@ -67,6 +67,15 @@ bool LearnerSetup::init()
 
 void LearnerSetup::applyRecipe(const TrainingRecipe& recipe)
 {
+  // Empty: the preset's training world and selection worlds (train.launch leaves them empty).
+  if (settings_.world.empty())
+  {
+    settings_.world = recipe.world.empty() ? "paper" : recipe.world;
+  }
+  if (settings_.select_worlds.empty())
+  {
+    settings_.select_worlds = recipe.select_worlds.empty() ? kDefaultSelectWorlds : recipe.select_worlds;
+  }
   if (!settings_.episodes_given)
   {
     settings_.episodes = recipe.episodes;

@@ -1,7 +1,10 @@
 // The simulator node's parameters (simulator_params.hpp).
 #include "simulator_params.hpp"
 
+#include "wallfollow_rl/agent_config.hpp"
+
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <string>
 
@@ -71,6 +74,34 @@ bool readSimulatorParams(PrivateParams& params, const ros::NodeHandle& pnh, Simu
   params.get("randomise_accel_limits", accel_chance);
   if (accel_chance >= 0.0)
     p.randomise.accel_limits = accel_chance;
+  // A training run's preset says what it trains on: the world (when ~world is empty) and the
+  // conditions drawn at every reset (each that no ~randomise_* parameter sets).
+  std::string training_preset;
+  params.get("training_preset", training_preset);
+  if (!training_preset.empty())
+  {
+    TrainingRecipe recipe;
+    try
+    {
+      const std::string path = training_preset.front() == '/' || p.launch_dir.empty() ? training_preset
+                                                                                       : p.launch_dir + "/" + training_preset;
+      recipe = trainingRecipeFromYaml(loadYamlFile(path), path);
+    }
+    catch (const std::exception& e)
+    {
+      return bad("training_preset", e.what());
+    }
+    if (p.world.empty())
+      p.world = recipe.world.empty() ? "paper" : recipe.world;
+    if (!p.randomise.latency)
+      p.randomise.latency = recipe.randomise.latency;
+    if (!p.randomise.dropout)
+      p.randomise.dropout = recipe.randomise.dropout;
+    if (!p.randomise.scan_rate)
+      p.randomise.scan_rate = recipe.randomise.scan_rate;
+    if (!p.randomise.accel_limits)
+      p.randomise.accel_limits = recipe.randomise.accel_limits;
+  }
   const std::string randomise_problem = p.randomise.problem();
   if (!randomise_problem.empty())
     return bad("randomise_" + randomise_problem.substr(0, randomise_problem.find(':')),
@@ -108,7 +139,7 @@ bool readSimulatorParams(PrivateParams& params, const ros::NodeHandle& pnh, Simu
   if (!findTurtleBot3Model(p.model))
     return bad("model", "'" + p.model + "' is no TurtleBot3 model (" + turtleBot3ModelNames() + ")");
   if (p.world.empty())
-    return bad("world", "must name a world (e.g. paper) or a world file");
+    return bad("world", "must name a world (e.g. paper) or a world file (or be left to ~training_preset's training.world)");
   return true;
 }
 
