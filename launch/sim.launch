@@ -12,6 +12,7 @@
   <arg name="scan_rate" default="10.0" doc="Hz; one control period per scan (the real LDS-01 spins at 5 Hz)"/>
   <arg name="real_time_factor" default="1.0" doc="real-time mode only; 0 = as fast as possible"/>
   <arg name="training_preset" default="" doc="a preset file: its training.world when world is empty, and its training.randomise for each randomise_* left empty (train.launch passes its preset)"/>
+  <arg name="training_randomise" default="true" doc="false: training_preset's training.randomise is not drawn"/>
   <arg name="start" default="" doc="initial start pose name; empty = the world's first"/>
   <arg name="no_return" default="zero" doc="zero (the real driver) or inf (REP-117)"/>
   <arg name="use_sim_time" default="true" doc="sets /use_sim_time for every node on this master"/>
@@ -45,6 +46,7 @@
     <rosparam command="load" file="$(find wallfollow_rl)/config/simulator.yaml"/>
     <param name="world" value="$(arg world)"/>
     <param name="training_preset" value="$(arg training_preset)"/>
+    <param name="training_randomise" value="$(arg training_randomise)"/>
     <param name="worlds_dir" value="$(find wallfollow_rl)/worlds"/>
     <param name="launch_dir" value="$(optenv PWD)"/>
     <param name="start" value="$(arg start)"/>

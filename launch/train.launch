@@ -23,6 +23,7 @@
   <arg name="latency" default="0.0" doc="s (0..1): scan-to-command latency (docs/real_robot.md); the selection's simulators too"/>
   <arg name="accel_limits" default="false" doc="true: the Waffle Pi's acceleration limits; the selection's simulators too"/>
   <arg name="dropout" default="0.0" doc="share of beams (0..1) that read no return; the selection's simulators too"/>
+  <arg name="randomise" default="true" doc="false: no condition is drawn per episode from the preset's training.randomise (the randomise_* arguments still draw); e.g. a fixed 10 Hz"/>
   <arg name="randomise_latency" default="" doc="MIN,MAX: draw the latency (s) at every episode's reset (train_fast --randomise-latency)"/>
   <arg name="randomise_dropout" default="" doc="MIN,MAX: draw the dropout share at every episode's reset"/>
   <arg name="randomise_scan_rate" default="" doc="MIN,MAX: draw the scan rate (Hz) at every episode's reset"/>
@@ -61,6 +62,7 @@
     <arg name="loop_group" value="$(arg loop_group)"/>
     <arg name="world" value="$(arg world)"/>
     <arg name="training_preset" value="$(arg preset_file)"/>
+    <arg name="training_randomise" value="$(arg randomise)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
     <arg name="record" value="$(arg record)"/>

@@ -15,6 +15,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -69,7 +70,9 @@ const char* const kUsage =
     "  --randomise-dropout MIN,MAX      the dropout share, the scan rate (Hz) uniformly from the range\n"
     "  --randomise-scan-rate MIN,MAX    and the acceleration limits on with chance P, from a generator of\n"
     "  --randomise-accel-limits P       its own seeded from the simulator seed (default: the preset's\n"
-    "                                   training.randomise, flag by flag; none without one)\n"
+    "                                   training.randomise, flag by flag, except a condition fixed by\n"
+    "                                   --scan-rate, --latency, --accel-limits or --dropout; none without one)\n"
+    "  --no-randomise           draw nothing of the preset's training.randomise\n"
     "  --out DIR                write q_table.yaml and episodes.csv there (default: nothing written)\n"
     "  --eval SECONDS           after training, run the greedy policy from every start for SECONDS of\n"
     "                           simulated time and print what happened, one line per start (distance,\n"
@@ -145,6 +148,8 @@ struct Options
   double select_seconds = 150.0;
   double select_margin = wf::kDefaultSelectionMargin;
   bool margin_asked = false;  // --select-margin given
+  bool no_randomise = false;  // --no-randomise: none of the preset's training.randomise
+  std::set<std::string> fixed;  // conditions given on the command line: the preset does not draw them
 };
 
 using wf::tools::parseDouble;
@@ -191,13 +196,27 @@ Options parseOptions(int argc, char** argv)
     else if (flag == "--no-noise")
       o.noise = false;
     else if (flag == "--scan-rate")
+    {
       o.scan_rate = parseDouble(flag, value());
+      o.fixed.insert("scan_rate");
+    }
     else if (flag == "--latency")
+    {
       o.latency = parseDouble(flag, value());
+      o.fixed.insert("latency");
+    }
     else if (flag == "--accel-limits")
+    {
       o.accel_limits = true;
+      o.fixed.insert("accel_limits");
+    }
     else if (flag == "--dropout")
+    {
       o.dropout = parseDouble(flag, value());
+      o.fixed.insert("dropout");
+    }
+    else if (flag == "--no-randomise")
+      o.no_randomise = true;
     else if (flag == "--randomise-latency")
       o.randomise.latency = wf::parseValueRange(value(), flag);
     else if (flag == "--randomise-dropout")
@@ -428,19 +447,21 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
 void applyRecipe(Options& o, const YAML::Node& preset, const std::string& preset_path)
 {
   const wf::TrainingRecipe recipe = wf::trainingRecipeFromYaml(preset, preset_path);
+  // An evaluation only (--episodes 0) is of paper.yaml unless told, whatever the preset trains on.
   if (o.world.empty())
-    o.world = recipe.world.empty() ? "paper" : recipe.world;
+    o.world = recipe.world.empty() || (o.episodes_asked && o.episodes == 0) ? "paper" : recipe.world;
   if (o.select_worlds.empty())
     o.select_worlds = recipe.select_worlds.empty() ? "gen:3000-3019" : recipe.select_worlds;
-  // Each condition the command line does not randomise itself is drawn as the preset says.
-  if (!o.randomise.latency)
-    o.randomise.latency = recipe.randomise.latency;
-  if (!o.randomise.dropout)
-    o.randomise.dropout = recipe.randomise.dropout;
-  if (!o.randomise.scan_rate)
-    o.randomise.scan_rate = recipe.randomise.scan_rate;
-  if (!o.randomise.accel_limits)
-    o.randomise.accel_limits = recipe.randomise.accel_limits;
+  // Each condition the command line neither fixes (--scan-rate, ...) nor randomises itself is drawn
+  // as the preset says, unless --no-randomise.
+  const auto take = [&o](const char* name, auto& mine, const auto& preset) {
+    if (!o.no_randomise && !mine && o.fixed.count(name) == 0)
+      mine = preset;
+  };
+  take("latency", o.randomise.latency, recipe.randomise.latency);
+  take("dropout", o.randomise.dropout, recipe.randomise.dropout);
+  take("scan_rate", o.randomise.scan_rate, recipe.randomise.scan_rate);
+  take("accel_limits", o.randomise.accel_limits, recipe.randomise.accel_limits);
   if (!o.episodes_asked)
     o.episodes = recipe.episodes;
   if (!o.margin_asked)

@@ -86,7 +86,7 @@ class BagRecordPlay(unittest.TestCase):
 
     def test_1_training_bag(self):
         out = os.path.join(self.dir, 'train')
-        proc = self.launch('train.launch', 'algorithm:=q_learning', 'episodes:=%d' % EPISODES, 'lockstep:=true', 'record:=true',
+        proc = self.launch('train.launch', 'algorithm:=q_learning', 'episodes:=%d' % EPISODES, 'world:=paper', 'lockstep:=true', 'record:=true',
                            'seed:=3', 'out:=' + out, 'checkpoint_every:=0')
         self.assertTrue(wait_exit(proc, LAUNCH_TIMEOUT), 'training did not end')
         bags = sorted(glob.glob(os.path.join(out, 'train_q_learning_paper_seed3*.bag')))

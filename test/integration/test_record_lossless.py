@@ -86,7 +86,7 @@ class RecordLossless(unittest.TestCase):
 
     def test_1_full_speed_training_bag_holds_every_step(self):
         out = os.path.join(self.dir, 'train')
-        code, log = self.checked_launch('train', 'train.launch', 'algorithm:=q_learning', 'episodes:=%d' % EPISODES,
+        code, log = self.checked_launch('train', 'train.launch', 'algorithm:=q_learning', 'world:=paper', 'episodes:=%d' % EPISODES,
                                         'lockstep:=true', 'record:=true', 'seed:=3', 'out:=' + out,
                                         'checkpoint_every:=0')
         self.assertEqual(code, 0, log[-3000:])

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <string>
+#include <utility>
 
 #include "scratch_dir.hpp"
 
@@ -129,10 +130,15 @@ TEST_F(TrainEquivalence, BothTrainByThePresetsRecipeWhenNotTold)
   // both train 12 episodes, score the checkpoints after episodes 10 and 12 and choose the same table
   // by the recipe's margin.
   std::string preset = readFile(std::string(WALLFOLLOW_RL_SOURCE_DIR) + "/config/default.yaml");
-  const std::string recipe = "training:\n  episodes: 3000\n  select_every: 100\n  select_margin: 0\n";
-  const auto at = preset.find(recipe);
-  ASSERT_NE(at, std::string::npos) << "config/default.yaml has no recipe of 3000 episodes every 100, margin 0";
-  preset.replace(at, recipe.size(), "training:\n  episodes: 12\n  select_every: 5\n  select_margin: 0.5\n");
+  // Each line of the recipe, its comment kept: episodes 3000, select_every 100, select_margin 0.
+  for (const auto& line : { std::make_pair("\n  episodes: 3000", "\n  episodes: 12"),
+                            std::make_pair("\n  select_every: 100 ", "\n  select_every: 5 "),
+                            std::make_pair("\n  select_margin: 0 ", "\n  select_margin: 0.5 ") })
+  {
+    const auto at = preset.find(line.first);
+    ASSERT_NE(at, std::string::npos) << "config/default.yaml's training map has no '" << line.first + 1 << "'";
+    preset.replace(at, std::string(line.first).size(), line.second);
+  }
   const std::string path = (dir_ / "recipe.yaml").string();
   writeFile(path, preset);
   const std::string ros = (dir_ / "ros_recipe").string();

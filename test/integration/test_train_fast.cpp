@@ -35,8 +35,9 @@ TEST_F(TrainFast, LapChecksAreRecordedAndLeaveTrainingUntouched)
 {
   const fs::path plain = dir_ / "plain";
   const fs::path checked = dir_ / "checked";
-  ASSERT_EQ(run("--quiet --seed 3 --episodes 30 --out " + plain.string()), 0) << readFile(dir_ / "out.txt");
-  ASSERT_EQ(run("--quiet --seed 3 --episodes 30 --lap-check-every 20 --lap-check-seconds 30 --out " + checked.string()),
+  ASSERT_EQ(run("--quiet --world paper --seed 3 --episodes 30 --out " + plain.string()), 0) << readFile(dir_ / "out.txt");
+  ASSERT_EQ(run("--quiet --world paper --seed 3 --episodes 30 --lap-check-every 20 --lap-check-seconds 30 --out " +
+                checked.string()),
             0)
       << readFile(dir_ / "out.txt");
   EXPECT_NE(readFile(dir_ / "out.txt").find("first clean lap: "), std::string::npos) << readFile(dir_ / "out.txt");
@@ -95,7 +96,7 @@ TEST_F(TrainFast, BadLapCheckOptionsAreRejected)
   EXPECT_EQ(run("--episodes 5 --lap-check-every -1"), 2);
   EXPECT_NE(readFile(dir_ / "out.txt").find("--lap-check-every must be >= 0"), std::string::npos)
       << readFile(dir_ / "out.txt");
-  EXPECT_EQ(run("--episodes 5 --lap-check-every 2 --lap-check-start nowhere"), 2);
+  EXPECT_EQ(run("--world paper --episodes 5 --lap-check-every 2 --lap-check-start nowhere"), 2);
   EXPECT_NE(readFile(dir_ / "out.txt").find("has no start 'nowhere'"), std::string::npos) << readFile(dir_ / "out.txt");
   EXPECT_EQ(run("--world u_turn --episodes 5 --lap-check-every 2"), 2);
   EXPECT_NE(readFile(dir_ / "out.txt").find("has no lap"), std::string::npos) << readFile(dir_ / "out.txt");

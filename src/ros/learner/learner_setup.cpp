@@ -67,8 +67,9 @@ bool LearnerSetup::init()
 
 void LearnerSetup::applyRecipe(const TrainingRecipe& recipe)
 {
-  // Empty: the preset's training world and selection worlds (train.launch leaves them empty).
-  if (settings_.world.empty())
+  // Empty: the preset's training world and selection worlds (train.launch leaves them empty). A
+  // learner without a preset file keeps no world (it takes the starts the simulator gives).
+  if (settings_.world.empty() && !settings_.preset.empty())
   {
     settings_.world = recipe.world.empty() ? "paper" : recipe.world;
   }

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <optional>
+#include <tuple>
 #include <sstream>
 #include <string>
 
@@ -52,17 +53,21 @@ bool readSimulatorParams(PrivateParams& params, const ros::NodeHandle& pnh, Simu
     return false;
   };
   // Randomised ranges: "MIN,MAX" (or "[MIN, MAX]"); empty or unset: not randomised.
-  for (const auto& range : { std::make_pair("randomise_latency", &p.randomise.latency),
-                             std::make_pair("randomise_dropout", &p.randomise.dropout),
-                             std::make_pair("randomise_scan_rate", &p.randomise.scan_rate) })
+  std::string latency_range;
+  std::string dropout_range;
+  std::string scan_rate_range;
+  params.get("randomise_latency", latency_range);
+  params.get("randomise_dropout", dropout_range);
+  params.get("randomise_scan_rate", scan_rate_range);
+  for (const auto& range : { std::make_tuple("randomise_latency", &latency_range, &p.randomise.latency),
+                             std::make_tuple("randomise_dropout", &dropout_range, &p.randomise.dropout),
+                             std::make_tuple("randomise_scan_rate", &scan_rate_range, &p.randomise.scan_rate) })
   {
-    std::string text;
-    params.get(range.first, text);
-    if (text.empty())
+    if (std::get<1>(range)->empty())
       continue;
     try
     {
-      *range.second = parseValueRange(text, pnh.resolveName(range.first));
+      *std::get<2>(range) = parseValueRange(*std::get<1>(range), pnh.resolveName(std::get<0>(range)));
     }
     catch (const std::invalid_argument& e)
     {
@@ -78,6 +83,8 @@ bool readSimulatorParams(PrivateParams& params, const ros::NodeHandle& pnh, Simu
   // conditions drawn at every reset (each that no ~randomise_* parameter sets).
   std::string training_preset;
   params.get("training_preset", training_preset);
+  bool training_randomise = true;
+  params.get("training_randomise", training_randomise);
   if (!training_preset.empty())
   {
     TrainingRecipe recipe;
@@ -93,14 +100,17 @@ bool readSimulatorParams(PrivateParams& params, const ros::NodeHandle& pnh, Simu
     }
     if (p.world.empty())
       p.world = recipe.world.empty() ? "paper" : recipe.world;
-    if (!p.randomise.latency)
-      p.randomise.latency = recipe.randomise.latency;
-    if (!p.randomise.dropout)
-      p.randomise.dropout = recipe.randomise.dropout;
-    if (!p.randomise.scan_rate)
-      p.randomise.scan_rate = recipe.randomise.scan_rate;
-    if (!p.randomise.accel_limits)
-      p.randomise.accel_limits = recipe.randomise.accel_limits;
+    if (training_randomise)
+    {
+      if (!p.randomise.latency)
+        p.randomise.latency = recipe.randomise.latency;
+      if (!p.randomise.dropout)
+        p.randomise.dropout = recipe.randomise.dropout;
+      if (!p.randomise.scan_rate)
+        p.randomise.scan_rate = recipe.randomise.scan_rate;
+      if (!p.randomise.accel_limits)
+        p.randomise.accel_limits = recipe.randomise.accel_limits;
+    }
   }
   const std::string randomise_problem = p.randomise.problem();
   if (!randomise_problem.empty())
