@@ -99,6 +99,7 @@ set(LEARN_CORE_SOURCES
   src/core/learning/agent_config.cpp
   src/core/learning/hand_table.cpp
   src/core/learning/episode_log.cpp
+  src/core/learning/training_eta.cpp
   src/core/learning/start_selector.cpp
 )
 
@@ -423,7 +424,7 @@ if(CATKIN_ENABLE_TESTING)
 
   # One gtest per core class; the ones reading config/ get the source directory.
   foreach(t state_space actions reward exploration q_table episode_tracker watched_states agent
-            agent_config hand_table episode_log start_selector)
+            agent_config hand_table episode_log start_selector training_eta)
     catkin_add_gtest(test_${t} test/unit/test_${t}.cpp)
     target_link_libraries(test_${t} wallfollow_rl_core gtest_main)
     target_compile_definitions(test_${t} PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

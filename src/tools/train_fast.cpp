@@ -28,6 +28,7 @@
 #include "wallfollow_rl/hand_table.hpp"
 #include "wallfollow_rl/q_table.hpp"
 #include "wallfollow_rl/tool_args.hpp"
+#include "wallfollow_rl/training_eta.hpp"
 #include "wallfollow_rl/checkpoint_selection.hpp"
 #include "wallfollow_rl/greedy_runs.hpp"
 #include "wallfollow_rl/world_evaluation.hpp"
@@ -675,6 +676,8 @@ void train(const Options& o, Training& t, const wf::Agent& agent, const wf::Worl
   const auto t0 = std::chrono::steady_clock::now();
   long steps = 0;
   const int n_worlds = static_cast<int>(t.trainers.size());
+  const double fastest_rate = std::max(o.scan_rate, o.randomise.scan_rate ? o.randomise.scan_rate->max : 0.0);
+  wf::TrainingEta eta(1, o.episodes, agent.config().episode.time_limit * fastest_rate);
   for (int episode = 1; episode <= o.episodes; ++episode)
   {
     // With one world this is what InProcessTrainer::train does: episode e from startFor(e).
@@ -682,6 +685,8 @@ void train(const Options& o, Training& t, const wf::Agent& agent, const wf::Worl
     const wf::EpisodeSummary& s =
         t.trainers[w]->runEpisode(t.starts[w].startFor((episode - 1) / n_worlds + 1), episode, o.episodes);
     steps += s.steps;
+    const double so_far = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    eta.add(s.episode, s.steps, so_far);
     if (t.csv)
       t.csv->write(s);
     if (checker)
@@ -690,8 +695,9 @@ void train(const Options& o, Training& t, const wf::Agent& agent, const wf::Worl
       after_episode(s.episode);
     if (!o.quiet && (s.episode % 50 == 0 || s.episode == o.episodes))
     {
-      std::fprintf(stderr, "\r\033[K[train_fast] episode %d/%d  eps %.3f  steps %d  return %.1f  end %s", s.episode,
-                   o.episodes, s.epsilon, s.steps, s.total_reward, wf::endReasonName(s.end));
+      std::fprintf(stderr, "\r\033[K[train_fast] episode %d/%d  eps %.3f  steps %d  return %.1f  end %s  %s so far, ETA %s",
+                   s.episode, o.episodes, s.epsilon, s.steps, s.total_reward, wf::endReasonName(s.end),
+                   wf::formatDuration(so_far).c_str(), wf::formatDuration(eta.secondsLeft()).c_str());
     }
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
