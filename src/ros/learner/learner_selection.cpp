@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "wallfollow_rl/checkpoint_selection.hpp"
+#include "wallfollow_rl/training_eta.hpp"
 #include "wallfollow_rl/in_process_trainer.hpp"
 #include "wallfollow_rl/world_list.hpp"
 
@@ -60,12 +61,20 @@ bool LearnerSelection::choose() const
       return false;
     }
     std::fputs(selectionCsvHeader(), csv.get());
+    int count = 0;
+    for (int episode = schedule_.from; episode <= s.episodes; ++episode)
+    {
+      count += due(episode) ? 1 : 0;
+    }
+    int k = 0;
+    const ros::WallTime started = ros::WallTime::now();
     for (int episode = schedule_.from; episode <= s.episodes; ++episode)
     {
       if (!due(episode))
       {
         continue;
       }
+      ++k;
       const std::string path = checkpointPath(episode);
       if (!std::filesystem::exists(path))
       {
@@ -78,8 +87,13 @@ bool LearnerSelection::choose() const
       const SuiteFigures& f = c.figures;
       std::fputs(selectionCsvRow(c).c_str(), csv.get());
       std::fflush(csv.get());
-      ROS_INFO_STREAM_NAMED(kLog, "selection: episode " << episode << ": " << f.crash_free << " of " << f.starts
-                                                        << " starts crash-free, " << 100.0 * f.band << " % in band");
+      // Every checkpoint costs the same (the same starts for the same seconds): the time left is linear.
+      const double so_far = (ros::WallTime::now() - started).toSec();
+      ROS_INFO_STREAM_NAMED(kLog, "selection: checkpoint " << k << " of " << count << " (episode " << episode
+                                                         << "): " << f.crash_free << " of " << f.starts
+                                                         << " starts crash-free, " << 100.0 * f.band << " % in band; "
+                                                         << formatDuration(so_far) << " so far, ETA "
+                                                         << formatDuration(so_far / k * (count - k)));
     }
     QTableFile best = selector.bestTable();
     best.metadata.selection = selectionNote(selector.bestScore(), selector.scores().size(), schedule_.every,
