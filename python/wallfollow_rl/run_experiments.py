@@ -92,7 +92,7 @@ def parse_args(argv=None):
                    help="checkpoint selection as train_fast --select-every (default 0: each run keeps its last "
                         "table, whatever the preset's training recipe says)")
     p.add_argument("--world", default="paper", help="training world")
-    p.add_argument("--jobs", type=int, default=None, help="runs in parallel on this host (default 2)")
+    p.add_argument("--jobs", type=int, default=None, help="runs in parallel on this host (default: every core)")
     p.add_argument("--hosts", default="", help="hosts file: spread the runs over these machines (slots instead of --jobs)")
     p.add_argument("--out", required=True)
     p.add_argument("--baselines", action="store_true", help="also evaluate pd and hand_table with each seed")
@@ -126,7 +126,7 @@ def parse_args(argv=None):
             raise ec.UsageError("--hosts needs --backend ros: train_fast runs outside roslaunch, on this host")
         args.host_list = eh.load_hosts(args.hosts)
     else:
-        args.host_list = [eh.local_host(args.jobs or 2)]
+        args.host_list = [eh.local_host(args.jobs or os.cpu_count() or 1)]
     args.jobs = sum(h.slots for h in args.host_list)
     if args.lap_check_every < 0:
         raise ec.UsageError("--lap-check-every must be >= 0")
