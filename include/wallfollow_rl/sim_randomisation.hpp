@@ -37,6 +37,9 @@ struct SimRandomisation
   std::string problem() const;
   // For logs, e.g. "latency [0, 0.15] s, accel_limits 0.5"; "off" when nothing is randomised.
   std::string describe() const;
+  // Each condition this one leaves unset is drawn as `other` says (a preset's training.randomise
+  // under what a command line or a node's parameters set themselves).
+  void fillUnsetFrom(const SimRandomisation& other);
 };
 
 // What one episode runs with.

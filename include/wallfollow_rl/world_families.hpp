@@ -214,13 +214,9 @@ void validateWorldFamiliesConfig(const WorldFamiliesConfig& config);
 World generateFamilyWorld(WorldFamily family, std::uint64_t seed,
                           const WorldFamiliesConfig& config = WorldFamiliesConfig());
 
-// Distance (m) from the robot's footprint at `pose` to the nearest wall or circle of `world`; 0
-// when they overlap. footprintClearance (world_generator.hpp) for the walls, and the circles
-// measured here, so the families' start rule holds whatever the simulator knows of circles.
-double footprintClearanceToShapes(const World& world, const Pose2D& pose);
-
 // Length (m) of the beam from `origin` along `yaw` to the nearest wall or circle of `world`, exact;
-// `max_range` when nothing is nearer. Circles count here even where the ray caster ignores them.
+// `max_range` when nothing is nearer: one ray, for placing shapes and starts (the generator's
+// clearance check is footprintClearance, world_generator.hpp, which counts circles too).
 double rayToShapes(const World& world, const Vec2& origin, double yaw, double max_range);
 
 }  // namespace wallfollow_rl

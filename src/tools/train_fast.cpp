@@ -455,14 +455,19 @@ void applyRecipe(Options& o, const YAML::Node& preset, const std::string& preset
     o.select_worlds = recipe.select_worlds.empty() ? "gen:3000-3019" : recipe.select_worlds;
   // Each condition the command line neither fixes (--scan-rate, ...) nor randomises itself is drawn
   // as the preset says, unless --no-randomise.
-  const auto take = [&o](const char* name, auto& mine, const auto& preset) {
-    if (!o.no_randomise && !mine && o.fixed.count(name) == 0)
-      mine = preset;
-  };
-  take("latency", o.randomise.latency, recipe.randomise.latency);
-  take("dropout", o.randomise.dropout, recipe.randomise.dropout);
-  take("scan_rate", o.randomise.scan_rate, recipe.randomise.scan_rate);
-  take("accel_limits", o.randomise.accel_limits, recipe.randomise.accel_limits);
+  if (!o.no_randomise)
+  {
+    wf::SimRandomisation preset_draws = recipe.randomise;
+    if (o.fixed.count("latency"))
+      preset_draws.latency.reset();
+    if (o.fixed.count("dropout"))
+      preset_draws.dropout.reset();
+    if (o.fixed.count("scan_rate"))
+      preset_draws.scan_rate.reset();
+    if (o.fixed.count("accel_limits"))
+      preset_draws.accel_limits.reset();
+    o.randomise.fillUnsetFrom(preset_draws);
+  }
   if (!o.episodes_asked)
     o.episodes = recipe.episodes;
   if (!o.margin_asked)

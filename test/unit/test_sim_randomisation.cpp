@@ -143,5 +143,21 @@ TEST(EpisodeConditions, SubstepsSplitTheControlPeriod)
   EXPECT_EQ(s.dropout, 0.01);
 }
 
+TEST(SimRandomisation, FillUnsetFromKeepsWhatIsSetAndTakesTheRest)
+{
+  SimRandomisation mine;
+  mine.scan_rate = ValueRange{ 8.0, 9.0 };
+  SimRandomisation preset;
+  preset.scan_rate = ValueRange{ 5.0, 10.0 };
+  preset.latency = ValueRange{ 0.0, 0.1 };
+  preset.accel_limits = 0.5;
+  mine.fillUnsetFrom(preset);
+  ASSERT_TRUE(mine.scan_rate && mine.latency && mine.accel_limits);
+  EXPECT_EQ(mine.scan_rate->min, 8.0);
+  EXPECT_EQ(mine.latency->max, 0.1);
+  EXPECT_EQ(*mine.accel_limits, 0.5);
+  EXPECT_FALSE(mine.dropout);
+}
+
 }  // namespace
 }  // namespace wallfollow_rl

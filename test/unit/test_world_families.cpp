@@ -86,7 +86,7 @@ TEST(WorldFamilies, EveryFamilysStartsPassTheStartChecks)
       }
       for (const Start& s : w.starts)
       {
-        EXPECT_GE(footprintClearanceToShapes(w, s.pose), config.room.start_clearance - 1e-9) << s.name;
+        EXPECT_GE(footprintClearance(w, s.pose), config.room.start_clearance - 1e-9) << s.name;
         for (const double d : { -0.1, 0.0, 0.1 })
         {
           const Vec2 p{ s.pose.x + d * std::cos(s.pose.yaw), s.pose.y + d * std::sin(s.pose.yaw) };
@@ -341,9 +341,9 @@ TEST(WorldFamilies, FootprintClearanceCountsCircles)
   c.center = { 1.0, 0.0 };
   c.radius = 0.2;
   w.circles.push_back(c);
-  EXPECT_NEAR(footprintClearanceToShapes(w, { 0.0, 0.0, 0.0 }), 1.0 - 0.2 - 0.077, 1e-12);
-  EXPECT_EQ(footprintClearanceToShapes(w, { 1.0, 0.0, 0.0 }), 0.0);
-  EXPECT_NEAR(footprintClearanceToShapes(w, { 1.0, -0.5, M_PI / 2 }), 0.5 - 0.2 - 0.077, 1e-12);
+  EXPECT_NEAR(footprintClearance(w, { 0.0, 0.0, 0.0 }), 1.0 - 0.2 - 0.077, 1e-12);
+  EXPECT_EQ(footprintClearance(w, { 1.0, 0.0, 0.0 }), 0.0);
+  EXPECT_NEAR(footprintClearance(w, { 1.0, -0.5, M_PI / 2 }), 0.5 - 0.2 - 0.077, 1e-12);
   EXPECT_NEAR(rayToShapes(w, { 0.0, 0.0 }, 0.0, 100.0), 0.8, 1e-12);
   EXPECT_EQ(rayToShapes(w, { 0.0, 0.0 }, M_PI, 3.5), 3.5);
 }

@@ -93,6 +93,18 @@ std::string SimRandomisation::problem() const
   return "";
 }
 
+void SimRandomisation::fillUnsetFrom(const SimRandomisation& other)
+{
+  if (!latency)
+    latency = other.latency;
+  if (!dropout)
+    dropout = other.dropout;
+  if (!scan_rate)
+    scan_rate = other.scan_rate;
+  if (!accel_limits)
+    accel_limits = other.accel_limits;
+}
+
 std::string SimRandomisation::describe() const
 {
   std::ostringstream out;

@@ -271,7 +271,7 @@ void Builder::addEdgeCheckpoint(std::size_t k)
 
 bool Builder::startIsGood(const World& w, const std::vector<Vec2>& outline, const Pose2D& p) const
 {
-  if (!insidePolygon(outline, { p.x, p.y }) || footprintClearanceToShapes(w, p) < c_.start_clearance)
+  if (!insidePolygon(outline, { p.x, p.y }) || footprintClearance(w, p) < c_.start_clearance)
     return false;
   const Vec2 ahead = direction(p.yaw);
   if (rayToShapes(w, { p.x, p.y }, p.yaw, 100.0) < c_.start_end_margin)
@@ -586,17 +586,6 @@ World generateFamilyWorld(WorldFamily family, std::uint64_t seed, const WorldFam
   throw std::runtime_error("generateFamilyWorld(" + name + ", seed " + std::to_string(seed) +
                            "): no world met the constraints in " + std::to_string(c.room.world_attempts) +
                            " attempts; loosen the config");
-}
-
-double footprintClearanceToShapes(const World& world, const Pose2D& pose)
-{
-  const RobotConfig robot;
-  const Wall f = footprintAt(pose, robot.footprint_x_min, robot.footprint_x_max, robot.footprint_half_width);
-  const families::Shape body = families::box(f.name, f.center, f.size, f.yaw);
-  double nearest = footprintClearance(world, pose);
-  for (const Circle& c : world.circles)
-    nearest = std::min(nearest, families::distance(body, families::disc(c.name, c.center, c.radius)));
-  return nearest;
 }
 
 double rayToShapes(const World& world, const Vec2& origin, double yaw, double max_range)

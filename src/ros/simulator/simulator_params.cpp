@@ -101,16 +101,7 @@ bool readSimulatorParams(PrivateParams& params, const ros::NodeHandle& pnh, Simu
     if (p.world.empty())
       p.world = recipe.world.empty() ? "paper" : recipe.world;
     if (training_randomise)
-    {
-      if (!p.randomise.latency)
-        p.randomise.latency = recipe.randomise.latency;
-      if (!p.randomise.dropout)
-        p.randomise.dropout = recipe.randomise.dropout;
-      if (!p.randomise.scan_rate)
-        p.randomise.scan_rate = recipe.randomise.scan_rate;
-      if (!p.randomise.accel_limits)
-        p.randomise.accel_limits = recipe.randomise.accel_limits;
-    }
+      p.randomise.fillUnsetFrom(recipe.randomise);
   }
   const std::string randomise_problem = p.randomise.problem();
   if (!randomise_problem.empty())

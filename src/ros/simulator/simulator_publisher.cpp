@@ -183,50 +183,49 @@ void SimulatorPublisher::publishState()
   publishRobotMarkers(false);
 }
 
+namespace
+{
+// A grey upright solid of the world: a wall's box or a circle's cylinder.
+visualization_msgs::Marker worldSolid(const std::string& frame, const char* ns, int id, int type, double x, double y,
+                                      const geometry_msgs::Quaternion& orientation, double size_x, double size_y)
+{
+  visualization_msgs::Marker m;
+  m.header.frame_id = frame;
+  m.ns = ns;
+  m.id = id;
+  m.type = type;
+  m.pose.position.x = x;
+  m.pose.position.y = y;
+  m.pose.position.z = 0.5 * kWallMarkerHeight;
+  m.pose.orientation = orientation;
+  m.scale.x = size_x;
+  m.scale.y = size_y;
+  m.scale.z = kWallMarkerHeight;
+  m.color.r = 0.55F;
+  m.color.g = 0.55F;
+  m.color.b = 0.6F;
+  m.color.a = 1.0F;
+  return m;
+}
+}  // namespace
+
 void SimulatorPublisher::publishWorldMarkers()
 {
   visualization_msgs::MarkerArray array;
   int id = 0;
   for (const Wall& w : sim_.world().walls)
   {
-    visualization_msgs::Marker m;
-    m.header.frame_id = frame("map");
-    m.ns = "walls";
-    m.id = id++;
-    m.type = visualization_msgs::Marker::CUBE;
-    m.pose.position.x = w.center.x;
-    m.pose.position.y = w.center.y;
-    m.pose.position.z = 0.5 * kWallMarkerHeight;
-    m.pose.orientation = yawToQuaternion(w.yaw);
-    m.scale.x = w.size.x;
-    m.scale.y = w.size.y;
-    m.scale.z = kWallMarkerHeight;
-    m.color.r = 0.55F;
-    m.color.g = 0.55F;
-    m.color.b = 0.6F;
-    m.color.a = 1.0F;
-    array.markers.push_back(m);
+    array.markers.push_back(worldSolid(frame("map"), "walls", id++, visualization_msgs::Marker::CUBE, w.center.x,
+                                       w.center.y, yawToQuaternion(w.yaw), w.size.x, w.size.y));
   }
   id = 0;
+  geometry_msgs::Quaternion upright;
+  upright.w = 1.0;
   for (const Circle& c : sim_.world().circles)
   {
-    visualization_msgs::Marker m;
-    m.header.frame_id = frame("map");
-    m.ns = "circles";
-    m.id = id++;
-    m.type = visualization_msgs::Marker::CYLINDER;
-    m.pose.position.x = c.center.x;
-    m.pose.position.y = c.center.y;
-    m.pose.position.z = 0.5 * kWallMarkerHeight;
-    m.pose.orientation.w = 1.0;
-    m.scale.x = 2.0 * c.radius;  // a CYLINDER's scale is its diameter in x and y
-    m.scale.y = 2.0 * c.radius;
-    m.scale.z = kWallMarkerHeight;
-    m.color.r = 0.55F;
-    m.color.g = 0.55F;
-    m.color.b = 0.6F;
-    m.color.a = 1.0F;
-    array.markers.push_back(m);
+    // A CYLINDER's scale is its diameter in x and y.
+    array.markers.push_back(worldSolid(frame("map"), "circles", id++, visualization_msgs::Marker::CYLINDER,
+                                       c.center.x, c.center.y, upright, 2.0 * c.radius, 2.0 * c.radius));
   }
   world_markers_pub_.publish(array);
 }
