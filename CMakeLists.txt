@@ -82,6 +82,7 @@ set(SIM_CORE_SOURCES
 set(LEARN_CORE_SOURCES
   src/core/learning/scan_sectors.cpp
   src/core/learning/actions.cpp
+  src/core/learning/greedy_policy.cpp
   src/core/learning/state_space.cpp
   src/core/learning/reward.cpp
   src/core/learning/exploration.cpp

@@ -30,14 +30,15 @@ struct StartOutcome
 // collision, in a fresh simulator with `config`. The samples are the ROS evaluator's: one per scan,
 // from the pose before the scan's command, d_right the minimum of the paper's right sector.
 // `observer` (may be empty) sees every scan after the sample was taken. `agent` only has to exist
-// (the trainer holds one); the controller decides. Throws std::invalid_argument for an unknown start.
+// (the trainer holds one); the controller decides, a fresh copy of it at every start (a controller
+// with memory, as greedyTableController's, starts afresh). Throws std::invalid_argument for an unknown start.
 StartOutcome driveFromStart(const World& world, const std::string& start, const InProcessConfig& config,
                             const std::shared_ptr<Agent>& agent, double seconds,
                             const InProcessTrainer::Controller& controller,
                             const InProcessTrainer::ControlObserver& observer = InProcessTrainer::ControlObserver());
 
 // The greedy policy of `agent`'s current table: the state of the scan, its best action, the
-// agent's speed and turn rate for it. The agent must outlive the controller.
+// agent's speed and turn rate for it (GreedyPolicy). The agent must outlive the controller.
 InProcessTrainer::Controller greedyTableController(const Agent& agent);
 
 // Figures over many starts: shares and means over starts, as world_suite.py reports them.

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "wallfollow_rl/actions.hpp"
 #include "wallfollow_rl/scan_sectors.hpp"
 
 namespace wallfollow_rl
@@ -75,6 +76,11 @@ struct StateConfig
   // away from the front; splitting those rare states three ways leaves each too few visits to
   // learn it (the U-turn's end wall).
   bool heading_when_front_close = true;
+  // true: the state also holds the action being driven when the scan arrives (the last decision's),
+  // as its last digit (index*kNumActions + action). With a scan-to-command latency and acceleration
+  // limits the robot is still turning as that action told it to; without it two scans that look
+  // alike need different answers (a hard turn ramping up or one ramping down).
+  bool previous_action = false;
 };
 
 // The four sector minima of one scan (m), no-return readings counted as range_max.
@@ -96,6 +102,7 @@ struct StateComponents
   int diag = 0;
   int left = 0;
   int heading = 0;  // 0 when the state has no heading feature
+  int previous = 0;  // the action being driven (0 when the state has no previous_action feature)
 };
 
 class StateSpace
@@ -126,11 +133,13 @@ public:
   {
     return !config_.heading_bounds.empty();
   }
+  // kNumActions with the previous_action feature, else 1.
+  int previousBins() const;
   // True for the paper's 60 states (its bins, no heading), where the watched states and the hand
   // table are defined.
   bool isPaperLayout() const
   {
-    return num_states_ == kNumStates && !hasHeading();
+    return num_states_ == kNumStates && !hasHeading() && !config_.previous_action;
   }
 
   // The sectors a state is read from (right, front, diag, left and, with a heading, the heading
@@ -138,16 +147,23 @@ public:
   std::vector<Sector> sectors() const;
 
   SectorDistances distances(const ScanView& scan) const;
-  StateComponents bin(const SectorDistances& d) const;
-  int stateOf(const ScanView& scan) const
+  // `previous_action`: the action being driven when the scan arrived (kStraight, the default, for a
+  // robot standing still before its first decision); it counts only with the previous_action
+  // feature. Throws std::out_of_range for an action outside [0, kNumActions).
+  StateComponents bin(const SectorDistances& d, int previous_action = kStraight) const;
+  int stateOf(const ScanView& scan, int previous_action = kStraight) const
   {
-    return index(bin(distances(scan)));
+    return index(bin(distances(scan), previous_action));
   }
 
   int index(const StateComponents& c) const;
+  // `state` with `previous_action` as the action being driven (the state itself without the
+  // previous_action feature).
+  int withPrevious(int state, int previous_action) const;
   // Throws std::out_of_range for an index outside [0, numStates()).
   StateComponents components(int index) const;
-  // e.g. "right=good front=far diag=close left=far" (+ " heading=toward" with a heading).
+  // e.g. "right=good front=far diag=close left=far" (+ " heading=toward" with a heading, + "
+  // driving=slight_left" with the previous action).
   std::string label(int index) const;
   // Index of a label as produced by label(), or -1 when it is not one.
   int fromLabel(const std::string& label) const;

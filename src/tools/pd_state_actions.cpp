@@ -132,15 +132,17 @@ int run(const Options& o)
     sim.takeCollisions();
     int step = 0;
     bool collided = false;
+    int driving = wf::kStraight;  // the PD's last command as an action (state.previous_action)
     for (; step < steps && !collided; ++step)
     {
       sim.scan(ranges);
       wf::ScanView view = layout;
       view.ranges = ranges.data();
       view.size = ranges.size();
-      const int state = space.stateOf(view);
+      const int state = space.stateOf(view, driving);
       const wf::PdCommand cmd = pd.compute(view);
-      ++counts[static_cast<std::size_t>(state)][static_cast<std::size_t>(wf::nearestAction(cmd.w))];
+      driving = wf::nearestAction(cmd.w);
+      ++counts[static_cast<std::size_t>(state)][static_cast<std::size_t>(driving)];
       sim.setCommand(cmd.v, cmd.w, sim.time());
       sim.step(period);
       collided = !sim.takeCollisions().empty();

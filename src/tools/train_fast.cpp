@@ -391,7 +391,8 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
         }
         if (traj)
         {
-          last_state = greedy->stateSpace().stateOf(scan);
+          // The state as the controller reads it: with the action it drove until this scan.
+          last_state = greedy->stateSpace().stateOf(scan, last_action < 0 ? wf::kStraight : last_action);
           last_action = wf::greedyAction(greedy->table().row(last_state));
         }
         last_cmd = table_command(scan);

@@ -1,6 +1,6 @@
 #include "wallfollow_rl/greedy_runs.hpp"
 
-#include "wallfollow_rl/exploration.hpp"
+#include "wallfollow_rl/greedy_policy.hpp"
 #include "wallfollow_rl/scan_sectors.hpp"
 #include "wallfollow_rl/state_space.hpp"
 #include "wallfollow_rl/world_evaluation.hpp"
@@ -13,6 +13,9 @@ StartOutcome driveFromStart(const World& world, const std::string& start, const 
                             const InProcessTrainer::Controller& controller,
                             const InProcessTrainer::ControlObserver& observer)
 {
+  // A fresh copy of the controller for every start: one with memory (the action being driven)
+  // starts afresh.
+  const InProcessTrainer::Controller fresh = controller;
   InProcessTrainer trainer(world, config, agent);
   Evaluation evaluation = evaluationOf(world);
   const Sector right = StateConfig().right;
@@ -20,7 +23,7 @@ StartOutcome driveFromStart(const World& world, const std::string& start, const 
   outcome.world = world.name;
   outcome.start = start;
   outcome.collision =
-      trainer.runController(start, seconds, controller, [&](const SimWorld& sim, const ScanView& scan, bool collided) {
+      trainer.runController(start, seconds, fresh, [&](const SimWorld& sim, const ScanView& scan, bool collided) {
         EvaluationSample sample;
         const Pose2D p = sim.pose();
         sample.t = sim.time();
@@ -40,8 +43,9 @@ StartOutcome driveFromStart(const World& world, const std::string& start, const 
 
 InProcessTrainer::Controller greedyTableController(const Agent& agent)
 {
-  return [&agent](const ScanView& scan) {
-    const int action = greedyAction(agent.table().row(agent.stateSpace().stateOf(scan)));
+  // A copy per start (driveFromStart copies it): each begins with "straight" being driven.
+  return [&agent, policy = GreedyPolicy(agent.stateSpace(), agent.table())](const ScanView& scan) mutable {
+    const int action = policy.act(scan);
     return std::make_pair(agent.config().action.linear_speed,
                           agent.config().action.angular[static_cast<std::size_t>(action)]);
   };

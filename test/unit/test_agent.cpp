@@ -6,6 +6,7 @@
 #include "scan_fixtures.hpp"
 #include "wallfollow_rl/agent.hpp"
 #include "wallfollow_rl/builtin_strategies.hpp"
+#include "wallfollow_rl/greedy_policy.hpp"
 
 namespace wallfollow_rl
 {
@@ -44,7 +45,7 @@ TEST(Agent, EveryStepEpisodeHandWorked)
   Agent agent(greedyConfig(), strategy("q_learning"));
   agent.setTable(tableWithStraightIn(kGood));
   const test::TestScan good = test::rightWallScan(0.5F);
-  ASSERT_EQ(agent.stateSpace().stateOf(good.view()), kGood);
+  ASSERT_EQ(agent.stateSpace().stateOf(good.view(), kStraight), kGood);
   agent.beginEpisode(1, 10);
 
   StepResult r = agent.step(good.view(), 0.0, false);
@@ -114,7 +115,7 @@ TEST(Agent, PerDecisionDiscountSumsTheHoldAndDiscountsOnce)
   QTableFile start = tableWithStraightIn(kGood);
   const test::TestScan good = test::rightWallScan(0.5F);
   const test::TestScan far = test::rightWallScan(0.65F);
-  const int far_state = agent.stateSpace().stateOf(far.view());
+  const int far_state = agent.stateSpace().stateOf(far.view(), kStraight);
   start.table.at(far_state, kHardRight) = 2.0;
   agent.setTable(start);
   agent.beginEpisode(1, 10);
@@ -263,6 +264,41 @@ TEST(Agent, RejectsBadConfiguration)
   bad.table.at(0, 0) = NAN;
   Agent ok(AgentConfig(), nullptr);
   EXPECT_THROW(ok.setTable(bad), std::invalid_argument);
+}
+
+TEST(Agent, WithThePreviousActionTheStateHoldsTheActionBeingDriven)
+{
+  AgentConfig c = greedyConfig();
+  c.state.previous_action = true;
+  Agent agent(c, strategy("q_learning"));
+  const StateSpace& space = agent.stateSpace();
+  const test::TestScan good = test::rightWallScan(0.5F);
+  const int standing = space.stateOf(good.view(), kStraight);
+  const int turning = space.stateOf(good.view(), kSlightLeft);
+  ASSERT_EQ(standing, kGood * kNumActions + kStraight);
+  QTableFile start;
+  start.table = QTable(space.numStates());
+  start.table.at(standing, kSlightLeft) = 1.0;  // from standing: turn
+  start.table.at(turning, kStraight) = 1.0;     // while turning: straighten
+  agent.setTable(start);
+  agent.beginEpisode(1, 10);
+  EXPECT_EQ(agent.step(good.view(), 0.0, false).action, kSlightLeft);
+  // The same scan, but now the robot drives slight_left: another state, another answer.
+  const StepResult r = agent.step(good.view(), 0.1, false);
+  EXPECT_EQ(r.record.state, standing);
+  EXPECT_EQ(r.record.next_state, turning);
+  EXPECT_EQ(r.action, kStraight);
+  EXPECT_EQ(agent.step(good.view(), 0.2, false).record.next_state, space.stateOf(good.view(), kStraight));
+
+  // GreedyPolicy reads the states alike, and reset() stands the robot still.
+  GreedyPolicy policy(space, agent.table());
+  EXPECT_EQ(policy.act(good.view()), kSlightLeft);
+  EXPECT_EQ(policy.driving(), kSlightLeft);
+  EXPECT_EQ(policy.act(good.view()), kStraight);
+  EXPECT_EQ(policy.act(good.view()), kSlightLeft);
+  policy.reset();
+  EXPECT_EQ(policy.driving(), kStraight);
+  EXPECT_EQ(policy.stateOf(space.distances(good.view())), standing);
 }
 
 }  // namespace

@@ -356,5 +356,35 @@ TEST(StateSpace, BadHeadingSettingsAreRejected)
   EXPECT_THROW(StateSpace{ c }, std::invalid_argument);
 }
 
+TEST(StateSpace, ThePreviousActionIsAnOptionalLastDigit)
+{
+  StateConfig c;
+  c.heading_bounds = { -10.0, 10.0 };
+  c.previous_action = true;
+  const StateSpace space(c);
+  EXPECT_EQ(space.numStates(), 180 * kNumActions);
+  EXPECT_EQ(space.previousBins(), kNumActions);
+  EXPECT_FALSE(space.isPaperLayout());
+  // The heading layout's index times five plus the action being driven.
+  const test::TestScan wall = wallOnTheRight(0.5, 0.0);
+  EXPECT_EQ(space.stateOf(wall.view(), kHardLeft), (33 * 3 + 1) * kNumActions + kHardLeft);
+  EXPECT_EQ(space.stateOf(wall.view()), (33 * 3 + 1) * kNumActions + kStraight);  // standing still
+  EXPECT_EQ(space.label(space.stateOf(wall.view(), kSlightRight)),
+            "right=good front=far diag=close left=far heading=parallel driving=slight_right");
+  EXPECT_EQ(space.withPrevious(space.stateOf(wall.view(), kHardLeft), kHardRight),
+            space.stateOf(wall.view(), kHardRight));
+  for (int s = 0; s < space.numStates(); ++s)
+  {
+    EXPECT_EQ(space.index(space.components(s)), s);
+    EXPECT_EQ(space.fromLabel(space.label(s)), s);
+  }
+  EXPECT_THROW(space.stateOf(wall.view(), kNumActions), std::out_of_range);
+  EXPECT_THROW(space.stateOf(wall.view(), -1), std::out_of_range);
+  // Without the feature the action being driven does not count.
+  const StateSpace without;
+  EXPECT_EQ(without.stateOf(wall.view(), kHardLeft), 33);
+  EXPECT_EQ(without.withPrevious(33, kHardLeft), 33);
+}
+
 }  // namespace
 }  // namespace wallfollow_rl

@@ -76,7 +76,7 @@ std::set<int> reachableStates(const StateConfig& config)
         ranges[(from + k) % 360] = value;
       }
     }
-    reached.insert(space.stateOf(scan));
+    reached.insert(space.stateOf(scan, kStraight));
   }
   return reached;
 }

@@ -122,7 +122,8 @@ StepResult Agent::step(const ScanView& scan, double stamp, bool collision)
     throw std::logic_error("Agent::step() called outside an episode");
   }
   const SectorDistances d = states_.distances(scan);
-  const int s = states_.index(states_.bin(d));
+  // Before the episode's first decision the robot stands still: "straight".
+  const int s = states_.index(states_.bin(d, started_ ? action_ : kStraight));
   StepResult result;
   if (!started_)
   {

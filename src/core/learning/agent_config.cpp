@@ -381,6 +381,7 @@ AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& sourc
   state.readInt("heading_min_points", c.state.heading_min_points);
   state.read("heading_fit_radius", c.state.heading_fit_radius);
   state.readBool("heading_when_front_close", c.state.heading_when_front_close);
+  state.readBool("previous_action", c.state.previous_action);
   state.finish();
 
   Section actions(root, "actions", source);
@@ -581,6 +582,10 @@ std::map<std::string, std::string> describeAgentConfig(const AgentConfig& c)
       m["state.heading_fit_radius"] = formatDouble(c.state.heading_fit_radius);
     }
   }
+  if (c.state.previous_action)
+  {
+    m["state.previous_action"] = "true";  // only when set, so that the tables before it keep their metadata
+  }
   const RewardConfig& r = c.reward;
   m["reward.desired_distance"] = formatDouble(r.desired_distance);
   m["reward.band"] = formatDouble(r.band);
@@ -682,6 +687,10 @@ StateConfig stateConfigFromMetadata(const std::map<std::string, std::string>& hy
   if (hyperparameters.count("state.front_width") == 0)
   {
     base.state.front_width = 0.0;  // written only when set: absent means the sector's minimum
+  }
+  if (hyperparameters.count("state.previous_action") == 0)
+  {
+    base.state.previous_action = false;  // written only when set: absent means none
   }
   if (hyperparameters.count("state.heading_fit_radius") == 0)
   {

@@ -46,6 +46,15 @@ void checkBounds(const Bounds& bounds, const char* name, bool positive = true)
   }
 }
 
+void checkPrevious(int action)
+{
+  if (action < 0 || action >= kNumActions)
+  {
+    throw std::out_of_range("previous action " + std::to_string(action) + " is not in [0, " +
+                            std::to_string(kNumActions) + ")");
+  }
+}
+
 // "45-50": the bin's range in cm, for right bins other than the paper's five.
 std::string rangeName(const std::vector<double>& bounds, int bin)
 {
@@ -99,12 +108,17 @@ StateSpace::StateSpace(const StateConfig& config) : config_(config)
   {
     throw std::invalid_argument("state heading_fit_radius must be finite and not negative");
   }
-  num_states_ = rightBins() * kFrontBins * kDiagBins * kLeftBins * headingBins();
+  num_states_ = rightBins() * kFrontBins * kDiagBins * kLeftBins * headingBins() * previousBins();
   labels_.reserve(static_cast<std::size_t>(num_states_));
   for (int s = 0; s < num_states_; ++s)
   {
     labels_.push_back(makeLabel(s));
   }
+}
+
+int StateSpace::previousBins() const
+{
+  return config_.previous_action ? kNumActions : 1;
 }
 
 std::vector<Sector> StateSpace::sectors() const
@@ -135,9 +149,14 @@ SectorDistances StateSpace::distances(const ScanView& scan) const
   return d;
 }
 
-StateComponents StateSpace::bin(const SectorDistances& d) const
+StateComponents StateSpace::bin(const SectorDistances& d, int previous_action) const
 {
   StateComponents c;
+  if (config_.previous_action)
+  {
+    checkPrevious(previous_action);
+    c.previous = previous_action;
+  }
   c.right = binOf(d.right, config_.right_bounds);
   c.front = binOf(d.front, config_.front_bounds);
   c.diag = d.diag > config_.diag_bound ? 1 : 0;
@@ -161,7 +180,20 @@ StateComponents StateSpace::bin(const SectorDistances& d) const
 
 int StateSpace::index(const StateComponents& c) const
 {
-  return (((c.right * kFrontBins + c.front) * kDiagBins + c.diag) * kLeftBins + c.left) * headingBins() + c.heading;
+  return ((((c.right * kFrontBins + c.front) * kDiagBins + c.diag) * kLeftBins + c.left) * headingBins() + c.heading) *
+             previousBins() +
+         c.previous;
+}
+
+int StateSpace::withPrevious(int state, int previous_action) const
+{
+  StateComponents c = components(state);
+  if (config_.previous_action)
+  {
+    checkPrevious(previous_action);
+    c.previous = previous_action;
+  }
+  return index(c);
 }
 
 StateComponents StateSpace::components(int index) const
@@ -172,6 +204,8 @@ StateComponents StateSpace::components(int index) const
                             ")");
   }
   StateComponents c;
+  c.previous = index % previousBins();
+  index /= previousBins();
   c.heading = index % headingBins();
   index /= headingBins();
   c.left = index % kLeftBins;
@@ -197,6 +231,10 @@ std::string StateSpace::makeLabel(int index) const
     label += " heading=";
     label += headingBins() == 3 ? std::string(kHeadingNames[static_cast<std::size_t>(c.heading)])
                                 : "h" + std::to_string(c.heading);
+  }
+  if (config_.previous_action)
+  {
+    label += " driving=" + actionName(c.previous);
   }
   return label;
 }

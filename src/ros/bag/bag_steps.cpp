@@ -106,7 +106,7 @@ void fromScans(const std::vector<std::string>& bags, const BagStepsOptions& o, B
         const ScanView v = scanViewOf(*s);
         const SectorDistances d = states.distances(v);
         scans.push_back(
-            ScanEvent{ bag_time, s->header.stamp.toSec(), states.index(states.bin(d)), d.right, d.front, -1 });
+            ScanEvent{ bag_time, s->header.stamp.toSec(), states.index(states.bin(d, kStraight)), d.right, d.front, -1 });
       }
       else if (const geometry_msgs::Twist::ConstPtr c = m.instantiate<geometry_msgs::Twist>())
       {
@@ -150,13 +150,26 @@ void fromScans(const std::vector<std::string>& bags, const BagStepsOptions& o, B
     std::nth_element(gaps.begin(), gaps.begin() + static_cast<long>(gaps.size() / 2), gaps.end());
     period = gaps[gaps.size() / 2];
   }
+  const auto chainedPair = [&](const ScanEvent& a, const ScanEvent& b) {
+    return a.action >= 0 && b.stamp > a.stamp && b.stamp - a.stamp <= 1.5 * period;
+  };
+  if (o.state.previous_action)
+  {
+    // The action being driven at a scan is the command that answered the scan before it, when the
+    // two are chained; otherwise the robot starts (or restarts) from standing: "straight".
+    for (std::size_t i = scans.size(); i-- > 1;)
+    {
+      if (chainedPair(scans[i - 1], scans[i]))
+        scans[i].state = states.withPrevious(scans[i].state, scans[i - 1].action);
+    }
+  }
   int episode = 1;
   int step = 0;
   for (std::size_t i = 0; i + 1 < scans.size(); ++i)
   {
     const ScanEvent& a = scans[i];
     const ScanEvent& b = scans[i + 1];
-    const bool chained = a.action >= 0 && b.stamp > a.stamp && b.stamp - a.stamp <= 1.5 * period;
+    const bool chained = chainedPair(a, b);
     if (!chained)
     {
       if (step > 0)

@@ -114,9 +114,8 @@ void BagComparison::compareScan(const ScanView& view, const ros::Time& stamp)
   last_scan_wall_ = ros::WallTime::now();
   try
   {
-    const int state = setup_.agent().stateSpace().stateOf(view);
-    for (const ActionComparison& c :
-         recorded_.addScan(stamp.toSec(), state, greedyAction(setup_.agent().table().row(state))))
+    const int state = policy_.stateOf(setup_.agent().stateSpace().distances(view));
+    for (const ActionComparison& c : recorded_.addScan(stamp.toSec(), state, policy_.choose(state)))
     {
       logComparison(c);
     }

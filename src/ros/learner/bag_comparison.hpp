@@ -11,6 +11,7 @@
 
 #include "learner_setup.hpp"
 #include "wallfollow_rl/Transition.h"
+#include "wallfollow_rl/greedy_policy.hpp"
 #include "wallfollow_rl/recorded_actions.hpp"
 #include "wallfollow_rl/scan_view_ros.hpp"
 
@@ -25,7 +26,10 @@ long scansInBags(const std::string& bags, const std::string& launch_dir, double 
 class BagComparison
 {
 public:
-  BagComparison(ros::NodeHandle nh, LearnerSetup& setup) : nh_(nh), setup_(setup) {}
+  BagComparison(ros::NodeHandle nh, LearnerSetup& setup)
+    : nh_(nh), setup_(setup), policy_(setup.agent().stateSpace(), setup.agent().table())
+  {
+  }
 
   // Checks and counts the scans of ~bag when it is set, subscribes to the recorded actions and
   // opens <out>/bag_steps.csv. False, after a logged error, when the bag cannot be played.
@@ -48,6 +52,8 @@ private:
   ros::NodeHandle nh_;
   LearnerSetup& setup_;
   RecordedActions recorded_;
+  // The table's choices as if it drove the bag (the action being driven is its own last one).
+  GreedyPolicy policy_;
   ros::Subscriber recorded_transition_sub_;
   ros::Subscriber recorded_cmd_sub_;
   std::ofstream comparison_csv_;

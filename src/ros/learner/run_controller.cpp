@@ -17,6 +17,7 @@ RunController::RunController(LearnerSetup& setup, LearnerOutput& output)
     output_(output),
     unusable_(setup.agent(), setup.settings().min_scan_returns),
     reward_(setup.agent().config().reward),
+    policy_(setup.agent().stateSpace(), setup.agent().table()),
     scan_wall_(ros::WallTime::now())
 {
   ROS_INFO_STREAM_NAMED(kLog, "run: driving greedily from " << setup_.settings().q_table);
@@ -30,6 +31,7 @@ void RunController::onTimer(const ros::WallTime& now)
   {
     WF_WARN_WALL_THROTTLE(5.0, kLog, "no scan for " << setup_.settings().scan_timeout << " s: stopping the robot");
     output_.publishZero();
+    policy_.reset();
   }
 }
 
@@ -60,13 +62,12 @@ void RunController::handleScan(const sensor_msgs::LaserScan& msg)
   if (!unusable_.usable(view, stamp))
   {
     output_.publishStop();
+    policy_.reset();  // stopped: the next state counts "straight" as driven
     return;
   }
-  const Agent& agent = setup_.agent();
-  const StateSpace& space = agent.stateSpace();
-  const SectorDistances d = space.distances(view);
-  const int state = space.index(space.bin(d));
-  const int action = greedyAction(agent.table().row(state));
+  const SectorDistances d = setup_.agent().stateSpace().distances(view);
+  const int state = policy_.stateOf(d);
+  const int action = policy_.choose(state);
   output_.publishCommand(action);
   publishTransition(d, state, stamp, action);
 }

@@ -9,6 +9,7 @@
 
 #include "learner_output.hpp"
 #include "learner_setup.hpp"
+#include "wallfollow_rl/greedy_policy.hpp"
 #include "wallfollow_rl/reward.hpp"
 #include "wallfollow_rl/scan_view_ros.hpp"
 #include "wallfollow_rl/state_space.hpp"
@@ -44,6 +45,7 @@ private:
   UnusableScans unusable_;
   ResentScanFilter resent_;
   Reward reward_;
+  GreedyPolicy policy_;  // remembers the action being driven (state.previous_action)
   ros::WallTime scan_wall_;  // when the last scan arrived (watchdog)
   // The previous scan's state and action, for its `transition`.
   bool has_previous_ = false;
