@@ -12,6 +12,7 @@
 #include "wallfollow_rl/agent.hpp"
 #include "wallfollow_rl/evaluation.hpp"
 #include "wallfollow_rl/in_process_trainer.hpp"
+#include "wallfollow_rl/pd_wall_follower.hpp"
 #include "wallfollow_rl/world.hpp"
 
 namespace wallfollow_rl
@@ -40,6 +41,11 @@ StartOutcome driveFromStart(const World& world, const std::string& start, const 
 // The greedy policy of `agent`'s current table: the state of the scan, its best action, the
 // agent's speed and turn rate for it (GreedyPolicy). The agent must outlive the controller.
 InProcessTrainer::Controller greedyTableController(const Agent& agent);
+
+// The PD baseline restricted to a table's actions: its turn rate snapped to the nearest of
+// `actions`' five, at their linear speed. What a table with these actions could drive if its state
+// saw what the PD sees: it separates what the action set allows from what the states do.
+InProcessTrainer::Controller pdNearestActionController(const PdWallFollower& pd, const ActionConfig& actions);
 
 // Figures over many starts: shares and means over starts, as world_suite.py reports them.
 struct SuiteFigures

@@ -105,7 +105,9 @@ const char* const kUsage =
     "                           (default: the preset's training.select_margin, the default preset's 0; else\n"
     "                           0.03; 0: the most crash-free wins)\n"
     "  --controller NAME        what --eval drives: table (the trained or --table table, default), pd (the\n"
-    "                           PD baseline) or hand (the hand-written 60-state table); with pd or hand,\n"
+    "                           PD baseline), pd_actions (the PD's turn rate snapped to the nearest of the\n"
+    "                           preset's five actions, at its linear speed: what the action set allows) or\n"
+    "                           hand (the hand-written 60-state table); with pd, pd_actions or hand,\n"
     "                           --episodes 0 needs no --table\n"
     "  --eval-start NAME        evaluate only from this start (of each --eval-world that has it)\n"
     "  --quiet                  no progress line\n";
@@ -272,8 +274,8 @@ Options parseOptions(int argc, char** argv)
   }
   if (o.list_algorithms)
     return o;
-  if (o.controller != "table" && o.controller != "pd" && o.controller != "hand")
-    throw std::invalid_argument("--controller must be table, pd or hand");
+  if (o.controller != "table" && o.controller != "pd" && o.controller != "hand" && o.controller != "pd_actions")
+    throw std::invalid_argument("--controller must be table, pd, pd_actions or hand");
   if (o.episodes_asked && (o.episodes < 0 || (o.episodes == 0 && o.table.empty() && o.controller == "table")))
     throw std::invalid_argument("--episodes must be >= 1 (0 only with --table)");
   if (o.seed < 0)
@@ -382,11 +384,17 @@ void evaluate(const Options& o, const wf::AgentConfig& config, const wf::QTable&
       int last_state = -1;
       int last_action = -1;
       const wf::InProcessTrainer::Controller table_command = wf::greedyTableController(*greedy);
+      const wf::InProcessTrainer::Controller pd_actions = wf::pdNearestActionController(pd, greedy_config.action);
       const auto command = [&](const wf::ScanView& scan) {
         if (o.controller == "pd")
         {
           const wf::PdCommand c = pd.compute(scan);
           last_cmd = std::make_pair(c.v, c.w);
+          return last_cmd;
+        }
+        if (o.controller == "pd_actions")
+        {
+          last_cmd = pd_actions(scan);
           return last_cmd;
         }
         if (traj)

@@ -1,5 +1,7 @@
 #include "wallfollow_rl/greedy_runs.hpp"
 
+#include <cmath>
+
 #include "wallfollow_rl/greedy_policy.hpp"
 #include "wallfollow_rl/scan_sectors.hpp"
 #include "wallfollow_rl/state_space.hpp"
@@ -48,6 +50,20 @@ InProcessTrainer::Controller greedyTableController(const Agent& agent)
     const int action = policy.act(scan);
     return std::make_pair(agent.config().action.linear_speed,
                           agent.config().action.angular[static_cast<std::size_t>(action)]);
+  };
+}
+
+InProcessTrainer::Controller pdNearestActionController(const PdWallFollower& pd, const ActionConfig& actions)
+{
+  return [&pd, actions](const ScanView& scan) {
+    const double w = pd.compute(scan).w;
+    std::size_t best = 0;
+    for (std::size_t a = 1; a < actions.angular.size(); ++a)
+    {
+      if (std::abs(actions.angular[a] - w) < std::abs(actions.angular[best] - w))
+        best = a;
+    }
+    return std::make_pair(actions.linear_speed, actions.angular[best]);
   };
 }
 

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -150,7 +151,32 @@ TEST_F(TrainFast, EvaluatesThePdBaselineAndTheHandTableOnTheSameStarts)
   text = readFile(dir_ / "out.txt");
   EXPECT_NE(text.find("greedy summary: controller hand"), std::string::npos) << text;
   EXPECT_EQ(run("--quiet --episodes 0 --controller joystick --eval 20"), 2);
-  EXPECT_NE(readFile(dir_ / "out.txt").find("--controller must be table, pd or hand"), std::string::npos);
+  EXPECT_NE(readFile(dir_ / "out.txt").find("--controller must be table, pd, pd_actions or hand"), std::string::npos);
+  // The PD restricted to the preset's actions sends only their turn rates, at their linear speed.
+  const std::string trajectory = (dir_ / "pd_actions.csv").string();
+  ASSERT_EQ(run("--quiet --episodes 0 --controller pd_actions --world inside_corner --eval 30 --trajectory " + trajectory), 0)
+      << readFile(dir_ / "out.txt");
+  EXPECT_NE(readFile(dir_ / "out.txt").find("greedy summary: controller pd_actions  worlds 1"), std::string::npos);
+  std::istringstream rows(readFile(trajectory));
+  std::string row;
+  std::getline(rows, row);  // header: ...,v,w
+  std::set<std::string> turns;
+  int commands = 0;
+  while (std::getline(rows, row))
+  {
+    const std::size_t w = row.rfind(',');
+    const std::size_t v = row.rfind(',', w - 1);
+    if (row.substr(v + 1, w - v - 1) == "0.0000")
+      continue;  // before the first command
+    EXPECT_EQ(row.substr(v + 1, w - v - 1), "0.2000") << row;
+    turns.insert(row.substr(w + 1));
+    ++commands;
+  }
+  EXPECT_GT(commands, 150);
+  const std::set<std::string> actions = { "1.8200", "0.4000", "0.0000", "-0.4000", "-1.5708" };
+  for (const std::string& t : turns)
+    EXPECT_EQ(actions.count(t), 1U) << t;
+  EXPECT_GE(turns.size(), 2U);  // it does steer round the corner
   // A table controller still needs a table to evaluate without training.
   EXPECT_EQ(run("--quiet --episodes 0 --eval 20"), 2);
 }
