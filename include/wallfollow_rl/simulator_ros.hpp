@@ -147,6 +147,9 @@ private:
   std::uint32_t cmd_publishers_ = 0;  // connected cmd_vel publishers seen by the lockstep loop
   WallThrottle nan_throttle_{ 2.0 };
   WallThrottle wait_throttle_{ 5.0 };
+  // This wait for a command was reported to a connected controller's user once (no repeats: a
+  // learner choosing its checkpoint keeps its connection and is silent for minutes).
+  bool busy_wait_reported_ = false;
   MasterWatch master_watch_{ "simulator" };
   PrivateParams private_params_{ pnh_ };
   WallThrottle clock_throttle_{ 0.01 };

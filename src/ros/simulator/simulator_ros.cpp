@@ -203,6 +203,7 @@ LoopPass SimulatorRos::lockstepPass(ros::WallDuration wait)
   if (cmd_pending_)
   {
     cmd_pending_ = false;
+    busy_wait_reported_ = false;
     sim_->setCommand(pending_cmd_.linear.x, pending_cmd_.angular.z, sim_->time());
     advancePeriod();
     ++steps_;
@@ -221,6 +222,18 @@ LoopPass SimulatorRos::lockstepPass(ros::WallDuration wait)
     out_->resendScan();
     ROS_DEBUG_STREAM_NAMED(kLog, "new cmd_vel publisher: scan of t=" << sim_->time() << " sent again");
     return LoopPass::kBusy;
+  }
+  else if ((ros::WallTime::now() - out_->lastScanWall()).toSec() >= params_.lockstep_warn_after &&
+           cmd_sub_.getNumPublishers() > 0)
+  {
+    // A controller is connected and busy (a learner choosing its checkpoint): said once, not warned.
+    if (!busy_wait_reported_)
+    {
+      busy_wait_reported_ = true;
+      ROS_INFO_STREAM_NAMED(kLog, "lockstep: waiting for the connected controller's cmd_vel on "
+                                      << nh_.resolveName("cmd_vel") << " since the scan at t=" << sim_->time()
+                                      << " s (said once a wait)");
+    }
   }
   else if ((ros::WallTime::now() - out_->lastScanWall()).toSec() >= params_.lockstep_warn_after &&
            wait_throttle_.ready())
