@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "wallfollow_rl/agent.hpp"
-#include "wallfollow_rl/checkpoint_selection.hpp"
 #include "wallfollow_rl/sim_randomisation.hpp"
 
 namespace wallfollow_rl
@@ -22,6 +21,16 @@ namespace wallfollow_rl
 // sections: strategySectionNames). Throws std::runtime_error naming `source` and the field.
 AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& source,
                                 const std::set<std::string>& also_allowed = {});
+
+// The margin train_fast --select-margin and the learner's ~select_margin use unless told: 3 % of
+// the selection starts (4 of the 139 of gen:3000-3019), chosen on the validation worlds against 0
+// and 2 % (docs/results.md). It keeps the time in band of a run whose safest checkpoint rides the
+// corridor offset (seed 8 of the default: 23 % in band where a checkpoint 4 starts short keeps 74 %).
+constexpr double kDefaultSelectionMargin = 0.03;
+
+// The selection worlds of a preset without training.select_worlds: seeds that neither the
+// training nor the validation or held-out worlds use.
+constexpr const char* kDefaultSelectWorlds = "gen:3000-3019";
 
 // How a preset is trained when the command line does not say (train.launch episodes:=,
 // select_every:= and select_margin:=, train_fast --episodes, --select-every and --select-margin):

@@ -14,17 +14,14 @@
 #include <memory>
 #include <string>
 
-#include "wallfollow_rl/checkpoint_selection.hpp"
-#include "wallfollow_rl/loop_group.hpp"
+#include "wallfollow_rl/agent_config.hpp"
+#include "wallfollow_rl/loop_pass.hpp"
 #include "wallfollow_rl/scan_sectors.hpp"
 #include "wallfollow_rl/turtlebot3_models.hpp"
 #include "wallfollow_rl/wall_log.hpp"
 
 namespace wallfollow_rl
 {
-
-// The selection worlds of a preset without training.select_worlds.
-constexpr const char* kDefaultSelectWorlds = "gen:3000-3019";
 
 enum class LearnerMode
 {
@@ -149,7 +146,7 @@ public:
   // episode's row, in run mode it stops the robot. Returns the process exit code.
   int spin(const volatile std::sig_atomic_t& stop);
 
-  // spin() in parts, for a loop run by a loop group (loop_group.hpp): pass() until it returns
+  // spin() in parts, for a loop driven from outside (a nodelet's loop group): pass() until it returns
   // kDone (it waits up to `wait` for a callback when none is queued), then finish() for the exit
   // code.
   LoopPass pass(const volatile std::sig_atomic_t& stop, ros::WallDuration wait);

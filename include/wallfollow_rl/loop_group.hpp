@@ -12,16 +12,10 @@
 #include <functional>
 #include <string>
 
+#include "wallfollow_rl/loop_pass.hpp"
+
 namespace wallfollow_rl
 {
-
-// What one pass of a loop did.
-enum class LoopPass
-{
-  kBusy,  // handled a callback or did work: the next pass should not wait
-  kIdle,  // nothing queued, nothing done
-  kDone,  // the loop has ended
-};
 
 // One pass of a loop: handles the callbacks queued (waiting up to `wait` when none are) and does
 // what the loop does after them.

@@ -15,7 +15,7 @@
 
 #include <geometry_msgs/Twist.h>
 
-#include "wallfollow_rl/loop_group.hpp"
+#include "wallfollow_rl/loop_pass.hpp"
 #include "wallfollow_rl/private_params.hpp"
 #include "wallfollow_rl/wall_log.hpp"
 #include "wallfollow_rl/Reset.h"
@@ -84,7 +84,7 @@ public:
   // Runs until shutdown or `stop`; returns the exit code (1: recording incomplete).
   int run(const volatile std::sig_atomic_t& stop);
 
-  // run() in parts, for a loop run by a loop group (loop_group.hpp): begin() before the first
+  // run() in parts, for a loop driven from outside (a nodelet's loop group): begin() before the first
   // pass (false: stopped before the start), lockstepPass() until it returns kDone, then finish()
   // for the exit code.
   bool begin(const volatile std::sig_atomic_t& stop);
