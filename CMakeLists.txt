@@ -200,7 +200,6 @@ add_library(wallfollow_rl_learner_ros
   src/ros/learner/learner_setup.cpp
   src/ros/learner/learner_output.cpp
   src/ros/learner/learner_progress.cpp
-  src/ros/learner/learner_selection.cpp
   src/ros/learner/collision_tracker.cpp
   src/ros/learner/episode_loop.cpp
   src/ros/learner/reset_client.cpp
@@ -253,6 +252,7 @@ catkin_install_python(PROGRAMS
 # =====================================================================================
 # ---- lead tools ----
 add_library(wallfollow_rl_in_process src/training/in_process_trainer.cpp src/training/greedy_runs.cpp
+            src/training/greedy_evaluation.cpp src/training/training_run.cpp
             src/training/checkpoint_selection.cpp)
 target_link_libraries(wallfollow_rl_in_process wallfollow_rl_core)
 
@@ -390,6 +390,9 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_checkpoint_selection test/unit/test_checkpoint_selection.cpp)
   target_link_libraries(test_checkpoint_selection wallfollow_rl_in_process gtest_main)
   target_compile_definitions(test_checkpoint_selection PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
+  catkin_add_gtest(test_training_run test/unit/test_training_run.cpp)
+  target_link_libraries(test_training_run wallfollow_rl_in_process wallfollow_rl_strategies gtest_main)
+  target_compile_definitions(test_training_run PRIVATE WORLDS_DIR="${PROJECT_SOURCE_DIR}/worlds")
 
   add_executable(test_simulator_contract EXCLUDE_FROM_ALL test/integration/test_simulator_contract.cpp)
   add_dependencies(test_simulator_contract ${PROJECT_NAME}_generate_messages_cpp simulator)

@@ -40,6 +40,13 @@ StartOutcome driveFromStart(const World& world, const std::string& start, const 
 // agent's speed and turn rate for it. The agent must outlive the controller.
 InProcessTrainer::Controller greedyTableController(const Agent& agent);
 
+// A greedy agent with `config`, its episodes ending only on a collision or after `seconds`.
+std::shared_ptr<Agent> greedyAgent(AgentConfig config, double seconds);
+
+// Feeds one greedy step to the evaluator's core (goals and laps are judged as the ROS evaluator
+// judges them); a collision ends the step's interval.
+void addGreedyStep(Evaluation& evaluation, const SimWorld& sim, const StepResult& step);
+
 // Figures over many starts: shares and means over starts, as world_suite.py reports them.
 struct SuiteFigures
 {

@@ -95,10 +95,7 @@ CheckpointSelector::CheckpointSelector(std::vector<World> worlds, const InProces
     throw std::invalid_argument("checkpoint selection needs runs of more than 0 s");
   if (startCount() == 0)
     throw std::invalid_argument("the checkpoint selection worlds have no start");
-  AgentConfig greedy = agent_config;
-  greedy.episode.time_limit = seconds_;
-  greedy.episode.stuck_time = seconds_;
-  greedy_ = std::make_shared<Agent>(greedy, nullptr);
+  greedy_ = greedyAgent(agent_config, seconds_);
 }
 
 int CheckpointSelector::startCount() const

@@ -8,6 +8,27 @@
 namespace wallfollow_rl
 {
 
+std::shared_ptr<Agent> greedyAgent(AgentConfig config, double seconds)
+{
+  config.episode.time_limit = seconds;
+  config.episode.stuck_time = seconds;
+  return std::make_shared<Agent>(config, nullptr);
+}
+
+void addGreedyStep(Evaluation& evaluation, const SimWorld& sim, const StepResult& step)
+{
+  const Pose2D p = sim.pose();
+  EvaluationSample sample;
+  sample.t = sim.time();
+  sample.x = p.x;
+  sample.y = p.y;
+  sample.yaw = p.yaw;
+  sample.d_right = step.has_record ? step.record.d_right : 0.0;
+  evaluation.addSample(sample);
+  if (step.end == EndReason::kCollision)
+    evaluation.addCollision(sample.t, p.x, p.y, "");
+}
+
 StartOutcome driveFromStart(const World& world, const std::string& start, const InProcessConfig& config,
                             const std::shared_ptr<Agent>& agent, double seconds,
                             const InProcessTrainer::Controller& controller,

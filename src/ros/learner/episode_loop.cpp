@@ -24,7 +24,6 @@ EpisodeLoop::EpisodeLoop(ros::NodeHandle nh, LearnerSetup& setup, LearnerOutput&
     progress_(setup.settings(), setup.episodesDone() + 1,
               setup.agent().config().episode.time_limit * setup.settings().scan_rate),
     reset_client_(nh),
-    selection_(setup),
     next_episode_(setup.episodesDone() + 1),
     episodes_done_(setup.episodesDone())
 {}
@@ -36,7 +35,7 @@ void EpisodeLoop::subscribe(const ros::TransportHints& hints)
 
 void EpisodeLoop::connect()
 {
-  if (learning() && setup_.finishedBefore())
+  if (learning() && settings_.resume && setup_.training().trained())
   {
     completeFinished();
     return;
@@ -237,21 +236,13 @@ void EpisodeLoop::endEpisode()
   next_episode_ = s.episode + 1;
   try
   {
-    if (setup_.csv())
-    {
-      setup_.csv()->write(s);
-    }
-    if (learning() && settings_.checkpoint_every > 0 && episodes_done_ % settings_.checkpoint_every == 0)
-    {
-      setup_.save(setup_.outPath("checkpoint.yaml"), episodes_done_);
-    }
-    if (learning() && selection_.due(episodes_done_))
-    {
-      selection_.keep(episodes_done_);
-    }
     if (learning())
     {
-      setup_.rememberFinished(episodes_done_);
+      setup_.training().episodeEnded(s);
+    }
+    else if (setup_.csv())
+    {
+      setup_.csv()->write(s);
     }
   }
   catch (const std::exception& e)
@@ -315,18 +306,7 @@ bool EpisodeLoop::saveFinalTables()
 {
   try
   {
-    setup_.save(setup_.outPath("checkpoint.yaml"), episodes_done_);
-    if (selection_.enabled())
-    {
-      // q_table.yaml names the chosen table only: until the choice is written there is none, so a
-      // run killed during the selection is completed by its resume (completeFinished).
-      setup_.save(setup_.outPath("q_table_last.yaml"), episodes_done_);
-      std::filesystem::remove(setup_.outPath("q_table.yaml"));
-    }
-    else
-    {
-      setup_.save(setup_.outPath("q_table.yaml"), episodes_done_);
-    }
+    setup_.training().writeLastTable();
   }
   catch (const std::exception& e)
   {
@@ -338,38 +318,29 @@ bool EpisodeLoop::saveFinalTables()
 
 bool EpisodeLoop::select()
 {
-  if (!selection_.enabled())
+  TrainingRun& training = setup_.training();
+  if (!training.selects())
   {
     return true;
   }
   ROS_INFO_STREAM_NAMED(kLog, "checkpoint selection: driving the kept checkpoints on " << settings_.select_worlds);
-  return selection_.choose();
-}
-
-bool EpisodeLoop::finalTableWritten() const
-{
-  const std::string path = setup_.outPath("q_table.yaml");
-  if (!std::filesystem::exists(path))
-  {
-    return false;
-  }
   try
   {
-    // A q_table.yaml of an earlier stop (Ctrl-C) is not the end of the run.
-    const QTableMetadata md = loadQTable(path).metadata;
-    return md.episodes_done == episodes_done_ && (!selection_.enabled() || !md.selection.empty());
+    ROS_INFO_STREAM_NAMED(kLog, "selected: " << training.choose().metadata.selection);
   }
-  catch (const std::exception&)
+  catch (const std::exception& e)
   {
+    ROS_ERROR_STREAM_NAMED(kLog, e.what());
     return false;
   }
+  return true;
 }
 
 void EpisodeLoop::completeFinished()
 {
   phase_ = Phase::kDone;
   const std::string out = settings_.out;
-  if (finalTableWritten())
+  if (setup_.training().finalTableWritten())
   {
     ROS_INFO_STREAM_NAMED(kLog, "training in " << out << " already finished after " << episodes_done_ << " of "
                                                << settings_.episodes
@@ -407,13 +378,10 @@ void EpisodeLoop::stopOnSignal()
     return;
   }
   Agent& agent = setup_.agent();
-  if (phase_ == Phase::kRunning)
+  const bool running = phase_ == Phase::kRunning;
+  if (running)
   {
     agent.abortEpisode(EndReason::kShutdown);
-    if (setup_.csv())
-    {
-      setup_.csv()->write(agent.summary());
-    }
   }
   phase_ = Phase::kDone;
   const std::string table = setup_.outPath("q_table.yaml");
@@ -421,8 +389,7 @@ void EpisodeLoop::stopOnSignal()
   {
     // Labelled with the last finished episode, so without the interrupted one's updates: its
     // resume runs that episode again from the table as it was.
-    setup_.saveFinished(table);
-    setup_.saveFinished(setup_.outPath("checkpoint.yaml"));
+    setup_.training().stopDuring(running ? &agent.summary() : nullptr);
     std::fprintf(stderr, "\n[learner] interrupted after %d finished episodes; table saved to %s\n", episodes_done_,
                  table.c_str());
   }

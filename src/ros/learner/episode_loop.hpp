@@ -12,7 +12,6 @@
 #include "learner_output.hpp"
 #include "learner_setup.hpp"
 #include "learner_progress.hpp"
-#include "learner_selection.hpp"
 #include "reset_client.hpp"
 #include "wallfollow_rl/scan_view_ros.hpp"
 
@@ -69,13 +68,10 @@ private:
   bool requestReset();
   void endEpisode();
   void finish();
-  // checkpoint.yaml and the final table (with a selection: q_table_last.yaml, and no q_table.yaml
-  // until the choice). False after a logged error.
+  // TrainingRun::writeLastTable; false after a logged error.
   bool saveFinalTables();
-  // The checkpoint selection if there is one; false after a logged error.
+  // The checkpoint selection if there is one (TrainingRun::choose); false after a logged error.
   bool select();
-  // Whether q_table.yaml is this run's final table (of its last episode, chosen when it selects).
-  bool finalTableWritten() const;
   // A resumed training with nothing left to train: writes what a kill left unwritten, else nothing.
   void completeFinished();
   // Lockstep: the contact waits of the run, on one line (bench/lockstep_table.py reads it).
@@ -91,7 +87,6 @@ private:
   ProgressReport progress_;
   std::unique_ptr<BagComparison> bag_;  // evaluate on a played bag with ~compare_recorded
   ResetClient reset_client_;
-  LearnerSelection selection_;
 
   Phase phase_ = Phase::kConnecting;
   int next_episode_ = 1;  // 1-based number of the episode to run next

@@ -4,7 +4,7 @@
 #include <filesystem>
 
 #include "wallfollow_rl/agent_config.hpp"
-#include "wallfollow_rl/checkpoint_selection.hpp"
+#include "wallfollow_rl/in_process_trainer.hpp"
 #include "wallfollow_rl/plugin_strategy_loader.hpp"
 #include "wallfollow_rl/q_table.hpp"
 #include "wallfollow_rl/world.hpp"
@@ -67,34 +67,34 @@ bool LearnerSetup::init()
 
 void LearnerSetup::applyRecipe(const TrainingRecipe& recipe)
 {
+  TrainingAsk ask;
+  if (settings_.episodes_given)
+    ask.episodes = settings_.episodes;
+  if (settings_.select_every_given)
+    ask.select_every = settings_.select_every;
+  if (settings_.select_margin_given)
+    ask.select_margin = settings_.select_margin;
   // Empty: the preset's training world and selection worlds (train.launch leaves them empty). A
   // learner without a preset file keeps no world (it takes the starts the simulator gives).
-  if (settings_.world.empty() && !settings_.preset.empty())
+  ask.world = settings_.world;
+  ask.world_defaults_to_paper = !settings_.preset.empty();
+  ask.select_worlds = settings_.select_worlds;
+  ask.select_from = settings_.select_from;
+  ask.out = settings_.out;
+  ask.no_randomise = true;  // the simulator draws the conditions (its ~randomise_*, the preset's)
+  std::vector<std::string> notes;
+  plan_ = resolveTrainingPlan(recipe, ask, &notes);
+  plan_.select_seconds = settings_.select_seconds;
+  const TrainingPlan& plan = plan_;
+  for (const std::string& note : notes)
   {
-    settings_.world = recipe.world.empty() ? "paper" : recipe.world;
+    ROS_INFO_STREAM_NAMED(kLog, note);
   }
-  if (settings_.select_worlds.empty())
-  {
-    settings_.select_worlds = recipe.select_worlds.empty() ? kDefaultSelectWorlds : recipe.select_worlds;
-  }
-  if (!settings_.episodes_given)
-  {
-    settings_.episodes = recipe.episodes;
-  }
-  if (!settings_.select_every_given)
-  {
-    settings_.select_every = recipe.select_every;
-  }
-  if (!settings_.select_margin_given)
-  {
-    settings_.select_margin = recipe.select_margin;
-  }
-  const SelectionSchedule schedule(settings_.select_every, settings_.select_from, settings_.episodes);
-  if (schedule.asked > 0 && schedule.every == 0 && settings_.select_from <= settings_.episodes)
-  {
-    ROS_INFO_STREAM_NAMED(kLog, schedule.offNote());
-    settings_.select_every = 0;
-  }
+  settings_.world = plan.world;
+  settings_.select_worlds = plan.select_worlds;
+  settings_.episodes = plan.episodes;
+  settings_.select_every = plan.select_every;
+  settings_.select_margin = plan.select_margin;
 }
 
 ExperimentRequest LearnerSetup::experimentRequest() const
@@ -120,19 +120,6 @@ bool LearnerSetup::setUpTraining(const YAML::Node& root, ExperimentRequest reque
   catch (const std::exception& e)
   {
     ROS_ERROR_STREAM_NAMED(kLog, e.what());
-    return false;
-  }
-  try
-  {
-    if (settings_.select_every > 0)
-    {
-      // A selection world that cannot be read fails the run now, not after the whole training.
-      loadWorldList(settings_.select_worlds, settings_.worlds_dir);
-    }
-  }
-  catch (const std::exception& e)
-  {
-    ROS_ERROR_STREAM_NAMED(kLog, pnh_.resolveName("select_worlds") << ": " << e.what());
     return false;
   }
   request.table = settings_.resume ? checkpoint : settings_.q_table;
@@ -168,23 +155,24 @@ bool LearnerSetup::setUpTraining(const YAML::Node& root, ExperimentRequest reque
     {
       ROS_INFO_STREAM_NAMED(kLog, "training starts from the table " << settings_.q_table);
     }
-    rememberFinished(episodes_done_);
-    if (finishedBefore())
+    TrainingOutput output;
+    output.out = settings_.out;
+    output.worlds_dir = settings_.worlds_dir;
+    output.select_worlds_name = pnh_.resolveName("select_worlds");
+    output.checkpoint_every = settings_.checkpoint_every;
+    output.resumable = true;
+    output.resume = settings_.resume;
+    // The selection judges every checkpoint under the simulator's fixed conditions, never its
+    // randomisation.
+    InProcessConfig judge = inProcessConfig(simSeed(), settings_.noise, settings_.scan_rate);
+    setRealism(judge, settings_.latency, settings_.accel_limits, settings_.dropout);
+    training_ = std::make_unique<TrainingRun>(plan_, output, *agent_, metadata(episodes_done_), judge, episodes_done_,
+                                              [](const std::string& line) { ROS_INFO_STREAM_NAMED(kLog, line); });
+    if (settings_.resume && training_->trained())
     {
       // Nothing trains: episodes.csv and every table stay as they are (EpisodeLoop::completeFinished).
       return true;
     }
-    if (settings_.resume)
-    {
-      const int dropped = keepEpisodesThrough(outPath("episodes.csv"), episodes_done_);
-      if (dropped > 0)
-      {
-        ROS_INFO_STREAM_NAMED(kLog, outPath("episodes.csv")
-                                        << ": dropped " << dropped << " rows of episodes after the checkpoint's "
-                                        << episodes_done_ << " (they run again)");
-      }
-    }
-    csv_ = std::make_unique<EpisodeCsvWriter>(outPath("episodes.csv"), settings_.resume);
   }
   catch (const std::exception& e)
   {
@@ -285,21 +273,6 @@ void LearnerSetup::checkResume(const QTableMetadata& stored, const std::string& 
   }
 }
 
-bool LearnerSetup::finishedBefore() const
-{
-  return settings_.resume && episodes_done_ >= settings_.episodes;
-}
-
-void LearnerSetup::rememberFinished(int episodes_done)
-{
-  finished_table_ = agent_->tableFile(metadata(episodes_done));
-}
-
-void LearnerSetup::saveFinished(const std::string& path) const
-{
-  saveQTable(path, finished_table_);
-}
-
 QTableMetadata LearnerSetup::metadata(int episodes_done) const
 {
   QTableMetadata md;
@@ -312,11 +285,6 @@ QTableMetadata LearnerSetup::metadata(int episodes_done) const
   md.sim_seed = settings_.sim_seed < 0 ? seed_ : static_cast<std::uint64_t>(settings_.sim_seed);
   md.hyperparameters = hyperparameters_;
   return md;
-}
-
-void LearnerSetup::save(const std::string& path, int episodes_done) const
-{
-  saveQTable(path, agent_->tableFile(metadata(episodes_done)));
 }
 
 std::string LearnerSetup::outPath(const std::string& name) const

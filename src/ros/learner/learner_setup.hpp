@@ -18,6 +18,7 @@
 #include "wallfollow_rl/output_lock.hpp"
 #include "wallfollow_rl/private_params.hpp"
 #include "wallfollow_rl/start_selector.hpp"
+#include "wallfollow_rl/training_run.hpp"
 #include "wallfollow_rl/update_strategy.hpp"
 
 namespace wallfollow_rl
@@ -52,10 +53,15 @@ public:
   {
     return *agent_;
   }
-  // Null when no episode log is written (run mode, evaluate without ~out).
+  // Evaluate mode's episode log; null without ~out (and in the other modes).
   EpisodeCsvWriter* csv()
   {
     return csv_.get();
+  }
+  // Train mode: the run the episodes are handed to (its log, checkpoints, selection, tables).
+  TrainingRun& training()
+  {
+    return *training_;
   }
   // Null when the simulator draws the starts (no world, or a played bag).
   StartSelector* starts()
@@ -68,14 +74,6 @@ public:
     return episodes_done_;
   }
   std::string outPath(const std::string& name) const;
-  // Writes the table with this run's metadata (atomically).
-  void save(const std::string& path, int episodes_done) const;
-  // A resumed training whose checkpoint is after its last episode: nothing is left to train.
-  bool finishedBefore() const;
-  // The table as of the end of episode `episodes_done` (the last finished one), kept in memory for
-  // saveFinished: a stop mid-episode saves what its label says, without the partial updates.
-  void rememberFinished(int episodes_done);
-  void saveFinished(const std::string& path) const;
   // The simulator seed of the run (~sim_seed, or the seed).
   std::uint64_t simSeed() const
   {
@@ -85,8 +83,8 @@ public:
 private:
   // The parameters and the strategy, starting table and hyperparameters (setUpExperiment).
   ExperimentRequest experimentRequest() const;
-  // Train mode: the preset's training recipe for ~episodes and ~select_every where they are unset;
-  // a schedule with fewer than two checkpoints turns selection off (with a line saying so).
+  // Train mode: the preset's training recipe where the parameters leave it (resolveTrainingPlan),
+  // kept in plan_ and written back into the settings.
   void applyRecipe(const TrainingRecipe& recipe);
   bool setUpTraining(const YAML::Node& root, ExperimentRequest request);
   bool setUpGreedy(const YAML::Node& root, ExperimentRequest request);
@@ -106,7 +104,8 @@ private:
   std::unique_ptr<StartSelector> starts_;
   std::unique_ptr<EpisodeCsvWriter> csv_;
   int episodes_done_ = 0;
-  QTableFile finished_table_;
+  TrainingPlan plan_;  // train: the recipe resolved (applyRecipe)
+  std::unique_ptr<TrainingRun> training_;
   std::unique_ptr<OutputLock> lock_;  // train: held until the node ends
 };
 
