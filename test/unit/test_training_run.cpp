@@ -210,6 +210,15 @@ TEST_F(TrainingRunFiles, ARunThatSelectsKeepsItsCheckpointsTheLastTableAndTheCho
   EXPECT_EQ(log_.size(), 3u);  // a line per scored checkpoint
   EXPECT_TRUE(run.finalTableWritten());
   EXPECT_EQ(wf::loadQTable((dir_ / "q_table_last.yaml").string()).metadata.episodes_done, 6);
+  // Resumed after its last episode, the run has nothing left to do, whichever checkpoint won, and
+  // touches no file.
+  wf::TrainingOutput resumed = output(false);
+  resumed.resume = true;
+  const auto rows = lines(dir_ / "episodes.csv");
+  wf::TrainingRun again(plan(6, 2), resumed, *agent_, metadata_, ip_, 6, [](const std::string&) {});
+  EXPECT_TRUE(again.trained());
+  EXPECT_TRUE(again.finalTableWritten());
+  EXPECT_EQ(lines(dir_ / "episodes.csv"), rows);
 }
 
 TEST_F(TrainingRunFiles, AStopSavesTheTableOfTheLastFinishedEpisodeAndAResumeKeepsItsRows)
