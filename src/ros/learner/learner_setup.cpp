@@ -69,11 +69,17 @@ void LearnerSetup::applyRecipe(const TrainingRecipe& recipe)
 {
   TrainingAsk ask;
   if (settings_.episodes_given)
+  {
     ask.episodes = settings_.episodes;
+  }
   if (settings_.select_every_given)
+  {
     ask.select_every = settings_.select_every;
+  }
   if (settings_.select_margin_given)
+  {
     ask.select_margin = settings_.select_margin;
+  }
   // Empty: the preset's training world and selection worlds (train.launch leaves them empty). A
   // learner without a preset file keeps no world (it takes the starts the simulator gives).
   ask.world = settings_.world;
@@ -85,16 +91,16 @@ void LearnerSetup::applyRecipe(const TrainingRecipe& recipe)
   std::vector<std::string> notes;
   plan_ = resolveTrainingPlan(recipe, ask, &notes);
   plan_.select_seconds = settings_.select_seconds;
-  const TrainingPlan& plan = plan_;
   for (const std::string& note : notes)
   {
     ROS_INFO_STREAM_NAMED(kLog, note);
   }
-  settings_.world = plan.world;
-  settings_.select_worlds = plan.select_worlds;
-  settings_.episodes = plan.episodes;
-  settings_.select_every = plan.select_every;
-  settings_.select_margin = plan.select_margin;
+  // The rest of the node reads the settings.
+  settings_.world = plan_.world;
+  settings_.select_worlds = plan_.select_worlds;
+  settings_.episodes = plan_.episodes;
+  settings_.select_every = plan_.select_every;
+  settings_.select_margin = plan_.select_margin;
 }
 
 ExperimentRequest LearnerSetup::experimentRequest() const
