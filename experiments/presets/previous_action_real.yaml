@@ -1,0 +1,55 @@
+# The package default with the action being driven in the state (state.previous_action) and
+# 10000 episodes, for a robot with a scan-to-command latency and acceleration limits. Measured
+# trained with those conditions fixed (they hold for the selection too):
+#   rosrun wallfollow_rl train_fast --preset experiments/presets/previous_action_real.yaml \
+#       --latency 0.1 --accel-limits --seed S --out DIR
+
+# How train.launch and train_fast train this preset unless told.
+training:
+  episodes: 10000
+  select_every: 100
+  select_margin: 0
+  world: training
+  select_worlds: "gen:3000-3005,polygon:3000-3002,pillars:3000-3002,clutter:3000-3002,furniture:3000-3002,floorplan:3000-3002,curved:3000-3002"
+  randomise:
+    scan_rate: [5, 10]
+
+decision: on_state_change    # one update per change of the discrete state (semi-Markov)
+discount: per_decision
+alpha: 0.1
+gamma: 0.95
+linear_speed: 0.2
+
+state:
+  diag_bound: 0.5
+  front_bounds: [0.6, 0.75]  # close from 0.6 m: a hard left begun there clears an inside corner
+  front_width: 0.4           # the front in a 0.4 m lane ahead (the robot's 0.31 m plus 5 cm a side)
+  heading_bounds: [-10.0, 10.0]
+  heading_when_front_close: false
+  heading_fit_radius: 0.3
+  previous_action: true    # the heading is the PD baseline's bearing of the nearest wall point
+
+actions:
+  hard_left: 1.82            # the Waffle Pi's limit: the 1-tile U-turn fits
+  slight_left: 0.4
+  slight_right: -0.4
+
+reward:
+  collision_reward: -100.0
+  graded: true               # in-band reward highest at d_w
+  mirror_close: true
+  front_weight: 0.0
+
+exploration:
+  epsilon_start: 0.9
+  epsilon_end: 0.1
+  temperature: 100.0
+
+episode:
+  end_on_collision: true
+  stuck_time: 30.0
+  time_limit: 120.0
+
+sarsa_lambda:
+  lambda: 0.9
+  replacing_traces: true
