@@ -150,6 +150,9 @@ private:
   // This wait for a command was reported to a connected controller's user once (no repeats: a
   // learner choosing its checkpoint keeps its connection and is silent for minutes).
   bool busy_wait_reported_ = false;
+  // When a cmd_vel publisher was last seen connected: the warning waits lockstep_warn_after from
+  // then too (a learner that just finished is not a missing controller).
+  ros::WallTime publisher_seen_wall_;
   MasterWatch master_watch_{ "simulator" };
   PrivateParams private_params_{ pnh_ };
   WallThrottle clock_throttle_{ 0.01 };

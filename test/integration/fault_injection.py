@@ -103,9 +103,10 @@ class Master:
         self.nodes.append(node)
         return node
 
-    def simulator(self):
+    def simulator(self, *extra):
         return self.start("simulator", ["rosrun", "wallfollow_rl", "simulator", "_world:=straight",
-                                        "_worlds_dir:=" + os.path.join(PKG, "worlds"), "_lockstep:=true"])
+                                        "_worlds_dir:=" + os.path.join(PKG, "worlds"), "_lockstep:=true"] +
+                          list(extra))
 
     def learner(self, out, episodes, *extra):
         return self.start("learner", ["rosrun", "wallfollow_rl", "learner", "_mode:=train", "_out:=" + out,

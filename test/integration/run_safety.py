@@ -51,7 +51,7 @@ class RunSafety(unittest.TestCase):
 
     def test_a_finished_run_resumed_trains_nothing_and_completes_a_killed_selection(self):
         self.master = fi.Master(PORT, self.tmp)
-        self.master.simulator()
+        simulator = self.master.simulator("_lockstep_warn_after:=1.0")
         out = os.path.join(self.tmp, "finished")
         self.assertEqual(self.master.learner(out, 4, "_checkpoint_every:=2", "__name:=first").wait(120), 0, self.logs())
         names = ["q_table.yaml", "checkpoint.yaml", "episodes.csv"]
@@ -75,7 +75,13 @@ class RunSafety(unittest.TestCase):
         last = read(os.path.join(out, "q_table_last.yaml"))
         rows = read(os.path.join(out, "episodes.csv"))
         resumed = self.master.learner(out, 4, "_resume:=true", "__name:=completing", *select)
+        self.assertTrue(resumed.wait_for(r"checkpoint selection: driving", 120), self.logs())
+        during = len(simulator.text())
         self.assertEqual(resumed.wait(180), 0, self.logs())
+        # The simulator waited for the selecting learner (connected, silent) without a warning.
+        waited = simulator.text()[during:]
+        self.assertNotIn("lockstep: no cmd_vel", waited, self.logs())
+        self.assertIn("waiting for the connected controller's cmd_vel", simulator.text(), self.logs())
         self.assertIn("its final table was not written: writing it", resumed.text())
         self.assertNotRegex(resumed.text(), r"episode 5\b")
         self.assertIn("selection:", read(os.path.join(out, "q_table.yaml")).decode())

@@ -223,9 +223,11 @@ LoopPass SimulatorRos::lockstepPass(ros::WallDuration wait)
     ROS_DEBUG_STREAM_NAMED(kLog, "new cmd_vel publisher: scan of t=" << sim_->time() << " sent again");
     return LoopPass::kBusy;
   }
-  else if ((ros::WallTime::now() - out_->lastScanWall()).toSec() >= params_.lockstep_warn_after &&
-           cmd_sub_.getNumPublishers() > 0)
+  else if (cmd_sub_.getNumPublishers() > 0)
   {
+    publisher_seen_wall_ = ros::WallTime::now();
+    if ((publisher_seen_wall_ - out_->lastScanWall()).toSec() < params_.lockstep_warn_after)
+      return queued ? LoopPass::kBusy : LoopPass::kIdle;
     // A controller is connected and busy (a learner choosing its checkpoint): said once, not warned.
     if (!busy_wait_reported_)
     {
@@ -235,7 +237,8 @@ LoopPass SimulatorRos::lockstepPass(ros::WallDuration wait)
                                       << " s (said once a wait)");
     }
   }
-  else if ((ros::WallTime::now() - out_->lastScanWall()).toSec() >= params_.lockstep_warn_after &&
+  else if ((ros::WallTime::now() - std::max(out_->lastScanWall(), publisher_seen_wall_)).toSec() >=
+               params_.lockstep_warn_after &&
            wait_throttle_.ready())
   {
     ROS_WARN_STREAM_NAMED(kLog, "lockstep: no cmd_vel for "
