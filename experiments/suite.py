@@ -167,6 +167,9 @@ def main(argv=None):
     ap.add_argument("--conditions", help="comma-separated: only these of the suite's conditions")
     ap.add_argument("--world-sets", help="comma-separated: only these of the suite's world sets")
     ap.add_argument("--trajectories", action="store_true", help="write every evaluation's trajectory CSV")
+    ap.add_argument("--pd-actions", action="store_true",
+                    help="also drive the PD restricted to the default preset's five actions (train_fast --controller "
+                    "pd_actions): what the action set allows, a column beside the PD")
     ap.add_argument("--bin-dir", help="where train_fast is (default: PATH, then rosrun)")
     args = ap.parse_args(argv)
     global BIN_DIR
@@ -207,6 +210,8 @@ def main(argv=None):
         for ws in suite["world_sets"]:
             for cond in suite["conditions"]:
                 jobs.append((("pd", None), ws, cond, None))
+                if args.pd_actions:
+                    jobs.append((("pd_actions", None), ws, cond, None))
                 for (v, s), table in tables.items():
                     jobs.append(((v, s), ws, cond, table))
         results = {}
@@ -227,6 +232,9 @@ def main(argv=None):
         print("\n### %s (%s, %g s from every start)\n" % (cond, os.path.basename(suite["path"]), suite["seconds"]))
         head = "| world set | starts | PD: crash-free | band | error |"
         rule = "|---|---|---|---|---|"
+        if args.pd_actions:
+            head += " PD on the actions: crash-free | band | error |"
+            rule += "---|---|---|"
         for v in variants:
             head += " %s (%d seeds): crash-free | band | error | targets |" % (v, len(seeds))
             rule += "---|---|---|---|"
@@ -238,6 +246,10 @@ def main(argv=None):
                 continue
             row = "| %s | %d | %.1f %% | %.1f %% | %.3f m |" % (ws, pd["starts"], pd["crash_free"], pd["band"], pd["error"])
             entry = {"condition": cond, "world_set": ws, "pd": pd, "variants": {}}
+            if args.pd_actions:
+                pa = results.get((("pd_actions", None), ws, cond))
+                row += " %.1f %% | %.1f %% | %.3f m |" % (pa["crash_free"], pa["band"], pa["error"]) if pa else " - | - | - |"
+                entry["pd_actions"] = pa
             for v in variants:
                 rs = [results[((v, s), ws, cond)] for s in seeds if ((v, s), ws, cond) in results]
                 if not rs:

@@ -41,6 +41,20 @@ TEST_F(Suite, PrintsThePdAndEachVariantPerWorldSetAndCondition)
   }
   EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / "results.json"));
   EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / "default" / "seed_1" / "q_table.yaml"));
+  EXPECT_EQ(table.find("PD on the actions"), std::string::npos) << table;
+}
+
+TEST_F(Suite, PdActionsAddsThePdOnTheTablesActionsBesideThePd)
+{
+  const std::string suite = writeSuite("seconds: 5\nworld_sets:\n  u_turn: u_turn\nconditions:\n  10hz: []\n");
+  ASSERT_EQ(run("--suite " + suite + " --out " + (dir_ / "out").string() +
+                " --variants default --seeds 1 --episodes 2 --pd-actions"),
+            0)
+      << readFile(dir_ / "err.txt");
+  const std::string table = readFile(dir_ / "out.txt");
+  EXPECT_NE(table.find("PD on the actions: crash-free"), std::string::npos) << table;
+  EXPECT_NE(readFile(dir_ / "out" / "results.json").find("\"pd_actions\": {"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / "eval" / "pd_actions"));
 }
 
 TEST_F(Suite, BadUsageIsRejected)
