@@ -85,7 +85,8 @@ set(LEARN_CORE_SOURCES
   src/core/learning/state_space.cpp
   src/core/learning/reward.cpp
   src/core/learning/exploration.cpp
-  src/core/io/q_table_io.cpp
+  src/core/learning/q_table_file.cpp
+  src/core/learning/table_config.cpp
   src/core/io/text_file.cpp
   src/core/io/yaml_reader.cpp
   src/core/io/atomic_write.cpp
@@ -424,7 +425,7 @@ if(CATKIN_ENABLE_TESTING)
 
   # One gtest per core class; the ones reading config/ get the source directory.
   foreach(t state_space actions reward exploration q_table episode_tracker watched_states agent
-            agent_config hand_table episode_log start_selector training_eta)
+            agent_config hand_table episode_log start_selector training_eta yaml_reader table_config)
     catkin_add_gtest(test_${t} test/unit/test_${t}.cpp)
     target_link_libraries(test_${t} wallfollow_rl_core gtest_main)
     target_compile_definitions(test_${t} PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -20,6 +20,9 @@
 namespace wallfollow_rl
 {
 
+struct QTableFile;      // q_table_file.hpp
+struct QTableMetadata;  // q_table_file.hpp
+
 enum class DecisionMode
 {
   // A decision and an update on every scan (the paper's section III.I).

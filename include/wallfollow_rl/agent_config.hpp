@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "wallfollow_rl/agent.hpp"
-#include "wallfollow_rl/checkpoint_selection.hpp"
 #include "wallfollow_rl/sim_randomisation.hpp"
+#include "wallfollow_rl/yaml_reader.hpp"
 
 namespace wallfollow_rl
 {
@@ -22,6 +22,15 @@ namespace wallfollow_rl
 // sections: strategySectionNames). Throws std::runtime_error naming `source` and the field.
 AgentConfig agentConfigFromYaml(const YAML::Node& root, const std::string& source,
                                 const std::set<std::string>& also_allowed = {});
+// The same from a map of a file being read (a Q-table's `config`: complete(), every key needed);
+// finishes `top`.
+AgentConfig agentConfigFrom(YamlMap top, const std::set<std::string>& also_allowed);
+
+// The margin train_fast --select-margin and the learner's ~select_margin use unless told: 3 % of
+// the selection starts (4 of the 139 of gen:3000-3019), chosen on the validation worlds against 0
+// and 2 % (docs/results.md). It keeps the time in band of a run whose safest checkpoint rides the
+// corridor offset (seed 8 of the default: 23 % in band where a checkpoint 4 starts short keeps 74 %).
+constexpr double kDefaultSelectionMargin = 0.03;
 
 // How a preset is trained when the command line does not say (train.launch episodes:=,
 // select_every:= and select_margin:=, train_fast --episodes, --select-every and --select-margin):
@@ -41,6 +50,8 @@ struct TrainingRecipe
 // select_worlds (strings) and randomise (a map of latency, dropout, scan_rate: [MIN, MAX], and
 // accel_limits: a chance), nothing else. Throws std::runtime_error naming `source` and the field.
 TrainingRecipe trainingRecipeFromYaml(const YAML::Node& root, const std::string& source);
+// The same from the map `training` itself; finishes it.
+TrainingRecipe trainingRecipeFrom(YamlMap training);
 
 // The extra parameters of strategy `algorithm`: the map at root[algorithm] (numbers; booleans
 // become 1 and 0). Empty when there is no such section.
@@ -62,45 +73,11 @@ YAML::Node loadYamlFile(const std::string& path);
 // Copies every key of the map `overlay` into `base`, merging nested maps (an overlay key wins).
 void overlayYaml(YAML::Node base, const YAML::Node& overlay);
 
-// Every setting, flattened ("reward.collision_reward" -> "-100"), for the Q-table metadata.
+// Every setting, flattened ("reward.collision_reward" -> "-100", "strategy.lambda" for the
+// strategy's section), to compare a table's configuration with a run's.
 std::map<std::string, std::string> describeAgentConfig(const AgentConfig& config);
 
 const char* decisionModeName(DecisionMode mode);
 const char* discountModeName(DiscountMode mode);
-
-// The discretiser a table was trained with, from its metadata's "state.*" hyperparameters (as
-// written by describeAgentConfig). A table must be driven with the sectors and bounds it learned
-// on: a greedy run that used the preset's instead would silently map scans to other states.
-// Keys the metadata lacks (hand-written tables, older files) keep `fallback`'s values. Throws
-// std::runtime_error naming `source` for a value that does not parse.
-// The action speeds a table was trained with (its hyperparameters' actions.* keys; the paper's
-// where none is stored), over `fallback`'s linear speed.
-ActionConfig actionConfigFromMetadata(const std::map<std::string, std::string>& hyperparameters,
-                                      const ActionConfig& fallback, const std::string& source);
-
-StateConfig stateConfigFromMetadata(const std::map<std::string, std::string>& hyperparameters,
-                                    const StateConfig& fallback, const std::string& source);
-
-// How a stored table is used by a run that learns on it.
-enum class TableUse
-{
-  kStart,   // the starting table of a new training run: its Q-values need its states and actions
-  kResume,  // a checkpoint the run continues: it must go on exactly as the run that wrote it
-};
-
-// Why a table whose metadata stores `stored` cannot be used as `use` by a run configured as
-// `requested` (with `strategy_described`: its strategy's describe()), one entry per setting:
-// "state.right_bounds: the table has [0.35, 0.45], this run asks for [0.3, 0.5]" ("none" for a
-// setting one side lacks). kStart compares the state space and the actions (the table's, with
-// absent keys read as stateConfigFromMetadata does); kResume every stored setting. Empty when the
-// table fits. Throws std::runtime_error naming `source` when the stored state space is invalid.
-std::vector<std::string> tableConflicts(const std::map<std::string, std::string>& stored, const AgentConfig& requested,
-                                        const std::map<std::string, std::string>& strategy_described, TableUse use,
-                                        const std::string& source);
-
-// Throws std::runtime_error naming `source` and every conflict of tableConflicts, with what to do.
-void checkTableFits(const std::map<std::string, std::string>& stored, const AgentConfig& requested,
-                    const std::map<std::string, std::string>& strategy_described, TableUse use,
-                    const std::string& source);
 
 }  // namespace wallfollow_rl

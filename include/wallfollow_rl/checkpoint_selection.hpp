@@ -13,8 +13,9 @@
 #include <vector>
 
 #include "wallfollow_rl/agent.hpp"
+#include "wallfollow_rl/agent_config.hpp"
 #include "wallfollow_rl/greedy_runs.hpp"
-#include "wallfollow_rl/q_table.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 #include "wallfollow_rl/world.hpp"
 
 namespace wallfollow_rl
@@ -39,11 +40,6 @@ struct CheckpointScore
 // std::invalid_argument for an empty list or a margin outside [0, 1].
 std::size_t chooseCheckpoint(const std::vector<CheckpointScore>& scores, double margin);
 
-// The margin train_fast --select-margin and the learner's ~select_margin use unless told: 3 % of
-// the selection starts (4 of the 139 of gen:3000-3019), chosen on the validation worlds against 0
-// and 2 % (docs/results.md). It keeps the time in band of a run whose safest checkpoint rides the
-// corridor offset (seed 8 of the default: 23 % in band where a checkpoint 4 starts short keeps 74 %).
-constexpr double kDefaultSelectionMargin = 0.03;
 
 // When the checkpoints are taken: every `every` episodes from `from` on (from < 0: half of
 // `total`), and after the last of `total`; train_fast and the learner node share it so that they

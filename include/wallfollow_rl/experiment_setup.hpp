@@ -1,6 +1,6 @@
 // The set-up every learning run shares (the learner node, train_fast, learn_from_bag): parameters
 // -> AgentConfig -> update strategy -> starting table (checked against the run) -> the
-// hyperparameters its tables store. ROS-free: the strategy comes from the StrategyLoader given.
+// configuration its tables store. ROS-free: the strategy comes from the StrategyLoader given.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -15,7 +15,7 @@
 
 #include "wallfollow_rl/agent.hpp"
 #include "wallfollow_rl/agent_config.hpp"
-#include "wallfollow_rl/q_table.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 #include "wallfollow_rl/strategy_loader.hpp"
 
 namespace wallfollow_rl
@@ -31,7 +31,7 @@ struct ExperimentRequest
   std::string table;                      // the starting table (a path); empty: a fresh one
   TableUse table_use = TableUse::kStart;  // kResume: `table` is a checkpoint this run continues
   // False: the run only drives `table` greedily, with the discretiser and actions it was trained
-  // with (stateConfigFromMetadata); nothing is checked. True: the table's stored settings rule
+  // with (its stored configuration); nothing is checked. True: the table's stored settings rule
   // (checkTableFits), and a conflict is an error.
   bool learns = true;
   double initial_q = 0.0;  // every value of a fresh table
@@ -45,12 +45,14 @@ struct Experiment
   std::optional<QTableFile> start;           // the table to begin with; none: zeros
   // The table's discretiser or actions were taken over the parameters' (learns false only).
   bool settings_from_table = false;
-  // Every setting (describeAgentConfig) and the strategy's parameters (describe()): the
-  // hyperparameters of the tables the run writes.
-  std::map<std::string, std::string> hyperparameters;
+  // The parameters' training recipe (their `training` map); a driver's own flags may change it.
+  TrainingRecipe recipe;
+  // `config` with the strategy's parameters (withStrategyParameters): what its tables store.
+  AgentConfig stored;
 
-  // A table's metadata: algorithm, package version, seed and hyperparameters; the caller adds the
-  // world, the episodes and the simulator seed.
+  // A table's metadata: algorithm, package version, seed and configuration (`stored`, `recipe`,
+  // the default scan rate and robot); the caller adds the world, the episodes and the simulator
+  // seed, and sets the recipe, scan rate and model it ran with.
   QTableMetadata metadata(const std::string& package_version) const;
 };
 

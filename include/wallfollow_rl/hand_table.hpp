@@ -2,7 +2,7 @@
 // state has 1.0, the others 0.0, so greedy driving from it needs nothing special.
 #pragma once
 
-#include "wallfollow_rl/q_table.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 
 namespace wallfollow_rl
 {

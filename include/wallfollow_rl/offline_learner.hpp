@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "wallfollow_rl/agent.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 #include "wallfollow_rl/q_table.hpp"
 #include "wallfollow_rl/update_strategy.hpp"
 

@@ -18,4 +18,11 @@ std::string textProblem(const std::string& text, std::size_t max_bytes, const st
 // before reading) or textProblem's binary message.
 std::string readTextFile(const std::string& path, std::size_t max_bytes, const std::string& kind, std::string* text);
 
+// Shortest decimal text that reads back to exactly `v` (tables round-trip bit for bit).
+std::string formatDouble(double v);
+
+// Atomic: a temporary file in the same directory, fsync, rename, fsync of the directory, so a
+// crash or Ctrl-C leaves either the old or the new file, never half of one.
+void writeFileAtomically(const std::string& path, const std::string& contents);
+
 }  // namespace wallfollow_rl

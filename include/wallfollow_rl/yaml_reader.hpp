@@ -7,9 +7,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstddef>
+#include <limits>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace wallfollow_rl
 {
@@ -45,7 +48,7 @@ private:
 // The 1-based line of `node` in the text it was parsed from; 0 for a node built in memory.
 int lineOf(const YAML::Node& node);
 
-// Reads one file of one kind and raises its errors.
+// Reads one file of one kind and raises its errors (the typed reading of its maps: YamlMap).
 class YamlReader
 {
 public:
@@ -82,5 +85,158 @@ private:
   std::string prefix_;
   std::size_t max_bytes_;
 };
+
+// The values a number may take: [min, max], the lower end open with above().
+class Range
+{
+public:
+  static Range any()
+  {
+    return Range(-kInf, kInf, false);
+  }
+  static Range atLeast(double min)
+  {
+    return Range(min, kInf, false);
+  }
+  static Range above(double min)
+  {
+    return Range(min, kInf, true);
+  }
+  static Range between(double min, double max)
+  {
+    return Range(min, max, false);
+  }
+  // (min, max]
+  static Range aboveUpTo(double min, double max)
+  {
+    return Range(min, max, true);
+  }
+  bool holds(double v) const
+  {
+    return (open_min_ ? v > min_ : v >= min_) && v <= max_;
+  }
+  // ">= 1", "> 0", "between 0 and 1", "in (0, 0.26]"; "" for any().
+  std::string text() const;
+
+private:
+  static constexpr double kInf = std::numeric_limits<double>::infinity();
+  Range(double min, double max, bool open_min) : min_(min), max_(max), open_min_(open_min)
+  {
+  }
+  double min_;
+  double max_;
+  bool open_min_;
+};
+
+// One map of a file, read key by key with typed getters in the manner of flatland's YamlReader:
+// a getter without a fallback needs its key, one with a fallback returns it for an absent key,
+// and finish() makes every key the getters did not ask for an error ("unknown key 'state.x'").
+// Errors name the file, the line and the field ("state.right_bounds[1]"). A map of a complete
+// file (complete()) needs every key, also those the getters give a fallback for.
+class YamlMap
+{
+public:
+  // `node`: a map, or null/undefined for a map without keys (an absent section); anything else is
+  // an error "'PATH' must be a map". `path`: how fields of this map are named ("state"; "" at the
+  // top level).
+  YamlMap(YamlReader reader, const YAML::Node& node, std::string path = std::string());
+
+  // This map and its sub maps with every key required (a Q-table's configuration).
+  YamlMap& complete()
+  {
+    complete_ = true;
+    return *this;
+  }
+  bool isComplete() const
+  {
+    return complete_;
+  }
+  bool has(const std::string& key) const;
+  // The field's full name: "state.right_bounds" (the key alone at the top level).
+  std::string field(const std::string& key) const;
+  // The raw node of `key` (undefined when absent), counted as read.
+  YAML::Node node(const std::string& key);
+  const YAML::Node& node() const
+  {
+    return node_;
+  }
+  // Every key of the map, in file order, counted as read (a map whose keys are data).
+  std::vector<std::string> keys();
+
+  double number(const std::string& key, Range range = Range::any());
+  double number(const std::string& key, double fallback, Range range = Range::any());
+  // A whole number in `range` (and within +-1e9).
+  long long integer(const std::string& key, Range range = Range::any());
+  long long integer(const std::string& key, long long fallback, Range range = Range::any());
+  // true or false (also yes/no, on/off); a number or any other word is an error.
+  bool boolean(const std::string& key);
+  bool boolean(const std::string& key, bool fallback);
+  std::string string(const std::string& key);
+  std::string string(const std::string& key, const std::string& fallback);
+  // One of the named values: "'decision' must be every_step or on_state_change, got 'x'".
+  template <typename T>
+  T choice(const std::string& key, const std::vector<std::pair<std::string, T>>& options);
+  template <typename T>
+  T choice(const std::string& key, const std::vector<std::pair<std::string, T>>& options, T fallback);
+  // A list of exactly `size` numbers, each in `range`; size 0: of any length >= `min_size`.
+  std::vector<double> numberList(const std::string& key, std::size_t size, Range range = Range::any(),
+                                 std::size_t min_size = 0);
+  std::vector<double> numberList(const std::string& key, std::size_t size, const std::vector<double>& fallback,
+                                 Range range = Range::any(), std::size_t min_size = 0);
+  // The map at `key` (a map without keys when absent and not complete()); finish() it too.
+  YamlMap subMap(const std::string& key);
+
+  // Every key of the map must have been read: the first one not is an error naming it, with
+  // `known` (e.g. "state, actions or reward") after it when given.
+  void finish(const std::string& known = std::string()) const;
+
+  // An error at `key` of this map (its line when present, the map's otherwise).
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  const YamlReader& reader() const
+  {
+    return reader_;
+  }
+
+private:
+  // The key's node, counted as read; undefined when absent (an error when complete()).
+  YAML::Node take(const std::string& key);
+  double numberOf(const YAML::Node& n, const std::string& field, Range range) const;
+  std::string optionNames(const std::vector<std::string>& names) const;
+
+  YamlReader reader_;
+  YAML::Node node_;
+  std::string path_;
+  bool complete_ = false;
+  std::set<std::string> read_;
+};
+
+template <typename T>
+T YamlMap::choice(const std::string& key, const std::vector<std::pair<std::string, T>>& options)
+{
+  const YAML::Node n = take(key);
+  const std::string value = n.IsScalar() ? n.Scalar() : std::string();
+  std::vector<std::string> names;
+  for (const auto& option : options)
+  {
+    if (option.first == value)
+    {
+      return option.second;
+    }
+    names.push_back(option.first);
+  }
+  reader_.fail(n.IsDefined() ? n : node_, field(key),
+               "'" + field(key) + "' must be " + optionNames(names) + ", got '" + value + "'");
+}
+
+template <typename T>
+T YamlMap::choice(const std::string& key, const std::vector<std::pair<std::string, T>>& options, T fallback)
+{
+  if (!complete_ && !has(key))
+  {
+    read_.insert(key);
+    return fallback;
+  }
+  return choice(key, options);
+}
 
 }  // namespace wallfollow_rl

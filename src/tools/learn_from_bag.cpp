@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "wallfollow_rl/agent_config.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 #include "wallfollow_rl/bag_steps.hpp"
 #include "wallfollow_rl/experiment_setup.hpp"
 #include "wallfollow_rl/offline_learner.hpp"
@@ -174,13 +175,9 @@ int run(const Options& o)
   std::string bags;
   for (const std::string& b : o.bags)
     bags += (bags.empty() ? "" : ",") + b;
-  md.hyperparameters["offline.source_bags"] = bags;
-  md.hyperparameters["offline.source"] = data.source;
-  md.hyperparameters["offline.sweeps"] = std::to_string(o.sweeps);
-  md.hyperparameters["offline.steps"] = std::to_string(data.steps.size());
-  md.hyperparameters["offline.epsilon"] = wf::formatDouble(oc.epsilon);
-  md.hyperparameters["offline.preset"] = preset_path;
-  md.hyperparameters["offline.initial_q"] = o.table.empty() ? wf::formatDouble(o.initial_q) : o.table;
+  md.note = "offline: source_bags " + bags + "; source " + data.source + "; sweeps " + std::to_string(o.sweeps) +
+            "; steps " + std::to_string(data.steps.size()) + "; epsilon " + wf::formatDouble(oc.epsilon) +
+            "; preset " + preset_path + "; initial_q " + (o.table.empty() ? wf::formatDouble(o.initial_q) : o.table);
   wf::saveQTable(o.out, learner.tableFile(md));
 
   std::printf(

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "wallfollow_rl/hand_table.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 
 int main(int argc, char** argv)
 {

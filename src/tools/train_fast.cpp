@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "wallfollow_rl/agent_config.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 #include "wallfollow_rl/experiment_setup.hpp"
 #include "wallfollow_rl/episode_log.hpp"
 #include "wallfollow_rl/in_process_trainer.hpp"
@@ -759,6 +760,8 @@ int run(Options o)
   md.episodes_done = o.episodes;
   md.episodes_total = o.episodes;
   md.sim_seed = static_cast<std::uint64_t>(sim_seed);
+  md.config.recipe = { o.episodes, o.select_every, o.select_margin, o.world, o.select_worlds, o.randomise };
+  md.config.scan_rate = o.scan_rate;
 
   std::unique_ptr<Selection> selection;
   if (o.select_every > 0 && o.episodes > 0)

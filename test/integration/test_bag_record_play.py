@@ -128,10 +128,10 @@ class BagRecordPlay(unittest.TestCase):
             with open(path) as f:
                 tables.append(yaml.safe_load(f))
         self.assertEqual(tables[0], tables[1])
-        hyper = tables[0]['metadata']['hyperparameters']
-        self.assertEqual(str(hyper['offline.sweeps']), '3')
-        self.assertEqual(hyper['offline.source'], 'transition')
-        self.assertIn('state.diag_bound', hyper)
+        note = tables[0]['metadata']['note']
+        self.assertIn('sweeps 3;', note)
+        self.assertIn('source transition;', note)
+        self.assertIn('diag_bound', tables[0]['config']['state'])
         # A bad bag: one clear error, non-zero exit.
         bad = os.path.join(self.dir, 'not_a.bag')
         with open(bad, 'w') as f:

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "wallfollow_rl/EpisodeStats.h"
+#include "wallfollow_rl/q_table_file.hpp"
 #include "wallfollow_rl/episode_log.hpp"
 #include "wallfollow_rl/q_table.hpp"
 
@@ -69,7 +70,7 @@ TEST(TrainEndToEnd, TableAndStatistics)
   EXPECT_EQ(table.metadata.episodes_done, episodes);
   EXPECT_EQ(table.metadata.world, "paper");
   EXPECT_EQ(table.metadata.seed, 3U);
-  EXPECT_EQ(table.metadata.hyperparameters.at("sarsa_lambda.lambda"), "0.9");
+  EXPECT_EQ(table.metadata.config.agent.strategy.extra.at("lambda"), 0.9);
   EXPECT_FALSE(table.table == QTable()) << "training changed nothing";
 
   std::ifstream csv(out + "/episodes.csv");

@@ -10,6 +10,7 @@
 
 #include "scratch_dir.hpp"
 #include "wallfollow_rl/Transition.h"
+#include "wallfollow_rl/q_table_file.hpp"
 #include "wallfollow_rl/q_table.hpp"
 
 namespace wallfollow_rl
@@ -104,7 +105,7 @@ TEST_F(UserStrategy, TrainsWithTrainFastAndItsOwnParameter)
       << output();
   const QTableFile file = loadQTable(table);
   EXPECT_EQ(file.metadata.algorithm, "counting_q");
-  EXPECT_EQ(file.metadata.hyperparameters.at("counting_q.increment"), "0.5");
+  EXPECT_EQ(file.metadata.config.agent.strategy.extra.at("increment"), 0.5);
   // Only the plugin's rule fills a table with positive multiples of 0.5 (the rewards are not).
   const double sum = sumOf(file.table);
   EXPECT_GT(sum, 0.0);
@@ -131,7 +132,7 @@ TEST_F(UserStrategy, LearnsFromABagWithLearnFromBagAndItsOwnParameter)
   EXPECT_NE(output().find("counting_q, 3 sweeps: 10 updates/sweep"), std::string::npos) << output();
   const QTableFile file = loadQTable(table);
   EXPECT_EQ(file.metadata.algorithm, "counting_q");
-  EXPECT_EQ(file.metadata.hyperparameters.at("counting_q.increment"), "0.25");
+  EXPECT_EQ(file.metadata.config.agent.strategy.extra.at("increment"), 0.25);
   // 3 sweeps x 10 updates x 0.25, each step's pair once per sweep (sums of quarters are exact).
   EXPECT_EQ(sumOf(file.table), 7.5);
   EXPECT_EQ(file.table.at(0, 0), 0.75);

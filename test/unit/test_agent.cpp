@@ -5,6 +5,7 @@
 
 #include "scan_fixtures.hpp"
 #include "wallfollow_rl/agent.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 #include "wallfollow_rl/builtin_strategies.hpp"
 
 namespace wallfollow_rl

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "wallfollow_rl/agent_config.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 #include "wallfollow_rl/state_space.hpp"
 #include "wallfollow_rl/yaml_reader.hpp"
 
@@ -125,7 +126,10 @@ TEST(AgentConfig, RejectsUnknownAndMalformedKeys)
             std::string::npos);
   EXPECT_NE(errorOf("episode: {end_on_collision: maybe}").find("true or false"), std::string::npos);
   EXPECT_NE(errorOf("reward: {mirror_close: 1.5}").find("reward.mirror_close"), std::string::npos);
-  EXPECT_NE(errorOf("seed: -3").find("non-negative integer"), std::string::npos);
+  EXPECT_NE(errorOf("seed: -3").find("'seed' must be an integer >= 0"), std::string::npos);
+  // A boolean is no number, and a number no boolean.
+  EXPECT_NE(errorOf("alpha: true").find("'alpha' must be a number, got 'true'"), std::string::npos);
+  EXPECT_NE(errorOf("reward: {graded: 1}").find("'reward.graded' must be true or false"), std::string::npos);
   EXPECT_NE(errorOf("gama: 0.9").find("p.yaml"), std::string::npos);
 }
 
@@ -175,154 +179,38 @@ TEST(AgentConfig, DescribeFlattensEverySetting)
   EXPECT_EQ(d.at("strategy.lambda"), "0.5");
 }
 
-TEST(AgentConfig, StateConfigComesBackFromTableMetadata)
+TEST(AgentConfig, DescribeHasEverySettingWhetherSetOrNot)
 {
-  AgentConfig trained;
-  trained.state.diag_bound = 0.8;
-  trained.state.front = Sector{ -25.0, 25.0 };
-  const auto hp = describeAgentConfig(trained);
-  StateConfig fallback;
-  fallback.diag_bound = 0.3;
-  const StateConfig got = stateConfigFromMetadata(hp, fallback, "t.yaml");
-  EXPECT_DOUBLE_EQ(got.diag_bound, 0.8);
-  EXPECT_DOUBLE_EQ(got.front.from_deg, -25.0);
-  EXPECT_DOUBLE_EQ(got.front.to_deg, 25.0);
-  // A table without state metadata (hand-written) has the paper's states, not the fallback's.
-  EXPECT_DOUBLE_EQ(stateConfigFromMetadata({}, fallback, "t.yaml").diag_bound, StateConfig().diag_bound);
-  // A malformed value names the file.
-  try
+  // Format 2 stores every setting: nothing is left out because it has its default.
+  const auto d = describeAgentConfig(AgentConfig());
+  for (const char* key : { "actions.hard_left", "actions.straight", "state.front_width", "state.heading_bounds",
+                           "state.heading_fit_radius", "state.right_bounds_front_close", "reward.graded",
+                           "reward.clearance" })
   {
-    stateConfigFromMetadata({ { "state.diag_bound", "[1, 2" } }, fallback, "t.yaml");
-    FAIL() << "expected an error";
+    EXPECT_EQ(d.count(key), 1U) << key;
   }
-  catch (const std::runtime_error& e)
-  {
-    EXPECT_NE(std::string(e.what()).find("t.yaml"), std::string::npos) << e.what();
-  }
-}
-
-TEST(AgentConfig, ActionSpeedsArePresetOptionsStoredOnlyWhenChanged)
-{
-  const AgentConfig c = agentConfigFromYaml(YAML::Load("actions: {hard_left: 1.82}"), "p.yaml");
-  EXPECT_DOUBLE_EQ(c.action.angular[kHardLeft], 1.82);
-  EXPECT_DOUBLE_EQ(c.action.angular[kSlightLeft], M_PI / 4.0);
-  const auto hp = describeAgentConfig(c);
-  EXPECT_EQ(hp.at("actions.hard_left"), "1.82");
-  EXPECT_EQ(hp.count("actions.slight_left"), 0U);
-  EXPECT_EQ(describeAgentConfig(AgentConfig()).count("actions.hard_left"), 0U);
-  // A table's stored speeds rule; where none is stored, the paper's, whatever the fallback says.
-  ActionConfig fallback;
-  fallback.angular[kHardRight] = -1.0;
-  EXPECT_DOUBLE_EQ(actionConfigFromMetadata(hp, fallback, "t.yaml").angular[kHardLeft], 1.82);
-  EXPECT_DOUBLE_EQ(actionConfigFromMetadata(hp, fallback, "t.yaml").angular[kHardRight], -M_PI / 2.0);
-  EXPECT_THROW(actionConfigFromMetadata({ { "actions.hard_left", "fast" } }, fallback, "t.yaml"), std::runtime_error);
+  EXPECT_EQ(d.at("state.heading_bounds"), "[]");
+  EXPECT_EQ(agentConfigFromYaml(YAML::Load("actions: {hard_left: 1.82}"), "p.yaml").action.angular[kHardLeft], 1.82);
   EXPECT_THROW(agentConfigFromYaml(YAML::Load("actions: {hard_up: 1.0}"), "p.yaml"), std::exception);
 }
 
 TEST(AgentConfig, ActionSpeedsOutsideTheRobotsLimitsAreErrors)
 {
   // A NaN turn once livelocked train.launch; speeds the robot cannot drive were accepted.
-  EXPECT_NE(errorOf("actions: {hard_left: .nan}").find("line 1: 'actions.hard_left' must be within +-1.82 rad/s"),
+  EXPECT_NE(errorOf("actions: {hard_left: .nan}").find("line 1: 'actions.hard_left' must be a number, got '.nan'"),
             std::string::npos)
       << errorOf("actions: {hard_left: .nan}");
   EXPECT_NE(errorOf("actions: {hard_left: 100}").find("'actions.hard_left' must be within +-1.82 rad/s"),
             std::string::npos);
   EXPECT_NE(errorOf("actions: {hard_right: -1.83}").find("'actions.hard_right'"), std::string::npos);
-  for (const char* speed : { "-0.2", "0", "5", ".nan", "0.27" })
+  EXPECT_NE(errorOf("linear_speed: .nan").find("'linear_speed' must be a number"), std::string::npos);
+  for (const char* speed : { "-0.2", "0", "5", "0.27" })
   {
     EXPECT_NE(errorOf(std::string("linear_speed: ") + speed).find("'linear_speed' must be in (0, 0.26] m/s"),
               std::string::npos)
         << speed;
   }
   EXPECT_EQ(errorOf("linear_speed: 0.26\nactions: {hard_left: 1.82, hard_right: -1.82}"), "");
-  // A table that stores speeds beyond them is refused where it is loaded.
-  EXPECT_THROW(actionConfigFromMetadata({ { "actions.hard_left", "100" } }, ActionConfig(), "t.yaml"), ConfigError);
-  EXPECT_THROW(actionConfigFromMetadata({ { "linear_speed", "5" } }, ActionConfig(), "t.yaml"), ConfigError);
-}
-
-TEST(AgentConfig, ATablesStoredLinearSpeedRulesWhereItIsDriven)
-{
-  ActionConfig preset;  // 0.2 m/s
-  EXPECT_DOUBLE_EQ(actionConfigFromMetadata({ { "linear_speed", "0.1" } }, preset, "t.yaml").linear_speed, 0.1);
-  EXPECT_DOUBLE_EQ(actionConfigFromMetadata({}, preset, "t.yaml").linear_speed, 0.2);
-  EXPECT_THROW(actionConfigFromMetadata({ { "linear_speed", "nan" } }, preset, "t.yaml"), ConfigError);
-}
-
-TEST(AgentConfig, CoarseFrontCloseBinsAreStoredOnlyWhenSetAndRuleWhereTheTableIsLoaded)
-{
-  AgentConfig plain;
-  EXPECT_EQ(describeAgentConfig(plain).count("state.right_bounds_front_close"), 0U);
-  AgentConfig trained;
-  trained.state.right_bounds = { 0.35, 0.45, 0.5, 0.55, 0.75 };
-  trained.state.right_bounds_front_close = { 0.35, 0.45, 0.55, 0.75 };
-  const auto hp = describeAgentConfig(trained);
-  EXPECT_EQ(hp.at("state.right_bounds_front_close"), "[0.35, 0.45, 0.55, 0.75]");
-  EXPECT_EQ(stateConfigFromMetadata(hp, StateConfig(), "t.yaml").right_bounds_front_close,
-            trained.state.right_bounds_front_close);
-  // A table trained without it has none, whatever the preset that loads it says.
-  EXPECT_TRUE(stateConfigFromMetadata(describeAgentConfig(plain), trained.state, "t.yaml")
-                  .right_bounds_front_close.empty());
-  EXPECT_EQ(agentConfigFromYaml(YAML::Load("state: {right_bounds: [0.3, 0.5], right_bounds_front_close: [0.5]}"),
-                                "p.yaml")
-                .state.right_bounds_front_close,
-            std::vector<double>{ 0.5 });
-}
-
-TEST(AgentConfig, AStoredStateSpaceWithoutHeadingHasNoneWhateverTheFallback)
-{
-  // The heading keys are written only for tables with a heading, so a table trained without one
-  // stays without one when the preset that loads it has a heading.
-  StateConfig with_heading;
-  with_heading.heading_bounds = { -10.0, 10.0 };
-  const StateConfig got = stateConfigFromMetadata(describeAgentConfig(AgentConfig()), with_heading, "t.yaml");
-  EXPECT_TRUE(got.heading_bounds.empty());
-  // Nor does a table that stores no state keys at all (the hand-written one: 60 states), and it has
-  // the paper's bins whatever the preset's are (the default preset's front is close from 0.6 m).
-  EXPECT_TRUE(
-      stateConfigFromMetadata({ { "rule", "front close: hard_left" } }, with_heading, "t.yaml").heading_bounds.empty());
-  StateConfig other_bins;
-  other_bins.front_bounds = { 0.6, 0.75 };
-  other_bins.heading_fit_radius = 0.3;
-  const StateConfig hand = stateConfigFromMetadata({ { "rule", "front close: hard_left" } }, other_bins, "t.yaml");
-  EXPECT_EQ(hand.front_bounds, StateConfig().front_bounds);
-  EXPECT_TRUE(StateSpace(hand).isPaperLayout());
-  // A table with a heading keeps it, bounds, sector and all.
-  AgentConfig trained;
-  trained.state.heading_bounds = { -20.0, -5.0, 5.0, 20.0 };
-  trained.state.heading_sector = Sector{ 240.0, 300.0 };
-  const StateConfig back = stateConfigFromMetadata(describeAgentConfig(trained), StateConfig(), "t.yaml");
-  EXPECT_EQ(back.heading_bounds, trained.state.heading_bounds);
-  EXPECT_DOUBLE_EQ(back.heading_sector.from_deg, 240.0);
-  EXPECT_EQ(StateSpace(back).numStates(), 300);
-  // The bearing (heading_fit_radius) is stored only when set: a heading table trained before it
-  // keeps the line fit whatever the preset that loads it says, one trained with it keeps it.
-  EXPECT_EQ(describeAgentConfig(trained).count("state.heading_fit_radius"), 0u);
-  StateConfig with_bearing = trained.state;
-  with_bearing.heading_fit_radius = 0.3;
-  EXPECT_EQ(stateConfigFromMetadata(describeAgentConfig(trained), with_bearing, "t.yaml").heading_fit_radius, 0.0);
-  trained.state.heading_fit_radius = 0.3;
-  EXPECT_DOUBLE_EQ(stateConfigFromMetadata(describeAgentConfig(trained), StateConfig(), "t.yaml").heading_fit_radius,
-                   0.3);
-  EXPECT_DOUBLE_EQ(
-      agentConfigFromYaml(YAML::Load("state: {heading_fit_radius: 0.25}"), "p.yaml").state.heading_fit_radius, 0.25);
-}
-
-TEST(AgentConfig, TheFrontLaneIsStoredOnlyWhenSet)
-{
-  // A table trained before state.front_width keeps the sector's minimum whatever the preset that
-  // loads it says; one trained with it keeps its width, with or without a heading.
-  AgentConfig before;
-  EXPECT_EQ(describeAgentConfig(before).count("state.front_width"), 0u);
-  StateConfig with_lane;
-  with_lane.front_width = 0.4;
-  EXPECT_EQ(stateConfigFromMetadata(describeAgentConfig(before), with_lane, "t.yaml").front_width, 0.0);
-  AgentConfig trained;
-  trained.state.front_width = 0.4;
-  EXPECT_EQ(describeAgentConfig(trained).at("state.front_width"), "0.4");
-  EXPECT_DOUBLE_EQ(stateConfigFromMetadata(describeAgentConfig(trained), StateConfig(), "t.yaml").front_width, 0.4);
-  trained.state.heading_bounds = { -10.0, 10.0 };
-  EXPECT_DOUBLE_EQ(stateConfigFromMetadata(describeAgentConfig(trained), StateConfig(), "t.yaml").front_width, 0.4);
-  EXPECT_DOUBLE_EQ(agentConfigFromYaml(YAML::Load("state: {front_width: 0.5}"), "p.yaml").state.front_width, 0.5);
 }
 
 TEST(AgentConfig, MissingFileNamesIt)
@@ -352,18 +240,24 @@ AgentConfig presetConfig(const std::string& name)
   return agentConfigFromYaml(loadYamlFile(kConfigDir + name + ".yaml"), name, kStrategySections);
 }
 
+TableConfig tableOf(const AgentConfig& agent)
+{
+  TableConfig t;
+  t.agent = agent;
+  return t;
+}
+
 TEST(TableConflicts, AResumedCheckpointMustContinueWithEveryStoredSetting)
 {
-  const AgentConfig run = presetConfig("default");
-  const std::map<std::string, std::string> strategy = { { "strategy.lambda", "0.9" } };
-  std::map<std::string, std::string> stored = describeAgentConfig(run);
-  stored["strategy.lambda"] = "0.9";
-  EXPECT_TRUE(tableConflicts(stored, run, strategy, TableUse::kResume, "c.yaml").empty());
+  AgentConfig run = presetConfig("default");
+  run.strategy.extra["lambda"] = 0.9;
+  const TableConfig stored = tableOf(run);
+  EXPECT_TRUE(tableConflicts(stored, run, TableUse::kResume, "c.yaml").empty());
 
   AgentConfig other = run;
   other.strategy.alpha = 0.2;
   other.state.right_bounds = { 0.3, 0.4, 0.5, 0.6, 0.7 };
-  const std::vector<std::string> c = tableConflicts(stored, other, strategy, TableUse::kResume, "c.yaml");
+  const std::vector<std::string> c = tableConflicts(stored, other, TableUse::kResume, "c.yaml");
   ASSERT_EQ(c.size(), 2U);
   EXPECT_EQ(c[0], "alpha: the table has 0.1, this run asks for 0.2");
   EXPECT_EQ(c[1].rfind("state.right_bounds: the table has [0.35, 0.45, 0.55, 0.75], this run asks for [0.3, 0.4", 0),
@@ -371,7 +265,7 @@ TEST(TableConflicts, AResumedCheckpointMustContinueWithEveryStoredSetting)
       << c[1];
   try
   {
-    checkTableFits(stored, other, strategy, TableUse::kResume, "c.yaml");
+    checkTableFits(stored, other, TableUse::kResume, "c.yaml");
     ADD_FAILURE() << "no error";
   }
   catch (const std::runtime_error& e)
@@ -380,49 +274,45 @@ TEST(TableConflicts, AResumedCheckpointMustContinueWithEveryStoredSetting)
     EXPECT_NE(what.find("c.yaml"), std::string::npos) << what;
     EXPECT_NE(what.find("alpha: the table has 0.1, this run asks for 0.2"), std::string::npos) << what;
   }
-  // A setting the checkpoint lacks (the preset added a strategy parameter) conflicts too.
-  EXPECT_EQ(
-      tableConflicts(stored, run, { { "strategy.lambda", "0.9" }, { "strategy.x", "1" } }, TableUse::kResume, "c.yaml"),
-      std::vector<std::string>{ "strategy.x: the table has none, this run asks for 1" });
+  // A parameter the checkpoint's strategy lacks (the preset added one) conflicts too.
+  AgentConfig more = run;
+  more.strategy.extra["x"] = 1.0;
+  EXPECT_EQ(tableConflicts(stored, more, TableUse::kResume, "c.yaml"),
+            std::vector<std::string>{ "strategy.x: the table has none, this run asks for 1" });
 }
 
 TEST(TableConflicts, AnInvalidStoredStateSpaceIsAnError)
 {
   const AgentConfig run = presetConfig("paper");
-  for (const std::string bounds : { "[0.45, 0.35, 0.55, 0.75]", "[0.35, nan, 0.55, 0.75]", "[]" })
+  for (const std::vector<double>& bounds : std::vector<std::vector<double>>{
+           { 0.45, 0.35, 0.55, 0.75 }, { 0.35, std::nan(""), 0.55, 0.75 }, {} })
   {
-    std::map<std::string, std::string> stored = describeAgentConfig(run);
-    stored["state.right_bounds"] = bounds;
-    EXPECT_THROW(tableConflicts(stored, run, {}, TableUse::kResume, "c.yaml"), std::runtime_error) << bounds;
-    EXPECT_THROW(tableConflicts(stored, run, {}, TableUse::kStart, "c.yaml"), std::runtime_error) << bounds;
+    TableConfig stored = tableOf(run);
+    stored.agent.state.right_bounds = bounds;
+    EXPECT_THROW(tableConflicts(stored, run, TableUse::kResume, "c.yaml"), std::runtime_error);
+    EXPECT_THROW(tableConflicts(stored, run, TableUse::kStart, "c.yaml"), std::runtime_error);
   }
-  std::map<std::string, std::string> stored = describeAgentConfig(run);
-  stored["state.front_bounds"] = "[0.5, 0.75, 0.9]";
-  EXPECT_THROW(tableConflicts(stored, run, {}, TableUse::kResume, "c.yaml"), std::runtime_error);
 }
 
 TEST(TableConflicts, AStartTableNeedsItsStatesAndActionsButNotItsLearningSettings)
 {
   const AgentConfig paper = presetConfig("paper");
   const AgentConfig heading = presetConfig("default");
-  const std::map<std::string, std::string> paper_table = describeAgentConfig(paper);
+  const TableConfig paper_table = tableOf(paper);
   AgentConfig faster = paper;
   faster.strategy.alpha = 0.5;
   faster.reward.collision_reward = -100.0;
-  EXPECT_TRUE(tableConflicts(paper_table, faster, {}, TableUse::kStart, "t.yaml").empty());
+  EXPECT_TRUE(tableConflicts(paper_table, faster, TableUse::kStart, "t.yaml").empty());
   // The default preset has a heading and a faster hard left: a paper table does not fit it.
-  const std::vector<std::string> c = tableConflicts(paper_table, heading, {}, TableUse::kStart, "t.yaml");
+  const std::vector<std::string> c = tableConflicts(paper_table, heading, TableUse::kStart, "t.yaml");
   bool names_heading = false;
   bool names_hard_left = false;
   for (const std::string& line : c)
   {
-    names_heading = names_heading || line.rfind("state.heading_bounds: the table has none, this run asks for", 0) == 0;
-    names_hard_left = names_hard_left || line.rfind("actions.hard_left: the table has none", 0) == 0;
+    names_heading = names_heading || line.rfind("state.heading_bounds: the table has [], this run asks for", 0) == 0;
+    names_hard_left = names_hard_left || line.rfind("actions.hard_left: the table has 1.57", 0) == 0;
   }
   EXPECT_TRUE(names_heading && names_hard_left) << testing::PrintToString(c);
-  // A hand-written table stores no settings: the 60 paper states and actions.
-  EXPECT_TRUE(tableConflicts({}, paper, {}, TableUse::kStart, "hand.yaml").empty());
-  EXPECT_FALSE(tableConflicts({}, heading, {}, TableUse::kStart, "hand.yaml").empty());
 }
 
 TEST(AgentConfig, APresetIsDataTagsAreRejected)
@@ -505,7 +395,7 @@ TEST(TrainingRecipe, WithoutASectionTheOldDefaultsAndBadValuesAreErrors)
   EXPECT_NE(error("training: {episodes: 0}").find("training.episodes"), std::string::npos);
   EXPECT_NE(error("training: {episodes: 2.5}").find("integer"), std::string::npos);
   EXPECT_NE(error("training: {select_every: -1}").find("training.select_every"), std::string::npos);
-  EXPECT_NE(error("training: {select_margin: 1.5}").find("training.select_margin' must be between 0 and 1"),
+  EXPECT_NE(error("training: {select_margin: 1.5}").find("training.select_margin' must be a number between 0 and 1"),
             std::string::npos);
   EXPECT_DOUBLE_EQ(trainingRecipeFromYaml(YAML::Load("training: {select_margin: 0.05}"), "p.yaml").select_margin, 0.05);
   EXPECT_NE(error("training: {episode: 10}").find("unknown key 'training.episode'"), std::string::npos);

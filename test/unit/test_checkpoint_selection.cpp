@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "wallfollow_rl/checkpoint_selection.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 #include "wallfollow_rl/hand_table.hpp"
 
 namespace wf = wallfollow_rl;

@@ -2,11 +2,14 @@
 // AgentConfig -> strategy -> starting table (checked, or adopted for a greedy run) -> metadata.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <stdexcept>
 #include <string>
 
 #include "scratch_dir.hpp"
 #include "wallfollow_rl/builtin_strategies.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 #include "wallfollow_rl/experiment_setup.hpp"
 #include "wallfollow_rl/state_space.hpp"
 #include "wallfollow_rl/yaml_reader.hpp"
@@ -67,15 +70,16 @@ TEST_F(ExperimentSetup, ThePresetGivesTheConfigTheInitialisedStrategyAndEveryHyp
   EXPECT_DOUBLE_EQ(e.strategy->gamma(), 0.95);
   EXPECT_FALSE(e.start);  // a fresh table: the agent's zeros
   // The settings and the strategy's parameters, the default ones (replacing_traces) included.
-  EXPECT_EQ(e.hyperparameters.at("decision"), "on_state_change");
-  EXPECT_EQ(e.hyperparameters.at("alpha"), "0.2");
-  EXPECT_EQ(e.hyperparameters.at("sarsa_lambda.lambda"), "0.5");
-  EXPECT_EQ(e.hyperparameters.at("sarsa_lambda.replacing_traces"), "1");
+  EXPECT_EQ(e.stored.decision, DecisionMode::kOnStateChange);
+  EXPECT_EQ(e.stored.strategy.alpha, 0.2);
+  EXPECT_EQ(e.stored.strategy.extra.at("lambda"), 0.5);
+  EXPECT_EQ(e.stored.strategy.extra.at("replacing_traces"), 1.0);
   const QTableMetadata md = e.metadata("1.2.3");
   EXPECT_EQ(md.algorithm, "sarsa_lambda");
   EXPECT_EQ(md.package_version, "1.2.3");
   EXPECT_EQ(md.seed, 7U);
-  EXPECT_EQ(md.hyperparameters, e.hyperparameters);
+  EXPECT_EQ(describeAgentConfig(md.config.agent), describeAgentConfig(e.stored));
+  EXPECT_EQ(md.config.recipe.episodes, 3000);  // the preset's training map
 }
 
 TEST_F(ExperimentSetup, WithoutASeedOverrideTheParametersSeedIsUsed)
@@ -110,7 +114,7 @@ TEST_F(ExperimentSetup, WithoutALoaderThereIsNoStrategyButTheParametersAreStillC
 {
   const Experiment e = setUpExperiment(preset("default"), request("sarsa_lambda"), nullptr);
   EXPECT_FALSE(e.strategy);
-  EXPECT_EQ(e.hyperparameters.count("sarsa_lambda.lambda"), 0U);
+  EXPECT_EQ(e.stored.strategy.extra.at("lambda"), 0.9);  // the preset's section as it stands
   EXPECT_THROW(setUpExperiment(preset("default", { "bogus=1" }), request("sarsa_lambda"), nullptr), std::runtime_error);
 }
 
@@ -151,7 +155,7 @@ TEST_F(ExperimentSetup, AStartTableOfTheRunsStateSpaceIsTakenWhateverItsLearning
   ASSERT_TRUE(e.start);
   EXPECT_EQ(e.start->table.at(0, kStraight), 2.5);
   EXPECT_FALSE(e.settings_from_table);
-  EXPECT_EQ(e.hyperparameters.at("alpha"), "0.1");  // the run's, not the table's
+  EXPECT_EQ(e.stored.strategy.alpha, 0.1);  // the run's, not the table's
 }
 
 TEST_F(ExperimentSetup, AStartTableOfAnotherStateSpaceIsAnErrorWhenLearningAndAdoptedWhenOnlyDriven)
@@ -167,15 +171,15 @@ TEST_F(ExperimentSetup, AStartTableOfAnotherStateSpaceIsAnErrorWhenLearningAndAd
   catch (const std::runtime_error& e)
   {
     EXPECT_NE(std::string(e.what()).find("another state space"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("state.heading_bounds: the table has none"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("state.heading_bounds: the table has []"), std::string::npos) << e.what();
   }
   r.learns = false;
   const Experiment e = setUpExperiment(preset("default"), r, &loader_);
   EXPECT_TRUE(e.settings_from_table);
   EXPECT_EQ(StateSpace(e.config.state).numStates(), 60);
   // The paper's 60 states and actions drive it, without the heading feature or the faster hard left.
-  EXPECT_EQ(e.hyperparameters.count("state.heading_bounds"), 0U);
-  EXPECT_EQ(e.hyperparameters.count("actions.hard_left"), 0U);
+  EXPECT_TRUE(e.stored.state.heading_bounds.empty());
+  EXPECT_EQ(e.stored.action.angular, ActionConfig().angular);
   EXPECT_EQ(e.config.decision, DecisionMode::kOnStateChange);  // the rest stays the preset's
 }
 
@@ -183,7 +187,7 @@ TEST_F(ExperimentSetup, ATableWithANonFiniteStoredSettingIsRefusedForDriving)
 {
   const std::string path = writeTable("nan.yaml", "default", "sarsa_lambda");
   QTableFile file = loadQTable(path);
-  file.metadata.hyperparameters["gamma"] = "nan";
+  file.metadata.config.agent.strategy.gamma = std::nan("");
   saveQTable(path, file);
   ExperimentRequest r = request("sarsa_lambda");
   r.table = path;
@@ -195,7 +199,7 @@ TEST_F(ExperimentSetup, ATableWithANonFiniteStoredSettingIsRefusedForDriving)
   }
   catch (const ConfigError& e)
   {
-    EXPECT_NE(std::string(e.what()).find("metadata.hyperparameters.gamma is not a finite number: 'nan'"),
+    EXPECT_NE(std::string(e.what()).find("'config.gamma' must be a number, got 'nan'"),
               std::string::npos)
         << e.what();
   }
@@ -231,7 +235,7 @@ TEST_F(ExperimentSetup, ACheckpointContinuesOnlyWithItsAlgorithmAndEveryStoredSe
   }
   catch (const std::runtime_error& err)
   {
-    EXPECT_NE(std::string(err.what()).find("sarsa_lambda.lambda: the table has 0.9, this run asks for 0.7"),
+    EXPECT_NE(std::string(err.what()).find("strategy.lambda: the table has 0.9, this run asks for 0.7"),
               std::string::npos)
         << err.what();
   }

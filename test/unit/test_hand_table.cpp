@@ -3,6 +3,7 @@
 #include <string>
 
 #include "wallfollow_rl/hand_table.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 
 namespace wallfollow_rl
 {

@@ -7,6 +7,7 @@
 
 #include "scan_fixtures.hpp"
 #include "wallfollow_rl/builtin_strategies.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 #include "wallfollow_rl/offline_learner.hpp"
 
 namespace wallfollow_rl

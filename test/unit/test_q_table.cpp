@@ -9,6 +9,7 @@
 #include <string>
 
 #include "wallfollow_rl/q_table.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 
 namespace wallfollow_rl
 {
@@ -51,8 +52,8 @@ protected:
     f.metadata.episodes_total = 100;
     f.metadata.seed = 7;
     f.metadata.sim_seed = 8;
-    f.metadata.hyperparameters["alpha"] = "0.1";
-    f.metadata.hyperparameters["decision"] = "every_step";
+    f.metadata.config.agent.strategy.alpha = 0.2;
+    f.metadata.config.agent.decision = DecisionMode::kOnStateChange;
     f.extra_tables["q_a"] = f.table;
     f.extra_tables["q_b"].fill(0.25);
     return f;
@@ -91,7 +92,7 @@ TEST_F(QTableIo, RoundTripIsExact)
   EXPECT_EQ(g.metadata.episodes_total, 100);
   EXPECT_EQ(g.metadata.seed, 7U);
   EXPECT_EQ(g.metadata.sim_seed, 8U);
-  EXPECT_EQ(g.metadata.hyperparameters, f.metadata.hyperparameters);
+  EXPECT_EQ(describeAgentConfig(g.metadata.config.agent), describeAgentConfig(f.metadata.config.agent));
   ASSERT_EQ(g.extra_tables.size(), 2U);
   EXPECT_TRUE(g.extra_tables.at("q_a") == f.table);
   EXPECT_EQ(g.extra_tables.at("q_b").at(59, 4), 0.25);
@@ -165,7 +166,7 @@ TEST_F(QTableIo, RejectsMalformedTablesNamingFileAndField)
   EXPECT_NE(e.find("unknown key 'colour'"), std::string::npos) << e;
 
   e = errorAfterEdit("  algorithm: double_q\n", "");
-  EXPECT_NE(e.find("missing 'algorithm'"), std::string::npos) << e;
+  EXPECT_NE(e.find("missing 'metadata.algorithm'"), std::string::npos) << e;
 
   e = errorAfterEdit("episodes_done: 15", "episodes_done: many");
   EXPECT_NE(e.find("metadata.episodes_done"), std::string::npos) << e;
@@ -174,13 +175,13 @@ TEST_F(QTableIo, RejectsMalformedTablesNamingFileAndField)
   EXPECT_NE(e.find("not valid YAML"), std::string::npos) << e;
 }
 
-// A misspelt key in a table file: the error names the file, the key's line and the key.
-TEST_F(QTableIo, MisspeltKeyNamesFileLineAndKey)
+// An unknown key in a table file: the error names the file, the key's line and the key.
+TEST_F(QTableIo, UnknownKeyNamesFileLineAndKey)
 {
   std::string text = qTableToYaml(sample());
   const std::size_t at = text.find("  algorithm: double_q\n");
   ASSERT_NE(at, std::string::npos);
-  text.replace(at, std::string("  algorithm").size(), "  algoritm");
+  text.insert(at, "  algoritm: double_q\n");
   const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
   const std::string p = path("misspelt.yaml");
   std::ofstream(p) << text;
@@ -192,12 +193,13 @@ TEST_F(QTableIo, MisspeltKeyNamesFileLineAndKey)
   catch (const ConfigError& e)
   {
     const std::string what = e.what();
-    EXPECT_NE(what.find("Q-table file '" + p + "': line " + std::to_string(line) + ": unknown key 'algoritm'"),
-              std::string::npos)
+    EXPECT_NE(
+        what.find("Q-table file '" + p + "': line " + std::to_string(line) + ": unknown key 'metadata.algoritm'"),
+        std::string::npos)
         << what;
     EXPECT_EQ(e.file(), p);
     EXPECT_EQ(e.line(), line);
-    EXPECT_EQ(e.field(), "algoritm");
+    EXPECT_EQ(e.field(), "metadata.algoritm");
   }
 }
 

@@ -101,7 +101,7 @@ TEST(WatchedStates, EveryShippedStateCanOccur)
 TEST(WatchedStates, RejectsBadFiles)
 {
   EXPECT_NE(
-      errorOf("turn_around: [\"right=good front=far diag=close left=far\"]").find("'turn_around' is not an action"),
+      errorOf("turn_around: [\"right=good front=far diag=close left=far\"]").find("unknown key 'turn_around' (an action name"),
       std::string::npos);
   EXPECT_NE(errorOf("straight: [\"right=ok\"]").find("'straight[0]' is not a state label"), std::string::npos);
   EXPECT_NE(errorOf("straight: [\"right=good front=far diag=close left=far\"]\n"
@@ -127,7 +127,7 @@ TEST(WatchedStates, MisspeltKeyNamesFileLineAndKey)
   catch (const ConfigError& e)
   {
     const std::string what = e.what();
-    EXPECT_NE(what.find("watched-states file 'config/mine.yaml': line 3: 'slight_rigth' is not an action name"),
+    EXPECT_NE(what.find("watched-states file 'config/mine.yaml': line 3: unknown key 'slight_rigth' (an action name"),
               std::string::npos)
         << what;
     EXPECT_NE(what.find("unknown key"), std::string::npos) << what;

@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "wallfollow_rl/q_table.hpp"
+#include "wallfollow_rl/text_file.hpp"
+#include "wallfollow_rl/yaml_reader.hpp"
 
 namespace wallfollow_rl
 {
@@ -24,7 +25,7 @@ void writeFileAtomically(const std::string& path, const std::string& contents)
   const int fd = ::mkstemp(name.data());
   if (fd < 0)
   {
-    throw QTableError("cannot create a temporary file beside '" + path + "': " + std::strerror(errno));
+    throw ConfigError("cannot create a temporary file beside '" + path + "': " + std::strerror(errno));
   }
   const std::string tmp(name.data());
   std::size_t written = 0;
@@ -50,7 +51,7 @@ void writeFileAtomically(const std::string& path, const std::string& contents)
   {
     const std::string why = std::strerror(ok ? errno : saved_errno);
     ::unlink(tmp.c_str());
-    throw QTableError("cannot write '" + path + "': " + why);
+    throw ConfigError("cannot write '" + path + "': " + why);
   }
   const int dir_fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
   if (dir_fd >= 0)

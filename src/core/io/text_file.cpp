@@ -1,5 +1,9 @@
 #include "wallfollow_rl/text_file.hpp"
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -55,6 +59,22 @@ std::string readTextFile(const std::string& path, std::size_t max_bytes, const s
   in.read(&(*text)[0], static_cast<std::streamsize>(text->size()));
   text->resize(static_cast<std::size_t>(in.gcount()));
   return textProblem(*text, max_bytes, kind);
+}
+
+std::string formatDouble(double v)
+{
+  // Plain notation for ordinary magnitudes: "30", not the equally short "3e+01".
+  const bool plain = v == 0.0 || (std::abs(v) >= 1e-4 && std::abs(v) < 1e15);
+  char buf[40];
+  for (int precision = 1; precision <= 17; ++precision)
+  {
+    std::snprintf(buf, sizeof(buf), "%.*g", precision, v);
+    if (std::strtod(buf, nullptr) == v && (!plain || std::strchr(buf, 'e') == nullptr || precision == 17))
+    {
+      break;
+    }
+  }
+  return buf;
 }
 
 }  // namespace wallfollow_rl

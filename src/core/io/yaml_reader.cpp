@@ -1,6 +1,8 @@
 // The package's YAML reader (yaml_reader.hpp).
 #include "wallfollow_rl/yaml_reader.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <utility>
 
 #include "wallfollow_rl/text_file.hpp"
@@ -75,6 +77,251 @@ YAML::Node YamlReader::unknownKey(const YAML::Node& map, const std::set<std::str
     }
   }
   return YAML::Node(YAML::NodeType::Undefined);
+}
+
+namespace
+{
+std::string shortNumber(double v)
+{
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%g", v);
+  return buf;
+}
+}  // namespace
+
+std::string Range::text() const
+{
+  const bool low = min_ > -kInf;
+  const bool high = max_ < kInf;
+  if (low && high)
+  {
+    return open_min_ ? "in (" + shortNumber(min_) + ", " + shortNumber(max_) + "]"
+                     : "between " + shortNumber(min_) + " and " + shortNumber(max_);
+  }
+  if (low)
+  {
+    return (open_min_ ? "> " : ">= ") + shortNumber(min_);
+  }
+  return high ? "<= " + shortNumber(max_) : std::string();
+}
+
+YamlMap::YamlMap(YamlReader reader, const YAML::Node& node, std::string path)
+  : reader_(std::move(reader)), node_(node), path_(std::move(path))
+{
+  if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap())
+  {
+    reader_.fail(node_, path_, path_.empty() ? "the top level must be a map" : "'" + path_ + "' must be a map");
+  }
+}
+
+bool YamlMap::has(const std::string& key) const
+{
+  return node_.IsMap() && node_[key].IsDefined();
+}
+
+std::string YamlMap::field(const std::string& key) const
+{
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+YAML::Node YamlMap::node(const std::string& key)
+{
+  read_.insert(key);
+  const YAML::Node& map = node_;
+  return has(key) ? map[key] : YAML::Node(YAML::NodeType::Undefined);
+}
+
+std::vector<std::string> YamlMap::keys()
+{
+  std::vector<std::string> out;
+  if (node_.IsMap())
+  {
+    for (const auto& kv : node_)
+    {
+      out.push_back(kv.first.as<std::string>());
+      read_.insert(out.back());
+    }
+  }
+  return out;
+}
+
+YAML::Node YamlMap::take(const std::string& key)
+{
+  read_.insert(key);
+  if (!has(key))
+  {
+    reader_.fail(node_, field(key), "missing '" + field(key) + "'");
+  }
+  const YAML::Node& map = node_;
+  return map[key];
+}
+
+double YamlMap::numberOf(const YAML::Node& n, const std::string& field, Range range) const
+{
+  const std::string want = range.text().empty() ? "a number" : "a number " + range.text();
+  if (!n.IsScalar())
+  {
+    reader_.fail(n, field, "'" + field + "' must be " + want);
+  }
+  double v = 0.0;
+  // yaml-cpp reads "true" as no number; a boolean is not one here either.
+  if (!YAML::convert<double>::decode(n, v) || std::isnan(v))
+  {
+    reader_.fail(n, field, "'" + field + "' must be " + want + ", got '" + n.Scalar() + "'");
+  }
+  if (!range.holds(v))
+  {
+    reader_.fail(n, field, "'" + field + "' must be " + want + ", got " + n.Scalar());
+  }
+  return v;
+}
+
+double YamlMap::number(const std::string& key, Range range)
+{
+  return numberOf(take(key), field(key), range);
+}
+
+double YamlMap::number(const std::string& key, double fallback, Range range)
+{
+  if (!complete_ && !has(key))
+  {
+    read_.insert(key);
+    return fallback;
+  }
+  return number(key, range);
+}
+
+long long YamlMap::integer(const std::string& key, Range range)
+{
+  const YAML::Node n = take(key);
+  const double v = numberOf(n, field(key), Range::any());
+  if (v != std::floor(v) || std::abs(v) > 1e9 || !range.holds(v))
+  {
+    reader_.fail(n, field(key),
+                 "'" + field(key) + "' must be an integer" + (range.text().empty() ? "" : " " + range.text()) +
+                     ", got " + n.Scalar());
+  }
+  return static_cast<long long>(v);
+}
+
+long long YamlMap::integer(const std::string& key, long long fallback, Range range)
+{
+  if (!complete_ && !has(key))
+  {
+    read_.insert(key);
+    return fallback;
+  }
+  return integer(key, range);
+}
+
+bool YamlMap::boolean(const std::string& key)
+{
+  const YAML::Node n = take(key);
+  bool b = false;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b))
+  {
+    reader_.fail(n, field(key), "'" + field(key) + "' must be true or false");
+  }
+  return b;
+}
+
+bool YamlMap::boolean(const std::string& key, bool fallback)
+{
+  if (!complete_ && !has(key))
+  {
+    read_.insert(key);
+    return fallback;
+  }
+  return boolean(key);
+}
+
+std::string YamlMap::string(const std::string& key)
+{
+  const YAML::Node n = take(key);
+  if (!n.IsScalar())
+  {
+    reader_.fail(n, field(key), "'" + field(key) + "' must be a string");
+  }
+  return n.Scalar();
+}
+
+std::string YamlMap::string(const std::string& key, const std::string& fallback)
+{
+  if (!complete_ && !has(key))
+  {
+    read_.insert(key);
+    return fallback;
+  }
+  return string(key);
+}
+
+std::vector<double> YamlMap::numberList(const std::string& key, std::size_t size, Range range, std::size_t min_size)
+{
+  const YAML::Node list = take(key);
+  const std::string name = field(key);
+  if (!list.IsSequence() || (size > 0 ? list.size() != size : list.size() < min_size))
+  {
+    reader_.fail(list, name,
+                 "'" + name + "' must be a list of " +
+                     (size > 0 ? std::to_string(size) : "at least " + std::to_string(min_size)) + " numbers");
+  }
+  std::vector<double> values(list.size());
+  for (std::size_t i = 0; i < list.size(); ++i)
+  {
+    values[i] = numberOf(list[i], name + "[" + std::to_string(i) + "]", range);
+  }
+  return values;
+}
+
+std::vector<double> YamlMap::numberList(const std::string& key, std::size_t size, const std::vector<double>& fallback,
+                                        Range range, std::size_t min_size)
+{
+  if (!complete_ && !has(key))
+  {
+    read_.insert(key);
+    return fallback;
+  }
+  return numberList(key, size, range, min_size);
+}
+
+YamlMap YamlMap::subMap(const std::string& key)
+{
+  const YAML::Node n = complete_ ? take(key) : node(key);
+  YamlMap sub(reader_, n, field(key));
+  sub.complete_ = complete_;
+  return sub;
+}
+
+void YamlMap::finish(const std::string& known) const
+{
+  if (!node_.IsMap())
+  {
+    return;
+  }
+  for (const auto& kv : node_)
+  {
+    const std::string key = kv.first.as<std::string>();
+    if (read_.count(key) == 0)
+    {
+      reader_.fail(kv.first, field(key),
+                   "unknown key '" + field(key) + "'" + (known.empty() ? std::string() : " (" + known + ")"));
+    }
+  }
+}
+
+void YamlMap::fail(const std::string& key, const std::string& what) const
+{
+  reader_.fail(has(key) ? node_[key] : node_, field(key), what);
+}
+
+std::string YamlMap::optionNames(const std::vector<std::string>& names) const
+{
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+  {
+    out += (i == 0 ? "" : (i + 1 == names.size() ? " or " : ", ")) + names[i];
+  }
+  return out;
 }
 
 }  // namespace wallfollow_rl

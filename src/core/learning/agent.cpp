@@ -1,4 +1,5 @@
 #include "wallfollow_rl/agent.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,8 +1,6 @@
 #include "wallfollow_rl/experiment_setup.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 
-#include <cmath>
-#include <cstdlib>
-#include <sstream>
 #include <stdexcept>
 
 #include "wallfollow_rl/state_space.hpp"
@@ -12,30 +10,6 @@ namespace wallfollow_rl
 {
 namespace
 {
-// A stored setting that is NaN or infinite (alone or in a list) means a table nothing can trust.
-void checkStoredFinite(const std::map<std::string, std::string>& stored, const std::string& source)
-{
-  for (const auto& kv : stored)
-  {
-    std::string text = kv.second;
-    for (char& c : text)
-    {
-      c = (c == '[' || c == ']' || c == ',') ? ' ' : c;
-    }
-    std::istringstream words(text);
-    for (std::string word; words >> word;)
-    {
-      char* end = nullptr;
-      const double v = std::strtod(word.c_str(), &end);
-      if (end != word.c_str() && *end == '\0' && !std::isfinite(v))
-      {
-        throw ConfigError("Q-table file '" + source + "': metadata.hyperparameters." + kv.first +
-                          " is not a finite number: '" + kv.second + "'");
-      }
-    }
-  }
-}
-
 // The starting table of `request`, checked against the run (learns) or adopted (greedy).
 void setUpStartTable(const ExperimentRequest& request, Experiment& ex)
 {
@@ -51,8 +25,7 @@ void setUpStartTable(const ExperimentRequest& request, Experiment& ex)
     return;
   }
   QTableFile file = loadQTable(request.table);
-  const std::map<std::string, std::string>& stored = file.metadata.hyperparameters;
-  checkStoredFinite(stored, request.table);
+  const TableConfig& stored = file.metadata.config;
   if (request.table_use == TableUse::kResume && file.metadata.algorithm != request.algorithm)
   {
     throw std::runtime_error("Q-table file '" + request.table + "': metadata.algorithm is '" + file.metadata.algorithm +
@@ -61,15 +34,15 @@ void setUpStartTable(const ExperimentRequest& request, Experiment& ex)
   if (request.learns)
   {
     // The table's settings rule: learning on with others would change what its values mean.
-    checkTableFits(stored, ex.config, ex.strategy ? ex.strategy->describe() : std::map<std::string, std::string>(),
-                   request.table_use, request.table);
+    checkTableFits(stored, ex.stored, request.table_use, request.table);
   }
   else
   {
-    // A table is driven with the discretiser it was trained with (see stateConfigFromMetadata).
+    // A table is driven with the discretiser and the actions it was trained with: another
+    // discretiser would silently map scans to other states.
     AgentConfig driven = ex.config;
-    driven.state = stateConfigFromMetadata(stored, ex.config.state, request.table);
-    driven.action = actionConfigFromMetadata(stored, ex.config.action, request.table);
+    driven.state = stored.agent.state;
+    driven.action = stored.agent.action;
     ex.settings_from_table = describeAgentConfig(driven) != describeAgentConfig(ex.config);
     ex.config = driven;
   }
@@ -83,7 +56,8 @@ QTableMetadata Experiment::metadata(const std::string& package_version) const
   md.algorithm = algorithm;
   md.package_version = package_version;
   md.seed = config.seed;
-  md.hyperparameters = hyperparameters;
+  md.config.agent = stored;
+  md.config.recipe = recipe;
   return md;
 }
 
@@ -115,23 +89,20 @@ Experiment setUpExperiment(const YAML::Node& root, const ExperimentRequest& requ
   }
   if (!request.state_from.empty())
   {
-    ex.config.state = stateConfigFromMetadata(loadQTable(request.state_from).metadata.hyperparameters, ex.config.state,
-                                              request.state_from);
+    ex.config.state = loadQTable(request.state_from).metadata.config.agent.state;
   }
   if (loader)
   {
     ex.strategy = loader->create(request.algorithm);
     ex.strategy->initialize(request.algorithm, ex.config.strategy);
   }
+  ex.recipe = trainingRecipeFromYaml(root, request.source);
+  ex.stored = withStrategyParameters(ex.config, ex.algorithm,
+                                     ex.strategy ? ex.strategy->describe() : std::map<std::string, std::string>());
   setUpStartTable(request, ex);
-  ex.hyperparameters = describeAgentConfig(ex.config);
-  if (ex.strategy)
-  {
-    for (const auto& kv : ex.strategy->describe())
-    {
-      ex.hyperparameters[kv.first] = kv.second;
-    }
-  }
+  // A greedy run adopts the table's settings; its tables store what it drove.
+  ex.stored = withStrategyParameters(ex.config, ex.algorithm,
+                                     ex.strategy ? ex.strategy->describe() : std::map<std::string, std::string>());
   return ex;
 }
 

@@ -1,4 +1,5 @@
 #include "wallfollow_rl/hand_table.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 
 namespace wallfollow_rl
 {
@@ -25,7 +26,8 @@ QTableFile handWrittenTable(const std::string& package_version)
   }
   file.metadata.algorithm = "hand_written";
   file.metadata.package_version = package_version;
-  file.metadata.hyperparameters["rule"] =
+  // The paper's 60 states and actions: the default configuration.
+  file.metadata.note =
       "front close: hard_left; right close/tilted_close: slight_left; good: straight; tilted_far: slight_right; "
       "far: hard_right";
   return file;

@@ -32,24 +32,23 @@ WatchedStates WatchedStates::fromYaml(const std::string& text, const std::string
   {
     fail(source, root, "", "the top level must be a map from action name to a list of state labels");
   }
+  YamlMap m(reader(source), root);
   WatchedStates w;
-  for (const auto& kv : root)
+  for (const std::string& name : actionNames())
   {
-    const std::string name = kv.first.as<std::string>();
-    const int action = actionFromName(name);
-    if (action < 0)
+    const YAML::Node list = m.node(name);
+    if (!list.IsDefined())
     {
-      // Its keys are the action names: anything else is an unknown key.
-      fail(source, kv.first, name, "'" + name + "' is not an action name (unknown key)");
+      continue;
     }
-    if (!kv.second.IsSequence() || kv.second.size() == 0)
+    if (!list.IsSequence() || list.size() == 0)
     {
-      fail(source, kv.second, name, "'" + name + "' must be a non-empty list of state labels");
+      m.fail(name, "'" + name + "' must be a non-empty list of state labels");
     }
-    for (std::size_t i = 0; i < kv.second.size(); ++i)
+    for (std::size_t i = 0; i < list.size(); ++i)
     {
       const std::string field = name + "[" + std::to_string(i) + "]";
-      const YAML::Node item = kv.second[i];
+      const YAML::Node item = list[i];
       const std::string label = item.IsScalar() ? item.Scalar() : std::string();
       const int state = paperStateSpace().fromLabel(label);
       if (state < 0)
@@ -60,9 +59,11 @@ WatchedStates WatchedStates::fromYaml(const std::string& text, const std::string
       {
         fail(source, item, field, "'" + field + "': state '" + label + "' is listed twice");
       }
-      w.correct_[static_cast<std::size_t>(state)] = action;
+      w.correct_[static_cast<std::size_t>(state)] = actionFromName(name);
     }
   }
+  // Its keys are the action names: anything else is an unknown key.
+  m.finish("an action name: hard_left, slight_left, straight, slight_right or hard_right");
   return w;
 }
 

@@ -1,4 +1,5 @@
 #include "wallfollow_rl/offline_learner.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 
 #include <stdexcept>
 #include <string>

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "wallfollow_rl/agent_config.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 #include "wallfollow_rl/checkpoint_selection.hpp"
 #include "wallfollow_rl/plugin_strategy_loader.hpp"
 #include "wallfollow_rl/q_table.hpp"
@@ -152,7 +153,7 @@ bool LearnerSetup::setUpTraining(const YAML::Node& root, ExperimentRequest reque
     WatchedStates watched =
         settings_.watched_states.empty() ? WatchedStates() : WatchedStates::load(settings_.watched_states);
     agent_ = std::make_unique<Agent>(config, strategy_, watched);
-    hyperparameters_ = experiment.hyperparameters;
+    stored_ = experiment.metadata(WALLFOLLOW_RL_VERSION).config;
     std::filesystem::create_directories(settings_.out);
     if (experiment.start)
     {
@@ -310,7 +311,14 @@ QTableMetadata LearnerSetup::metadata(int episodes_done) const
   md.episodes_total = settings_.episodes;
   md.seed = seed_;
   md.sim_seed = settings_.sim_seed < 0 ? seed_ : static_cast<std::uint64_t>(settings_.sim_seed);
-  md.hyperparameters = hyperparameters_;
+  md.config = stored_;
+  md.config.recipe.episodes = settings_.episodes;
+  md.config.recipe.select_every = settings_.select_every;
+  md.config.recipe.select_margin = settings_.select_margin;
+  md.config.recipe.world = settings_.world;
+  md.config.recipe.select_worlds = settings_.select_worlds;
+  md.config.scan_rate = settings_.scan_rate;
+  md.config.model = settings_.model;
   return md;
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "wallfollow_rl/agent.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 #include "wallfollow_rl/agent_config.hpp"
 #include "wallfollow_rl/episode_log.hpp"
 #include "wallfollow_rl/experiment_setup.hpp"
@@ -100,7 +101,7 @@ private:
   PrivateParams private_params_{ pnh_ };
   LearnerSettings settings_;
   std::uint64_t seed_ = 0;
-  std::map<std::string, std::string> hyperparameters_;
+  TableConfig stored_;  // what its tables store; metadata() adds the recipe, scan rate and model it runs with
   std::shared_ptr<UpdateStrategy> strategy_;
   std::unique_ptr<Agent> agent_;
   std::unique_ptr<StartSelector> starts_;

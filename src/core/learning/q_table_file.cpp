@@ -8,18 +8,18 @@
 #include <set>
 #include <sstream>
 
-#include "wallfollow_rl/q_table.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 
-#include "wallfollow_rl/agent_config.hpp"
 #include "wallfollow_rl/text_file.hpp"
 #include "wallfollow_rl/yaml_reader.hpp"
+
+#include "table_config.hpp"
 
 namespace wallfollow_rl
 {
 namespace
 {
 const char* const kFormat = "wallfollow_rl/q_table";
-constexpr int kFormatVersion = 1;
 
 // Table files up to a few MB hold thousands of states; far larger is not a table.
 constexpr std::size_t kMaxQTableBytes = 64U << 20U;
@@ -112,65 +112,44 @@ void emitRow(YAML::Emitter& out, const ActionValues& row)
   out << YAML::EndSeq;
 }
 
-QTableMetadata readMetadata(const YAML::Node& m, const std::string& source)
+// Format 2: every key; format 1: algorithm and episodes_done, the rest optional, and the
+// flattened hyperparameters migrated (migrateFormatOne).
+QTableMetadata readMetadata(YamlMap m, int version)
 {
-  if (!m.IsMap())
-  {
-    fail(source, "'metadata' must be a map");
-  }
-  checkKeys(m,
-            { "algorithm", "package_version", "world", "episodes_done", "episodes_total", "seed", "sim_seed",
-              "hyperparameters", "selection" },
-            "metadata", source);
   QTableMetadata md;
-  md.algorithm =
-      scalarAs<std::string>(require(m, "algorithm", "metadata", source), "metadata.algorithm", source, "string");
+  md.format_version = version;
+  const bool v2 = version >= 2;
+  if (v2)
+  {
+    m.complete();
+  }
+  md.algorithm = m.string("algorithm");
   if (md.algorithm.empty())
   {
-    fail(source, "'metadata.algorithm' is empty");
+    m.fail("algorithm", "'metadata.algorithm' is empty");
   }
-  md.episodes_done =
-      scalarAs<int>(require(m, "episodes_done", "metadata", source), "metadata.episodes_done", source, "integer");
-  if (md.episodes_done < 0)
+  md.episodes_done = static_cast<int>(m.integer("episodes_done", Range::atLeast(0)));
+  md.episodes_total = static_cast<int>(m.integer("episodes_total", 0, Range::atLeast(0)));
+  md.package_version = m.string("package_version", "");
+  md.world = m.string("world", "");
+  md.seed = static_cast<std::uint64_t>(m.integer("seed", 0, Range::atLeast(0)));
+  md.sim_seed = static_cast<std::uint64_t>(m.integer("sim_seed", 0, Range::atLeast(0)));
+  md.selection = m.string("selection", "");
+  if (v2)
   {
-    fail(source, "'metadata.episodes_done' is negative");
+    md.note = m.string("note");
   }
-  if (m["episodes_total"])
+  else
   {
-    md.episodes_total = scalarAs<int>(m["episodes_total"], "metadata.episodes_total", source, "integer");
-  }
-  if (m["package_version"])
-  {
-    md.package_version = scalarAs<std::string>(m["package_version"], "metadata.package_version", source, "string");
-  }
-  if (m["world"])
-  {
-    md.world = scalarAs<std::string>(m["world"], "metadata.world", source, "string");
-  }
-  if (m["seed"])
-  {
-    md.seed = scalarAs<std::uint64_t>(m["seed"], "metadata.seed", source, "unsigned integer");
-  }
-  if (m["sim_seed"])
-  {
-    md.sim_seed = scalarAs<std::uint64_t>(m["sim_seed"], "metadata.sim_seed", source, "unsigned integer");
-  }
-  if (m["selection"])
-  {
-    md.selection = scalarAs<std::string>(m["selection"], "metadata.selection", source, "string");
-  }
-  if (const YAML::Node h = m["hyperparameters"])
-  {
-    if (!h.IsMap())
+    std::map<std::string, std::string> hyperparameters;
+    YamlMap h = m.subMap("hyperparameters");
+    for (const std::string& key : h.keys())
     {
-      fail(source, "'metadata.hyperparameters' must be a map");
+      hyperparameters[key] = h.string(key);
     }
-    for (const auto& kv : h)
-    {
-      const std::string key = kv.first.as<std::string>();
-      md.hyperparameters[key] = scalarAs<std::string>(kv.second, "metadata.hyperparameters." + key, source, "scalar");
-    }
+    md.config = migrateFormatOne(hyperparameters, md.algorithm, m.reader().file());
   }
+  m.finish();
   return md;
 }
 
@@ -181,7 +160,7 @@ void readStates(const YAML::Node& states, const StateSpace& space, QTable& table
   {
     fail(source, "'states' must be a list of " + std::to_string(n) + " entries, got " +
                      (states.IsSequence() ? std::to_string(states.size()) : std::string("no list")) +
-                     " (the state space of metadata.hyperparameters has " + std::to_string(n) + " states)");
+                     " (the state space of its configuration has " + std::to_string(n) + " states)");
   }
   table = QTable(n);
   for (int s = 0; s < n; ++s)
@@ -209,18 +188,6 @@ void readStates(const YAML::Node& states, const StateSpace& space, QTable& table
 }
 }  // namespace
 
-StateSpace tableStateSpace(const QTableMetadata& metadata, const std::string& source)
-{
-  try
-  {
-    return StateSpace(stateConfigFromMetadata(metadata.hyperparameters, StateConfig(), source));
-  }
-  catch (const std::exception& e)
-  {
-    throw QTableError(std::string("Q-table '") + source + "': its stored state space is invalid: " + e.what());
-  }
-}
-
 bool QTable::allFinite() const
 {
   for (const ActionValues& r : rows_)
@@ -234,22 +201,6 @@ bool QTable::allFinite() const
     }
   }
   return true;
-}
-
-std::string formatDouble(double v)
-{
-  // Plain notation for ordinary magnitudes: "30", not the equally short "3e+01".
-  const bool plain = v == 0.0 || (std::abs(v) >= 1e-4 && std::abs(v) < 1e15);
-  char buf[40];
-  for (int precision = 1; precision <= 17; ++precision)
-  {
-    std::snprintf(buf, sizeof(buf), "%.*g", precision, v);
-    if (std::strtod(buf, nullptr) == v && (!plain || std::strchr(buf, 'e') == nullptr || precision == 17))
-    {
-      break;
-    }
-  }
-  return buf;
 }
 
 std::string qTableToYaml(const QTableFile& file)
@@ -268,7 +219,7 @@ std::string qTableToYaml(const QTableFile& file)
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "format" << YAML::Value << kFormat;
-  out << YAML::Key << "format_version" << YAML::Value << kFormatVersion;
+  out << YAML::Key << "format_version" << YAML::Value << kQTableFormatVersion;
   out << YAML::Key << "metadata" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "algorithm" << YAML::Value << md.algorithm;
   out << YAML::Key << "package_version" << YAML::Value << md.package_version;
@@ -277,16 +228,10 @@ std::string qTableToYaml(const QTableFile& file)
   out << YAML::Key << "episodes_total" << YAML::Value << md.episodes_total;
   out << YAML::Key << "seed" << YAML::Value << md.seed;
   out << YAML::Key << "sim_seed" << YAML::Value << md.sim_seed;
-  if (!md.selection.empty())
-  {
-    out << YAML::Key << "selection" << YAML::Value << md.selection;
-  }
-  out << YAML::Key << "hyperparameters" << YAML::Value << YAML::BeginMap;
-  for (const auto& kv : md.hyperparameters)
-  {
-    out << YAML::Key << kv.first << YAML::Value << kv.second;
-  }
-  out << YAML::EndMap << YAML::EndMap;
+  out << YAML::Key << "selection" << YAML::Value << md.selection;
+  out << YAML::Key << "note" << YAML::Value << md.note;
+  out << YAML::EndMap;
+  out << YAML::Key << "config" << YAML::Value << tableConfigToYaml(md.config, md.algorithm);
   out << YAML::Key << "actions" << YAML::Value << YAML::Flow << YAML::BeginSeq;
   for (const std::string& name : actionNames())
   {
@@ -332,19 +277,36 @@ QTableFile qTableFromYaml(const std::string& text, const std::string& source)
   {
     fail(source, "the top level must be a map");
   }
-  checkKeys(root, { "format", "format_version", "metadata", "actions", "states", "extra_tables" }, "the top level",
-            source);
+  checkKeys(root, { "format", "format_version", "metadata", "config", "actions", "states", "extra_tables" },
+            "the top level", source);
   if (scalarAs<std::string>(require(root, "format", "the top level", source), "format", source, "string") != kFormat)
   {
     fail(source, std::string("'format' must be '") + kFormat + "'");
   }
-  if (scalarAs<int>(require(root, "format_version", "the top level", source), "format_version", source, "integer") !=
-      kFormatVersion)
+  const int version =
+      scalarAs<int>(require(root, "format_version", "the top level", source), "format_version", source, "integer");
+  if (version != 1 && version != kQTableFormatVersion)
   {
-    fail(source, "'format_version' must be " + std::to_string(kFormatVersion));
+    fail(source, "'format_version' must be 1 or " + std::to_string(kQTableFormatVersion) + ", got " +
+                     std::to_string(version));
   }
   QTableFile file;
-  file.metadata = readMetadata(require(root, "metadata", "the top level", source), source);
+  const YAML::Node metadata = require(root, "metadata", "the top level", source);
+  if (!metadata.IsMap())
+  {
+    fail(source, "'metadata' must be a map");
+  }
+  file.metadata = readMetadata(YamlMap(reader(source), metadata, "metadata"), version);
+  if (version >= 2)
+  {
+    file.metadata.config =
+        tableConfigFrom(YamlMap(reader(source), require(root, "config", "the top level", source), "config"),
+                        file.metadata.algorithm);
+  }
+  else if (root["config"])
+  {
+    fail(source, "a format-1 table has no 'config' (its settings are metadata.hyperparameters)");
+  }
   const YAML::Node actions = require(root, "actions", "the top level", source);
   if (!actions.IsSequence() || actions.size() != static_cast<std::size_t>(kNumActions))
   {

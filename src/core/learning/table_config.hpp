@@ -1,0 +1,17 @@
+// A format-2 table's `config` map, written and read (table_config.cpp, for q_table_file.cpp).
+#pragma once
+
+#include <string>
+
+#include "wallfollow_rl/q_table_file.hpp"
+
+namespace wallfollow_rl
+{
+
+// Every setting of `config`, laid out as a preset (the strategy's parameters under its name).
+YAML::Node tableConfigToYaml(const TableConfig& config, const std::string& algorithm);
+
+// `config` read with every key needed (YamlMap::complete) and finished.
+TableConfig tableConfigFrom(YamlMap config, const std::string& algorithm);
+
+}  // namespace wallfollow_rl
