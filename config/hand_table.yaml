@@ -1,5 +1,5 @@
 format: wallfollow_rl/q_table
-format_version: 1
+format_version: 2
 metadata:
   algorithm: hand_written
   package_version: 0.1.0
@@ -8,8 +8,73 @@ metadata:
   episodes_total: 0
   seed: 0
   sim_seed: 0
-  hyperparameters:
-    rule: "front close: hard_left; right close/tilted_close: slight_left; good: straight; tilted_far: slight_right; far: hard_right"
+  selection: ""
+  note: "front close: hard_left; right close/tilted_close: slight_left; good: straight; tilted_far: slight_right; far: hard_right"
+config:
+  decision: every_step
+  discount: per_scan
+  alpha: 0.1
+  gamma: 0.8
+  linear_speed: 0.2
+  seed: 0
+  state:
+    right_sector: [245, 335]
+    front_sector: [-30, 30]
+    diag_sector: [-90, 0]
+    left_sector: [45, 135]
+    right_bounds: [0.35, 0.45, 0.55, 0.75]
+    right_bounds_front_close: []
+    front_bounds: [0.5, 0.75]
+    front_width: 0
+    diag_bound: 0.5
+    left_bound: 0.75
+    heading_bounds: []
+    heading_sector: [230, 310]
+    heading_max_range: 1.2
+    heading_min_points: 6
+    heading_fit_radius: 0
+    heading_when_front_close: true
+  actions:
+    hard_left: 1.5707963267948966
+    slight_left: 0.7853981633974483
+    straight: 0
+    slight_right: -0.7853981633974483
+    hard_right: -1.5707963267948966
+  reward:
+    desired_distance: 0.5
+    band: 0.1
+    in_band_reward: 5
+    sine_amplitude: 5
+    sine_offset: 0.5
+    sine_divisor: 6
+    front_weight: 1
+    mirror_close: false
+    graded: false
+    clearance: 0
+    clearance_weight: 0
+    hard_turn_weight: 0.5
+    collision_reward: -5
+  exploration:
+    epsilon_start: 0.9
+    epsilon_end: 0.1
+    temperature: 10
+  episode:
+    end_on_collision: true
+    stuck_time: 30
+    time_limit: 120
+    good_band: 0.05
+  training:
+    episodes: 2000
+    select_every: 0
+    select_margin: 0.03
+    world: ""
+    select_worlds: ""
+    randomise:
+      {}
+  scan_rate: 10
+  model: waffle_pi
+  hand_written:
+    {}
 actions: [hard_left, slight_left, straight, slight_right, hard_right]
 states:
   - index: 0

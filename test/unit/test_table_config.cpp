@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "wallfollow_rl/agent_config.hpp"
 #include "wallfollow_rl/q_table_file.hpp"
 #include "wallfollow_rl/state_space.hpp"
 
@@ -147,6 +148,42 @@ TEST(FormatTwo, NothingIsInferredFromAbsenceAndUnknownKeysAreErrors)
             std::string::npos);
   EXPECT_NE(error("format_version: 2", "format_version: 3").find("'format_version' must be 1 or 2, got 3"),
             std::string::npos);
+}
+
+TEST(FormatOneMigration, ItsDefaultsAreTheSettingsOfToday)
+{
+  // When a default changes, this fails: the migration must keep the value format 1 meant.
+  EXPECT_EQ(describeAgentConfig(migrated({}).agent), describeAgentConfig(AgentConfig()));
+}
+
+const std::string kFixtures = std::string(WALLFOLLOW_RL_SOURCE_DIR) + "/test/fixtures/";
+
+TEST(FormatOneMigration, AFormatOneTableOfTheDefaultPresetComesBackWithItsConfiguration)
+{
+  // Trained by the format-1 train_fast --seed 3 --episodes 400 (the default preset).
+  const QTableFile old = loadQTable(kFixtures + "q_table_format1_default.yaml");
+  EXPECT_EQ(old.metadata.format_version, 1);
+  AgentConfig preset = agentConfigFromYaml(loadYamlFile(std::string(WALLFOLLOW_RL_SOURCE_DIR) + "/config/default.yaml"),
+                                           "default.yaml", { "sarsa_lambda" });
+  preset.seed = 3;
+  preset.strategy.extra = { { "lambda", 0.9 }, { "replacing_traces", 1.0 } };
+  EXPECT_EQ(describeAgentConfig(old.metadata.config.agent), describeAgentConfig(preset));
+  EXPECT_EQ(StateSpace(old.metadata.config.agent.state).numStates(), old.table.numStates());
+  // Written again it is format 2, with the same values and configuration.
+  const QTableFile again = qTableFromYaml(qTableToYaml(old), "again.yaml");
+  EXPECT_EQ(again.metadata.format_version, 2);
+  EXPECT_TRUE(again.table == old.table);
+  EXPECT_EQ(describeAgentConfig(again.metadata.config.agent), describeAgentConfig(preset));
+}
+
+TEST(FormatOneMigration, TheFormatOneHandWrittenTableIsTheCommittedOne)
+{
+  const QTableFile old = loadQTable(kFixtures + "q_table_format1_hand.yaml");
+  const QTableFile now = loadQTable(std::string(WALLFOLLOW_RL_SOURCE_DIR) + "/config/hand_table.yaml");
+  EXPECT_EQ(now.metadata.format_version, 2);
+  EXPECT_TRUE(old.table == now.table);
+  EXPECT_EQ(describeAgentConfig(old.metadata.config.agent), describeAgentConfig(now.metadata.config.agent));
+  EXPECT_TRUE(StateSpace(old.metadata.config.agent.state).isPaperLayout());
 }
 
 }  // namespace

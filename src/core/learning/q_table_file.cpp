@@ -148,6 +148,7 @@ QTableMetadata readMetadata(YamlMap m, int version)
       hyperparameters[key] = h.string(key);
     }
     md.config = migrateFormatOne(hyperparameters, md.algorithm, m.reader().file());
+    md.config.agent.seed = md.seed;  // format 1 kept the learner seed only here
   }
   m.finish();
   return md;
