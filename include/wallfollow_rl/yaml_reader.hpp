@@ -48,6 +48,16 @@ private:
 // The 1-based line of `node` in the text it was parsed from; 0 for a node built in memory.
 int lineOf(const YAML::Node& node);
 
+// How a kind of file words a fault at a field: presets, Q-tables and watched states
+// "PREFIX line 3: 'state.front_width' must be a number" (kQuoted), worlds
+// "x.yaml: walls[0].box.size: must be a list of 2 numbers" with the line only in the ConfigError
+// (kFieldFirst).
+enum class Wording
+{
+  kQuoted,
+  kFieldFirst,
+};
+
 // Reads one file of one kind and raises its errors (the typed reading of its maps: YamlMap).
 class YamlReader
 {
@@ -55,7 +65,8 @@ public:
   // `file`: the path (or a label for text from memory); `kind`: how errors name a file of this
   // kind ("preset", "Q-table"); `prefix`: how they name this file ("Q-table file 'x.yaml': ");
   // `max_bytes`: the most such a file may hold.
-  YamlReader(std::string file, std::string kind, std::string prefix, std::size_t max_bytes);
+  YamlReader(std::string file, std::string kind, std::string prefix, std::size_t max_bytes,
+             Wording wording = Wording::kQuoted);
 
   const std::string& file() const
   {
@@ -76,6 +87,14 @@ public:
   [[noreturn]] void fail(const YAML::Node& at, const std::string& field, const std::string& what) const;
   // prefix + what: a fault of the whole file.
   [[noreturn]] void fail(const std::string& what) const;
+  // A fault of `field` in this file's wording: `what` is "must be a number, got 'x'", "must be > 0".
+  [[noreturn]] void problem(const YAML::Node& at, const std::string& field, const std::string& what) const;
+  // "missing 'f'" / "f: missing".
+  [[noreturn]] void missing(const YAML::Node& at, const std::string& field) const;
+  // "unknown key 'f' (known)" / "f: unknown key".
+  [[noreturn]] void unknown(const YAML::Node& at, const std::string& field, const std::string& known) const;
+  // "'f' must be a map" / "f: must be a mapping" ("the top level", "(document)" for field "").
+  [[noreturn]] void notMap(const YAML::Node& at, const std::string& field) const;
   // The first key of `map` (a map) outside `allowed`, or an undefined node.
   static YAML::Node unknownKey(const YAML::Node& map, const std::set<std::string>& allowed);
 
@@ -84,6 +103,7 @@ private:
   std::string kind_;
   std::string prefix_;
   std::size_t max_bytes_;
+  Wording wording_;
 };
 
 // The values a number may take: [min, max], the lower end open with above().
@@ -163,6 +183,7 @@ public:
   // Every key of the map, in file order, counted as read (a map whose keys are data).
   std::vector<std::string> keys();
 
+  // A finite number in `range`.
   double number(const std::string& key, Range range = Range::any());
   double number(const std::string& key, double fallback, Range range = Range::any());
   // A whole number in `range` (and within +-1e9).
@@ -190,8 +211,11 @@ public:
   // `known` (e.g. "state, actions or reward") after it when given.
   void finish(const std::string& known = std::string()) const;
 
-  // An error at `key` of this map (its line when present, the map's otherwise).
+  // An error at `key` of this map (its line when present, the map's otherwise), in the file's
+  // wording: `what` is "must be > 0".
   [[noreturn]] void fail(const std::string& key, const std::string& what) const;
+  // A finite number at a node that is no map key (a list item), named `field`, in `range`.
+  double numberAt(const YAML::Node& n, const std::string& field, Range range = Range::any()) const;
   const YamlReader& reader() const
   {
     return reader_;
@@ -200,7 +224,6 @@ public:
 private:
   // The key's node, counted as read; undefined when absent (an error when complete()).
   YAML::Node take(const std::string& key);
-  double numberOf(const YAML::Node& n, const std::string& field, Range range) const;
   std::string optionNames(const std::vector<std::string>& names) const;
 
   YamlReader reader_;
@@ -224,8 +247,7 @@ T YamlMap::choice(const std::string& key, const std::vector<std::pair<std::strin
     }
     names.push_back(option.first);
   }
-  reader_.fail(n.IsDefined() ? n : node_, field(key),
-               "'" + field(key) + "' must be " + optionNames(names) + ", got '" + value + "'");
+  reader_.problem(n.IsDefined() ? n : node_, field(key), "must be " + optionNames(names) + ", got '" + value + "'");
 }
 
 template <typename T>

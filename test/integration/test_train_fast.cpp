@@ -273,8 +273,12 @@ TEST_F(TrainFast, CheckpointSelectionKeepsTheBestCheckAndLeavesTrainingUntouched
             0)
       << readFile(dir_ / "out.txt");
   const std::string out = readFile(dir_ / "out.txt");
-  // The training is the same: the last table and every episode row.
-  EXPECT_EQ(readFile(plain / "q_table.yaml"), readFile(selected / "q_table_last.yaml"));
+  // The training is the same: the last table and every episode row; the tables say how each run
+  // was trained (the recipe's selection).
+  const auto values = [](const std::string& text) { return text.substr(text.find("\nstates:")); };
+  EXPECT_EQ(values(readFile(plain / "q_table.yaml")), values(readFile(selected / "q_table_last.yaml")));
+  EXPECT_NE(readFile(plain / "q_table.yaml").find("\n    select_every: 0\n"), std::string::npos);
+  EXPECT_NE(readFile(selected / "q_table_last.yaml").find("\n    select_every: 10\n"), std::string::npos);
   EXPECT_EQ(readFile(plain / "episodes.csv"), readFile(selected / "episodes.csv"));
   EXPECT_FALSE(fs::exists(plain / "selection.csv"));
   EXPECT_FALSE(fs::exists(plain / "q_table_last.yaml"));
@@ -311,7 +315,7 @@ TEST_F(TrainFast, CheckpointSelectionKeepsTheBestCheckAndLeavesTrainingUntouched
             std::string::npos)
       << chosen;
   EXPECT_NE(out.find("selected: episode " + std::to_string(best_episode)), std::string::npos) << out;
-  EXPECT_EQ(readFile(selected / "q_table_last.yaml").find("selection:"), std::string::npos);
+  EXPECT_NE(readFile(selected / "q_table_last.yaml").find("\n  selection: \"\"\n"), std::string::npos);
 
   // Every scored checkpoint is kept: the last one is the last table, the chosen one the chosen
   // table but for its selection line.
@@ -323,12 +327,15 @@ TEST_F(TrainFast, CheckpointSelectionKeepsTheBestCheckAndLeavesTrainingUntouched
   for (int episode : { 10, 20, 30, 40 })
     EXPECT_TRUE(fs::exists(kept(episode))) << episode;
   EXPECT_EQ(readFile(kept(40)), readFile(selected / "q_table_last.yaml"));
-  std::istringstream lines(chosen);
-  std::string without_selection, line;
-  while (std::getline(lines, line))
-    if (line.find("selection:") == std::string::npos)
-      without_selection += line + "\n";
-  EXPECT_EQ(without_selection, readFile(kept(best_episode)));
+  const auto without_selection = [](const std::string& text) {
+    std::istringstream lines(text);
+    std::string out, line;
+    while (std::getline(lines, line))
+      if (line.find("  selection:") != 0)
+        out += line + "\n";
+    return out;
+  };
+  EXPECT_EQ(without_selection(chosen), without_selection(readFile(kept(best_episode))));
 }
 
 TEST_F(TrainFast, GeneratedWorldsAreTheFilesGenerateWorldWrites)

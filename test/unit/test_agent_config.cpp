@@ -197,13 +197,13 @@ TEST(AgentConfig, DescribeHasEverySettingWhetherSetOrNot)
 TEST(AgentConfig, ActionSpeedsOutsideTheRobotsLimitsAreErrors)
 {
   // A NaN turn once livelocked train.launch; speeds the robot cannot drive were accepted.
-  EXPECT_NE(errorOf("actions: {hard_left: .nan}").find("line 1: 'actions.hard_left' must be a number, got '.nan'"),
+  EXPECT_NE(errorOf("actions: {hard_left: .nan}").find("line 1: 'actions.hard_left' must be finite"),
             std::string::npos)
       << errorOf("actions: {hard_left: .nan}");
   EXPECT_NE(errorOf("actions: {hard_left: 100}").find("'actions.hard_left' must be within +-1.82 rad/s"),
             std::string::npos);
   EXPECT_NE(errorOf("actions: {hard_right: -1.83}").find("'actions.hard_right'"), std::string::npos);
-  EXPECT_NE(errorOf("linear_speed: .nan").find("'linear_speed' must be a number"), std::string::npos);
+  EXPECT_NE(errorOf("linear_speed: .nan").find("'linear_speed' must be finite"), std::string::npos);
   for (const char* speed : { "-0.2", "0", "5", "0.27" })
   {
     EXPECT_NE(errorOf(std::string("linear_speed: ") + speed).find("'linear_speed' must be in (0, 0.26] m/s"),

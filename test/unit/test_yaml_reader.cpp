@@ -52,7 +52,7 @@ TEST(YamlMap, TypedGettersCheckTypeAndRange)
 TEST(YamlMap, BooleansAndNumbersAreNotEachOther)
 {
   EXPECT_EQ(errorOf("a: true", [](YamlMap& m) { m.number("a"); }), "f.yaml: line 1: 's.a' must be a number, got 'true'");
-  EXPECT_EQ(errorOf("a: .nan", [](YamlMap& m) { m.number("a"); }), "f.yaml: line 1: 's.a' must be a number, got '.nan'");
+  EXPECT_EQ(errorOf("a: .nan", [](YamlMap& m) { m.number("a"); }), "f.yaml: line 1: 's.a' must be finite");
   for (const char* text : { "b: 1", "b: 0", "b: maybe" })
   {
     EXPECT_EQ(errorOf(text, [](YamlMap& m) { m.boolean("b"); }), "f.yaml: line 1: 's.b' must be true or false") << text;

@@ -25,8 +25,9 @@ int lineOf(const YAML::Node& node)
   return mark.is_null() || mark.line < 0 ? 0 : mark.line + 1;
 }
 
-YamlReader::YamlReader(std::string file, std::string kind, std::string prefix, std::size_t max_bytes)
-  : file_(std::move(file)), kind_(std::move(kind)), prefix_(std::move(prefix)), max_bytes_(max_bytes)
+YamlReader::YamlReader(std::string file, std::string kind, std::string prefix, std::size_t max_bytes,
+                       Wording wording)
+  : file_(std::move(file)), kind_(std::move(kind)), prefix_(std::move(prefix)), max_bytes_(max_bytes), wording_(wording)
 {}
 
 std::string YamlReader::readText() const
@@ -65,6 +66,38 @@ void YamlReader::fail(const YAML::Node& at, const std::string& field, const std:
 void YamlReader::fail(const std::string& what) const
 {
   throw ConfigError(prefix_ + what, file_);
+}
+
+void YamlReader::problem(const YAML::Node& at, const std::string& field, const std::string& what) const
+{
+  if (wording_ == Wording::kFieldFirst)
+  {
+    throw ConfigError(prefix_ + (field.empty() ? "(document)" : field) + ": " + what, file_, lineOf(at), field);
+  }
+  fail(at, field, (field.empty() ? "the top level " : "'" + field + "' ") + what);
+}
+
+void YamlReader::missing(const YAML::Node& at, const std::string& field) const
+{
+  if (wording_ == Wording::kFieldFirst)
+  {
+    problem(at, field, "missing");
+  }
+  fail(at, field, "missing '" + field + "'");
+}
+
+void YamlReader::unknown(const YAML::Node& at, const std::string& field, const std::string& known) const
+{
+  if (wording_ == Wording::kFieldFirst)
+  {
+    problem(at, field, "unknown key");
+  }
+  fail(at, field, "unknown key '" + field + "'" + (known.empty() ? std::string() : " (" + known + ")"));
+}
+
+void YamlReader::notMap(const YAML::Node& at, const std::string& field) const
+{
+  problem(at, field, wording_ == Wording::kFieldFirst ? "must be a mapping" : "must be a map");
 }
 
 YAML::Node YamlReader::unknownKey(const YAML::Node& map, const std::set<std::string>& allowed)
@@ -110,7 +143,7 @@ YamlMap::YamlMap(YamlReader reader, const YAML::Node& node, std::string path)
 {
   if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap())
   {
-    reader_.fail(node_, path_, path_.empty() ? "the top level must be a map" : "'" + path_ + "' must be a map");
+    reader_.notMap(node_, path_);
   }
 }
 
@@ -150,35 +183,39 @@ YAML::Node YamlMap::take(const std::string& key)
   read_.insert(key);
   if (!has(key))
   {
-    reader_.fail(node_, field(key), "missing '" + field(key) + "'");
+    reader_.missing(node_, field(key));
   }
   const YAML::Node& map = node_;
   return map[key];
 }
 
-double YamlMap::numberOf(const YAML::Node& n, const std::string& field, Range range) const
+double YamlMap::numberAt(const YAML::Node& n, const std::string& field, Range range) const
 {
   const std::string want = range.text().empty() ? "a number" : "a number " + range.text();
   if (!n.IsScalar())
   {
-    reader_.fail(n, field, "'" + field + "' must be " + want);
+    reader_.problem(n, field, "must be " + want);
   }
   double v = 0.0;
   // yaml-cpp reads "true" as no number; a boolean is not one here either.
-  if (!YAML::convert<double>::decode(n, v) || std::isnan(v))
+  if (!YAML::convert<double>::decode(n, v))
   {
-    reader_.fail(n, field, "'" + field + "' must be " + want + ", got '" + n.Scalar() + "'");
+    reader_.problem(n, field, "must be " + want + ", got '" + n.Scalar() + "'");
+  }
+  if (!std::isfinite(v))
+  {
+    reader_.problem(n, field, "must be finite");
   }
   if (!range.holds(v))
   {
-    reader_.fail(n, field, "'" + field + "' must be " + want + ", got " + n.Scalar());
+    reader_.problem(n, field, "must be " + want + ", got " + n.Scalar());
   }
   return v;
 }
 
 double YamlMap::number(const std::string& key, Range range)
 {
-  return numberOf(take(key), field(key), range);
+  return numberAt(take(key), field(key), range);
 }
 
 double YamlMap::number(const std::string& key, double fallback, Range range)
@@ -194,12 +231,11 @@ double YamlMap::number(const std::string& key, double fallback, Range range)
 long long YamlMap::integer(const std::string& key, Range range)
 {
   const YAML::Node n = take(key);
-  const double v = numberOf(n, field(key), Range::any());
+  const double v = numberAt(n, field(key), Range::any());
   if (v != std::floor(v) || std::abs(v) > 1e9 || !range.holds(v))
   {
-    reader_.fail(n, field(key),
-                 "'" + field(key) + "' must be an integer" + (range.text().empty() ? "" : " " + range.text()) +
-                     ", got " + n.Scalar());
+    reader_.problem(n, field(key),
+                    "must be an integer" + (range.text().empty() ? "" : " " + range.text()) + ", got " + n.Scalar());
   }
   return static_cast<long long>(v);
 }
@@ -220,7 +256,7 @@ bool YamlMap::boolean(const std::string& key)
   bool b = false;
   if (!n.IsScalar() || !YAML::convert<bool>::decode(n, b))
   {
-    reader_.fail(n, field(key), "'" + field(key) + "' must be true or false");
+    reader_.problem(n, field(key), "must be true or false");
   }
   return b;
 }
@@ -240,7 +276,7 @@ std::string YamlMap::string(const std::string& key)
   const YAML::Node n = take(key);
   if (!n.IsScalar())
   {
-    reader_.fail(n, field(key), "'" + field(key) + "' must be a string");
+    reader_.problem(n, field(key), "must be a string");
   }
   return n.Scalar();
 }
@@ -261,14 +297,14 @@ std::vector<double> YamlMap::numberList(const std::string& key, std::size_t size
   const std::string name = field(key);
   if (!list.IsSequence() || (size > 0 ? list.size() != size : list.size() < min_size))
   {
-    reader_.fail(list, name,
-                 "'" + name + "' must be a list of " +
-                     (size > 0 ? std::to_string(size) : "at least " + std::to_string(min_size)) + " numbers");
+    reader_.problem(list, name,
+                    "must be a list of " + (size > 0 ? std::to_string(size) : "at least " + std::to_string(min_size)) +
+                        " numbers");
   }
   std::vector<double> values(list.size());
   for (std::size_t i = 0; i < list.size(); ++i)
   {
-    values[i] = numberOf(list[i], name + "[" + std::to_string(i) + "]", range);
+    values[i] = numberAt(list[i], name + "[" + std::to_string(i) + "]", range);
   }
   return values;
 }
@@ -303,15 +339,15 @@ void YamlMap::finish(const std::string& known) const
     const std::string key = kv.first.as<std::string>();
     if (read_.count(key) == 0)
     {
-      reader_.fail(kv.first, field(key),
-                   "unknown key '" + field(key) + "'" + (known.empty() ? std::string() : " (" + known + ")"));
+      reader_.unknown(kv.first, field(key), known);
     }
   }
 }
 
 void YamlMap::fail(const std::string& key, const std::string& what) const
 {
-  reader_.fail(has(key) ? node_[key] : node_, field(key), what);
+  const YAML::Node& map = node_;
+  reader_.problem(has(key) ? map[key] : node_, field(key), what);
 }
 
 std::string YamlMap::optionNames(const std::vector<std::string>& names) const

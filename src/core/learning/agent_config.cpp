@@ -102,7 +102,7 @@ SimRandomisation randomisationFrom(YamlMap m)
     const std::vector<double> v = m.numberList(key, 2);
     if (!(v[0] <= v[1]))
     {
-      m.fail(key, "'" + m.field(key) + "' needs MIN <= MAX");
+      m.fail(key, "needs MIN <= MAX");
     }
     *range = ValueRange{ v[0], v[1] };
   }
@@ -152,7 +152,7 @@ TrainingRecipe trainingRecipeFrom(YamlMap training)
     // A table's recipe may name none: the tool's default was trained on.
     if (training.has(key) && value->empty() && !training.isComplete())
     {
-      training.fail(key, "'" + training.field(key) + "' must be a world name, path or list");
+      training.fail(key, "must be a world name, path or list");
     }
   }
   if (training.has("randomise"))
@@ -189,7 +189,7 @@ AgentConfig agentConfigFrom(YamlMap top, const std::set<std::string>& also_allow
     const std::string key = linear ? "linear_speed" : speeds.substr(1, speeds.find('\'', 1) - 1);
     if (linear)
     {
-      m.fail("linear_speed", speeds);
+      m.reader().fail(m.node()["linear_speed"], key, speeds);
     }
     m.reader().fail(m.node()["actions"][key.substr(key.find('.') + 1)], key, speeds);
   }

@@ -126,7 +126,7 @@ QTableMetadata readMetadata(YamlMap m, int version)
   md.algorithm = m.string("algorithm");
   if (md.algorithm.empty())
   {
-    m.fail("algorithm", "'metadata.algorithm' is empty");
+    m.fail("algorithm", "is empty");
   }
   md.episodes_done = static_cast<int>(m.integer("episodes_done", Range::atLeast(0)));
   md.episodes_total = static_cast<int>(m.integer("episodes_total", 0, Range::atLeast(0)));

@@ -309,7 +309,7 @@ TableConfig tableConfigFrom(YamlMap config, const std::string& algorithm)
   t.model = config.string("model");
   if (!findTurtleBot3Model(t.model))
   {
-    config.fail("model", "'" + config.field("model") + "' must be a TurtleBot3 model, got '" + t.model + "'");
+    config.fail("model", "must be a TurtleBot3 model, got '" + t.model + "'");
   }
   const std::string section = strategyPath(algorithm).front();
   config.subMap(section);  // its parameters are read below, every key a number

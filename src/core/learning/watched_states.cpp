@@ -43,7 +43,7 @@ WatchedStates WatchedStates::fromYaml(const std::string& text, const std::string
     }
     if (!list.IsSequence() || list.size() == 0)
     {
-      m.fail(name, "'" + name + "' must be a non-empty list of state labels");
+      m.fail(name, "must be a non-empty list of state labels");
     }
     for (std::size_t i = 0; i < list.size(); ++i)
     {

@@ -12,6 +12,7 @@
 #include "wallfollow_rl/sim_world.hpp"  // RobotConfig: the footprint every start must leave clear
 #include "wallfollow_rl/text_file.hpp"
 #include "wallfollow_rl/world.hpp"
+#include "wallfollow_rl/yaml_reader.hpp"
 
 namespace wallfollow_rl
 {
@@ -30,35 +31,38 @@ std::string show(double v)
 
 const std::string kRange = "+-" + show(kMaxWorldCoordinate) + " m";
 
-// Reads one YAML document, always knowing which field it is at, so every error names it.
+// Reads one YAML document, always knowing which field it is at, so every error names it: the
+// package's one reader (yaml_reader.hpp) in the world's wording ("x.yaml: walls[0].box: must be
+// a mapping", the line in the ConfigError), with the world's own values (coordinates, lengths).
 class Reader
 {
 public:
-  explicit Reader(std::string source) : source_(std::move(source)) {}
+  explicit Reader(std::string source)
+    : yaml_(source, "world", source + ": ", kMaxWorldFileBytes, Wording::kFieldFirst)
+    , values_(yaml_, YAML::Node(YAML::NodeType::Undefined))
+  {
+  }
 
   [[noreturn]] void fail(const std::string& field, const std::string& problem) const
   {
-    throw WorldError(source_ + ": " + field + ": " + problem, source_, 0, field);
+    yaml_.problem(YAML::Node(YAML::NodeType::Undefined), field, problem);
   }
   // The same at a node: the error carries its line.
   [[noreturn]] void fail(const YAML::Node& at, const std::string& field, const std::string& problem) const
   {
-    throw WorldError(source_ + ": " + field + ": " + problem, source_, lineOf(at), field);
+    yaml_.problem(at, field, problem);
   }
 
   void onlyKeys(const YAML::Node& map, const std::string& field, const std::set<std::string>& allowed) const
   {
     if (!map.IsMap())
     {
-      fail(map, field.empty() ? "(document)" : field, "must be a mapping");
+      yaml_.notMap(map, field);
     }
-    for (const auto& kv : map)
+    const YAML::Node key = YamlReader::unknownKey(map, allowed);
+    if (key.IsDefined())
     {
-      const std::string key = kv.first.as<std::string>();
-      if (allowed.count(key) == 0)
-      {
-        fail(kv.first, join(field, key), "unknown key");
-      }
+      yaml_.unknown(key, join(field, key.as<std::string>()), "");
     }
   }
 
@@ -67,31 +71,15 @@ public:
     const YAML::Node n = map[key];
     if (!n)
     {
-      fail(map, join(field, key), "missing");
+      yaml_.missing(map, join(field, key));
     }
     return n;
   }
 
+  // A finite number (YamlMap::numberAt).
   double number(const YAML::Node& n, const std::string& field) const
   {
-    if (!n.IsScalar())
-    {
-      fail(n, field, "must be a number");
-    }
-    double v = 0.0;
-    try
-    {
-      v = n.as<double>();
-    }
-    catch (const YAML::Exception&)
-    {
-      fail(n, field, "must be a number, got '" + n.Scalar() + "'");
-    }
-    if (!std::isfinite(v))
-    {
-      fail(n, field, "must be finite");
-    }
-    return v;
+    return values_.numberAt(n, field);
   }
 
   // A position (m): a number within +-kMaxWorldCoordinate.
@@ -167,7 +155,8 @@ private:
     return out;
   }
 
-  std::string source_;
+  YamlReader yaml_;
+  YamlMap values_;
 };
 
 // The segment's end points are in range, but half the thickness beyond them, or a box's size and
