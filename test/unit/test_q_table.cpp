@@ -148,7 +148,7 @@ TEST_F(QTableIo, RejectsMalformedTablesNamingFileAndField)
   std::string e = errorAfterEdit("q: [12.5, ", "q: [.nan, ");
   EXPECT_NE(e.find(file), std::string::npos) << e;
   EXPECT_NE(e.find("states[8].q[0]"), std::string::npos) << e;
-  EXPECT_NE(e.find("not finite"), std::string::npos) << e;
+  EXPECT_NE(e.find("must be finite"), std::string::npos) << e;
 
   e = errorAfterEdit("label: right=close front=close diag=close left=far", "label: right=close");
   EXPECT_NE(e.find("states[1].label"), std::string::npos) << e;

@@ -29,75 +29,17 @@ YamlReader reader(const std::string& source)
   return YamlReader(source, "Q-table", "Q-table file '" + source + "': ", kMaxQTableBytes);
 }
 
-[[noreturn]] void fail(const std::string& source, const std::string& what)
-{
-  reader(source).fail(what);
-}
-
-void checkKeys(const YAML::Node& map, const std::set<std::string>& allowed, const std::string& where,
-               const std::string& source)
-{
-  const YAML::Node key = YamlReader::unknownKey(map, allowed);
-  if (key.IsDefined())
-  {
-    reader(source).fail(key, key.as<std::string>(), "unknown key '" + key.as<std::string>() + "' in " + where);
-  }
-}
-
-YAML::Node require(const YAML::Node& map, const std::string& key, const std::string& where, const std::string& source)
-{
-  const YAML::Node n = map[key];
-  if (!n)
-  {
-    fail(source, "missing '" + key + "' in " + where);
-  }
-  return n;
-}
-
-template <typename T>
-T scalarAs(const YAML::Node& n, const std::string& field, const std::string& source, const char* type)
-{
-  if (!n.IsScalar())
-  {
-    reader(source).fail(n, field, "'" + field + "' must be a " + type);
-  }
-  try
-  {
-    return n.as<T>();
-  }
-  catch (const YAML::Exception&)
-  {
-    reader(source).fail(n, field, "'" + field + "' must be a " + type + ", got '" + n.Scalar() + "'");
-  }
-}
-
-double finiteValue(const YAML::Node& n, const std::string& field, const std::string& source)
-{
-  const std::string text = n.IsScalar() ? n.Scalar() : std::string();
-  char* end = nullptr;
-  double v = std::strtod(text.c_str(), &end);
-  // YAML spells the special values .nan and .inf, which strtod does not read.
-  if ((text.empty() || end == text.c_str() || *end != '\0') && !YAML::convert<double>::decode(n, v))
-  {
-    reader(source).fail(n, field, "'" + field + "' must be a number, got '" + text + "'");
-  }
-  if (!std::isfinite(v))
-  {
-    reader(source).fail(n, field, "'" + field + "' is not finite (" + text + ")");
-  }
-  return v;
-}
-
-ActionValues readRow(const YAML::Node& n, const std::string& field, const std::string& source)
+// A row of five finite values at `n` (a list item or a map's value), named `field`.
+ActionValues readRow(const YamlMap& at, const YAML::Node& n, const std::string& field)
 {
   if (!n.IsSequence() || n.size() != static_cast<std::size_t>(kNumActions))
   {
-    reader(source).fail(n, field, "'" + field + "' must be a list of " + std::to_string(kNumActions) + " values");
+    at.reader().problem(n, field, "must be a list of " + std::to_string(kNumActions) + " values");
   }
   ActionValues row{};
   for (std::size_t a = 0; a < row.size(); ++a)
   {
-    row[a] = finiteValue(n[a], field + "[" + std::to_string(a) + "]", source);
+    row[a] = at.numberAt(n[a], field + "[" + std::to_string(a) + "]");
   }
   return row;
 }
@@ -154,14 +96,15 @@ QTableMetadata readMetadata(YamlMap m, int version)
   return md;
 }
 
-void readStates(const YAML::Node& states, const StateSpace& space, QTable& table, const std::string& source)
+void readStates(YamlMap& root, const StateSpace& space, QTable& table)
 {
   const int n = space.numStates();
+  const YAML::Node states = root.node("states");
   if (!states.IsSequence() || states.size() != static_cast<std::size_t>(n))
   {
-    fail(source, "'states' must be a list of " + std::to_string(n) + " entries, got " +
-                     (states.IsSequence() ? std::to_string(states.size()) : std::string("no list")) +
-                     " (the state space of its configuration has " + std::to_string(n) + " states)");
+    root.fail("states", "must be a list of " + std::to_string(n) + " entries, got " +
+                            (states.IsSequence() ? std::to_string(states.size()) : std::string("no list")) +
+                            " (the state space of its configuration has " + std::to_string(n) + " states)");
   }
   table = QTable(n);
   for (int s = 0; s < n; ++s)
@@ -170,21 +113,21 @@ void readStates(const YAML::Node& states, const StateSpace& space, QTable& table
     const std::string where = "states[" + std::to_string(s) + "]";
     if (!e.IsMap())
     {
-      fail(source, "'" + where + "' must be a map");
+      root.reader().notMap(e, where);
     }
-    checkKeys(e, { "index", "label", "q" }, where, source);
-    const int index = scalarAs<int>(require(e, "index", where, source), where + ".index", source, "integer");
+    YamlMap entry(root.reader(), e, where);
+    const long long index = entry.integer("index");
     if (index != s)
     {
-      fail(source, "'" + where + ".index' is " + std::to_string(index) + ", expected " + std::to_string(s));
+      entry.fail("index", "is " + std::to_string(index) + ", expected " + std::to_string(s));
     }
-    const std::string label =
-        scalarAs<std::string>(require(e, "label", where, source), where + ".label", source, "string");
+    const std::string label = entry.string("label");
     if (label != space.label(s))
     {
-      fail(source, "'" + where + ".label' is '" + label + "', expected '" + space.label(s) + "'");
+      entry.fail("label", "is '" + label + "', expected '" + space.label(s) + "'");
     }
-    table.row(s) = readRow(require(e, "q", where, source), where + ".q", source);
+    table.row(s) = readRow(entry, entry.node("q"), entry.field("q"));
+    entry.finish();
   }
 }
 }  // namespace
@@ -273,81 +216,75 @@ std::string qTableToYaml(const QTableFile& file)
 
 QTableFile qTableFromYaml(const std::string& text, const std::string& source)
 {
-  const YAML::Node root = reader(source).parse(text);
-  if (!root.IsMap())
+  const YamlReader yaml = reader(source);
+  const YAML::Node parsed = yaml.parse(text);
+  if (!parsed.IsMap())
   {
-    fail(source, "the top level must be a map");
+    yaml.notMap(parsed, "");
   }
-  checkKeys(root, { "format", "format_version", "metadata", "config", "actions", "states", "extra_tables" },
-            "the top level", source);
-  if (scalarAs<std::string>(require(root, "format", "the top level", source), "format", source, "string") != kFormat)
+  YamlMap root(yaml, parsed);
+  if (root.string("format") != kFormat)
   {
-    fail(source, std::string("'format' must be '") + kFormat + "'");
+    root.fail("format", std::string("must be '") + kFormat + "'");
   }
-  const int version =
-      scalarAs<int>(require(root, "format_version", "the top level", source), "format_version", source, "integer");
+  const int version = static_cast<int>(root.integer("format_version"));
   if (version != 1 && version != kQTableFormatVersion)
   {
-    fail(source, "'format_version' must be 1 or " + std::to_string(kQTableFormatVersion) + ", got " +
-                     std::to_string(version));
+    root.fail("format_version", "must be 1 or " + std::to_string(kQTableFormatVersion) + ", got " +
+                                    std::to_string(version));
   }
   QTableFile file;
-  const YAML::Node metadata = require(root, "metadata", "the top level", source);
-  if (!metadata.IsMap())
+  if (!root.has("metadata"))
   {
-    fail(source, "'metadata' must be a map");
+    yaml.missing(parsed, "metadata");
   }
-  file.metadata = readMetadata(YamlMap(reader(source), metadata, "metadata"), version);
+  file.metadata = readMetadata(root.subMap("metadata"), version);
   if (version >= 2)
   {
-    file.metadata.config =
-        tableConfigFrom(YamlMap(reader(source), require(root, "config", "the top level", source), "config"),
-                        file.metadata.algorithm);
+    if (!root.has("config"))
+    {
+      yaml.missing(parsed, "config");
+    }
+    file.metadata.config = tableConfigFrom(root.subMap("config"), file.metadata.algorithm);
   }
-  else if (root["config"])
+  else if (root.has("config"))
   {
-    fail(source, "a format-1 table has no 'config' (its settings are metadata.hyperparameters)");
+    root.fail("config", "is no key of a format-1 table (its settings are metadata.hyperparameters)");
   }
-  const YAML::Node actions = require(root, "actions", "the top level", source);
+  const YAML::Node actions = root.node("actions");
   if (!actions.IsSequence() || actions.size() != static_cast<std::size_t>(kNumActions))
   {
-    fail(source, "'actions' must list the " + std::to_string(kNumActions) + " action names");
+    root.fail("actions", "must list the " + std::to_string(kNumActions) + " action names");
   }
   for (int a = 0; a < kNumActions; ++a)
   {
-    const std::string name = scalarAs<std::string>(actions[static_cast<std::size_t>(a)],
-                                                   "actions[" + std::to_string(a) + "]", source, "string");
+    const YAML::Node item = actions[static_cast<std::size_t>(a)];
+    const std::string field = "actions[" + std::to_string(a) + "]";
+    const std::string name = item.IsScalar() ? item.Scalar() : std::string();
     if (name != actionName(a))
     {
-      fail(source, "'actions[" + std::to_string(a) + "]' is '" + name + "', expected '" + actionName(a) + "'");
+      yaml.problem(item, field, "is '" + name + "', expected '" + actionName(a) + "'");
     }
   }
   const StateSpace space = tableStateSpace(file.metadata, source);
-  readStates(require(root, "states", "the top level", source), space, file.table, source);
-  if (const YAML::Node extra = root["extra_tables"])
+  readStates(root, space, file.table);
+  YamlMap extra = root.subMap("extra_tables");
+  for (const std::string& name : extra.keys())
   {
-    if (!extra.IsMap())
+    const YAML::Node rows = extra.node(name);
+    const int n = space.numStates();
+    if (!rows.IsSequence() || rows.size() != static_cast<std::size_t>(n))
     {
-      fail(source, "'extra_tables' must be a map");
+      extra.fail(name, "must be a list of " + std::to_string(n) + " rows");
     }
-    for (const auto& kv : extra)
+    QTable t(n);
+    for (int s = 0; s < n; ++s)
     {
-      const std::string name = kv.first.as<std::string>();
-      const YAML::Node rows = kv.second;
-      const int n = space.numStates();
-      if (!rows.IsSequence() || rows.size() != static_cast<std::size_t>(n))
-      {
-        fail(source, "'extra_tables." + name + "' must be a list of " + std::to_string(n) + " rows");
-      }
-      QTable t(n);
-      for (int s = 0; s < n; ++s)
-      {
-        t.row(s) =
-            readRow(rows[static_cast<std::size_t>(s)], "extra_tables." + name + "[" + std::to_string(s) + "]", source);
-      }
-      file.extra_tables[name] = t;
+      t.row(s) = readRow(extra, rows[static_cast<std::size_t>(s)], extra.field(name) + "[" + std::to_string(s) + "]");
     }
+    file.extra_tables[name] = t;
   }
+  root.finish();
   return file;
 }
 
