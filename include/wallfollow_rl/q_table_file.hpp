@@ -94,7 +94,8 @@ enum class TableUse
 // (withStrategyParameters: with its strategy's parameters), one entry per setting:
 // "state.right_bounds: the table has [0.35, 0.45], this run asks for [0.3, 0.5]". kStart compares
 // the state space and the actions; kResume every setting of the agent and the strategy (not the
-// recipe, scan rate or robot: a resumed run may train longer or elsewhere). Empty when the table
+// recipe, scan rate or robot: a resumed run may train longer or elsewhere; nor the seed, which the
+// run checks against metadata.seed). Empty when the table
 // fits. Throws std::runtime_error naming `source` when the stored state space is invalid.
 std::vector<std::string> tableConflicts(const TableConfig& stored, const AgentConfig& requested, TableUse use,
                                         const std::string& source);

@@ -78,7 +78,7 @@ class RunSafety(unittest.TestCase):
         self.assertEqual(resumed.wait(180), 0, self.logs())
         self.assertIn("its final table was not written: writing it", resumed.text())
         self.assertNotRegex(resumed.text(), r"episode 5\b")
-        self.assertIn("selection:", read(os.path.join(out, "q_table.yaml")).decode())
+        self.assertIn('selection: "episode ', read(os.path.join(out, "q_table.yaml")).decode())
         self.assertIn("episodes_done: 4", read(os.path.join(out, "q_table_last.yaml")).decode())
         self.assertEqual(read(os.path.join(out, "q_table_last.yaml")), last)
         self.assertEqual(read(os.path.join(out, "episodes.csv")), rows)

@@ -274,6 +274,10 @@ TEST(TableConflicts, AResumedCheckpointMustContinueWithEveryStoredSetting)
     EXPECT_NE(what.find("c.yaml"), std::string::npos) << what;
     EXPECT_NE(what.find("alpha: the table has 0.1, this run asks for 0.2"), std::string::npos) << what;
   }
+  // The seed is left to the run, which names it with what to do.
+  AgentConfig reseeded = run;
+  reseeded.seed = 7;
+  EXPECT_TRUE(tableConflicts(stored, reseeded, TableUse::kResume, "c.yaml").empty());
   // A parameter the checkpoint's strategy lacks (the preset added one) conflicts too.
   AgentConfig more = run;
   more.strategy.extra["x"] = 1.0;

@@ -422,7 +422,8 @@ std::vector<std::string> tableConflicts(const TableConfig& stored, const AgentCo
   {
     for (const auto& kv : *m)
     {
-      if (use == TableUse::kResume || defines_the_table(kv.first))
+      // The seed is the run's to check (metadata.seed, with what to do: resume with the same seed).
+      if ((use == TableUse::kResume && kv.first != "seed") || defines_the_table(kv.first))
       {
         keys.insert(kv.first);
       }
