@@ -176,6 +176,11 @@ public:
   std::string field(const std::string& key) const;
   // The raw node of `key` (undefined when absent), counted as read.
   YAML::Node node(const std::string& key);
+  // The same for a key that must be there: absent, it is an error "missing 'f'".
+  YAML::Node need(const std::string& key)
+  {
+    return take(key);
+  }
   const YAML::Node& node() const
   {
     return node_;

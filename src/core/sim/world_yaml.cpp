@@ -53,27 +53,20 @@ public:
     yaml_.problem(at, field, problem);
   }
 
-  void onlyKeys(const YAML::Node& map, const std::string& field, const std::set<std::string>& allowed) const
+  // The map at `node`, named `field`, whose keys must be among `allowed`: the first other one is
+  // an error before any value is read (a misspelt key is named, not reported missing).
+  YamlMap map(const YAML::Node& node, const std::string& field, const std::set<std::string>& allowed) const
   {
-    if (!map.IsMap())
+    if (!node.IsMap())
     {
-      yaml_.notMap(map, field);
+      yaml_.notMap(node, field);
     }
-    const YAML::Node key = YamlReader::unknownKey(map, allowed);
+    const YAML::Node key = YamlReader::unknownKey(node, allowed);
     if (key.IsDefined())
     {
       yaml_.unknown(key, join(field, key.as<std::string>()), "");
     }
-  }
-
-  YAML::Node required(const YAML::Node& map, const std::string& field, const std::string& key) const
-  {
-    const YAML::Node n = map[key];
-    if (!n)
-    {
-      yaml_.missing(map, join(field, key));
-    }
-    return n;
+    return YamlMap(yaml_, node, field);
   }
 
   // A finite number (YamlMap::numberAt).
@@ -172,12 +165,12 @@ void checkExtent(const Reader& r, const Wall& w, const std::string& f)
   }
 }
 
-Wall readRectangle(const Reader& r, const YAML::Node& n, const std::string& f, Wall w)
+Wall readRectangle(const Reader& r, YamlMap& n, const std::string& f, Wall w)
 {
-  if (n["segment"])
+  if (n.has("segment"))
   {
-    const auto s = r.coordinates(n["segment"], f + ".segment", 4);
-    const double thickness = r.length(r.required(n, f, "thickness"), f + ".thickness");
+    const auto s = r.coordinates(n.node("segment"), f + ".segment", 4);
+    const double thickness = r.length(n.need("thickness"), f + ".thickness");
     if (!(thickness > 0.0))
     {
       r.fail(f + ".thickness", "must be > 0");
@@ -194,22 +187,23 @@ Wall readRectangle(const Reader& r, const YAML::Node& n, const std::string& f, W
     checkExtent(r, w, f);
     return w;
   }
-  if (n["thickness"])
+  if (n.has("thickness"))
   {
     r.fail(f + ".thickness", "only allowed with 'segment'");
   }
-  const YAML::Node b = n["box"];
   const std::string bf = f + ".box";
-  r.onlyKeys(b, bf, { "center", "size", "yaw" });
-  const auto c = r.coordinates(r.required(b, bf, "center"), bf + ".center", 2);
-  const auto s = r.lengths(r.required(b, bf, "size"), bf + ".size", 2);
+  YamlMap b = r.map(n.node("box"), bf, { "center", "size", "yaw" });
+  const auto c = r.coordinates(b.need("center"), bf + ".center", 2);
+  const auto s = r.lengths(b.need("size"), bf + ".size", 2);
   if (!(s[0] > 0.0) || !(s[1] > 0.0))
   {
     r.fail(bf + ".size", "both sizes must be > 0");
   }
   w.center = { c[0], c[1] };
   w.size = { s[0], s[1] };
-  w.yaw = b["yaw"] ? r.number(b["yaw"], bf + ".yaw") : 0.0;
+  w.yaw = b.has("yaw") ? r.number(b.node("yaw"), bf + ".yaw") : 0.0;
+  b.node("yaw");
+  b.finish();
   checkExtent(r, w, f);
   return w;
 }
@@ -230,17 +224,16 @@ void checkExtent(const Reader& r, const Circle& c, const std::string& f)
   }
 }
 
-Circle readCircle(const Reader& r, const YAML::Node& n, const std::string& f, std::string name)
+Circle readCircle(const Reader& r, YamlMap& n, const std::string& f, std::string name)
 {
-  if (n["thickness"])
+  if (n.has("thickness"))
   {
     r.fail(f + ".thickness", "only allowed with 'segment'");
   }
-  const YAML::Node c = n["circle"];
   const std::string cf = f + ".circle";
-  r.onlyKeys(c, cf, { "center", "radius" });
-  const auto xy = r.coordinates(r.required(c, cf, "center"), cf + ".center", 2);
-  const YAML::Node radius = r.required(c, cf, "radius");
+  YamlMap c = r.map(n.node("circle"), cf, { "center", "radius" });
+  const auto xy = r.coordinates(c.need("center"), cf + ".center", 2);
+  const YAML::Node radius = c.need("radius");
   Circle out;
   out.name = std::move(name);
   out.center = { xy[0], xy[1] };
@@ -249,20 +242,21 @@ Circle readCircle(const Reader& r, const YAML::Node& n, const std::string& f, st
   {
     r.fail(radius, cf + ".radius", "must be > 0");
   }
+  c.finish();
   checkExtent(r, out, f);
   return out;
 }
 
 // One entry of `walls:`: a rectangle (segment or box) goes to w.walls, a circle to w.circles.
 // Returns the entry's name.
-std::string readWall(const Reader& r, const YAML::Node& n, const std::string& f, World& world)
+std::string readWall(const Reader& r, const YAML::Node& entry, const std::string& f, World& world)
 {
-  r.onlyKeys(n, f, { "name", "segment", "thickness", "box", "circle" });
+  YamlMap n = r.map(entry, f, { "name", "segment", "thickness", "box", "circle" });
   Wall w;
-  w.name = r.text(r.required(n, f, "name"), f + ".name");
-  const bool has_segment = static_cast<bool>(n["segment"]);
-  const bool has_box = static_cast<bool>(n["box"]);
-  const bool has_circle = static_cast<bool>(n["circle"]);
+  w.name = r.text(n.need("name"), f + ".name");
+  const bool has_segment = n.has("segment");
+  const bool has_box = n.has("box");
+  const bool has_circle = n.has("circle");
   if (int{ has_segment } + int{ has_box } + int{ has_circle } != 1)
   {
     r.fail(f, "needs exactly one of 'segment', 'box' or 'circle'");
@@ -270,36 +264,40 @@ std::string readWall(const Reader& r, const YAML::Node& n, const std::string& f,
   if (has_circle)
   {
     world.circles.push_back(readCircle(r, n, f, w.name));
+    n.finish();
     return w.name;
   }
   world.walls.push_back(readRectangle(r, n, f, std::move(w)));
+  n.finish();
   return world.walls.back().name;
 }
 
-Region readRegion(const Reader& r, const YAML::Node& n, const std::string& f)
+Region readRegion(const Reader& r, const YAML::Node& entry, const std::string& f)
 {
-  r.onlyKeys(n, f, { "name", "box", "polygon" });
+  YamlMap n = r.map(entry, f, { "name", "box", "polygon" });
   Region g;
-  g.name = r.text(r.required(n, f, "name"), f + ".name");
-  const bool has_box = static_cast<bool>(n["box"]);
-  if (has_box == static_cast<bool>(n["polygon"]))
+  g.name = r.text(n.need("name"), f + ".name");
+  const bool has_box = n.has("box");
+  if (has_box == n.has("polygon"))
   {
     r.fail(f, "needs exactly one of 'box' or 'polygon'");
   }
   if (has_box)
   {
     const std::string bf = f + ".box";
-    r.onlyKeys(n["box"], bf, { "min", "max" });
-    const auto lo = r.coordinates(r.required(n["box"], bf, "min"), bf + ".min", 2);
-    const auto hi = r.coordinates(r.required(n["box"], bf, "max"), bf + ".max", 2);
+    YamlMap box = r.map(n.node("box"), bf, { "min", "max" });
+    const auto lo = r.coordinates(box.need("min"), bf + ".min", 2);
+    const auto hi = r.coordinates(box.need("max"), bf + ".max", 2);
     if (!(hi[0] > lo[0]) || !(hi[1] > lo[1]))
     {
       r.fail(bf + ".max", "must be greater than min in x and y");
     }
     g.polygon = { { lo[0], lo[1] }, { hi[0], lo[1] }, { hi[0], hi[1] }, { lo[0], hi[1] } };
+    box.finish();
+    n.finish();
     return g;
   }
-  const YAML::Node p = n["polygon"];
+  const YAML::Node p = n.node("polygon");
   const std::string pf = f + ".polygon";
   if (!p.IsSequence() || p.size() < 3)
   {
@@ -321,6 +319,7 @@ Region readRegion(const Reader& r, const YAML::Node& n, const std::string& f)
   {
     r.fail(pf, "has zero area");
   }
+  n.finish();
   return g;
 }
 
@@ -347,25 +346,18 @@ void checkUnique(const Reader& r, const std::vector<T>& items, const std::string
   checkUnique(r, names, field);
 }
 
-World readWorld(const Reader& r, const YAML::Node& root)
+World readWorld(const Reader& r, const YAML::Node& document)
 {
-  if (!root || root.IsNull())
+  if (!document || document.IsNull())
   {
     r.fail("(document)", "is empty");
   }
-  r.onlyKeys(root, "", { "name", "description", "walls", "starts", "regions", "lap", "task" });
+  YamlMap root = r.map(document, "", { "name", "description", "walls", "starts", "regions", "lap", "task" });
   World w;
-  w.name = r.text(r.required(root, "", "name"), "name");
-  if (root["description"])
-  {
-    if (!root["description"].IsScalar())
-    {
-      r.fail("description", "must be a string");
-    }
-    w.description = root["description"].Scalar();
-  }
+  w.name = r.text(root.need("name"), "name");
+  w.description = root.string("description", "");
 
-  const YAML::Node walls = r.required(root, "", "walls");
+  const YAML::Node walls = root.need("walls");
   if (!walls.IsSequence() || walls.size() == 0)
   {
     r.fail("walls", "must be a non-empty list");
@@ -378,7 +370,7 @@ World readWorld(const Reader& r, const YAML::Node& root)
   }
   checkUnique(r, wall_names, "walls");
 
-  const YAML::Node starts = r.required(root, "", "starts");
+  const YAML::Node starts = root.need("starts");
   if (!starts.IsSequence() || starts.size() == 0)
   {
     r.fail("starts", "must be a non-empty list");
@@ -386,10 +378,11 @@ World readWorld(const Reader& r, const YAML::Node& root)
   for (std::size_t i = 0; i < starts.size(); ++i)
   {
     const std::string f = Reader::item("starts", i);
-    r.onlyKeys(starts[i], f, { "name", "pose" });
+    YamlMap entry = r.map(starts[i], f, { "name", "pose" });
     Start s;
-    s.name = r.text(r.required(starts[i], f, "name"), f + ".name");
-    const YAML::Node pose = r.required(starts[i], f, "pose");
+    s.name = r.text(entry.need("name"), f + ".name");
+    const YAML::Node pose = entry.need("pose");
+    entry.finish();
     const auto p = r.numbers(pose, f + ".pose", 3);
     s.pose = { r.coordinate(pose[0], f + ".pose[0]"), r.coordinate(pose[1], f + ".pose[1]"), p[2] };
     for (const Wall& wall : w.walls)
@@ -434,9 +427,9 @@ World readWorld(const Reader& r, const YAML::Node& root)
   }
   checkUnique(r, w.starts, "starts");
 
-  if (root["regions"])
+  if (root.has("regions"))
   {
-    const YAML::Node regions = root["regions"];
+    const YAML::Node regions = root.node("regions");
     if (!regions.IsSequence())
     {
       r.fail("regions", "must be a list");
@@ -448,9 +441,9 @@ World readWorld(const Reader& r, const YAML::Node& root)
     checkUnique(r, w.regions, "regions");
   }
 
-  if (root["lap"])
+  if (root.has("lap"))
   {
-    const YAML::Node lap = root["lap"];
+    const YAML::Node lap = root.node("lap");
     if (!lap.IsSequence() || lap.size() < 2)
     {
       r.fail("lap", "must be a list of at least 2 region names");
@@ -466,33 +459,34 @@ World readWorld(const Reader& r, const YAML::Node& root)
     }
   }
 
-  if (root["task"])
+  if (root.has("task"))
   {
-    const YAML::Node t = root["task"];
-    r.onlyKeys(t, "task", { "behaviour", "start", "goal", "time_limit" });
+    YamlMap t = r.map(root.node("task"), "task", { "behaviour", "start", "goal", "time_limit" });
     Task task;
-    task.behaviour = r.text(r.required(t, "task", "behaviour"), "task.behaviour");
+    task.behaviour = r.text(t.need("behaviour"), "task.behaviour");
     if (kBehaviours.count(task.behaviour) == 0)
     {
       r.fail("task.behaviour", "must be one of straight, inside_corner, outside_corner, i_turn, u_turn");
     }
-    task.start = r.text(r.required(t, "task", "start"), "task.start");
+    task.start = r.text(t.need("start"), "task.start");
     if (!w.findStart(task.start))
     {
       r.fail("task.start", "no start named '" + task.start + "'");
     }
-    task.goal = r.text(r.required(t, "task", "goal"), "task.goal");
+    task.goal = r.text(t.need("goal"), "task.goal");
     if (!w.findRegion(task.goal))
     {
       r.fail("task.goal", "no region named '" + task.goal + "'");
     }
-    task.time_limit = r.number(r.required(t, "task", "time_limit"), "task.time_limit");
+    task.time_limit = r.number(t.need("time_limit"), "task.time_limit");
     if (!(task.time_limit > 0.0))
     {
       r.fail("task.time_limit", "must be > 0");
     }
+    t.finish();
     w.task = task;
   }
+  root.finish();
   return w;
 }
 
