@@ -87,6 +87,7 @@ set(LEARN_CORE_SOURCES
   src/core/learning/exploration.cpp
   src/core/learning/q_table_file.cpp
   src/core/learning/table_config.cpp
+  src/core/learning/table_format_one.cpp
   src/core/io/text_file.cpp
   src/core/io/yaml_reader.cpp
   src/core/io/atomic_write.cpp

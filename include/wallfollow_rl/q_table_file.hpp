@@ -58,7 +58,7 @@ struct QTableFile
 // The one migration of a format-1 file: its flattened `metadata.hyperparameters`
 // ("state.right_bounds": "[0.35, 0.45]", "reward.collision_reward": "-100", "sarsa_lambda.lambda":
 // "0.9") over format 1's defaults for a key it did not store (kFormatOneDefaults in
-// table_config.cpp, listed in docs/design.md): no heading, front-close bounds, front lane or
+// table_format_one.cpp, listed in docs/design.md): no heading, front-close bounds, front lane or
 // heading fit radius; the paper's 60 states when no state key is stored; the paper's action
 // speeds; the reward neither graded nor with a clearance term. The strategy's parameters are the
 // `ALGORITHM.key` entries; a format-1 file stored neither recipe, scan rate nor robot, so those

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "wallfollow_rl/q_table_file.hpp"
 
@@ -13,5 +14,11 @@ YAML::Node tableConfigToYaml(const TableConfig& config, const std::string& algor
 
 // `config` read with every key needed (YamlMap::complete) and finished.
 TableConfig tableConfigFrom(YamlMap config, const std::string& algorithm);
+
+// The key of a strategy's section at the top level and the path below it ("my_pkg/td_zero").
+std::vector<std::string> strategyPath(const std::string& algorithm);
+
+// Errors "Q-table file 'SOURCE': ...".
+YamlReader tableReader(const std::string& source);
 
 }  // namespace wallfollow_rl
