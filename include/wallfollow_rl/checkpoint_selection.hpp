@@ -15,7 +15,7 @@
 #include "wallfollow_rl/agent.hpp"
 #include "wallfollow_rl/agent_config.hpp"
 #include "wallfollow_rl/greedy_runs.hpp"
-#include "wallfollow_rl/q_table.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 #include "wallfollow_rl/world.hpp"
 
 namespace wallfollow_rl

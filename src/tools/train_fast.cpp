@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "wallfollow_rl/agent_config.hpp"
+#include "wallfollow_rl/q_table_file.hpp"
 #include "wallfollow_rl/experiment_setup.hpp"
 #include "wallfollow_rl/output_lock.hpp"
 #include "wallfollow_rl/q_table.hpp"
@@ -388,6 +389,8 @@ int run(Options o)
   for (std::size_t i = 1; i < train_worlds.size(); ++i)
     md.world += "," + train_worlds[i].first;
   md.sim_seed = static_cast<std::uint64_t>(sim_seed);
+  md.config.recipe = { plan.episodes, plan.select_every, plan.select_margin, plan.world, plan.select_worlds, plan.randomise };
+  md.config.scan_rate = o.scan_rate;
 
   wf::TrainingOutput output;
   output.out = o.out;
