@@ -3,8 +3,10 @@
 the simulator against the minimal controller (lockstep_bench.launch) and train.launch for each
 algorithm, as nodes, as nodelets in one manager (nodelet:=true: their loops on one thread, and with
 one_thread:=false on a thread each) and in one process without ROS
-(train_fast), as steps/s and as a ratio to the limit measured in the same round, with each node's
-(and the nodelet manager's) peak RSS. Every launch gets a master of its own. Figures are printed, never asserted.
+(train_fast), as steps/s and as a ratio to the limit measured in the same round, the nodelet rows also
+as a ratio to train_fast of the same algorithm and round, with each node's (and the nodelet
+manager's) peak RSS. Every launch gets a master of its own. Figures are printed, never asserted;
+the first line says the load average and the cores, for the machine may not be idle.
 
     rosrun wallfollow_rl lockstep_table.py [--rounds 3] [--steps 20000] [--episodes 300]
 """
@@ -161,13 +163,16 @@ def main():
                                            "--out", "%s/fast_%s" % (out_root, alg)],
                      r"steps in [\d.]+ s wall \((\d+) steps/s\)"))
 
+    print("%d cores; load average at the start %.2f %.2f %.2f" % ((os.cpu_count(),) + os.getloadavg()), flush=True)
     rates = {name: [] for name, _, _ in rows}
     ratios = {name: [] for name, _, _ in rows}
+    fast_ratios = {name: [] for name, _, _ in rows}
     rss = {name: {} for name, _, _ in rows}
     port = a.port
     try:
         for r in range(a.rounds):
             limit = None
+            this_round = {}
             for name, args, pattern in rows:
                 if args[0] == "@train_fast":
                     value, peaks, waits = in_process(args[1:], pattern, a.timeout, out_root)
@@ -180,6 +185,7 @@ def main():
                     continue
                 if limit is None and name == "transport limit":
                     limit = value
+                this_round[name] = value
                 rates[name].append(value)
                 if limit:
                     ratios[name].append(value / limit)
@@ -187,6 +193,12 @@ def main():
                     r + 1, name, value, "%.2fx" % (value / limit) if limit else "-",
                     "  ".join("%s %.1f MB" % kv for kv in sorted(peaks.items())),
                     "  contact waits: %d scans, %.2f s" % waits if waits else ""), flush=True)
+            # Nodelets against train_fast of the same algorithm, both of this round.
+            for name, value in this_round.items():
+                fast = this_round.get("in-process " + name.split()[-1])
+                if name.startswith("nodelet") and fast:
+                    fast_ratios[name].append(value / fast)
+                    print("round %d  %-32s %.2fx train_fast" % (r + 1, name, value / fast), flush=True)
     finally:
         shutil.rmtree(out_root, ignore_errors=True)
 
@@ -195,13 +207,15 @@ def main():
             return "-"
         return fmt % min(v) if len(v) == 1 or fmt % min(v) == fmt % max(v) else (fmt + "-" + fmt) % (min(v), max(v))
 
-    print("\n%d rounds; ratio = steps/s / transport limit of the same round; peak RSS per node (max over rounds)"
-          % a.rounds)
-    print("| %-32s | %-13s | %-11s | %s |" % ("benchmark", "steps/s", "x limit", "peak RSS (MB)"))
-    print("|%s|%s|%s|%s|" % ("-" * 34, "-" * 15, "-" * 13, "-" * 30))
+    print("\n%d rounds; x limit = steps/s / transport limit of the same round, x train_fast = steps/s / "
+          "in-process steps/s of the same algorithm and round; peak RSS per node (max over rounds); "
+          "load average at the end %.2f %.2f %.2f" % ((a.rounds,) + os.getloadavg()))
+    print("| %-32s | %-13s | %-11s | %-12s | %s |" % ("benchmark", "steps/s", "x limit", "x train_fast",
+                                                      "peak RSS (MB)"))
+    print("|%s|%s|%s|%s|%s|" % ("-" * 34, "-" * 15, "-" * 13, "-" * 14, "-" * 30))
     for name, _, _ in rows:
-        print("| %-32s | %-13s | %-11s | %s |" % (
-            name, span(rates[name], "%.0f"), span(ratios[name], "%.2f"),
+        print("| %-32s | %-13s | %-11s | %-12s | %s |" % (
+            name, span(rates[name], "%.0f"), span(ratios[name], "%.2f"), span(fast_ratios[name], "%.2f"),
             ", ".join("%s %.1f" % kv for kv in sorted(rss[name].items()))))
     return 0 if all(rates[name] for name, _, _ in rows) else 1
 

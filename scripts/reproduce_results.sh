@@ -18,8 +18,9 @@ shift || true
 backend=(--backend inprocess)
 [[ " $* " == *" --backend "* ]] && backend=()
 failed=0
-# A failed run is reported and the others still run; re-running this script retries it.
-run() { rosrun wallfollow_rl run_experiments.py --episodes 1000 --jobs 2 "${backend[@]}" "$@" || failed=1; }
+# A failed run is reported and the others still run; re-running this script retries it. Runs and
+# suites use every core by default (pass --jobs N to use fewer, or --backend ros --hosts FILE).
+run() { rosrun wallfollow_rl run_experiments.py --episodes 1000 "${backend[@]}" "$@" || failed=1; }
 start=$(date +%s)
 suite() { rosrun wallfollow_rl suite.py "$@" || failed=1; }
 suite --suite validation --out "$OUT/suite" --seeds 1-3 --conditions 10hz,5hz \
