@@ -1,6 +1,7 @@
 // One way for every node to read its private (~) parameters: each read names the parameter once,
-// and warnUnknown() then warns about any parameter under the node's namespace that no read asked
-// for (a misspelt `~scan_rat` would otherwise be ignored without a word).
+// and refuseUnknown() then names, as an error, any parameter under the node's namespace that no
+// read asked for (a misspelt `~scan_rat` would otherwise be ignored without a word); the node
+// then exits instead of running with a setting it does not have.
 #pragma once
 
 #include <ros/ros.h>
@@ -44,13 +45,14 @@ public:
     return known_;
   }
 
-  // Warns once, naming each, about parameters under the node's namespace that were never read.
-  void warnUnknown(const char* log_name) const
+  // Logs an error naming each parameter under the node's namespace that was never read; false
+  // when there was one.
+  bool refuseUnknown(const char* log_name) const
   {
     std::vector<std::string> names;
     if (!ros::param::getParamNames(names))
     {
-      return;
+      return true;
     }
     const std::string prefix = pnh_.getNamespace() + "/";
     std::set<std::string> unknown;
@@ -68,9 +70,10 @@ public:
     }
     for (const std::string& key : unknown)
     {
-      ROS_WARN_STREAM_NAMED(log_name, "parameter " << prefix << key << " is not one of this node's; it is ignored "
-                                                   << "(docs/nodes.md lists them)");
+      ROS_ERROR_STREAM_NAMED(log_name, "parameter " << prefix << key << " is not one of this node's "
+                                                    << "(docs/nodes.md lists them): a misspelt setting would be ignored");
     }
+    return unknown.empty();
   }
 
 private:

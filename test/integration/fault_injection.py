@@ -212,7 +212,7 @@ class FaultInjection(unittest.TestCase):
         self.assertTrue(learner.wait_for(r"(?s)(has not answered for.*){2}", 30),
                         "the learner did not keep reporting the lost master:\n" + learner.text()[-3000:])
 
-    def test_unknown_parameters_are_warned_about(self):
+    def test_unknown_parameters_are_errors(self):
         self.master = Master(PORT + 4, self.tmp)
         sim = self.master.start("simulator", ["rosrun", "wallfollow_rl", "simulator", "_world:=straight",
                                               "_worlds_dir:=" + os.path.join(PKG, "worlds"), "_scan_rat:=5"])
@@ -220,6 +220,9 @@ class FaultInjection(unittest.TestCase):
         self.assertTrue(sim.wait_for(r"parameter /simulator/scan_rat is not one of this node's", 30), sim.text())
         self.assertTrue(pd.wait_for(r"parameter /pd_follower/kpp is not one of this node's", 30), pd.text())
         self.assertNotIn("/simulator/world ", sim.text())
+        # Neither runs with a setting it does not have.
+        self.assertEqual(sim.wait(30), 1, sim.text())
+        self.assertEqual(pd.wait(30), 1, pd.text())
 
 
 if __name__ == "__main__":

@@ -125,7 +125,10 @@ bool EvaluatorRos::init()
   {
     return false;
   }
-  private_params_.warnUnknown(kName);
+  if (!private_params_.refuseUnknown(kName))
+  {
+    return false;
+  }
   try
   {
     std::filesystem::create_directories(out_dir_);

@@ -55,7 +55,10 @@ bool PdFollowerRos::init()
   scan_sub_ = nh_.subscribe("scan", kScanQueue, &PdFollowerRos::scanCallback, this, ros::TransportHints().tcpNoDelay());
   master_timer_ =
       nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) { master_watch_.poll(); });
-  private_params_.warnUnknown(kName);
+  if (!private_params_.refuseUnknown(kName))
+  {
+    return false;
+  }
   return true;
 }
 

@@ -129,7 +129,10 @@ bool SimulatorRos::init()
                      << ", dropout " << p.dropout << ", randomised per reset: " << p.randomise.describe()
                      << ", publish_tf " << p.publish_tf << ", trail_length " << p.trail_length
                      << (p.record ? ", recorded (waits for bag_recorder)" : ""));
-  private_params_.warnUnknown(kLog);
+  if (!private_params_.refuseUnknown(kLog))
+  {
+    return false;
+  }
   return true;
 }
 
