@@ -34,6 +34,7 @@ config:
     heading_min_points: 6
     heading_fit_radius: 0
     heading_when_front_close: true
+    previous_action: false
   actions:
     hard_left: 1.5707963267948966
     slight_left: 0.7853981633974483

@@ -170,6 +170,18 @@ std::vector<std::string> strategyPath(const std::string& algorithm)
   return parts;
 }
 
+void putStrategySection(YAML::Node& root, const std::string& algorithm, YAML::Node parameters)
+{
+  const std::vector<std::string> path = strategyPath(algorithm);
+  for (auto it = path.rbegin(); it + 1 != path.rend(); ++it)
+  {
+    YAML::Node outer(YAML::NodeType::Map);
+    outer[*it] = parameters;
+    parameters = outer;
+  }
+  root[path.front()] = parameters;
+}
+
 YamlReader tableReader(const std::string& source)
 {
   return YamlReader(source, "Q-table", "Q-table file '" + source + "': ", 64U << 20U);
@@ -223,14 +235,7 @@ YAML::Node tableConfigToYaml(const TableConfig& config, const std::string& algor
   {
     parameters[kv.first] = formatDouble(kv.second);
   }
-  const std::vector<std::string> path = strategyPath(algorithm);
-  for (auto it = path.rbegin(); it + 1 != path.rend(); ++it)
-  {
-    YAML::Node outer(YAML::NodeType::Map);
-    outer[*it] = parameters;
-    parameters = outer;
-  }
-  root[path.front()] = parameters;
+  putStrategySection(root, algorithm, parameters);
   return root;
 }
 

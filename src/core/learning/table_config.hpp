@@ -18,6 +18,9 @@ TableConfig tableConfigFrom(YamlMap config, const std::string& algorithm);
 // The key of a strategy's section at the top level and the path below it ("my_pkg/td_zero").
 std::vector<std::string> strategyPath(const std::string& algorithm);
 
+// Sets `parameters` as `algorithm`'s section of `root`, nested along strategyPath.
+void putStrategySection(YAML::Node& root, const std::string& algorithm, YAML::Node parameters);
+
 // Errors "Q-table file 'SOURCE': ...".
 YamlReader tableReader(const std::string& source);
 

@@ -126,14 +126,7 @@ TableConfig migrateFormatOne(const std::map<std::string, std::string>& hyperpara
       parameters[kv.first.substr(prefix.size())] = value;
     }
   }
-  const std::vector<std::string> path = strategyPath(algorithm);
-  for (auto it = path.rbegin(); it + 1 != path.rend(); ++it)
-  {
-    YAML::Node outer(YAML::NodeType::Map);
-    outer[*it] = parameters;
-    parameters = outer;
-  }
-  root[path.front()] = parameters;
+  putStrategySection(root, algorithm, parameters);
   return tableConfigFrom(YamlMap(tableReader(source + " (format 1, metadata.hyperparameters)"), root), algorithm);
 }
 
