@@ -7,13 +7,13 @@
 <launch>
   <arg name="world" default="paper" doc="a world name in worlds/ (paper, straight, inside_corner, outside_corner, i_turn, u_turn) or a path"/>
   <arg name="controller" default="pd" doc="pd: the PD baseline; table: the learner in run mode on q_table"/>
-  <arg name="q_table" default="" doc="Q-table YAML (controller:=table)"/>
-  <arg name="start" default="" doc="start pose name; empty = the world's task start, else its first start"/>
+  <arg name="q_table" default="none" doc="Q-table YAML (controller:=table needs one)"/>
+  <arg name="start" default="task" doc="start pose name (task: the world's task start, else its first start)"/>
   <arg name="lockstep" default="true" doc="true: the simulator waits for every command (deterministic, as fast as the CPU allows); false: real time"/>
   <arg name="duration" default="0" doc="s of simulated time; 0 = none (a behaviour world stops at its goal or time limit)"/>
   <arg name="laps" default="0" doc="stop after this many laps (worlds with a lap); 0 = none"/>
   <arg name="stop_on_collision" default="true" doc="true: the evaluation ends at the first collision"/>
-  <arg name="out" doc="output directory of evaluation.yaml and trajectory.csv"/>
+  <arg name="out" doc="output directory of evaluation.yaml and trajectory.csv (required: every evaluation writes its results, and one folder holds one evaluation)"/>
   <arg name="seed" default="1" doc="simulator seed (scan noise)"/>
   <arg name="noise" default="true" doc="LDS-01 range noise"/>
   <arg name="scan_rate" default="10.0" doc="Hz: scans and decisions per second (the real LDS-01 spins at 5 Hz; docs/real_robot.md)"/>
@@ -33,7 +33,7 @@
     <arg name="world" value="$(arg world)"/>
     <arg name="seed" value="$(arg seed)"/>
     <arg name="lockstep" value="$(arg lockstep)"/>
-    <arg name="start" value="$(arg start)"/>
+    <arg name="start" value="$(eval 'first' if arg('start') in ('', 'task') else arg('start'))"/>
     <arg name="noise" value="$(arg noise)"/>
     <arg name="scan_rate" value="$(arg scan_rate)"/>
     <arg name="latency" value="$(arg latency)"/>
@@ -48,7 +48,7 @@
     <param name="world" value="$(arg world)"/>
     <param name="worlds_dir" value="$(find wallfollow_rl)/worlds"/>
     <param name="launch_dir" value="$(optenv PWD)"/>
-    <param name="start" value="$(arg start)"/>
+    <param name="start" value="$(eval '' if arg('start') in ('', 'task') else arg('start'))"/>
     <param name="reset" value="true"/>
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="duration" value="$(arg duration)"/>
@@ -58,7 +58,7 @@
     <!-- A scan gap is judged against the scan period. -->
     <param name="scan_period" value="$(eval 1.0 / float(arg('scan_rate')))"/>
     <param name="controller" value="$(arg controller)"/>
-    <param name="q_table" value="$(arg q_table)"/>
+    <param name="q_table" value="$(eval '' if arg('q_table') in ('', 'none') else arg('q_table'))"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="exit_when_done" value="$(arg exit_when_done)"/>
   </node>
@@ -70,7 +70,7 @@
     <param name="mode" value="run"/>
     <!-- Lockstep: a scan sent twice (one stamp) is answered once; in real time every scan is. -->
     <param name="lockstep" value="$(arg lockstep)"/>
-    <param name="q_table" value="$(arg q_table)"/>
+    <param name="q_table" value="$(eval '' if arg('q_table') in ('', 'none') else arg('q_table'))"/>
     <param name="launch_dir" value="$(optenv PWD)"/>
     <!-- Recording: no command before the recorder listens; the counts of what it published go to the recorder. -->
     <param name="wait_for_recorder" value="$(arg record)"/>

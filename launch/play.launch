@@ -5,15 +5,15 @@
                  q_table:=config/hand_table.yaml out:=/tmp/bag_eval rviz:=false rate:=20
      The evaluating learner writes out/bag_evaluation.yaml and out/bag_steps.csv and the launch ends. -->
 <launch>
-  <arg name="bag" doc="the bag file(s), space separated (the parts of a split recording: in order)"/>
+  <arg name="bag" doc="the bag file(s), space separated (the parts of a split recording: in order); required: there is nothing to play without one"/>
   <arg name="rviz" default="true" doc="true: RViz with config/wallfollow.rviz"/>
   <arg name="model" default="$(optenv TURTLEBOT3_MODEL waffle_pi)" doc="the TurtleBot3 recorded, for its model in RViz: burger | waffle_pi (default $TURTLEBOT3_MODEL, else waffle_pi)"/>
   <arg name="rate" default="1.0" doc="playback speed factor"/>
   <arg name="start" default="0" doc="s into the bag"/>
   <arg name="loop" default="false" doc="true: play the bag again and again"/>
   <arg name="evaluate" default="false" doc="true: the learner in evaluate mode on the recorded scans"/>
-  <arg name="q_table" default="" doc="evaluate: the table to evaluate"/>
-  <arg name="out" default="" doc="evaluate: directory of the report (empty: the log only)"/>
+  <arg name="q_table" default="none" doc="evaluate: the table to evaluate (evaluate:=true needs one)"/>
+  <arg name="out" default="none" doc="evaluate: directory of the report (none: the log only)"/>
   <arg name="preset" default="default" doc="evaluate: default | paper or a preset YAML (the table's own state discretiser wins)"/>
 
   <arg name="preset_file" value="$(eval arg('preset') if ('/' in str(arg('preset')) or str(arg('preset')).endswith('.yaml')) else find('wallfollow_rl') + '/config/' + str(arg('preset')) + '.yaml')"/>
@@ -40,8 +40,8 @@
     <param name="use_reset" value="false"/>
     <param name="compare_recorded" value="true"/>
     <param name="episodes" value="1000000000"/>
-    <param name="q_table" value="$(arg q_table)"/>
-    <param name="out" value="$(arg out)"/>
+    <param name="q_table" value="$(eval '' if arg('q_table') in ('', 'none') else arg('q_table'))"/>
+    <param name="out" value="$(eval '' if arg('out') in ('', 'none') else arg('out'))"/>
     <param name="launch_dir" value="$(optenv PWD)"/>
     <!-- The bag as played: checked at start-up and its scans counted, so that a player that dies
          (an empty, truncated or damaged bag) is an error, not a wait or a half report. -->

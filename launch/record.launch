@@ -19,13 +19,13 @@
   <arg name="split_size" default="1024" doc="MB per bag part; 0: one file"/>
   <arg name="max_splits" default="0" doc="keep only the newest N parts; 0: keep all"/>
   <arg name="lz4" default="true" doc="LZ4 chunk compression (cheap; scans compress about 2x)"/>
-  <arg name="extra_topics" default="" doc="more topics to record, space separated"/>
+  <arg name="extra_topics" default="none" doc="more topics to record, space separated (none: no more)"/>
   <arg name="finish_timeout" default="10" doc="wall s the recorder waits at the end for the producers' last messages"/>
 
   <arg name="out_dir" value="$(eval arg('out') if str(arg('out')).startswith('/') else env('PWD') + '/' + str(arg('out')))"/>
   <arg name="learning_topics" value="transition episode collision ground_truth world_markers robot_markers"/>
   <arg name="full_topics" value="scan odom ground_truth cmd_vel /tf /tf_static collision episode transition world_markers robot_markers"/>
-  <arg name="topics" value="$(eval (arg('full_topics') if arg('profile') == 'full' else arg('learning_topics')) + ' ' + arg('extra_topics'))"/>
+  <arg name="topics" value="$(eval (arg('full_topics') if arg('profile') == 'full' else arg('learning_topics')) + ' ' + ('' if arg('extra_topics') in ('', 'none') else str(arg('extra_topics'))))"/>
 
   <!-- The prefix makes the directory first: the learner may not have created it yet. -->
   <node pkg="wallfollow_rl" type="bag_recorder" name="record" clear_params="true" output="screen"

@@ -6,7 +6,7 @@
      Safety: no scan for scan_timeout s, or a scan with fewer than min_scan_returns returns, stops
      the robot (zero cmd_vel); Ctrl-C sends one zero cmd_vel. -->
 <launch>
-  <arg name="q_table" doc="the Q-table YAML to drive from (train it at the scanner's rate: scan_rate:=5)"/>
+  <arg name="q_table" doc="the Q-table YAML to drive from (required: no learned table ships with the package; train it at the scanner's rate: scan_rate:=5)"/>
   <arg name="model" default="$(optenv TURTLEBOT3_MODEL waffle_pi)" doc="burger | waffle_pi (default $TURTLEBOT3_MODEL, else waffle_pi): the body for the speed-limit check and the robot model"/>
   <arg name="scan" default="scan" doc="the laser scan topic (the LDS-01 at 5 Hz)"/>
   <arg name="cmd_vel" default="cmd_vel" doc="the velocity command topic"/>

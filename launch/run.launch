@@ -2,9 +2,9 @@
      only the learner: rosrun wallfollow_rl learner _mode:=run _q_table:=FILE (scan in, cmd_vel out).
      roslaunch wallfollow_rl run.launch q_table:=$(rospack find wallfollow_rl)/config/hand_table.yaml -->
 <launch>
-  <arg name="q_table" doc="the Q-table YAML to drive from"/>
+  <arg name="q_table" doc="the Q-table YAML to drive from (required: no learned table ships with the package; config/hand_table.yaml is the hand-written baseline)"/>
   <arg name="world" default="paper" doc="a world name in worlds/ or a path to a world file"/>
-  <arg name="start" default="" doc="start pose name; empty = the world's first"/>
+  <arg name="start" default="first" doc="start pose name (first: the world's first)"/>
   <arg name="lockstep" default="false" doc="false: real time (a demo); true: as fast as possible"/>
   <arg name="record" default="false" doc="true: record the run into a bag, losing nothing (see record.launch, docs/rosbag.md)"/>
   <arg name="bag" default="run" doc="bag name prefix, may hold a directory (relative: from the current directory)"/>

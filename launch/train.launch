@@ -4,8 +4,8 @@
      Relative names only: include it inside a <group ns> (with /clock remapped) to run several. -->
 <launch>
   <arg name="algorithm" default="sarsa_lambda" doc="an update-strategy plugin, this package's or another's: rosrun wallfollow_rl train_fast --list-algorithms lists them"/>
-  <arg name="episodes" default="" doc="episodes to train (empty: the preset's training.episodes: the default preset's 3000, the paper's 1000)"/>
-  <arg name="world" default="" doc="a world name in worlds/ or a path to a world file (empty: the preset's training.world, the default preset's worlds/training.yaml; else paper)"/>
+  <arg name="episodes" default="preset" doc="episodes to train (preset: the preset's training.episodes: the default preset's 3000, the paper's 1000)"/>
+  <arg name="world" default="preset" doc="a world name in worlds/ or a path to a world file (preset: the preset's training.world, the default preset's worlds/training.yaml; else paper)"/>
   <arg name="seed" default="1" doc="seed of the learner and the simulator"/>
   <arg name="lockstep" default="true" doc="true: one period per command, as fast as the CPU allows (deterministic)"/>
   <arg name="out" default="out" doc="output directory (relative: from the current directory)"/>
@@ -16,7 +16,7 @@
   <arg name="resume" default="false" doc="true: continue from out/checkpoint.yaml, epsilon schedule included"/>
   <arg name="checkpoint_every" default="50" doc="episodes between checkpoints (0: only at the end)"/>
   <arg name="start_selection" default="cycle" doc="cycle through the world's start poses, or random (seeded)"/>
-  <arg name="q_table" default="" doc="optional table to start from"/>
+  <arg name="q_table" default="none" doc="a table to start from (none: an empty one)"/>
   <arg name="rviz" default="false" doc="true: RViz with config/wallfollow.rviz (the robot, the scan and the learner's step)"/>
   <arg name="noise" default="true" doc="LDS-01 range noise"/>
   <arg name="scan_rate" default="10.0" doc="Hz: scans and decisions per second (the real LDS-01 spins at 5 Hz; docs/real_robot.md)"/>
@@ -24,26 +24,28 @@
   <arg name="accel_limits" default="false" doc="true: the Waffle Pi's acceleration limits; the selection's simulators too"/>
   <arg name="dropout" default="0.0" doc="share of beams (0..1) that read no return; the selection's simulators too"/>
   <arg name="randomise" default="true" doc="false: no condition is drawn per episode from the preset's training.randomise (the randomise_* arguments still draw); e.g. a fixed 10 Hz"/>
-  <arg name="randomise_latency" default="" doc="MIN,MAX: draw the latency (s) at every episode's reset (train_fast --randomise-latency)"/>
-  <arg name="randomise_dropout" default="" doc="MIN,MAX: draw the dropout share at every episode's reset"/>
-  <arg name="randomise_scan_rate" default="" doc="MIN,MAX: draw the scan rate (Hz) at every episode's reset"/>
+  <arg name="randomise_latency" default="preset" doc="MIN,MAX: draw the latency (s) at every episode's reset (train_fast --randomise-latency; preset: as the preset's training.randomise says, else the fixed latency)"/>
+  <arg name="randomise_dropout" default="preset" doc="MIN,MAX: draw the dropout share at every episode's reset (preset: as the preset's training.randomise says)"/>
+  <arg name="randomise_scan_rate" default="preset" doc="MIN,MAX: draw the scan rate (Hz) at every episode's reset (preset: as the preset's training.randomise says; the default preset's 5,10)"/>
   <arg name="randomise_accel_limits" default="-1" doc="chance (0..1) of an episode with the acceleration limits (negative: not drawn)"/>
-  <!-- Optional overrides of the preset (empty: the preset's value). -->
-  <arg name="decision" default="" doc="every_step | on_state_change"/>
-  <arg name="discount" default="" doc="per_scan | per_decision (how a held action is discounted)"/>
-  <arg name="alpha" default="" doc="learning rate (empty: the preset's)"/>
-  <arg name="gamma" default="" doc="discount factor (empty: the preset's)"/>
-  <arg name="collision_reward" default="" doc="reward of a collision (empty: the preset's)"/>
-  <arg name="select_every" default="" doc="checkpoint selection (docs/state_and_reward.md): every N episodes from select_from on, keep the table; at the end the best on select_worlds becomes q_table.yaml, the last q_table_last.yaml (0: none; empty: the preset's training.select_every, the default preset's 100; fewer than two checkpoints: none)"/>
+  <!-- Optional overrides of the preset (preset, or empty: the preset's value; docs/nodes.md, Launch arguments). -->
+  <arg name="decision" default="preset" doc="every_step | on_state_change (preset: the preset's)"/>
+  <arg name="discount" default="preset" doc="per_scan | per_decision: how a held action is discounted (preset: the preset's)"/>
+  <arg name="alpha" default="preset" doc="learning rate (preset: the preset's)"/>
+  <arg name="gamma" default="preset" doc="discount factor (preset: the preset's)"/>
+  <arg name="collision_reward" default="preset" doc="reward of a collision (preset: the preset's)"/>
+  <arg name="select_every" default="preset" doc="checkpoint selection (docs/state_and_reward.md): every N episodes from select_from on, keep the table; at the end the best on select_worlds becomes q_table.yaml, the last q_table_last.yaml (0: none; preset: the preset's training.select_every, the default preset's 100; fewer than two checkpoints: none)"/>
   <arg name="select_from" default="-1" doc="first episode a checkpoint may be chosen from (-1: half the episodes)"/>
-  <arg name="select_worlds" default="" doc="worlds of the selection: names, paths, dir:DIR, gen:A-B, FAMILY:A-B (empty: the preset's training.select_worlds, else gen:3000-3019)"/>
+  <arg name="select_worlds" default="preset" doc="worlds of the selection: names, paths, dir:DIR, gen:A-B, FAMILY:A-B (preset: the preset's training.select_worlds, else gen:3000-3019)"/>
   <arg name="select_seconds" default="150" doc="simulated seconds of each selection run"/>
-  <arg name="select_margin" default="" doc="share of the selection starts (0..1): checkpoints at most this many starts short of the most crash-free one compete on time in band (0: the most crash-free wins; empty: the preset's training.select_margin, the default preset's 0, else 0.03)"/>
+  <arg name="select_margin" default="preset" doc="share of the selection starts (0..1): checkpoints at most this many starts short of the most crash-free one compete on time in band (0: the most crash-free wins; preset: the preset's training.select_margin, the default preset's 0, else 0.03)"/>
   <arg name="wait_for_episode_subscriber" default="false" doc="true: training starts only once something subscribes to episode (a monitor that must see every episode)"/>
   <arg name="required" default="true" doc="the launch ends when the learner ends (false: for rostest)"/>
   <arg name="nodelet" default="false" doc="true: simulator and learner as nodelets in one manager (train_manager): messages in-process, without serialization; the same table as lockstep:=true"/>
   <arg name="one_thread" default="true" doc="nodelet mode, lockstep: the simulator's and the learner's loops on one thread (loop group `train`), no thread switch per step (docs/nodes.md, One thread); false: a thread each"/>
-  <arg name="loop_group" value="$(eval 'train' if (arg('nodelet') and arg('one_thread') and arg('lockstep')) else '')" doc="computed, not to be set: the loop group of nodelet:=true one_thread:=true lockstep:=true (train), else none"/>
+  <!-- Computed (not listed by roslaunch's ros-args option, which lists only arguments whose value is
+       empty): the loop group of nodelet:=true one_thread:=true lockstep:=true, else none. -->
+  <arg name="loop_group" value="$(eval 'train' if (arg('nodelet') and arg('one_thread') and arg('lockstep')) else 'none')"/>
 
   <arg name="preset_file" value="$(eval arg('preset') if ('/' in str(arg('preset')) or str(arg('preset')).endswith('.yaml')) else find('wallfollow_rl') + '/config/' + str(arg('preset')) + '.yaml')"/>
 
@@ -86,14 +88,14 @@
     <param name="preset" value="$(arg preset_file)"/>
     <param name="mode" value="train"/>
     <param name="algorithm" value="$(arg algorithm)"/>
-    <param if="$(eval str(arg('episodes')) != '')" name="episodes" value="$(arg episodes)"/>
+    <param unless="$(eval arg('episodes') in ('', 'preset'))" name="episodes" value="$(arg episodes)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="sim_seed" value="$(arg seed)"/>
-    <param name="world" value="$(arg world)"/>
+    <param name="world" value="$(eval '' if arg('world') in ('', 'preset') else arg('world'))"/>
     <param name="worlds_dir" value="$(find wallfollow_rl)/worlds"/>
     <param name="launch_dir" value="$(optenv PWD)"/>
     <param name="out" value="$(arg out_dir)"/>
-    <param name="q_table" value="$(arg q_table)"/>
+    <param name="q_table" value="$(eval '' if arg('q_table') in ('', 'none') else arg('q_table'))"/>
     <param name="resume" value="$(arg resume)"/>
     <param name="checkpoint_every" value="$(arg checkpoint_every)"/>
     <param name="start_selection" value="$(arg start_selection)"/>
@@ -102,29 +104,29 @@
     <!-- Recording: no step before the recorder listens, so the bag holds every transition. -->
     <param name="wait_for_recorder" value="$(arg record)"/>
     <param name="wait_for_episode_subscriber" value="$(arg wait_for_episode_subscriber)"/>
-    <param if="$(eval str(arg('select_every')) != '')" name="select_every" value="$(arg select_every)"/>
+    <param unless="$(eval arg('select_every') in ('', 'preset'))" name="select_every" value="$(arg select_every)"/>
     <param name="select_from" value="$(arg select_from)"/>
-    <param name="select_worlds" value="$(arg select_worlds)"/>
+    <param name="select_worlds" value="$(eval '' if arg('select_worlds') in ('', 'preset') else arg('select_worlds'))"/>
     <param name="select_seconds" value="$(arg select_seconds)"/>
-    <param if="$(eval str(arg('select_margin')) != '')" name="select_margin" value="$(arg select_margin)"/>
+    <param unless="$(eval arg('select_margin') in ('', 'preset'))" name="select_margin" value="$(arg select_margin)"/>
     <!-- The simulator's, for the selection's in-process simulators. -->
     <param name="noise" value="$(arg noise)"/>
     <param name="scan_rate" value="$(arg scan_rate)"/>
     <param name="latency" type="double" value="$(arg latency)"/>
     <param name="accel_limits" value="$(arg accel_limits)"/>
     <param name="dropout" type="double" value="$(arg dropout)"/>
-    <param if="$(eval str(arg('decision')) != '')" name="decision" value="$(arg decision)"/>
-    <param if="$(eval str(arg('discount')) != '')" name="discount" value="$(arg discount)"/>
-    <param if="$(eval str(arg('alpha')) != '')" name="alpha" value="$(arg alpha)"/>
-    <param if="$(eval str(arg('gamma')) != '')" name="gamma" value="$(arg gamma)"/>
-    <param if="$(eval str(arg('collision_reward')) != '')" name="reward/collision_reward" value="$(arg collision_reward)"/>
+    <param unless="$(eval arg('decision') in ('', 'preset'))" name="decision" value="$(arg decision)"/>
+    <param unless="$(eval arg('discount') in ('', 'preset'))" name="discount" value="$(arg discount)"/>
+    <param unless="$(eval arg('alpha') in ('', 'preset'))" name="alpha" value="$(arg alpha)"/>
+    <param unless="$(eval arg('gamma') in ('', 'preset'))" name="gamma" value="$(arg gamma)"/>
+    <param unless="$(eval arg('collision_reward') in ('', 'preset'))" name="reward/collision_reward" value="$(arg collision_reward)"/>
     <param if="$(arg nodelet)" name="collision_wait" value="0"/>
-    <param if="$(eval str(arg('loop_group')) != '')" name="loop_group" value="$(arg loop_group)"/>
+    <param if="$(eval arg('loop_group') != 'none')" name="loop_group" value="$(arg loop_group)"/>
   </node>
 
   <!-- The bag says what run it is: out/train_ALGORITHM_WORLD_seedSEED_0.bag (split parts _1, _2...). -->
   <include if="$(arg record)" file="$(find wallfollow_rl)/launch/record.launch">
-    <arg name="name" value="$(eval 'train_' + str(arg('algorithm')).split('/')[-1] + '_' + (str(arg('world')) or str(arg('preset'))).split('/')[-1].replace('.yaml', '') + '_seed' + str(arg('seed')))"/>
+    <arg name="name" value="$(eval 'train_' + str(arg('algorithm')).split('/')[-1] + '_' + (str(arg('preset')) if arg('world') in ('', 'preset') else str(arg('world'))).split('/')[-1].replace('.yaml', '') + '_seed' + str(arg('seed')))"/>
     <arg name="out" value="$(arg out_dir)"/>
     <arg name="profile" value="$(arg record_profile)"/>
     <arg name="split_size" value="$(arg split_size)"/>

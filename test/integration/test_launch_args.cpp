@@ -1,8 +1,13 @@
-// `roslaunch --ros-args FILE` works on every launch file of the package (launch/ and bench/) and
-// documents every argument a user can set (no "undocumented"), and robot.launch asks for its table.
+// `roslaunch --ros-args FILE` works on every launch file of the package (launch/ and bench/),
+// documents every argument a user can set (no "undocumented") and lists as required only the
+// arguments that have no default, each saying why; an empty argument means the same as its word
+// default (test/integration/check_launch_defaults.py); robot.launch asks for its table.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
+#include <set>
+#include <sstream>
 #include <string>
 
 #include "scratch_dir.hpp"
@@ -10,6 +15,34 @@
 namespace
 {
 const std::string kRepo = WALLFOLLOW_RL_SOURCE_DIR;
+const std::string kCheckDefaults = "/usr/bin/python3 " + kRepo + "/test/integration/check_launch_defaults.py --repo ";
+
+// The arguments without a default: nothing sensible stands in for them.
+const std::map<std::string, std::set<std::string>> kRequired = {
+  { "evaluate.launch", { "out" } },
+  { "play.launch", { "bag" } },
+  { "robot.launch", { "q_table" } },
+  { "run.launch", { "q_table" } },
+};
+
+// The "Required Arguments:" section of a --ros-args listing: name -> doc.
+std::map<std::string, std::string> requiredArguments(const std::string& listing)
+{
+  std::map<std::string, std::string> required;
+  std::istringstream in(listing);
+  std::string line;
+  bool inside = false;
+  while (std::getline(in, line))
+  {
+    if (line.rfind("Required Arguments:", 0) == 0)
+      inside = true;
+    else if (line.rfind("  ", 0) != 0)
+      inside = false;
+    else if (inside && line.find(": ") != std::string::npos)
+      required[line.substr(2, line.find(": ") - 2)] = line.substr(line.find(": ") + 2);
+  }
+  return required;
+}
 
 class LaunchArgs : public wallfollow_rl::test::ScratchDirTest
 {
@@ -25,7 +58,7 @@ protected:
   }
 };
 
-TEST_F(LaunchArgs, EveryLaunchFileListsItsArgumentsAllDocumented)
+TEST_F(LaunchArgs, EveryLaunchFileListsItsArgumentsDocumentedAndRequiresOnlyWhatHasNoDefault)
 {
   int files = 0;
   for (const std::string dir : { "/launch", "/bench" })
@@ -36,12 +69,39 @@ TEST_F(LaunchArgs, EveryLaunchFileListsItsArgumentsAllDocumented)
         continue;
       ++files;
       const std::string file = entry.path().string();
+      const std::string name = entry.path().filename().string();
       EXPECT_EQ(rosArgs(file), 0) << file << ":\n" << output();
       EXPECT_NE(output().find("Arguments:"), std::string::npos) << file << ":\n" << output();
       EXPECT_EQ(output().find("undocumented"), std::string::npos) << file << ":\n" << output();
+      std::set<std::string> required;
+      for (const auto& [arg, doc] : requiredArguments(output()))
+      {
+        required.insert(arg);
+        EXPECT_NE(doc.find("required"), std::string::npos) << name << ": " << arg << "'s doc does not say why it is required";
+      }
+      EXPECT_EQ(required, kRequired.count(name) ? kRequired.at(name) : std::set<std::string>{}) << file << ":\n" << output();
     }
   }
   EXPECT_GE(files, 9);
+}
+
+TEST_F(LaunchArgs, AnEmptyArgumentMeansTheSameAsItsWordDefault)
+{
+  const std::string out = (dir_ / "check.txt").string();
+  EXPECT_EQ(shell(kCheckDefaults + kRepo + " > " + out + " 2>&1"), 0) << readFile(out);
+  EXPECT_NE(readFile(out).find("an empty value means the same"), std::string::npos) << readFile(out);
+}
+
+TEST_F(LaunchArgs, AnEmptyArgumentThatDiffersFromItsDefaultIsNamed)
+{
+  // A copy of launch/ whose train.launch sets ~alpha to "" when alpha is given empty.
+  const std::string copy = (dir_ / "repo").string();
+  ASSERT_EQ(shell("mkdir -p " + copy + " && cp -r " + kRepo + "/launch " + copy + "/ && sed -i \"s/arg('alpha') in ('', 'preset')/arg('alpha') == 'preset'/\" " +
+                  copy + "/launch/train.launch"),
+            0);
+  const std::string out = (dir_ / "check.txt").string();
+  EXPECT_EQ(shell(kCheckDefaults + copy + " > " + out + " 2>&1"), 1) << readFile(out);
+  EXPECT_NE(readFile(out).find("param /learner/alpha = ''"), std::string::npos) << readFile(out);
 }
 
 TEST_F(LaunchArgs, RobotLaunchRequiresOnlyTheTableAndReadsTheModel)
