@@ -8,10 +8,12 @@
     (Q-learning, SARSA, SARSA(lambda), Expected SARSA, Double Q-learning) in a fast, deterministic
     ODE-based simulator that speaks the same ROS topics as the real robot.
   </description>
-  <maintainer email="maintainers@wallfollow-rl.dev">wallfollow_rl maintainers</maintainer>
+  <!-- The authors of the repository's history (git log); the documentation ships in the package
+       (README.md, docs/). No <url> until the repository has a public address: REP 149 makes it
+       optional, and an invented one would send users nowhere. -->
+  <maintainer email="maintainers@users.noreply.wallfollowrl.example">Wallfollowrl maintainers</maintainer>
+  <author email="maintainers@users.noreply.wallfollowrl.example">Wallfollowrl maintainers</author>
   <license>BSD-3-Clause</license>
-  <url type="website">https://github.com/wallfollow-rl/wallfollow_rl</url>
-  <url type="bugtracker">https://github.com/wallfollow-rl/wallfollow_rl/issues</url>
 
   <buildtool_depend>catkin</buildtool_depend>
 
