@@ -52,6 +52,10 @@ public:
   {
     return cmd_pub_.getNumSubscribers();
   }
+  std::string commandTopic() const
+  {
+    return cmd_pub_.getTopic();
+  }
 
   void publishTransition(const StepRecord& r, const ros::Time& stamp);
   void publishEpisode(const EpisodeSummary& s, const ros::Time& stamp);

@@ -171,7 +171,7 @@ void LearnerRos::timerCallback(const ros::WallTimerEvent& /*event*/)
   master_watch_.poll();
   if (run_)
   {
-    run_->onTimer(now);
+    run_->onTimer(now, scan_sub_);
   }
   else
   {

@@ -23,16 +23,25 @@ RunController::RunController(LearnerSetup& setup, LearnerOutput& output)
   ROS_INFO_STREAM_NAMED(kLog, "run: driving greedily from " << setup_.settings().q_table);
 }
 
-void RunController::onTimer(const ros::WallTime& now)
+void RunController::onTimer(const ros::WallTime& now, const ros::Subscriber& scan_sub)
 {
+  if ((now - scan_wall_).toSec() <= setup_.settings().scan_timeout)
+  {
+    return;
+  }
   // A lockstep simulator that published its first scan before this node connected is waiting for
   // a command; the stop command makes it step and scan.
-  if ((now - scan_wall_).toSec() > setup_.settings().scan_timeout && output_.commandSubscribers() > 0)
+  if (output_.commandSubscribers() > 0)
   {
-    WF_WARN_WALL_THROTTLE(5.0, kLog, "no scan for " << setup_.settings().scan_timeout << " s: stopping the robot");
+    WF_WARN_WALL_THROTTLE(5.0, kLog, "no scan on " << scan_sub.getTopic() << " for " << setup_.settings().scan_timeout
+                                                   << " s: stopping the robot");
     output_.publishZero();
     policy_.reset();
+    return;
   }
+  WF_INFO_WALL_THROTTLE(5.0, kLog, "run: waiting for a scan on " << scan_sub.getTopic() << " ("
+                                      << scan_sub.getNumPublishers() << " publishers; nothing subscribes to "
+                                      << output_.commandTopic() << " yet)");
 }
 
 void RunController::stop()

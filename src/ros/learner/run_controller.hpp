@@ -23,8 +23,9 @@ public:
   RunController(LearnerSetup& setup, LearnerOutput& output);
 
   void handleScan(const sensor_msgs::LaserScan& msg);
-  // No scan for ~scan_timeout wall s: stop rather than drive blind.
-  void onTimer(const ros::WallTime& now);
+  // No scan on `scan_sub`'s topic for ~scan_timeout wall s: stop rather than drive blind, or, while
+  // nothing subscribes to cmd_vel (nothing to stop), say what the node waits for.
+  void onTimer(const ros::WallTime& now, const ros::Subscriber& scan_sub);
   // The node stops: a real robot must not keep the last command after the node is gone.
   void stop();
   // Transitions published so far (the recorder's step count).
