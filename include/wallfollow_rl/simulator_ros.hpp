@@ -150,6 +150,9 @@ private:
   // This wait for a command was reported to a connected controller's user once (no repeats: a
   // learner choosing its checkpoint keeps its connection and is silent for minutes).
   bool busy_wait_reported_ = false;
+  // When a connected controller was last seen during such a wait: the "no cmd_vel" warning counts
+  // from then, so a learner that ends after its selection is not warned about as it goes.
+  ros::WallTime controller_seen_wall_;
   MasterWatch master_watch_{ "simulator" };
   PrivateParams private_params_{ pnh_ };
   WallThrottle clock_throttle_{ 0.01 };

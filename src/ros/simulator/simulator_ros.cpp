@@ -227,6 +227,7 @@ LoopPass SimulatorRos::lockstepPass(ros::WallDuration wait)
            cmd_sub_.getNumPublishers() > 0)
   {
     // A controller is connected and busy (a learner choosing its checkpoint): said once, not warned.
+    controller_seen_wall_ = ros::WallTime::now();
     if (!busy_wait_reported_)
     {
       busy_wait_reported_ = true;
@@ -235,7 +236,8 @@ LoopPass SimulatorRos::lockstepPass(ros::WallDuration wait)
                                       << " s (said once a wait)");
     }
   }
-  else if ((ros::WallTime::now() - out_->lastScanWall()).toSec() >= params_.lockstep_warn_after &&
+  else if ((ros::WallTime::now() - std::max(out_->lastScanWall(), controller_seen_wall_)).toSec() >=
+               params_.lockstep_warn_after &&
            wait_throttle_.ready())
   {
     ROS_WARN_STREAM_NAMED(kLog, "lockstep: no cmd_vel for "
