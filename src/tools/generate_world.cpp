@@ -9,7 +9,7 @@
 #include <string>
 
 #include "wallfollow_rl/q_table.hpp"
-#include "wallfollow_rl/tool_args.hpp"
+#include "tool_args.hpp"
 #include "wallfollow_rl/world_families.hpp"
 #include "wallfollow_rl/world_generator.hpp"
 

@@ -14,7 +14,7 @@
 #include "wallfollow_rl/bag_steps.hpp"
 #include "wallfollow_rl/experiment_setup.hpp"
 #include "wallfollow_rl/offline_learner.hpp"
-#include "wallfollow_rl/tool_args.hpp"
+#include "tool_args.hpp"
 
 #ifndef WALLFOLLOW_RL_VERSION
 #define WALLFOLLOW_RL_VERSION "unknown"

@@ -22,7 +22,7 @@
 #include "wallfollow_rl/recorded_actions.hpp"
 #include "wallfollow_rl/sim_world.hpp"
 #include "wallfollow_rl/state_space.hpp"
-#include "wallfollow_rl/tool_args.hpp"
+#include "tool_args.hpp"
 #include "wallfollow_rl/watched_states.hpp"
 #include "wallfollow_rl/world.hpp"
 

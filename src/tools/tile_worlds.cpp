@@ -6,7 +6,7 @@
 #include <string>
 
 #include "wallfollow_rl/q_table.hpp"
-#include "wallfollow_rl/tool_args.hpp"
+#include "tool_args.hpp"
 #include "wallfollow_rl/world_list.hpp"
 #include "wallfollow_rl/world_tiling.hpp"
 

@@ -19,7 +19,7 @@
 #include "wallfollow_rl/experiment_setup.hpp"
 #include "wallfollow_rl/output_lock.hpp"
 #include "wallfollow_rl/q_table.hpp"
-#include "wallfollow_rl/tool_args.hpp"
+#include "tool_args.hpp"
 #include "wallfollow_rl/training_eta.hpp"
 #include "wallfollow_rl/greedy_evaluation.hpp"
 #include "wallfollow_rl/training_run.hpp"
