@@ -46,9 +46,9 @@ TEST_F(FaultInjection, ALostMasterIsReportedAgainAndAgain)
   EXPECT_EQ(run("test_a_lost_master_is_reported_again_and_again", 11776), 0) << output();
 }
 
-TEST_F(FaultInjection, UnknownParametersAreWarnedAbout)
+TEST_F(FaultInjection, UnknownParametersAreErrors)
 {
-  EXPECT_EQ(run("test_unknown_parameters_are_warned_about", 11786), 0) << output();
+  EXPECT_EQ(run("test_unknown_parameters_are_errors", 11786), 0) << output();
 }
 
 }  // namespace
