@@ -10,7 +10,9 @@ the same starts under the same conditions. Prints one markdown table per conditi
 the PD's figures, the variants' means over seeds (crash-free share of starts, time in the
 0.45-0.55 m band, mean |d - d_w|) and whether the targets hold: crash-free >= the PD's - 2 points
 and >= 95 % (beating the PD where it is below 95 %), band >= 0.95 x the PD's, error <= 1.05 x.
-Writes every figure to OUT/results.json as well.
+Writes every figure to OUT/results.json as well. With --pictures, per world set, condition and
+variant, the worst start of its tables (suite_pictures.py) is drawn beside the PD from the same start
+into OUT/pictures/CONDITION/WORLD_SET__VARIANT.png and listed after the tables.
 
   suite.py --suite validation --variants default --seeds 1-3 --out /tmp/suite
   suite.py --suite held_out --variants default --seeds 1-10 --out /tmp/held_out   # once
@@ -29,6 +31,9 @@ import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PACKAGE = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+import suite_pictures  # noqa: E402  (beside this file, wherever it is run from)
+
 SUMMARY = re.compile(r"greedy summary: controller \S+\s+worlds (\d+)\s+starts (\d+)\s+crash-free ([\d.]+) %\s+"
                      r"band ([\d.]+) %\s+mean\|d-dw\| ([\d.]+) m\s+laps (\d+)")
 BIN_DIR = None
@@ -125,12 +130,17 @@ def train(args, variant, seed):
     return table
 
 
-def evaluate(args, suite, controller, seed, table, world_set, condition):
+def eval_log(args, controller, seed, table, world_set, condition):
+    """Where an evaluation's log goes: (its folder, its file name without .txt, the log)."""
     name = controller if table is None else "%s/seed_%d" % (controller, seed)
     d = os.path.join(args.out, "eval", name.replace("/", "_"))
-    os.makedirs(d, exist_ok=True)
     safe = re.sub(r"[^A-Za-z0-9_.-]", "_", "%s__%s" % (world_set, condition))
-    log = os.path.join(d, safe + ".txt")
+    return d, safe, os.path.join(d, safe + ".txt")
+
+
+def evaluate(args, suite, controller, seed, table, world_set, condition):
+    d, safe, log = eval_log(args, controller, seed, table, world_set, condition)
+    os.makedirs(d, exist_ok=True)
     if os.path.isfile(log):
         with open(log) as f:
             text = f.read()
@@ -143,6 +153,16 @@ def evaluate(args, suite, controller, seed, table, world_set, condition):
     if args.trajectories:
         cmd += ["--trajectory", os.path.join(d, safe + ".csv")]
     return summary(run(cmd, log), log)
+
+
+def worst_picture(args, suite, variant, seeds, tables, world_set, condition):
+    """The worst start of a variant's tables on a world set under a condition, drawn (suite_pictures)."""
+    runs = []
+    for seed in seeds:
+        log = eval_log(args, variant, seed, tables[(variant, seed)], world_set, condition)[2]
+        for r in suite_pictures.starts_of_log(log, suite["world_sets"][world_set]):
+            runs.append(dict(r, seed=seed, log=log, table=tables[(variant, seed)]))
+    return suite_pictures.picture(tool, args.out, suite, world_set, condition, variant, runs)
 
 
 def mean(xs):
@@ -170,6 +190,10 @@ def main(argv=None):
     ap.add_argument("--pd-actions", action="store_true",
                     help="also drive the PD restricted to the default preset's five actions (train_fast --controller "
                     "pd_actions): what the action set allows, a column beside the PD")
+    ap.add_argument("--pictures", action="store_true",
+                    help="per world set, condition and variant draw the worst start of the tables (the earliest "
+                    "crash, else the least time in band, over every seed) beside the PD from that start: "
+                    "OUT/pictures/CONDITION/WORLD_SET__VARIANT.png")
     ap.add_argument("--bin-dir", help="where train_fast is (default: PATH, then rosrun)")
     args = ap.parse_args(argv)
     global BIN_DIR
@@ -190,6 +214,9 @@ def main(argv=None):
             if bad:
                 ap.error("--%s: %s not in the suite (%s)" % (flag.replace("_", "-"), ", ".join(bad), ", ".join(suite[key])))
             suite[key] = {c: suite[key][c] for c in names}
+    if args.pictures and suite_pictures.matplotlib_problem():
+        print("suite: %s" % suite_pictures.matplotlib_problem(), file=sys.stderr)
+        return 2
     variants = [v for v in args.variants.split(",") if v]
     missing = [v for v in variants if not os.path.isfile(preset_of(v))]
     if missing:
@@ -227,6 +254,22 @@ def main(argv=None):
                 print("suite: %s" % e, file=sys.stderr)
                 failed = True
             print("[%d/%d] evaluated" % (i, len(futures)), file=sys.stderr, flush=True)
+        worst = {}
+        if args.pictures:
+            futures = {}
+            for ws in suite["world_sets"]:
+                for cond in suite["conditions"]:
+                    for v in variants:
+                        trained = [s for s in seeds if (v, s) in tables]
+                        if trained:
+                            futures[pool.submit(worst_picture, args, suite, v, trained, tables, ws, cond)] = (v, ws, cond)
+            for i, f in enumerate(concurrent.futures.as_completed(futures), 1):
+                try:
+                    worst[futures[f]] = f.result()
+                except (suite_pictures.PictureError, OSError) as e:
+                    print("suite: %s" % e, file=sys.stderr)
+                    failed = True
+                print("[%d/%d] pictures" % (i, len(futures)), file=sys.stderr, flush=True)
     out = []
     for cond in suite["conditions"]:
         print("\n### %s (%s, %g s from every start)\n" % (cond, os.path.basename(suite["path"]), suite["seconds"]))
@@ -259,9 +302,21 @@ def main(argv=None):
                 t["min_crash_free"] = min(r["crash_free"] for r in rs)
                 t["seeds"] = len(rs)
                 row += " %.1f %% | %.1f %% | %.3f m | %s |" % (t["crash_free"], t["band"], t["error"], verdict(t, pd))
+                if (v, ws, cond) in worst:
+                    t["worst"] = worst[(v, ws, cond)]
                 entry["variants"][v] = t
             print(row)
             out.append(entry)
+    if worst:
+        print("\n### The worst start of each world set (the tables beside the PD from it)\n")
+        for cond in suite["conditions"]:
+            for ws in suite["world_sets"]:
+                for v in variants:
+                    w = worst.get((v, ws, cond))
+                    if w:
+                        print("- %s, %s, %s: %s from %s, seed %d: %s; PD %s: %s" % (
+                            ws, cond, v, suite_pictures.world_label(w["world"]), w["start"], w["seed"],
+                            w["table"]["outcome"], w["pd"]["outcome"], w["picture"]))
     with open(os.path.join(args.out, "results.json"), "w") as f:
         json.dump(out, f, indent=1)
     return 1 if failed else 0

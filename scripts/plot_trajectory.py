@@ -7,6 +7,12 @@ start as a green triangle.
 
 The world defaults to the one named in evaluation.yaml beside the CSV. A reset (a jump of the
 robot) breaks the path instead of drawing a line across the map.
+
+With --also LABEL=CSV (repeatable) further runs over the same world are drawn beside the first
+(--label names it): each path in a colour of its own, named in the legend, its collisions as
+crosses in its colour, instead of one path coloured by d_right.
+
+    plot_trajectory.py table.csv --label "table" --also "PD=pd.csv" --world paper --out both.png
 """
 import argparse
 import csv
@@ -24,6 +30,8 @@ except ImportError:
 
 COLUMNS = ["t", "x", "y", "yaw", "d_right", "v", "w", "collision"]
 RESET_SPEED = 1.0  # m/s, as the evaluator: only a reset moves the robot faster
+# One colour per path when several are drawn; none is the regions' blue or the collisions' red.
+PATH_COLOURS = ["tab:orange", "tab:purple", "tab:green", "tab:brown", "tab:pink", "tab:olive"]
 
 
 def read_trajectory(path):
@@ -121,6 +129,28 @@ def rectangle_corners(cx, cy, length, width, yaw):
                            (-length / 2, width / 2))]
 
 
+def path_segments(rows):
+    """The drawn segments of a path and the d_right at the start of each: none across a reset."""
+    segments, colours = [], []
+    for a, b in zip(rows, rows[1:]):
+        dt = b[0] - a[0]
+        if dt > 0 and math.hypot(b[1] - a[1], b[2] - a[2]) <= RESET_SPEED * dt:
+            segments.append([(a[1], a[2]), (b[1], b[2])])
+            colours.append(a[4])
+    return segments, colours
+
+
+def also_runs(items):
+    """--also LABEL=CSV items as (label, rows)."""
+    out = []
+    for item in items:
+        label, sep, path = item.partition("=")
+        if not sep or not label or not path:
+            raise ec.UsageError("--also %s: expected LABEL=CSV" % item)
+        out.append((label, read_trajectory(path)))
+    return out
+
+
 def world_from_args(args):
     if args.world:
         return ec.resolve_world(args.world)
@@ -138,6 +168,9 @@ def main(argv=None):
     p.add_argument("--world", default="", help="world name or file (default: from evaluation.yaml beside the CSV)")
     p.add_argument("--out", default="", help="PNG path (default: trajectory.png beside the CSV)")
     p.add_argument("--title", default="")
+    p.add_argument("--label", default="", help="the first path's name in the legend (with --also)")
+    p.add_argument("--also", action="append", default=[], metavar="LABEL=CSV",
+                   help="another run over the same world, drawn beside the first (repeatable)")
     p.add_argument("--d-min", type=float, default=0.25, help="colour scale of d_right (m), centred on d_w")
     p.add_argument("--d-max", type=float, default=0.75)
     p.add_argument("--dpi", type=int, default=120)
@@ -148,11 +181,15 @@ def main(argv=None):
         world = ec.load_yaml(world_path, "world")
         walls, circles = wall_shapes(world, world_path)
         regions = region_outlines(world, world_path)
+        others = also_runs(args.also)
     except ec.UsageError as e:
         ec.fail(str(e))
     out = args.out or os.path.join(os.path.dirname(os.path.abspath(args.trajectory)), "trajectory.png")
 
-    import matplotlib
+    try:
+        import matplotlib
+    except ImportError:
+        ec.fail("plot_trajectory.py needs matplotlib (apt install python3-matplotlib) for %s" % sys.executable)
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.collections import LineCollection
@@ -167,31 +204,42 @@ def main(argv=None):
         ax.add_patch(Polygon(pts, closed=True, fill=False, edgecolor="tab:blue", linestyle="--", linewidth=1))
         ax.text(sum(x for x, _ in pts) / len(pts), sum(y for _, y in pts) / len(pts), name, color="tab:blue",
                 fontsize=7, ha="center", va="center", alpha=0.8)
-    segments, colours = [], []
-    for a, b in zip(rows, rows[1:]):
-        dt = b[0] - a[0]
-        if dt > 0 and math.hypot(b[1] - a[1], b[2] - a[2]) <= RESET_SPEED * dt:
-            segments.append([(a[1], a[2]), (b[1], b[2])])
-            colours.append(a[4])
-    if segments:
-        lc = LineCollection(segments, cmap="coolwarm", linewidths=2.0)
-        lc.set_array(__import__("numpy").asarray(colours))
-        lc.set_clim(args.d_min, args.d_max)
-        ax.add_collection(lc)
-        fig.colorbar(lc, ax=ax, label="right-wall distance d_right (m)", shrink=0.7)
+    if not others:
+        segments, colours = path_segments(rows)
+        if segments:
+            lc = LineCollection(segments, cmap="coolwarm", linewidths=2.0)
+            lc.set_array(__import__("numpy").asarray(colours))
+            lc.set_clim(args.d_min, args.d_max)
+            ax.add_collection(lc)
+            fig.colorbar(lc, ax=ax, label="right-wall distance d_right (m)", shrink=0.7)
+    else:
+        # The first path widest, underneath: a later one that retraces it stays visible on it.
+        runs = [(args.label or "path", rows)] + others
+        for i, (label, run_rows) in enumerate(runs):
+            colour = PATH_COLOURS[i % len(PATH_COLOURS)]
+            segments, _ = path_segments(run_rows)
+            ax.add_collection(LineCollection(segments, colors=colour, linewidths=3.0 if i == 0 else 1.5,
+                                             alpha=0.85, zorder=2 + i))
+            ax.plot([], [], color=colour, linewidth=3.0 if i == 0 else 1.5, label=label)
+            hits = [r for r in run_rows if r[7] > 0.5]
+            if hits:
+                ax.plot([r[1] for r in hits], [r[2] for r in hits], "X", markerfacecolor=colour,
+                        markeredgecolor="red", markersize=15, mew=2.0, linestyle="none", zorder=10,
+                        label="%s: collision (%d)" % (label, len(hits)))
     if rows:
         x0, y0, yaw0 = rows[0][1], rows[0][2], rows[0][3]
         ax.plot([x0], [y0], marker=(3, 0, math.degrees(yaw0) - 90), markersize=12, color="tab:green",
-                linestyle="none", label="start")
+                linestyle="none", label="start", zorder=11)
         hits = [r for r in rows if r[7] > 0.5]
-        if hits:
+        if hits and not others:
             ax.plot([r[1] for r in hits], [r[2] for r in hits], "x", color="red", markersize=10, mew=2.5,
                     label="collision (%d)" % len(hits))
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=2, fontsize=8)
     ax.set_aspect("equal")
     ax.autoscale_view()
-    xs = [c[0] for rect in walls for c in rectangle_corners(*rect)] + [r[1] for r in rows]
-    ys = [c[1] for rect in walls for c in rectangle_corners(*rect)] + [r[2] for r in rows]
+    every_row = rows + [r for _, run_rows in others for r in run_rows]
+    xs = [c[0] for rect in walls for c in rectangle_corners(*rect)] + [r[1] for r in every_row]
+    ys = [c[1] for rect in walls for c in rectangle_corners(*rect)] + [r[2] for r in every_row]
     xs += [cx + s * radius for cx, _, radius in circles for s in (-1, 1)]
     ys += [cy + s * radius for _, cy, radius in circles for s in (-1, 1)]
     ax.set_xlim(min(xs) - 0.3, max(xs) + 0.3)
