@@ -151,6 +151,69 @@ def also_runs(items):
     return out
 
 
+def draw_world(ax, walls, circles, regions):
+    from matplotlib.patches import Circle, Polygon
+    for rect in walls:
+        ax.add_patch(Polygon(rectangle_corners(*rect), closed=True, facecolor="0.35", edgecolor="0.2"))
+    for cx, cy, radius in circles:
+        ax.add_patch(Circle((cx, cy), radius, facecolor="0.35", edgecolor="0.2"))
+    for name, pts in regions:
+        ax.add_patch(Polygon(pts, closed=True, fill=False, edgecolor="tab:blue", linestyle="--", linewidth=1))
+        ax.text(sum(x for x, _ in pts) / len(pts), sum(y for _, y in pts) / len(pts), name, color="tab:blue",
+                fontsize=7, ha="center", va="center", alpha=0.8)
+
+
+def draw_runs(ax, runs, legend, marker_size=15):
+    """Several paths, a colour each; the first widest, underneath, so a later one that retraces it
+    stays visible on it. Collisions as crosses in the path's colour."""
+    from matplotlib.collections import LineCollection
+    for i, (label, rows) in enumerate(runs):
+        colour = PATH_COLOURS[i % len(PATH_COLOURS)]
+        width = 3.0 if i == 0 else 1.5
+        ax.add_collection(LineCollection(path_segments(rows)[0], colors=colour, linewidths=width, alpha=0.85,
+                                         zorder=2 + i))
+        if legend:
+            ax.plot([], [], color=colour, linewidth=width, label=label)
+        hits = [r for r in rows if r[7] > 0.5]
+        if hits:
+            ax.plot([r[1] for r in hits], [r[2] for r in hits], "X", markerfacecolor=colour, markeredgecolor="red",
+                    markersize=marker_size, mew=2.0 * marker_size / 15, linestyle="none", zorder=10,
+                    label="%s: collision (%d)" % (label, len(hits)) if legend else None)
+    first = next((rows[0] for _, rows in runs if rows), None)
+    if first:
+        ax.plot([first[1]], [first[2]], marker=(3, 0, math.degrees(first[3]) - 90), markersize=0.8 * marker_size,
+                color="tab:green", linestyle="none", label="start" if legend else None, zorder=11)
+
+
+def zoom_on_runs(ax, runs, walls, circles, regions, xs, ys):
+    """A magnified inset on the paths when they cover little of the world (a crash soon after the
+    start in a large map), in the corner of the plot farthest from them."""
+    px = [r[1] for _, rows in runs for r in rows]
+    py = [r[2] for _, rows in runs for r in rows]
+    if not px:
+        return
+    span = max(max(px) - min(px), max(py) - min(py)) + 2.0
+    world_span = min(max(xs) - min(xs), max(ys) - min(ys))
+    if span > 0.25 * world_span:
+        return
+    cx, cy = (max(px) + min(px)) / 2, (max(py) + min(py)) / 2
+    fx = (cx - min(xs)) / (max(xs) - min(xs))
+    fy = (cy - min(ys)) / (max(ys) - min(ys))
+    # A square on the screen: the plot's box has the world's aspect (equal axes).
+    ratio = (max(xs) - min(xs)) / (max(ys) - min(ys))
+    w, h = (0.55 / ratio, 0.55) if ratio >= 1 else (0.55, 0.55 * ratio)
+    inset = ax.inset_axes([0.02 if fx > 0.5 else 0.98 - w, 0.02 if fy > 0.5 else 0.98 - h, w, h])
+    draw_world(inset, walls, circles, regions)
+    draw_runs(inset, runs, legend=False, marker_size=9)
+    inset.set_xlim(cx - span / 2, cx + span / 2)
+    inset.set_ylim(cy - span / 2, cy + span / 2)
+    inset.set_aspect("equal")
+    inset.set_facecolor("white")
+    inset.set_xticks([])
+    inset.set_yticks([])
+    ax.indicate_inset_zoom(inset, edgecolor="black")
+
+
 def world_from_args(args):
     if args.world:
         return ec.resolve_world(args.world)
@@ -193,18 +256,21 @@ def main(argv=None):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     from matplotlib.collections import LineCollection
-    from matplotlib.patches import Circle, Polygon
 
-    fig, ax = plt.subplots(figsize=(8, 7))
-    for rect in walls:
-        ax.add_patch(Polygon(rectangle_corners(*rect), closed=True, facecolor="0.35", edgecolor="0.2"))
-    for cx, cy, radius in circles:
-        ax.add_patch(Circle((cx, cy), radius, facecolor="0.35", edgecolor="0.2"))
-    for name, pts in regions:
-        ax.add_patch(Polygon(pts, closed=True, fill=False, edgecolor="tab:blue", linestyle="--", linewidth=1))
-        ax.text(sum(x for x, _ in pts) / len(pts), sum(y for _, y in pts) / len(pts), name, color="tab:blue",
-                fontsize=7, ha="center", va="center", alpha=0.8)
-    if not others:
+    every_row = rows + [r for _, run_rows in others for r in run_rows]
+    xs = [c[0] for rect in walls for c in rectangle_corners(*rect)] + [r[1] for r in every_row]
+    ys = [c[1] for rect in walls for c in rectangle_corners(*rect)] + [r[2] for r in every_row]
+    xs += [cx + s * radius for cx, _, radius in circles for s in (-1, 1)]
+    ys += [cy + s * radius for _, cy, radius in circles for s in (-1, 1)]
+    runs = [(args.label or "path", rows)] + others if others else []
+    # Several paths: a figure of the world's shape (a long map is not a strip in a square).
+    ratio = (max(xs) - min(xs) + 0.6) / (max(ys) - min(ys) + 0.6)
+    fig, ax = plt.subplots(figsize=(8, min(11.0, max(4.5, 7.0 / ratio + 1.9))) if runs else (8, 7))
+    draw_world(ax, walls, circles, regions)
+    if runs:
+        draw_runs(ax, runs, legend=True)
+        fig.legend(loc="lower center", ncol=3, fontsize=8)
+    else:
         segments, colours = path_segments(rows)
         if segments:
             lc = LineCollection(segments, cmap="coolwarm", linewidths=2.0)
@@ -212,44 +278,28 @@ def main(argv=None):
             lc.set_clim(args.d_min, args.d_max)
             ax.add_collection(lc)
             fig.colorbar(lc, ax=ax, label="right-wall distance d_right (m)", shrink=0.7)
-    else:
-        # The first path widest, underneath: a later one that retraces it stays visible on it.
-        runs = [(args.label or "path", rows)] + others
-        for i, (label, run_rows) in enumerate(runs):
-            colour = PATH_COLOURS[i % len(PATH_COLOURS)]
-            segments, _ = path_segments(run_rows)
-            ax.add_collection(LineCollection(segments, colors=colour, linewidths=3.0 if i == 0 else 1.5,
-                                             alpha=0.85, zorder=2 + i))
-            ax.plot([], [], color=colour, linewidth=3.0 if i == 0 else 1.5, label=label)
-            hits = [r for r in run_rows if r[7] > 0.5]
-            if hits:
-                ax.plot([r[1] for r in hits], [r[2] for r in hits], "X", markerfacecolor=colour,
-                        markeredgecolor="red", markersize=15, mew=2.0, linestyle="none", zorder=10,
-                        label="%s: collision (%d)" % (label, len(hits)))
-    if rows:
+    if rows and not runs:
         x0, y0, yaw0 = rows[0][1], rows[0][2], rows[0][3]
         ax.plot([x0], [y0], marker=(3, 0, math.degrees(yaw0) - 90), markersize=12, color="tab:green",
-                linestyle="none", label="start", zorder=11)
+                linestyle="none", label="start")
         hits = [r for r in rows if r[7] > 0.5]
-        if hits and not others:
+        if hits:
             ax.plot([r[1] for r in hits], [r[2] for r in hits], "x", color="red", markersize=10, mew=2.5,
                     label="collision (%d)" % len(hits))
         ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.09), ncol=2, fontsize=8)
     ax.set_aspect("equal")
     ax.autoscale_view()
-    every_row = rows + [r for _, run_rows in others for r in run_rows]
-    xs = [c[0] for rect in walls for c in rectangle_corners(*rect)] + [r[1] for r in every_row]
-    ys = [c[1] for rect in walls for c in rectangle_corners(*rect)] + [r[2] for r in every_row]
-    xs += [cx + s * radius for cx, _, radius in circles for s in (-1, 1)]
-    ys += [cy + s * radius for _, cy, radius in circles for s in (-1, 1)]
     ax.set_xlim(min(xs) - 0.3, max(xs) + 0.3)
     ax.set_ylim(min(ys) - 0.3, max(ys) + 0.3)
+    if runs:
+        zoom_on_runs(ax, runs, walls, circles, regions, xs, ys)
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_title(args.title or "%s: %d samples, %.1f s" % (
         world.get("name", os.path.basename(world_path)), len(rows), rows[-1][0] - rows[0][0] if rows else 0.0))
     ax.grid(alpha=0.25)
-    fig.tight_layout()
+    # Room at the bottom for the figure's legend of several paths.
+    fig.tight_layout(rect=(0, 0.75 / fig.get_figheight(), 1, 1) if runs else None)
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
     fig.savefig(out, dpi=args.dpi)
     print(out)
