@@ -245,6 +245,8 @@ catkin_install_python(PROGRAMS
   experiments/suite.py
   scripts/convert_world.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# suite.py imports it from beside itself.
+install(FILES experiments/suite_pictures.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # ---- end evaluation targets ----
 

@@ -10,10 +10,13 @@ import os
 import re
 import subprocess
 import sys
+import threading
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 PACKAGE = os.path.dirname(HERE)
-PLOT = os.path.join(PACKAGE, "scripts", "plot_trajectory.py")
+# The source tree's script, else the one installed beside this file.
+PLOT = next((p for p in (os.path.join(PACKAGE, "scripts", "plot_trajectory.py"), os.path.join(HERE, "plot_trajectory.py"))
+             if os.path.isfile(p)), os.path.join(PACKAGE, "scripts", "plot_trajectory.py"))
 # As src/core/sim/world_families.cpp lists them: families:A-B expands seed by seed in this order.
 FAMILIES = ["polygon", "pillars", "clutter", "furniture", "floorplan", "curved"]
 # greedy_evaluation.cpp's line per start and, before a world's starts when a set has several, its name.
@@ -69,6 +72,11 @@ def starts_of_log(path, world_set):
             index += 1
             if index >= len(items):
                 raise PictureError("%s names more worlds than its world set %s has" % (path, world_set))
+            # A generated world is named after its item (gen:5 is gen_5): a check of the order.
+            prefix, _, seed = items[index].partition(":")
+            if prefix in ["gen"] + FAMILIES and m.group(1) != "%s_%s" % (prefix, seed):
+                raise PictureError("%s: world %d is %s, its world set %s says %s" % (
+                    path, index + 1, m.group(1), world_set, items[index]))
             continue
         m = START_LINE.match(line)
         if m:
@@ -109,10 +117,15 @@ def world_file(item, tool, folder):
             raise PictureError("world file %s does not exist" % path)
         return path
     path = os.path.join(folder, "%s_%s.yaml" % (prefix, seed))
-    cmd = tool("generate_world") + ([] if prefix == "gen" else ["--family", prefix]) + ["--seed", seed, "--out", path]
+    # Written aside, then moved: two pictures of one world (in two sets) may want it at once.
+    part = "%s.%d_%d.yaml" % (path[:-5], os.getpid(), threading.get_ident())
+    os.makedirs(folder, exist_ok=True)
+    cmd = tool("generate_world") + ([] if prefix == "gen" else ["--family", prefix]) + ["--seed", seed, "--out", part]
     r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
-    if r.returncode != 0 or not os.path.isfile(path):
-        raise PictureError("generate_world could not write %s: %s" % (path, r.stdout.strip().splitlines()[-1:]))
+    if r.returncode != 0 or not os.path.isfile(part):
+        last = (r.stdout.strip().splitlines() or ["exit %d" % r.returncode])[-1]
+        raise PictureError("generate_world could not write %s: %s" % (path, last))
+    os.replace(part, path)
     return path
 
 

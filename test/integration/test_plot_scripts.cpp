@@ -62,6 +62,27 @@ TEST_F(PlotScripts, TrajectoryOverTheWorld)
   EXPECT_TRUE(isPng(png));
 }
 
+// Two runs over the same world (suite.py --pictures: the table and the PD from one start), each in a
+// colour of its own; --also needs LABEL=CSV.
+TEST_F(PlotScripts, TrajectoryBesideAnotherRun)
+{
+  const fs::path png = dir_ / "both.png";
+  ASSERT_EQ(run("plot_trajectory.py", kFixtures + "/trajectory.csv --label table --also PD=" + kFixtures +
+                                          "/trajectory.csv --world " + kFixtures + "/world.yaml --out " + png.string()),
+            0)
+      << stderrText();
+  EXPECT_TRUE(isPng(png));
+  EXPECT_EQ(run("plot_trajectory.py", kFixtures + "/trajectory.csv --also " + kFixtures + "/trajectory.csv --world " +
+                                          kFixtures + "/world.yaml --out " + (dir_ / "bad.png").string()),
+            2);
+  EXPECT_NE(stderrText().find("expected LABEL=CSV"), std::string::npos) << stderrText();
+  EXPECT_EQ(run("plot_trajectory.py", kFixtures + "/trajectory.csv --also PD=" + (dir_ / "missing.csv").string() +
+                                          " --world " + kFixtures + "/world.yaml --out " + (dir_ / "bad.png").string()),
+            2);
+  EXPECT_NE(stderrText().find("missing.csv does not exist"), std::string::npos) << stderrText();
+  EXPECT_FALSE(fs::exists(dir_ / "bad.png"));
+}
+
 // The gallery of worlds (worlds/README.md "World families") draws boxes and circles, one panel
 // per world; a bad circle is an error naming the field.
 TEST_F(PlotScripts, WorldGalleryDrawsBoxesAndCircles)
