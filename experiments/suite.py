@@ -261,7 +261,11 @@ def main(argv=None):
                 for cond in suite["conditions"]:
                     for v in variants:
                         trained = [s for s in seeds if (v, s) in tables]
-                        if trained:
+                        lost = [s for s in trained if ((v, s), ws, cond) not in results]
+                        if lost:  # its failure is reported above; a part of the starts would mislead
+                            print("suite: no picture of %s, %s, %s: the evaluation of seed %d failed" % (
+                                ws, cond, v, lost[0]), file=sys.stderr)
+                        elif trained:
                             futures[pool.submit(worst_picture, args, suite, v, trained, tables, ws, cond)] = (v, ws, cond)
             for i, f in enumerate(concurrent.futures.as_completed(futures), 1):
                 try:
