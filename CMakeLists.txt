@@ -243,6 +243,7 @@ catkin_install_python(PROGRAMS
   scripts/watched_counterfactual.py
   scripts/launch_checked.py
   experiments/suite.py
+  experiments/refine_table.py
   scripts/convert_world.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # suite.py imports it from beside itself.
@@ -542,6 +543,13 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_world_suite train_fast generate_world)
   target_compile_definitions(test_world_suite PRIVATE WALLFOLLOW_EXPERIMENTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/experiments"
                              BIN_DIR="$<TARGET_FILE_DIR:train_fast>")
+
+  # experiments/refine_table.py: a learned table's greedy actions refined by rollouts.
+  catkin_add_gtest(test_refine_table test/integration/test_refine_table.cpp)
+  target_link_libraries(test_refine_table gtest_main)
+  add_dependencies(test_refine_table train_fast)
+  target_compile_definitions(test_refine_table PRIVATE WALLFOLLOW_EXPERIMENTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/experiments"
+                             WALLFOLLOW_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config" BIN_DIR="$<TARGET_FILE_DIR:train_fast>")
 
   # run_experiments.py --hosts: runs spread over this host and an sshd on a loopback port.
   catkin_add_gtest(test_run_experiments_hosts test/integration/test_run_experiments_hosts.cpp)
