@@ -133,7 +133,8 @@ target_link_libraries(wallfollow_rl_core ${ODE_LIBRARIES} ${YAML_CPP_LIBRARIES})
 add_library(wallfollow_rl_simulator_ros src/ros/simulator/simulator_ros.cpp src/ros/simulator/simulator_params.cpp
             src/ros/simulator/simulator_publisher.cpp)
 add_dependencies(wallfollow_rl_simulator_ros ${PROJECT_NAME}_generate_messages_cpp)
-target_link_libraries(wallfollow_rl_simulator_ros wallfollow_rl_core ${catkin_LIBRARIES})
+# wallfollow_rl_in_process: resolveConditions, a training's conditions as the learner resolves them.
+target_link_libraries(wallfollow_rl_simulator_ros wallfollow_rl_core wallfollow_rl_in_process ${catkin_LIBRARIES})
 
 add_executable(simulator src/nodes/simulator_node.cpp)
 target_link_libraries(simulator wallfollow_rl_simulator_ros)

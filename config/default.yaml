@@ -14,6 +14,7 @@ training:
   select_worlds: "gen:3000-3005,polygon:3000-3002,pillars:3000-3002,clutter:3000-3002,furniture:3000-3002,floorplan:3000-3002,curved:3000-3002"
   randomise:
     scan_rate: [5, 10]       # Hz, drawn per episode: one table for the LDS-01's 5 Hz and 10 Hz
+  # conditions: {latency: 0.1, accel_limits: true}  # held for training and selection (none here)
 
 decision: on_state_change    # one update per change of the discrete state (semi-Markov)
 discount: per_decision

@@ -9,7 +9,7 @@
   <arg name="model" default="$(optenv TURTLEBOT3_MODEL waffle_pi)" doc="the TurtleBot3 simulated: burger | waffle_pi (body, scanner mount, speed limits; default $TURTLEBOT3_MODEL, else waffle_pi)"/>
   <arg name="description" default="true" doc="true: robot_description (urdf/MODEL.urdf) and robot_state_publisher, for base_link and the robot model in RViz"/>
   <arg name="noise" default="true" doc="LDS-01 range noise"/>
-  <arg name="scan_rate" default="10.0" doc="Hz; one control period per scan (the real LDS-01 spins at 5 Hz)"/>
+  <arg name="scan_rate" default="preset" doc="Hz; one control period per scan (the real LDS-01 spins at 5 Hz; preset: training_preset's training.conditions.scan_rate, else 10)"/>
   <arg name="real_time_factor" default="1.0" doc="real-time mode only; 0 = as fast as possible"/>
   <arg name="training_preset" default="none" doc="a preset file: its training.world for world:=preset, and its training.randomise for each randomise_* left at preset (train.launch passes its preset; none: no preset)"/>
   <arg name="training_randomise" default="true" doc="false: training_preset's training.randomise is not drawn"/>
@@ -21,9 +21,9 @@
   <arg name="frame_prefix" default="none" doc="prepended to every frame id, e.g. robot1/ when several simulators share /tf (none: no prefix)"/>
   <arg name="record" default="false" doc="true: a bag_recorder records the run (record.launch): nothing is published before it listens, nothing is dropped, and the simulator reports its message counts to it"/>
   <arg name="odom_noise" default="0.0" doc="relative std. dev. of odometry increments (translation and rotation)"/>
-  <arg name="latency" default="0.0" doc="s (0..1): a cmd_vel acts this long after it arrives, in simulated time (docs/real_robot.md)"/>
-  <arg name="accel_limits" default="false" doc="true: the Waffle Pi's acceleration limits, 2.5 m/s^2 and 3.2 rad/s^2"/>
-  <arg name="dropout" default="0.0" doc="share of beams (0..1) that read no return"/>
+  <arg name="latency" default="preset" doc="s (0..1): a cmd_vel acts this long after it arrives, in simulated time (docs/real_robot.md; preset: training_preset's training.conditions.latency, else 0)"/>
+  <arg name="accel_limits" default="preset" doc="true: the Waffle Pi's acceleration limits, 2.5 m/s^2 and 3.2 rad/s^2 (preset: training_preset's training.conditions.accel_limits, else false)"/>
+  <arg name="dropout" default="preset" doc="share of beams (0..1) that read no return (preset: training_preset's training.conditions.dropout, else 0)"/>
   <arg name="randomise_latency" default="preset" doc="MIN,MAX: draw the latency (s) at every reset (preset: as training_preset's training.randomise says, else the fixed latency)"/>
   <arg name="randomise_dropout" default="preset" doc="MIN,MAX: draw the dropout share at every reset (preset: as training_preset's training.randomise says, else the fixed dropout)"/>
   <arg name="randomise_scan_rate" default="preset" doc="MIN,MAX: draw the scan rate (Hz) at every reset (preset: as training_preset's training.randomise says, else the fixed scan_rate)"/>
@@ -55,7 +55,7 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="lockstep" value="$(arg lockstep)"/>
     <param name="noise" value="$(arg noise)"/>
-    <param name="scan_rate" value="$(arg scan_rate)"/>
+    <param unless="$(eval arg('scan_rate') in ('', 'preset'))" name="scan_rate" type="double" value="$(arg scan_rate)"/>
     <param name="real_time_factor" value="$(arg real_time_factor)"/>
     <param name="no_return" value="$(arg no_return)"/>
     <param name="model" value="$(arg model)"/>
@@ -65,9 +65,9 @@
     <param name="odom_noise_linear" value="$(arg odom_noise)"/>
     <param name="odom_noise_angular" value="$(arg odom_noise)"/>
     <param name="record" value="$(arg record)"/>
-    <param name="latency" type="double" value="$(arg latency)"/>
-    <param name="accel_limits" value="$(arg accel_limits)"/>
-    <param name="dropout" type="double" value="$(arg dropout)"/>
+    <param unless="$(eval arg('latency') in ('', 'preset'))" name="latency" type="double" value="$(arg latency)"/>
+    <param unless="$(eval arg('accel_limits') in ('', 'preset'))" name="accel_limits" type="bool" value="$(arg accel_limits)"/>
+    <param unless="$(eval arg('dropout') in ('', 'preset'))" name="dropout" type="double" value="$(arg dropout)"/>
     <param name="randomise_latency" type="str" value="$(eval '' if arg('randomise_latency') in ('', 'preset') else arg('randomise_latency'))"/>
     <param name="randomise_dropout" type="str" value="$(eval '' if arg('randomise_dropout') in ('', 'preset') else arg('randomise_dropout'))"/>
     <param name="randomise_scan_rate" type="str" value="$(eval '' if arg('randomise_scan_rate') in ('', 'preset') else arg('randomise_scan_rate'))"/>

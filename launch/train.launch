@@ -19,10 +19,10 @@
   <arg name="q_table" default="none" doc="a table to start from (none: an empty one)"/>
   <arg name="rviz" default="false" doc="true: RViz with config/wallfollow.rviz (the robot, the scan and the learner's step)"/>
   <arg name="noise" default="true" doc="LDS-01 range noise"/>
-  <arg name="scan_rate" default="10.0" doc="Hz: scans and decisions per second (the real LDS-01 spins at 5 Hz; docs/real_robot.md)"/>
-  <arg name="latency" default="0.0" doc="s (0..1): scan-to-command latency (docs/real_robot.md); the selection's simulators too"/>
-  <arg name="accel_limits" default="false" doc="true: the Waffle Pi's acceleration limits; the selection's simulators too"/>
-  <arg name="dropout" default="0.0" doc="share of beams (0..1) that read no return; the selection's simulators too"/>
+  <arg name="scan_rate" default="preset" doc="Hz: scans and decisions per second (the real LDS-01 spins at 5 Hz; docs/real_robot.md); the selection's simulators too (preset: the preset's training.conditions.scan_rate, else 10; set, it is not drawn)"/>
+  <arg name="latency" default="preset" doc="s (0..1): scan-to-command latency (docs/real_robot.md); the selection's simulators too (preset: the preset's training.conditions.latency, else 0)"/>
+  <arg name="accel_limits" default="preset" doc="true: the Waffle Pi's acceleration limits; the selection's simulators too (preset: the preset's training.conditions.accel_limits, else false)"/>
+  <arg name="dropout" default="preset" doc="share of beams (0..1) that read no return; the selection's simulators too (preset: the preset's training.conditions.dropout, else 0)"/>
   <arg name="randomise" default="true" doc="false: no condition is drawn per episode from the preset's training.randomise (the randomise_* arguments still draw); e.g. a fixed 10 Hz"/>
   <arg name="randomise_latency" default="preset" doc="MIN,MAX: draw the latency (s) at every episode's reset (train_fast --randomise-latency; preset: as the preset's training.randomise says, else the fixed latency)"/>
   <arg name="randomise_dropout" default="preset" doc="MIN,MAX: draw the dropout share at every episode's reset (preset: as the preset's training.randomise says)"/>
@@ -111,10 +111,10 @@
     <param unless="$(eval arg('select_margin') in ('', 'preset'))" name="select_margin" value="$(arg select_margin)"/>
     <!-- The simulator's, for the selection's in-process simulators. -->
     <param name="noise" value="$(arg noise)"/>
-    <param name="scan_rate" value="$(arg scan_rate)"/>
-    <param name="latency" type="double" value="$(arg latency)"/>
-    <param name="accel_limits" value="$(arg accel_limits)"/>
-    <param name="dropout" type="double" value="$(arg dropout)"/>
+    <param unless="$(eval arg('scan_rate') in ('', 'preset'))" name="scan_rate" type="double" value="$(arg scan_rate)"/>
+    <param unless="$(eval arg('latency') in ('', 'preset'))" name="latency" type="double" value="$(arg latency)"/>
+    <param unless="$(eval arg('accel_limits') in ('', 'preset'))" name="accel_limits" type="bool" value="$(arg accel_limits)"/>
+    <param unless="$(eval arg('dropout') in ('', 'preset'))" name="dropout" type="double" value="$(arg dropout)"/>
     <param unless="$(eval arg('decision') in ('', 'preset'))" name="decision" value="$(arg decision)"/>
     <param unless="$(eval arg('discount') in ('', 'preset'))" name="discount" value="$(arg discount)"/>
     <param unless="$(eval arg('alpha') in ('', 'preset'))" name="alpha" value="$(arg alpha)"/>

@@ -1,8 +1,7 @@
 # The package default with the action being driven in the state (state.previous_action) and
-# 10000 episodes, for a robot with a scan-to-command latency and acceleration limits. Measured
-# trained with those conditions fixed (they hold for the selection too):
-#   rosrun wallfollow_rl train_fast --preset experiments/presets/previous_action_real.yaml \
-#       --latency 0.1 --accel-limits --seed S --out DIR
+# 10000 episodes, trained and selected under a scan-to-command latency and acceleration limits
+# (training.conditions: they hold for the selection too):
+#   rosrun wallfollow_rl train_fast --preset experiments/presets/previous_action_real.yaml --seed S --out DIR
 
 # How train.launch and train_fast train this preset unless told.
 training:
@@ -13,6 +12,9 @@ training:
   select_worlds: "gen:3000-3005,polygon:3000-3002,pillars:3000-3002,clutter:3000-3002,furniture:3000-3002,floorplan:3000-3002,curved:3000-3002"
   randomise:
     scan_rate: [5, 10]
+  conditions:                # held for every training episode, the selection and the lap checks
+    latency: 0.1             # s: the robot's scan-to-command latency
+    accel_limits: true       # the Waffle Pi's acceleration limits
 
 decision: on_state_change    # one update per change of the discrete state (semi-Markov)
 discount: per_decision

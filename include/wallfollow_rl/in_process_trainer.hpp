@@ -25,9 +25,6 @@ namespace wallfollow_rl
 // The simulator node's default physics_substeps, which the in-process simulator always uses.
 constexpr int kInProcessSubsteps = 10;
 
-// The simulator node's bound on ~scan_rate (Hz); the in-process simulator keeps to it too.
-constexpr double kMaxScanRate = 1000.0;
-
 // Throws std::invalid_argument naming `what` when one period at `scan_rate` Hz is not shorter than
 // the episode's time limit or stuck time: no episode would take a step.
 void checkScanPeriod(double scan_rate, const EpisodeConfig& episode, const std::string& what);

@@ -115,12 +115,13 @@ struct LearnerSettings
   bool select_margin_given = false;  // false: the preset's training.select_margin
   // The simulator's scan noise, scan rate and sim-to-real parameters (never its randomisation: the
   // selection judges every checkpoint under the same conditions), for the selection's in-process
-  // simulators.
+  // simulators. Train: those not set as parameters are the preset's training.conditions.
   bool noise = true;
   double scan_rate = 10.0;
   double latency = 0.0;
   bool accel_limits = false;
   double dropout = 0.0;
+  FixedConditions conditions_given;  // the ones of the four set as parameters
 };
 
 // Parameter tree (XmlRpc) as YAML, so the core parser reads the learner's private parameters.

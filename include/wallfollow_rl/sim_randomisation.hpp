@@ -13,6 +13,9 @@
 namespace wallfollow_rl
 {
 
+// The simulator node's bound on ~scan_rate (Hz); the in-process simulator keeps to it too.
+constexpr double kMaxScanRate = 1000.0;
+
 struct ValueRange
 {
   double min = 0.0;
@@ -54,6 +57,31 @@ struct EpisodeConditions
   SimConditions sim(int substeps) const
   {
     return { 1.0 / scan_rate / substeps, latency, accel_limits, dropout };
+  }
+};
+
+// Conditions held for a whole run, training and judging alike (a preset's training.conditions,
+// train_fast's --latency, --accel-limits, --dropout and --scan-rate, the nodes' parameters): each
+// one unset is the simulator's default (EpisodeConditions).
+struct FixedConditions
+{
+  std::optional<double> latency;     // s, within [0, kMaxLatency]
+  std::optional<bool> accel_limits;
+  std::optional<double> dropout;     // share of beams, within [0, 1]
+  std::optional<double> scan_rate;   // Hz, within (0, 1000]
+
+  bool any() const
+  {
+    return latency || accel_limits || dropout || scan_rate;
+  }
+  // `base` with each condition set here.
+  EpisodeConditions over(EpisodeConditions base = EpisodeConditions()) const
+  {
+    base.latency = latency.value_or(base.latency);
+    base.accel_limits = accel_limits.value_or(base.accel_limits);
+    base.dropout = dropout.value_or(base.dropout);
+    base.scan_rate = scan_rate.value_or(base.scan_rate);
+    return base;
   }
 };
 

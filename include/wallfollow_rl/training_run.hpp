@@ -44,11 +44,12 @@ struct TrainingAsk
   std::string out;
   std::string out_name = "out";
   // The conditions drawn at every training episode's reset: those given here, the recipe's for the
-  // rest unless `no_randomise`, except the ones in `fixed` ("latency", "dropout", "scan_rate",
-  // "accel_limits": held by the command line).
+  // rest unless `no_randomise`, except the ones held (by `conditions` or the recipe's conditions).
   SimRandomisation randomise;
-  std::set<std::string> fixed;
   bool no_randomise = false;
+  // The conditions the driver holds for the whole run (train_fast's --latency, --accel-limits,
+  // --dropout, --scan-rate; the parameters a user set): each wins over the recipe's conditions.
+  FixedConditions conditions;
 };
 
 // The recipe resolved: what the run does.
@@ -57,6 +58,9 @@ struct TrainingPlan
   int episodes = kDefaultTrainingEpisodes;
   std::string world;  // the training world (list); may be empty (see TrainingAsk)
   SimRandomisation randomise;
+  // Held for the whole run (training episodes, selection, lap checks): the driver's, else the
+  // recipe's training.conditions; `no_randomise` leaves them (they are no draws).
+  FixedConditions conditions;
   std::string select_worlds = kDefaultSelectWorlds;
   int select_every = 0;  // 0: no selection (also when the schedule holds fewer than two checkpoints)
   int select_from = -1;
@@ -70,10 +74,18 @@ struct TrainingPlan
 };
 
 // The one place the command line meets the preset's training section. `notes` gets the lines the
-// user is told (a selection turned off, and why). A select_from beyond the episodes is left for
+// user is told (a selection turned off, and why; a condition of the preset's training.conditions
+// that the driver holds at another value). A select_from beyond the episodes is left for
 // the driver to reject, naming its own flag or parameter.
 TrainingPlan resolveTrainingPlan(const TrainingRecipe& recipe, const TrainingAsk& ask,
                                  std::vector<std::string>* notes);
+
+// Its conditions alone: `plan->conditions` (the driver's over the recipe's, a note for each held at
+// another value than the preset's) and `plan->randomise` (the driver's draws; the recipe's for the
+// rest unless no_randomise, never of a held condition). For the simulator node, which holds and
+// draws a training's conditions while the learner resolves the rest.
+void resolveConditions(const TrainingRecipe& recipe, const TrainingAsk& ask, TrainingPlan* plan,
+                       std::vector<std::string>* notes);
 
 // Makes episodes: one call, one finished episode of the agent the source drives.
 class StepSource

@@ -57,14 +57,16 @@ const char* const kUsage =
     "  --latency S              scan-to-command latency: a command acts S s (0..1) after its scan (default 0)\n"
     "  --accel-limits           the Waffle Pi's acceleration limits, 2.5 m/s^2 and 3.2 rad/s^2 (default: none)\n"
     "  --dropout P              share of beams (0..1) that read no return (default 0)\n"
-    "                           (these three hold for training, selection, lap checks and --eval alike)\n"
+    "                           (these four hold for training, selection, lap checks and --eval alike;\n"
+    "                           unset: the preset's training.conditions, else the defaults)\n"
     "  --randomise-latency MIN,MAX      training only: at every episode's reset draw the latency (s),\n"
     "  --randomise-dropout MIN,MAX      the dropout share, the scan rate (Hz) uniformly from the range\n"
     "  --randomise-scan-rate MIN,MAX    and the acceleration limits on with chance P, from a generator of\n"
     "  --randomise-accel-limits P       its own seeded from the simulator seed (default: the preset's\n"
-    "                                   training.randomise, flag by flag, except a condition fixed by\n"
-    "                                   --scan-rate, --latency, --accel-limits or --dropout; none without one)\n"
-    "  --no-randomise           draw nothing of the preset's training.randomise\n"
+    "                                   training.randomise, flag by flag, except a condition held by\n"
+    "                                   --scan-rate, --latency, --accel-limits, --dropout or the preset's\n"
+    "                                   training.conditions; none without one)\n"
+    "  --no-randomise           draw nothing of the preset's training.randomise (its conditions hold)\n"
     "  --out DIR                write q_table.yaml and episodes.csv there (default: nothing written)\n"
     "  --eval SECONDS           after training, run the greedy policy from every start for SECONDS of\n"
     "                           simulated time and print what happened, one line per start (distance,\n"
@@ -119,10 +121,6 @@ struct Options
   std::string watched;
   std::string start_selection = "cycle";
   bool noise = true;
-  double scan_rate = 10.0;
-  double latency = 0.0;
-  bool accel_limits = false;
-  double dropout = 0.0;
   std::string out;
   double eval_seconds = 0.0;
   bool quiet = false;
@@ -181,25 +179,13 @@ Options parseOptions(int argc, char** argv)
     else if (flag == "--no-noise")
       o.noise = false;
     else if (flag == "--scan-rate")
-    {
-      o.scan_rate = parseDouble(flag, value());
-      o.ask.fixed.insert("scan_rate");
-    }
+      o.ask.conditions.scan_rate = parseDouble(flag, value());
     else if (flag == "--latency")
-    {
-      o.latency = parseDouble(flag, value());
-      o.ask.fixed.insert("latency");
-    }
+      o.ask.conditions.latency = parseDouble(flag, value());
     else if (flag == "--accel-limits")
-    {
-      o.accel_limits = true;
-      o.ask.fixed.insert("accel_limits");
-    }
+      o.ask.conditions.accel_limits = true;
     else if (flag == "--dropout")
-    {
-      o.dropout = parseDouble(flag, value());
-      o.ask.fixed.insert("dropout");
-    }
+      o.ask.conditions.dropout = parseDouble(flag, value());
     else if (flag == "--no-randomise")
       o.ask.no_randomise = true;
     else if (flag == "--randomise-latency")
@@ -271,11 +257,12 @@ Options parseOptions(int argc, char** argv)
     throw std::invalid_argument("--select-margin must be between 0 and 1");
   if (o.ask.select_every && *o.ask.select_every > 0 && o.out.empty())
     throw std::invalid_argument("--select-every needs --out (where the chosen table goes)");
-  if (!(o.scan_rate > 0.0 && o.scan_rate <= wf::kMaxScanRate))
+  const wf::FixedConditions& held = o.ask.conditions;
+  if (held.scan_rate && !(*held.scan_rate > 0.0 && *held.scan_rate <= wf::kMaxScanRate))
     throw std::invalid_argument("--scan-rate must be in (0, 1000] Hz, as the simulator node's ~scan_rate");
-  if (!(o.latency >= 0.0 && o.latency <= wf::kMaxLatency))
+  if (held.latency && !(*held.latency >= 0.0 && *held.latency <= wf::kMaxLatency))
     throw std::invalid_argument("--latency must be between 0 and 1 s");
-  if (!(o.dropout >= 0.0 && o.dropout <= 1.0))
+  if (held.dropout && !(*held.dropout >= 0.0 && *held.dropout <= 1.0))
     throw std::invalid_argument("--dropout must be between 0 and 1");
   const std::string randomise_problem = o.ask.randomise.problem();
   if (!randomise_problem.empty())
@@ -333,7 +320,8 @@ void train(const Options& o, const wf::TrainingPlan& plan, wf::TrainingRun& trai
 {
   const auto t0 = std::chrono::steady_clock::now();
   long steps = 0;
-  const double fastest_rate = std::max(o.scan_rate, plan.randomise.scan_rate ? plan.randomise.scan_rate->max : 0.0);
+  const double fastest_rate =
+      std::max(plan.conditions.over().scan_rate, plan.randomise.scan_rate ? plan.randomise.scan_rate->max : 0.0);
   wf::TrainingEta eta(1, plan.episodes, agent.config().episode.time_limit * fastest_rate);
   training.train(source, [&](const wf::EpisodeSummary& s) {
     steps += s.steps;
@@ -375,22 +363,26 @@ int run(Options o)
   const auto train_worlds = loadWorlds(plan.world + (o.worlds_dir.empty() ? "" : ",dir:" + o.worlds_dir), pkg);
   const wf::Experiment experiment = setUp(o, plan.episodes, preset, preset_path);
   const wf::AgentConfig& config = experiment.config;
-  wf::checkScanPeriod(o.scan_rate, config.episode, "--scan-rate");
+  // The conditions held for the run: the flags', else the preset's training.conditions.
+  const wf::EpisodeConditions held = plan.conditions.over();
+  wf::checkScanPeriod(held.scan_rate, config.episode,
+                      o.ask.conditions.scan_rate ? "--scan-rate" : "training.conditions.scan_rate");
   const std::string watched_path = o.watched.empty() ? pkg + "/config/watched_states.yaml" : o.watched;
   auto agent = std::make_shared<wf::Agent>(config, experiment.strategy, wf::WatchedStates::load(watched_path));
   if (experiment.start)
     agent->setTable(*experiment.start);
 
   const long sim_seed = o.sim_seed < 0 ? o.seed : o.sim_seed;
-  wf::InProcessConfig ip = wf::inProcessConfig(static_cast<std::uint64_t>(sim_seed), o.noise, o.scan_rate);
-  wf::setRealism(ip, o.latency, o.accel_limits, o.dropout);
+  wf::InProcessConfig ip = wf::inProcessConfig(static_cast<std::uint64_t>(sim_seed), o.noise, held.scan_rate);
+  wf::setRealism(ip, held.latency, held.accel_limits, held.dropout);
   wf::QTableMetadata md = experiment.metadata(WALLFOLLOW_RL_VERSION);
   md.world = train_worlds.front().first;
   for (std::size_t i = 1; i < train_worlds.size(); ++i)
     md.world += "," + train_worlds[i].first;
   md.sim_seed = static_cast<std::uint64_t>(sim_seed);
-  md.config.recipe = { plan.episodes, plan.select_every, plan.select_margin, plan.world, plan.select_worlds, plan.randomise };
-  md.config.scan_rate = o.scan_rate;
+  md.config.recipe = { plan.episodes,      plan.select_every, plan.select_margin, plan.world,
+                       plan.select_worlds, plan.randomise,    plan.conditions };
+  md.config.scan_rate = held.scan_rate;
 
   wf::TrainingOutput output;
   output.out = o.out;

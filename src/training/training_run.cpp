@@ -15,6 +15,62 @@
 
 namespace wallfollow_rl
 {
+namespace
+{
+std::string conditionText(double v)
+{
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+std::string conditionText(bool v)
+{
+  return v ? "true" : "false";
+}
+
+// The driver's held conditions over the preset's, with a note for each that the driver holds at
+// another value than the preset.
+FixedConditions heldConditions(const FixedConditions& preset, const FixedConditions& told,
+                               std::vector<std::string>* notes)
+{
+  FixedConditions held = preset;
+  const auto hold = [notes](const char* name, const auto& mine, auto& out) {
+    if (!mine)
+      return;
+    if (out && *out != *mine)
+      notes->push_back(std::string(name) + " " + conditionText(*mine) + " as told, not the preset's training.conditions." +
+                       name + " " + conditionText(*out));
+    out = mine;
+  };
+  hold("latency", told.latency, held.latency);
+  hold("accel_limits", told.accel_limits, held.accel_limits);
+  hold("dropout", told.dropout, held.dropout);
+  hold("scan_rate", told.scan_rate, held.scan_rate);
+  return held;
+}
+}  // namespace
+
+void resolveConditions(const TrainingRecipe& recipe, const TrainingAsk& ask, TrainingPlan* plan,
+                       std::vector<std::string>* notes)
+{
+  plan->conditions = heldConditions(recipe.conditions, ask.conditions, notes);
+  plan->randomise = ask.randomise;
+  // Each condition the driver draws itself is drawn so; the rest as the preset says, except those
+  // held (by the driver or the preset).
+  if (!ask.no_randomise)
+  {
+    SimRandomisation preset_draws = recipe.randomise;
+    if (plan->conditions.latency)
+      preset_draws.latency.reset();
+    if (plan->conditions.dropout)
+      preset_draws.dropout.reset();
+    if (plan->conditions.scan_rate)
+      preset_draws.scan_rate.reset();
+    if (plan->conditions.accel_limits)
+      preset_draws.accel_limits.reset();
+    plan->randomise.fillUnsetFrom(preset_draws);
+  }
+}
 
 TrainingPlan resolveTrainingPlan(const TrainingRecipe& recipe, const TrainingAsk& ask,
                                  std::vector<std::string>* notes)
@@ -30,21 +86,7 @@ TrainingPlan resolveTrainingPlan(const TrainingRecipe& recipe, const TrainingAsk
                                                                                  : recipe.select_worlds;
   plan.select_margin = ask.select_margin ? *ask.select_margin : recipe.select_margin;
   plan.select_from = ask.select_from;
-  plan.randomise = ask.randomise;
-  // Each condition the driver neither fixes nor draws itself is drawn as the preset says.
-  if (!ask.no_randomise)
-  {
-    SimRandomisation preset_draws = recipe.randomise;
-    if (ask.fixed.count("latency"))
-      preset_draws.latency.reset();
-    if (ask.fixed.count("dropout"))
-      preset_draws.dropout.reset();
-    if (ask.fixed.count("scan_rate"))
-      preset_draws.scan_rate.reset();
-    if (ask.fixed.count("accel_limits"))
-      preset_draws.accel_limits.reset();
-    plan.randomise.fillUnsetFrom(preset_draws);
-  }
+  resolveConditions(recipe, ask, &plan, notes);
   plan.select_every = ask.select_every ? *ask.select_every : recipe.select_every;
   if (!ask.select_every && plan.select_every > 0 && ask.out.empty() && plan.episodes > 0)
   {

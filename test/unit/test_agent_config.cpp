@@ -407,5 +407,61 @@ TEST(TrainingRecipe, WithoutASectionTheOldDefaultsAndBadValuesAreErrors)
   EXPECT_NE(error("training: {episodes: lots}").find("training.episodes"), std::string::npos);
 }
 
+TEST(TrainingRecipe, ConditionsAreHeldAsThePresetSaysWithTheirRangesAndNoOtherKey)
+{
+  const std::string text = "alpha: 0.1\n"
+                           "training:\n"
+                           "  episodes: 30\n"
+                           "  conditions:\n"
+                           "    latency: 0.1\n"
+                           "    accel_limits: true\n"
+                           "    dropout: 0.05\n"
+                           "    scan_rate: 5\n";
+  const TrainingRecipe r = trainingRecipeFromYaml(YAML::Load(text), "p.yaml");
+  ASSERT_TRUE(r.conditions.latency && r.conditions.accel_limits && r.conditions.dropout && r.conditions.scan_rate);
+  EXPECT_EQ(*r.conditions.latency, 0.1);
+  EXPECT_TRUE(*r.conditions.accel_limits);
+  EXPECT_EQ(*r.conditions.dropout, 0.05);
+  EXPECT_EQ(*r.conditions.scan_rate, 5.0);
+  // Absent: nothing held, as before the key existed; one given, only that one.
+  EXPECT_FALSE(trainingRecipeFromYaml(YAML::Load("training: {episodes: 30}"), "p.yaml").conditions.any());
+  const TrainingRecipe one =
+      trainingRecipeFromYaml(YAML::Load("training: {conditions: {accel_limits: false}}"), "p.yaml");
+  ASSERT_TRUE(one.conditions.accel_limits);
+  EXPECT_FALSE(*one.conditions.accel_limits);
+  EXPECT_FALSE(one.conditions.latency || one.conditions.dropout || one.conditions.scan_rate);
+  auto error = [](const std::string& conditions) {
+    try
+    {
+      trainingRecipeFromYaml(YAML::Load("training:\n  episodes: 30\n  conditions:\n" + conditions), "p.yaml");
+    }
+    catch (const std::runtime_error& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const auto expectError = [&error](const std::string& conditions, const std::string& what) {
+    const std::string got = error(conditions);
+    EXPECT_NE(got.find("'p.yaml': line 4: "), std::string::npos) << got;
+    EXPECT_NE(got.find(what), std::string::npos) << got;
+  };
+  expectError("    latency: 1.5\n", "'training.conditions.latency' must be a number between 0 and 1");
+  expectError("    latency: -0.1\n", "'training.conditions.latency' must be a number between 0 and 1");
+  expectError("    dropout: 2\n", "'training.conditions.dropout' must be a number between 0 and 1");
+  expectError("    scan_rate: 0\n", "'training.conditions.scan_rate' must be a number in (0, 1000]");
+  expectError("    scan_rate: 1001\n", "'training.conditions.scan_rate' must be a number in (0, 1000]");
+  expectError("    accel_limits: 0.5\n", "training.conditions.accel_limits");
+  expectError("    latncy: 0.1\n", "unknown key 'training.conditions.latncy'");
+  // The preset shipped with conditions holds the robot's latency and limits.
+  const TrainingRecipe real = trainingRecipeFromYaml(
+      loadYamlFile(std::string(WALLFOLLOW_RL_SOURCE_DIR) + "/experiments/presets/previous_action_real.yaml"),
+      "previous_action_real.yaml");
+  ASSERT_TRUE(real.conditions.latency && real.conditions.accel_limits);
+  EXPECT_EQ(*real.conditions.latency, 0.1);
+  EXPECT_TRUE(*real.conditions.accel_limits);
+  EXPECT_FALSE(real.conditions.dropout || real.conditions.scan_rate);
+}
+
 }  // namespace
 }  // namespace wallfollow_rl

@@ -150,10 +150,61 @@ TEST(FormatTwo, NothingIsInferredFromAbsenceAndUnknownKeysAreErrors)
             std::string::npos);
 }
 
+TEST(FormatTwo, ATableRecordsTheConditionsItWasTrainedUnderAndOneWithoutThemReadsAsBefore)
+{
+  QTableFile f;
+  f.metadata.algorithm = "sarsa_lambda";
+  const std::string none = qTableToYaml(f);
+  // None held: no conditions key, the file as before they were recorded.
+  EXPECT_EQ(none.find("conditions"), std::string::npos) << none;
+  EXPECT_FALSE(qTableFromYaml(none, "t.yaml").metadata.config.recipe.conditions.any());
+  f.metadata.config.recipe.conditions.latency = 0.1;
+  f.metadata.config.recipe.conditions.accel_limits = true;
+  f.metadata.config.recipe.conditions.scan_rate = 5.0;
+  const std::string text = qTableToYaml(f);
+  EXPECT_NE(text.find("\n    conditions:\n      latency: 0.1\n      accel_limits: true\n      scan_rate: 5\n"
+                      "  scan_rate: 10\n"),
+            std::string::npos)
+      << text;
+  const FixedConditions back = qTableFromYaml(text, "t.yaml").metadata.config.recipe.conditions;
+  ASSERT_TRUE(back.latency && back.accel_limits && back.scan_rate);
+  EXPECT_EQ(*back.latency, 0.1);
+  EXPECT_TRUE(*back.accel_limits);
+  EXPECT_EQ(*back.scan_rate, 5.0);
+  EXPECT_FALSE(back.dropout);
+  // Read as a preset's: out of range or unknown, an error naming the file, line and key.
+  const auto error = [&text](const std::string& from, const std::string& to) {
+    std::string edited = text;
+    const std::size_t at = edited.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    edited.replace(at, from.size(), to);
+    try
+    {
+      qTableFromYaml(edited, "t.yaml");
+    }
+    catch (const ConfigError& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string range = error("      latency: 0.1\n", "      latency: 3\n");
+  EXPECT_NE(range.find("t.yaml"), std::string::npos) << range;
+  EXPECT_NE(range.find("line "), std::string::npos) << range;
+  EXPECT_NE(range.find("'config.training.conditions.latency' must be a number between 0 and 1"), std::string::npos)
+      << range;
+  EXPECT_NE(error("      scan_rate: 5\n", "      scan_rate: 5\n      noise: 1\n")
+                .find("unknown key 'config.training.conditions.noise'"),
+            std::string::npos);
+}
+
 TEST(FormatOneMigration, ItsDefaultsAreTheSettingsOfToday)
 {
   // When a default changes, this fails: the migration must keep the value format 1 meant.
   EXPECT_EQ(describeAgentConfig(migrated({}).agent), describeAgentConfig(AgentConfig()));
+  // Format 1 recorded no conditions: none held (the literal lists the key, empty).
+  EXPECT_FALSE(migrated({}).recipe.conditions.any());
+  EXPECT_FALSE(migrated({}).recipe.randomise.any());
 }
 
 const std::string kFixtures = std::string(WALLFOLLOW_RL_SOURCE_DIR) + "/test/fixtures/";

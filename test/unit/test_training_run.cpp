@@ -121,7 +121,7 @@ TEST(ResolveTrainingPlan, ThePresetDrawsOnlyTheConditionsTheDriverNeitherFixesNo
   r.randomise.dropout = wf::ValueRange{ 0.0, 0.2 };
   r.randomise.accel_limits = 0.5;
   wf::TrainingAsk ask = askWithOut();
-  ask.fixed = { "latency" };
+  ask.conditions.latency = 0.05;
   ask.randomise.dropout = wf::ValueRange{ 0.3, 0.4 };
   std::vector<std::string> notes;
   const wf::TrainingPlan plan = wf::resolveTrainingPlan(r, ask, &notes);
@@ -132,6 +132,64 @@ TEST(ResolveTrainingPlan, ThePresetDrawsOnlyTheConditionsTheDriverNeitherFixesNo
   EXPECT_EQ(*plan.randomise.accel_limits, 0.5);
   ask.no_randomise = true;
   EXPECT_FALSE(wf::resolveTrainingPlan(r, ask, &notes).randomise.accel_limits);
+}
+
+TEST(ResolveTrainingPlan, ThePresetsConditionsAreHeldUnlessTheDriverHoldsItsOwnAndAreNeverDrawn)
+{
+  wf::TrainingRecipe r = recipe();
+  r.conditions.latency = 0.1;
+  r.conditions.accel_limits = true;
+  r.randomise.latency = wf::ValueRange{ 0.0, 0.15 };
+  r.randomise.accel_limits = 0.5;
+  r.randomise.scan_rate = wf::ValueRange{ 5.0, 10.0 };
+  std::vector<std::string> notes;
+  const wf::TrainingPlan plan = wf::resolveTrainingPlan(r, askWithOut(), &notes);
+  ASSERT_TRUE(plan.conditions.latency && plan.conditions.accel_limits);
+  EXPECT_EQ(*plan.conditions.latency, 0.1);
+  EXPECT_TRUE(*plan.conditions.accel_limits);
+  EXPECT_FALSE(plan.conditions.dropout || plan.conditions.scan_rate);
+  const wf::EpisodeConditions held = plan.conditions.over();
+  EXPECT_EQ(held.latency, 0.1);
+  EXPECT_TRUE(held.accel_limits);
+  EXPECT_EQ(held.dropout, 0.0);
+  EXPECT_EQ(held.scan_rate, 10.0);
+  // A held condition is not drawn; the others are, as the preset says.
+  EXPECT_FALSE(plan.randomise.latency);
+  EXPECT_FALSE(plan.randomise.accel_limits);
+  ASSERT_TRUE(plan.randomise.scan_rate);
+  EXPECT_EQ(plan.randomise.scan_rate->min, 5.0);
+  EXPECT_TRUE(notes.empty());
+
+  // The driver's value wins, with one note naming the preset's; the same value says nothing.
+  wf::TrainingAsk ask = askWithOut();
+  ask.conditions.latency = 0.2;
+  ask.conditions.accel_limits = true;
+  ask.conditions.scan_rate = 5.0;
+  const wf::TrainingPlan told = wf::resolveTrainingPlan(r, ask, &notes);
+  EXPECT_EQ(*told.conditions.latency, 0.2);
+  EXPECT_TRUE(*told.conditions.accel_limits);
+  EXPECT_EQ(*told.conditions.scan_rate, 5.0);
+  EXPECT_FALSE(told.randomise.scan_rate);  // held by the driver: not drawn either
+  ASSERT_EQ(notes.size(), 1U);
+  EXPECT_EQ(notes[0], "latency 0.2 as told, not the preset's training.conditions.latency 0.1");
+
+  // --no-randomise leaves the conditions: they are no draws.
+  ask = askWithOut();
+  ask.no_randomise = true;
+  notes.clear();
+  const wf::TrainingPlan undrawn = wf::resolveTrainingPlan(r, ask, &notes);
+  EXPECT_FALSE(undrawn.randomise.any());
+  ASSERT_TRUE(undrawn.conditions.latency);
+  EXPECT_EQ(*undrawn.conditions.latency, 0.1);
+  EXPECT_TRUE(*undrawn.conditions.accel_limits);
+
+  // A draw the driver asks for itself still draws over the preset's held value.
+  ask = askWithOut();
+  ask.randomise.latency = wf::ValueRange{ 0.0, 0.05 };
+  const wf::TrainingPlan drawn = wf::resolveTrainingPlan(r, ask, &notes);
+  ASSERT_TRUE(drawn.randomise.latency);
+  EXPECT_EQ(drawn.randomise.latency->max, 0.05);
+  EXPECT_EQ(*drawn.conditions.latency, 0.1);
 }
 
 class TrainingRunFiles : public ::testing::Test

@@ -115,6 +115,30 @@ SimRandomisation randomisationFrom(YamlMap m)
   return r;
 }
 
+// training.conditions: {latency: S, accel_limits: BOOL, dropout: P, scan_rate: HZ}, each optional.
+FixedConditions conditionsFrom(YamlMap m)
+{
+  FixedConditions c;
+  if (m.has("latency"))
+  {
+    c.latency = m.number("latency", Range::between(0.0, kMaxLatency));
+  }
+  if (m.has("accel_limits"))
+  {
+    c.accel_limits = m.boolean("accel_limits");
+  }
+  if (m.has("dropout"))
+  {
+    c.dropout = m.number("dropout", Range::between(0.0, 1.0));
+  }
+  if (m.has("scan_rate"))
+  {
+    c.scan_rate = m.number("scan_rate", Range::aboveUpTo(0.0, kMaxScanRate));
+  }
+  m.finish("latency, accel_limits, dropout, scan_rate");
+  return c;
+}
+
 // root["a"]["b"] for "a/b" (a strategy named "my_pkg/td_zero" has a nested parameter namespace);
 // an undefined node when any part is missing.
 YAML::Node lookupPath(const YAML::Node& node, const std::string& path)
@@ -163,7 +187,12 @@ TrainingRecipe trainingRecipeFrom(YamlMap training)
   {
     training.node("randomise");
   }
-  training.finish("episodes, select_every, select_margin, world, select_worlds, randomise");
+  // Optional in a table too: one trained with none held stores none (and reads as it was written).
+  if (training.has("conditions"))
+  {
+    r.conditions = conditionsFrom(training.subMap("conditions"));
+  }
+  training.finish("episodes, select_every, select_margin, world, select_worlds, randomise, conditions");
   return r;
 }
 

@@ -226,6 +226,29 @@ YAML::Node tableConfigToYaml(const TableConfig& config, const std::string& algor
     randomise["accel_limits"] = formatDouble(*r.randomise.accel_limits);
   }
   training["randomise"] = randomise;
+  // The conditions held (as in a preset); only when some are, so a table trained with none held
+  // reads as it did before they were recorded.
+  if (r.conditions.any())
+  {
+    YAML::Node conditions(YAML::NodeType::Map);
+    if (r.conditions.latency)
+    {
+      conditions["latency"] = formatDouble(*r.conditions.latency);
+    }
+    if (r.conditions.accel_limits)
+    {
+      conditions["accel_limits"] = *r.conditions.accel_limits;
+    }
+    if (r.conditions.dropout)
+    {
+      conditions["dropout"] = formatDouble(*r.conditions.dropout);
+    }
+    if (r.conditions.scan_rate)
+    {
+      conditions["scan_rate"] = formatDouble(*r.conditions.scan_rate);
+    }
+    training["conditions"] = conditions;
+  }
   root["training"] = training;
   root["scan_rate"] = formatDouble(config.scan_rate);
   root["model"] = config.model;

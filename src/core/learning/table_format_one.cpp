@@ -74,6 +74,7 @@ training:
   world: ""
   select_worlds: ""
   randomise: {}
+  conditions: {}
 scan_rate: 10
 model: waffle_pi
 )";

@@ -9,7 +9,6 @@ namespace wallfollow_rl
 namespace
 {
 constexpr std::uint64_t kConditionStream = 0x9FB21C651E98DF25ULL;
-constexpr double kMaxScanRate = 1000.0;  // Hz, as the simulator node's scan_rate
 
 std::string checkRange(const std::optional<ValueRange>& r, const char* name, double lo, double hi, bool open_lo)
 {

@@ -81,10 +81,15 @@ bool readLearnerSettings(PrivateParams& params, const std::string& ns, LearnerSe
   params.get("select_seconds", s.select_seconds);
   s.select_margin_given = params.getIfSet("select_margin", s.select_margin);
   params.get("noise", s.noise);
-  params.get("scan_rate", s.scan_rate);
-  params.get("latency", s.latency);
-  params.get("accel_limits", s.accel_limits);
-  params.get("dropout", s.dropout);
+  // Train: each one set holds over the preset's training.conditions (LearnerSetup::applyRecipe).
+  if (params.getIfSet("scan_rate", s.scan_rate))
+    s.conditions_given.scan_rate = s.scan_rate;
+  if (params.getIfSet("latency", s.latency))
+    s.conditions_given.latency = s.latency;
+  if (params.getIfSet("accel_limits", s.accel_limits))
+    s.conditions_given.accel_limits = s.accel_limits;
+  if (params.getIfSet("dropout", s.dropout))
+    s.conditions_given.dropout = s.dropout;
   s.out = resolveLaunchPath(s.launch_dir, s.out);
   s.q_table = resolveLaunchPath(s.launch_dir, s.q_table);
   s.watched_states = resolveLaunchPath(s.launch_dir, s.watched_states);

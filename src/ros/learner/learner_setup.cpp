@@ -89,6 +89,7 @@ void LearnerSetup::applyRecipe(const TrainingRecipe& recipe)
   ask.select_from = settings_.select_from;
   ask.out = settings_.out;
   ask.no_randomise = true;  // the simulator draws the conditions (its ~randomise_*, the preset's)
+  ask.conditions = settings_.conditions_given;
   std::vector<std::string> notes;
   plan_ = resolveTrainingPlan(recipe, ask, &notes);
   plan_.select_seconds = settings_.select_seconds;
@@ -102,6 +103,11 @@ void LearnerSetup::applyRecipe(const TrainingRecipe& recipe)
   settings_.episodes = plan_.episodes;
   settings_.select_every = plan_.select_every;
   settings_.select_margin = plan_.select_margin;
+  const EpisodeConditions held = plan_.conditions.over();
+  settings_.scan_rate = held.scan_rate;
+  settings_.latency = held.latency;
+  settings_.accel_limits = held.accel_limits;
+  settings_.dropout = held.dropout;
 }
 
 ExperimentRequest LearnerSetup::experimentRequest() const
@@ -296,6 +302,7 @@ QTableMetadata LearnerSetup::metadata(int episodes_done) const
   md.config.recipe.select_margin = settings_.select_margin;
   md.config.recipe.world = settings_.world;
   md.config.recipe.select_worlds = settings_.select_worlds;
+  md.config.recipe.conditions = plan_.conditions;
   md.config.scan_rate = settings_.scan_rate;
   md.config.model = settings_.model;
   return md;

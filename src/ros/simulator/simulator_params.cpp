@@ -2,12 +2,14 @@
 #include "simulator_params.hpp"
 
 #include "wallfollow_rl/agent_config.hpp"
+#include "wallfollow_rl/training_run.hpp"
 
 #include <cmath>
 #include <optional>
 #include <tuple>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace wallfollow_rl
 {
@@ -25,7 +27,10 @@ bool readSimulatorParams(PrivateParams& params, const ros::NodeHandle& pnh, Simu
   params.get("start", p.start);
   params.get("model", p.model);
   params.get("lockstep", p.lockstep);
-  params.get("scan_rate", p.scan_rate);
+  // Each of the four conditions set holds over ~training_preset's training.conditions.
+  FixedConditions given;
+  if (params.getIfSet("scan_rate", p.scan_rate))
+    given.scan_rate = p.scan_rate;
   params.get("real_time_factor", p.real_time_factor);
   params.get("physics_substeps", p.physics_substeps);
   params.get("noise", p.noise);
@@ -35,9 +40,12 @@ bool readSimulatorParams(PrivateParams& params, const ros::NodeHandle& pnh, Simu
   params.get("lockstep_warn_after", p.lockstep_warn_after);
   params.get("odom_noise_linear", p.odom_noise_linear);
   params.get("odom_noise_angular", p.odom_noise_angular);
-  params.get("latency", p.latency);
-  params.get("accel_limits", p.accel_limits);
-  params.get("dropout", p.dropout);
+  if (params.getIfSet("latency", p.latency))
+    given.latency = p.latency;
+  if (params.getIfSet("accel_limits", p.accel_limits))
+    given.accel_limits = p.accel_limits;
+  if (params.getIfSet("dropout", p.dropout))
+    given.dropout = p.dropout;
   params.get("publish_tf", p.publish_tf);
   params.get("publish_map_tf", p.publish_map_tf);
   params.get("frame_prefix", p.frame_prefix);
@@ -79,8 +87,10 @@ bool readSimulatorParams(PrivateParams& params, const ros::NodeHandle& pnh, Simu
   params.get("randomise_accel_limits", accel_chance);
   if (accel_chance >= 0.0)
     p.randomise.accel_limits = accel_chance;
-  // A training run's preset says what it trains on: the world (when ~world is empty) and the
-  // conditions drawn at every reset (each that no ~randomise_* parameter sets).
+  // A training run's preset says what it trains on: the world (when ~world is empty), the
+  // conditions held (each that no parameter sets) and those drawn at every reset (each that no
+  // ~randomise_* parameter sets and none held), as the learner resolves them (resolveConditions;
+  // the learner tells of a parameter that overrides the preset).
   std::string training_preset;
   params.get("training_preset", training_preset);
   bool training_randomise = true;
@@ -100,8 +110,19 @@ bool readSimulatorParams(PrivateParams& params, const ros::NodeHandle& pnh, Simu
     }
     if (p.world.empty())
       p.world = recipe.world.empty() ? "paper" : recipe.world;
-    if (training_randomise)
-      p.randomise.fillUnsetFrom(recipe.randomise);
+    TrainingAsk ask;
+    ask.randomise = p.randomise;
+    ask.no_randomise = !training_randomise;
+    ask.conditions = given;
+    TrainingPlan plan;
+    std::vector<std::string> notes;
+    resolveConditions(recipe, ask, &plan, &notes);
+    p.randomise = plan.randomise;
+    const EpisodeConditions held = plan.conditions.over({ p.scan_rate, p.latency, p.accel_limits, p.dropout });
+    p.scan_rate = held.scan_rate;
+    p.latency = held.latency;
+    p.accel_limits = held.accel_limits;
+    p.dropout = held.dropout;
   }
   const std::string randomise_problem = p.randomise.problem();
   if (!randomise_problem.empty())
