@@ -15,7 +15,8 @@ model: waffle_pi
 # Time. Real time: the simulation runs at real_time_factor x wall time (0 = as fast as possible).
 # Lockstep: after each scan wait for the next cmd_vel, then advance one period (1/scan_rate).
 lockstep: false
-scan_rate: 10.0            # Hz, (0, 1000]; the paper's step is 0.1 s, the real LDS-01 spins at 5 Hz
+# scan_rate: 10.0          # Hz, (0, 1000]; the paper's step is 0.1 s, the real LDS-01 spins at 5 Hz
+                           # (unset here, as latency, accel_limits and dropout below: see there)
 real_time_factor: 1.0
 physics_substeps: 10       # ODE steps per period, [1, 1000]
 cmd_timeout: 0.5           # s (simulated) after which a command stops the robot; <= 0 disables
@@ -28,10 +29,12 @@ noise: true
 seed: 1                    # random starts and odometry noise; the scan noise uses seed + 1
 no_return: zero            # zero (what the real driver publishes) | inf (REP-117)
 
-# Sim-to-real (docs/real_robot.md); the defaults are the ideal robot.
-latency: 0.0               # s, [0, 1]: a cmd_vel acts this long after it arrives (in simulated time)
-accel_limits: false        # true: wheel speeds ramp at most 2.5 m/s^2 and 3.2 rad/s^2 (the Waffle Pi's)
-dropout: 0.0               # share of beams, [0, 1], that read no return (seeded from seed + 1)
+# Sim-to-real (docs/real_robot.md); the defaults are the ideal robot. Left unset here (the node's
+# defaults are these values) so that a training's preset can hold them: each one not set is
+# training_preset's training.conditions value, else the default; sim.launch sets those given.
+# latency: 0.0             # s, [0, 1]: a cmd_vel acts this long after it arrives (in simulated time)
+# accel_limits: false      # true: wheel speeds ramp at most 2.5 m/s^2 and 3.2 rad/s^2 (the Waffle Pi's)
+# dropout: 0.0             # share of beams, [0, 1], that read no return (seeded from seed + 1)
 # Domain randomisation: drawn afresh at every reset (the reset service) from a generator seeded
 # from seed; "MIN,MAX" draws uniformly, "" keeps the fixed value above.
 randomise_latency: ""      # s, within [0, 1]

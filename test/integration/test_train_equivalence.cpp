@@ -168,4 +168,83 @@ TEST_F(TrainEquivalence, BothTrainByThePresetsRecipeWhenNotTold)
   }
 }
 
+TEST_F(TrainEquivalence, APresetsConditionsHoldOverRosAndInProcessForTrainingAndSelection)
+{
+  // The default preset with 12 episodes, a checkpoint every 5 and the conditions latency 0.05 s and
+  // the acceleration limits held (training.conditions): neither is given a condition, both train and
+  // judge the checkpoints under them, and train the table that the flags give the plain recipe.
+  std::string preset = readFile(std::string(WALLFOLLOW_RL_SOURCE_DIR) + "/config/default.yaml");
+  for (const auto& line :
+       { std::make_pair("\n  episodes: 3000", "\n  episodes: 12"),
+         std::make_pair("\n  select_every: 100 ", "\n  select_every: 5 "),
+         std::make_pair("\n  randomise:\n", "\n  conditions: {latency: 0.05, accel_limits: true}\n  randomise:\n") })
+  {
+    const auto at = preset.find(line.first);
+    ASSERT_NE(at, std::string::npos) << "config/default.yaml's training map has no '" << line.first + 1 << "'";
+    preset.replace(at, std::string(line.first).size(), line.second);
+  }
+  const std::string held = (dir_ / "held.yaml").string();
+  writeFile(held, preset);
+  const std::string plain = (dir_ / "plain.yaml").string();  // the same without the conditions
+  const std::string conditions_line = "\n  conditions: {latency: 0.05, accel_limits: true}";
+  writeFile(plain, preset.replace(preset.find(conditions_line), conditions_line.size(), ""));
+  const std::string select = " --select-worlds gen:3000 --select-seconds 20";
+  const std::string ros = (dir_ / "ros_held").string();
+  const std::string fast = (dir_ / "fast_held").string();
+  const std::string flags = (dir_ / "fast_flags").string();
+  ASSERT_EQ(shell("ROS_MASTER_URI=http://localhost:11767 /usr/bin/python3 " + kLaunch + " --expect " + ros +
+                  "/q_table.yaml train.launch seed:=3 preset:=" + held +
+                  " select_worlds:=gen:3000 select_seconds:=20 out:=" + ros + " > " + (dir_ / "ros.txt").string() +
+                  " 2>&1"),
+            0)
+      << readFile(dir_ / "ros.txt");
+  ASSERT_EQ(shell(std::string(TRAIN_FAST_PATH) + " --quiet --seed 3 --preset " + held + select + " --out " + fast +
+                  " > " + (dir_ / "fast.txt").string() + " 2>&1"),
+            0)
+      << readFile(dir_ / "fast.txt");
+  ASSERT_EQ(shell(std::string(TRAIN_FAST_PATH) + " --quiet --seed 3 --preset " + plain + select +
+                  " --latency 0.05 --accel-limits --out " + flags + " > " + (dir_ / "flags.txt").string() + " 2>&1"),
+            0)
+      << readFile(dir_ / "flags.txt");
+  const std::string scores = readFile(ros + "/selection.csv");
+  EXPECT_EQ(std::count(scores.begin(), scores.end(), '\n'), 3) << scores;  // header + episodes 10, 12
+  EXPECT_EQ(scores, readFile(fast + "/selection.csv"));
+  EXPECT_EQ(scores, readFile(flags + "/selection.csv"));
+  const std::string table = statesOf(ros + "/q_table_last.yaml");
+  ASSERT_FALSE(table.empty());
+  // (EXPECT_TRUE: a table's text is too long for a failure message.)
+  EXPECT_TRUE(table == statesOf(fast + "/q_table_last.yaml")) << "over ROS and in-process";
+  EXPECT_TRUE(table == statesOf(flags + "/q_table_last.yaml")) << "by the preset and by the flags";
+  EXPECT_TRUE(statesOf(ros + "/q_table.yaml") == statesOf(fast + "/q_table.yaml")) << "the chosen tables";
+  // Every table says what it was trained under.
+  for (const std::string& out : { ros, fast, flags })
+  {
+    EXPECT_NE(readFile(out + "/q_table.yaml").find("\n    conditions:\n      latency: 0.05\n      accel_limits: true\n"),
+              std::string::npos)
+        << out;
+  }
+
+  // A launch argument wins over the preset's value, and the learner says so; the simulator holds
+  // it too (the table train_fast learns with the flag).
+  const std::string ros_told = (dir_ / "ros_told").string();
+  const std::string fast_told = (dir_ / "fast_told").string();
+  ASSERT_EQ(shell("ROS_MASTER_URI=http://localhost:11769 /usr/bin/python3 " + kLaunch + " --expect " + ros_told +
+                  "/q_table.yaml train.launch seed:=3 preset:=" + held +
+                  " latency:=0.1 select_every:=0 out:=" + ros_told + " > " + (dir_ / "ros_told.txt").string() +
+                  " 2>&1"),
+            0)
+      << readFile(dir_ / "ros_told.txt");
+  EXPECT_NE(readFile(dir_ / "ros_told.txt").find("latency 0.1 as told, not the preset's training.conditions.latency 0.05"),
+            std::string::npos)
+      << readFile(dir_ / "ros_told.txt");
+  ASSERT_EQ(shell(std::string(TRAIN_FAST_PATH) + " --quiet --seed 3 --preset " + held +
+                  " --latency 0.1 --select-every 0 --out " + fast_told + " > " + (dir_ / "fast_told.txt").string() +
+                  " 2>&1"),
+            0)
+      << readFile(dir_ / "fast_told.txt");
+  ASSERT_FALSE(statesOf(ros_told + "/q_table.yaml").empty());
+  EXPECT_TRUE(statesOf(ros_told + "/q_table.yaml") == statesOf(fast_told + "/q_table.yaml")) << "latency 0.1";
+  EXPECT_FALSE(statesOf(ros_told + "/q_table.yaml") == statesOf(ros + "/q_table_last.yaml")) << "0.1 is not 0.05";
+}
+
 }  // namespace
