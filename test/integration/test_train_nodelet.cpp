@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "scratch_dir.hpp"
@@ -116,6 +117,47 @@ TEST_F(TrainNodelet, RandomisedConditionsGiveTheSameTableAsTrainFast)
   ASSERT_FALSE(table.empty());
   EXPECT_EQ(table, statesOf(fast + "/q_table.yaml"));
   // episode, epsilon, steps (the times differ in their last digits: the two clocks count apart).
+  const std::string episodes = leadingColumns(nodelet + "/episodes.csv", 3);
+  EXPECT_EQ(std::count(episodes.begin(), episodes.end(), '\n'), 13) << episodes;  // header + 12
+  EXPECT_EQ(episodes, leadingColumns(fast + "/episodes.csv", 3));
+}
+
+TEST_F(TrainNodelet, APresetsConditionsHoldForTheSimulatorNodeletAsInTrainFast)
+{
+  // The default preset with 12 episodes and latency 0.05 s and the acceleration limits held
+  // (training.conditions): the simulator nodelet reads them from the preset, as train_fast does.
+  std::string preset = readFile(std::string(WALLFOLLOW_RL_SOURCE_DIR) + "/config/default.yaml");
+  for (const auto& line :
+       { std::make_pair("\n  episodes: 3000", "\n  episodes: 12"),
+         std::make_pair("\n  randomise:\n", "\n  conditions: {latency: 0.05, accel_limits: true}\n  randomise:\n") })
+  {
+    const auto at = preset.find(line.first);
+    ASSERT_NE(at, std::string::npos) << "config/default.yaml's training map has no '" << line.first + 1 << "'";
+    preset.replace(at, std::string(line.first).size(), line.second);
+  }
+  const std::string path = (dir_ / "held.yaml").string();
+  writeFile(path, preset);
+  const std::string nodelet = (dir_ / "held").string();
+  const std::string fast = (dir_ / "fast_held").string();
+  const std::string plain = (dir_ / "fast_plain").string();
+  ASSERT_EQ(launchChecked("--expect " + nodelet + "/q_table.yaml train.launch seed:=3 nodelet:=true select_every:=0 preset:=" +
+                              path + " out:=" + nodelet,
+                          11770, "held.txt"),
+            0)
+      << readFile(dir_ / "held.txt");
+  ASSERT_EQ(shell(std::string(TRAIN_FAST_PATH) + " --quiet --seed 3 --select-every 0 --preset " + path + " --out " +
+                  fast + " > " + (dir_ / "fast.txt").string() + " 2>&1"),
+            0)
+      << readFile(dir_ / "fast.txt");
+  ASSERT_EQ(shell(std::string(TRAIN_FAST_PATH) + " --quiet --seed 3 --episodes 12 --select-every 0 --out " + plain +
+                  " > " + (dir_ / "plain.txt").string() + " 2>&1"),
+            0)
+      << readFile(dir_ / "plain.txt");
+  const std::string table = statesOf(nodelet + "/q_table.yaml");
+  ASSERT_FALSE(table.empty());
+  // (EXPECT_TRUE: a table's text is too long for a failure message.)
+  EXPECT_TRUE(table == statesOf(fast + "/q_table.yaml")) << "the nodelets and train_fast";
+  EXPECT_FALSE(table == statesOf(plain + "/q_table.yaml")) << "the conditions changed nothing";
   const std::string episodes = leadingColumns(nodelet + "/episodes.csv", 3);
   EXPECT_EQ(std::count(episodes.begin(), episodes.end(), '\n'), 13) << episodes;  // header + 12
   EXPECT_EQ(episodes, leadingColumns(fast + "/episodes.csv", 3));
