@@ -247,4 +247,29 @@ TEST_F(TrainEquivalence, APresetsConditionsHoldOverRosAndInProcessForTrainingAnd
   EXPECT_FALSE(statesOf(ros_told + "/q_table.yaml") == statesOf(ros + "/q_table_last.yaml")) << "0.1 is not 0.05";
 }
 
+TEST_F(TrainEquivalence, AGivenScanRateIsHeldOverRosAsByTrainFast)
+{
+  // The default preset draws the scan rate from 5 to 10 Hz; scan_rate:=5, as --scan-rate 5, holds
+  // it instead (the simulator no longer draws it), and both tables say so.
+  const std::string ros = (dir_ / "ros_5hz").string();
+  const std::string fast = (dir_ / "fast_5hz").string();
+  ASSERT_EQ(shell("ROS_MASTER_URI=http://localhost:11750 /usr/bin/python3 " + kLaunch + " --expect " + ros +
+                  "/q_table.yaml train.launch seed:=3 episodes:=6 scan_rate:=5 select_every:=0 out:=" + ros + " > " +
+                  (dir_ / "ros.txt").string() + " 2>&1"),
+            0)
+      << readFile(dir_ / "ros.txt");
+  ASSERT_EQ(shell(std::string(TRAIN_FAST_PATH) + " --quiet --seed 3 --episodes 6 --scan-rate 5 --select-every 0 --out " +
+                  fast + " > " + (dir_ / "fast.txt").string() + " 2>&1"),
+            0)
+      << readFile(dir_ / "fast.txt");
+  ASSERT_FALSE(statesOf(ros + "/q_table.yaml").empty());
+  EXPECT_TRUE(statesOf(ros + "/q_table.yaml") == statesOf(fast + "/q_table.yaml"));
+  for (const std::string& out : { ros, fast })
+  {
+    EXPECT_NE(readFile(out + "/q_table.yaml").find("\n    randomise:\n      {}\n    conditions:\n      scan_rate: 5\n"),
+              std::string::npos)
+        << out;
+  }
+}
+
 }  // namespace
