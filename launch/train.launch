@@ -23,7 +23,7 @@
   <arg name="latency" default="preset" doc="s (0..1): scan-to-command latency (docs/real_robot.md); the selection's simulators too (preset: the preset's training.conditions.latency, else 0)"/>
   <arg name="accel_limits" default="preset" doc="true: the Waffle Pi's acceleration limits; the selection's simulators too (preset: the preset's training.conditions.accel_limits, else false)"/>
   <arg name="dropout" default="preset" doc="share of beams (0..1) that read no return; the selection's simulators too (preset: the preset's training.conditions.dropout, else 0)"/>
-  <arg name="randomise" default="true" doc="false: no condition is drawn per episode from the preset's training.randomise (the randomise_* arguments still draw); e.g. a fixed 10 Hz"/>
+  <arg name="randomise" default="true" doc="false: no condition is drawn per episode from the preset's training.randomise (the randomise_* arguments still draw, training.conditions still hold); e.g. a fixed 10 Hz"/>
   <arg name="randomise_latency" default="preset" doc="MIN,MAX: draw the latency (s) at every episode's reset (train_fast --randomise-latency; preset: as the preset's training.randomise says, else the fixed latency)"/>
   <arg name="randomise_dropout" default="preset" doc="MIN,MAX: draw the dropout share at every episode's reset (preset: as the preset's training.randomise says)"/>
   <arg name="randomise_scan_rate" default="preset" doc="MIN,MAX: draw the scan rate (Hz) at every episode's reset (preset: as the preset's training.randomise says; the default preset's 5,10)"/>
