@@ -12,7 +12,8 @@ points. Passes repeat until one changes nothing or --passes are done. The worlds
 table's own selection worlds (training.select_worlds), never the validation or test worlds.
 
 Writes DIR/q_table.yaml (the refined table: a kept action's value is set one above the state's best,
-the other values are the learned ones) and DIR/refine.csv (one row per kept change). An experiment
+the other values are the learned ones) and DIR/refine.csv (one row per kept change), after every kept
+change, so that an interrupted run keeps what it found. An experiment
 (experiments/README.md), not part of training: train_fast and train.launch do not refine.
 """
 import argparse
@@ -166,6 +167,20 @@ def visits_of(trajectory):
     return counts
 
 
+def save(args, table, changes):
+    """OUT/q_table.yaml and OUT/refine.csv as they stand, each written whole then renamed."""
+    path = os.path.join(args.out, "q_table.yaml")
+    table.write(path + ".tmp")
+    os.replace(path + ".tmp", path)
+    path = os.path.join(args.out, "refine.csv")
+    with open(path + ".tmp", "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(["pass", "state", "label", "scans", "from", "to"] +
+                   ["%s_%g" % (k, r) for r in args.rates for k in ("crash_free", "band", "error")])
+        w.writerows(changes)
+    os.replace(path + ".tmp", path)
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("table")
@@ -219,18 +234,14 @@ def main(argv=None):
                             kept += 1
                             changes.append([p, s, table.label(s), visits[s], table.actions[greedy], table.actions[best]] +
                                            [x for r in current for x in (r["crash_free"], r["band"], r["error"])])
+                            save(args, table, changes)  # an interrupted run keeps what it found
                             print("pass %d, state %d/%d (%s, %d scans): %s -> %s: %s" %
                                   (p, i, len(states), table.label(s), visits[s], table.actions[greedy],
                                    table.actions[best], describe(current, args.rates)), flush=True)
                     print("pass %d: %d change(s); %s" % (p, kept, describe(current, args.rates)), flush=True)
                     if not kept:
                         break
-        table.write(os.path.join(args.out, "q_table.yaml"))
-        with open(os.path.join(args.out, "refine.csv"), "w", newline="") as f:
-            w = csv.writer(f, lineterminator="\n")
-            w.writerow(["pass", "state", "label", "scans", "from", "to"] +
-                       ["%s_%g" % (k, r) for r in args.rates for k in ("crash_free", "band", "error")])
-            w.writerows(changes)
+        save(args, table, changes)
         print("refined table: %s (%d change(s), %d drives)" % (os.path.join(args.out, "q_table.yaml"), len(changes),
                                                                 judge.count * len(args.rates)))
         return 0
