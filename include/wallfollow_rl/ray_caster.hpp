@@ -75,6 +75,8 @@ private:
   // True when every beam within the angles from..from+span (rad from the heading, widened by a beam
   // and the error of the fast arctangent) has a hit no farther than `limit`.
   bool windowWithin(double from, double span, double limit, const std::vector<double>& ranges) const;
+  // True when every beam f..l has a hit no farther than `limit`.
+  bool beamsWithin(std::size_t f, std::size_t l, double limit, const std::vector<double>& ranges) const;
   // True when the edge (circle) cannot give any beam a nearer hit: seen from behind, or every beam
   // towards it already has a hit nearer than its nearest point.
   bool edgeIsHidden(const Edge& e, const Pose2D& origin, const std::vector<double>& ranges) const;

@@ -113,8 +113,9 @@ void RayCaster::sweepEdge(const Edge& e, double ox, double oy, double heading, c
     return;
   }
   // Seen from the origin, a facing edge runs CCW from b to a (outside on its right).
-  const double from = std::atan2(e.b.y - oy, e.b.x - ox) - heading - layout_.angle_min;
-  const double span = wrapTwoPi(std::atan2(e.a.y - oy, e.a.x - ox) - std::atan2(e.b.y - oy, e.b.x - ox));
+  const double bearing_b = std::atan2(e.b.y - oy, e.b.x - ox);
+  const double from = bearing_b - heading - layout_.angle_min;
+  const double span = wrapTwoPi(std::atan2(e.a.y - oy, e.a.x - ox) - bearing_b);
   const double start = wrapTwoPi(from);
   // The window may wrap past 2 pi: its beams are found both at [start, start+span] and one turn lower.
   // Edge normal expressed in the sensor frame, reversed: the hit distance is dist / cos(beam, -normal).

@@ -36,6 +36,16 @@ constexpr std::size_t kBlock = 8;
 
 inline double wrapTwoPi(double a)
 {
+  // Within a turn either side fmod returns `a` itself (it is exact), so these give its result
+  // without the call.
+  if (a >= 0.0 && a < kTwoPi)
+  {
+    return a;
+  }
+  if (a < 0.0 && a > -kTwoPi)
+  {
+    return a + kTwoPi;
+  }
   a = std::fmod(a, kTwoPi);
   return a < 0.0 ? a + kTwoPi : a;
 }

@@ -139,44 +139,53 @@ bool RayCaster::windowWithin(double from, double span, double limit, const std::
 {
   const double slack = kSpanSlack + layout_.angle_increment;
   const double start = wrapTwoPi(from - layout_.angle_min - slack);
-  const double last_beam = static_cast<double>(layout_.count - 1);
-  for (const double lo : { start, start - kTwoPi })
+  const double end = start + span + 2.0 * slack;
+  if (!(end < 2.0 * kTwoPi))
   {
-    // Rounded outwards: the slack already holds a beam's width.
-    const double first = std::max(0.0, std::floor(lo * inverse_increment_));
-    const double last = std::min(last_beam, std::ceil((lo + span + 2.0 * slack) * inverse_increment_));
-    if (last < first)
+    return false;  // not a number, or wider than a turn: nothing to skip
+  }
+  const std::size_t last_beam = layout_.count - 1;
+  // Beam indices rounded outwards (the slack already holds a beam's width): start >= 0 truncates
+  // to its floor, and the truncation of x + 1 is at least ceil(x).
+  const auto first = static_cast<std::size_t>(start * inverse_increment_);
+  if (first <= last_beam &&
+      !beamsWithin(first, std::min(last_beam, static_cast<std::size_t>(end * inverse_increment_ + 1.0)), limit, ranges))
+  {
+    return false;
+  }
+  // The part past a whole turn: beams from 0 on.
+  const double wrapped = (end - kTwoPi) * inverse_increment_;
+  return !(wrapped > -1.0) ||
+         beamsWithin(0, std::min(last_beam, static_cast<std::size_t>(wrapped + 1.0)), limit, ranges);
+}
+
+bool RayCaster::beamsWithin(std::size_t f, std::size_t l, double limit, const std::vector<double>& ranges) const
+{
+  // Block by block: a block's stored maximum is never below its beams' (ranges only fall), so a
+  // block within the limit needs no look at its beams; otherwise its maximum is refreshed.
+  for (std::size_t b = f / kBlock; b <= l / kBlock; ++b)
+  {
+    if (block_max_[b] <= limit)
     {
       continue;
     }
-    const auto f = static_cast<std::size_t>(first);
-    const auto l = static_cast<std::size_t>(last);
-    // Block by block: a block's stored maximum is never below its beams' (ranges only fall), so a
-    // block within the limit needs no look at its beams; otherwise its maximum is refreshed.
-    for (std::size_t b = f / kBlock; b <= l / kBlock; ++b)
+    const std::size_t begin = b * kBlock;
+    const std::size_t end = std::min(begin + kBlock, ranges.size());
+    double m = ranges[begin];
+    for (std::size_t k = begin + 1; k < end; ++k)
     {
-      if (block_max_[b] <= limit)
+      m = std::max(m, ranges[k]);
+    }
+    block_max_[b] = m;
+    if (m <= limit)
+    {
+      continue;
+    }
+    for (std::size_t k = std::max(begin, f); k < end && k <= l; ++k)
+    {
+      if (!(ranges[k] <= limit))
       {
-        continue;
-      }
-      const std::size_t begin = b * kBlock;
-      const std::size_t end = std::min(begin + kBlock, ranges.size());
-      double m = ranges[begin];
-      for (std::size_t k = begin + 1; k < end; ++k)
-      {
-        m = std::max(m, ranges[k]);
-      }
-      block_max_[b] = m;
-      if (m <= limit)
-      {
-        continue;
-      }
-      for (std::size_t k = std::max(begin, f); k < end && k <= l; ++k)
-      {
-        if (!(ranges[k] <= limit))
-        {
-          return false;
-        }
+        return false;
       }
     }
   }
