@@ -70,7 +70,7 @@ private:
   // The beams from..to (rad from the first beam) covers, as indices lo..hi; false when none.
   bool beamsIn(double from, double to, std::size_t& lo, std::size_t& hi) const;
   // True when no beam that can pass through cell (i, j) may still meet anything there: each has a
-  // hit nearer than the cell, or the cell lies beyond max_range.
+  // hit nearer than the part of the cell its items cover, or that part lies beyond max_range.
   bool cellIsHidden(long i, long j, const Pose2D& origin, double max_range, const std::vector<double>& ranges) const;
   // True when every beam within the angles from..from+span (rad from the heading, widened by a beam
   // and the error of the fast arctangent) has a hit no farther than `limit`.
@@ -90,6 +90,8 @@ private:
   std::vector<Circle> circles_;
   // Items: edge e is e, circle c is edges_.size() + c.
   UniformGrid grid_;
+  // Per cell (j * nx + i), the box the cell's items cover of it: a hit inside the cell lies in it.
+  std::vector<Box2D> cell_items_;
   // The cast that last visited each item, so an item listed in several cells is swept once.
   mutable std::vector<std::uint32_t> visited_;
   mutable std::uint32_t cast_count_ = 0;

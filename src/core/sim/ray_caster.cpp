@@ -67,6 +67,27 @@ RayCaster::RayCaster(const World& world, BeamLayout layout)
     grid_.add(boxes[k], static_cast<std::uint32_t>(k));
   }
   grid_.finish();
+  cell_items_.assign(static_cast<std::size_t>(grid_.nx() * grid_.ny()), Box2D{});
+  for (long j = 0; j < grid_.ny(); ++j)
+  {
+    for (long i = 0; i < grid_.nx(); ++i)
+    {
+      const Box2D c = grid_.cellBox(i, j);
+      Box2D& u = cell_items_[static_cast<std::size_t>(j * grid_.nx() + i)];
+      u = { c.x_hi, c.y_hi, c.x_lo, c.y_lo };  // empty
+      for (const std::uint32_t* it = grid_.begin(i, j); it != grid_.end(i, j); ++it)
+      {
+        // The item's box clipped to the cell (a box listed within the boundary slack may only
+        // touch it: clipped to the cell's side).
+        const Box2D& b = boxes[*it];
+        const double x_lo = std::clamp(b.x_lo, c.x_lo, c.x_hi);
+        const double x_hi = std::clamp(b.x_hi, c.x_lo, c.x_hi);
+        const double y_lo = std::clamp(b.y_lo, c.y_lo, c.y_hi);
+        const double y_hi = std::clamp(b.y_hi, c.y_lo, c.y_hi);
+        u = { std::min(u.x_lo, x_lo), std::min(u.y_lo, y_lo), std::max(u.x_hi, x_hi), std::max(u.y_hi, y_hi) };
+      }
+    }
+  }
   visited_.assign(boxes.size(), 0);
   block_max_.assign((layout_.count + kBlock - 1) / kBlock, std::numeric_limits<double>::infinity());
 }

@@ -31,6 +31,8 @@ constexpr double kMinCell = 0.5;
 constexpr double kSpanSlack = 1e-4;
 // Up to this many edges (a circle counting as four) sweeping them all is cheaper than the grid.
 constexpr std::size_t kExhaustiveEdges = 64;
+// A cell whose items lie nearer than this many cells to the origin is not tested hidden.
+constexpr double kCellTestDistance = 1.0;
 // Beams per block of windowWithin's running maxima.
 constexpr std::size_t kBlock = 8;
 

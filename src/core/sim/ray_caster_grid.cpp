@@ -228,7 +228,8 @@ bool RayCaster::circleIsHidden(const Circle& c, const Pose2D& origin, const std:
 bool RayCaster::cellIsHidden(long i, long j, const Pose2D& origin, double max_range,
                              const std::vector<double>& ranges) const
 {
-  const Box2D b = grid_.cellBox(i, j);
+  // What the cell's items cover of it: a hit in the cell lies in this box.
+  const Box2D& b = cell_items_[static_cast<std::size_t>(j * grid_.nx() + i)];
   const double dx = std::max(std::max(b.x_lo - origin.x, origin.x - b.x_hi), 0.0);
   const double dy = std::max(std::max(b.y_lo - origin.y, origin.y - b.y_hi), 0.0);
   const double near = std::sqrt(dx * dx + dy * dy);  // only compared with a margin: no need for hypot
@@ -236,27 +237,24 @@ bool RayCaster::cellIsHidden(long i, long j, const Pose2D& origin, double max_ra
   {
     return true;
   }
-  // Cells beside the origin's subtend too wide an angle to be worth the test.
-  const double cx = 0.5 * (b.x_lo + b.x_hi) - origin.x;
-  const double cy = 0.5 * (b.y_lo + b.y_hi) - origin.y;
-  if (cx * cx + cy * cy < 4.0 * grid_.cell() * grid_.cell())
+  if (near < kCellTestDistance * grid_.cell())
   {
-    return false;
+    return false;  // a box this close subtends too wide an angle to be worth the test
   }
-  // The cell's corners seen from the origin, as angles either side of its centre's bearing (all
-  // within a quarter turn of it: the cell is at least two cells away).
-  double lo = 0.0;
-  double hi = 0.0;
-  for (const double px : { b.x_lo - origin.x, b.x_hi - origin.x })
-  {
-    for (const double py : { b.y_lo - origin.y, b.y_hi - origin.y })
-    {
-      const double a = fastAtan2(cx * py - cy * px, cx * px + cy * py);
-      lo = std::min(lo, a);
-      hi = std::max(hi, a);
-    }
-  }
-  return windowWithin(fastAtan2(cy, cx) + lo - origin.yaw, hi - lo, near - kSkipMargin, ranges);
+  // The box's outline seen from the origin runs counter-clockwise from corner (sx, sy) to (ex, ey):
+  // below the box from its right side to its left, above it from left to right, level with it
+  // along its near side.
+  const bool below = origin.y < b.y_lo;
+  const bool above = origin.y > b.y_hi;
+  const bool left = origin.x < b.x_lo;  // the box lies to the right
+  const bool right = origin.x > b.x_hi;
+  const double sx = below ? b.x_hi : above ? b.x_lo : left ? b.x_lo : b.x_hi;
+  const double ex = below ? b.x_lo : above ? b.x_hi : left ? b.x_lo : b.x_hi;
+  const double sy = left ? b.y_lo : right ? b.y_hi : below ? b.y_lo : b.y_hi;
+  const double ey = left ? b.y_hi : right ? b.y_lo : below ? b.y_lo : b.y_hi;
+  const double from = fastAtan2(sy - origin.y, sx - origin.x);
+  return windowWithin(from - origin.yaw, wrapTwoPi(fastAtan2(ey - origin.y, ex - origin.x) - from), near - kSkipMargin,
+                      ranges);
 }
 
 }  // namespace wallfollow_rl
