@@ -6,6 +6,9 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "ray_caster_detail.hpp"
 
@@ -176,7 +179,25 @@ void RayCaster::sweepWindow(double from, double to, const Vec2& facing_dir, doub
   {
     return;
   }
-  for (std::size_t i = lo; i <= end; ++i)
+  std::size_t i = lo;
+#ifdef __SSE2__
+  // Two beams at a time, with the same multiplications, addition and division per beam as the
+  // scalar loop below (IEEE, no fused multiply-add): the same doubles.
+  const __m128d fx = _mm_set1_pd(facing_dir.x);
+  const __m128d fy = _mm_set1_pd(facing_dir.y);
+  const __m128d d = _mm_set1_pd(dist);
+  const __m128d zero = _mm_setzero_pd();
+  for (; i + 1 <= end; i += 2)
+  {
+    const __m128d facing = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(&cos_[i]), fx), _mm_mul_pd(_mm_loadu_pd(&sin_[i]), fy));
+    const __m128d r = _mm_loadu_pd(&ranges[i]);
+    // t < r ? t : r where the beam faces the edge, else r.
+    const __m128d t = _mm_min_pd(_mm_div_pd(d, facing), r);
+    const __m128d faces = _mm_cmpgt_pd(facing, zero);
+    _mm_storeu_pd(&ranges[i], _mm_or_pd(_mm_and_pd(faces, t), _mm_andnot_pd(faces, r)));
+  }
+#endif
+  for (; i <= end; ++i)
   {
     const double facing = cos_[i] * facing_dir.x + sin_[i] * facing_dir.y;
     if (facing > 0.0)
