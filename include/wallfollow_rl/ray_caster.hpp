@@ -90,6 +90,9 @@ private:
   std::vector<Circle> circles_;
   // Items: edge e is e, circle c is edges_.size() + c.
   UniformGrid grid_;
+  // The same cells listing whole walls (w) and circles (walls_.size() + c) by their boxes: the
+  // ones that may contain the origin.
+  UniformGrid solids_;
   // Per cell (j * nx + i), the box the cell's items cover of it: a hit inside the cell lies in it.
   std::vector<Box2D> cell_items_;
   // The cast that last visited each item, so an item listed in several cells is swept once.

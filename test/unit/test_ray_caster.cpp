@@ -329,6 +329,29 @@ TEST(RayCaster, TheGridGivesTheExhaustiveDistancesBitForBit)
   EXPECT_GT(finite, beams / 2);  // mostly real hits, not empty space or origins inside walls
 }
 
+// An origin deep inside a wall larger than the grid's cells, in a cell that none of the wall's
+// edges reach, still reads 0 on every beam, as the exhaustive cast does (beams leaving it would
+// otherwise reach the pillars beyond).
+TEST(RayCaster, TheGridSeesAnOriginDeepInsideABigWall)
+{
+  std::vector<Wall> walls{ box("big", 0.0, 0.0, 30.0, 30.0) };
+  for (int i = 0; i < 200; ++i)
+  {
+    walls.push_back(box("p" + std::to_string(i), 0.5 * i, 40.0, 0.2, 0.2));
+  }
+  const World w = worldOf(std::move(walls));
+  const RayCaster caster(w, BeamLayout{});
+  std::vector<double> fast;
+  std::vector<double> all;
+  for (const Pose2D& o : { Pose2D{ 0.1, 0.1, 0.0 }, Pose2D{ -6.7, 7.8, -3.9 }, Pose2D{ 5.0, -9.0, 1.0 } })
+  {
+    caster.cast(o, kInf, fast);
+    caster.castExhaustive(o, kInf, all);
+    EXPECT_EQ(fast, std::vector<double>(360, 0.0)) << o.x << ", " << o.y;
+    EXPECT_EQ(all, std::vector<double>(360, 0.0)) << o.x << ", " << o.y;
+  }
+}
+
 TEST(RayCaster, HitsBeyondMaxRangeReadInfinite)
 {
   const World w = worldOf({ box("b", 5.0, 0.0, 1.0, 20.0) });  // near face x = 4.5

@@ -70,6 +70,22 @@ RayCaster::RayCaster(const World& world, BeamLayout layout)
     grid_.add(boxes[k], static_cast<std::uint32_t>(k));
   }
   grid_.finish();
+  solids_ = UniformGrid(all, grid_.cell());  // the same bounds and cell: the same cells as grid_
+  for (std::size_t w = 0; w < walls_.size(); ++w)
+  {
+    const auto c = walls_[w].corners();
+    Box2D b{ c[0].x, c[0].y, c[0].x, c[0].y };
+    for (const Vec2& p : c)
+    {
+      b = { std::min(b.x_lo, p.x), std::min(b.y_lo, p.y), std::max(b.x_hi, p.x), std::max(b.y_hi, p.y) };
+    }
+    solids_.add(b, static_cast<std::uint32_t>(w));
+  }
+  for (std::size_t k = 0; k < circles_.size(); ++k)
+  {
+    solids_.add(boxes[edges_.size() + k], static_cast<std::uint32_t>(walls_.size() + k));
+  }
+  solids_.finish();
   cell_items_.assign(static_cast<std::size_t>(grid_.nx() * grid_.ny()), Box2D{});
   for (long j = 0; j < grid_.ny(); ++j)
   {

@@ -32,11 +32,12 @@ void RayCaster::cast(const Pose2D& origin, double max_range, std::vector<double>
   const long ny = grid_.ny();
   if (ci >= 0 && ci < nx && cj >= 0 && cj < ny)
   {
-    // A wall or circle that contains the origin lists its edges or itself in the origin's cell.
-    for (const std::uint32_t* it = grid_.begin(ci, cj); it != grid_.end(ci, cj); ++it)
+    // A wall or circle that contains the origin is listed in the origin's cell of solids_ (its
+    // edges need not be: the wall may be larger than a cell).
+    for (const std::uint32_t* it = solids_.begin(ci, cj); it != solids_.end(ci, cj); ++it)
     {
-      const bool inside = *it < edges_.size() ? walls_[*it / 4].contains(origin.x, origin.y)
-                                              : circles_[*it - edges_.size()].contains(origin.x, origin.y);
+      const bool inside = *it < walls_.size() ? walls_[*it].contains(origin.x, origin.y)
+                                              : circles_[*it - walls_.size()].contains(origin.x, origin.y);
       if (inside)
       {
         std::fill(ranges.begin(), ranges.end(), 0.0);
