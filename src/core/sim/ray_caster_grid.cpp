@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "ray_caster_detail.hpp"
 #include "wallfollow_rl/ray_caster.hpp"
@@ -173,9 +176,21 @@ bool RayCaster::beamsWithin(std::size_t f, std::size_t l, double limit, const st
     const std::size_t begin = b * kBlock;
     const std::size_t end = std::min(begin + kBlock, ranges.size());
     double m = ranges[begin];
-    for (std::size_t k = begin + 1; k < end; ++k)
+#ifdef __SSE2__
+    if (end - begin == kBlock)
     {
-      m = std::max(m, ranges[k]);
+      const double* r = &ranges[begin];
+      const __m128d m2 = _mm_max_pd(_mm_max_pd(_mm_loadu_pd(r), _mm_loadu_pd(r + 2)),
+                                    _mm_max_pd(_mm_loadu_pd(r + 4), _mm_loadu_pd(r + 6)));
+      m = std::max(_mm_cvtsd_f64(m2), _mm_cvtsd_f64(_mm_unpackhi_pd(m2, m2)));
+    }
+    else
+#endif
+    {
+      for (std::size_t k = begin + 1; k < end; ++k)
+      {
+        m = std::max(m, ranges[k]);
+      }
     }
     block_max_[b] = m;
     if (m <= limit)
