@@ -6,6 +6,9 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "ray_caster_detail.hpp"
 
@@ -67,6 +70,43 @@ RayCaster::RayCaster(const World& world, BeamLayout layout)
     grid_.add(boxes[k], static_cast<std::uint32_t>(k));
   }
   grid_.finish();
+  solids_ = UniformGrid(all, grid_.cell());  // the same bounds and cell: the same cells as grid_
+  for (std::size_t w = 0; w < walls_.size(); ++w)
+  {
+    const auto c = walls_[w].corners();
+    Box2D b{ c[0].x, c[0].y, c[0].x, c[0].y };
+    for (const Vec2& p : c)
+    {
+      b = { std::min(b.x_lo, p.x), std::min(b.y_lo, p.y), std::max(b.x_hi, p.x), std::max(b.y_hi, p.y) };
+    }
+    solids_.add(b, static_cast<std::uint32_t>(w));
+  }
+  for (std::size_t k = 0; k < circles_.size(); ++k)
+  {
+    solids_.add(boxes[edges_.size() + k], static_cast<std::uint32_t>(walls_.size() + k));
+  }
+  solids_.finish();
+  cell_items_.assign(static_cast<std::size_t>(grid_.nx() * grid_.ny()), Box2D{});
+  for (long j = 0; j < grid_.ny(); ++j)
+  {
+    for (long i = 0; i < grid_.nx(); ++i)
+    {
+      const Box2D c = grid_.cellBox(i, j);
+      Box2D& u = cell_items_[static_cast<std::size_t>(j * grid_.nx() + i)];
+      u = { c.x_hi, c.y_hi, c.x_lo, c.y_lo };  // empty
+      for (const std::uint32_t* it = grid_.begin(i, j); it != grid_.end(i, j); ++it)
+      {
+        // The item's box clipped to the cell (a box listed within the boundary slack may only
+        // touch it: clipped to the cell's side).
+        const Box2D& b = boxes[*it];
+        const double x_lo = std::clamp(b.x_lo, c.x_lo, c.x_hi);
+        const double x_hi = std::clamp(b.x_hi, c.x_lo, c.x_hi);
+        const double y_lo = std::clamp(b.y_lo, c.y_lo, c.y_hi);
+        const double y_hi = std::clamp(b.y_hi, c.y_lo, c.y_hi);
+        u = { std::min(u.x_lo, x_lo), std::min(u.y_lo, y_lo), std::max(u.x_hi, x_hi), std::max(u.y_hi, y_hi) };
+      }
+    }
+  }
   visited_.assign(boxes.size(), 0);
   block_max_.assign((layout_.count + kBlock - 1) / kBlock, std::numeric_limits<double>::infinity());
 }
@@ -113,8 +153,9 @@ void RayCaster::sweepEdge(const Edge& e, double ox, double oy, double heading, c
     return;
   }
   // Seen from the origin, a facing edge runs CCW from b to a (outside on its right).
-  const double from = std::atan2(e.b.y - oy, e.b.x - ox) - heading - layout_.angle_min;
-  const double span = wrapTwoPi(std::atan2(e.a.y - oy, e.a.x - ox) - std::atan2(e.b.y - oy, e.b.x - ox));
+  const double bearing_b = std::atan2(e.b.y - oy, e.b.x - ox);
+  const double from = bearing_b - heading - layout_.angle_min;
+  const double span = wrapTwoPi(std::atan2(e.a.y - oy, e.a.x - ox) - bearing_b);
   const double start = wrapTwoPi(from);
   // The window may wrap past 2 pi: its beams are found both at [start, start+span] and one turn lower.
   // Edge normal expressed in the sensor frame, reversed: the hit distance is dist / cos(beam, -normal).
@@ -154,7 +195,25 @@ void RayCaster::sweepWindow(double from, double to, const Vec2& facing_dir, doub
   {
     return;
   }
-  for (std::size_t i = lo; i <= end; ++i)
+  std::size_t i = lo;
+#ifdef __SSE2__
+  // Two beams at a time, with the same multiplications, addition and division per beam as the
+  // scalar loop below (IEEE, no fused multiply-add): the same doubles.
+  const __m128d fx = _mm_set1_pd(facing_dir.x);
+  const __m128d fy = _mm_set1_pd(facing_dir.y);
+  const __m128d d = _mm_set1_pd(dist);
+  const __m128d zero = _mm_setzero_pd();
+  for (; i + 1 <= end; i += 2)
+  {
+    const __m128d facing = _mm_add_pd(_mm_mul_pd(_mm_loadu_pd(&cos_[i]), fx), _mm_mul_pd(_mm_loadu_pd(&sin_[i]), fy));
+    const __m128d r = _mm_loadu_pd(&ranges[i]);
+    // t < r ? t : r where the beam faces the edge, else r.
+    const __m128d t = _mm_min_pd(_mm_div_pd(d, facing), r);
+    const __m128d faces = _mm_cmpgt_pd(facing, zero);
+    _mm_storeu_pd(&ranges[i], _mm_or_pd(_mm_and_pd(faces, t), _mm_andnot_pd(faces, r)));
+  }
+#endif
+  for (; i <= end; ++i)
   {
     const double facing = cos_[i] * facing_dir.x + sin_[i] * facing_dir.y;
     if (facing > 0.0)

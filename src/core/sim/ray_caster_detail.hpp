@@ -31,11 +31,23 @@ constexpr double kMinCell = 0.5;
 constexpr double kSpanSlack = 1e-4;
 // Up to this many edges (a circle counting as four) sweeping them all is cheaper than the grid.
 constexpr std::size_t kExhaustiveEdges = 64;
+// A cell whose items lie nearer than this many cells to the origin is not tested hidden.
+constexpr double kCellTestDistance = 1.0;
 // Beams per block of windowWithin's running maxima.
 constexpr std::size_t kBlock = 8;
 
 inline double wrapTwoPi(double a)
 {
+  // Within a turn either side fmod returns `a` itself (it is exact), so these give its result
+  // without the call.
+  if (a >= 0.0 && a < kTwoPi)
+  {
+    return a;
+  }
+  if (a < 0.0 && a > -kTwoPi)
+  {
+    return a + kTwoPi;
+  }
   a = std::fmod(a, kTwoPi);
   return a < 0.0 ? a + kTwoPi : a;
 }

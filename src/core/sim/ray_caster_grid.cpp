@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "ray_caster_detail.hpp"
 #include "wallfollow_rl/ray_caster.hpp"
@@ -32,11 +35,12 @@ void RayCaster::cast(const Pose2D& origin, double max_range, std::vector<double>
   const long ny = grid_.ny();
   if (ci >= 0 && ci < nx && cj >= 0 && cj < ny)
   {
-    // A wall or circle that contains the origin lists its edges or itself in the origin's cell.
-    for (const std::uint32_t* it = grid_.begin(ci, cj); it != grid_.end(ci, cj); ++it)
+    // A wall or circle that contains the origin is listed in the origin's cell of solids_ (its
+    // edges need not be: the wall may be larger than a cell).
+    for (const std::uint32_t* it = solids_.begin(ci, cj); it != solids_.end(ci, cj); ++it)
     {
-      const bool inside = *it < edges_.size() ? walls_[*it / 4].contains(origin.x, origin.y)
-                                              : circles_[*it - edges_.size()].contains(origin.x, origin.y);
+      const bool inside = *it < walls_.size() ? walls_[*it].contains(origin.x, origin.y)
+                                              : circles_[*it - walls_.size()].contains(origin.x, origin.y);
       if (inside)
       {
         std::fill(ranges.begin(), ranges.end(), 0.0);
@@ -139,44 +143,65 @@ bool RayCaster::windowWithin(double from, double span, double limit, const std::
 {
   const double slack = kSpanSlack + layout_.angle_increment;
   const double start = wrapTwoPi(from - layout_.angle_min - slack);
-  const double last_beam = static_cast<double>(layout_.count - 1);
-  for (const double lo : { start, start - kTwoPi })
+  const double end = start + span + 2.0 * slack;
+  if (!(end < 2.0 * kTwoPi))
   {
-    // Rounded outwards: the slack already holds a beam's width.
-    const double first = std::max(0.0, std::floor(lo * inverse_increment_));
-    const double last = std::min(last_beam, std::ceil((lo + span + 2.0 * slack) * inverse_increment_));
-    if (last < first)
+    return false;  // not a number, or wider than a turn: nothing to skip
+  }
+  const std::size_t last_beam = layout_.count - 1;
+  // Beam indices rounded outwards (the slack already holds a beam's width): start >= 0 truncates
+  // to its floor, and the truncation of x + 1 is at least ceil(x).
+  const auto first = static_cast<std::size_t>(start * inverse_increment_);
+  if (first <= last_beam &&
+      !beamsWithin(first, std::min(last_beam, static_cast<std::size_t>(end * inverse_increment_ + 1.0)), limit, ranges))
+  {
+    return false;
+  }
+  // The part past a whole turn: beams from 0 on.
+  const double wrapped = (end - kTwoPi) * inverse_increment_;
+  return !(wrapped > -1.0) ||
+         beamsWithin(0, std::min(last_beam, static_cast<std::size_t>(wrapped + 1.0)), limit, ranges);
+}
+
+bool RayCaster::beamsWithin(std::size_t f, std::size_t l, double limit, const std::vector<double>& ranges) const
+{
+  // Block by block: a block's stored maximum is never below its beams' (ranges only fall), so a
+  // block within the limit needs no look at its beams; otherwise its maximum is refreshed.
+  for (std::size_t b = f / kBlock; b <= l / kBlock; ++b)
+  {
+    if (block_max_[b] <= limit)
     {
       continue;
     }
-    const auto f = static_cast<std::size_t>(first);
-    const auto l = static_cast<std::size_t>(last);
-    // Block by block: a block's stored maximum is never below its beams' (ranges only fall), so a
-    // block within the limit needs no look at its beams; otherwise its maximum is refreshed.
-    for (std::size_t b = f / kBlock; b <= l / kBlock; ++b)
+    const std::size_t begin = b * kBlock;
+    const std::size_t end = std::min(begin + kBlock, ranges.size());
+    double m = ranges[begin];
+#ifdef __SSE2__
+    if (end - begin == kBlock)
     {
-      if (block_max_[b] <= limit)
-      {
-        continue;
-      }
-      const std::size_t begin = b * kBlock;
-      const std::size_t end = std::min(begin + kBlock, ranges.size());
-      double m = ranges[begin];
+      const double* r = &ranges[begin];
+      const __m128d m2 = _mm_max_pd(_mm_max_pd(_mm_loadu_pd(r), _mm_loadu_pd(r + 2)),
+                                    _mm_max_pd(_mm_loadu_pd(r + 4), _mm_loadu_pd(r + 6)));
+      m = std::max(_mm_cvtsd_f64(m2), _mm_cvtsd_f64(_mm_unpackhi_pd(m2, m2)));
+    }
+    else
+#endif
+    {
       for (std::size_t k = begin + 1; k < end; ++k)
       {
         m = std::max(m, ranges[k]);
       }
-      block_max_[b] = m;
-      if (m <= limit)
+    }
+    block_max_[b] = m;
+    if (m <= limit)
+    {
+      continue;
+    }
+    for (std::size_t k = std::max(begin, f); k < end && k <= l; ++k)
+    {
+      if (!(ranges[k] <= limit))
       {
-        continue;
-      }
-      for (std::size_t k = std::max(begin, f); k < end && k <= l; ++k)
-      {
-        if (!(ranges[k] <= limit))
-        {
-          return false;
-        }
+        return false;
       }
     }
   }
@@ -219,7 +244,8 @@ bool RayCaster::circleIsHidden(const Circle& c, const Pose2D& origin, const std:
 bool RayCaster::cellIsHidden(long i, long j, const Pose2D& origin, double max_range,
                              const std::vector<double>& ranges) const
 {
-  const Box2D b = grid_.cellBox(i, j);
+  // What the cell's items cover of it: a hit in the cell lies in this box.
+  const Box2D& b = cell_items_[static_cast<std::size_t>(j * grid_.nx() + i)];
   const double dx = std::max(std::max(b.x_lo - origin.x, origin.x - b.x_hi), 0.0);
   const double dy = std::max(std::max(b.y_lo - origin.y, origin.y - b.y_hi), 0.0);
   const double near = std::sqrt(dx * dx + dy * dy);  // only compared with a margin: no need for hypot
@@ -227,27 +253,24 @@ bool RayCaster::cellIsHidden(long i, long j, const Pose2D& origin, double max_ra
   {
     return true;
   }
-  // Cells beside the origin's subtend too wide an angle to be worth the test.
-  const double cx = 0.5 * (b.x_lo + b.x_hi) - origin.x;
-  const double cy = 0.5 * (b.y_lo + b.y_hi) - origin.y;
-  if (cx * cx + cy * cy < 4.0 * grid_.cell() * grid_.cell())
+  if (near < kCellTestDistance * grid_.cell())
   {
-    return false;
+    return false;  // a box this close subtends too wide an angle to be worth the test
   }
-  // The cell's corners seen from the origin, as angles either side of its centre's bearing (all
-  // within a quarter turn of it: the cell is at least two cells away).
-  double lo = 0.0;
-  double hi = 0.0;
-  for (const double px : { b.x_lo - origin.x, b.x_hi - origin.x })
-  {
-    for (const double py : { b.y_lo - origin.y, b.y_hi - origin.y })
-    {
-      const double a = fastAtan2(cx * py - cy * px, cx * px + cy * py);
-      lo = std::min(lo, a);
-      hi = std::max(hi, a);
-    }
-  }
-  return windowWithin(fastAtan2(cy, cx) + lo - origin.yaw, hi - lo, near - kSkipMargin, ranges);
+  // The box's outline seen from the origin runs counter-clockwise from corner (sx, sy) to (ex, ey):
+  // below the box from its right side to its left, above it from left to right, level with it
+  // along its near side.
+  const bool below = origin.y < b.y_lo;
+  const bool above = origin.y > b.y_hi;
+  const bool left = origin.x < b.x_lo;  // the box lies to the right
+  const bool right = origin.x > b.x_hi;
+  const double sx = below ? b.x_hi : above ? b.x_lo : left ? b.x_lo : b.x_hi;
+  const double ex = below ? b.x_lo : above ? b.x_hi : left ? b.x_lo : b.x_hi;
+  const double sy = left ? b.y_lo : right ? b.y_hi : below ? b.y_lo : b.y_hi;
+  const double ey = left ? b.y_hi : right ? b.y_lo : below ? b.y_lo : b.y_hi;
+  const double from = fastAtan2(sy - origin.y, sx - origin.x);
+  return windowWithin(from - origin.yaw, wrapTwoPi(fastAtan2(ey - origin.y, ex - origin.x) - from), near - kSkipMargin,
+                      ranges);
 }
 
 }  // namespace wallfollow_rl
