@@ -116,26 +116,30 @@ TEST(FormatTwo, ATableStoresItsWholeConfigurationAndReadsItBack)
   EXPECT_EQ(g.metadata.format_version, 2);
 }
 
+// What reading `text` with `from` replaced by `to` throws ("" if it reads).
+std::string errorAfterEdit(const std::string& text, const std::string& from, const std::string& to)
+{
+  std::string edited = text;
+  const std::size_t at = edited.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  edited.replace(at, from.size(), to);
+  try
+  {
+    qTableFromYaml(edited, "t.yaml");
+  }
+  catch (const ConfigError& e)
+  {
+    return std::string(e.what());
+  }
+  return std::string();
+}
+
 TEST(FormatTwo, NothingIsInferredFromAbsenceAndUnknownKeysAreErrors)
 {
   QTableFile f;
   f.metadata.algorithm = "sarsa_lambda";
   const std::string text = qTableToYaml(f);
-  const auto error = [&text](const std::string& from, const std::string& to) {
-    std::string edited = text;
-    const std::size_t at = edited.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    edited.replace(at, from.size(), to);
-    try
-    {
-      qTableFromYaml(edited, "t.yaml");
-    }
-    catch (const ConfigError& e)
-    {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  const auto error = [&text](const std::string& from, const std::string& to) { return errorAfterEdit(text, from, to); };
   EXPECT_NE(error("    front_width: 0\n", "").find("missing 'config.state.front_width'"), std::string::npos);
   EXPECT_NE(error("  model: waffle_pi\n", "").find("missing 'config.model'"), std::string::npos);
   EXPECT_NE(error("  note: \"\"\n", "").find("missing 'metadata.note'"), std::string::npos);
@@ -173,21 +177,7 @@ TEST(FormatTwo, ATableRecordsTheConditionsItWasTrainedUnderAndOneWithoutThemRead
   EXPECT_EQ(*back.scan_rate, 5.0);
   EXPECT_FALSE(back.dropout);
   // Read as a preset's: out of range or unknown, an error naming the file, line and key.
-  const auto error = [&text](const std::string& from, const std::string& to) {
-    std::string edited = text;
-    const std::size_t at = edited.find(from);
-    EXPECT_NE(at, std::string::npos) << from;
-    edited.replace(at, from.size(), to);
-    try
-    {
-      qTableFromYaml(edited, "t.yaml");
-    }
-    catch (const ConfigError& e)
-    {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  const auto error = [&text](const std::string& from, const std::string& to) { return errorAfterEdit(text, from, to); };
   const std::string range = error("      latency: 0.1\n", "      latency: 3\n");
   EXPECT_NE(range.find("t.yaml"), std::string::npos) << range;
   EXPECT_NE(range.find("line "), std::string::npos) << range;
