@@ -194,6 +194,9 @@ def main(argv=None):
                     help="per world set, condition and variant draw the worst start of the tables (the earliest "
                     "crash, else the least time in band, over every seed) beside the PD from that start: "
                     "OUT/pictures/CONDITION/WORLD_SET__VARIANT.png")
+    ap.add_argument("--tables", action="append", metavar="NAME=DIR",
+                    help="judge tables trained elsewhere as variant NAME: DIR/seed_S/q_table.yaml for every seed "
+                    "(nothing is trained for it; repeatable)")
     ap.add_argument("--bin-dir", help="where train_fast is (default: PATH, then rosrun)")
     args = ap.parse_args(argv)
     global BIN_DIR
@@ -221,11 +224,23 @@ def main(argv=None):
     missing = [v for v in variants if not os.path.isfile(preset_of(v))]
     if missing:
         ap.error("no preset file for variant(s) %s (looked in %s)" % (", ".join(missing), os.path.join(HERE, "presets")))
+    given = {}
+    for item in args.tables or []:
+        name, sep, folder = item.partition("=")
+        if not sep or not name or not folder or os.path.sep in name:
+            ap.error("--tables: expected NAME=DIR, got %r" % item)
+        absent = [s for s in seeds if not os.path.isfile(os.path.join(folder, "seed_%d" % s, "q_table.yaml"))]
+        if absent:
+            ap.error("--tables %s: no %s" % (item, os.path.join(folder, "seed_%d" % absent[0], "q_table.yaml")))
+        if name in variants or name in given:
+            ap.error("--tables: %s is named twice" % name)
+        given[name] = folder
     os.makedirs(args.out, exist_ok=True)
     failed = False
-    tables = {}
+    tables = {(name, s): os.path.join(folder, "seed_%d" % s, "q_table.yaml") for name, folder in given.items() for s in seeds}
+    variants += list(given)
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
-        futures = {pool.submit(train, args, v, s): (v, s) for v in variants for s in seeds}
+        futures = {pool.submit(train, args, v, s): (v, s) for v in variants if v not in given for s in seeds}
         for f in concurrent.futures.as_completed(futures):
             try:
                 tables[futures[f]] = f.result()

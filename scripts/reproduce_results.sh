@@ -25,9 +25,22 @@ start=$(date +%s)
 suite() { rosrun wallfollow_rl suite.py "$@" || failed=1; }
 suite --suite validation --out "$OUT/suite" --seeds 1-3 --conditions 10hz,5hz \
   --variants default,families_10hz,families_all_randomised,paper_world_only > "$OUT/suite_validation.md"
-suite --suite held_out --out "$OUT/suite_held_out" --seeds 1-3 --variants default > "$OUT/suite_held_out.md"
-suite --suite test --out "$OUT/suite_test" --seeds 1-3 --variants default > "$OUT/suite_test.md"
-log "suites: $OUT/suite_validation.md, $OUT/suite_held_out.md, $OUT/suite_test.md ($(( $(date +%s) - start )) s)"
+suite --suite held_out --out "$OUT/suite_held_out" --seeds 1-10 --conditions 10hz,5hz --pd-actions --pictures \
+  --variants default > "$OUT/suite_held_out.md"
+suite --suite test --out "$OUT/suite_test" --seeds 1-10 --conditions 10hz,5hz --pd-actions --pictures \
+  --variants default > "$OUT/suite_test.md"
+# The default's seeds 1-3 refined by rollouts on their own selection worlds, judged once.
+mkdir -p "$OUT/refined"
+for s in 1 2 3; do
+  [ -s "$OUT/refined/seed_$s/q_table.yaml" ] && [ -s "$OUT/refined/seed_$s.done" ] && continue
+  rosrun wallfollow_rl refine_table.py "$OUT/suite_held_out/default/seed_$s/q_table.yaml" --out "$OUT/refined/seed_$s" \
+    > "$OUT/refined/seed_$s.log" 2>&1 && touch "$OUT/refined/seed_$s.done" || failed=1
+done
+suite --suite validation --out "$OUT/suite_refined" --seeds 1-3 --conditions 10hz,5hz --variants default \
+  --tables refined="$OUT/refined" > "$OUT/suite_validation_refined.md"
+suite --suite test --out "$OUT/suite_test_refined" --seeds 1-3 --conditions 10hz,5hz --variants '' \
+  --tables refined="$OUT/refined" > "$OUT/suite_test_refined.md"
+log "suites: $OUT/suite_validation.md, $OUT/suite_held_out.md, $OUT/suite_test.md, $OUT/suite_validation_refined.md, $OUT/suite_test_refined.md ($(( $(date +%s) - start )) s)"
 start=$(date +%s)
 # The 60-state set-up (the watched-state diagnostic exists only there); results in OUT/default.
 run --out "$OUT/default" --preset sixty_states --algorithms sarsa_lambda --seeds 1-10 --baselines "$@"

@@ -116,6 +116,27 @@ TEST_F(Suite, PdActionsAddsThePdOnTheTablesActionsBesideThePd)
   EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / "eval" / "pd_actions"));
 }
 
+TEST_F(Suite, TablesJudgesTablesTrainedElsewhereWithoutTrainingThem)
+{
+  const std::string suite = writeSuite("seconds: 5\nworld_sets:\n  u_turn: u_turn\nconditions:\n  10hz: []\n");
+  ASSERT_EQ(run("--suite " + suite + " --out " + (dir_ / "first").string() + " --variants default --seeds 1 --episodes 2"),
+            0)
+      << readFile(dir_ / "err.txt");
+  const std::string trained = (dir_ / "first" / "default").string();
+  const std::string out = " --out " + (dir_ / "out").string();
+  ASSERT_EQ(run("--suite " + suite + out + " --variants '' --seeds 1 --tables mine=" + trained), 0)
+      << readFile(dir_ / "err.txt");
+  EXPECT_NE(readFile(dir_ / "out.txt").find("mine (1 seeds): crash-free"), std::string::npos)
+      << readFile(dir_ / "out.txt");
+  EXPECT_EQ(readFile(dir_ / "err.txt").find("trained"), std::string::npos) << readFile(dir_ / "err.txt");
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "out" / "mine"));
+
+  EXPECT_EQ(run("--suite " + suite + out + " --seeds 1-2 --tables mine=" + trained), 2);
+  EXPECT_NE(readFile(dir_ / "err.txt").find("seed_2/q_table.yaml"), std::string::npos) << readFile(dir_ / "err.txt");
+  EXPECT_EQ(run("--suite " + suite + out + " --seeds 1 --tables " + trained), 2);
+  EXPECT_NE(readFile(dir_ / "err.txt").find("expected NAME=DIR"), std::string::npos) << readFile(dir_ / "err.txt");
+}
+
 static bool isPng(const std::filesystem::path& p)
 {
   std::ifstream in(p, std::ios::binary);
