@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Refine a learned table's greedy actions by rollouts: coordinate ascent over the most-visited states.
 
-    refine_table.py TABLE --out DIR [--worlds LIST] [--seconds 60] [--rates 10,5] [--min-visits 300]
+    refine_table.py TABLE --out DIR [--worlds LIST] [--seconds 60] [--rates 10,5] [--min-visits 500]
                     [--passes 2] [--jobs N] [--seed 1] [--bin-dir DIR] [-- EXTRA train_fast flags]
 
 The table is driven greedily (train_fast --episodes 0 --eval) from every start of the worlds at each
@@ -188,7 +188,7 @@ def main(argv=None):
     ap.add_argument("--worlds", help="as train_fast --eval-world (default: the table's training.select_worlds)")
     ap.add_argument("--seconds", type=float, default=60.0, help="simulated seconds from each start (default 60)")
     ap.add_argument("--rates", default="10,5", help="scan rates (Hz) every candidate is driven at (default 10,5)")
-    ap.add_argument("--min-visits", type=int, default=300, help="refine only states seen at least this often")
+    ap.add_argument("--min-visits", type=int, default=500, help="refine only states seen at least this often")
     ap.add_argument("--passes", type=int, default=2)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--seed", type=int, default=1, help="simulator and scan-noise seed of every drive")
