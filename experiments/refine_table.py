@@ -126,8 +126,9 @@ class Judge:
         r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
         m = SUMMARY.search(r.stdout)
         if r.returncode != 0 or not m:
-            tail = r.stdout.strip().splitlines()[-1:] or ["no output"]
-            raise Failure("train_fast failed (exit %d): %s" % (r.returncode, tail[0]))
+            lines = r.stdout.strip().splitlines()
+            said = [l for l in lines if l.startswith("train_fast:")] or lines[-1:] or ["no output"]
+            raise Failure("train_fast failed (exit %d): %s" % (r.returncode, said[0]))
         return {"starts": int(m.group(1)), "crash_free": float(m.group(2)), "band": float(m.group(3)),
                 "error": float(m.group(4))}
 
@@ -193,8 +194,11 @@ def main(argv=None):
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     ap.add_argument("--seed", type=int, default=1, help="simulator and scan-noise seed of every drive")
     ap.add_argument("--bin-dir", help="where train_fast is (default: PATH, then rosrun)")
-    ap.add_argument("extra", nargs="*", help="after --: further train_fast flags for every drive (e.g. --latency 0.1)")
-    args = ap.parse_args(argv)
+    ap.epilog = "Arguments after -- go to every train_fast drive (e.g. -- --latency 0.1 --accel-limits)."
+    argv = list(sys.argv[1:] if argv is None else argv)
+    extra = argv[argv.index("--") + 1:] if "--" in argv else []
+    args = ap.parse_args(argv[:argv.index("--")] if "--" in argv else argv)
+    args.extra = extra
     try:
         args.rates = [float(r) for r in args.rates.split(",") if r]
     except ValueError:

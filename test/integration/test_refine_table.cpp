@@ -61,7 +61,7 @@ TEST_F(RefineTable, WritesTheRefinedTableAndItsChanges)
       << readFile(dir_ / "train.txt");
   const std::string out = (dir_ / "refined").string();
   ASSERT_EQ(run(table + "/q_table.yaml --out " + out +
-                " --worlds u_turn,inside_corner --seconds 10 --min-visits 5 --passes 1 --rates 10 --jobs 2"),
+                " --worlds u_turn,inside_corner --seconds 10 --min-visits 5 --passes 1 --rates 10 --jobs 2 -- --dropout 0"),
             0)
       << readFile(dir_ / "err.txt");
   const std::string printed = readFile(dir_ / "out.txt");
@@ -112,5 +112,10 @@ TEST_F(RefineTable, BadInputIsOneLineAndExitOne)
   EXPECT_EQ(run(std::string(WALLFOLLOW_CONFIG_DIR) + "/hand_table.yaml --out " + (dir_ / "o").string() +
                 " --worlds u_turn --rates ten"),
             2);
+  // Flags after -- go to train_fast: one it does not know is its own one-line error.
+  EXPECT_EQ(run(std::string(WALLFOLLOW_CONFIG_DIR) + "/hand_table.yaml --out " + (dir_ / "o").string() +
+                " --worlds u_turn --seconds 5 --rates 10 -- --bogus"),
+            1);
+  EXPECT_NE(readFile(dir_ / "err.txt").find("unknown option '--bogus'"), std::string::npos) << readFile(dir_ / "err.txt");
 }
 }  // namespace
