@@ -74,6 +74,19 @@ struct FixedConditions
   {
     return latency || accel_limits || dropout || scan_rate;
   }
+  // `draws` without the conditions held here: a held condition is not drawn.
+  SimRandomisation undrawn(SimRandomisation draws) const
+  {
+    if (latency)
+      draws.latency.reset();
+    if (dropout)
+      draws.dropout.reset();
+    if (scan_rate)
+      draws.scan_rate.reset();
+    if (accel_limits)
+      draws.accel_limits.reset();
+    return draws;
+  }
   // `base` with each condition set here.
   EpisodeConditions over(EpisodeConditions base = EpisodeConditions()) const
   {

@@ -59,16 +59,7 @@ void resolveConditions(const TrainingRecipe& recipe, const TrainingAsk& ask, Tra
   // held (by the driver or the preset).
   if (!ask.no_randomise)
   {
-    SimRandomisation preset_draws = recipe.randomise;
-    if (plan->conditions.latency)
-      preset_draws.latency.reset();
-    if (plan->conditions.dropout)
-      preset_draws.dropout.reset();
-    if (plan->conditions.scan_rate)
-      preset_draws.scan_rate.reset();
-    if (plan->conditions.accel_limits)
-      preset_draws.accel_limits.reset();
-    plan->randomise.fillUnsetFrom(preset_draws);
+    plan->randomise.fillUnsetFrom(plan->conditions.undrawn(recipe.randomise));
   }
 }
 

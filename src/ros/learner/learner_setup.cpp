@@ -304,15 +304,7 @@ QTableMetadata LearnerSetup::metadata(int episodes_done) const
   md.config.recipe.select_worlds = settings_.select_worlds;
   md.config.recipe.conditions = plan_.conditions;
   // A held condition is not drawn (resolveConditions: the simulator holds it).
-  SimRandomisation& drawn = md.config.recipe.randomise;
-  if (plan_.conditions.latency)
-    drawn.latency.reset();
-  if (plan_.conditions.dropout)
-    drawn.dropout.reset();
-  if (plan_.conditions.scan_rate)
-    drawn.scan_rate.reset();
-  if (plan_.conditions.accel_limits)
-    drawn.accel_limits.reset();
+  md.config.recipe.randomise = plan_.conditions.undrawn(md.config.recipe.randomise);
   md.config.scan_rate = settings_.scan_rate;
   md.config.model = settings_.model;
   return md;
