@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
 """Refine a learned table's greedy actions by rollouts: coordinate ascent over the most-visited states.
 
-    refine_table.py TABLE --out DIR [--worlds LIST] [--seconds 60] [--rates 10,5] [--min-visits 500]
+    refine_table.py TABLE --out DIR [--worlds LIST] [--seconds 60] [--conditions 10hz,5hz] [--min-visits 500]
                     [--passes 2] [--jobs N] [--seed 1] [--bin-dir DIR] [-- EXTRA train_fast flags]
 
-The table is driven greedily (train_fast --episodes 0 --eval) from every start of the worlds at each
-rate. Then, state by state (the most visited first, those with at least --min-visits scans), each of
-the other four actions is made the state's greedy one and driven again; the best of them is kept
-when no rate loses a crash-free start and the mean time in band (0.45-0.55 m) rises by more than 0.1
-points. Passes repeat until one changes nothing or --passes are done. The worlds default to the
+The table is driven greedily (train_fast --episodes 0 --eval) from every start of the worlds under
+each condition (named as in experiments/suites/validation.yaml: 10hz, 5hz, 10hz_real, 5hz_real; the
+real ones add the robot's 100 ms latency and acceleration limits). Then, state by state (the most
+visited first, those with at least --min-visits scans), each of the other four actions is made the
+state's greedy one and driven again; the best of them is kept when no condition loses a crash-free
+start and the mean time in band (0.45-0.55 m) rises by more than 0.1 points. Passes repeat until one changes nothing or --passes are done. The worlds default to the
 table's own selection worlds (training.select_worlds), never the validation or test worlds.
 
 Writes DIR/q_table.yaml (the refined table: a kept action's value is set one above the state's best,
@@ -25,6 +26,9 @@ import shutil
 import subprocess
 import sys
 import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import suite  # noqa: E402  (beside this file: the conditions' flags)
 
 SUMMARY = re.compile(r"greedy summary: .*starts (\d+)\s+crash-free ([\d.]+) %\s+band ([\d.]+) %\s+mean\|d-dw\| ([\d.]+) m")
 STATE = re.compile(r"^  - index: (\d+)\s*$")
@@ -116,11 +120,11 @@ class Judge:
     def __init__(self, args, scratch):
         self.args, self.scratch, self.count = args, scratch, 0
 
-    def drive(self, table_path, rate, trajectory=None):
+    def drive(self, table_path, condition, trajectory=None):
         a = self.args
         cmd = train_fast(a.bin_dir) + ["--quiet", "--episodes", "0", "--seed", str(a.seed), "--eval", str(a.seconds),
-                                       "--eval-world", a.worlds, "--table", table_path, "--scan-rate", str(rate)]
-        cmd += a.extra
+                                       "--eval-world", a.worlds, "--table", table_path]
+        cmd += a.flags[condition] + a.extra
         if trajectory:
             cmd += ["--trajectory", trajectory]
         r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)
@@ -137,7 +141,7 @@ class Judge:
         path = os.path.join(self.scratch, "candidate_%d.yaml" % self.count)
         table.write(path)
         try:
-            return [self.drive(path, rate) for rate in self.args.rates]
+            return [self.drive(path, c) for c in self.args.conditions]
         finally:
             os.remove(path)
 
@@ -147,16 +151,16 @@ def band(result):
 
 
 def acceptable(candidate, current):
-    """No rate loses a crash-free start, and the mean band rises by more than MIN_GAIN points."""
+    """No condition loses a crash-free start, and the mean band rises by more than MIN_GAIN points."""
     for c, k in zip(candidate, current):
         if c["crash_free"] < k["crash_free"]:
             return False
     return band(candidate) > band(current) + MIN_GAIN
 
 
-def describe(result, rates):
-    return ", ".join("%g Hz %.1f %% crash-free %.1f %% in band" % (rate, r["crash_free"], r["band"])
-                     for rate, r in zip(rates, result))
+def describe(result, conditions):
+    return ", ".join("%s %.1f %% crash-free %.1f %% in band" % (c, r["crash_free"], r["band"])
+                     for c, r in zip(conditions, result))
 
 
 def visits_of(trajectory):
@@ -177,7 +181,7 @@ def save(args, table, changes):
     with open(path + ".tmp", "w", newline="") as f:
         w = csv.writer(f, lineterminator="\n")
         w.writerow(["pass", "state", "label", "scans", "from", "to"] +
-                   ["%s_%g" % (k, r) for r in args.rates for k in ("crash_free", "band", "error")])
+                   ["%s_%s" % (k, c) for c in args.conditions for k in ("crash_free", "band", "error")])
         w.writerows(changes)
     os.replace(path + ".tmp", path)
 
@@ -188,7 +192,9 @@ def main(argv=None):
     ap.add_argument("--out", required=True)
     ap.add_argument("--worlds", help="as train_fast --eval-world (default: the table's training.select_worlds)")
     ap.add_argument("--seconds", type=float, default=60.0, help="simulated seconds from each start (default 60)")
-    ap.add_argument("--rates", default="10,5", help="scan rates (Hz) every candidate is driven at (default 10,5)")
+    ap.add_argument("--conditions", default="10hz,5hz",
+                    help="conditions every candidate is driven under, of experiments/suites/validation.yaml "
+                    "(default 10hz,5hz; 10hz_real,5hz_real add the robot's latency and acceleration limits)")
     ap.add_argument("--min-visits", type=int, default=500, help="refine only states seen at least this often")
     ap.add_argument("--passes", type=int, default=2)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
@@ -200,11 +206,17 @@ def main(argv=None):
     args = ap.parse_args(argv[:argv.index("--")] if "--" in argv else argv)
     args.extra = extra
     try:
-        args.rates = [float(r) for r in args.rates.split(",") if r]
-    except ValueError:
-        ap.error("--rates: expected e.g. 10,5, got %r" % args.rates)
-    if not args.rates or args.seconds <= 0 or args.passes < 1 or args.min_visits < 1 or args.jobs < 1:
-        ap.error("--rates needs a rate; --seconds, --passes, --min-visits and --jobs must be positive")
+        args.flags = suite.load_suite("validation")["conditions"]
+    except ValueError as e:
+        print("refine_table: %s" % e, file=sys.stderr)
+        return 1
+    args.conditions = [c for c in args.conditions.split(",") if c]
+    unknown = [c for c in args.conditions if c not in args.flags]
+    if unknown or not args.conditions:
+        ap.error("--conditions: %s (known: %s)" % ("unknown %s" % ", ".join(unknown) if unknown else "none given",
+                                                    ", ".join(args.flags)))
+    if args.seconds <= 0 or args.passes < 1 or args.min_visits < 1 or args.jobs < 1:
+        ap.error("--seconds, --passes, --min-visits and --jobs must be positive")
     try:
         table = Table(args.table)
         if not args.worlds:
@@ -215,13 +227,13 @@ def main(argv=None):
         with tempfile.TemporaryDirectory(dir=args.out) as scratch:
             judge = Judge(args, scratch)
             trajectory = os.path.join(scratch, "visits.csv")
-            current = [judge.drive(args.table, args.rates[0], trajectory)] + [judge.drive(args.table, r)
-                                                                              for r in args.rates[1:]]
+            current = [judge.drive(args.table, args.conditions[0], trajectory)] + [
+                judge.drive(args.table, c) for c in args.conditions[1:]]
             visits = visits_of(trajectory)
             states = [s for s, n in sorted(visits.items(), key=lambda kv: (-kv[1], kv[0]))
                       if n >= args.min_visits and s in table.rows]
             print("refine_table: %s on %s, %g s: %s; %d of %d visited states seen %d times or more" %
-                  (args.table, args.worlds, args.seconds, describe(current, args.rates), len(states), len(visits),
+                  (args.table, args.worlds, args.seconds, describe(current, args.conditions), len(states), len(visits),
                    args.min_visits), flush=True)
             changes = []
             with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
@@ -241,13 +253,13 @@ def main(argv=None):
                             save(args, table, changes)  # an interrupted run keeps what it found
                             print("pass %d, state %d/%d (%s, %d scans): %s -> %s: %s" %
                                   (p, i, len(states), table.label(s), visits[s], table.actions[greedy],
-                                   table.actions[best], describe(current, args.rates)), flush=True)
-                    print("pass %d: %d change(s); %s" % (p, kept, describe(current, args.rates)), flush=True)
+                                   table.actions[best], describe(current, args.conditions)), flush=True)
+                    print("pass %d: %d change(s); %s" % (p, kept, describe(current, args.conditions)), flush=True)
                     if not kept:
                         break
         save(args, table, changes)
         print("refined table: %s (%d change(s), %d drives)" % (os.path.join(args.out, "q_table.yaml"), len(changes),
-                                                                judge.count * len(args.rates)))
+                                                                judge.count * len(args.conditions)))
         return 0
     except Failure as e:
         print("refine_table: %s" % e, file=sys.stderr)

@@ -1,5 +1,5 @@
 // experiments/refine_table.py makes other actions a learned table's greedy ones, state by state, and
-// keeps a change only when no rate loses a crash-free start and the band rises (tiny settings: the
+// keeps a change only when no condition loses a crash-free start and the band rises (tiny settings: the
 // figures are not checked, the rule and the files are).
 #include <gtest/gtest.h>
 
@@ -41,7 +41,7 @@ protected:
   }
 };
 
-TEST_F(RefineTable, KeepsAChangeOnlyWhenNoRateLosesACrashFreeStartAndTheBandRises)
+TEST_F(RefineTable, KeepsAChangeOnlyWhenNoConditionLosesACrashFreeStartAndTheBandRises)
 {
   // current: 10 Hz 100 % / 80 %, 5 Hz 90 % / 70 %: mean band 75
   const std::string current = "[r(100, 80), r(90, 70)]";
@@ -61,7 +61,7 @@ TEST_F(RefineTable, WritesTheRefinedTableAndItsChanges)
       << readFile(dir_ / "train.txt");
   const std::string out = (dir_ / "refined").string();
   ASSERT_EQ(run(table + "/q_table.yaml --out " + out +
-                " --worlds u_turn,inside_corner --seconds 10 --min-visits 5 --passes 1 --rates 10 --jobs 2 -- --dropout 0"),
+                " --worlds u_turn,inside_corner --seconds 10 --min-visits 5 --passes 1 --conditions 10hz --jobs 2 -- --dropout 0"),
             0)
       << readFile(dir_ / "err.txt");
   const std::string printed = readFile(dir_ / "out.txt");
@@ -75,7 +75,7 @@ TEST_F(RefineTable, WritesTheRefinedTableAndItsChanges)
   ASSERT_EQ(before.size(), after.size());
   const std::vector<std::string> changes = lines(readFile(out + "/refine.csv"));
   ASSERT_GE(changes.size(), 1U);
-  EXPECT_EQ(changes[0], "pass,state,label,scans,from,to,crash_free_10,band_10,error_10");
+  EXPECT_EQ(changes[0], "pass,state,label,scans,from,to,crash_free_10hz,band_10hz,error_10hz");
   std::size_t differing = 0;
   for (std::size_t i = 0; i < before.size(); ++i)
   {
@@ -110,11 +110,13 @@ TEST_F(RefineTable, BadInputIsOneLineAndExitOne)
   EXPECT_NE(readFile(dir_ / "err.txt").find("give --worlds"), std::string::npos) << readFile(dir_ / "err.txt");
 
   EXPECT_EQ(run(std::string(WALLFOLLOW_CONFIG_DIR) + "/hand_table.yaml --out " + (dir_ / "o").string() +
-                " --worlds u_turn --rates ten"),
+                " --worlds u_turn --conditions ten"),
             2);
+  EXPECT_NE(readFile(dir_ / "err.txt").find("unknown ten (known: 10hz, 5hz, 10hz_real, 5hz_real)"), std::string::npos)
+      << readFile(dir_ / "err.txt");
   // Flags after -- go to train_fast: one it does not know is its own one-line error.
   EXPECT_EQ(run(std::string(WALLFOLLOW_CONFIG_DIR) + "/hand_table.yaml --out " + (dir_ / "o").string() +
-                " --worlds u_turn --seconds 5 --rates 10 -- --bogus"),
+                " --worlds u_turn --seconds 5 --conditions 10hz -- --bogus"),
             1);
   EXPECT_NE(readFile(dir_ / "err.txt").find("unknown option '--bogus'"), std::string::npos) << readFile(dir_ / "err.txt");
 }
