@@ -25,12 +25,23 @@ namespace wallfollow_rl
 // then (a tie) the earlier one is kept.
 bool betterCheckpoint(const SuiteFigures& a, const SuiteFigures& b);
 
-// One scored checkpoint.
+// One scored candidate: a checkpoint, or a table made of the run's checkpoints.
 struct CheckpointScore
 {
-  int episode = 0;
+  int episode = 0;            // a checkpoint's episode; a combination's: the last checkpoint's
+  std::string kind = "checkpoint";  // "checkpoint", "mean" or "vote" (combineCheckpoints)
   SuiteFigures figures;
 };
+
+// Tables made of a run's checkpoints (`tables` not empty, all of one state space), which the
+// selection judges beside them. A table's greedy action swings from one checkpoint to the next in
+// the states whose values are close; these settle it:
+// - "mean": every value the mean of the checkpoints' values;
+// - "vote": the mean values, with each state's greedy action the one most checkpoints take there
+//   (a state a checkpoint never updated, all values 0, gives no vote; a tie goes to the larger mean
+//   value), its value raised to one above the state's best mean value where that is another action.
+// Both keep the last table's metadata and no extra tables (they are chosen tables, not resumable).
+QTableFile combineCheckpoints(const std::vector<QTableFile>& tables, const std::string& kind);
 
 // The index of the chosen checkpoint of `scores` (not empty). With `margin` 0 the best by
 // betterCheckpoint. With a margin (a share of the starts, 0..1) every checkpoint that drives at most
@@ -90,13 +101,14 @@ struct SelectionSchedule
 // ("checkpoints/q_table_001500.yaml"): train_fast and the learner node write the same files.
 std::string checkpointFileName(int episode);
 
-// selection.csv: its header and one checkpoint's row.
+// selection.csv: its header and one candidate's row (its kind last).
 const char* selectionCsvHeader();
 std::string selectionCsvRow(const CheckpointScore& score);
 
-// The metadata.selection line of a chosen table: its episode, how many checkpoints it was chosen
-// from (every `every` episodes from `from`), on which worlds (`worlds`, as given), its score and,
-// with a margin > 0, the rule it won by.
+// The metadata.selection line of a chosen table: its episode (or that it is the mean or the vote of
+// the checkpoints), how many checkpoints it was chosen from (every `every` episodes from `from`, and
+// their mean and vote), on which worlds (`worlds`, as given), its score and, with a margin > 0, the
+// rule it won by.
 std::string selectionNote(const CheckpointScore& best, std::size_t checkpoints, int every, int from, double seconds,
                           const std::string& worlds, double margin = 0.0);
 
@@ -112,6 +124,10 @@ public:
 
   // Scores `file` (the table after `episode`) and keeps it.
   const CheckpointScore& score(int episode, const QTableFile& file);
+  // Scores the mean and the vote of the checkpoints scored so far (combineCheckpoints, after the
+  // last checkpoint; at least two) and keeps them as candidates: a tie keeps the checkpoint. Returns
+  // their scores.
+  std::vector<CheckpointScore> scoreCombinations();
 
   bool hasBest() const
   {
@@ -144,6 +160,7 @@ private:
   std::shared_ptr<Agent> greedy_;
   std::vector<CheckpointScore> scores_;
   std::vector<QTableFile> tables_;  // one per score (a 180-state table is 7 KB)
+  std::size_t checkpoints_ = 0;     // how many of them are checkpoints (the first ones)
   std::size_t best_ = 0;
 };
 

@@ -1,6 +1,7 @@
 #include "wallfollow_rl/checkpoint_selection.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -39,6 +40,48 @@ std::size_t chooseCheckpoint(const std::vector<CheckpointScore>& scores, double 
   return best;
 }
 
+QTableFile combineCheckpoints(const std::vector<QTableFile>& tables, const std::string& kind)
+{
+  if (tables.empty())
+    throw std::invalid_argument("no checkpoint to combine");
+  if (kind != "mean" && kind != "vote")
+    throw std::invalid_argument("unknown combination of checkpoints: " + kind);
+  const int states = tables.front().table.numStates();
+  for (const QTableFile& t : tables)
+    if (t.table.numStates() != states)
+      throw std::invalid_argument("checkpoints of different state spaces cannot be combined");
+  QTableFile out;
+  out.metadata = tables.back().metadata;
+  out.table = QTable(states);
+  const double n = static_cast<double>(tables.size());
+  for (int s = 0; s < states; ++s)
+  {
+    ActionValues& mean = out.table.row(s);
+    for (const QTableFile& t : tables)
+      for (int a = 0; a < kNumActions; ++a)
+        mean[static_cast<std::size_t>(a)] += t.table.at(s, a) / n;
+    if (kind != "vote")
+      continue;
+    std::array<int, kNumActions> votes{};
+    for (const QTableFile& t : tables)
+    {
+      const ActionValues& q = t.table.row(s);
+      if (std::any_of(q.begin(), q.end(), [](double v) { return v != 0.0; }))
+        ++votes[static_cast<std::size_t>(greedyAction(q))];
+    }
+    int chosen = greedyAction(mean);
+    for (int a = 0; a < kNumActions; ++a)
+    {
+      const auto i = static_cast<std::size_t>(a), c = static_cast<std::size_t>(chosen);
+      if (votes[i] > votes[c] || (votes[i] == votes[c] && mean[i] > mean[c]))
+        chosen = a;
+    }
+    if (chosen != greedyAction(mean))
+      mean[static_cast<std::size_t>(chosen)] = *std::max_element(mean.begin(), mean.end()) + 1.0;
+  }
+  return out;
+}
+
 std::string checkpointFileName(int episode)
 {
   char name[64];
@@ -48,15 +91,15 @@ std::string checkpointFileName(int episode)
 
 const char* selectionCsvHeader()
 {
-  return "episode,starts,crash_free,band,mean_abs_error,laps\n";
+  return "episode,starts,crash_free,band,mean_abs_error,laps,table\n";
 }
 
 std::string selectionCsvRow(const CheckpointScore& score)
 {
   const SuiteFigures& f = score.figures;
   char row[160];
-  std::snprintf(row, sizeof(row), "%d,%d,%d,%.4f,%.4f,%zu\n", score.episode, f.starts, f.crash_free, f.band, f.error,
-                f.laps);
+  std::snprintf(row, sizeof(row), "%d,%d,%d,%.4f,%.4f,%zu,%s\n", score.episode, f.starts, f.crash_free, f.band,
+                f.error, f.laps, score.kind.c_str());
   return row;
 }
 
@@ -64,11 +107,12 @@ std::string selectionNote(const CheckpointScore& best, std::size_t checkpoints, 
                           const std::string& worlds, double margin)
 {
   char text[256];
-  std::snprintf(
-      text, sizeof(text),
-      "episode %d, best of %zu checkpoints (every %d episodes from %d) driven greedily for %.0f s from the %d "
-      "starts of ",
-      best.episode, checkpoints, every, from, seconds, best.figures.starts);
+  const std::string what = best.kind == "checkpoint" ? "episode " + std::to_string(best.episode) :
+                                                      "the " + best.kind + " of the checkpoints";
+  std::snprintf(text, sizeof(text),
+                "%s, best of %zu checkpoints (every %d episodes from %d) and their mean and vote driven greedily for "
+                "%.0f s from the %d starts of ",
+                what.c_str(), checkpoints, every, from, seconds, best.figures.starts);
   char score[96];
   std::snprintf(score, sizeof(score), ": %d crash-free, %.1f %% in band", best.figures.crash_free,
                 100.0 * best.figures.band);
@@ -119,8 +163,27 @@ const CheckpointScore& CheckpointSelector::score(int episode, const QTableFile& 
   score.figures = summarize(outcomes);
   scores_.push_back(score);
   tables_.push_back(file);
+  checkpoints_ = tables_.size();
   best_ = chooseCheckpoint(scores_, margin_);
   return scores_.back();
+}
+
+std::vector<CheckpointScore> CheckpointSelector::scoreCombinations()
+{
+  if (checkpoints_ < 2 || checkpoints_ != tables_.size())
+    throw std::logic_error("the checkpoints are combined once, after at least two are scored");
+  const std::vector<QTableFile> checkpoints(tables_.begin(), tables_.end());
+  std::vector<CheckpointScore> out;
+  for (const char* kind : { "mean", "vote" })
+  {
+    const int episode = scores_.back().episode;
+    CheckpointScore scored = score(episode, combineCheckpoints(checkpoints, kind));
+    scores_.back().kind = kind;
+    scored.kind = kind;
+    out.push_back(scored);
+  }
+  checkpoints_ = checkpoints.size();
+  return out;
 }
 
 }  // namespace wallfollow_rl

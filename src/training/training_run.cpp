@@ -332,11 +332,24 @@ QTableFile TrainingRun::choose()
       std::ostringstream line;
       line << "selection: checkpoint " << k << " of " << count << " (episode " << episode << "): " << f.crash_free
            << " of " << f.starts << " starts crash-free, " << 100.0 * f.band << " % in band; "
-           << formatDuration(so_far) << " so far, ETA " << formatDuration(so_far / k * (count - k));
+           << formatDuration(so_far) << " so far, ETA " << formatDuration(so_far / k * (count + 2 - k));
       log_(line.str());
     }
+    // The checkpoints' mean and vote (combineCheckpoints) compete with them.
+    if (selector.scores().size() >= 2)
+    {
+      for (const CheckpointScore& c : selector.scoreCombinations())
+      {
+        std::fputs(selectionCsvRow(c).c_str(), csv.get());
+        std::fflush(csv.get());
+        std::ostringstream line;
+        line << "selection: the " << c.kind << " of the " << count << " checkpoints: " << c.figures.crash_free << " of "
+             << c.figures.starts << " starts crash-free, " << 100.0 * c.figures.band << " % in band";
+        log_(line.str());
+      }
+    }
     QTableFile best = selector.bestTable();
-    best.metadata.selection = selectionNote(selector.bestScore(), selector.scores().size(), schedule_.every,
+    best.metadata.selection = selectionNote(selector.bestScore(), static_cast<std::size_t>(count), schedule_.every,
                                             schedule_.from, plan_.select_seconds, plan_.select_worlds,
                                             plan_.select_margin);
     saveQTable(outPath("q_table.yaml"), best);

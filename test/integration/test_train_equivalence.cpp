@@ -71,7 +71,7 @@ TEST_F(TrainEquivalence, CheckpointSelectionChoosesTheSameTableOverRosAndInProce
             0)
       << readFile(dir_ / "fast.txt");
   const std::string scores = readFile(ros + "/selection.csv");
-  EXPECT_EQ(std::count(scores.begin(), scores.end(), '\n'), 3) << scores;  // header + episodes 10, 12
+  EXPECT_EQ(std::count(scores.begin(), scores.end(), '\n'), 5) << scores;  // header, episodes 10, 12, mean, vote
   EXPECT_EQ(scores, readFile(fast + "/selection.csv"));
   ASSERT_FALSE(statesOf(ros + "/q_table.yaml").empty());
   EXPECT_EQ(statesOf(ros + "/q_table.yaml"), statesOf(fast + "/q_table.yaml"));
@@ -157,7 +157,7 @@ TEST_F(TrainEquivalence, BothTrainByThePresetsRecipeWhenNotTold)
   const std::string episodes = readFile(ros + "/episodes.csv");
   EXPECT_EQ(std::count(episodes.begin(), episodes.end(), '\n'), 13) << episodes;  // header + 12
   const std::string scores = readFile(ros + "/selection.csv");
-  EXPECT_EQ(std::count(scores.begin(), scores.end(), '\n'), 3) << scores;  // header + episodes 10, 12
+  EXPECT_EQ(std::count(scores.begin(), scores.end(), '\n'), 5) << scores;  // header, episodes 10, 12, mean, vote
   EXPECT_EQ(scores, readFile(fast + "/selection.csv"));
   ASSERT_FALSE(statesOf(ros + "/q_table.yaml").empty());
   EXPECT_EQ(statesOf(ros + "/q_table.yaml"), statesOf(fast + "/q_table.yaml"));
@@ -207,7 +207,7 @@ TEST_F(TrainEquivalence, APresetsConditionsHoldOverRosAndInProcessForTrainingAnd
             0)
       << readFile(dir_ / "flags.txt");
   const std::string scores = readFile(ros + "/selection.csv");
-  EXPECT_EQ(std::count(scores.begin(), scores.end(), '\n'), 3) << scores;  // header + episodes 10, 12
+  EXPECT_EQ(std::count(scores.begin(), scores.end(), '\n'), 5) << scores;  // header, episodes 10, 12, mean, vote
   EXPECT_EQ(scores, readFile(fast + "/selection.csv"));
   EXPECT_EQ(scores, readFile(flags + "/selection.csv"));
   const std::string table = statesOf(ros + "/q_table_last.yaml");

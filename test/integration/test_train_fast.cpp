@@ -309,19 +309,23 @@ TEST_F(TrainFast, CheckpointSelectionKeepsTheBestCheckAndLeavesTrainingUntouched
   EXPECT_FALSE(fs::exists(plain / "selection.csv"));
   EXPECT_FALSE(fs::exists(plain / "q_table_last.yaml"));
 
-  // Checks after episodes 10, 20, 30 and 40, each over every start of both worlds.
+  // Checks after episodes 10, 20, 30 and 40, each over every start of both worlds, then the mean and
+  // the vote of the four.
   const std::vector<std::string> rows = csvRows(readFile(selected / "selection.csv"));
-  ASSERT_EQ(rows.size(), 5U) << readFile(selected / "selection.csv");
-  EXPECT_EQ(rows[0], "episode,starts,crash_free,band,mean_abs_error,laps");
+  ASSERT_EQ(rows.size(), 7U) << readFile(selected / "selection.csv");
+  EXPECT_EQ(rows[0], "episode,starts,crash_free,band,mean_abs_error,laps,table");
   int best_episode = -1, best_clean = -1;
   double best_band = -1.0;
+  std::string best_kind;
   int starts = -1;
   for (std::size_t i = 1; i < rows.size(); ++i)
   {
     int episode = 0, n = 0, clean = 0;
     double band = 0.0;
     ASSERT_EQ(std::sscanf(rows[i].c_str(), "%d,%d,%d,%lf", &episode, &n, &clean, &band), 4) << rows[i];
-    EXPECT_EQ(episode, static_cast<int>(10 * i));
+    const std::string kind = rows[i].substr(rows[i].rfind(',') + 1);
+    EXPECT_EQ(kind, i <= 4 ? "checkpoint" : i == 5 ? "mean" : "vote") << rows[i];
+    EXPECT_EQ(episode, static_cast<int>(10 * std::min<std::size_t>(i, 4)));
     if (starts < 0)
       starts = n;
     EXPECT_EQ(n, starts);
@@ -331,16 +335,20 @@ TEST_F(TrainFast, CheckpointSelectionKeepsTheBestCheckAndLeavesTrainingUntouched
       best_episode = episode;
       best_clean = clean;
       best_band = band;
+      best_kind = kind;
     }
   }
   EXPECT_GT(starts, 1);
-  // q_table.yaml is the best check's table, and says so.
+  // q_table.yaml is the best candidate's table, and says so.
   const std::string chosen = readFile(selected / "q_table.yaml");
   EXPECT_NE(chosen.find("episodes_done: " + std::to_string(best_episode) + "\n"), std::string::npos) << chosen;
-  EXPECT_NE(chosen.find("selection: \"episode " + std::to_string(best_episode) + ", best of 4 checkpoints"),
+  const std::string what = best_kind == "checkpoint" ? "episode " + std::to_string(best_episode) :
+                                                       "the " + best_kind + " of the checkpoints";
+  EXPECT_NE(chosen.find("selection: \"" + what + ", best of 4 checkpoints (every 10 episodes from 10) and their mean "
+                        "and vote"),
             std::string::npos)
       << chosen;
-  EXPECT_NE(out.find("selected: episode " + std::to_string(best_episode)), std::string::npos) << out;
+  EXPECT_NE(out.find("selected: " + what), std::string::npos) << out;
   EXPECT_NE(readFile(selected / "q_table_last.yaml").find("\n  selection: \"\"\n"), std::string::npos);
 
   // Every scored checkpoint is kept: the last one is the last table, the chosen one the chosen
@@ -361,7 +369,51 @@ TEST_F(TrainFast, CheckpointSelectionKeepsTheBestCheckAndLeavesTrainingUntouched
         out += line + "\n";
     return out;
   };
-  EXPECT_EQ(without_selection(chosen), without_selection(readFile(kept(best_episode))));
+  if (best_kind == "checkpoint")
+  {
+    EXPECT_EQ(without_selection(chosen), without_selection(readFile(kept(best_episode))));
+    return;
+  }
+  // A combination: the mean's every value is the mean of the four checkpoints' (the vote's only
+  // where it keeps the mean's greedy action); the vote's greedy action one of theirs in every state.
+  const auto q_rows = [](const std::string& text) {
+    std::vector<std::vector<double>> rows;
+    std::istringstream lines(text);
+    for (std::string line; std::getline(lines, line);)
+    {
+      if (line.rfind("    q: [", 0) != 0)
+        continue;
+      std::vector<double> row;
+      std::istringstream in(line.substr(8));
+      for (std::string v; std::getline(in, v, ',');)
+        row.push_back(std::stod(v));
+      rows.push_back(row);
+    }
+    return rows;
+  };
+  const auto greedy = [](const std::vector<double>& q) { return std::max_element(q.begin(), q.end()) - q.begin(); };
+  const std::vector<std::vector<double>> combined = q_rows(chosen);
+  std::vector<std::vector<std::vector<double>>> checkpoints;
+  for (int episode : { 10, 20, 30, 40 })
+    checkpoints.push_back(q_rows(readFile(kept(episode))));
+  ASSERT_FALSE(combined.empty());
+  for (std::size_t st = 0; st < combined.size(); ++st)
+  {
+    std::vector<double> mean(combined[st].size(), 0.0);
+    bool among = false;
+    for (const auto& c : checkpoints)
+    {
+      ASSERT_EQ(c.size(), combined.size());
+      for (std::size_t a = 0; a < mean.size(); ++a)
+        mean[a] += c[st][a] / 4.0;
+      among = among || greedy(c[st]) == greedy(combined[st]);
+    }
+    if (best_kind == "mean" || greedy(mean) == greedy(combined[st]))
+      for (std::size_t a = 0; a < mean.size(); ++a)
+        EXPECT_NEAR(combined[st][a], mean[a], 1e-9) << "state " << st;
+    else
+      EXPECT_TRUE(among) << "state " << st;
+  }
 }
 
 TEST_F(TrainFast, GeneratedWorldsAreTheFilesGenerateWorldWrites)

@@ -98,10 +98,70 @@ TEST(CheckpointChoice, TheNoteNamesTheRuleOnlyWithAMargin)
 {
   const wf::CheckpointScore best = scored(2900, 9, 0.738);
   const std::string plain = wf::selectionNote(best, 16, 100, 1500, 150.0, "gen:3000-3019");
-  EXPECT_EQ(plain, "episode 2900, best of 16 checkpoints (every 100 episodes from 1500) driven greedily for 150 s "
-                   "from the 10 starts of gen:3000-3019: 9 crash-free, 73.8 % in band");
+  EXPECT_EQ(plain, "episode 2900, best of 16 checkpoints (every 100 episodes from 1500) and their mean and vote "
+                   "driven greedily for 150 s from the 10 starts of gen:3000-3019: 9 crash-free, 73.8 % in band");
   EXPECT_EQ(wf::selectionNote(best, 16, 100, 1500, 150.0, "gen:3000-3019", 0.03),
             plain + " (the most in band of those within 3 % of the starts of the safest)");
+  wf::CheckpointScore mean = scored(3000, 9, 0.8);
+  mean.kind = "mean";
+  EXPECT_EQ(wf::selectionNote(mean, 16, 100, 1500, 150.0, "gen:3000-3019").rfind("the mean of the checkpoints, best of 16 ", 0),
+            0U);
+}
+
+namespace
+{
+wf::QTableFile withRow(int episode, int state, const wf::ActionValues& q)
+{
+  wf::QTableFile file;
+  file.metadata.episodes_done = episode;
+  file.table.row(state) = q;
+  file.extra_tables["q_a"] = file.table;
+  return file;
+}
+}  // namespace
+
+TEST(CheckpointCombination, TheMeanAveragesEveryValue)
+{
+  const std::vector<wf::QTableFile> tables{ withRow(100, 3, { 1, 2, 3, 4, 5 }), withRow(200, 3, { 3, 2, 1, 0, -1 }),
+                                            withRow(300, 7, { 6, 0, 0, 0, 0 }) };
+  const wf::QTableFile mean = wf::combineCheckpoints(tables, "mean");
+  EXPECT_EQ(mean.metadata.episodes_done, 300);  // the last table's metadata
+  EXPECT_TRUE(mean.extra_tables.empty());
+  const wf::ActionValues row3{ 4.0 / 3, 4.0 / 3, 4.0 / 3, 4.0 / 3, 4.0 / 3 };
+  for (int a = 0; a < wf::kNumActions; ++a)
+  {
+    EXPECT_DOUBLE_EQ(mean.table.at(3, a), row3[static_cast<std::size_t>(a)]) << a;
+    EXPECT_DOUBLE_EQ(mean.table.at(7, a), a == 0 ? 2.0 : 0.0) << a;
+    EXPECT_DOUBLE_EQ(mean.table.at(0, a), 0.0) << a;
+  }
+}
+
+TEST(CheckpointCombination, TheVoteTakesTheActionMostCheckpointsTake)
+{
+  // State 3: two checkpoints take action 1 narrowly, one takes action 4 by far: the mean prefers 4,
+  // the vote 1, one above the mean's best. State 5: untouched rows (all 0) do not vote, so the one
+  // checkpoint that learned it decides. State 6: a tie of votes goes to the larger mean value.
+  std::vector<wf::QTableFile> tables{ withRow(100, 3, { 0, 1.0, 0.9, 0, 0 }), withRow(200, 3, { 0, 1.0, 0.9, 0, 0 }),
+                                      withRow(300, 3, { 0, 0, 0, 0, 9.0 }) };
+  tables[2].table.row(5) = { 0, 0, -1.0, 0.5, 0 };
+  tables[0].table.row(6) = { 2.0, 0, 0, 0, 0 };
+  tables[1].table.row(6) = { 0, 0, 0, 3.0, 0 };
+  const wf::QTableFile vote = wf::combineCheckpoints(tables, "vote");
+  const wf::QTableFile mean = wf::combineCheckpoints(tables, "mean");
+  EXPECT_EQ(wf::greedyAction(mean.table.row(3)), 4);
+  EXPECT_EQ(wf::greedyAction(vote.table.row(3)), 1);
+  EXPECT_DOUBLE_EQ(vote.table.at(3, 1), 3.0 + 1.0);  // the mean's best (9 / 3) plus one
+  EXPECT_DOUBLE_EQ(vote.table.at(3, 4), mean.table.at(3, 4));
+  EXPECT_EQ(wf::greedyAction(vote.table.row(5)), 3);
+  EXPECT_EQ(vote.table.row(5), mean.table.row(5));  // already the mean's greedy action: unchanged
+  EXPECT_EQ(wf::greedyAction(vote.table.row(6)), 3);  // 1 vote each; mean 1.0 beats 0.67
+  EXPECT_EQ(vote.table.row(0), mean.table.row(0));
+
+  EXPECT_THROW(wf::combineCheckpoints({}, "mean"), std::invalid_argument);
+  EXPECT_THROW(wf::combineCheckpoints(tables, "median"), std::invalid_argument);
+  tables.push_back(withRow(400, 0, {}));
+  tables.back().table = wf::QTable(180);
+  EXPECT_THROW(wf::combineCheckpoints(tables, "vote"), std::invalid_argument);
 }
 
 TEST_F(Selection, KeepsTheTableThatDrivesWithoutACollision)
@@ -135,6 +195,26 @@ TEST_F(Selection, KeepsTheTableThatDrivesWithoutACollision)
   EXPECT_DOUBLE_EQ(again.figures.band, good.figures.band);
   EXPECT_DOUBLE_EQ(again.figures.error, good.figures.error);
   EXPECT_EQ(s.bestScore().episode, 200);  // a tie keeps the earlier one
+
+  // The mean and the vote of the checkpoints compete as two more candidates, after the last one.
+  // Three of five are the hand table: both take its greedy actions, and drive as well as it does;
+  // the earlier candidate (episode 200) keeps the tie.
+  s.score(500, hand);
+  const std::vector<wf::CheckpointScore> combined = s.scoreCombinations();
+  ASSERT_EQ(combined.size(), 2U);
+  EXPECT_EQ(combined[0].kind, "mean");
+  EXPECT_EQ(combined[1].kind, "vote");
+  EXPECT_EQ(combined[0].episode, 500);
+  ASSERT_EQ(s.scores().size(), 7U);
+  EXPECT_EQ(s.scores()[5].kind, "mean");
+  EXPECT_EQ(s.scores()[4].kind, "checkpoint");
+  EXPECT_EQ(combined[0].figures.crash_free, good.figures.crash_free);
+  EXPECT_EQ(combined[1].figures.crash_free, good.figures.crash_free);
+  EXPECT_DOUBLE_EQ(combined[1].figures.band, good.figures.band);
+  EXPECT_EQ(s.bestScore().episode, 200);
+  EXPECT_EQ(s.bestScore().kind, "checkpoint");
+  EXPECT_THROW(s.scoreCombinations(), std::logic_error);  // once
+  EXPECT_EQ(wf::selectionCsvRow(combined[0]).find(",mean\n") != std::string::npos, true);
 }
 
 TEST_F(Selection, RejectsWhatCannotBeScored)

@@ -264,8 +264,8 @@ TEST_F(TrainingRunFiles, ARunThatSelectsKeepsItsCheckpointsTheLastTableAndTheCho
   EXPECT_NE(chosen.metadata.selection.find("best of 3 checkpoints (every 2 episodes from 2)"), std::string::npos)
       << chosen.metadata.selection;
   EXPECT_EQ(wf::loadQTable((dir_ / "q_table.yaml").string()).metadata.selection, chosen.metadata.selection);
-  EXPECT_EQ(lines(dir_ / "selection.csv").size(), 4u);
-  EXPECT_EQ(log_.size(), 3u);  // a line per scored checkpoint
+  EXPECT_EQ(lines(dir_ / "selection.csv").size(), 6u);  // the header, 3 checkpoints, their mean and vote
+  EXPECT_EQ(log_.size(), 5u);                           // a line per scored candidate
   EXPECT_TRUE(run.finalTableWritten());
   EXPECT_EQ(wf::loadQTable((dir_ / "q_table_last.yaml").string()).metadata.episodes_done, 6);
   // Resumed after its last episode, the run has nothing left to do, whichever checkpoint won, and
