@@ -249,6 +249,8 @@ catkin_install_python(PROGRAMS
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 # suite.py imports it from beside itself.
 install(FILES experiments/suite_pictures.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# Their suites and presets (suite.py finds them there when run from the install space).
+install(DIRECTORY experiments/suites experiments/presets DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/experiments)
 
 # ---- end evaluation targets ----
 

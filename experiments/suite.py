@@ -30,7 +30,11 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-PACKAGE = os.path.dirname(HERE)
+if os.path.isdir(os.path.join(HERE, "suites")):  # a source checkout (rosrun runs the file in experiments/)
+    EXPERIMENTS, PACKAGE = HERE, os.path.dirname(HERE)
+else:  # an install space: lib/wallfollow_rl/suite.py, the suites and presets in share/wallfollow_rl/experiments
+    PACKAGE = os.path.join(os.path.dirname(os.path.dirname(HERE)), "share", "wallfollow_rl")
+    EXPERIMENTS = os.path.join(PACKAGE, "experiments")
 sys.path.insert(0, HERE)
 import suite_pictures  # noqa: E402  (beside this file, wherever it is run from)
 
@@ -57,7 +61,7 @@ def seeds_of(text):
 def load_suite(name):
     """A suite file: a YAML map with seconds, world_sets {name: world list} and conditions
     {name: [train_fast flags]}; every other key is an error."""
-    path = name if os.path.sep in name or name.endswith(".yaml") else os.path.join(HERE, "suites", name + ".yaml")
+    path = name if os.path.sep in name or name.endswith(".yaml") else os.path.join(EXPERIMENTS, "suites", name + ".yaml")
     if not os.path.isfile(path):
         raise ValueError("no suite file %s" % path)
     try:
@@ -95,7 +99,7 @@ def preset_of(variant):
         return os.path.join(PACKAGE, "config", "default.yaml")
     if os.path.sep in variant or variant.endswith(".yaml"):
         return variant
-    return os.path.join(HERE, "presets", variant + ".yaml")
+    return os.path.join(EXPERIMENTS, "presets", variant + ".yaml")
 
 
 def run(cmd, log):
@@ -223,7 +227,7 @@ def main(argv=None):
     variants = [v for v in args.variants.split(",") if v]
     missing = [v for v in variants if not os.path.isfile(preset_of(v))]
     if missing:
-        ap.error("no preset file for variant(s) %s (looked in %s)" % (", ".join(missing), os.path.join(HERE, "presets")))
+        ap.error("no preset file for variant(s) %s (looked in %s)" % (", ".join(missing), os.path.join(EXPERIMENTS, "presets")))
     given = {}
     for item in args.tables or []:
         name, sep, folder = item.partition("=")
