@@ -8,8 +8,10 @@
 # How train.launch and train_fast train this preset unless told.
 training:
   episodes: 3000
-  select_every: 100          # keep a checkpoint every 100 episodes from 1500 on ...
-  select_margin: 0           # ... and the most crash-free on select_worlds wins (then band)
+  select_every: 100          # keep a checkpoint every 100 episodes from 1500 on; they, their mean and
+  select_margin: 0.01        # vote are driven on select_worlds, and of those at most 1 % of the starts
+  select_robust_to: {latency: 0.1, accel_limits: true}  # short of the safest, the most crash-free with
+                             # the robot's 100 ms latency and acceleration limits wins (then band)
   world: training            # worlds/training.yaml: 31 worlds tiled into one (worlds/README.md)
   select_worlds: "gen:3000-3005,polygon:3000-3002,pillars:3000-3002,clutter:3000-3002,furniture:3000-3002,floorplan:3000-3002,curved:3000-3002"
   randomise:

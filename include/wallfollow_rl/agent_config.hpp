@@ -49,13 +49,18 @@ struct TrainingRecipe
   std::string select_worlds;  // the selection's world list; empty: the tool's default
   SimRandomisation randomise;  // conditions drawn at every training episode's reset; none by default
   FixedConditions conditions;  // conditions held for the training and its judging; none by default
+  // The checkpoint selection's second judge: the candidates within select_margin of the most
+  // crash-free compete on their starts crash-free under these conditions (latency, accel_limits,
+  // dropout), then on time in band; none by default (they compete on time in band).
+  FixedConditions select_robust_to;
 };
 
 // root["training"]: the keys episodes and select_every (integers), select_margin (0..1), world and
 // select_worlds (strings), randomise (a map of latency, dropout, scan_rate: [MIN, MAX], and
 // accel_limits: a chance) and conditions (a map of latency: s in [0, 1], accel_limits: a bool,
 // dropout: 0..1, scan_rate: Hz in (0, 1000]; optional even in a complete map, a table's: absent,
-// nothing is held), nothing else. Throws std::runtime_error naming `source` and the field.
+// nothing is held) and select_robust_to (the same map without scan_rate; optional likewise), nothing
+// else. Throws std::runtime_error naming `source` and the field.
 TrainingRecipe trainingRecipeFromYaml(const YAML::Node& root, const std::string& source);
 // The same from the map `training` itself; finishes it.
 TrainingRecipe trainingRecipeFrom(YamlMap training);

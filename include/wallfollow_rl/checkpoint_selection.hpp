@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +32,7 @@ struct CheckpointScore
   int episode = 0;            // a checkpoint's episode; a combination's: the last checkpoint's
   std::string kind = "checkpoint";  // "checkpoint", "mean" or "vote" (combineCheckpoints)
   SuiteFigures figures;
+  std::optional<SuiteFigures> robust;  // as judged under the second judge's conditions, if it was
 };
 
 // Tables made of a run's checkpoints (`tables` not empty, all of one state space), which the
@@ -50,6 +52,15 @@ QTableFile combineCheckpoints(const std::vector<QTableFile>& tables, const std::
 // of the safest one but keeping three times its time in band is the better table. Throws
 // std::invalid_argument for an empty list or a margin outside [0, 1].
 std::size_t chooseCheckpoint(const std::vector<CheckpointScore>& scores, double margin);
+
+// The indices of the candidates that compete in chooseCheckpoint: those at most floor(margin *
+// starts) starts short of the most crash-free one (with margin 0 the most crash-free alone).
+std::vector<std::size_t> withinMargin(const std::vector<CheckpointScore>& scores, double margin);
+
+// With a second judge: among the candidates within the margin that it judged (`robust` set), the one
+// with the most starts crash-free there, then the most time in band as first judged, then the
+// earlier. Throws std::invalid_argument when none within the margin was judged so.
+std::size_t chooseRobust(const std::vector<CheckpointScore>& scores, double margin);
 
 // When the checkpoints are taken: every `every` episodes from `from` on (from < 0: half of
 // `total`), and after the last of `total`; train_fast and the learner node share it so that they
@@ -108,9 +119,10 @@ std::string selectionCsvRow(const CheckpointScore& score);
 // The metadata.selection line of a chosen table: its episode (or that it is the mean or the vote of
 // the checkpoints), how many checkpoints it was chosen from (every `every` episodes from `from`, and
 // their mean and vote), on which worlds (`worlds`, as given), its score and, with a margin > 0, the
-// rule it won by.
+// rule it won by; with a second judge (`robust`, what it judged under, e.g. "100 ms latency and the
+// acceleration limits"), the rule and the chosen one's starts crash-free there.
 std::string selectionNote(const CheckpointScore& best, std::size_t checkpoints, int every, int from, double seconds,
-                          const std::string& worlds, double margin = 0.0);
+                          const std::string& worlds, double margin = 0.0, const std::string& robust = "");
 
 class CheckpointSelector
 {
@@ -128,6 +140,11 @@ public:
   // last checkpoint; at least two) and keeps them as candidates: a tie keeps the checkpoint. Returns
   // their scores.
   std::vector<CheckpointScore> scoreCombinations();
+  // The second judge (TrainingRecipe::select_robust_to), after the last candidate: drives every
+  // candidate within the margin again in simulators with `robust` (the selection's configuration
+  // with the second judge's conditions) and makes chooseRobust's choice the best. Returns the
+  // indices it drove.
+  std::vector<std::size_t> judgeRobustness(const InProcessConfig& robust);
 
   bool hasBest() const
   {

@@ -66,6 +66,7 @@ struct TrainingPlan
   int select_from = -1;
   double select_seconds = 150.0;
   double select_margin = kDefaultSelectionMargin;
+  FixedConditions select_robust_to;  // the recipe's (TrainingRecipe::select_robust_to)
 
   SelectionSchedule schedule() const
   {
@@ -79,6 +80,9 @@ struct TrainingPlan
 // the driver to reject, naming its own flag or parameter.
 TrainingPlan resolveTrainingPlan(const TrainingRecipe& recipe, const TrainingAsk& ask,
                                  std::vector<std::string>* notes);
+
+// "100 ms latency and the acceleration limits": the conditions set in `c`, in words.
+std::string describeConditions(const FixedConditions& c);
 
 // Its conditions alone: `plan->conditions` (the driver's over the recipe's, a note for each held at
 // another value than the preset's) and `plan->randomise` (the driver's draws; the recipe's for the

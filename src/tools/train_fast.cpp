@@ -381,7 +381,7 @@ int run(Options o)
     md.world += "," + train_worlds[i].first;
   md.sim_seed = static_cast<std::uint64_t>(sim_seed);
   md.config.recipe = { plan.episodes,      plan.select_every, plan.select_margin, plan.world,
-                       plan.select_worlds, plan.randomise,    plan.conditions };
+                       plan.select_worlds, plan.randomise,    plan.conditions,    plan.select_robust_to };
   md.config.scan_rate = held.scan_rate;
 
   wf::TrainingOutput output;

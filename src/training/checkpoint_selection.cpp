@@ -23,20 +23,52 @@ std::size_t chooseCheckpoint(const std::vector<CheckpointScore>& scores, double 
     throw std::invalid_argument("no checkpoint to choose from");
   if (!(margin >= 0.0 && margin <= 1.0))
     throw std::invalid_argument("the checkpoint selection margin must be between 0 and 1");
+  std::size_t best = scores.size();
+  for (const std::size_t i : withinMargin(scores, margin))
+    if (best == scores.size() || scores[i].figures.band > scores[best].figures.band)
+      best = i;
+  return best;
+}
+
+std::vector<std::size_t> withinMargin(const std::vector<CheckpointScore>& scores, double margin)
+{
+  if (!(margin >= 0.0 && margin <= 1.0))
+    throw std::invalid_argument("the checkpoint selection margin must be between 0 and 1");
   int most_crash_free = 0;
   for (const CheckpointScore& s : scores)
     most_crash_free = std::max(most_crash_free, s.figures.crash_free);
-  std::size_t best = scores.size();
+  std::vector<std::size_t> out;
   for (std::size_t i = 0; i < scores.size(); ++i)
   {
     const SuiteFigures& f = scores[i].figures;
     // The share of the starts, rounded down, so that a margin of 0 admits only the most crash-free.
     const int allowed = static_cast<int>(std::floor(margin * f.starts + 1e-9));
-    if (f.crash_free < most_crash_free - allowed)
+    if (f.crash_free >= most_crash_free - allowed)
+      out.push_back(i);
+  }
+  return out;
+}
+
+std::size_t chooseRobust(const std::vector<CheckpointScore>& scores, double margin)
+{
+  std::size_t best = scores.size();
+  for (const std::size_t i : withinMargin(scores, margin))
+  {
+    if (!scores[i].robust)
       continue;
-    if (best == scores.size() || f.band > scores[best].figures.band)
+    if (best == scores.size())
+    {
+      best = i;
+      continue;
+    }
+    const SuiteFigures& r = *scores[i].robust;
+    const SuiteFigures& b = *scores[best].robust;
+    if (r.crash_free > b.crash_free ||
+        (r.crash_free == b.crash_free && scores[i].figures.band > scores[best].figures.band))
       best = i;
   }
+  if (best == scores.size())
+    throw std::invalid_argument("no candidate within the margin was judged under the second judge's conditions");
   return best;
 }
 
@@ -104,7 +136,7 @@ std::string selectionCsvRow(const CheckpointScore& score)
 }
 
 std::string selectionNote(const CheckpointScore& best, std::size_t checkpoints, int every, int from, double seconds,
-                          const std::string& worlds, double margin)
+                          const std::string& worlds, double margin, const std::string& robust)
 {
   char text[256];
   const std::string what = best.kind == "checkpoint" ? "episode " + std::to_string(best.episode) :
@@ -117,7 +149,14 @@ std::string selectionNote(const CheckpointScore& best, std::size_t checkpoints, 
   std::snprintf(score, sizeof(score), ": %d crash-free, %.1f %% in band", best.figures.crash_free,
                 100.0 * best.figures.band);
   std::string note = text + worlds + score;
-  if (margin > 0.0)
+  if (!robust.empty() && best.robust)
+  {
+    char rule[128];
+    std::snprintf(rule, sizeof(rule), " (of those within %.0f %% of the starts of the safest, the most crash-free with ",
+                  100.0 * margin);
+    note += rule + robust + ": " + std::to_string(best.robust->crash_free) + ")";
+  }
+  else if (margin > 0.0)
   {
     char rule[96];
     std::snprintf(rule, sizeof(rule), " (the most in band of those within %.0f %% of the starts of the safest)",
@@ -166,6 +205,23 @@ const CheckpointScore& CheckpointSelector::score(int episode, const QTableFile& 
   checkpoints_ = tables_.size();
   best_ = chooseCheckpoint(scores_, margin_);
   return scores_.back();
+}
+
+std::vector<std::size_t> CheckpointSelector::judgeRobustness(const InProcessConfig& robust)
+{
+  const std::vector<std::size_t> candidates = withinMargin(scores_, margin_);
+  for (const std::size_t i : candidates)
+  {
+    greedy_->setTable(tables_[i]);
+    const InProcessTrainer::Controller controller = greedyTableController(*greedy_);
+    std::vector<StartOutcome> outcomes;
+    for (const World& w : worlds_)
+      for (const Start& s : w.starts)
+        outcomes.push_back(driveFromStart(w, s.name, robust, greedy_, seconds_, controller));
+    scores_[i].robust = summarize(outcomes);
+  }
+  best_ = chooseRobust(scores_, margin_);
+  return candidates;
 }
 
 std::vector<CheckpointScore> CheckpointSelector::scoreCombinations()

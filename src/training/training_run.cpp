@@ -63,6 +63,33 @@ void resolveConditions(const TrainingRecipe& recipe, const TrainingAsk& ask, Tra
   }
 }
 
+std::string describeConditions(const FixedConditions& c)
+{
+  std::vector<std::string> parts;
+  char text[64];
+  if (c.latency)
+  {
+    std::snprintf(text, sizeof(text), "%.0f ms latency", 1000.0 * *c.latency);
+    parts.emplace_back(text);
+  }
+  if (c.accel_limits)
+    parts.emplace_back(*c.accel_limits ? "the acceleration limits" : "no acceleration limits");
+  if (c.dropout)
+  {
+    std::snprintf(text, sizeof(text), "%.0f %% of the beams dropped", 100.0 * *c.dropout);
+    parts.emplace_back(text);
+  }
+  if (c.scan_rate)
+  {
+    std::snprintf(text, sizeof(text), "%g Hz scans", *c.scan_rate);
+    parts.emplace_back(text);
+  }
+  std::string out;
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == parts.size() ? " and " : ", ") + parts[i];
+  return out;
+}
+
 TrainingPlan resolveTrainingPlan(const TrainingRecipe& recipe, const TrainingAsk& ask,
                                  std::vector<std::string>* notes)
 {
@@ -76,6 +103,7 @@ TrainingPlan resolveTrainingPlan(const TrainingRecipe& recipe, const TrainingAsk
                                                   : recipe.select_worlds.empty() ? kDefaultSelectWorlds
                                                                                  : recipe.select_worlds;
   plan.select_margin = ask.select_margin ? *ask.select_margin : recipe.select_margin;
+  plan.select_robust_to = recipe.select_robust_to;
   plan.select_from = ask.select_from;
   resolveConditions(recipe, ask, &plan, notes);
   plan.select_every = ask.select_every ? *ask.select_every : recipe.select_every;
@@ -348,10 +376,37 @@ QTableFile TrainingRun::choose()
         log_(line.str());
       }
     }
+    // The second judge: the candidates within the margin again, under its conditions.
+    std::string robust_label;
+    if (plan_.select_robust_to.any())
+    {
+      robust_label = describeConditions(plan_.select_robust_to);
+      const FixedConditions& c = plan_.select_robust_to;
+      InProcessConfig robust = judge_;
+      setRealism(robust, c.latency.value_or(judge_.sim.latency), c.accel_limits.value_or(judge_.sim.accel_limits),
+                 c.dropout.value_or(judge_.sim.lds.dropout));
+      const std::string robust_path = outPath("selection_robust.csv");
+      std::unique_ptr<std::FILE, int (*)(std::FILE*)> rcsv(std::fopen(robust_path.c_str(), "w"), &std::fclose);
+      if (!rcsv)
+        throw std::runtime_error("cannot write " + robust_path);
+      std::fputs(selectionCsvHeader(), rcsv.get());
+      for (const std::size_t i : selector.judgeRobustness(robust))
+      {
+        CheckpointScore row = selector.scores()[i];
+        row.figures = *row.robust;
+        std::fputs(selectionCsvRow(row).c_str(), rcsv.get());
+        std::ostringstream line;
+        line << "selection: with " << robust_label << ", the " << row.kind
+             << (row.kind == "checkpoint" ? " of episode " + std::to_string(row.episode) : std::string()) << ": "
+             << row.figures.crash_free << " of " << row.figures.starts << " starts crash-free, "
+             << 100.0 * row.figures.band << " % in band";
+        log_(line.str());
+      }
+    }
     QTableFile best = selector.bestTable();
     best.metadata.selection = selectionNote(selector.bestScore(), static_cast<std::size_t>(count), schedule_.every,
                                             schedule_.from, plan_.select_seconds, plan_.select_worlds,
-                                            plan_.select_margin);
+                                            plan_.select_margin, robust_label);
     saveQTable(outPath("q_table.yaml"), best);
     return best;
   }

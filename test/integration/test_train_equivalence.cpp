@@ -130,10 +130,11 @@ TEST_F(TrainEquivalence, BothTrainByThePresetsRecipeWhenNotTold)
   // both train 12 episodes, score the checkpoints after episodes 10 and 12 and choose the same table
   // by the recipe's margin.
   std::string preset = readFile(std::string(WALLFOLLOW_RL_SOURCE_DIR) + "/config/default.yaml");
-  // Each line of the recipe, its comment kept: episodes 3000, select_every 100, select_margin 0.
+  // Each line of the recipe, its comment kept: episodes 3000, select_every 100, select_margin 0.01
+  // (the recipe's second judge, 100 ms latency and the acceleration limits, stays).
   for (const auto& line : { std::make_pair("\n  episodes: 3000", "\n  episodes: 12"),
                             std::make_pair("\n  select_every: 100 ", "\n  select_every: 5 "),
-                            std::make_pair("\n  select_margin: 0 ", "\n  select_margin: 0.5 ") })
+                            std::make_pair("\n  select_margin: 0.01 ", "\n  select_margin: 0.5 ") })
   {
     const auto at = preset.find(line.first);
     ASSERT_NE(at, std::string::npos) << "config/default.yaml's training map has no '" << line.first + 1 << "'";
@@ -158,6 +159,10 @@ TEST_F(TrainEquivalence, BothTrainByThePresetsRecipeWhenNotTold)
   EXPECT_EQ(std::count(episodes.begin(), episodes.end(), '\n'), 13) << episodes;  // header + 12
   const std::string scores = readFile(ros + "/selection.csv");
   EXPECT_EQ(std::count(scores.begin(), scores.end(), '\n'), 5) << scores;  // header, episodes 10, 12, mean, vote
+  // The second judge drove the candidates within the margin again, alike.
+  const std::string robust = readFile(ros + "/selection_robust.csv");
+  EXPECT_GE(std::count(robust.begin(), robust.end(), '\n'), 2) << robust;
+  EXPECT_EQ(robust, readFile(fast + "/selection_robust.csv"));
   EXPECT_EQ(scores, readFile(fast + "/selection.csv"));
   ASSERT_FALSE(statesOf(ros + "/q_table.yaml").empty());
   EXPECT_EQ(statesOf(ros + "/q_table.yaml"), statesOf(fast + "/q_table.yaml"));

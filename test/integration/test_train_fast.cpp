@@ -294,7 +294,7 @@ TEST_F(TrainFast, CheckpointSelectionKeepsTheBestCheckAndLeavesTrainingUntouched
   const fs::path selected = dir_ / "selected";
   ASSERT_EQ(run("--quiet --seed 3 --episodes 40 --out " + plain.string()), 0) << readFile(dir_ / "out.txt");
   ASSERT_EQ(run("--quiet --seed 3 --episodes 40 --select-every 10 --select-from 10 --select-seconds 20 "
-                "--select-margin 0 --select-worlds gen:3000,straight --out " +
+                "--select-margin 0 --set training.select_robust_to={} --select-worlds gen:3000,straight --out " +
                 selected.string()),
             0)
       << readFile(dir_ / "out.txt");

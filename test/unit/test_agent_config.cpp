@@ -368,7 +368,12 @@ TEST(TrainingRecipe, EachShippedPresetSaysHowItIsTrained)
   const TrainingRecipe def = trainingRecipeFromYaml(loadYamlFile(kConfigDir + "default.yaml"), "default.yaml");
   EXPECT_EQ(def.episodes, 3000);
   EXPECT_EQ(def.select_every, 100);
-  EXPECT_EQ(def.select_margin, 0.0);  // the most crash-free checkpoint wins
+  // Of the candidates at most 1 start of 159 short of the safest, the most crash-free with the
+  // robot's latency and acceleration limits wins.
+  EXPECT_EQ(def.select_margin, 0.01);
+  ASSERT_TRUE(def.select_robust_to.latency && def.select_robust_to.accel_limits);
+  EXPECT_EQ(*def.select_robust_to.latency, 0.1);
+  EXPECT_TRUE(*def.select_robust_to.accel_limits);
   const TrainingRecipe sixty =
       trainingRecipeFromYaml(loadYamlFile(kConfigDir + "sixty_states.yaml"), "sixty_states.yaml");
   EXPECT_EQ(sixty.episodes, 1000);
@@ -405,6 +410,31 @@ TEST(TrainingRecipe, WithoutASectionTheOldDefaultsAndBadValuesAreErrors)
   EXPECT_NE(error("training: {episode: 10}").find("unknown key 'training.episode'"), std::string::npos);
   EXPECT_NE(error("training: 3000").find("must be a map"), std::string::npos);
   EXPECT_NE(error("training: {episodes: lots}").find("training.episodes"), std::string::npos);
+}
+
+TEST(TrainingRecipe, TheSelectionsSecondJudgeTakesLatencyLimitsAndDropoutButNoScanRate)
+{
+  const TrainingRecipe r = trainingRecipeFromYaml(
+      YAML::Load("training: {select_margin: 0.01, select_robust_to: {latency: 0.1, accel_limits: true}}"), "p.yaml");
+  ASSERT_TRUE(r.select_robust_to.latency && r.select_robust_to.accel_limits);
+  EXPECT_EQ(*r.select_robust_to.latency, 0.1);
+  EXPECT_FALSE(r.select_robust_to.dropout || r.select_robust_to.scan_rate);
+  EXPECT_FALSE(r.conditions.any());  // a judge's conditions, not the training's
+  EXPECT_FALSE(trainingRecipeFromYaml(YAML::Load("training: {episodes: 30}"), "p.yaml").select_robust_to.any());
+  const auto error = [](const std::string& map) {
+    try
+    {
+      trainingRecipeFromYaml(YAML::Load("training: {select_robust_to: " + map + "}"), "p.yaml");
+    }
+    catch (const std::runtime_error& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("{scan_rate: 5}").find("scan_rate"), std::string::npos) << error("{scan_rate: 5}");
+  EXPECT_NE(error("{latency: 2}").find("latency"), std::string::npos) << error("{latency: 2}");
+  EXPECT_NE(error("{latncy: 0.1}").find("latncy"), std::string::npos) << error("{latncy: 0.1}");
 }
 
 TEST(TrainingRecipe, ConditionsAreHeldAsThePresetSaysWithTheirRangesAndNoOtherKey)

@@ -86,6 +86,28 @@ TEST(CheckpointChoice, AMarginLetsANearlyAsSafeTableWinOnBand)
   EXPECT_EQ(wf::chooseCheckpoint({ scored(100, 0, 0.5) }, 1.0), 0U);
 }
 
+TEST(CheckpointChoice, ASecondJudgeRanksTheCandidatesWithinTheMargin)
+{
+  std::vector<wf::CheckpointScore> scores{ scored(100, 10, 0.9), scored(200, 9, 0.5), scored(300, 9, 0.8),
+                                           scored(400, 7, 0.9) };
+  EXPECT_EQ(wf::withinMargin(scores, 0.0), (std::vector<std::size_t>{ 0 }));
+  EXPECT_EQ(wf::withinMargin(scores, 0.1), (std::vector<std::size_t>{ 0, 1, 2 }));
+  EXPECT_THROW(wf::chooseRobust(scores, 0.1), std::invalid_argument);  // none judged
+  scores[0].robust = figures(4, 0.3);
+  scores[1].robust = figures(8, 0.2);
+  scores[2].robust = figures(8, 0.4);
+  scores[3].robust = figures(10, 0.9);  // outside the margin: it does not compete
+  // 200 and 300 drive 8 under the second judge's conditions; 300 keeps more in band as first judged.
+  EXPECT_EQ(wf::chooseRobust(scores, 0.1), 2U);
+  scores[2].figures.band = 0.5;
+  EXPECT_EQ(wf::chooseRobust(scores, 0.1), 1U);  // a tie keeps the earlier
+  EXPECT_EQ(wf::chooseRobust(scores, 0.0), 0U);  // the safest alone
+  const std::string note = wf::selectionNote(scores[1], 4, 100, 100, 150.0, "w", 0.1, "100 ms latency");
+  EXPECT_NE(note.find("(of those within 10 % of the starts of the safest, the most crash-free with 100 ms latency: 8)"),
+            std::string::npos)
+      << note;
+}
+
 TEST(CheckpointChoice, RejectsNothingToChooseAndABadMargin)
 {
   EXPECT_THROW(wf::chooseCheckpoint({}, 0.0), std::invalid_argument);

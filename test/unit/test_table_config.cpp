@@ -154,6 +154,22 @@ TEST(FormatTwo, NothingIsInferredFromAbsenceAndUnknownKeysAreErrors)
             std::string::npos);
 }
 
+TEST(FormatTwo, ATableRecordsItsSelectionsSecondJudge)
+{
+  QTableFile f;
+  f.metadata.algorithm = "sarsa_lambda";
+  EXPECT_EQ(qTableToYaml(f).find("select_robust_to"), std::string::npos);
+  f.metadata.config.recipe.select_robust_to.latency = 0.1;
+  f.metadata.config.recipe.select_robust_to.accel_limits = true;
+  const std::string text = qTableToYaml(f);
+  EXPECT_NE(text.find("\n    select_robust_to:\n      latency: 0.1\n      accel_limits: true\n"), std::string::npos)
+      << text;
+  const FixedConditions back = qTableFromYaml(text, "t.yaml").metadata.config.recipe.select_robust_to;
+  ASSERT_TRUE(back.latency && back.accel_limits);
+  EXPECT_EQ(*back.latency, 0.1);
+  EXPECT_FALSE(qTableFromYaml(text, "t.yaml").metadata.config.recipe.conditions.any());
+}
+
 TEST(FormatTwo, ATableRecordsTheConditionsItWasTrainedUnderAndOneWithoutThemReadsAsBefore)
 {
   QTableFile f;

@@ -242,6 +242,29 @@ protected:
   std::vector<std::string> log_;
 };
 
+TEST_F(TrainingRunFiles, ASecondJudgeDrivesTheCandidatesWithinTheMarginUnderItsConditions)
+{
+  wf::TrainingPlan p = plan(6, 2);
+  p.select_margin = 1.0;  // every candidate competes
+  p.select_robust_to.latency = 0.1;
+  p.select_robust_to.accel_limits = true;
+  EXPECT_EQ(wf::describeConditions(p.select_robust_to), "100 ms latency and the acceleration limits");
+  wf::TrainingRun run(p, output(false), *agent_, metadata_, ip_, 0,
+                      [this](const std::string& line) { log_.push_back(line); });
+  wf::InProcessEpisodes source({ world_ }, ip_, agent_, wf::StartSelector::Mode::kCycle, 1);
+  run.train(source, [](const wf::EpisodeSummary&) {});
+  run.writeLastTable();
+  const wf::QTableFile chosen = run.choose();
+  // 3 checkpoints, their mean and vote, all within a margin of 1, all driven again.
+  EXPECT_EQ(lines(dir_ / "selection_robust.csv").size(), 6u);
+  EXPECT_EQ(log_.size(), 10u);
+  EXPECT_NE(log_.back().find("selection: with 100 ms latency and the acceleration limits, the "), std::string::npos)
+      << log_.back();
+  EXPECT_NE(chosen.metadata.selection.find("the most crash-free with 100 ms latency and the acceleration limits: "),
+            std::string::npos)
+      << chosen.metadata.selection;
+}
+
 TEST_F(TrainingRunFiles, ARunThatSelectsKeepsItsCheckpointsTheLastTableAndTheChoice)
 {
   wf::TrainingRun run(plan(6, 2), output(false), *agent_, metadata_, ip_, 0,

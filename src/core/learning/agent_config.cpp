@@ -192,7 +192,17 @@ TrainingRecipe trainingRecipeFrom(YamlMap training)
   {
     r.conditions = conditionsFrom(training.subMap("conditions"));
   }
-  training.finish("episodes, select_every, select_margin, world, select_worlds, randomise, conditions");
+  if (training.has("select_robust_to"))
+  {
+    YamlMap robust = training.subMap("select_robust_to");
+    if (robust.has("scan_rate"))
+    {
+      robust.fail("scan_rate", "is not a condition the selection can judge under (latency, accel_limits, dropout)");
+    }
+    r.select_robust_to = conditionsFrom(robust);
+  }
+  training.finish("episodes, select_every, select_margin, world, select_worlds, randomise, conditions, "
+                  "select_robust_to");
   return r;
 }
 

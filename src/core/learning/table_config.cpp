@@ -228,26 +228,32 @@ YAML::Node tableConfigToYaml(const TableConfig& config, const std::string& algor
   training["randomise"] = randomise;
   // The conditions held (as in a preset); only when some are, so a table trained with none held
   // reads as it did before they were recorded.
-  if (r.conditions.any())
+  // The same for the selection's second judge.
+  for (const auto& [key, held] : { std::make_pair("conditions", &r.conditions),
+                                   std::make_pair("select_robust_to", &r.select_robust_to) })
   {
+    if (!held->any())
+    {
+      continue;
+    }
     YAML::Node conditions(YAML::NodeType::Map);
-    if (r.conditions.latency)
+    if (held->latency)
     {
-      conditions["latency"] = formatDouble(*r.conditions.latency);
+      conditions["latency"] = formatDouble(*held->latency);
     }
-    if (r.conditions.accel_limits)
+    if (held->accel_limits)
     {
-      conditions["accel_limits"] = *r.conditions.accel_limits;
+      conditions["accel_limits"] = *held->accel_limits;
     }
-    if (r.conditions.dropout)
+    if (held->dropout)
     {
-      conditions["dropout"] = formatDouble(*r.conditions.dropout);
+      conditions["dropout"] = formatDouble(*held->dropout);
     }
-    if (r.conditions.scan_rate)
+    if (held->scan_rate)
     {
-      conditions["scan_rate"] = formatDouble(*r.conditions.scan_rate);
+      conditions["scan_rate"] = formatDouble(*held->scan_rate);
     }
-    training["conditions"] = conditions;
+    training[key] = conditions;
   }
   root["training"] = training;
   root["scan_rate"] = formatDouble(config.scan_rate);

@@ -303,6 +303,7 @@ QTableMetadata LearnerSetup::metadata(int episodes_done) const
   md.config.recipe.world = settings_.world;
   md.config.recipe.select_worlds = settings_.select_worlds;
   md.config.recipe.conditions = plan_.conditions;
+  md.config.recipe.select_robust_to = plan_.select_robust_to;
   // A held condition is not drawn (resolveConditions: the simulator holds it).
   md.config.recipe.randomise = plan_.conditions.undrawn(md.config.recipe.randomise);
   md.config.scan_rate = settings_.scan_rate;
