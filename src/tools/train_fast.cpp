@@ -96,7 +96,7 @@ const char* const kUsage =
     "  --select-seconds S       simulated seconds of each selection run (default 150)\n"
     "  --select-margin M        a share of the selection starts (0..1): every checkpoint at most M x starts\n"
     "                           short of the most crash-free one competes, the most time in band wins\n"
-    "                           (default: the preset's training.select_margin, the default preset's 0; else\n"
+    "                           (default: the preset's training.select_margin, the default preset's 0.01; else\n"
     "                           0.03; 0: the most crash-free wins)\n"
     "  --controller NAME        what --eval drives: table (the trained or --table table, default), pd (the\n"
     "                           PD baseline), pd_actions (the PD's turn rate snapped to the nearest of the\n"
