@@ -142,6 +142,15 @@ class BadScans(unittest.TestCase):
                 train.cond.wait(0.1)
         self.assertGreater(train.resets, 0, "the training learner never asked for a reset")
         rospy.sleep(0.2)
+        # A node that has waited for scans may have sent a stop of its own just now (never driving
+        # blind): good scans until one is answered by driving, so that each answer below is the
+        # answer to its scan (a loaded machine made the first one the stop).
+        for n in nodes:
+            for _ in range(10):
+                warm = n.answer(good_scan())
+                if warm is not None and abs(warm.linear.x - 0.2) < 1e-3:
+                    break
+            self.assertIsNotNone(warm, "%s: no answer to a good scan" % n.ns)
         for n in nodes:
             for name, scan in BAD_SCANS.items():
                 before = n.answer(good_scan())
