@@ -170,6 +170,9 @@ public:
   }
 
 private:
+  // Greedy runs of `file` from every start of the worlds in simulators with `config`.
+  SuiteFigures drive(const QTableFile& file, const InProcessConfig& config);
+
   std::vector<World> worlds_;
   InProcessConfig config_;
   double seconds_;
@@ -177,7 +180,6 @@ private:
   std::shared_ptr<Agent> greedy_;
   std::vector<CheckpointScore> scores_;
   std::vector<QTableFile> tables_;  // one per score (a 180-state table is 7 KB)
-  std::size_t checkpoints_ = 0;     // how many of them are checkpoints (the first ones)
   std::size_t best_ = 0;
 };
 

@@ -21,9 +21,7 @@ std::size_t chooseCheckpoint(const std::vector<CheckpointScore>& scores, double 
 {
   if (scores.empty())
     throw std::invalid_argument("no checkpoint to choose from");
-  if (!(margin >= 0.0 && margin <= 1.0))
-    throw std::invalid_argument("the checkpoint selection margin must be between 0 and 1");
-  std::size_t best = scores.size();
+  std::size_t best = scores.size();  // withinMargin rejects a margin outside [0, 1]
   for (const std::size_t i : withinMargin(scores, margin))
     if (best == scores.size() || scores[i].figures.band > scores[best].figures.band)
       best = i;
@@ -189,20 +187,24 @@ int CheckpointSelector::startCount() const
   return n;
 }
 
-const CheckpointScore& CheckpointSelector::score(int episode, const QTableFile& file)
+SuiteFigures CheckpointSelector::drive(const QTableFile& file, const InProcessConfig& config)
 {
   greedy_->setTable(file);
   const InProcessTrainer::Controller controller = greedyTableController(*greedy_);
   std::vector<StartOutcome> outcomes;
   for (const World& w : worlds_)
     for (const Start& s : w.starts)
-      outcomes.push_back(driveFromStart(w, s.name, config_, greedy_, seconds_, controller));
+      outcomes.push_back(driveFromStart(w, s.name, config, greedy_, seconds_, controller));
+  return summarize(outcomes);
+}
+
+const CheckpointScore& CheckpointSelector::score(int episode, const QTableFile& file)
+{
   CheckpointScore score;
   score.episode = episode;
-  score.figures = summarize(outcomes);
+  score.figures = drive(file, config_);
   scores_.push_back(score);
   tables_.push_back(file);
-  checkpoints_ = tables_.size();
   best_ = chooseCheckpoint(scores_, margin_);
   return scores_.back();
 }
@@ -211,34 +213,26 @@ std::vector<std::size_t> CheckpointSelector::judgeRobustness(const InProcessConf
 {
   const std::vector<std::size_t> candidates = withinMargin(scores_, margin_);
   for (const std::size_t i : candidates)
-  {
-    greedy_->setTable(tables_[i]);
-    const InProcessTrainer::Controller controller = greedyTableController(*greedy_);
-    std::vector<StartOutcome> outcomes;
-    for (const World& w : worlds_)
-      for (const Start& s : w.starts)
-        outcomes.push_back(driveFromStart(w, s.name, robust, greedy_, seconds_, controller));
-    scores_[i].robust = summarize(outcomes);
-  }
+    scores_[i].robust = drive(tables_[i], robust);
   best_ = chooseRobust(scores_, margin_);
   return candidates;
 }
 
 std::vector<CheckpointScore> CheckpointSelector::scoreCombinations()
 {
-  if (checkpoints_ < 2 || checkpoints_ != tables_.size())
+  const bool combined =
+      std::any_of(scores_.begin(), scores_.end(), [](const CheckpointScore& c) { return c.kind != "checkpoint"; });
+  if (combined || scores_.size() < 2)
     throw std::logic_error("the checkpoints are combined once, after at least two are scored");
   const std::vector<QTableFile> checkpoints(tables_.begin(), tables_.end());
   std::vector<CheckpointScore> out;
   for (const char* kind : { "mean", "vote" })
   {
     const int episode = scores_.back().episode;
-    CheckpointScore scored = score(episode, combineCheckpoints(checkpoints, kind));
+    score(episode, combineCheckpoints(checkpoints, kind));
     scores_.back().kind = kind;
-    scored.kind = kind;
-    out.push_back(scored);
+    out.push_back(scores_.back());
   }
-  checkpoints_ = checkpoints.size();
   return out;
 }
 
