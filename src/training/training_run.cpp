@@ -63,6 +63,21 @@ void resolveConditions(const TrainingRecipe& recipe, const TrainingAsk& ask, Tra
   }
 }
 
+namespace
+{
+using CsvFile = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
+
+// A selection score file at `path`, its header written.
+CsvFile selectionCsv(const std::string& path)
+{
+  CsvFile csv(std::fopen(path.c_str(), "w"), &std::fclose);
+  if (!csv)
+    throw std::runtime_error("cannot write " + path);
+  std::fputs(selectionCsvHeader(), csv.get());
+  return csv;
+}
+}  // namespace
+
 std::string describeConditions(const FixedConditions& c)
 {
   std::vector<std::string> parts;
@@ -335,11 +350,7 @@ QTableFile TrainingRun::choose()
   try
   {
     CheckpointSelector selector(select_worlds_, judge_, agent_.config(), plan_.select_seconds, plan_.select_margin);
-    const std::string csv_path = outPath("selection.csv");
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> csv(std::fopen(csv_path.c_str(), "w"), &std::fclose);
-    if (!csv)
-      throw std::runtime_error("cannot write " + csv_path);
-    std::fputs(selectionCsvHeader(), csv.get());
+    const CsvFile csv = selectionCsv(outPath("selection.csv"));
     const int count = SelectionSchedule::count(schedule_.every, schedule_.from, plan_.episodes);
     int k = 0;
     const auto started = std::chrono::steady_clock::now();
@@ -385,11 +396,7 @@ QTableFile TrainingRun::choose()
       InProcessConfig robust = judge_;
       setRealism(robust, c.latency.value_or(judge_.sim.latency), c.accel_limits.value_or(judge_.sim.accel_limits),
                  c.dropout.value_or(judge_.sim.lds.dropout));
-      const std::string robust_path = outPath("selection_robust.csv");
-      std::unique_ptr<std::FILE, int (*)(std::FILE*)> rcsv(std::fopen(robust_path.c_str(), "w"), &std::fclose);
-      if (!rcsv)
-        throw std::runtime_error("cannot write " + robust_path);
-      std::fputs(selectionCsvHeader(), rcsv.get());
+      const CsvFile rcsv = selectionCsv(outPath("selection_robust.csv"));
       for (const std::size_t i : selector.judgeRobustness(robust))
       {
         CheckpointScore row = selector.scores()[i];
