@@ -366,12 +366,17 @@ QTableFile TrainingRun::choose()
       const SuiteFigures& f = c.figures;
       std::fputs(selectionCsvRow(c).c_str(), csv.get());
       std::fflush(csv.get());
-      // Every checkpoint costs the same (the same starts for the same seconds): the time left is linear.
+      // Every drive costs about the same (the same starts for the same seconds): the time left is
+      // linear in the drives left. Those are the checkpoints to come, the mean and the vote and, with
+      // a second judge, the candidates within the margin, as many as are within it so far.
       const double so_far = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      std::size_t left = static_cast<std::size_t>(count + 2 - k);
+      if (plan_.select_robust_to.any())
+        left += withinMargin(selector.scores(), plan_.select_margin).size();
       std::ostringstream line;
       line << "selection: checkpoint " << k << " of " << count << " (episode " << episode << "): " << f.crash_free
            << " of " << f.starts << " starts crash-free, " << 100.0 * f.band << " % in band; "
-           << formatDuration(so_far) << " so far, ETA " << formatDuration(so_far / k * (count + 2 - k));
+           << formatDuration(so_far) << " so far, ETA " << formatDuration(so_far / k * static_cast<double>(left));
       log_(line.str());
     }
     // The checkpoints' mean and vote (combineCheckpoints) compete with them.
@@ -397,6 +402,14 @@ QTableFile TrainingRun::choose()
       setRealism(robust, c.latency.value_or(judge_.sim.latency), c.accel_limits.value_or(judge_.sim.accel_limits),
                  c.dropout.value_or(judge_.sim.lds.dropout));
       const CsvFile rcsv = selectionCsv(outPath("selection_robust.csv"));
+      const std::size_t candidates = withinMargin(selector.scores(), plan_.select_margin).size();
+      const double so_far = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      std::ostringstream intro;
+      intro << "selection: " << candidates << (candidates == 1 ? " candidate" : " candidates")
+            << " within the margin driven again with " << robust_label << "; " << formatDuration(so_far)
+            << " so far, ETA "
+            << formatDuration(so_far / static_cast<double>(selector.scores().size()) * static_cast<double>(candidates));
+      log_(intro.str());
       for (const std::size_t i : selector.judgeRobustness(robust))
       {
         CheckpointScore row = selector.scores()[i];

@@ -257,7 +257,14 @@ TEST_F(TrainingRunFiles, ASecondJudgeDrivesTheCandidatesWithinTheMarginUnderItsC
   const wf::QTableFile chosen = run.choose();
   // 3 checkpoints, their mean and vote, all within a margin of 1, all driven again.
   EXPECT_EQ(lines(dir_ / "selection_robust.csv").size(), 6u);
-  EXPECT_EQ(log_.size(), 10u);
+  // 3 checkpoint lines, 2 for the mean and the vote, one announcing the second judge, 5 of it.
+  ASSERT_EQ(log_.size(), 11u);
+  EXPECT_EQ(log_[5].rfind("selection: 5 candidates within the margin driven again with 100 ms latency and the "
+                          "acceleration limits; ",
+                          0),
+            0u)
+      << log_[5];
+  EXPECT_NE(log_[5].find(" so far, ETA "), std::string::npos) << log_[5];
   EXPECT_NE(log_.back().find("selection: with 100 ms latency and the acceleration limits, the "), std::string::npos)
       << log_.back();
   EXPECT_NE(chosen.metadata.selection.find("the most crash-free with 100 ms latency and the acceleration limits: "),
