@@ -436,7 +436,8 @@ if(CATKIN_ENABLE_TESTING)
 
   # One gtest per core class; the ones reading config/ get the source directory.
   foreach(t state_space actions reward exploration q_table episode_tracker watched_states agent
-            agent_config hand_table episode_log start_selector training_eta yaml_reader table_config)
+            agent_config hand_table episode_log start_selector training_eta yaml_reader table_config
+            parallel_for)
     catkin_add_gtest(test_${t} test/unit/test_${t}.cpp)
     target_link_libraries(test_${t} wallfollow_rl_core gtest_main)
     target_compile_definitions(test_${t} PRIVATE WALLFOLLOW_RL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -130,9 +130,10 @@ public:
   // Greedy runs of `seconds` from every start of `worlds`, in simulators with `config`, with the
   // state space and actions of `agent_config`; the best is chosen by chooseCheckpoint with
   // `margin`. Throws std::invalid_argument without a world or a start, for seconds <= 0 or a
-  // margin outside [0, 1].
+  // margin outside [0, 1]. The starts of a drive run on up to `threads` threads (parallelFor); the
+  // scores, and so the choice, are the same for any count.
   CheckpointSelector(std::vector<World> worlds, const InProcessConfig& config, const AgentConfig& agent_config,
-                     double seconds, double margin = 0.0);
+                     double seconds, double margin = 0.0, int threads = 1);
 
   // Scores `file` (the table after `episode`) and keeps it.
   const CheckpointScore& score(int episode, const QTableFile& file);
@@ -177,6 +178,7 @@ private:
   InProcessConfig config_;
   double seconds_;
   double margin_;
+  int threads_;
   std::shared_ptr<Agent> greedy_;
   std::vector<CheckpointScore> scores_;
   std::vector<QTableFile> tables_;  // one per score (a 180-state table is 7 KB)

@@ -127,6 +127,9 @@ struct TrainingOutput
   // This run continues out/checkpoint.yaml: episodes.csv keeps its rows through the checkpoint's
   // episode (the later ones run again) and is appended to.
   bool resume = false;
+  // Threads that drive the selection's starts side by side (CheckpointSelector); the choice is the
+  // same for any count.
+  int select_threads = 1;
 };
 
 class TrainingRun

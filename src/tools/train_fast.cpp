@@ -18,6 +18,7 @@
 #include "wallfollow_rl/q_table_file.hpp"
 #include "wallfollow_rl/experiment_setup.hpp"
 #include "wallfollow_rl/output_lock.hpp"
+#include "wallfollow_rl/parallel_for.hpp"
 #include "wallfollow_rl/q_table.hpp"
 #include "tool_args.hpp"
 #include "wallfollow_rl/training_eta.hpp"
@@ -104,6 +105,8 @@ const char* const kUsage =
     "                           hand (the hand-written 60-state table); with pd, pd_actions or hand,\n"
     "                           --episodes 0 needs no --table\n"
     "  --eval-start NAME        evaluate only from this start (of each --eval-world that has it)\n"
+    "  --threads N              threads that drive the selection's starts side by side (default: every\n"
+    "                           core; the choice is the same for any N; 1 when several runs share the cores)\n"
     "  --quiet                  no progress line\n";
 
 struct Options
@@ -124,6 +127,7 @@ struct Options
   std::string out;
   double eval_seconds = 0.0;
   bool quiet = false;
+  int threads = wf::defaultThreads();
   std::string table;
   std::string trajectory;
   double initial_q = 0.0;
@@ -202,6 +206,12 @@ Options parseOptions(int argc, char** argv)
       o.eval_seconds = parseDouble(flag, value());
     else if (flag == "--quiet")
       o.quiet = true;
+    else if (flag == "--threads")
+    {
+      o.threads = parseInt(flag, value());
+      if (o.threads < 1)
+        throw std::invalid_argument("--threads must be at least 1");
+    }
     else if (flag == "--table")
       o.table = value();
     else if (flag == "--trajectory")
@@ -388,6 +398,7 @@ int run(Options o)
   output.out = o.out;
   output.worlds_dir = pkg + "/worlds";
   output.select_worlds_name = "--select-worlds";
+  output.select_threads = o.threads;
   // Selection, lap checks and --eval judge under fixed conditions (ip); only training draws them.
   wf::TrainingRun training(plan, output, *agent, md, ip, 0, [&o](const std::string& line) {
     if (!o.quiet)

@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "wallfollow_rl/parallel_for.hpp"
+
 namespace wallfollow_rl
 {
 
@@ -165,8 +167,9 @@ std::string selectionNote(const CheckpointScore& best, std::size_t checkpoints, 
 }
 
 CheckpointSelector::CheckpointSelector(std::vector<World> worlds, const InProcessConfig& config,
-                                       const AgentConfig& agent_config, double seconds, double margin)
-  : worlds_(std::move(worlds)), config_(config), seconds_(seconds), margin_(margin)
+                                       const AgentConfig& agent_config, double seconds, double margin,
+                                       int threads)
+  : worlds_(std::move(worlds)), config_(config), seconds_(seconds), margin_(margin), threads_(threads)
 {
   if (!(margin_ >= 0.0 && margin_ <= 1.0))
     throw std::invalid_argument("the checkpoint selection margin must be between 0 and 1");
@@ -191,10 +194,16 @@ SuiteFigures CheckpointSelector::drive(const QTableFile& file, const InProcessCo
 {
   greedy_->setTable(file);
   const InProcessTrainer::Controller controller = greedyTableController(*greedy_);
-  std::vector<StartOutcome> outcomes;
+  // Every start drives in simulators of its own and reads the table and the controller only, so the
+  // starts can run side by side; summarize adds the outcomes up in the starts' order.
+  std::vector<std::pair<const World*, const Start*>> starts;
   for (const World& w : worlds_)
     for (const Start& s : w.starts)
-      outcomes.push_back(driveFromStart(w, s.name, config, greedy_, seconds_, controller));
+      starts.emplace_back(&w, &s);
+  std::vector<StartOutcome> outcomes(starts.size());
+  parallelFor(starts.size(), threads_, [&](std::size_t i) {
+    outcomes[i] = driveFromStart(*starts[i].first, starts[i].second->name, config, greedy_, seconds_, controller);
+  });
   return summarize(outcomes);
 }
 

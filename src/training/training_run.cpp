@@ -349,7 +349,8 @@ QTableFile TrainingRun::choose()
     return agent_.tableFile(metadataAt(episodes_done_));
   try
   {
-    CheckpointSelector selector(select_worlds_, judge_, agent_.config(), plan_.select_seconds, plan_.select_margin);
+    CheckpointSelector selector(select_worlds_, judge_, agent_.config(), plan_.select_seconds, plan_.select_margin,
+                                output_.select_threads);
     const CsvFile csv = selectionCsv(outPath("selection.csv"));
     const int count = SelectionSchedule::count(schedule_.every, schedule_.from, plan_.episodes);
     int k = 0;

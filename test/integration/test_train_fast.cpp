@@ -92,6 +92,13 @@ TEST_F(TrainFast, ScanRateSetsTheControlPeriod)
       << readFile(dir_ / "out.txt");
 }
 
+TEST_F(TrainFast, ABadThreadCountIsRejected)
+{
+  EXPECT_EQ(run("--episodes 5 --threads 0"), 2);
+  EXPECT_NE(readFile(dir_ / "out.txt").find("--threads must be at least 1"), std::string::npos)
+      << readFile(dir_ / "out.txt");
+}
+
 TEST_F(TrainFast, BadLapCheckOptionsAreRejected)
 {
   EXPECT_EQ(run("--episodes 5 --lap-check-every -1"), 2);

@@ -239,6 +239,37 @@ TEST_F(Selection, KeepsTheTableThatDrivesWithoutACollision)
   EXPECT_EQ(wf::selectionCsvRow(combined[0]).find(",mean\n") != std::string::npos, true);
 }
 
+TEST_F(Selection, ThreadsDriveTheStartsSideBySideToTheSameScores)
+{
+  // Two worlds, so that the starts of one drive are split across worlds and threads; the hand table
+  // and one that crashes, so that some starts end early and the threads' shares differ.
+  const wf::World inside = wf::loadWorld(std::string(WORLDS_DIR) + "/inside_corner.yaml");
+  const wf::QTableFile hand = wf::handWrittenTable("test");
+  std::vector<std::vector<wf::CheckpointScore>> runs;
+  for (const int threads : { 1, 2, 3, 16 })
+  {
+    wf::CheckpointSelector s({ world_, inside }, wf::inProcessConfig(5, true), wf::AgentConfig(), 30.0, 0.0, threads);
+    s.score(100, hand);
+    s.score(200, alwaysStraight());
+    runs.push_back(s.scores());
+  }
+  for (std::size_t r = 1; r < runs.size(); ++r)
+  {
+    for (std::size_t i = 0; i < runs[0].size(); ++i)
+    {
+      const wf::SuiteFigures& a = runs[0][i].figures;
+      const wf::SuiteFigures& b = runs[r][i].figures;
+      EXPECT_EQ(a.starts, b.starts);
+      EXPECT_EQ(a.crash_free, b.crash_free);
+      EXPECT_EQ(a.laps, b.laps);
+      // Bit for bit: the outcomes are added up in the starts' order, whoever drove them.
+      EXPECT_EQ(a.band, b.band) << "run " << r << " score " << i;
+      EXPECT_EQ(a.error, b.error) << "run " << r << " score " << i;
+    }
+  }
+  EXPECT_GT(runs[0][0].figures.crash_free, runs[0][1].figures.crash_free);
+}
+
 TEST_F(Selection, RejectsWhatCannotBeScored)
 {
   EXPECT_THROW(wf::CheckpointSelector({}, wf::inProcessConfig(1, true), wf::AgentConfig(), 30.0),

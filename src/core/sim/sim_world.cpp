@@ -22,10 +22,16 @@ constexpr double kWallHeight = 0.5;   // m: taller than the robot, so every over
 constexpr double kContactErp = 0.2;   // share of a penetration ODE removes per substep
 constexpr double kContactCell = 1.0;  // m: cells of the contact candidates' grid (the robot spans ~0.4 m)
 
+// ODE once per process, and its data once per thread that builds a simulator (the checkpoint
+// selection drives its starts on several threads, each start in a SimWorld of its own; ODE asks
+// every thread that calls it to allocate its data first).
 void initOdeOnce()
 {
   static std::once_flag flag;
   std::call_once(flag, [] { dInitODE2(0); });
+  thread_local const bool allocated = dAllocateODEDataForThread(dAllocateMaskAll) != 0;
+  if (!allocated)
+    throw std::runtime_error("ODE could not allocate its data for this thread");
 }
 
 double clampAbs(double v, double limit)
@@ -98,6 +104,10 @@ struct SimWorld::Ode
   };
 
   dWorldID world = nullptr;
+  // The world's own (self-threaded: in the calling thread) stepping implementation. Without one,
+  // every world steps through ODE's one default implementation, which two threads stepping their
+  // worlds at once corrupt (an ODE internal error, then abort).
+  dThreadingImplementationID threading = nullptr;
   // The static geoms, walls then circles (index = nameOf's), outside any ODE space: a space's
   // collide2 tests every geom it holds, so the candidates near the robot come from `grid` instead.
   std::vector<dGeomID> geoms;
@@ -202,6 +212,8 @@ struct SimWorld::Ode
       dJointGroupDestroy(contact_group);
     if (world)
       dWorldDestroy(world);
+    if (threading)
+      dThreadingFreeImplementation(threading);
   }
 };
 
@@ -259,6 +271,10 @@ SimWorld::SimWorld(const World& world, SimConfig config)
   initOdeOnce();
   Ode& o = *ode_;
   o.world = dWorldCreate();
+  o.threading = dThreadingAllocateSelfThreadedImplementation();
+  if (!o.threading)
+    throw std::runtime_error("ODE could not allocate a stepping implementation");
+  dWorldSetStepThreadingImplementation(o.world, dThreadingImplementationGetFunctions(o.threading), o.threading);
   dWorldSetGravity(o.world, 0, 0, 0);
   dWorldSetERP(o.world, kContactErp);
   dWorldSetAutoDisableFlag(o.world, 0);

@@ -5,6 +5,7 @@
 
 #include "wallfollow_rl/agent_config.hpp"
 #include "wallfollow_rl/in_process_trainer.hpp"
+#include "wallfollow_rl/parallel_for.hpp"
 #include "wallfollow_rl/q_table_file.hpp"
 #include "wallfollow_rl/plugin_strategy_loader.hpp"
 #include "wallfollow_rl/q_table.hpp"
@@ -175,6 +176,8 @@ bool LearnerSetup::setUpTraining(const YAML::Node& root, ExperimentRequest reque
     output.checkpoint_every = settings_.checkpoint_every;
     output.resumable = true;
     output.resume = settings_.resume;
+    // The selection's starts on every core: the simulator waits for the learner meanwhile.
+    output.select_threads = defaultThreads();
     // The selection judges every checkpoint under the simulator's fixed conditions, never its
     // randomisation.
     InProcessConfig judge = inProcessConfig(simSeed(), settings_.noise, settings_.scan_rate);
