@@ -68,6 +68,7 @@ set(SIM_CORE_SOURCES
   src/core/sim/world_yaml.cpp
   src/core/sim/ray_caster.cpp
   src/core/sim/ray_caster_grid.cpp
+  src/core/sim/ray_caster_view.cpp
   src/core/sim/uniform_grid.cpp
   src/core/sim/lds_model.cpp
   src/core/sim/sim_world.cpp

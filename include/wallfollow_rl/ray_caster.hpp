@@ -5,13 +5,24 @@
 // division. A circle is swept the same way over the beams its angular radius covers, each meeting it
 // at the nearer root of the ray-circle quadratic.
 //
-// A uniform grid (uniform_grid.hpp) keeps the cost flat in the world's size (a world of up to 64
-// edges, a circle counting as 4, has none: sweeping everything is cheaper there, as in paper.yaml):
-// cast() visits the cells in rings of growing distance around the origin, skips a cell or an edge
-// when every beam that could reach it already has a hit nearer than it, and stops when every beam's
-// hit is nearer than the next ring or the ring lies beyond max_range (bench/README.md). The nearest hit of a beam is a minimum over the
-// items it can meet, so visiting fewer of them gives the same double, bit for bit: cast() equals
-// castExhaustive() exactly (test_ray_caster checks it on random poses in random large worlds).
+// A world of up to 64 edges (a circle counting as 4) sweeps everything: cheaper there than any
+// index (paper.yaml). Larger worlds keep the cost near that of their visible scene in two ways
+// (bench/README.md, "Cost against world size"):
+// - Per cell of a fine grid (ray_caster_view.cpp), built on the first cast from the cell, a
+//   potentially visible set: the edges and circles that can be the nearest hit of a beam from some
+//   origin in the cell within max_range. Every other candidate is within range of no point of the
+//   cell, faces away from all of it, or lies in the shadow of one wall (shrunk by a margin) from
+//   all four of the cell's corners, which puts it in that wall's shadow from every point of the
+//   cell (the viewpoints that see a point behind one convex occluder form a convex set). The cast
+//   then sweeps that list. Origins off that grid, within 1 mm of a wall, or casts beyond
+//   kViewMaxRange (or unlimited) use the ring cast instead.
+// - The ring cast: a uniform grid (uniform_grid.hpp) visited in rings of growing distance around
+//   the origin; a cell or an edge is skipped when every beam that could reach it already has a hit
+//   nearer than it; it stops when every beam's hit is nearer than the next ring or the ring lies
+//   beyond max_range.
+// The nearest hit of a beam is a minimum over the items it can meet, so sweeping any superset of
+// the items that can be nearest gives the same double, bit for bit: cast() equals castExhaustive()
+// exactly (test_ray_caster checks it on random poses in random large worlds).
 #pragma once
 
 #include <cstddef>
@@ -40,7 +51,8 @@ public:
   // Distance (m) from `origin` along each beam (beam i at origin.yaw + angle_min + i * increment)
   // to the nearest wall or circle, or +inf when nothing is hit within `max_range`. An origin inside a
   // wall or a circle gives 0 for every beam. `ranges` is resized to the beam count. Not for
-  // concurrent calls on one caster (it marks the items it visited): one caster per thread.
+  // concurrent calls on one caster (it marks the items it visited and builds the cells' visible
+  // sets on first use, both in mutable members): one caster per thread.
   void cast(const Pose2D& origin, double max_range, std::vector<double>& ranges) const;
   // The same result from every edge and circle of the world, without the grid: the reference cast()
   // must match bit for bit (tests, bench_scan).
@@ -83,6 +95,36 @@ private:
   bool circleIsHidden(const Circle& c, const Pose2D& origin, const std::vector<double>& ranges) const;
   void visitCell(long i, long j, const Pose2D& origin, const Vec2& turn, double max_range,
                  std::vector<double>& ranges) const;
+  // The ring cast over grid_ (ray_caster_grid.cpp).
+  void castRings(const Pose2D& origin, double max_range, std::vector<double>& ranges) const;
+  // The cast from the origin's cell's visible set (ray_caster_view.cpp); false when it cannot
+  // answer (off the view grid, max_range beyond kViewMaxRange, the origin within kNearWall of a
+  // wall) and `ranges` is left for the ring cast.
+  bool castFromView(const Pose2D& origin, double max_range, std::vector<double>& ranges) const;
+  // Builds view cell (i, j)'s lists for casts up to `range` m.
+  void buildView(long i, long j, double range) const;
+
+  // A wall in its own frame: the same cosine, sine and half sizes as Wall::contains computes, so
+  // containment decides as there.
+  struct WallFrame
+  {
+    double cx;
+    double cy;
+    double c;
+    double s;
+    double hx;
+    double hy;
+  };
+  struct ViewCell
+  {
+    double range = -1.0;  // the max_range its lists hold (< 0: not built yet)
+    std::uint32_t edges = 0;  // into view_edges_
+    std::uint32_t edge_count = 0;
+    std::uint32_t circles = 0;  // into view_circles_
+    std::uint32_t circle_count = 0;
+    std::uint32_t solids = 0;  // into view_solids_
+    std::uint32_t solid_count = 0;
+  };
 
   BeamLayout layout_;
   std::vector<Edge> edges_;
@@ -100,6 +142,17 @@ private:
   mutable std::uint32_t cast_count_ = 0;
   // Per block of beams, a value no smaller than their largest range in the current cast.
   mutable std::vector<double> block_max_;
+  std::vector<WallFrame> frames_;
+  // The view grid: geometry only (no items), cells of about kViewCell m.
+  UniformGrid view_grid_;
+  // Per view cell (j * nx + i), built lazily by the cast (hence mutable): its potentially visible
+  // edges (copied, so the sweep reads them in a row), circles, and the walls (w) and circles
+  // (walls_.size() + c) that may contain or nearly touch an origin in it. A rebuild for a longer
+  // range appends new lists and leaves the old ones unused.
+  mutable std::vector<ViewCell> views_;
+  mutable std::vector<Edge> view_edges_;
+  mutable std::vector<std::uint32_t> view_circles_;
+  mutable std::vector<std::uint32_t> view_solids_;
   // Beam directions relative to the sensor heading; rotated by the heading once per cast.
   std::vector<double> cos_;
   std::vector<double> sin_;

@@ -1,5 +1,5 @@
 // RayCaster (ray_caster.hpp): construction, the exhaustive cast and the sweeps of one edge or circle;
-// the grid traversal is in ray_caster_grid.cpp.
+// the grid traversal is in ray_caster_grid.cpp, the view cells' visible sets in ray_caster_view.cpp.
 #include "wallfollow_rl/ray_caster.hpp"
 
 #include <algorithm>
@@ -107,6 +107,12 @@ RayCaster::RayCaster(const World& world, BeamLayout layout)
       }
     }
   }
+  for (const Wall& w : walls_)
+  {
+    frames_.push_back({ w.center.x, w.center.y, std::cos(w.yaw), std::sin(w.yaw), 0.5 * w.size.x, 0.5 * w.size.y });
+  }
+  view_grid_ = UniformGrid(all, kViewCell);
+  views_.assign(static_cast<std::size_t>(view_grid_.nx() * view_grid_.ny()), ViewCell{});
   visited_.assign(boxes.size(), 0);
   block_max_.assign((layout_.count + kBlock - 1) / kBlock, std::numeric_limits<double>::infinity());
 }

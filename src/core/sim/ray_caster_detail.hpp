@@ -35,6 +35,20 @@ constexpr std::size_t kExhaustiveEdges = 64;
 constexpr double kCellTestDistance = 1.0;
 // Beams per block of windowWithin's running maxima.
 constexpr std::size_t kBlock = 8;
+// The view grid's cells (m): small enough that a cell rarely sees both sides of a wall, large
+// enough that a robot's cast reuses a cell's lists for many steps.
+constexpr double kViewCell = 0.5;
+// Casts up to this range (m) use the view cells; beyond it the lists grow long and take long to
+// build, and the ring cast's early stop does better.
+constexpr double kViewMaxRange = 10.0;
+// An occluding wall is shrunk by this much (m) each side: what lies behind the shrunk wall is
+// behind the wall's facing edge by at least this, far beyond any rounding of a hit distance.
+constexpr double kOccluderShrink = 1e-4;
+// An origin within this (m) of a wall takes the ring cast: from there a facing edge can be too
+// close to grazing for the shrink's argument (the edge's line within kMinLineDistance).
+constexpr double kNearWall = 1e-3;
+// A range cull keeps what is within this (m) beyond max_range: more than a hit's rounding.
+constexpr double kRangeMargin = 1e-6;
 
 inline double wrapTwoPi(double a)
 {

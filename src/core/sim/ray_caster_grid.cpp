@@ -1,5 +1,6 @@
-// The grid traversal of RayCaster::cast (ray_caster.hpp): rings of cells around the origin, cells and
-// edges skipped when every beam towards them already has a nearer hit.
+// The grid traversal of RayCaster::cast (ray_caster.hpp): the choice between the exhaustive sweep,
+// the origin cell's visible set (ray_caster_view.cpp) and the rings of cells around the origin,
+// cells and edges skipped when every beam towards them already has a nearer hit.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -28,6 +29,14 @@ void RayCaster::cast(const Pose2D& origin, double max_range, std::vector<double>
     castExhaustive(origin, max_range, ranges);
     return;
   }
+  if (!castFromView(origin, max_range, ranges))
+  {
+    castRings(origin, max_range, ranges);
+  }
+}
+
+void RayCaster::castRings(const Pose2D& origin, double max_range, std::vector<double>& ranges) const
+{
   ranges.assign(layout_.count, std::numeric_limits<double>::infinity());
   const long ci = grid_.column(origin.x);
   const long cj = grid_.row(origin.y);
