@@ -384,7 +384,7 @@ if(CATKIN_ENABLE_TESTING)
   include_directories(test/support)
 
   # ---- simulator tests ----
-  foreach(t test_world test_ray_caster test_uniform_grid test_lds_model test_sim_world test_shipped_worlds test_world_generator
+  foreach(t test_world test_ray_caster test_ray_caster_view test_uniform_grid test_lds_model test_sim_world test_shipped_worlds test_world_generator
           test_world_tiling)
     catkin_add_gtest(${t} test/unit/${t}.cpp)
     target_link_libraries(${t} wallfollow_rl_core gtest_main)
