@@ -22,6 +22,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "ray_caster_detail.hpp"
 #include "wallfollow_rl/ray_caster.hpp"
@@ -99,25 +100,27 @@ bool hides(const Occluder& y, const Vec2* points, std::size_t n)
   return true;
 }
 
-double pointBoxDistance(const Vec2& p, const Box2D& b)
+// Squared distances (the build compares them with a squared reach: no square roots).
+double pointBoxDistance2(const Vec2& p, const Box2D& b)
 {
   const double dx = std::max(std::max(b.x_lo - p.x, p.x - b.x_hi), 0.0);
   const double dy = std::max(std::max(b.y_lo - p.y, p.y - b.y_hi), 0.0);
-  return std::hypot(dx, dy);
+  return dx * dx + dy * dy;
 }
 
-double pointSegmentDistance(const Vec2& p, const Vec2& a, const Vec2& b)
+double pointSegmentDistance2(const Vec2& p, const Vec2& a, const Vec2& b)
 {
   const double ex = b.x - a.x;
   const double ey = b.y - a.y;
   const double len2 = ex * ex + ey * ey;
   const double t = len2 > 0.0 ? std::clamp(((p.x - a.x) * ex + (p.y - a.y) * ey) / len2, 0.0, 1.0) : 0.0;
-  return std::hypot(a.x + t * ex - p.x, a.y + t * ey - p.y);
+  const double dx = a.x + t * ex - p.x;
+  const double dy = a.y + t * ey - p.y;
+  return dx * dx + dy * dy;
 }
 
-// Distance from the segment a-b to the box (0 when they meet; a lower bound is enough, it only
-// decides what is surely out of range).
-double segmentBoxDistance(const Vec2& a, const Vec2& b, const Box2D& box, const std::array<Vec2, 4>& corners)
+// Squared distance from the segment a-b to the box (0 when they meet).
+double segmentBoxDistance2(const Vec2& a, const Vec2& b, const Box2D& box, const std::array<Vec2, 4>& corners)
 {
   const Vec2 centre{ 0.5 * (box.x_lo + box.x_hi), 0.5 * (box.y_lo + box.y_hi) };
   const double hx = 0.5 * (box.x_hi - box.x_lo);
@@ -126,10 +129,10 @@ double segmentBoxDistance(const Vec2& a, const Vec2& b, const Box2D& box, const 
   {
     return 0.0;
   }
-  double d = std::min(pointBoxDistance(a, box), pointBoxDistance(b, box));
+  double d = std::min(pointBoxDistance2(a, box), pointBoxDistance2(b, box));
   for (const Vec2& c : corners)
   {
-    d = std::min(d, pointSegmentDistance(c, a, b));
+    d = std::min(d, pointSegmentDistance2(c, a, b));
   }
   return d;
 }
@@ -278,7 +281,7 @@ void RayCaster::buildView(long vi, long vj, double range) const
   std::sort(candidates.begin(), candidates.end());  // the world's order, whatever the cells'
 
   // Occluders: the walls of the candidate edges, nearest first (they hide the most).
-  std::vector<Occluder> occluders;
+  std::vector<std::pair<double, Occluder>> by_distance;
   const Vec2 mid{ 0.5 * (cell.x_lo + cell.x_hi), 0.5 * (cell.y_lo + cell.y_hi) };
   for (const std::uint32_t k : candidates)
   {
@@ -296,11 +299,15 @@ void RayCaster::buildView(long vi, long vj, double range) const
     {
       y.corners[c] = toFrame(y, corners[c]);
     }
-    occluders.push_back(y);
+    by_distance.emplace_back((y.cx - mid.x) * (y.cx - mid.x) + (y.cy - mid.y) * (y.cy - mid.y), y);
   }
-  std::sort(occluders.begin(), occluders.end(), [&mid](const Occluder& a, const Occluder& b) {
-    return std::hypot(a.cx - mid.x, a.cy - mid.y) < std::hypot(b.cx - mid.x, b.cy - mid.y);
-  });
+  std::stable_sort(by_distance.begin(), by_distance.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Occluder> occluders;
+  for (const auto& y : by_distance)
+  {
+    occluders.push_back(y.second);
+  }
   std::size_t last_hider = 0;
   const auto hidden = [&occluders, &last_hider](const Vec2* points, std::size_t n) {
     if (!occluders.empty() && hides(occluders[last_hider], points, n))
@@ -328,7 +335,7 @@ void RayCaster::buildView(long vi, long vj, double range) const
     if (k >= edges_.size())
     {
       const Circle& c = circles_[k - edges_.size()];
-      if (pointBoxDistance(c.center, cell) - c.radius > reach)
+      if (pointBoxDistance2(c.center, cell) > (reach + c.radius) * (reach + c.radius))
       {
         continue;
       }
@@ -348,18 +355,23 @@ void RayCaster::buildView(long vi, long vj, double range) const
     // origin, so its extremes over the cell are at the corners.
     double lo = std::numeric_limits<double>::infinity();
     double hi = -lo;
-    double far = 0.0;
+    double far2 = 0.0;
     for (const Vec2& c : corners)
     {
       const double d = e.normal.x * (e.a.x - c.x) + e.normal.y * (e.a.y - c.y);
       lo = std::min(lo, d);
       hi = std::max(hi, d);
-      far = std::max(far, std::max(std::hypot(e.a.x - c.x, e.a.y - c.y), std::hypot(e.b.x - c.x, e.b.y - c.y)));
+      const double ax = e.a.x - c.x;
+      const double ay = e.a.y - c.y;
+      const double bx = e.b.x - c.x;
+      const double by = e.b.y - c.y;
+      far2 = std::max(far2, std::max(ax * ax + ay * ay, bx * bx + by * by));
     }
-    if (lo >= 1e-9 || segmentBoxDistance(e.a, e.b, cell, corners) > reach)
+    if (lo >= 1e-9 || segmentBoxDistance2(e.a, e.b, cell, corners) > reach * reach)
     {
       continue;  // behind from all of the cell, or out of range
     }
+    const double far = std::sqrt(far2);
     // From an origin at distance d >= dmin of the edge's line and within `far` of its ends, a beam
     // `slack` beyond an end meets the line at most far * slack / (dmin / far - slack) beyond it.
     const double dmin = -hi;
