@@ -14,8 +14,8 @@
 //   cell, faces away from all of it, or lies in the shadow of one wall (shrunk by a margin) from
 //   all four of the cell's corners, which puts it in that wall's shadow from every point of the
 //   cell (the viewpoints that see a point behind one convex occluder form a convex set). The cast
-//   then sweeps that list. Origins off that grid, within 1 mm of a wall, or casts beyond
-//   kViewMaxRange (or unlimited) use the ring cast instead.
+//   then sweeps that list. Origins off that grid or within 1 mm of a wall, casts beyond 10 m (or
+//   unlimited) and headings beyond 1e5 rad use the ring cast instead.
 // - The ring cast: a uniform grid (uniform_grid.hpp) visited in rings of growing distance around
 //   the origin; a cell or an edge is skipped when every beam that could reach it already has a hit
 //   nearer than it; it stops when every beam's hit is nearer than the next ring or the ring lies
@@ -98,8 +98,8 @@ private:
   // The ring cast over grid_ (ray_caster_grid.cpp).
   void castRings(const Pose2D& origin, double max_range, std::vector<double>& ranges) const;
   // The cast from the origin's cell's visible set (ray_caster_view.cpp); false when it cannot
-  // answer (off the view grid, max_range beyond kViewMaxRange, the origin within kNearWall of a
-  // wall) and `ranges` is left for the ring cast.
+  // answer (off the view grid, max_range beyond kViewMaxRange, the heading beyond kViewMaxHeading,
+  // the origin within kNearWall of a wall) and `ranges` is left for the ring cast.
   bool castFromView(const Pose2D& origin, double max_range, std::vector<double>& ranges) const;
   // Builds view cell (i, j)'s lists for casts up to `range` m.
   void buildView(long i, long j, double range) const;

@@ -99,7 +99,8 @@ std::vector<Pose2D> probes(std::mt19937& gen, const World& w, double lo, double 
   {
     const double x = at(gen);
     const double y = at(gen);
-    const double th = yaw(gen);
+    // Now and then a heading of many turns (beyond 1e5 rad the ring cast answers).
+    const double th = k % 50 == 7 ? yaw(gen) * (k % 100 == 7 ? 1e4 : 1e5) : yaw(gen);
     switch (k % 6)
     {
       case 0:

@@ -47,6 +47,9 @@ constexpr double kOccluderShrink = 1e-4;
 // An origin within this (m) of a wall takes the ring cast: from there a facing edge can be too
 // close to grazing for the shrink's argument (the edge's line within kMinLineDistance).
 constexpr double kNearWall = 1e-3;
+// Headings (rad) up to this use the view cells: a beam's window is found from its bearing less the
+// heading, which loses about 2e-16 of the heading to rounding.
+constexpr double kViewMaxHeading = 1e5;
 // A range cull keeps what is within this (m) beyond max_range: more than a hit's rounding.
 constexpr double kRangeMargin = 1e-6;
 

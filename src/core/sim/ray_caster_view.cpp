@@ -140,7 +140,7 @@ double segmentBoxDistance2(const Vec2& a, const Vec2& b, const Box2D& box, const
 
 bool RayCaster::castFromView(const Pose2D& origin, double max_range, std::vector<double>& ranges) const
 {
-  if (!(max_range <= kViewMaxRange) || view_grid_.empty())
+  if (!(max_range <= kViewMaxRange) || !(std::abs(origin.yaw) <= kViewMaxHeading) || view_grid_.empty())
   {
     return false;
   }
@@ -325,9 +325,10 @@ void RayCaster::buildView(long vi, long vj, double range) const
     return false;
   };
 
-  // A beam counts as meeting an edge up to this angle (rad) beyond its ends (beamsIn's slack, with
-  // room for the rounding of the bearings), which widens the edge the hit can lie on.
-  const double slack = 4.0 * kAngleSlack * layout_.angle_increment + 1e-12;
+  // A beam counts as meeting an edge up to this angle (rad) beyond its ends: beamsIn's slack, with
+  // room for the rounding of the bearings less the heading (below 1e-10 rad for headings within
+  // kViewMaxHeading). It widens the edge the hit can lie on.
+  const double slack = 4.0 * kAngleSlack * layout_.angle_increment + 1e-9;
   v.edges = static_cast<std::uint32_t>(view_edges_.size());
   v.circles = static_cast<std::uint32_t>(view_circles_.size());
   for (const std::uint32_t k : candidates)
