@@ -91,6 +91,20 @@ int run(const std::string& path, int iterations)
   const std::vector<wallfollow_rl::Pose2D> poses = posesOf(world, 64);
   volatile double sink = 0.0;
 
+  // What a caster costs to set up (the grids; once per world loaded) and its first cast from each
+  // pose, which builds the visible set of the pose's cell (once per cell).
+  std::vector<double> ranges;
+  auto t_build = Clock::now();
+  const wallfollow_rl::RayCaster fresh(world, wallfollow_rl::BeamLayout{});
+  const double construct_ms = (Clock::now() - t_build) * 1e3;
+  t_build = Clock::now();
+  for (const wallfollow_rl::Pose2D& pose : poses)
+  {
+    fresh.cast(pose, 7.0, ranges);
+    sink = sink + ranges[90];
+  }
+  const double first_us = microsSince(t_build, static_cast<int>(poses.size()));
+
   const double cast_us = castMicros(world, poses, iterations);
   const double exhaustive_us = castMicros(world, poses, iterations, true);
   const wallfollow_rl::World cluttered = withPillars(world);
@@ -130,6 +144,8 @@ int run(const std::string& path, int iterations)
               4 * world.walls.size(), world.circles.size(), iterations);
   std::printf("ray cast, 360 beams (exact distances): %8.2f us\n", cast_us);
   std::printf("ray cast, 360 beams, every edge and circle (no grid): %8.2f us\n", exhaustive_us);
+  std::printf("ray caster set-up: %8.2f ms; first cast from each of the %zu poses (building cell lists): %8.2f us\n",
+              construct_ms, poses.size(), first_us);
   std::printf("ray cast, 360 beams, same world + 32 pillars (%zu boxes): %8.2f us\n", cluttered.walls.size(),
               clutter_us);
   std::printf("LDS-01 scan, 360 beams (reset + cast + noise): %8.2f us\n", scan_us);
