@@ -117,7 +117,7 @@ private:
   };
   struct ViewCell
   {
-    double range = -1.0;  // the max_range its lists hold (< 0: not built yet)
+    double range = -1.0;      // the max_range its lists hold (< 0: not built yet)
     std::uint32_t edges = 0;  // into view_edges_
     std::uint32_t edge_count = 0;
     std::uint32_t circles = 0;  // into view_circles_

@@ -112,8 +112,7 @@ std::vector<Pose2D> probes(std::mt19937& gen, const World& w, double lo, double 
       case 2:
         out.push_back({ 0.5 * lattice(gen) + offsets[offset(gen)], y, th });
         break;
-      case 3:
-      {
+      case 3: {
         // On (or off) the line of one face of a random wall, anywhere along it.
         const auto c = w.walls[wall(gen)].corners();
         const int i = corner(gen);
@@ -122,12 +121,11 @@ std::vector<Pose2D> probes(std::mt19937& gen, const World& w, double lo, double 
         const double len = std::hypot(b.x - a.x, b.y - a.y);
         const double t = std::uniform_real_distribution<double>(-3.0, 4.0)(gen);
         const double off = offsets[offset(gen)];
-        out.push_back({ a.x + t * (b.x - a.x) + off * (b.y - a.y) / len,
-                        a.y + t * (b.y - a.y) - off * (b.x - a.x) / len, th });
+        out.push_back(
+            { a.x + t * (b.x - a.x) + off * (b.y - a.y) / len, a.y + t * (b.y - a.y) - off * (b.x - a.x) / len, th });
         break;
       }
-      case 4:
-      {
+      case 4: {
         const auto c = w.walls[wall(gen)].corners();
         const Vec2 p = c[static_cast<std::size_t>(corner(gen))];
         out.push_back({ p.x + offsets[offset(gen)], p.y - offsets[offset(gen)], th });

@@ -1,5 +1,6 @@
-// Constants and small helpers the ray caster's two files share (ray_caster.cpp: construction and
-// the sweeps; ray_caster_grid.cpp: the grid traversal). Internal to the simulator core.
+// Constants and small helpers the ray caster's files share (ray_caster.cpp: construction and the
+// sweeps; ray_caster_grid.cpp: the ring cast; ray_caster_view.cpp: the view cells' visible sets).
+// Internal to the simulator core.
 #pragma once
 
 #include <algorithm>

@@ -201,10 +201,9 @@ bool RayCaster::castFromView(const Pose2D& origin, double max_range, std::vector
 void RayCaster::buildView(long vi, long vj, double range) const
 {
   const Box2D cell = view_grid_.cellBox(vi, vj);
-  const std::array<Vec2, 4> corners{ { { cell.x_lo, cell.y_lo },
-                                       { cell.x_hi, cell.y_lo },
-                                       { cell.x_hi, cell.y_hi },
-                                       { cell.x_lo, cell.y_hi } } };
+  const std::array<Vec2, 4> corners{
+    { { cell.x_lo, cell.y_lo }, { cell.x_hi, cell.y_lo }, { cell.x_hi, cell.y_hi }, { cell.x_lo, cell.y_hi } }
+  };
   ViewCell& v = views_[static_cast<std::size_t>(vj * view_grid_.nx() + vi)];
   v.range = range;
 
@@ -283,13 +282,16 @@ void RayCaster::buildView(long vi, long vj, double range) const
   // Occluders: the walls of the candidate edges, nearest first (they hide the most).
   std::vector<std::pair<double, Occluder>> by_distance;
   const Vec2 mid{ 0.5 * (cell.x_lo + cell.x_hi), 0.5 * (cell.y_lo + cell.y_hi) };
+  std::size_t last_wall = walls_.size();
   for (const std::uint32_t k : candidates)
   {
-    if (k >= edges_.size() || k % 4 != 0)
+    // Edge k is wall k / 4's; the candidates are sorted, so a wall's edges come in a row.
+    if (k >= edges_.size() || k / 4 == last_wall)
     {
-      continue;  // one entry per wall: its first edge's
+      continue;
     }
-    const WallFrame& f = frames_[k / 4];
+    last_wall = k / 4;
+    const WallFrame& f = frames_[last_wall];
     Occluder y{ f.cx, f.cy, f.c, f.s, f.hx - kOccluderShrink, f.hy - kOccluderShrink, {} };
     if (!(y.hx > 0.0 && y.hy > 0.0))
     {
