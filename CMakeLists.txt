@@ -68,6 +68,7 @@ set(SIM_CORE_SOURCES
   src/core/sim/world_yaml.cpp
   src/core/sim/ray_caster.cpp
   src/core/sim/ray_caster_grid.cpp
+  src/core/sim/ray_caster_view.cpp
   src/core/sim/uniform_grid.cpp
   src/core/sim/lds_model.cpp
   src/core/sim/sim_world.cpp
@@ -383,7 +384,7 @@ if(CATKIN_ENABLE_TESTING)
   include_directories(test/support)
 
   # ---- simulator tests ----
-  foreach(t test_world test_ray_caster test_uniform_grid test_lds_model test_sim_world test_shipped_worlds test_world_generator
+  foreach(t test_world test_ray_caster test_ray_caster_view test_uniform_grid test_lds_model test_sim_world test_shipped_worlds test_world_generator
           test_world_tiling)
     catkin_add_gtest(${t} test/unit/${t}.cpp)
     target_link_libraries(${t} wallfollow_rl_core gtest_main)

@@ -1,5 +1,6 @@
-// Constants and small helpers the ray caster's two files share (ray_caster.cpp: construction and
-// the sweeps; ray_caster_grid.cpp: the grid traversal). Internal to the simulator core.
+// Constants and small helpers the ray caster's files share (ray_caster.cpp: construction and the
+// sweeps; ray_caster_grid.cpp: the ring cast; ray_caster_view.cpp: the view cells' visible sets).
+// Internal to the simulator core.
 #pragma once
 
 #include <algorithm>
@@ -35,6 +36,23 @@ constexpr std::size_t kExhaustiveEdges = 64;
 constexpr double kCellTestDistance = 1.0;
 // Beams per block of windowWithin's running maxima.
 constexpr std::size_t kBlock = 8;
+// The view grid's cells (m): small enough that a cell rarely sees both sides of a wall, large
+// enough that a robot's cast reuses a cell's lists for many steps.
+constexpr double kViewCell = 0.5;
+// Casts up to this range (m) use the view cells; beyond it the lists grow long and take long to
+// build, and the ring cast's early stop does better.
+constexpr double kViewMaxRange = 10.0;
+// An occluding wall is shrunk by this much (m) each side: what lies behind the shrunk wall is
+// behind the wall's facing edge by at least this, far beyond any rounding of a hit distance.
+constexpr double kOccluderShrink = 1e-4;
+// An origin within this (m) of a wall takes the ring cast: from there a facing edge can be too
+// close to grazing for the shrink's argument (the edge's line within kMinLineDistance).
+constexpr double kNearWall = 1e-3;
+// Headings (rad) up to this use the view cells: a beam's window is found from its bearing less the
+// heading, which loses about 2e-16 of the heading to rounding.
+constexpr double kViewMaxHeading = 1e5;
+// A range cull keeps what is within this (m) beyond max_range: more than a hit's rounding.
+constexpr double kRangeMargin = 1e-6;
 
 inline double wrapTwoPi(double a)
 {
