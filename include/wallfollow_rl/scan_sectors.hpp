@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -82,6 +83,23 @@ double bodyClearance(const ScanView& scan, const BodyBox& body);
 // Indices of the beams of `scan` that fall inside `sector` (useful to precompute once per scan
 // layout).
 std::vector<std::size_t> sectorBeams(const ScanView& scan, const Sector& sector);
+
+// How a beam's angle a (rad) becomes degrees for inSector: a * (180 / pi), as the sector minima do,
+// or (a * 180) / pi, as wallHeading does; the two may differ in the last bit, and a beam on a bound
+// may fall on either side.
+enum class DegreesOf
+{
+  kScaled,
+  kDivided
+};
+
+// The beams of `scan` in `sector`, ascending: the beams whose angle angle_min + i * increment,
+// turned into degrees as `how` says, inSector accepts. Computed once per scan layout (angle_min,
+// increment, beam count) and sector on each thread and kept there, so that the loops run on every
+// scan visit only their sector's beams, in the order the full sweep did: the same minima and sums,
+// bit for bit. The reference is good until the thread's next call.
+const std::vector<std::uint32_t>& sectorBeamIndices(const ScanView& scan, const Sector& sector,
+                                                    DegreesOf how = DegreesOf::kScaled);
 
 // Fewer returns than this near the nearest one cannot give a wall segment's direction.
 constexpr std::size_t kMinSegmentPoints = 3;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -38,6 +39,78 @@ TEST(ScanSectors, PicksBeamsByAngle360)
   EXPECT_FLOAT_EQ(sectorMin(v, { 245, 335 }), 0.4F);
   EXPECT_FLOAT_EQ(sectorMin(v, { -30, 30 }), 0.9F);
   EXPECT_FLOAT_EQ(sectorMin(v, { 45, 135 }), 3.0F);
+}
+
+// The kept beam lists against inSector beam by beam, for layouts whose beams sit on sector bounds
+// and for ones that do not, both conversions to degrees, and a layout that changes between calls
+// (the kept list of another layout must not be reused).
+TEST(ScanSectors, KeptBeamListsAreWhatInSectorSaysForEveryLayout)
+{
+  struct Layout
+  {
+    std::size_t size;
+    double angle_min;
+    double inc;
+  };
+  const Layout layouts[] = { { 360, 0.0, 1.0 * kDeg },          { 720, 0.0, 0.5 * kDeg },
+                             { 230, -M_PI, 2 * M_PI / 230.0 },  { 360, 0.3 * kDeg, 1.0 * kDeg },
+                             { 360, 0.0, 1.0 * kDeg + 1e-12 }, { 100, -0.5, 0.01 } };
+  const Sector sectors[] = { { 245, 335 }, { -30, 30 }, { -90, 0 }, { 45, 135 }, { 0, 360 }, { 300, 300 }, { 17.3, 18.1 } };
+  for (int round = 0; round < 2; ++round)
+  {
+    for (const Layout& l : layouts)
+    {
+      std::vector<float> r(l.size, 1.0F);
+      const ScanView v = viewOf(r, l.angle_min, l.inc);
+      for (const Sector& sector : sectors)
+      {
+        for (const DegreesOf how : { DegreesOf::kScaled, DegreesOf::kDivided })
+        {
+          std::vector<std::uint32_t> expected;
+          for (std::size_t i = 0; i < l.size; ++i)
+          {
+            const double a = l.angle_min + static_cast<double>(i) * l.inc;
+            if (inSector(how == DegreesOf::kScaled ? a * (180.0 / M_PI) : a * 180.0 / M_PI, sector))
+              expected.push_back(static_cast<std::uint32_t>(i));
+          }
+          EXPECT_EQ(sectorBeamIndices(v, sector, how), expected)
+              << l.size << " beams from " << l.angle_min << ", sector " << sector.from_deg << ".." << sector.to_deg;
+        }
+      }
+    }
+  }
+}
+
+// sectorMin over the kept list against the minimum over every beam inSector accepts, on random
+// ranges (NaN, inf, 0 and out-of-range readings among them).
+TEST(ScanSectors, SectorMinEqualsTheFullSweepOnRandomScans)
+{
+  unsigned seed = 12345;
+  const auto next = [&seed] {
+    seed = seed * 1103515245U + 12345U;
+    return static_cast<float>((seed >> 8) & 0xFFFF) / 65536.0F;
+  };
+  for (int trial = 0; trial < 200; ++trial)
+  {
+    std::vector<float> r(360);
+    for (float& x : r)
+    {
+      const float u = next();
+      x = u < 0.05F ? std::numeric_limits<float>::quiet_NaN() : u < 0.1F ? INFINITY : u < 0.12F ? 0.0F : 4.0F * next();
+    }
+    const ScanView v = viewOf(r, trial % 2 == 0 ? 0.0 : -M_PI, 1.0 * kDeg);
+    for (const Sector& sector : { Sector{ 245, 335 }, Sector{ -30, 30 }, Sector{ 290, 340 } })
+    {
+      double expected = v.range_max;
+      for (std::size_t i = 0; i < r.size(); ++i)
+      {
+        const double a = v.angle_min + static_cast<double>(i) * v.angle_increment;
+        if (isReturn(r[i], v.range_min, v.range_max) && r[i] < expected && inSector(a * (180.0 / M_PI), sector))
+          expected = r[i];
+      }
+      EXPECT_EQ(sectorMin(v, sector), expected) << "trial " << trial;
+    }
+  }
 }
 
 TEST(ScanSectors, BeamOnBoundIsInsideAndNeighbourOutside)

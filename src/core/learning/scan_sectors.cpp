@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <deque>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -158,17 +160,54 @@ std::vector<std::size_t> sectorBeams(const ScanView& scan, const Sector& sector)
   return beams;
 }
 
+const std::vector<std::uint32_t>& sectorBeamIndices(const ScanView& scan, const Sector& sector, DegreesOf how)
+{
+  struct Entry
+  {
+    double angle_min;
+    double increment;
+    std::size_t size;
+    double from_deg;
+    double to_deg;
+    DegreesOf how;
+    std::vector<std::uint32_t> beams;
+  };
+  // A driver sees one layout and a handful of sectors: a short list, searched in order. A deque keeps
+  // the entries where they are as it grows; past kMaxEntries (a thread fed many layouts) it starts
+  // afresh.
+  constexpr std::size_t kMaxEntries = 64;
+  thread_local std::deque<Entry> entries;
+  for (const Entry& e : entries)
+  {
+    // Exact comparisons: another bit of angle_min or the increment is another layout.
+    if (e.size == scan.size && e.angle_min == scan.angle_min && e.increment == scan.angle_increment &&
+        e.from_deg == sector.from_deg && e.to_deg == sector.to_deg && e.how == how)
+      return e.beams;
+  }
+  if (entries.size() >= kMaxEntries)
+    entries.clear();
+  Entry e{ scan.angle_min, scan.angle_increment, scan.size, sector.from_deg, sector.to_deg, how, {} };
+  for (std::size_t i = 0; i < scan.size; ++i)
+  {
+    const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
+    const double deg = how == DegreesOf::kScaled ? angle * kRadToDeg : angle * 180.0 / M_PI;
+    if (inSector(deg, sector))
+      e.beams.push_back(static_cast<std::uint32_t>(i));
+  }
+  entries.push_back(std::move(e));
+  return entries.back().beams;
+}
+
 namespace
 {
 // The smallest range among the real returns of `sector` that keep(range, angle in rad) accepts,
-// range_max when there is none. Beam by beam as sectorBeams selects them, without building the
-// index list on every scan.
+// range_max when there is none: over the sector's beams (sectorBeamIndices), in their order.
 template <class Keep>
 double minReturnInSector(const ScanView& scan, const Sector& sector, Keep keep)
 {
   checkScan(scan);
   double best = scan.range_max;
-  for (std::size_t i = 0; i < scan.size; ++i)
+  for (const std::uint32_t i : sectorBeamIndices(scan, sector))
   {
     const float r = scan.ranges[i];
     if (!isReturn(r, scan.range_min, scan.range_max) || !(r < best))
@@ -176,7 +215,7 @@ double minReturnInSector(const ScanView& scan, const Sector& sector, Keep keep)
       continue;
     }
     const double angle = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
-    if (inSector(angle * kRadToDeg, sector) && keep(r, angle))
+    if (keep(r, angle))
     {
       best = r;
     }
@@ -284,11 +323,11 @@ NearestWall nearestWall(const ScanView& scan, const Sector& sector, double max_r
   segment.clear();
   std::size_t nearest = 0;
   double nearest_range = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < scan.size; ++i)
+  for (const std::uint32_t i : sectorBeamIndices(scan, sector))
   {
     const float r = scan.ranges[i];
     const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
-    if (!isReturn(r, scan.range_min, scan.range_max) || r > max_range || !inSector(a * kRadToDeg, sector))
+    if (!isReturn(r, scan.range_min, scan.range_max) || r > max_range)
     {
       continue;
     }

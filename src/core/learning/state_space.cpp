@@ -271,12 +271,12 @@ double wallHeading(const ScanView& scan, const Sector& sector, double max_range,
   // Total least squares: the wall's direction is the principal axis of the returns' scatter.
   double sx = 0.0, sy = 0.0, sxx = 0.0, syy = 0.0, sxy = 0.0;
   int n = 0;
-  // Beam by beam as sectorMin does: no index list is built on every scan.
-  for (std::size_t i = 0; i < scan.size; ++i)
+  // Over the sector's beams, in order (the sums are the full sweep's, bit for bit).
+  for (const std::uint32_t i : sectorBeamIndices(scan, sector, DegreesOf::kDivided))
   {
     const float r = scan.ranges[i];
     const double a = scan.angle_min + static_cast<double>(i) * scan.angle_increment;
-    if (!isReturn(r, scan.range_min, scan.range_max) || r > max_range || !inSector(a * 180.0 / kPi, sector))
+    if (!isReturn(r, scan.range_min, scan.range_max) || r > max_range)
     {
       continue;
     }
