@@ -195,7 +195,7 @@ TEST(RayCasterView, RandomWorldsGiveTheExhaustiveDistancesBitForBit)
   }
 }
 
-// The shipped training world (31 worlds tiled into one), at the LDS-01's range and at 7 m.
+// The shipped training world (61 worlds tiled into one), at the LDS-01's range and at 7 m.
 TEST(RayCasterView, TheTrainingWorldGivesTheExhaustiveDistancesBitForBit)
 {
   const World w = loadWorld(std::string(WORLDS_DIR) + "/training.yaml");

@@ -119,9 +119,9 @@ namespace
 // list (worlds/README.md): a change to the generator or a family changes the file, and this says so.
 TEST(WorldTiling, TheShippedTrainingWorldIsTheTiledList)
 {
-  std::string list = "paper,gen:1000-1005";
+  std::string list = "paper,gen:1000-1011";
   for (const char* family : { "polygon", "pillars", "clutter", "furniture", "floorplan", "curved" })
-    list += std::string(",") + family + ":1000-1003";
+    list += std::string(",") + family + ":1000-1007";
   TilingConfig config;
   config.name = "training";
   const World tiled = tileWorlds(loadWorldList(list, kWorlds), config);
