@@ -13,7 +13,7 @@ training:
   select_robust_to: {latency: 0.1, accel_limits: true}  # short of the safest, the most crash-free with
                              # the robot's 100 ms latency and acceleration limits wins (then band)
   world: training            # worlds/training.yaml: 61 worlds tiled into one (worlds/README.md)
-  select_worlds: "gen:3000-3005,polygon:3000-3002,pillars:3000-3002,clutter:3000-3002,furniture:3000-3002,floorplan:3000-3002,curved:3000-3002"
+  select_worlds: "paper,gen:3000-3005,polygon:3000-3002,pillars:3000-3002,clutter:3000-3002,furniture:3000-3002,floorplan:3000-3002,curved:3000-3002"
   randomise:
     scan_rate: [5, 10]       # Hz, drawn per episode: one table for the LDS-01's 5 Hz and 10 Hz
   # conditions: {latency: 0.1, accel_limits: true}  # held for training and selection (none here)

@@ -368,7 +368,7 @@ TEST(TrainingRecipe, EachShippedPresetSaysHowItIsTrained)
   const TrainingRecipe def = trainingRecipeFromYaml(loadYamlFile(kConfigDir + "default.yaml"), "default.yaml");
   EXPECT_EQ(def.episodes, 3000);
   EXPECT_EQ(def.select_every, 100);
-  // Of the candidates at most 1 start of 159 short of the safest, the most crash-free with the
+  // Of the candidates at most 1 start of 167 short of the safest, the most crash-free with the
   // robot's latency and acceleration limits wins.
   EXPECT_EQ(def.select_margin, 0.01);
   ASSERT_TRUE(def.select_robust_to.latency && def.select_robust_to.accel_limits);
