@@ -8,6 +8,7 @@
 
 #include "brute_force_ray.hpp"
 #include "wallfollow_rl/ray_caster.hpp"
+#include "wall_box.hpp"
 
 namespace wallfollow_rl
 {
@@ -25,15 +26,6 @@ World worldOf(std::vector<Wall> walls)
   return w;
 }
 
-Wall box(const std::string& name, double cx, double cy, double sx, double sy, double yaw = 0.0)
-{
-  Wall w;
-  w.name = name;
-  w.center = { cx, cy };
-  w.size = { sx, sy };
-  w.yaw = yaw;
-  return w;
-}
 
 // Reference: every beam against every edge, by segment intersection.
 double bruteForce(const World& world, const Pose2D& o, double angle)

@@ -14,6 +14,7 @@
 
 #include "wallfollow_rl/ray_caster.hpp"
 #include "wallfollow_rl/world.hpp"
+#include "wall_box.hpp"
 
 namespace wallfollow_rl
 {
@@ -23,15 +24,6 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Ranges one caster sees in turn: up, down, past the view cells' limit (10 m) and back.
 const std::vector<double> kRanges{ 3.5, 7.0, 10.0, 3.5, 10.5, 7.0, kInf, 10.0 };
 
-Wall box(const std::string& name, double cx, double cy, double sx, double sy, double yaw = 0.0)
-{
-  Wall w;
-  w.name = name;
-  w.center = { cx, cy };
-  w.size = { sx, sy };
-  w.yaw = yaw;
-  return w;
-}
 
 // Rows x cols closed 6 x 4 m rooms 1 m apart (0.1 m walls overlapping at the corners, faces of a
 // row on one line), each with an inner wall, a block and a pillar; the lower-left outer corner at

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "wallfollow_rl/sim_world.hpp"
+#include "wall_box.hpp"
 
 namespace wallfollow_rl
 {
@@ -20,14 +21,6 @@ constexpr double kArcTolerance = 1e-3;
 // A contact is found at the end of the substep that made it: at 0.26 m/s, within 2.6 mm of travel.
 constexpr double kContactTravel = 0.003;
 
-Wall box(const std::string& name, double cx, double cy, double sx, double sy)
-{
-  Wall w;
-  w.name = name;
-  w.center = { cx, cy };
-  w.size = { sx, sy };
-  return w;
-}
 
 // A 10 x 10 m room with inner faces on x, y = 0 and 10.
 World room()
