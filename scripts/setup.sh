@@ -3,7 +3,7 @@
 # workspace beside the repository, and trains a Q-table on the default world (headless, lockstep).
 # Extra arguments are passed to train.launch, e.g. `bash scripts/setup.sh algorithm:=sarsa`.
 # It trains with the simulator and the learner as nodelets in one manager (nodelet:=true): the
-# same table as separate nodes (test_train_nodelet), about 3x faster; nodelet:=false trains as nodes.
+# same table as separate nodes (test_train_nodelet), its steps 6-7x faster; nodelet:=false trains as nodes.
 set -eo pipefail
 source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
 
