@@ -124,7 +124,8 @@ class Judge:
         a = self.args
         cmd = train_fast(a.bin_dir) + ["--quiet", "--episodes", "0", "--seed", str(a.seed), "--eval", str(a.seconds),
                                        "--eval-world", a.worlds, "--table", table_path]
-        cmd += a.flags[condition] + a.extra
+        # The cores shared out among the parallel drives (train_fast --threads; the same output).
+        cmd += a.flags[condition] + ["--threads", str(max(1, (os.cpu_count() or 1) // a.jobs))] + a.extra
         if trajectory:
             cmd += ["--trajectory", trajectory]
         r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True)

@@ -122,12 +122,18 @@ def summary(text, log):
             "error": float(m.group(5))}
 
 
+def threads(args):
+    """train_fast --threads: the cores shared out among the parallel runs (the output is the same)."""
+    return ["--threads", str(max(1, (os.cpu_count() or 1) // max(1, args.jobs)))]
+
+
 def train(args, variant, seed):
     d = os.path.join(args.out, variant, "seed_%d" % seed)
     table = os.path.join(d, "q_table.yaml")
     if not os.path.isfile(table):
         os.makedirs(d, exist_ok=True)
         cmd = tool("train_fast") + ["--quiet", "--preset", preset_of(variant), "--seed", str(seed), "--out", d]
+        cmd += threads(args)
         if args.episodes:
             cmd += ["--episodes", str(args.episodes)]
         run(cmd, os.path.join(d, "train.txt"))
@@ -153,7 +159,7 @@ def evaluate(args, suite, controller, seed, table, world_set, condition):
     cmd = tool("train_fast") + ["--quiet", "--episodes", "0", "--seed", str(seed), "--eval", str(suite["seconds"]),
                                 "--eval-world", suite["world_sets"][world_set]]
     cmd += ["--controller", controller] if table is None else ["--table", table]
-    cmd += suite["conditions"][condition]
+    cmd += suite["conditions"][condition] + threads(args)
     if args.trajectories:
         cmd += ["--trajectory", os.path.join(d, safe + ".csv")]
     return summary(run(cmd, log), log)

@@ -23,6 +23,7 @@ struct GreedyEvaluation
   std::string start;                 // only this start of each world; empty: every start
   std::string trajectory;            // every step to this CSV (plot_trajectory.py); empty: none
   std::string package_version;       // of the hand-written table
+  int threads = 1;                   // starts driven side by side; the output is the same for any
 };
 
 // Drives the evaluation's controller (the greedy `table` with `config`'s state space and actions)

@@ -105,8 +105,9 @@ const char* const kUsage =
     "                           hand (the hand-written 60-state table); with pd, pd_actions or hand,\n"
     "                           --episodes 0 needs no --table\n"
     "  --eval-start NAME        evaluate only from this start (of each --eval-world that has it)\n"
-    "  --threads N              threads that drive the selection's starts side by side (default: every\n"
-    "                           core; the choice is the same for any N; 1 when several runs share the cores)\n"
+    "  --threads N              threads that drive the starts of the selection and of --eval side by side\n"
+    "                           (default: every core; the choice and the output are the same for any N;\n"
+    "                           1 when several runs share the cores)\n"
     "  --quiet                  no progress line\n";
 
 struct Options
@@ -442,6 +443,7 @@ int run(Options o)
     how.start = o.eval_start;
     how.trajectory = o.trajectory;
     how.package_version = WALLFOLLOW_RL_VERSION;
+    how.threads = o.threads;
     wf::evaluateGreedy(how, config, result.table, o.eval_world.empty() ? train_worlds : loadWorlds(o.eval_world, pkg),
                        ip, stdout);
   }

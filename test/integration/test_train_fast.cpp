@@ -92,6 +92,39 @@ TEST_F(TrainFast, ScanRateSetsTheControlPeriod)
       << readFile(dir_ / "out.txt");
 }
 
+// The starts of --eval drive side by side; the lines, the summary and the trajectory come out the
+// same, in the starts' order, for any number of threads (worlds without the start asked for keep
+// their header line).
+TEST_F(TrainFast, TheEvaluationIsTheSameOnAnyNumberOfThreads)
+{
+  const std::string eval = "--quiet --episodes 0 --controller hand --eval 20 --eval-world paper,u_turn,straight ";
+  std::string first_out, first_trajectory;
+  for (const char* threads : { "1", "3" })
+  {
+    const fs::path trajectory = dir_ / (std::string("t") + threads + ".csv");
+    ASSERT_EQ(run(eval + "--threads " + threads + " --trajectory " + trajectory.string()), 0)
+        << readFile(dir_ / "out.txt");
+    const std::string out = readFile(dir_ / "out.txt");
+    EXPECT_NE(out.find("world u_turn\n"), std::string::npos) << out;
+    if (first_out.empty())
+    {
+      first_out = out;
+      first_trajectory = readFile(trajectory);
+      EXPECT_GT(first_trajectory.size(), 1000u);
+      continue;
+    }
+    EXPECT_EQ(out, first_out);
+    EXPECT_EQ(readFile(trajectory), first_trajectory);
+  }
+  const std::string one = "--quiet --episodes 0 --controller pd --eval 20 --eval-world paper,u_turn --eval-start south ";
+  ASSERT_EQ(run(one + "--threads 1"), 0);
+  const std::string single = readFile(dir_ / "out.txt");
+  EXPECT_NE(single.find("world paper\n  pd from south"), std::string::npos) << single;
+  EXPECT_NE(single.find("world u_turn\ngreedy summary"), std::string::npos) << single;
+  ASSERT_EQ(run(one + "--threads 2"), 0);
+  EXPECT_EQ(readFile(dir_ / "out.txt"), single);
+}
+
 TEST_F(TrainFast, ABadThreadCountIsRejected)
 {
   EXPECT_EQ(run("--episodes 5 --threads 0"), 2);
