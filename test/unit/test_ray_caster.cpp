@@ -256,28 +256,6 @@ TEST(RayCaster, CirclesMatchBruteForceAtRandomPoses)
   EXPECT_GT(circle_hits, 1000);  // the circles were seen, not only the walls around them
 }
 
-// A world of `n` random rectangles (any size, yaw, thin or thick) and n / 4 random circles over a
-// square of `side` m: the grid's cells then hold one to a handful of items.
-World randomWorld(std::mt19937& gen, int n, double side)
-{
-  std::uniform_real_distribution<double> at(0.0, side);
-  std::uniform_real_distribution<double> length(0.05, 4.0);
-  std::uniform_real_distribution<double> thickness(0.02, 0.6);
-  std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
-  std::uniform_real_distribution<double> radius(0.02, 0.8);
-  std::vector<Wall> walls;
-  for (int i = 0; i < n; ++i)
-  {
-    walls.push_back(
-        box("w" + std::to_string(i), at(gen), at(gen), length(gen), thickness(gen), i % 3 ? yaw(gen) : 0.0));
-  }
-  std::vector<Circle> circles;
-  for (int i = 0; i < n / 4; ++i)
-  {
-    circles.push_back({ "c" + std::to_string(i), { at(gen), at(gen) }, radius(gen) });
-  }
-  return worldOf(std::move(walls), std::move(circles));
-}
 
 // The grid only chooses which edges and circles are swept; each beam's nearest hit is the same
 // minimum, so cast() and castExhaustive() agree to the last bit: in and around random big worlds,

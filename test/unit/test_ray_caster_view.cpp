@@ -51,27 +51,6 @@ World roomsWorld(int rows, int cols)
   return w;
 }
 
-// A world of `n` random rectangles and n / 4 circles over a square of `side` m.
-World randomWorld(std::mt19937& gen, int n, double side)
-{
-  std::uniform_real_distribution<double> at(0.0, side);
-  std::uniform_real_distribution<double> length(0.05, 4.0);
-  std::uniform_real_distribution<double> thickness(0.02, 0.6);
-  std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
-  std::uniform_real_distribution<double> radius(0.02, 0.8);
-  World w;
-  w.name = "random";
-  for (int i = 0; i < n; ++i)
-  {
-    w.walls.push_back(
-        box("w" + std::to_string(i), at(gen), at(gen), length(gen), thickness(gen), i % 3 ? yaw(gen) : 0.0));
-  }
-  for (int i = 0; i < n / 4; ++i)
-  {
-    w.circles.push_back({ "c" + std::to_string(i), { at(gen), at(gen) }, radius(gen) });
-  }
-  return w;
-}
 
 // Origins that probe the cells: random ones, points of the 0.5 m lattice the view grid is cut on
 // when the world's box starts at a multiple of 0.5 (cell corners), points on its lines (cell
